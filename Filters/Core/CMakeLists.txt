@@ -1,0 +1,25 @@
+# VTK-free numeric core: plain C++17, namespace sparsegrid.
+add_library(sgcore
+  sgEvaluator.cxx
+  sgFormat.cxx
+  sgLayout.cxx
+  sgMemory.cxx
+  sgSparseGrid.cxx)
+add_library(SparseGrid::Core ALIAS sgcore)
+target_include_directories(sgcore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid>)
+target_compile_features(sgcore PUBLIC cxx_std_17)
+find_package(Threads REQUIRED)
+target_link_libraries(sgcore PUBLIC Threads::Threads)
+set_target_properties(sgcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
+install(TARGETS sgcore EXPORT SparseGridTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES sgEvaluator.h sgFormat.h sgLayout.h sgMemory.h sgParallel.h sgSparseGrid.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
+
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()

@@ -1,0 +1,268 @@
+#include "sgEvaluator.h"
+
+#include "sgParallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+namespace sparsegrid
+{
+
+namespace
+{
+constexpr int MaxSlots = MaxLevel + 2;
+
+/// Slots of a 1D level: the two boundary hats of level 0, or the one slot l + 1.
+std::pair<int, int> SlotsOfLevel(int l)
+{
+  return l == 0 ? std::make_pair(0, 2) : std::make_pair(l + 1, l + 2);
+}
+
+enum PointKind : unsigned char
+{
+  Inside,
+  Outside,
+  NotFinite
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
+  : Coefficients(grid.GetCoefficientBuffer())
+  , WorldBounds(grid.GetBounds())
+  , Level(grid.GetLevel())
+  , Threads(threads)
+  , Epsilon(eps)
+{
+  if (!(eps >= 0.0))
+  {
+    throw std::invalid_argument("truncation tolerance eps must be >= 0, got " + std::to_string(eps));
+  }
+  const auto& subspaces = grid.GetLayout().GetSubspaces();
+  std::vector<bool> kept(subspaces.size(), true);
+  if (eps > 0.0)
+  {
+    // Drop the smallest subspaces first while their bound still fits under eps.
+    const std::vector<double> maxAbs = grid.SubspaceMaxAbs(threads);
+    std::vector<int> order(subspaces.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(
+      order.begin(), order.end(), [&](int a, int b) { return maxAbs[a] < maxAbs[b]; });
+    for (int s : order)
+    {
+      if (this->DroppedBound + maxAbs[s] > eps)
+      {
+        break;
+      }
+      this->DroppedBound += maxAbs[s];
+      kept[s] = false;
+    }
+  }
+
+  std::map<std::pair<int, int>, std::vector<Term>> bySlots;
+  std::map<std::pair<int, int>, std::pair<std::int64_t, std::int64_t>> extents;
+  for (std::size_t s = 0; s < subspaces.size(); ++s)
+  {
+    if (!kept[s])
+    {
+      continue;
+    }
+    ++this->KeptSubspaces;
+    const Subspace& sub = subspaces[s];
+    const auto sx = SlotsOfLevel(sub.Level[0]);
+    const auto sy = SlotsOfLevel(sub.Level[1]);
+    const auto sz = SlotsOfLevel(sub.Level[2]);
+    for (int x = sx.first; x < sx.second; ++x)
+    {
+      for (int y = sy.first; y < sy.second; ++y)
+      {
+        extents[{ x, y }] = { sub.Extent[0], sub.Extent[0] * sub.Extent[1] };
+        for (int z = sz.first; z < sz.second; ++z)
+        {
+          bySlots[{ x, y }].push_back({ z, sub.Offset });
+        }
+      }
+    }
+  }
+  for (const auto& entry : bySlots)
+  {
+    Group group;
+    group.SlotX = entry.first.first;
+    group.SlotY = entry.first.second;
+    group.ExtentX = extents[entry.first].first;
+    group.ExtentXY = extents[entry.first].second;
+    group.TermBegin = static_cast<int>(this->Terms.size());
+    this->Terms.insert(this->Terms.end(), entry.second.begin(), entry.second.end());
+    group.TermEnd = static_cast<int>(this->Terms.size());
+    this->Groups.push_back(group);
+  }
+}
+
+//------------------------------------------------------------------------------
+template <bool WithGradient>
+void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
+{
+  constexpr int B = Batch;
+  alignas(64) std::int64_t J[3][MaxSlots][B];
+  alignas(64) double P[3][MaxSlots][B];
+  alignas(64) double D[3][MaxSlots][B];
+  PointKind kind[B];
+
+  // 1D hats: for every slot, the index of the one hat whose support holds [u, u + h), its value
+  // and its one-sided derivative in unit coordinates.
+  for (int p = 0; p < B; ++p)
+  {
+    kind[p] = Outside;
+    double unit[3] = { 0.0, 0.0, 0.0 };
+    if (p < count)
+    {
+      kind[p] = Inside;
+      for (int d = 0; d < 3; ++d)
+      {
+        const double x = xyz[3 * p + d];
+        const double lo = this->WorldBounds[2 * d];
+        const double hi = this->WorldBounds[2 * d + 1];
+        if (!std::isfinite(x))
+        {
+          kind[p] = NotFinite;
+        }
+        else if (kind[p] == Inside && (x < lo || x > hi))
+        {
+          kind[p] = Outside;
+        }
+        else
+        {
+          unit[d] = std::min(1.0, std::max(0.0, (x - lo) / (hi - lo)));
+        }
+      }
+    }
+    const bool inside = kind[p] == Inside;
+    for (int d = 0; d < 3; ++d)
+    {
+      const double u = unit[d];
+      J[d][0][p] = 0;
+      P[d][0][p] = inside ? 1.0 - u : 0.0;
+      D[d][0][p] = inside ? -1.0 : 0.0;
+      J[d][1][p] = 1;
+      P[d][1][p] = inside ? u : 0.0;
+      D[d][1][p] = inside ? 1.0 : 0.0;
+      double scale = 1.0;
+      for (int l = 1; l <= this->Level; ++l)
+      {
+        scale *= 2.0;
+        const double t = u * scale;
+        const std::int64_t last = (std::int64_t(1) << l) - 1;
+        const std::int64_t i = std::min(static_cast<std::int64_t>(t) | 1, last);
+        const double r = t - static_cast<double>(i);
+        J[d][l + 1][p] = inside ? i >> 1 : 0;
+        P[d][l + 1][p] = inside ? 1.0 - std::abs(r) : 0.0;
+        D[d][l + 1][p] = inside ? (r < 0.0 ? scale : -scale) : 0.0;
+      }
+    }
+  }
+
+  alignas(64) double value[B] = {};
+  alignas(64) double gx[B] = {};
+  alignas(64) double gy[B] = {};
+  alignas(64) double gz[B] = {};
+  const double* alpha = this->Coefficients.get();
+  for (const Group& group : this->Groups)
+  {
+    alignas(64) double w[B];
+    alignas(64) double wdx[B];
+    alignas(64) double wdy[B];
+    alignas(64) std::int64_t base[B];
+    const double* px = P[0][group.SlotX];
+    const double* py = P[1][group.SlotY];
+    for (int p = 0; p < B; ++p)
+    {
+      w[p] = px[p] * py[p];
+      base[p] = J[0][group.SlotX][p] + group.ExtentX * J[1][group.SlotY][p];
+      if (WithGradient)
+      {
+        wdx[p] = D[0][group.SlotX][p] * py[p];
+        wdy[p] = px[p] * D[1][group.SlotY][p];
+      }
+    }
+    const std::int64_t strideZ = group.ExtentXY;
+    for (int t = group.TermBegin; t < group.TermEnd; ++t)
+    {
+      const double* a = alpha + this->Terms[t].Offset;
+      const std::int64_t* jz = J[2][this->Terms[t].SlotZ];
+      const double* pz = P[2][this->Terms[t].SlotZ];
+      const double* dz = D[2][this->Terms[t].SlotZ];
+#pragma omp simd
+      for (int p = 0; p < B; ++p)
+      {
+        const double c = a[base[p] + strideZ * jz[p]];
+        value[p] += c * (w[p] * pz[p]);
+        if (WithGradient)
+        {
+          gx[p] += c * (wdx[p] * pz[p]);
+          gy[p] += c * (wdy[p] * pz[p]);
+          gz[p] += c * (w[p] * dz[p]);
+        }
+      }
+    }
+  }
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int p = 0; p < count; ++p)
+  {
+    if (!WithGradient)
+    {
+      out[p] = kind[p] == Inside ? value[p] : (kind[p] == NotFinite ? nan : 0.0);
+      continue;
+    }
+    const double g[3] = { gx[p], gy[p], gz[p] };
+    for (int d = 0; d < 3; ++d)
+    {
+      const double extent = this->WorldBounds[2 * d + 1] - this->WorldBounds[2 * d];
+      out[3 * p + d] = kind[p] == Inside ? g[d] / extent : (kind[p] == NotFinite ? nan : 0.0);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void Evaluator::Evaluate(const double* xyz, std::int64_t count, double* values) const
+{
+  const std::int64_t batches = (count + Batch - 1) / Batch;
+  ParallelFor(batches, this->Threads, 256, [&](std::int64_t first, std::int64_t last) {
+    for (std::int64_t b = first; b < last; ++b)
+    {
+      const std::int64_t begin = b * Batch;
+      const int n = static_cast<int>(std::min<std::int64_t>(Batch, count - begin));
+      this->EvaluateBatch<false>(xyz + 3 * begin, n, values + begin);
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void Evaluator::Gradient(const double* xyz, std::int64_t count, double* gradients) const
+{
+  const std::int64_t batches = (count + Batch - 1) / Batch;
+  ParallelFor(batches, this->Threads, 128, [&](std::int64_t first, std::int64_t last) {
+    for (std::int64_t b = first; b < last; ++b)
+    {
+      const std::int64_t begin = b * Batch;
+      const int n = static_cast<int>(std::min<std::int64_t>(Batch, count - begin));
+      this->EvaluateBatch<true>(xyz + 3 * begin, n, gradients + 3 * begin);
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+double Evaluator::Evaluate(double x, double y, double z) const
+{
+  const double xyz[3] = { x, y, z };
+  double value = 0.0;
+  this->EvaluateBatch<false>(xyz, 1, &value);
+  return value;
+}
+
+} // namespace sparsegrid

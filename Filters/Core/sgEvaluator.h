@@ -1,0 +1,89 @@
+/**
+ * @file sgEvaluator.h
+ * @brief Batched, multithreaded evaluation of a sparse grid interpolant and its gradient.
+ *
+ * Conventions:
+ * - Points are world coordinates, three doubles per point. A point inside the closed bounds gets the
+ *   interpolant; a finite point outside gets 0 (and a zero gradient); a point with a NaN or infinite
+ *   coordinate gets NaN (NaN gradient).
+ * - The interpolant is piecewise trilinear, so its gradient jumps across the planes x_k = m 2^-n.
+ *   On such a plane the gradient is one-sided from above: each partial derivative is that of the
+ *   piece on [x_k, x_k + h) for small h > 0, except on the upper bound, where it is the piece below.
+ *   Gradients are in world units (per unit of world coordinate).
+ * - Truncation: an Evaluator built with eps > 0 drops the subspaces of smallest max |alpha| while
+ *   their sum stays <= eps; since at most one hat per subspace (a pair summing to 1 on boundary
+ *   levels) is non-zero at any point, |f - f_eps| <= GetDroppedBound() <= eps everywhere.
+ * - Results do not depend on the thread count or batch size: each point sums the same terms in the
+ *   same order.
+ * The Evaluator shares the grid's coefficients (the grid may go away); it sees later changes to them.
+ */
+#ifndef sgEvaluator_h
+#define sgEvaluator_h
+
+#include "sgSparseGrid.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace sparsegrid
+{
+
+class Evaluator
+{
+public:
+  /// @throws std::invalid_argument for a negative or NaN eps.
+  explicit Evaluator(const SparseGrid& grid, double eps = 0.0, int threads = 0);
+
+  /// values[k] = f_eps(xyz[3k..3k+2]) for k < count.
+  void Evaluate(const double* xyz, std::int64_t count, double* values) const;
+
+  /// gradients[3k..3k+2] = grad f_eps(xyz[3k..3k+2]), one-sided as documented above.
+  void Gradient(const double* xyz, std::int64_t count, double* gradients) const;
+
+  double Evaluate(double x, double y, double z) const;
+
+  void SetThreads(int threads) { this->Threads = threads; }
+  int GetThreads() const { return this->Threads; }
+
+  double GetEpsilon() const { return this->Epsilon; }
+  /// Sum of max |alpha| over the dropped subspaces: the guaranteed bound on |f - f_eps|.
+  double GetDroppedBound() const { return this->DroppedBound; }
+  int GetNumberOfKeptSubspaces() const { return this->KeptSubspaces; }
+
+  /// Number of points evaluated together (the vector width of the inner loop).
+  static constexpr int Batch = 8;
+
+private:
+  template <bool WithGradient>
+  void EvaluateBatch(const double* xyz, int count, double* out) const;
+
+  /// Kept subspaces, grouped by their (x, y) slots so the inner loop runs over z.
+  /// A slot is a 1D level with each boundary hat split off: slot 0 and 1 are the level-0 hats 1-x
+  /// and x, slot l + 1 is level l >= 1.
+  struct Term
+  {
+    int SlotZ;
+    std::int64_t Offset;
+  };
+  struct Group
+  {
+    int SlotX, SlotY;
+    std::int64_t ExtentX, ExtentXY;
+    int TermBegin, TermEnd;
+  };
+
+  std::shared_ptr<const double> Coefficients;
+  Bounds WorldBounds;
+  int Level;
+  int Threads;
+  double Epsilon;
+  double DroppedBound = 0.0;
+  int KeptSubspaces = 0;
+  std::vector<Group> Groups;
+  std::vector<Term> Terms;
+};
+
+} // namespace sparsegrid
+
+#endif

@@ -1,0 +1,59 @@
+/**
+ * @file sgFormat.h
+ * @brief The .sgrid file: one sparse grid, little-endian, checksummed, written atomically.
+ *
+ * Layout (all integers unsigned little-endian, all reals IEEE-754 float64 little-endian):
+ *
+ *   offset  size  field
+ *        0     8  magic "SGVISGRD"
+ *        8     4  version (1)
+ *       12     4  flags: bit 0 = grid with boundary hats (level 0); other bits must be 0
+ *       16     4  level n (1..30, sgLayout.h convention)
+ *       20     4  value name length L in bytes (0..4096), UTF-8
+ *       24    48  bounds xmin, xmax, ymin, ymax, zmin, zmax (finite, max > min)
+ *       72     8  coefficient count N (must equal the grid's point count)
+ *       80     P  value name, zero-padded to P = L rounded up to a multiple of 8
+ *   80 + P    8N  hierarchical surpluses in storage order (sgLayout.h), all finite
+ *   ... + 8N   8  checksum: FNV-1a over the 64-bit little-endian words of every byte before it
+ *                 (h = 0xcbf29ce484222325; per word w: h ^= w, h *= 0x100000001b3)
+ *
+ * The file length must be exactly 88 + P + 8N.
+ */
+#ifndef sgFormat_h
+#define sgFormat_h
+
+#include "sgSparseGrid.h"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace sparsegrid
+{
+
+constexpr std::uint32_t FormatVersion = 1;
+constexpr std::uint32_t MaxValueNameLength = 4096;
+
+/// Thrown for a file that is not a valid .sgrid file; the message names the defect.
+class FormatError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// FNV-1a over `words` 64-bit words, continuing from `hash`.
+std::uint64_t ChecksumWords(const std::uint64_t* words, std::size_t count,
+  std::uint64_t hash = 0xcbf29ce484222325ULL);
+
+/// Writes to a temporary file beside `path`, flushes it to disk and renames it over `path`; on any
+/// failure the temporary file is removed and `path` is left as it was.
+/// @throws std::runtime_error naming the path and the system error.
+void WriteGrid(const SparseGrid& grid, const std::string& path);
+
+/// @throws FormatError for a malformed file, std::runtime_error when it cannot be read,
+///         OutOfMemory when its coefficients cannot fit.
+SparseGrid ReadGrid(const std::string& path);
+
+} // namespace sparsegrid
+
+#endif

@@ -1,0 +1,15 @@
+"""SparseGridVis: regular 3D sparse grids, rendered directly.
+
+Level convention: a level-n grid holds the subspaces with l1 + l2 + l3 <= n + 2, so its finest mesh
+width is 2**-n (SG++ ``regular(n)``, Tasmanian depth ``n - 1``). ``boundary=True`` adds the boundary
+hats (level 0, counted as level 1), as SG++'s linear boundary grids.
+"""
+from ._core import (  # noqa: F401
+    MAX_LEVEL,
+    MIN_LEVEL,
+    FormatError,
+    SparseGrid,
+    point_count,
+)
+
+__all__ = ["SparseGrid", "FormatError", "point_count", "MIN_LEVEL", "MAX_LEVEL"]
