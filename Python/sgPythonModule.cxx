@@ -196,6 +196,11 @@ PYBIND11_MODULE(_core, m)
       "eps > 0 drops subspaces so that the result is within eps of the full interpolant.")
     .def("gradient", &Gradient, py::arg("points"), py::arg("eps") = 0.0, py::arg("threads") = 0,
       "Gradient at (N, 3) world points, one-sided from above on the planes where it jumps.")
+    .def("hierarchize", &SparseGrid::Hierarchize, py::arg("threads") = 0,
+      py::call_guard<py::gil_scoped_release>(),
+      "In place: treat the surpluses array as nodal values and turn it into surpluses.")
+    .def("dehierarchize", &SparseGrid::Dehierarchize, py::arg("threads") = 0,
+      py::call_guard<py::gil_scoped_release>(), "In place: surpluses back to nodal values.")
     .def(
       "nodal_values",
       [](const SparseGrid& g, int threads) {

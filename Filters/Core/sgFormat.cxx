@@ -117,7 +117,9 @@ public:
     struct stat info;
     if (fstat(this->Descriptor, &info) != 0)
     {
-      throw std::runtime_error(SystemError("cannot stat", path));
+      const std::string message = SystemError("cannot stat", path);
+      close(this->Descriptor);
+      throw std::runtime_error(message);
     }
     if (!S_ISREG(info.st_mode))
     {
@@ -231,7 +233,7 @@ void WriteGrid(const SparseGrid& grid, const std::string& path)
 }
 
 //------------------------------------------------------------------------------
-SparseGrid ReadGrid(const std::string& path)
+SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocate)
 {
   InputFile file(path);
   const std::string where = "'" + path + "': ";
@@ -311,8 +313,11 @@ SparseGrid ReadGrid(const std::string& path)
   std::memcpy(words.data() + HeaderBytes / 8, nameBytes.data(), paddedName);
   std::uint64_t hash = ChecksumWords(words.data(), words.size());
 
-  SparseGrid grid(static_cast<int>(level), bounds, boundary,
-    std::string(reinterpret_cast<const char*>(nameBytes.data()), nameLength));
+  RequireMemory(8.0 * static_cast<double>(count), where + "its " + std::to_string(count) + " coefficients");
+  const std::string name(reinterpret_cast<const char*>(nameBytes.data()), nameLength);
+  SparseGrid grid = allocate
+    ? SparseGrid(static_cast<int>(level), bounds, boundary, name, allocate(static_cast<std::int64_t>(count)))
+    : SparseGrid(static_cast<int>(level), bounds, boundary, name);
   double* alpha = grid.GetCoefficients();
   const auto total = static_cast<std::int64_t>(count);
   for (std::int64_t begin = 0; begin < total; begin += ChunkWords)

@@ -25,6 +25,8 @@
 #include "sgSparseGrid.h"
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -50,9 +52,13 @@ std::uint64_t ChecksumWords(const std::uint64_t* words, std::size_t count,
 /// @throws std::runtime_error naming the path and the system error.
 void WriteGrid(const SparseGrid& grid, const std::string& path);
 
+/// Provides the storage for `count` coefficients (so a reader can fill a VTK array in place).
+using CoefficientAllocator = std::function<std::shared_ptr<double>(std::int64_t count)>;
+
 /// @throws FormatError for a malformed file, std::runtime_error when it cannot be read,
-///         OutOfMemory when its coefficients cannot fit.
-SparseGrid ReadGrid(const std::string& path);
+///         OutOfMemory when its coefficients cannot fit. Every size is checked against the file's
+///         length before anything is allocated; `allocate` (default: plain heap) is called once.
+SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocate = nullptr);
 
 } // namespace sparsegrid
 

@@ -242,21 +242,19 @@ std::vector<double> SparseGrid::SubspaceMaxAbs(int threads) const
 }
 
 //------------------------------------------------------------------------------
-SparseGrid SparseGrid::FromFunction(int level, const FieldFunction& f, const Bounds& bounds,
-  bool boundary, std::string valueName, int threads, std::int64_t chunk)
+void SparseGrid::Interpolate(const FieldFunction& f, int threads, std::int64_t chunk)
 {
   if (chunk < 1)
   {
     throw std::invalid_argument("chunk size must be positive");
   }
-  SparseGrid grid(level, bounds, boundary, std::move(valueName));
-  const std::int64_t total = grid.GetNumberOfPoints();
+  const std::int64_t total = this->GetNumberOfPoints();
   std::vector<double> xyz(3 * static_cast<std::size_t>(std::min(chunk, total)));
-  double* values = grid.GetCoefficients();
+  double* values = this->GetCoefficients();
   for (std::int64_t begin = 0; begin < total; begin += chunk)
   {
     const std::int64_t end = std::min(total, begin + chunk);
-    grid.WorldPoints(begin, end, xyz.data());
+    this->WorldPoints(begin, end, xyz.data());
     f(xyz.data(), end - begin, values + begin);
     for (std::int64_t k = begin; k < end; ++k)
     {
@@ -270,7 +268,15 @@ SparseGrid SparseGrid::FromFunction(int level, const FieldFunction& f, const Bou
       }
     }
   }
-  grid.Hierarchize(threads);
+  this->Hierarchize(threads);
+}
+
+//------------------------------------------------------------------------------
+SparseGrid SparseGrid::FromFunction(int level, const FieldFunction& f, const Bounds& bounds,
+  bool boundary, std::string valueName, int threads, std::int64_t chunk)
+{
+  SparseGrid grid(level, bounds, boundary, std::move(valueName));
+  grid.Interpolate(f, threads, chunk);
   return grid;
 }
 

@@ -55,6 +55,9 @@ public:
     bool boundary = false, std::string valueName = "value", int threads = 0,
     std::int64_t chunk = 1 << 16);
 
+  /// Makes this grid the interpolant of f, in place, as FromFunction does.
+  void Interpolate(const FieldFunction& f, int threads = 0, std::int64_t chunk = 1 << 16);
+
   /// Interpolant of nodal values given in coefficient order (as WorldPoints lists the nodes).
   static SparseGrid FromNodalValues(int level, const std::vector<double>& values,
     const Bounds& bounds = UnitBounds, bool boundary = false, std::string valueName = "value",

@@ -1,0 +1,23 @@
+"""Shared helpers for the pytest suite."""
+import numpy as np
+import pytest
+
+
+def smooth_bump(p):
+    """SPEC §5 test function: prod 4 x (1 - x) * exp(x1 x2 + x3), zero on the unit cube's boundary."""
+    return np.prod(4.0 * p * (1.0 - p), axis=1) * np.exp(p[:, 0] * p[:, 1] + p[:, 2])
+
+
+def wavy(p):
+    """A field that does not vanish on the boundary."""
+    return 1.0 + np.sin(3.0 * p[:, 0]) * np.cos(2.0 * p[:, 1]) + 0.5 * p[:, 2] ** 2
+
+
+def ridge(p):
+    """Anisotropic, oscillating, zero on the boundary."""
+    return np.sin(np.pi * p[:, 0]) * np.sin(2 * np.pi * p[:, 1]) ** 2 * p[:, 2] * (1 - p[:, 2]) * 4
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(20261214)

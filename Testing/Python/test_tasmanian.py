@@ -1,0 +1,33 @@
+"""Evaluation equals Tasmanian 8.3's local polynomial grid (SPEC §2, §5): an independent library."""
+import numpy as np
+import pytest
+
+import sparsegrid
+from conftest import ridge, smooth_bump
+
+try:
+    import Tasmanian
+except ImportError as error:  # a missing reference must fail, not skip: ./sgvis setup installs it
+    raise ImportError("Tasmanian 8.3 is needed for this test; run ./sgvis setup (it installs it "
+                      "into build/venv)") from error
+
+
+def tasmanian_grid(level, f):
+    grid = Tasmanian.makeLocalPolynomialGrid(3, 1, level - 1, 1, "localp-zero")
+    grid.setDomainTransform(np.array([[0.0, 1.0]] * 3))
+    grid.loadNeededPoints(f(grid.getNeededPoints()).reshape(-1, 1))
+    return grid
+
+
+@pytest.mark.parametrize("level", range(2, 11))
+@pytest.mark.parametrize("f", [smooth_bump, ridge], ids=["bump", "ridge"])
+def test_evaluation_equals_tasmanian(level, f, rng):
+    ours = sparsegrid.SparseGrid.from_function(level, f)
+    theirs = tasmanian_grid(level, f)
+    assert theirs.getNumPoints() == ours.num_points
+    x = rng.random((20000, 3))
+    np.testing.assert_allclose(ours.evaluate(x), theirs.evaluateBatch(x)[:, 0], rtol=0, atol=1e-12)
+
+
+def test_tasmanian_version():
+    assert Tasmanian.__version__.startswith("8.3")
