@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 include(GNUInstallDirs)
 include(CTest)
+set(BUILD_SHARED_LIBS ON)
 
 option(SPARSEGRID_NATIVE "Tune the numeric kernels for this machine's CPU (-march=native)" ON)
 set(SPARSEGRID_OPTIMIZE_FLAGS -fopenmp-simd)
@@ -15,12 +16,46 @@ if(SPARSEGRID_NATIVE)
   list(APPEND SPARSEGRID_OPTIMIZE_FLAGS -march=native)
 endif()
 
-# Python packages are laid out under build/python so `source build/env.sh` can use them in place.
-set(SPARSEGRID_PYTHON_DIR "${CMAKE_BINARY_DIR}/python")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+# The sparsegrid package has the same layout in the build tree and under an install prefix, so
+# `source build/env.sh` uses the build in place.
+set(SPARSEGRID_PYTHON_SITE
+  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages")
+set(SPARSEGRID_PYTHON_DIR "${CMAKE_BINARY_DIR}/${SPARSEGRID_PYTHON_SITE}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
 
 add_subdirectory(Filters/Core)
 
-find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+# VTK modules, built against ParaView 5.11's bundled VTK 9.2 (never Debian's libvtk9-dev).
+# ParaView's own config needs Qt; its VTK config does not, so the VTK modules use that directly.
+find_package(VTK 9.2 REQUIRED
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore WrappingPythonCore
+  HINTS "/usr/${CMAKE_INSTALL_LIBDIR}/cmake/paraview-5.11/vtk")
+vtk_module_find_modules(sparsegrid_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
+vtk_module_scan(
+  MODULE_FILES ${sparsegrid_module_files}
+  REQUEST_MODULES SparseGrid::Filters
+  PROVIDES_MODULES sparsegrid_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${sparsegrid_modules}
+  INSTALL_EXPORT SparseGridVTK
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SparseGridVis"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid"
+  VERSION "${PROJECT_VERSION}")
+vtk_module_wrap_python(
+  MODULES ${sparsegrid_modules}
+  TARGET SparseGrid::PythonModules
+  INSTALL_EXPORT SparseGridVTKPython
+  PYTHON_PACKAGE "sparsegrid"
+  MODULE_DESTINATION "${SPARSEGRID_PYTHON_SITE}"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SparseGridVis"
+  BUILD_STATIC OFF
+  INSTALL_HEADERS OFF)
+
 find_package(pybind11 CONFIG REQUIRED)
 add_subdirectory(Python)
 

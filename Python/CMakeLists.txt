@@ -15,8 +15,5 @@ foreach(py ${SPARSEGRID_PY_FILES})
 endforeach()
 add_custom_target(sparsegrid_python ALL DEPENDS ${copied})
 
-set(SPARSEGRID_PYTHON_INSTALL_DIR
-  "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
-  CACHE STRING "Where `cmake --install` puts the sparsegrid package, relative to the prefix")
-install(TARGETS _core LIBRARY DESTINATION "${SPARSEGRID_PYTHON_INSTALL_DIR}/sparsegrid")
-install(FILES ${SPARSEGRID_PY_FILES} DESTINATION "${SPARSEGRID_PYTHON_INSTALL_DIR}/sparsegrid")
+install(TARGETS _core LIBRARY DESTINATION "${SPARSEGRID_PYTHON_SITE}/sparsegrid")
+install(FILES ${SPARSEGRID_PY_FILES} DESTINATION "${SPARSEGRID_PYTHON_SITE}/sparsegrid")

@@ -1,5 +1,5 @@
 # VTK-free numeric core: plain C++17, namespace sparsegrid.
-add_library(sgcore
+add_library(sgcore STATIC
   sgEvaluator.cxx
   sgFormat.cxx
   sgLayout.cxx
@@ -14,7 +14,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(sgcore PUBLIC Threads::Threads)
 set_target_properties(sgcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
-install(TARGETS sgcore EXPORT SparseGridTargets
+install(TARGETS sgcore EXPORT SparseGridVTK
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES sgEvaluator.h sgFormat.h sgLayout.h sgMemory.h sgParallel.h sgSparseGrid.h

@@ -232,10 +232,11 @@ void WriteGrid(const SparseGrid& grid, const std::string& path)
   file.Commit(path);
 }
 
-//------------------------------------------------------------------------------
-SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocate)
+namespace
 {
-  InputFile file(path);
+/// Reads and checks the header and value name of an open file; fills `words` with their bytes.
+GridHeader ReadHeader(InputFile& file, const std::string& path, std::vector<std::uint64_t>& words)
+{
   const std::string where = "'" + path + "': ";
   if (file.GetSize() < HeaderBytes + 8)
   {
@@ -308,21 +309,41 @@ SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocat
 
   std::vector<unsigned char> nameBytes(paddedName);
   file.Read(nameBytes.data(), paddedName);
-  std::vector<std::uint64_t> words(HeaderBytes / 8 + paddedName / 8);
+  words.resize(HeaderBytes / 8 + paddedName / 8);
   std::memcpy(words.data(), head, HeaderBytes);
   std::memcpy(words.data() + HeaderBytes / 8, nameBytes.data(), paddedName);
+  return { static_cast<int>(level), boundary, bounds,
+    std::string(reinterpret_cast<const char*>(nameBytes.data()), nameLength),
+    static_cast<std::int64_t>(count) };
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+GridHeader ReadGridHeader(const std::string& path)
+{
+  InputFile file(path);
+  std::vector<std::uint64_t> words;
+  return ReadHeader(file, path, words);
+}
+
+//------------------------------------------------------------------------------
+SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocate)
+{
+  InputFile file(path);
+  const std::string where = "'" + path + "': ";
+  std::vector<std::uint64_t> words;
+  const GridHeader header = ReadHeader(file, path, words);
   std::uint64_t hash = ChecksumWords(words.data(), words.size());
+  const std::int64_t count = header.NumberOfPoints;
 
   RequireMemory(8.0 * static_cast<double>(count), where + "its " + std::to_string(count) + " coefficients");
-  const std::string name(reinterpret_cast<const char*>(nameBytes.data()), nameLength);
   SparseGrid grid = allocate
-    ? SparseGrid(static_cast<int>(level), bounds, boundary, name, allocate(static_cast<std::int64_t>(count)))
-    : SparseGrid(static_cast<int>(level), bounds, boundary, name);
+    ? SparseGrid(header.Level, header.WorldBounds, header.Boundary, header.ValueName, allocate(count))
+    : SparseGrid(header.Level, header.WorldBounds, header.Boundary, header.ValueName);
   double* alpha = grid.GetCoefficients();
-  const auto total = static_cast<std::int64_t>(count);
-  for (std::int64_t begin = 0; begin < total; begin += ChunkWords)
+  for (std::int64_t begin = 0; begin < count; begin += ChunkWords)
   {
-    const std::int64_t n = std::min(ChunkWords, total - begin);
+    const std::int64_t n = std::min(ChunkWords, count - begin);
     file.Read(alpha + begin, 8 * static_cast<std::size_t>(n));
     words.resize(static_cast<std::size_t>(n));
     std::memcpy(words.data(), alpha + begin, 8 * n);
@@ -334,7 +355,7 @@ SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocat
   {
     throw FormatError(where + "checksum mismatch: the file is corrupt");
   }
-  for (std::int64_t k = 0; k < total; ++k)
+  for (std::int64_t k = 0; k < count; ++k)
   {
     if (!std::isfinite(alpha[k]))
     {

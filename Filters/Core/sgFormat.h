@@ -52,6 +52,20 @@ std::uint64_t ChecksumWords(const std::uint64_t* words, std::size_t count,
 /// @throws std::runtime_error naming the path and the system error.
 void WriteGrid(const SparseGrid& grid, const std::string& path);
 
+/// What a file's header says, validated against the file's length.
+struct GridHeader
+{
+  int Level;
+  bool Boundary;
+  Bounds WorldBounds;
+  std::string ValueName;
+  std::int64_t NumberOfPoints;
+};
+
+/// Reads and validates the header only (cheap: for pipeline information requests).
+/// @throws FormatError or std::runtime_error as ReadGrid does.
+GridHeader ReadGridHeader(const std::string& path);
+
 /// Provides the storage for `count` coefficients (so a reader can fill a VTK array in place).
 using CoefficientAllocator = std::function<std::shared_ptr<double>(std::int64_t count)>;
 

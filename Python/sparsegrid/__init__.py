@@ -3,6 +3,9 @@
 Level convention: a level-n grid holds the subspaces with l1 + l2 + l3 <= n + 2, so its finest mesh
 width is 2**-n (SG++ ``regular(n)``, Tasmanian depth ``n - 1``). ``boundary=True`` adds the boundary
 hats (level 0, counted as level 1), as SG++'s linear boundary grids.
+
+The numeric core is ``sparsegrid.SparseGrid``; the VTK classes (``vtkSparseGridReader`` ...) come
+from the SparseGrid::Filters module, built against ParaView's VTK.
 """
 from ._core import (  # noqa: F401
     MAX_LEVEL,
@@ -11,5 +14,13 @@ from ._core import (  # noqa: F401
     SparseGrid,
     point_count,
 )
+from .SparseGridFilters import (  # noqa: F401
+    vtkSparseGridImage,
+    vtkSparseGridReader,
+    vtkSparseGridWriter,
+)
 
-__all__ = ["SparseGrid", "FormatError", "point_count", "MIN_LEVEL", "MAX_LEVEL"]
+__all__ = [
+    "SparseGrid", "FormatError", "point_count", "MIN_LEVEL", "MAX_LEVEL",
+    "vtkSparseGridImage", "vtkSparseGridReader", "vtkSparseGridWriter",
+]

@@ -1,0 +1,7 @@
+set(classes
+  vtkSparseGridImage
+  vtkSparseGridReader
+  vtkSparseGridWriter)
+
+vtk_module_add_module(SparseGrid::Filters CLASSES ${classes})
+vtk_module_link(SparseGrid::Filters PUBLIC SparseGrid::Core)

@@ -1,0 +1,223 @@
+#include "vtkSparseGridImage.h"
+
+#include "sgLayout.h"
+#include "sgMemory.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkSparseGridImage);
+
+namespace
+{
+const char* HeaderName = "SparseGridHeader";
+const char* CoefficientsName = "SparseGridCoefficients";
+const char* ValueNameName = "SparseGridValueName";
+constexpr double LayoutVersion = 1.0;
+constexpr int MaxFullGridLevel = 20;
+
+/// The deleter of coefficient buffers that live in a vtkDoubleArray: it holds the array.
+struct ArrayKeeper
+{
+  vtkSmartPointer<vtkDoubleArray> Array;
+  void operator()(double*) const {}
+};
+
+std::shared_ptr<double> Share(vtkDoubleArray* array)
+{
+  return std::shared_ptr<double>(array->GetPointer(0), ArrayKeeper{ array });
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkSparseGridImage::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridImage::GetFullGridCells(int level)
+{
+  return 1 << std::min(std::max(level, 0), MaxFullGridLevel);
+}
+
+//------------------------------------------------------------------------------
+std::shared_ptr<double> vtkSparseGridImage::NewCoefficients(std::int64_t count)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(CoefficientsName);
+  array->SetNumberOfComponents(1);
+  array->SetNumberOfTuples(count);
+  std::fill_n(array->GetPointer(0), count, 0.0);
+  return Share(array);
+}
+
+//------------------------------------------------------------------------------
+sparsegrid::SparseGrid vtkSparseGridImage::NewGrid(
+  int level, const sparsegrid::Bounds& bounds, bool boundary, const std::string& valueName)
+{
+  sparsegrid::CheckBounds(bounds);
+  const std::int64_t count = sparsegrid::Layout::CountPoints(level, boundary);
+  sparsegrid::RequireMemory(8.0 * static_cast<double>(count),
+    "a level " + std::to_string(level) + " sparse grid (" + std::to_string(count) + " coefficients)");
+  return sparsegrid::SparseGrid(level, bounds, boundary, valueName, NewCoefficients(count));
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridImage::StoreInformation(
+  int level, const sparsegrid::Bounds& bounds, vtkInformation* info)
+{
+  const int cells = GetFullGridCells(level);
+  int extent[6] = { 0, cells, 0, cells, 0, cells };
+  double origin[3], spacing[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    origin[d] = bounds[2 * d];
+    spacing[d] = (bounds[2 * d + 1] - bounds[2 * d]) / cells;
+  }
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  info->Set(vtkDataObject::ORIGIN(), origin, 3);
+  info->Set(vtkDataObject::SPACING(), spacing, 3);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData* image)
+{
+  const int cells = GetFullGridCells(grid.GetLevel());
+  const sparsegrid::Bounds& bounds = grid.GetBounds();
+  image->Initialize();
+  image->SetExtent(0, cells, 0, cells, 0, cells);
+  image->SetOrigin(bounds[0], bounds[2], bounds[4]);
+  image->SetSpacing((bounds[1] - bounds[0]) / cells, (bounds[3] - bounds[2]) / cells,
+    (bounds[5] - bounds[4]) / cells);
+  image->GetPointData()->Initialize();
+
+  vtkSmartPointer<vtkDoubleArray> coefficients;
+  if (const ArrayKeeper* keeper = std::get_deleter<ArrayKeeper>(grid.GetCoefficientBuffer()))
+  {
+    coefficients = keeper->Array;
+  }
+  else
+  {
+    coefficients = vtkSmartPointer<vtkDoubleArray>::New();
+    coefficients->SetName(CoefficientsName);
+    coefficients->SetNumberOfTuples(grid.GetNumberOfPoints());
+    std::copy_n(grid.GetCoefficients(), grid.GetNumberOfPoints(), coefficients->GetPointer(0));
+  }
+  vtkNew<vtkDoubleArray> header;
+  header->SetName(HeaderName);
+  header->SetNumberOfTuples(9);
+  header->SetValue(0, LayoutVersion);
+  header->SetValue(1, grid.GetLevel());
+  header->SetValue(2, grid.HasBoundary() ? 1.0 : 0.0);
+  for (int k = 0; k < 6; ++k)
+  {
+    header->SetValue(3 + k, bounds[k]);
+  }
+  vtkNew<vtkStringArray> name;
+  name->SetName(ValueNameName);
+  name->InsertNextValue(grid.GetValueName());
+
+  vtkNew<vtkFieldData> fields;
+  fields->AddArray(header);
+  fields->AddArray(coefficients);
+  fields->AddArray(name);
+  image->SetFieldData(fields);
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridImage::Extract(vtkDataObject* data, sparsegrid::SparseGrid& grid, std::string& error)
+{
+  vtkImageData* image = vtkImageData::SafeDownCast(data);
+  if (!image)
+  {
+    error = data ? std::string("a ") + data->GetClassName() + " is not a sparse grid image"
+                 : "no data object";
+    return false;
+  }
+  vtkFieldData* fields = image->GetFieldData();
+  auto* header = vtkDoubleArray::SafeDownCast(fields ? fields->GetAbstractArray(HeaderName) : nullptr);
+  auto* coefficients =
+    vtkDoubleArray::SafeDownCast(fields ? fields->GetAbstractArray(CoefficientsName) : nullptr);
+  if (!header || !coefficients)
+  {
+    error = "the image carries no sparse grid (field data '" + std::string(HeaderName) +
+      "' and '" + CoefficientsName + "' as float64 arrays)";
+    return false;
+  }
+  if (header->GetNumberOfValues() != 9 || header->GetValue(0) != LayoutVersion)
+  {
+    error = "the image's sparse grid header has an unknown layout";
+    return false;
+  }
+  const double level = header->GetValue(1);
+  const double boundary = header->GetValue(2);
+  if (!(level >= sparsegrid::MinLevel && level <= sparsegrid::MaxLevel) || level != std::floor(level) ||
+    (boundary != 0.0 && boundary != 1.0))
+  {
+    error = "the image's sparse grid header names an invalid level or boundary flag";
+    return false;
+  }
+  sparsegrid::Bounds bounds;
+  for (int k = 0; k < 6; ++k)
+  {
+    bounds[k] = header->GetValue(3 + k);
+  }
+  const std::int64_t expected =
+    sparsegrid::Layout::CountPoints(static_cast<int>(level), boundary == 1.0);
+  if (coefficients->GetNumberOfComponents() != 1 || coefficients->GetNumberOfTuples() != expected)
+  {
+    error = "the image holds " + std::to_string(coefficients->GetNumberOfValues()) +
+      " sparse grid coefficients but a level " + std::to_string(static_cast<int>(level)) +
+      " grid has " + std::to_string(expected);
+    return false;
+  }
+  auto* name = vtkStringArray::SafeDownCast(fields->GetAbstractArray(ValueNameName));
+  try
+  {
+    grid = sparsegrid::SparseGrid(static_cast<int>(level), bounds, boundary == 1.0,
+      name && name->GetNumberOfValues() > 0 ? name->GetValue(0) : std::string("value"),
+      Share(coefficients));
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridImage::IsSparseGridImage(vtkDataObject* data)
+{
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  return Extract(data, grid, error);
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridImage::GetLevel(vtkDataObject* data)
+{
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  return Extract(data, grid, error) ? grid.GetLevel() : -1;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSparseGridImage::GetNumberOfCoefficients(vtkDataObject* data)
+{
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  return Extract(data, grid, error) ? grid.GetNumberOfPoints() : -1;
+}

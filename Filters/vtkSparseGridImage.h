@@ -1,0 +1,88 @@
+/**
+ * @class   vtkSparseGridImage
+ * @brief   carries a sparse grid inside a vtkImageData: the "sparse grid image"
+ *
+ * A sparse grid image is a plain vtkImageData whose origin, spacing and extent describe the
+ * equivalent full grid of the sparse grid (so bounds, outlines and information panels are right)
+ * and which holds no point arrays. The sparse grid itself travels in field data, which survives
+ * shallow copies, deep copies and ParaView's data delivery:
+ *
+ * - `SparseGridHeader` (vtkDoubleArray, 9 values): layout version (1), level, boundary (0/1),
+ *   xmin, xmax, ymin, ymax, zmin, zmax
+ * - `SparseGridCoefficients` (vtkDoubleArray, one component): the hierarchical surpluses in
+ *   storage order (sgLayout.h)
+ * - `SparseGridValueName` (vtkStringArray, 1 value): what the values are
+ *
+ * The equivalent full grid spans the bounds with 2^n cells per axis (boundary nodes included);
+ * above level 20 it is shown with 2^20 cells so that its point count stays within vtkIdType.
+ * Nothing allocates that full grid.
+ *
+ * @sa vtkSparseGridReader vtkSparseGridWriter
+ */
+#ifndef vtkSparseGridImage_h
+#define vtkSparseGridImage_h
+
+#include "SparseGridFiltersModule.h" // For export macro
+#include "vtkObject.h"
+
+#ifndef __VTK_WRAP__
+#include "sgSparseGrid.h" // For sparsegrid::SparseGrid
+#include <string>         // For error messages
+#endif
+
+class vtkDataObject;
+class vtkImageData;
+class vtkInformation;
+
+class SPARSEGRIDFILTERS_EXPORT vtkSparseGridImage : public vtkObject
+{
+public:
+  static vtkSparseGridImage* New();
+  vtkTypeMacro(vtkSparseGridImage, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// True when `data` is an image that carries a complete, consistent sparse grid.
+  static bool IsSparseGridImage(vtkDataObject* data);
+
+  /// Level of the sparse grid `data` carries, or -1 when it carries none.
+  static int GetLevel(vtkDataObject* data);
+
+  /// Number of coefficients of the sparse grid `data` carries, or -1.
+  static vtkIdType GetNumberOfCoefficients(vtkDataObject* data);
+
+  /// Cells per axis of the equivalent full grid shown for a level-n grid.
+  static int GetFullGridCells(int level);
+
+#ifndef __VTK_WRAP__
+  /// A zero grid whose coefficients live in a new vtkDoubleArray, so that Store() hands them to
+  /// an image without copying.
+  static sparsegrid::SparseGrid NewGrid(int level, const sparsegrid::Bounds& bounds, bool boundary,
+    const std::string& valueName);
+
+  /// Storage for `count` coefficients inside a new vtkDoubleArray (a sparsegrid::ReadGrid allocator).
+  static std::shared_ptr<double> NewCoefficients(std::int64_t count);
+
+  /// Makes `image` the sparse grid image of `grid`: geometry and field data; point data cleared.
+  /// Coefficients made by NewGrid()/NewCoefficients() or taken from another image are shared, any
+  /// others are copied once.
+  static void Store(const sparsegrid::SparseGrid& grid, vtkImageData* image);
+
+  /// Writes the geometry of the equivalent full grid of a level-n grid into pipeline information
+  /// (WHOLE_EXTENT, ORIGIN, SPACING), for RequestInformation.
+  static void StoreInformation(int level, const sparsegrid::Bounds& bounds, vtkInformation* info);
+
+  /// The sparse grid `data` carries, sharing its coefficients (no copy). Returns false and sets
+  /// `error` to what is missing or inconsistent when it carries none.
+  static bool Extract(vtkDataObject* data, sparsegrid::SparseGrid& grid, std::string& error);
+#endif
+
+protected:
+  vtkSparseGridImage() = default;
+  ~vtkSparseGridImage() override = default;
+
+private:
+  vtkSparseGridImage(const vtkSparseGridImage&) = delete;
+  void operator=(const vtkSparseGridImage&) = delete;
+};
+
+#endif

@@ -1,0 +1,91 @@
+#include "vtkSparseGridReader.h"
+
+#include "sgFormat.h"
+#include "vtkSparseGridImage.h"
+
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <cstring>
+#include <fstream>
+
+vtkStandardNewMacro(vtkSparseGridReader);
+
+//------------------------------------------------------------------------------
+vtkSparseGridReader::vtkSparseGridReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkSparseGridReader::~vtkSparseGridReader()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridReader::CanReadFile(const char* fileName)
+{
+  if (!fileName)
+  {
+    return 0;
+  }
+  std::ifstream in(fileName, std::ios::binary);
+  char magic[8] = {};
+  in.read(magic, sizeof(magic));
+  return in && std::memcmp(magic, "SGVISGRD", 8) == 0 ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName set: nothing to read.");
+    return 0;
+  }
+  try
+  {
+    const sparsegrid::GridHeader header = sparsegrid::ReadGridHeader(this->FileName);
+    vtkInformation* info = outputVector->GetInformationObject(0);
+    vtkSparseGridImage::StoreInformation(header.Level, header.WorldBounds, info);
+    info->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro("Cannot read sparse grid: " << error.what());
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  try
+  {
+    const sparsegrid::SparseGrid grid =
+      sparsegrid::ReadGrid(this->FileName, &vtkSparseGridImage::NewCoefficients);
+    vtkSparseGridImage::Store(grid, output);
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro("Cannot read sparse grid: " << error.what());
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}

@@ -1,0 +1,63 @@
+#include "vtkSparseGridWriter.h"
+
+#include "sgFormat.h"
+#include "vtkSparseGridImage.h"
+
+#include "vtkErrorCode.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(vtkSparseGridWriter);
+
+//------------------------------------------------------------------------------
+vtkSparseGridWriter::vtkSparseGridWriter() = default;
+
+//------------------------------------------------------------------------------
+vtkSparseGridWriter::~vtkSparseGridWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridWriter::WriteData()
+{
+  this->SetErrorCode(vtkErrorCode::NoError);
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName set: nothing written.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return;
+  }
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  if (!vtkSparseGridImage::Extract(this->GetInput(), grid, error))
+  {
+    vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    return;
+  }
+  try
+  {
+    sparsegrid::WriteGrid(grid, this->FileName);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot write sparse grid: " << e.what());
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+  }
+}

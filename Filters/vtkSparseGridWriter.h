@@ -1,0 +1,45 @@
+/**
+ * @class   vtkSparseGridWriter
+ * @brief   writes the sparse grid of a sparse grid image to a .sgrid file
+ *
+ * The file is written to a temporary file beside FileName and renamed over it only when
+ * complete, so a failed or interrupted write leaves the previous file intact. Errors (an input
+ * that carries no sparse grid, an unwritable path) are reported with vtkErrorMacro and leave
+ * GetErrorCode() non-zero.
+ *
+ * @sa vtkSparseGridReader vtkSparseGridImage
+ */
+#ifndef vtkSparseGridWriter_h
+#define vtkSparseGridWriter_h
+
+#include "SparseGridFiltersModule.h" // For export macro
+#include "vtkWriter.h"
+
+class SPARSEGRIDFILTERS_EXPORT vtkSparseGridWriter : public vtkWriter
+{
+public:
+  static vtkSparseGridWriter* New();
+  vtkTypeMacro(vtkSparseGridWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The .sgrid file to write. Default: none.
+  vtkSetFilePathMacro(FileName);
+  vtkGetFilePathMacro(FileName);
+  ///@}
+
+protected:
+  vtkSparseGridWriter();
+  ~vtkSparseGridWriter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  void WriteData() override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkSparseGridWriter(const vtkSparseGridWriter&) = delete;
+  void operator=(const vtkSparseGridWriter&) = delete;
+};
+
+#endif
