@@ -32,7 +32,7 @@ add_subdirectory(Filters/Core)
 # ParaView's own config needs Qt; its VTK config does not, so the VTK modules use that directly.
 find_package(VTK 9.2 REQUIRED
   COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore WrappingPythonCore
-  HINTS "/usr/${CMAKE_INSTALL_LIBDIR}/cmake/paraview-5.11/vtk")
+  HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
 vtk_module_find_modules(sparsegrid_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
 vtk_module_scan(

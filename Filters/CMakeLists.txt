@@ -1,6 +1,9 @@
 set(classes
+  vtkImageDataToSparseGrid
   vtkSparseGridImage
+  vtkSparseGridProbe
   vtkSparseGridReader
+  vtkSparseGridSource
   vtkSparseGridWriter)
 
 vtk_module_add_module(SparseGrid::Filters CLASSES ${classes})

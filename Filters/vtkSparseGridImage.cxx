@@ -107,6 +107,7 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
   if (const ArrayKeeper* keeper = std::get_deleter<ArrayKeeper>(grid.GetCoefficientBuffer()))
   {
     coefficients = keeper->Array;
+    coefficients->SetName(CoefficientsName);
   }
   else
   {
@@ -220,4 +221,76 @@ vtkIdType vtkSparseGridImage::GetNumberOfCoefficients(vtkDataObject* data)
   sparsegrid::SparseGrid grid(1);
   std::string error;
   return Extract(data, grid, error) ? grid.GetNumberOfPoints() : -1;
+}
+
+//------------------------------------------------------------------------------
+vtkDoubleArray* vtkSparseGridImage::GetCoefficients(vtkDataObject* data)
+{
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  if (!Extract(data, grid, error))
+  {
+    return nullptr;
+  }
+  return std::get_deleter<ArrayKeeper>(grid.GetCoefficientBuffer())->Array;
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridImage::GetBoundary(vtkDataObject* data)
+{
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  return Extract(data, grid, error) ? (grid.HasBoundary() ? 1 : 0) : -1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridImage::GetBounds(vtkDataObject* data, double bounds[6])
+{
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  if (!Extract(data, grid, error))
+  {
+    return false;
+  }
+  std::copy(grid.GetBounds().begin(), grid.GetBounds().end(), bounds);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSparseGridImage::GetValueName(vtkDataObject* data)
+{
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  return Extract(data, grid, error) ? grid.GetValueName() : std::string();
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridImage::Create(vtkImageData* image, int level, bool boundary,
+  const double bounds[6], const char* valueName, vtkDoubleArray* coefficients)
+{
+  try
+  {
+    if (!image || !coefficients || !bounds)
+    {
+      throw std::invalid_argument("an image, bounds and a coefficient array are required");
+    }
+    const std::int64_t expected = sparsegrid::Layout::CountPoints(level, boundary);
+    if (coefficients->GetNumberOfComponents() != 1 || coefficients->GetNumberOfTuples() != expected)
+    {
+      throw std::invalid_argument("a level " + std::to_string(level) + " grid needs " +
+        std::to_string(expected) + " single-component coefficients, the array has " +
+        std::to_string(coefficients->GetNumberOfValues()));
+    }
+    sparsegrid::Bounds box;
+    std::copy(bounds, bounds + 6, box.begin());
+    Store(sparsegrid::SparseGrid(level, box, boundary, valueName ? valueName : "value",
+            Share(coefficients)),
+      image);
+  }
+  catch (const std::exception& error)
+  {
+    vtkGenericWarningMacro("vtkSparseGridImage::Create: " << error.what());
+    return false;
+  }
+  return true;
 }

@@ -25,12 +25,14 @@
 #include "SparseGridFiltersModule.h" // For export macro
 #include "vtkObject.h"
 
+#include <string> // For value names and error messages
+
 #ifndef __VTK_WRAP__
 #include "sgSparseGrid.h" // For sparsegrid::SparseGrid
-#include <string>         // For error messages
 #endif
 
 class vtkDataObject;
+class vtkDoubleArray;
 class vtkImageData;
 class vtkInformation;
 
@@ -52,6 +54,21 @@ public:
 
   /// Cells per axis of the equivalent full grid shown for a level-n grid.
   static int GetFullGridCells(int level);
+
+  ///@{
+  /// Parts of the sparse grid `data` carries, for scripting: the coefficient array (shared, not
+  /// copied; nullptr when there is no sparse grid), boundary flag (-1 when none), bounds and value
+  /// name (false / empty when none).
+  static vtkDoubleArray* GetCoefficients(vtkDataObject* data);
+  static int GetBoundary(vtkDataObject* data);
+  static bool GetBounds(vtkDataObject* data, double bounds[6]);
+  static std::string GetValueName(vtkDataObject* data);
+  ///@}
+
+  /// Makes `image` the sparse grid image of a level-n grid whose surpluses are `coefficients`
+  /// (shared, not copied). Returns false, with an error, when the count or bounds do not fit.
+  static bool Create(vtkImageData* image, int level, bool boundary, const double bounds[6],
+    const char* valueName, vtkDoubleArray* coefficients);
 
 #ifndef __VTK_WRAP__
   /// A zero grid whose coefficients live in a new vtkDoubleArray, so that Store() hands them to

@@ -2,6 +2,7 @@
 #include "sgEvaluator.h"
 #include "sgFormat.h"
 #include "sgMemory.h"
+#include "sgScenes.h"
 #include "sgSparseGrid.h"
 
 #include <pybind11/numpy.h>
@@ -149,6 +150,32 @@ PYBIND11_MODULE(_core, m)
   m.def("point_count", &Layout::CountPoints, py::arg("level"), py::arg("boundary") = false,
     "Number of nodes of a level-n grid (SG++ regular(n), Tasmanian depth n-1), without building it.");
 
+  const SceneParameters defaults;
+  m.def("scene_names", &SceneNames, "Names of the built-in scenes.");
+  m.def(
+    "scene",
+    [](const std::string& name, int level, bool boundary, int threads, double frequency,
+      double alpha, unsigned seed, int blobs, double scale, double radius, double decades) {
+      SceneParameters p;
+      p.Frequency = frequency;
+      p.Alpha = alpha;
+      p.Seed = seed;
+      p.Blobs = blobs;
+      p.Scale = scale;
+      p.Radius = radius;
+      p.Decades = decades;
+      const Scene which = SceneFromName(name);
+      py::gil_scoped_release release;
+      return MakeScene(which, level, p, boundary, threads);
+    },
+    py::arg("name"), py::arg("level"), py::arg("boundary") = true, py::arg("threads") = 0,
+    py::arg("frequency") = defaults.Frequency, py::arg("alpha") = defaults.Alpha,
+    py::arg("seed") = defaults.Seed, py::arg("blobs") = defaults.Blobs,
+    py::arg("scale") = defaults.Scale, py::arg("radius") = defaults.Radius,
+    py::arg("decades") = defaults.Decades,
+    "A built-in scene (marschner-lobb, galaxy, orbital, step-sphere, hdr) on [-1, 1]^3 as a "
+    "level-n sparse grid; the same grid vtkSparseGridSource makes.");
+
   const BoundsPairs unit = { { { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } } };
   py::class_<SparseGrid>(m, "SparseGrid", "A regular 3D sparse grid; copies share coefficients.")
     .def(py::init([](int level, const BoundsPairs& bounds, bool boundary, const std::string& name) {
@@ -164,6 +191,27 @@ PYBIND11_MODULE(_core, m)
     .def_static("from_nodal_values", &FromNodalValues, py::arg("level"), py::arg("values"),
       py::arg("bounds") = unit, py::arg("boundary") = false, py::arg("name") = "value",
       py::arg("threads") = 0, "Interpolant of values at the nodes, in the order of points().")
+    .def_static(
+      "from_surpluses",
+      [](int level, py::array_t<double, py::array::c_style | py::array::forcecast> surpluses,
+        const BoundsPairs& bounds, bool boundary, const std::string& name) {
+        if (surpluses.ndim() != 1)
+          throw py::value_error("surpluses must be a 1D float64 array");
+        const std::int64_t expected = Layout::CountPoints(level, boundary);
+        if (surpluses.shape(0) != expected)
+          throw py::value_error("a level " + std::to_string(level) + " grid has " +
+            std::to_string(expected) + " surpluses, got " + std::to_string(surpluses.shape(0)));
+        // Share the array's memory; the deleter keeps the array alive and may run on any thread.
+        auto* owner = new py::object(surpluses);
+        std::shared_ptr<double> buffer(surpluses.mutable_data(), [owner](double*) {
+          py::gil_scoped_acquire acquire;
+          delete owner;
+        });
+        return SparseGrid(level, ToBounds(bounds), boundary, name, std::move(buffer));
+      },
+      py::arg("level"), py::arg("surpluses"), py::arg("bounds") = unit,
+      py::arg("boundary") = false, py::arg("name") = "value",
+      "A grid over existing surpluses (shared with the array when it is contiguous float64).")
     .def_static(
       "load",
       [](const std::string& path) {

@@ -3,6 +3,7 @@ add_library(sgcore STATIC
   sgEvaluator.cxx
   sgFormat.cxx
   sgLayout.cxx
+  sgScenes.cxx
   sgMemory.cxx
   sgSparseGrid.cxx)
 add_library(SparseGrid::Core ALIAS sgcore)
@@ -17,7 +18,7 @@ target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgcore EXPORT SparseGridVTK
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgEvaluator.h sgFormat.h sgLayout.h sgMemory.h sgParallel.h sgSparseGrid.h
+install(FILES sgEvaluator.h sgFormat.h sgLayout.h sgMemory.h sgParallel.h sgScenes.h sgSparseGrid.h sgVolume.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

@@ -4,8 +4,9 @@ Level convention: a level-n grid holds the subspaces with l1 + l2 + l3 <= n + 2,
 width is 2**-n (SG++ ``regular(n)``, Tasmanian depth ``n - 1``). ``boundary=True`` adds the boundary
 hats (level 0, counted as level 1), as SG++'s linear boundary grids.
 
-The numeric core is ``sparsegrid.SparseGrid``; the VTK classes (``vtkSparseGridReader`` ...) come
-from the SparseGrid::Filters module, built against ParaView's VTK.
+The numeric core is ``sparsegrid.SparseGrid``; the VTK classes (``vtkSparseGridSource`` ...) come
+from the SparseGrid::Filters module, built against ParaView's VTK; ``to_image``/``from_image``
+convert between the two without copying coefficients.
 """
 from ._core import (  # noqa: F401
     MAX_LEVEL,
@@ -13,14 +14,21 @@ from ._core import (  # noqa: F401
     FormatError,
     SparseGrid,
     point_count,
+    scene,
+    scene_names,
 )
 from .SparseGridFilters import (  # noqa: F401
+    vtkImageDataToSparseGrid,
     vtkSparseGridImage,
+    vtkSparseGridProbe,
     vtkSparseGridReader,
+    vtkSparseGridSource,
     vtkSparseGridWriter,
 )
+from ._vtk import from_image, to_image  # noqa: F401
 
 __all__ = [
-    "SparseGrid", "FormatError", "point_count", "MIN_LEVEL", "MAX_LEVEL",
-    "vtkSparseGridImage", "vtkSparseGridReader", "vtkSparseGridWriter",
+    "SparseGrid", "FormatError", "point_count", "scene", "scene_names", "MIN_LEVEL", "MAX_LEVEL",
+    "vtkImageDataToSparseGrid", "vtkSparseGridImage", "vtkSparseGridProbe", "vtkSparseGridReader",
+    "vtkSparseGridSource", "vtkSparseGridWriter", "to_image", "from_image",
 ]
