@@ -21,3 +21,37 @@ def ridge(p):
 @pytest.fixture
 def rng():
     return np.random.default_rng(20261214)
+
+
+def shared_data(name):
+    """Path of a real volume in the project's shared data (../shared/data beside the checkout)."""
+    import os
+    root = os.environ.get("SPARSEGRID_SHARED_DATA") or os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "data")
+    path = os.path.join(root, name)
+    if not os.path.exists(path):
+        raise FileNotFoundError(f"{path} is missing: the shared data sits beside the checkout "
+                                "(or set SPARSEGRID_SHARED_DATA)")
+    return path
+
+
+class VTKErrors:
+    """Collects the error messages an algorithm reports while it updates."""
+
+    def __init__(self, *algorithms):
+        from vtkmodules.util.misc import calldata_type
+        from vtkmodules.util.vtkConstants import VTK_STRING
+
+        self.messages = []
+
+        @calldata_type(VTK_STRING)
+        def collect(_obj, _event, message):
+            self.messages.append(message)
+
+        self._callback = collect
+        for algorithm in algorithms:
+            algorithm.AddObserver("ErrorEvent", collect)
+            algorithm.GetExecutive().AddObserver("ErrorEvent", collect)
+
+    def text(self):
+        return "\n".join(self.messages)
