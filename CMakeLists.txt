@@ -27,6 +27,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
 
 add_subdirectory(Filters/Core)
+add_subdirectory(Rendering/Core)
 
 # VTK modules, built against ParaView 5.11's bundled VTK 9.2 (never Debian's libvtk9-dev).
 # ParaView's own config needs Qt; its VTK config does not, so the VTK modules use that directly.

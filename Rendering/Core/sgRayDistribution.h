@@ -1,0 +1,80 @@
+/**
+ * @file sgRayDistribution.h
+ * @brief Implicit, communication-free assignment of an ordered ray sequence to n parts (SPEC §3).
+ *
+ * The sequence (the pixel order, or one rank's share of it for its threads) is cut into slots
+ * S_t = [t n, (t + 1) n). Part r takes position x = t n + i(t, r), i(t, r) = (pi(t) + r) mod n, in
+ * increasing t; in the last, partial slot a part whose i(t, r) falls past the end gets nothing, so
+ * every ray belongs to exactly one part. pi is a selection function computed identically by every
+ * part, from the sequence alone: no messages.
+ *
+ * Selections:
+ * - Constant: pi(t) = 0.
+ * - Linear: pi(t) = t mod n.
+ * - TileCounting: the seed's heuristic. The image is cut into square tiles of a bit more than
+ *   n pixels; every part keeps the same table of how many rays each part got in each tile, and
+ *   each slot takes the shift (among up to 32 candidates) that gives rays to the parts with the
+ *   fewest rays in those tiles, so every part reaches every tile.
+ * - GoldenRatio: pi(t) = floor(frac(t phi) n), a low-discrepancy sequence of shifts.
+ * - Random: pi(t) = splitmix64(t) mod n.
+ */
+#ifndef sgRayDistribution_h
+#define sgRayDistribution_h
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sparsegrid
+{
+
+enum class Selection
+{
+  Constant,
+  Linear,
+  TileCounting,
+  GoldenRatio,
+  Random
+};
+
+/// The selection used when none is named (the best one measured by ./sgvis bench).
+constexpr Selection DefaultSelection = Selection::TileCounting;
+
+/// Command-line names: constant, linear, tiles, golden, random (and "default").
+/// @throws std::invalid_argument listing the valid names.
+Selection SelectionFromName(const std::string& name);
+const char* SelectionName(Selection selection);
+
+class RayDistribution
+{
+public:
+  /// Distributes `sequence` (flat pixel indices of a width x height image, in render order)
+  /// over `parts` parts.
+  /// @throws std::invalid_argument for parts < 1 or parts > 2^20.
+  RayDistribution(const std::vector<std::int64_t>& sequence, int width, int height, int parts,
+    Selection selection = DefaultSelection);
+
+  int GetNumberOfParts() const { return this->Parts; }
+  std::int64_t GetLength() const { return this->Length; }
+  /// pi(t) for every slot t.
+  const std::vector<std::int32_t>& GetShifts() const { return this->Shifts; }
+
+  /// The part that renders sequence position x, O(1).
+  int OwnerOf(std::int64_t x) const;
+
+  /// Sequence positions that `part` renders, in its render order (increasing t).
+  std::vector<std::int64_t> PositionsOf(int part) const;
+
+private:
+  std::int64_t Length;
+  int Parts;
+  std::vector<std::int32_t> Shifts;
+};
+
+/// Flat pixel indices that `rank` of `ranks` renders, in the order it renders them.
+std::vector<std::int64_t> RankPixels(
+  int width, int height, int ranks, int rank, Selection selection = DefaultSelection);
+
+} // namespace sparsegrid
+
+#endif
