@@ -124,8 +124,11 @@ SparseGrid FromNodalValues(int level, const py::array_t<double, py::array::c_sty
 }
 } // namespace
 
+void BindRendering(py::module_& m);
+
 PYBIND11_MODULE(_core, m)
 {
+  BindRendering(m);
   m.doc() = "Regular 3D sparse grids of piecewise linear hats: construction, hierarchization, "
             "evaluation, file I/O.";
   static py::exception<FormatError> formatError(m, "FormatError", PyExc_ValueError);

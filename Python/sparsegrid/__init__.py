@@ -9,13 +9,19 @@ from the SparseGrid::Filters module, built against ParaView's VTK; ``to_image``/
 convert between the two without copying coefficients.
 """
 from ._core import (  # noqa: F401
+    DEFAULT_SELECTION,
     MAX_LEVEL,
     MIN_LEVEL,
     FormatError,
     SparseGrid,
+    pixel_order,
+    pixel_owners,
     point_count,
+    preview_sources,
+    rank_pixels,
     scene,
     scene_names,
+    selection_names,
 )
 from .SparseGridFilters import (  # noqa: F401
     vtkImageDataToSparseGrid,
@@ -25,10 +31,13 @@ from .SparseGridFilters import (  # noqa: F401
     vtkSparseGridSource,
     vtkSparseGridWriter,
 )
+from ._pixels import preview  # noqa: F401
 from ._vtk import from_image, to_image  # noqa: F401
 
 __all__ = [
     "SparseGrid", "FormatError", "point_count", "scene", "scene_names", "MIN_LEVEL", "MAX_LEVEL",
     "vtkImageDataToSparseGrid", "vtkSparseGridImage", "vtkSparseGridProbe", "vtkSparseGridReader",
     "vtkSparseGridSource", "vtkSparseGridWriter", "to_image", "from_image",
+    "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
+    "DEFAULT_SELECTION",
 ]

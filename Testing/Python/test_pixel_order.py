@@ -1,0 +1,88 @@
+"""The progressive pixel order, its distribution over ranks and previews, through the Python API."""
+import numpy as np
+import pytest
+
+import sparsegrid
+
+SELECTIONS = ["constant", "linear", "tiles", "golden", "random", "default"]
+
+
+def sizes():
+    rng = np.random.default_rng(4)
+    fixed = [(1, 1), (1, 37), (37, 1), (2, 3), (64, 64), (55, 55), (100, 75), (17, 19), (128, 8)]
+    return fixed + [tuple(int(v) for v in rng.integers(1, 120, 2)) for _ in range(12)]
+
+
+@pytest.mark.parametrize("width,height", sizes())
+def test_order_is_a_permutation_and_ranks_partition_it(width, height):
+    order = sparsegrid.pixel_order(width, height)
+    assert np.array_equal(np.sort(order), np.arange(width * height))
+    assert np.array_equal(order, sparsegrid.pixel_order(width, height))
+    positions = np.empty_like(order)
+    positions[order] = np.arange(len(order))
+    for n in (1, 2, 3, 5, 8, 64, width * height + 3):
+        for selection in SELECTIONS:
+            owners = np.full(width * height, -1)
+            for rank in range(min(n, 70)):
+                mine = sparsegrid.rank_pixels(width, height, n, rank, selection)
+                slots = positions[mine] // n
+                assert np.array_equal(slots, np.arange(len(mine))), "one ray per slot, in order"
+                assert np.all(owners[mine] == -1)
+                owners[mine] = rank
+            if n <= 70:
+                assert np.all(owners >= 0)
+                assert np.array_equal(owners, sparsegrid.pixel_owners(width, height, n, selection))
+
+
+def test_first_rays_of_a_square_are_its_coarse_grids():
+    order = sparsegrid.pixel_order(64, 64)
+    for k in range(7):
+        step = 64 >> k
+        ys, xs = np.mgrid[0:64:step, 0:64:step]
+        assert set(order[: 4 ** k]) == set((ys * 64 + xs).ravel())
+
+
+def reference_preview(image, rendered):
+    """Straightforward: each pixel shows the rendered corner of its smallest dyadic block."""
+    height, width = image.shape[:2]
+    order = sparsegrid.pixel_order(width, height)
+    done = np.zeros(width * height, bool)
+    done[order[:rendered]] = True
+    out = np.zeros_like(image)
+    for y in range(height):
+        for x in range(width):
+            for s in range(0, 22):
+                cx, cy = (x >> s) << s, (y >> s) << s
+                if done[cy * width + cx]:
+                    out[y, x] = image[cy, cx]
+                    break
+    return out
+
+
+@pytest.mark.parametrize("width,height", [(64, 64), (55, 55), (1, 20), (33, 10)])
+def test_preview_equals_reference_and_rank_composite(width, height, rng):
+    image = rng.random((height, width, 3))
+    total = width * height
+    for rendered in (1, 3, total // 40, total // 8, total // 2, total):
+        full = sparsegrid.preview(image, rendered)
+        assert np.array_equal(full, reference_preview(image, rendered))
+        for n in (2, 5):
+            composite = sum(sparsegrid.preview(image, rendered, nranks=n, rank=r) for r in range(n))
+            assert np.array_equal(composite, full)
+    assert np.array_equal(sparsegrid.preview(image, total), image)
+    assert not sparsegrid.preview(image, 0).any()
+
+
+def test_bad_arguments_raise():
+    with pytest.raises(ValueError, match="image size"):
+        sparsegrid.pixel_order(0, 4)
+    with pytest.raises(ValueError, match="unknown selection"):
+        sparsegrid.rank_pixels(8, 8, 2, 0, "best")
+    with pytest.raises(ValueError, match="1..1048576"):
+        sparsegrid.rank_pixels(8, 8, 0, 0)
+    with pytest.raises(IndexError):
+        sparsegrid.rank_pixels(8, 8, 2, 2)
+    with pytest.raises(ValueError, match="outside"):
+        sparsegrid.preview(np.zeros((4, 4)), 17)
+    with pytest.raises(ValueError, match="rank 3"):
+        sparsegrid.preview(np.zeros((4, 4)), 3, nranks=2, rank=3)
