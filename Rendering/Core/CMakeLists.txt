@@ -1,18 +1,20 @@
 # VTK-free rendering core: the progressive pixel order, its distribution over ranks and threads,
-# and preview reconstruction. Namespace sparsegrid, static library sgrender.
+# preview reconstruction and the ray caster. Namespace sparsegrid, static library sgrender.
 add_library(sgrender STATIC
   sgPixelOrder.cxx
   sgPreview.cxx
+  sgRayCaster.cxx
   sgRayDistribution.cxx)
 add_library(SparseGrid::RenderCore ALIAS sgrender)
 target_include_directories(sgrender PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid>)
 target_compile_features(sgrender PUBLIC cxx_std_17)
+target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgPixelOrder.h sgPreview.h sgRayDistribution.h
+install(FILES sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

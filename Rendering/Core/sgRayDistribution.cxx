@@ -30,7 +30,33 @@ int GoldenShift(std::int64_t t, int parts)
   return std::min(parts - 1, static_cast<int>(frac * parts));
 }
 
-/// The seed's tile-counting heuristic: see the header.
+/// Square tiles of one size over the image, with the count of rays each part got in each tile.
+class TileCounts
+{
+public:
+  TileCounts(int width, int height, int side, int parts)
+    : Width(width)
+    , Side(side)
+    , TilesX((width + side - 1) / side)
+    , Parts(parts)
+    , Counts(static_cast<std::size_t>(TilesX) * ((height + side - 1) / side) * parts, 0)
+  {
+  }
+  /// Index of the first count of the tile holding `pixel`.
+  std::int64_t Row(std::int64_t pixel) const
+  {
+    return ((pixel / this->Width / this->Side) * this->TilesX + (pixel % this->Width) / this->Side) *
+      static_cast<std::int64_t>(this->Parts);
+  }
+  std::int32_t& At(std::int64_t row, int part) { return this->Counts[static_cast<std::size_t>(row + part)]; }
+
+private:
+  int Width, Side, TilesX, Parts;
+  std::vector<std::int32_t> Counts;
+};
+
+/// The seed's tile-counting heuristic (see the header), counted on two tile sizes at once: tiles
+/// of a bit more than n pixels balance the fine scale, tiles three times wider the coarse one.
 std::vector<std::int32_t> TileCountingShifts(
   const std::vector<std::int64_t>& sequence, int width, int height, int parts)
 {
@@ -38,10 +64,8 @@ std::vector<std::int32_t> TileCountingShifts(
   const std::int64_t slots = (length + parts - 1) / parts;
   std::vector<std::int32_t> shifts(static_cast<std::size_t>(slots), 0);
   const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(1.25 * parts))));
-  const int tilesX = (width + side - 1) / side;
-  const int tilesY = (height + side - 1) / side;
-  std::vector<std::int32_t> counts(static_cast<std::size_t>(tilesX) * tilesY * parts, 0);
-  std::vector<std::int64_t> tileOf(static_cast<std::size_t>(parts));
+  TileCounts fine(width, height, side, parts), coarse(width, height, 3 * side, parts);
+  std::vector<std::int64_t> fineRow(static_cast<std::size_t>(parts)), coarseRow(fineRow.size());
   const int candidates = std::min(parts, TileCandidates);
   for (std::int64_t t = 0; t < slots; ++t)
   {
@@ -50,8 +74,8 @@ std::vector<std::int32_t> TileCountingShifts(
     for (int i = 0; i < size; ++i)
     {
       const std::int64_t pixel = sequence[static_cast<std::size_t>(first + i)];
-      const std::int64_t tile = (pixel / width / side) * tilesX + (pixel % width) / side;
-      tileOf[i] = tile * parts;
+      fineRow[i] = fine.Row(pixel);
+      coarseRow[i] = coarse.Row(pixel);
     }
     // Candidates spread evenly over the shifts, rotated by a golden-ratio offset per slot.
     const int base = GoldenShift(t, parts);
@@ -65,8 +89,8 @@ std::vector<std::int32_t> TileCountingShifts(
       {
         int part = i - shift;
         part += part < 0 ? parts : 0;
-        const std::int64_t held = counts[static_cast<std::size_t>(tileOf[i] + part)];
-        cost += held * held;
+        const std::int64_t a = fine.At(fineRow[i], part), b = coarse.At(coarseRow[i], part);
+        cost += a * a + b * b;
       }
       if (cost < bestCost)
       {
@@ -79,7 +103,8 @@ std::vector<std::int32_t> TileCountingShifts(
     {
       int part = i - best;
       part += part < 0 ? parts : 0;
-      ++counts[static_cast<std::size_t>(tileOf[i] + part)];
+      ++fine.At(fineRow[i], part);
+      ++coarse.At(coarseRow[i], part);
     }
   }
   return shifts;

@@ -12,9 +12,10 @@
  * - Constant: pi(t) = 0.
  * - Linear: pi(t) = t mod n.
  * - TileCounting: the seed's heuristic. The image is cut into square tiles of a bit more than
- *   n pixels; every part keeps the same table of how many rays each part got in each tile, and
- *   each slot takes the shift (among up to 32 candidates) that gives rays to the parts with the
- *   fewest rays in those tiles, so every part reaches every tile.
+ *   n pixels (and, for the coarser scale, tiles three times wider); every part keeps the same
+ *   table of how many rays each part got in each tile, and each slot takes the shift (among up to
+ *   32 candidates) minimising the sum of squared counts it adds to, so every part reaches every
+ *   tile. The default: the best load balance measured (docs/PIXEL_ORDER.md).
  * - GoldenRatio: pi(t) = floor(frac(t phi) n), a low-discrepancy sequence of shifts.
  * - Random: pi(t) = splitmix64(t) mod n.
  */

@@ -80,7 +80,10 @@ def main(argv=None):
                         help="points for the (slower) Tasmanian timing")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "results"))
+    parser.add_argument("--quick", action="store_true", help="tiny sizes, to check the machinery")
     args = parser.parse_args(argv)
+    if args.quick:
+        args.levels, args.points, args.tasmanian_points, args.repeat = [4, 6], 20000, 2000, 1
     os.makedirs(args.out, exist_ok=True)
     rng = np.random.default_rng(7)
     x = rng.random((args.points, 3))

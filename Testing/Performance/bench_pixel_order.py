@@ -1,0 +1,362 @@
+#!/usr/bin/env python3
+"""Pixel-order benchmark: the seed's figures, spatial spread, load balance and preview quality.
+
+Writes results/pixel_order.json and results/pixel_*.png. --quick uses smaller images and fewer
+rank counts (for the test that keeps this script working).
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+
+import sparsegrid
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from image_quality import psnr, ssim  # noqa: E402
+from proxy_render import render  # noqa: E402
+
+SLOT_SELECTIONS = ["constant", "linear", "tiles", "golden", "random"]
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as pyplot
+    return pyplot
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures of the seed
+def figure_first_rays(out):
+    p = plt()
+    fig, axes = p.subplots(1, 3, figsize=(9, 3.2))
+    order = sparsegrid.pixel_order(64, 64)
+    for ax, count in zip(axes, (64, 128, 256)):
+        image = np.ones(64 * 64)
+        image[order[:count]] = 0
+        ax.imshow(image.reshape(64, 64), cmap="gray", interpolation="nearest")
+        ax.set_title(f"first {count} rays")
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "pixel_first_rays.png"), dpi=90)
+    p.close(fig)
+
+
+def figure_distributions(out):
+    p = plt()
+    panels = [(64, 64, n, s) for n in (4, 5) for s in ("constant", "linear", "tiles")]
+    panels.append((55, 55, 5, "tiles"))
+    fig, axes = p.subplots(2, 4, figsize=(12, 6.4))
+    axes = axes.ravel()
+    for ax, (w, h, n, selection) in zip(axes, panels):
+        # Rank 0's rays in black: clusters show as gaps and lines.
+        mine = np.ones(w * h)
+        mine[sparsegrid.rank_pixels(w, h, n, 0, selection)] = 0
+        ax.imshow(mine.reshape(h, w), cmap="gray", interpolation="nearest")
+        ax.set_title(f"{w}x{h}, {n} ranks, {selection}\n(rays of rank 0)", fontsize=9)
+        ax.axis("off")
+    axes[-1].axis("off")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "pixel_distributions.png"), dpi=90)
+    p.close(fig)
+
+
+# ---------------------------------------------------------------------------------------------
+def tile_count_spread(width, height, n, owners):
+    """Coefficient of variation of rays per (tile, rank), tiles of side 2 sqrt(n) (about 4 rays
+    of every rank per tile when spread perfectly); partial border tiles are left out. 0 is a
+    perfect spread, a uniformly random assignment gives about 0.5."""
+    side = max(2, int(np.ceil(2 * np.sqrt(n))))
+    tx, ty = width // side, height // side
+    if tx == 0 or ty == 0:
+        return None
+    ys, xs = np.divmod(np.arange(width * height), width)
+    inside = (xs < tx * side) & (ys < ty * side)
+    tile = (ys[inside] // side) * tx + xs[inside] // side
+    counts = np.bincount(tile * n + owners[inside], minlength=tx * ty * n).astype(float)
+    return float(counts.std() / counts.mean())
+
+
+def spread_table(sizes, rank_counts):
+    rows = []
+    for (w, h) in sizes:
+        for n in rank_counts:
+            if n > w * h // 4:
+                continue
+            row = {"width": w, "height": h, "ranks": n}
+            for selection in SLOT_SELECTIONS:
+                owners = sparsegrid.pixel_owners(w, h, n, selection)
+                row[selection] = tile_count_spread(w, h, n, owners)
+            rows.append(row)
+    return rows
+
+
+# ---------------------------------------------------------------------------------------------
+def block_owners(width, height, n, kind):
+    ys, xs = np.divmod(np.arange(width * height), width)
+    if kind == "row strips":
+        return np.minimum(ys * n // height, n - 1)
+    if kind == "square tiles":
+        a = int(np.floor(np.sqrt(n)))
+        while n % a:
+            a -= 1
+        b = n // a  # a x b tiles (b >= a), as square as the factors of n allow
+        return (ys * a // height) * b + xs * b // width
+    if kind == "scanline round-robin":
+        return np.arange(width * height) % n
+    if kind == "random pixels":
+        return np.random.default_rng(n).integers(0, n, width * height)
+    raise ValueError(kind)
+
+
+def load_balance(cost, rank_counts):
+    height, width = cost.shape
+    flat = cost.ravel()
+    schemes = ["row strips", "square tiles", "scanline round-robin", "random pixels"] + \
+        [f"slots: {s}" for s in SLOT_SELECTIONS]
+    result = {s: [] for s in schemes}
+    for n in rank_counts:
+        for scheme in schemes:
+            if scheme.startswith("slots: "):
+                owners = sparsegrid.pixel_owners(width, height, n, scheme[7:])
+            else:
+                owners = block_owners(width, height, n, scheme)
+            load = np.bincount(owners, weights=flat, minlength=n)
+            result[scheme].append({"ranks": n, "fastest_over_slowest": float(load.min() / load.max()),
+                                   "max_over_mean": float(load.max() / load.mean())})
+    return result
+
+
+# ---------------------------------------------------------------------------------------------
+ADAM7 = np.array([[1, 6, 4, 6, 2, 6, 4, 6], [7] * 8, [5, 6, 5, 6, 5, 6, 5, 6], [7] * 8,
+                  [3, 6, 4, 6, 3, 6, 4, 6], [7] * 8, [5, 6, 5, 6, 5, 6, 5, 6], [7] * 8])
+
+
+def adam7_order(width, height):
+    ys, xs = np.divmod(np.arange(width * height), width)
+    passes = ADAM7[ys % 8, xs % 8]
+    return np.lexsort((np.arange(width * height), passes))
+
+
+def nearest_fill(image, done):
+    """Every pixel takes the value of its nearest rendered pixel (the kindest fill for orders
+    that have no block structure of their own)."""
+    from scipy.ndimage import distance_transform_edt
+    _, (iy, ix) = distance_transform_edt(~done, return_indices=True)
+    return image[iy, ix]
+
+
+def preview_quality(final, fractions):
+    height, width = final.shape[:2]
+    total = width * height
+    orders = {"scanline": np.arange(total), "random": np.random.default_rng(1).permutation(total),
+              "adam7": adam7_order(width, height)}
+    result = {name: [] for name in ["sparsegrid order (block preview)"] + list(orders)}
+    for fraction in fractions:
+        k = max(1, int(round(fraction * total)))
+        ours = sparsegrid.preview(final, k)
+        result["sparsegrid order (block preview)"].append(
+            {"fraction": fraction, "psnr": psnr(ours, final), "ssim": ssim(ours, final)})
+        for name, order in orders.items():
+            done = np.zeros(total, bool)
+            done[order[:k]] = True
+            filled = nearest_fill(final, done.reshape(height, width))
+            result[name].append({"fraction": fraction, "psnr": psnr(filled, final), "ssim": ssim(filled, final)})
+    return result
+
+
+# ---------------------------------------------------------------------------------------------
+def scenes(size, quick):
+    """(name, final image, cost map) of the proxy renderer on two scenes."""
+    level = 6 if quick else 8
+    galaxy = sparsegrid.scene("galaxy", level)
+    image, cost = render(galaxy, size, size, samples=48 if quick else 128, lo=0.05, hi=0.8)
+    yield "galaxy", image, cost
+    orbital = sparsegrid.scene("orbital", level)
+    image, cost = render(orbital, size, size, samples=48 if quick else 128, lo=0.05, hi=0.5,
+                         opacity_scale=0.15)
+    yield "orbital", image, cost
+    # The real CT head (../shared/data), as a level-n sparse grid, seen from the front.
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(os.path.join(HERE, "..", "..", "..", "shared", "data", "ct_head_64x64x93.vti"))
+    convert = sparsegrid.vtkImageDataToSparseGrid()
+    convert.SetInputConnection(reader.GetOutputPort())
+    convert.SetLevel(level)
+    convert.Update()
+    head = sparsegrid.from_image(convert.GetOutput())
+    image, cost = render(head, size, size, samples=64 if quick else 160, lo=600.0, hi=2500.0,
+                         opacity_scale=0.2)
+    yield "ct-head", image, cost
+
+
+def plot_lines(path, title, xlabel, ylabel, series, logx=False):
+    p = plt()
+    fig, ax = p.subplots(figsize=(6.5, 4.2))
+    for label, (xs, ys) in series.items():
+        ax.plot(xs, ys, "o-", ms=3, label=label)
+    if logx:
+        ax.set_xscale("log", base=2)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    p.close(fig)
+
+
+def commit():
+    import subprocess
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                              cwd=HERE).stdout.strip() or "unknown"
+    except OSError:
+        return "unknown"
+
+
+def write_report(report, path, figures):
+    """docs/PIXEL_ORDER.md: every number comes from `report`."""
+    lines = [
+        "# The progressive pixel order: measurements",
+        "",
+        f"Generated by `./sgvis bench` (Testing/Performance/bench_pixel_order.py) on {report['date']}, "
+        f"commit {report['commit']}, {os.cpu_count()} CPUs. Do not edit by hand.",
+        "",
+        "## The order and the slots",
+        "",
+        f"![first rays]({figures}/pixel_first_rays.png)",
+        "",
+        "The first 64, 128 and 256 rays of a 64x64 image: after 4^k rays the coarse 2^k grid is complete.",
+        "",
+        f"![distributions]({figures}/pixel_distributions.png)",
+        "",
+        "Rays of rank 0 for 4 and 5 ranks on 64x64 with pi = const, pi = t and the tile-counting "
+        "heuristic, and the heuristic on 5 ranks at 55x55. pi = const and pi = t put a rank's rays on "
+        "lines or clusters when n divides the order's structure; the heuristic spreads them.",
+        "",
+        "## Spatial spread",
+        "",
+        "Metric: the coefficient of variation of the number of rays each rank has in each square tile of "
+        "side 2 sqrt(n) (about 4 rays of every rank per tile if spread perfectly; border tiles left out). "
+        "0 is a perfect spread; an independent uniformly random assignment gives about 0.5. It measures "
+        "property (a) directly: a rank that misses a region cannot share that region's cost.",
+        "",
+        "| image | ranks | " + " | ".join(SLOT_SELECTIONS) + " |",
+        "|---|---|" + "---|" * len(SLOT_SELECTIONS),
+    ]
+    for row in report["spread"]:
+        cells = [("-" if row[s] is None else f"{row[s]:.3f}") for s in SLOT_SELECTIONS]
+        lines.append(f"| {row['width']}x{row['height']} | {row['ranks']} | " + " | ".join(cells) + " |")
+    d = report["distribution_seconds"]
+    lines += ["", f"Computing one rank's list for {d['width']}x{d['height']} and {d['ranks']} ranks "
+              "(the whole slot table, as every rank does it): " +
+              ", ".join(f"{s} {t * 1000:.0f} ms" for s, t in d["seconds"].items()) + ".", ""]
+    lines += ["## Load balance", "",
+              "Per-pixel ray costs come from a proxy ray caster (Testing/Performance/proxy_render.py: 1 per "
+              "ray, 1 per shaded sample before early termination, 0.05 per empty sample). Each scheme assigns "
+              "the pixels to P ranks; a rank's load is the sum of its rays' costs. Reported: slowest/mean "
+              "(max/mean) and, as the seed does, fastest/slowest.", ""]
+    for scene, data in report["load_balance"].items():
+        schemes = data["schemes"]
+        counts = [e["ranks"] for e in next(iter(schemes.values()))]
+        lines += [f"### {scene} ({data['image'][0]}x{data['image'][1]})", "",
+                  f"![balance]({figures}/pixel_balance_{scene}.png) ![cost]({figures}/pixel_cost_{scene}.png)", "",
+                  "max/mean (fastest/slowest):", "",
+                  "| scheme | " + " | ".join(f"P={n}" for n in counts) + " |",
+                  "|---|" + "---|" * len(counts)]
+        for scheme, rows in schemes.items():
+            lines.append(f"| {scheme} | " + " | ".join(
+                f"{e['max_over_mean']:.3f} ({e['fastest_over_slowest']:.2f})" for e in rows) + " |")
+        lines.append("")
+    lines += ["## Preview quality", "",
+              "PSNR (dB) / SSIM of the preview against the final proxy render after a fraction of the rays. "
+              "The sparse grid order uses its own block preview; scanline, random and Adam7 orders are given "
+              "the kindest fill (every pixel takes its nearest rendered pixel).", ""]
+    for scene, data in report["preview"].items():
+        fractions = [e["fraction"] for e in next(iter(data.values()))]
+        lines += [f"### {scene}", "", f"![preview]({figures}/pixel_preview_{scene}.png)", "",
+                  "| order | " + " | ".join(f"{100 * f:g} %" for f in fractions) + " |",
+                  "|---|" + "---|" * len(fractions)]
+        for order, rows in data.items():
+            lines.append(f"| {order} | " + " | ".join(f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in rows) + " |")
+        lines.append("")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--out", default=os.path.join(HERE, "results"))
+    parser.add_argument("--docs", default=None, help="write the markdown report here "
+                        "(default: docs/PIXEL_ORDER.md unless --quick)")
+    args = parser.parse_args(argv)
+    if args.docs is None and not args.quick:
+        args.docs = os.path.join(HERE, "..", "..", "docs", "PIXEL_ORDER.md")
+    os.makedirs(args.out, exist_ok=True)
+    report = {"benchmark": "pixel order", "date": time.strftime("%Y-%m-%d %H:%M:%S"), "quick": args.quick,
+              "commit": commit()}
+
+    figure_first_rays(args.out)
+    figure_distributions(args.out)
+
+    sizes = [(64, 64), (100, 75)] if args.quick else [(64, 64), (100, 75), (512, 512), (1920, 1080)]
+    counts = [2, 3, 4, 5, 8, 16] if args.quick else [2, 3, 4, 5, 8, 16, 64, 96, 256, 1024]
+    report["spread"] = spread_table(sizes, counts)
+
+    # Cost of the distribution itself: every rank computes the whole slot table.
+    w, h, n = (256, 144, 64) if args.quick else (1920, 1080, 1024)
+    timing = {}
+    for selection in SLOT_SELECTIONS:
+        start = time.perf_counter()
+        sparsegrid.rank_pixels(w, h, n, n // 2, selection)
+        timing[selection] = time.perf_counter() - start
+    report["distribution_seconds"] = {"width": w, "height": h, "ranks": n, "seconds": timing}
+
+    size = 128 if args.quick else 512
+    balance_counts = [2, 4, 8, 16] if args.quick else [2, 3, 4, 5, 8, 16, 32, 64, 96, 128, 256, 512, 1024]
+    fractions = [0.00625, 0.03125, 0.0625, 0.125, 0.25]
+    report["load_balance"], report["preview"] = {}, {}
+    for name, image, cost in scenes(size, args.quick):
+        start = time.perf_counter()
+        report["load_balance"][name] = {"image": [size, size], "total_cost": float(cost.sum()),
+                                        "schemes": load_balance(cost, balance_counts)}
+        report["preview"][name] = preview_quality(image, fractions)
+        plot_lines(os.path.join(args.out, f"pixel_balance_{name}.png"),
+                   f"Load balance, {name} {size}x{size} (cost: samples per ray)", "ranks",
+                   "slowest / mean rank load",
+                   {s: ([e["ranks"] for e in v], [e["max_over_mean"] for e in v])
+                    for s, v in report["load_balance"][name]["schemes"].items()}, logx=True)
+        plot_lines(os.path.join(args.out, f"pixel_preview_{name}.png"),
+                   f"Preview quality, {name} {size}x{size}", "fraction of rays", "PSNR (dB)",
+                   {s: ([e["fraction"] for e in v], [e["psnr"] for e in v])
+                    for s, v in report["preview"][name].items()}, logx=True)
+        p = plt()
+        fig, axes = p.subplots(1, 2, figsize=(8, 4))
+        axes[0].imshow(np.clip(image, 0, 1), origin="lower")
+        axes[0].set_title(f"{name}: proxy render")
+        im = axes[1].imshow(cost, origin="lower", cmap="viridis")
+        axes[1].set_title("ray cost (samples)")
+        fig.colorbar(im, ax=axes[1], fraction=0.046)
+        for ax in axes:
+            ax.axis("off")
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.out, f"pixel_cost_{name}.png"), dpi=80)
+        p.close(fig)
+        print(f"{name}: {time.perf_counter() - start:.1f} s", file=sys.stderr)
+
+    with open(os.path.join(args.out, "pixel_order.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    if args.docs:
+        write_report(report, args.docs, os.path.relpath(args.out, os.path.dirname(args.docs)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
