@@ -1,6 +1,7 @@
 // Bindings of the VTK-free rendering core: pixel order, ray distribution, preview sources.
 #include "sgPixelOrder.h"
 #include "sgPreview.h"
+#include "sgRayCaster.h"
 #include "sgRayDistribution.h"
 
 #include <pybind11/numpy.h>
@@ -22,6 +23,94 @@ py::array_t<std::int64_t> ToArray(std::vector<std::int64_t>&& values)
 
 void BindRendering(py::module_& m)
 {
+  m.def(
+    "render",
+    [](const SparseGrid& grid, py::array_t<double, py::array::c_style | py::array::forcecast> matrix,
+      int width, int height, const std::string& mode, double step, double eps,
+      std::pair<double, double> tfRange, py::array_t<double, py::array::c_style | py::array::forcecast> tfTable,
+      double unitDistance, double xrayScale, std::vector<std::tuple<double, std::array<double, 3>, double>> iso,
+      bool shade, int threads, py::object pixels, py::object depthLimit) {
+      if (matrix.size() != 16)
+        throw py::value_error("view_projection must be a 4x4 matrix");
+      if (tfTable.ndim() != 2 || tfTable.shape(1) != 4)
+        throw py::value_error("tf_table must be an (N, 4) array of r, g, b, opacity");
+      RenderSettings settings;
+      settings.Mode = RenderModeFromName(mode);
+      settings.StepSize = step;
+      settings.Epsilon = eps;
+      settings.Transfer.Min = tfRange.first;
+      settings.Transfer.Max = tfRange.second;
+      settings.Transfer.UnitDistance = unitDistance;
+      settings.Transfer.Table.clear();
+      for (py::ssize_t k = 0; k < tfTable.shape(0); ++k)
+        settings.Transfer.Table.push_back({ static_cast<float>(tfTable.at(k, 0)), static_cast<float>(tfTable.at(k, 1)),
+          static_cast<float>(tfTable.at(k, 2)), static_cast<float>(tfTable.at(k, 3)) });
+      settings.XRayScale = xrayScale;
+      for (const auto& [value, color, opacity] : iso)
+        settings.Surfaces.push_back({ value, color, opacity });
+      settings.Shade = shade;
+      RayCamera camera;
+      std::copy(matrix.data(), matrix.data() + 16, camera.ViewProjection.begin());
+      camera.Width = width;
+      camera.Height = height;
+      std::vector<std::int64_t> list;
+      if (pixels.is_none())
+      {
+        list = PixelOrder::Get(width, height)->GetOrder();
+      }
+      else
+      {
+        list = pixels.cast<std::vector<std::int64_t>>();
+        for (std::int64_t p : list)
+          if (p < 0 || p >= static_cast<std::int64_t>(width) * height)
+            throw py::value_error("pixel index " + std::to_string(p) + " is outside the image");
+      }
+      std::vector<float> limit;
+      if (!depthLimit.is_none())
+      {
+        auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(depthLimit);
+        if (!array || array.size() != static_cast<py::ssize_t>(width) * height)
+          throw py::value_error("depth_limit must hold width * height window depths");
+        limit.assign(array.data(), array.data() + array.size());
+      }
+      const RayCaster caster(grid, settings);
+      py::array_t<float> rgba({ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width), py::ssize_t(4) });
+      py::array_t<float> depth({ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width) });
+      std::fill(rgba.mutable_data(), rgba.mutable_data() + rgba.size(), 0.0f);
+      std::fill(depth.mutable_data(), depth.mutable_data() + depth.size(), 1.0f);
+      std::vector<float> listRgba(4 * list.size()), listDepth(list.size());
+      RayStatistics stats;
+      {
+        py::gil_scoped_release release;
+        caster.Render(camera, list.data(), static_cast<std::int64_t>(list.size()), listRgba.data(),
+          listDepth.data(), limit.empty() ? nullptr : limit.data(), threads, stats);
+      }
+      float* out = rgba.mutable_data();
+      float* z = depth.mutable_data();
+      for (std::size_t k = 0; k < list.size(); ++k)
+      {
+        std::copy(&listRgba[4 * k], &listRgba[4 * k] + 4, out + 4 * list[k]);
+        z[list[k]] = listDepth[k];
+      }
+      py::dict statistics;
+      statistics["rays"] = stats.Rays;
+      statistics["samples"] = stats.Samples;
+      statistics["seconds"] = stats.Seconds;
+      statistics["step"] = caster.GetStepSize();
+      return py::make_tuple(rgba, depth, statistics);
+    },
+    py::arg("grid"), py::arg("view_projection"), py::arg("width"), py::arg("height"),
+    py::arg("mode") = "dvr", py::arg("step") = 0.0, py::arg("eps") = 0.0,
+    py::arg("tf_range") = std::make_pair(0.0, 1.0),
+    py::arg("tf_table") = py::array_t<double>(std::vector<py::ssize_t>{ 2, 4 },
+      std::vector<double>{ 0, 0, 0, 0, 1, 1, 1, 1 }.data()),
+    py::arg("unit_distance") = 1.0, py::arg("xray_scale") = 1.0,
+    py::arg("iso") = std::vector<std::tuple<double, std::array<double, 3>, double>>{},
+    py::arg("shade") = false, py::arg("threads") = 0, py::arg("pixels") = py::none(),
+    py::arg("depth_limit") = py::none(),
+    "Ray-cast `grid` for a camera given by its row-major world->clip matrix. Returns (rgba, depth, "
+    "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom.");
+
   m.def(
     "pixel_order",
     [](int width, int height) {

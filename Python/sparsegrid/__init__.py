@@ -19,6 +19,7 @@ from ._core import (  # noqa: F401
     point_count,
     preview_sources,
     rank_pixels,
+    render,
     scene,
     scene_names,
     selection_names,
@@ -38,6 +39,6 @@ __all__ = [
     "SparseGrid", "FormatError", "point_count", "scene", "scene_names", "MIN_LEVEL", "MAX_LEVEL",
     "vtkImageDataToSparseGrid", "vtkSparseGridImage", "vtkSparseGridProbe", "vtkSparseGridReader",
     "vtkSparseGridSource", "vtkSparseGridWriter", "to_image", "from_image",
-    "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
+    "render", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
     "DEFAULT_SELECTION",
 ]

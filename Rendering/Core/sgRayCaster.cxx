@@ -1,0 +1,430 @@
+#include "sgRayCaster.h"
+
+#include "sgParallel.h"
+#include "sgRayDistribution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sparsegrid
+{
+
+namespace
+{
+constexpr int Chunk = 64; // samples evaluated together along a ray
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 Transform(const std::array<double, 16>& m, double x, double y, double z, double* wOut = nullptr)
+{
+  const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
+  if (wOut)
+  {
+    *wOut = w;
+  }
+  return { (m[0] * x + m[1] * y + m[2] * z + m[3]) / w, (m[4] * x + m[5] * y + m[6] * z + m[7]) / w,
+    (m[8] * x + m[9] * y + m[10] * z + m[11]) / w };
+}
+
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/// Straight RGBA of the transfer function at `value` (linear between table entries).
+std::array<double, 4> Lookup(const TransferFunction& tf, double value)
+{
+  const std::size_t n = tf.Table.size();
+  double x = (value - tf.Min) / (tf.Max - tf.Min) * static_cast<double>(n - 1);
+  x = std::min(std::max(x, 0.0), static_cast<double>(n - 1));
+  const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
+  const double f = x - static_cast<double>(i);
+  std::array<double, 4> out;
+  for (int c = 0; c < 4; ++c)
+  {
+    out[c] = (1 - f) * tf.Table[i][c] + f * tf.Table[i + 1][c];
+  }
+  return out;
+}
+
+/// Ambient + diffuse colour plus specular highlight with a headlight (light along the view).
+std::array<double, 3> Shade(const RenderSettings& s, const std::array<double, 3>& color,
+  const Vec3& gradient, const Vec3& view)
+{
+  const double g = std::sqrt(Dot(gradient, gradient));
+  if (!(g > 0.0))
+  {
+    return { color[0] * (s.Ambient + s.Diffuse), color[1] * (s.Ambient + s.Diffuse),
+      color[2] * (s.Ambient + s.Diffuse) };
+  }
+  // Two-sided: the normal faces the viewer.
+  const double cosine = std::abs(Dot(gradient, view)) / g;
+  const double diffuse = s.Ambient + s.Diffuse * cosine;
+  const double specular = s.Specular * std::pow(cosine, s.SpecularPower);
+  return { color[0] * diffuse + specular, color[1] * diffuse + specular,
+    color[2] * diffuse + specular };
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+RenderMode RenderModeFromName(const std::string& name)
+{
+  if (name == "dvr")
+    return RenderMode::EmissionAbsorption;
+  if (name == "xray")
+    return RenderMode::XRay;
+  if (name == "mip")
+    return RenderMode::MaximumIntensity;
+  if (name == "iso")
+    return RenderMode::IsoSurfaces;
+  throw std::invalid_argument("unknown render mode '" + name + "'; choose dvr, xray, mip or iso");
+}
+
+//------------------------------------------------------------------------------
+std::array<double, 16> InvertMatrix(const std::array<double, 16>& m)
+{
+  // Gauss-Jordan with partial pivoting on [m | I].
+  double a[4][8];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 8; ++c)
+      a[r][c] = c < 4 ? m[4 * r + c] : (c - 4 == r ? 1.0 : 0.0);
+  for (int c = 0; c < 4; ++c)
+  {
+    int pivot = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (std::abs(a[r][c]) > std::abs(a[pivot][c]))
+        pivot = r;
+    if (!(std::abs(a[pivot][c]) > 1e-300))
+      throw std::invalid_argument("the camera's view-projection matrix is singular");
+    std::swap(a[c], a[pivot]);
+    const double inv = 1.0 / a[c][c];
+    for (double& v : a[c])
+      v *= inv;
+    for (int r = 0; r < 4; ++r)
+    {
+      if (r == c)
+        continue;
+      const double f = a[r][c];
+      for (int k = 0; k < 8; ++k)
+        a[r][k] -= f * a[c][k];
+    }
+  }
+  std::array<double, 16> out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      out[4 * r + c] = a[r][c + 4];
+  return out;
+}
+
+//------------------------------------------------------------------------------
+RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings)
+  : Grid(grid)
+  , Settings(settings)
+  , Eval(grid, settings.Epsilon, 1)
+{
+  const Bounds& b = grid.GetBounds();
+  const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  this->Step = settings.StepSize > 0.0 ? settings.StepSize : smallest / 256.0;
+  if (!(settings.StepSize >= 0.0) || !std::isfinite(settings.StepSize))
+    throw std::invalid_argument("the step size must be a finite value >= 0 (0: automatic)");
+  if (this->Step < smallest * 1e-6)
+    throw std::invalid_argument("the step size is below a millionth of the volume: too many samples");
+  const TransferFunction& tf = settings.Transfer;
+  if (tf.Table.size() < 2 || !(tf.Max > tf.Min) || !std::isfinite(tf.Min) || !std::isfinite(tf.Max) ||
+    !(tf.UnitDistance > 0.0))
+    throw std::invalid_argument("the transfer function needs 2+ entries, a range with max > min and "
+                                "a positive unit distance");
+  if (settings.Mode == RenderMode::IsoSurfaces && settings.Surfaces.empty())
+    throw std::invalid_argument("iso-surface mode needs at least one iso value");
+  for (const IsoSurface& s : settings.Surfaces)
+    if (!std::isfinite(s.Value) || !(s.Opacity >= 0.0 && s.Opacity <= 1.0))
+      throw std::invalid_argument("iso values must be finite with opacity in [0, 1]");
+  if (!(settings.XRayScale > 0.0) || !std::isfinite(settings.XRayScale))
+    throw std::invalid_argument("the X-ray scale must be positive");
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std::int64_t count,
+  float* rgba, float* depth, const float* depthLimit, int threads, RayStatistics& statistics) const
+{
+  if (camera.Width < 1 || camera.Height < 1)
+    throw std::invalid_argument("the image must be at least 1 x 1");
+  const std::array<double, 16> inverse = InvertMatrix(camera.ViewProjection);
+  const auto start = std::chrono::steady_clock::now();
+  const int used = static_cast<int>(std::min<std::int64_t>(ResolveThreads(threads), std::max<std::int64_t>(count, 1)));
+  std::vector<std::int64_t> samples(static_cast<std::size_t>(used), 0);
+  if (count > 0)
+  {
+    // Threads share the list with the same implicit slot scheme as ranks.
+    const std::vector<std::int64_t> list(pixels, pixels + count);
+    const RayDistribution split(list, camera.Width, camera.Height, used);
+    ParallelFor(used, used, 1, [&](std::int64_t first, std::int64_t last) {
+      for (std::int64_t t = first; t < last; ++t)
+      {
+        for (std::int64_t k : split.PositionsOf(static_cast<int>(t)))
+        {
+          this->CastRay(camera, inverse, pixels[k], depthLimit, rgba + 4 * k, depth + k,
+            samples[static_cast<std::size_t>(t)]);
+        }
+      }
+    });
+  }
+  statistics.Rays += count;
+  for (std::int64_t s : samples)
+    statistics.Samples += s;
+  statistics.Seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& inverse,
+  std::int64_t pixel, const float* depthLimit, float* rgba, float* depthOut, std::int64_t& samples) const
+{
+  rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
+  *depthOut = 1.0f;
+  const int px = static_cast<int>(pixel % camera.Width);
+  const int py = static_cast<int>(pixel / camera.Width);
+  const double nx = 2.0 * (px + 0.5) / camera.Width - 1.0;
+  const double ny = 2.0 * (py + 0.5) / camera.Height - 1.0;
+  const Vec3 nearPoint = Transform(inverse, nx, ny, -1.0);
+  const Vec3 farPoint = Transform(inverse, nx, ny, 1.0);
+  const Vec3 d = { farPoint[0] - nearPoint[0], farPoint[1] - nearPoint[1], farPoint[2] - nearPoint[2] };
+  const double length = std::sqrt(Dot(d, d));
+  if (!(length > 0.0) || !std::isfinite(length))
+    return;
+  const Vec3 view = { -d[0] / length, -d[1] / length, -d[2] / length };
+
+  double tEnd = 1.0;
+  if (depthLimit)
+  {
+    const double limit = depthLimit[pixel];
+    if (limit < 1.0)
+    {
+      const Vec3 p = Transform(inverse, nx, ny, 2.0 * limit - 1.0);
+      const Vec3 q = { p[0] - nearPoint[0], p[1] - nearPoint[1], p[2] - nearPoint[2] };
+      tEnd = std::min(1.0, Dot(q, d) / (length * length));
+    }
+  }
+  // Clip [0, tEnd] against the grid's box (slabs).
+  const Bounds& b = this->Grid.GetBounds();
+  double t0 = 0.0, t1 = tEnd;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d[a] == 0.0)
+    {
+      if (nearPoint[a] < b[2 * a] || nearPoint[a] > b[2 * a + 1])
+        return;
+      continue;
+    }
+    double ta = (b[2 * a] - nearPoint[a]) / d[a];
+    double tb = (b[2 * a + 1] - nearPoint[a]) / d[a];
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (!(t1 > t0))
+    return;
+
+  const RenderSettings& s = this->Settings;
+  const TransferFunction& tf = s.Transfer;
+  auto at = [&](double t) {
+    return Vec3{ nearPoint[0] + t * d[0], nearPoint[1] + t * d[1], nearPoint[2] + t * d[2] };
+  };
+  auto windowDepth = [&](double t) {
+    const Vec3 p = at(t);
+    const Vec3 clip = Transform(camera.ViewProjection, p[0], p[1], p[2]);
+    return static_cast<float>(std::min(1.0, std::max(0.0, 0.5 * (clip[2] + 1.0))));
+  };
+
+  if (s.Mode == RenderMode::XRay)
+  {
+    // Exact for the piecewise cubic along the ray: 2-point Gauss-Legendre between the crossings of
+    // the planes x_k = m 2^-L, L the finest level the step resolves (the grid's level by default).
+    const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+    const int level = std::min(this->Grid.GetLevel(),
+      std::max(1, static_cast<int>(std::ceil(std::log2(smallest / this->Step)))));
+    const double cells = std::ldexp(1.0, level);
+    std::vector<double> cuts = { t0, t1 };
+    for (int a = 0; a < 3; ++a)
+    {
+      if (d[a] == 0.0)
+        continue;
+      const double extent = b[2 * a + 1] - b[2 * a];
+      const double u0 = (at(t0)[a] - b[2 * a]) / extent * cells;
+      const double u1 = (at(t1)[a] - b[2 * a]) / extent * cells;
+      for (double m = std::ceil(std::min(u0, u1)); m <= std::floor(std::max(u0, u1)); m += 1.0)
+      {
+        const double t = (b[2 * a] + m / cells * extent - nearPoint[a]) / d[a];
+        if (t > t0 && t < t1)
+          cuts.push_back(t);
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    const double r = 0.5 / std::sqrt(3.0);
+    double integral = 0.0;
+    std::vector<double> xyz, values;
+    for (std::size_t k = 0; k + 1 < cuts.size(); k += Chunk / 2)
+    {
+      const std::size_t end = std::min(cuts.size() - 1, k + Chunk / 2);
+      xyz.clear();
+      for (std::size_t j = k; j < end; ++j)
+      {
+        const double mid = 0.5 * (cuts[j] + cuts[j + 1]), half = cuts[j + 1] - cuts[j];
+        for (double t : { mid - r * half, mid + r * half })
+        {
+          const Vec3 p = at(t);
+          xyz.insert(xyz.end(), p.begin(), p.end());
+        }
+      }
+      values.resize(xyz.size() / 3);
+      this->Eval.Evaluate(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
+      samples += static_cast<std::int64_t>(values.size());
+      for (std::size_t j = k; j < end; ++j)
+      {
+        const std::size_t i = 2 * (j - k);
+        integral += 0.5 * (cuts[j + 1] - cuts[j]) * (values[i] + values[i + 1]);
+      }
+    }
+    integral *= length;
+    const double intensity = 1.0 - std::exp(-s.XRayScale * std::max(0.0, integral));
+    rgba[0] = rgba[1] = rgba[2] = rgba[3] = static_cast<float>(intensity);
+    *depthOut = windowDepth(t0);
+    return;
+  }
+
+  const double dt = this->Step / length;
+  const std::int64_t count = static_cast<std::int64_t>(std::ceil((t1 - t0) / dt));
+  const double correction = this->Step / tf.UnitDistance;
+  double color[3] = { 0, 0, 0 }, alpha = 0.0;
+  double maxValue = -INFINITY, maxT = t0;
+  double previousValue = 0.0, previousT = t0;
+  bool havePrevious = false, depthSet = false;
+  std::vector<double> xyz(3 * Chunk), values(Chunk), gradient(3);
+
+  auto composite = [&](const std::array<double, 3>& c, double a, double t) {
+    const double w = (1.0 - alpha) * a;
+    for (int k = 0; k < 3; ++k)
+      color[k] += w * c[k];
+    alpha += w;
+    if (!depthSet && a > 0.0)
+    {
+      *depthOut = windowDepth(t);
+      depthSet = true;
+    }
+  };
+  auto gradientAt = [&](double t) {
+    const Vec3 p = at(t);
+    this->Eval.Gradient(p.data(), 1, gradient.data());
+    ++samples;
+    return Vec3{ gradient[0], gradient[1], gradient[2] };
+  };
+  auto valueAt = [&](double t) {
+    const Vec3 p = at(t);
+    double v;
+    this->Eval.Evaluate(p.data(), 1, &v);
+    ++samples;
+    return v;
+  };
+
+  for (std::int64_t first = 0; first < count && alpha < s.TerminationOpacity; first += Chunk)
+  {
+    const int n = static_cast<int>(std::min<std::int64_t>(Chunk, count - first));
+    for (int k = 0; k < n; ++k)
+    {
+      const Vec3 p = at(std::min(t1, t0 + (static_cast<double>(first + k) + 0.5) * dt));
+      std::copy(p.begin(), p.end(), &xyz[3 * k]);
+    }
+    this->Eval.Evaluate(xyz.data(), n, values.data());
+    samples += n;
+    for (int k = 0; k < n && alpha < s.TerminationOpacity; ++k)
+    {
+      const double t = std::min(t1, t0 + (static_cast<double>(first + k) + 0.5) * dt);
+      const double v = values[k];
+      switch (s.Mode)
+      {
+        case RenderMode::EmissionAbsorption:
+        {
+          const auto c = Lookup(tf, v);
+          if (c[3] <= 0.0)
+            break;
+          const double a = 1.0 - std::pow(1.0 - std::min(c[3], 1.0), correction);
+          std::array<double, 3> rgb = { c[0], c[1], c[2] };
+          if (s.Shade)
+            rgb = Shade(s, rgb, gradientAt(t), view);
+          composite(rgb, a, t);
+          break;
+        }
+        case RenderMode::MaximumIntensity:
+          if (v > maxValue)
+          {
+            maxValue = v;
+            maxT = t;
+          }
+          break;
+        case RenderMode::IsoSurfaces:
+        {
+          if (havePrevious)
+          {
+            // Every crossing in (previousT, t], nearest first, refined by bisection.
+            std::vector<std::pair<double, const IsoSurface*>> hits;
+            for (const IsoSurface& iso : s.Surfaces)
+            {
+              const double a0 = previousValue - iso.Value, a1 = v - iso.Value;
+              if ((a0 < 0.0) == (a1 < 0.0))
+                continue;
+              double lo = previousT, hi = t, flo = a0;
+              for (int iteration = 0; iteration < 24; ++iteration)
+              {
+                const double mid = 0.5 * (lo + hi);
+                const double fm = valueAt(mid) - iso.Value;
+                if ((fm < 0.0) == (flo < 0.0))
+                {
+                  lo = mid;
+                  flo = fm;
+                }
+                else
+                  hi = mid;
+              }
+              hits.emplace_back(0.5 * (lo + hi), &iso);
+            }
+            std::sort(hits.begin(), hits.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+            for (const auto& hit : hits)
+            {
+              if (alpha >= s.TerminationOpacity)
+                break;
+              const auto rgb = Shade(s, hit.second->Color, gradientAt(hit.first), view);
+              composite(rgb, hit.second->Opacity, hit.first);
+            }
+          }
+          previousValue = v;
+          previousT = t;
+          havePrevious = true;
+          break;
+        }
+        case RenderMode::XRay:
+          break;
+      }
+    }
+  }
+  if (s.Mode == RenderMode::MaximumIntensity)
+  {
+    if (maxValue == -INFINITY)
+      return;
+    const auto c = Lookup(tf, maxValue);
+    const double a = std::min(1.0, c[3]);
+    color[0] = a * c[0];
+    color[1] = a * c[1];
+    color[2] = a * c[2];
+    alpha = a;
+    *depthOut = windowDepth(maxT);
+  }
+  for (int k = 0; k < 3; ++k)
+    rgba[k] = static_cast<float>(std::min(1.0, std::max(0.0, color[k])));
+  rgba[3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
+}
+
+} // namespace sparsegrid

@@ -1,0 +1,113 @@
+/**
+ * @file sgRayCaster.h
+ * @brief CPU ray casting of a sparse grid straight from its coefficients (VTK-free).
+ *
+ * A camera is given by its view-projection matrix M (world -> OpenGL clip space, row-major) and the
+ * image size. The ray of pixel (px, py) (py = 0 is the bottom row, as in OpenGL) runs from the
+ * unprojection of the pixel centre on the near plane (NDC z = -1) to the far plane (z = +1), so
+ * perspective and parallel cameras, cameras inside the volume and clipping ranges all follow from
+ * M. A depth limit per pixel (window depth in [0, 1], e.g. from opaque geometry) ends a ray early.
+ *
+ * Output per pixel: premultiplied RGBA (float, 0..1) and the window depth of the first contribution
+ * (1 where there is none). Every pixel is computed independently, in a fixed order of operations,
+ * so images do not depend on how pixels are split over ranks or threads.
+ */
+#ifndef sgRayCaster_h
+#define sgRayCaster_h
+
+#include "sgEvaluator.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace sparsegrid
+{
+
+enum class RenderMode
+{
+  EmissionAbsorption,
+  XRay,
+  MaximumIntensity,
+  IsoSurfaces
+};
+
+/// @throws std::invalid_argument listing the valid names: dvr, xray, mip, iso.
+RenderMode RenderModeFromName(const std::string& name);
+
+/// A transfer function sampled on a regular table over [Min, Max]: straight (not premultiplied)
+/// RGB and opacity per UnitDistance of ray length. Values outside the range clamp.
+struct TransferFunction
+{
+  double Min = 0.0;
+  double Max = 1.0;
+  std::vector<std::array<float, 4>> Table = { { 0, 0, 0, 0 }, { 1, 1, 1, 1 } };
+  double UnitDistance = 1.0;
+};
+
+struct IsoSurface
+{
+  double Value;
+  std::array<double, 3> Color;
+  double Opacity;
+};
+
+struct RenderSettings
+{
+  RenderMode Mode = RenderMode::EmissionAbsorption;
+  double StepSize = 0.0;            ///< world units; 0: half the finest cell diagonal / sqrt(3)
+  double Epsilon = 0.0;             ///< truncation tolerance in data units (sgEvaluator.h)
+  TransferFunction Transfer;        ///< dvr and mip colours
+  double XRayScale = 1.0;           ///< xray: intensity 1 - exp(-XRayScale * integral)
+  std::vector<IsoSurface> Surfaces; ///< iso
+  bool Shade = false;               ///< dvr: Phong with the grid's gradient (always on for iso)
+  double Ambient = 0.2, Diffuse = 0.7, Specular = 0.3, SpecularPower = 20.0;
+  double TerminationOpacity = 0.99; ///< early ray termination
+};
+
+/// The camera: view-projection matrix and image size.
+struct RayCamera
+{
+  std::array<double, 16> ViewProjection; ///< row-major, world -> clip
+  int Width = 1;
+  int Height = 1;
+};
+
+struct RayStatistics
+{
+  std::int64_t Rays = 0;
+  std::int64_t Samples = 0;
+  double Seconds = 0.0;
+};
+
+class RayCaster
+{
+public:
+  /// @throws std::invalid_argument for bad settings (non-positive step, empty transfer table...).
+  RayCaster(const SparseGrid& grid, const RenderSettings& settings);
+
+  /// Renders `count` pixels (flat indices y * width + x), writing rgba[4k..4k+3] and depth[k];
+  /// `depthLimit` (window depth per flat pixel of the image, or null) ends rays at opaque geometry.
+  /// Threads share the pixels with the same implicit slot scheme as ranks.
+  void Render(const RayCamera& camera, const std::int64_t* pixels, std::int64_t count, float* rgba,
+    float* depth, const float* depthLimit, int threads, RayStatistics& statistics) const;
+
+  double GetStepSize() const { return this->Step; }
+
+private:
+  struct Ray;
+  void CastRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
+    const float* depthLimit, float* rgba, float* depth, std::int64_t& samples) const;
+
+  SparseGrid Grid;
+  RenderSettings Settings;
+  Evaluator Eval;
+  double Step;
+};
+
+/// Row-major 4x4 inverse; @throws std::invalid_argument for a singular matrix.
+std::array<double, 16> InvertMatrix(const std::array<double, 16>& m);
+
+} // namespace sparsegrid
+
+#endif
