@@ -32,13 +32,14 @@ add_subdirectory(Rendering/Core)
 # VTK modules, built against ParaView 5.11's bundled VTK 9.2 (never Debian's libvtk9-dev).
 # ParaView's own config needs Qt; its VTK config does not, so the VTK modules use that directly.
 find_package(VTK 9.2 REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOCore WrappingPythonCore
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
+    ParallelCore RenderingCore RenderingVolume WrappingPythonCore
   HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
 vtk_module_find_modules(sparsegrid_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
 vtk_module_scan(
   MODULE_FILES ${sparsegrid_module_files}
-  REQUEST_MODULES SparseGrid::Filters
+  REQUEST_MODULES SparseGrid::Filters SparseGrid::Rendering
   PROVIDES_MODULES sparsegrid_modules
   ENABLE_TESTS OFF)
 vtk_module_build(

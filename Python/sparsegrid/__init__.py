@@ -32,13 +32,14 @@ from .SparseGridFilters import (  # noqa: F401
     vtkSparseGridSource,
     vtkSparseGridWriter,
 )
+from .SparseGridRendering import vtkSparseGridRayCastMapper  # noqa: F401
 from ._pixels import preview  # noqa: F401
 from ._vtk import from_image, to_image  # noqa: F401
 
 __all__ = [
     "SparseGrid", "FormatError", "point_count", "scene", "scene_names", "MIN_LEVEL", "MAX_LEVEL",
     "vtkImageDataToSparseGrid", "vtkSparseGridImage", "vtkSparseGridProbe", "vtkSparseGridReader",
-    "vtkSparseGridSource", "vtkSparseGridWriter", "to_image", "from_image",
+    "vtkSparseGridSource", "vtkSparseGridWriter", "vtkSparseGridRayCastMapper", "to_image", "from_image",
     "render", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
     "DEFAULT_SELECTION",
 ]

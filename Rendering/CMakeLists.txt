@@ -1,0 +1,5 @@
+set(classes
+  vtkSparseGridRayCastMapper)
+
+vtk_module_add_module(SparseGrid::Rendering CLASSES ${classes})
+vtk_module_link(SparseGrid::Rendering PRIVATE SparseGrid::RenderCore)

@@ -1,0 +1,474 @@
+#include "vtkSparseGridRayCastMapper.h"
+
+#include "sgPixelOrder.h"
+#include "sgPreview.h"
+#include "sgRayCaster.h"
+#include "sgRayDistribution.h"
+#include "vtkSparseGridImage.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+vtkStandardNewMacro(vtkSparseGridRayCastMapper);
+vtkCxxSetObjectMacro(vtkSparseGridRayCastMapper, Controller, vtkMultiProcessController);
+
+namespace
+{
+constexpr int TableSize = 256;
+
+/// A distinct colour per rank for the colour-by-rank view.
+std::array<double, 3> RankColor(int rank)
+{
+  const double hue = std::fmod(rank * 0.6180339887498949, 1.0) * 6.0;
+  const int sector = static_cast<int>(hue);
+  const double f = hue - sector;
+  const double v = 1.0, s = 0.75, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  switch (sector % 6)
+  {
+    case 0:
+      return { v, t, p };
+    case 1:
+      return { q, v, p };
+    case 2:
+      return { p, v, t };
+    case 3:
+      return { p, q, v };
+    case 4:
+      return { t, p, v };
+    default:
+      return { v, p, q };
+  }
+}
+
+unsigned char Quantize(float v)
+{
+  return static_cast<unsigned char>(std::lround(std::min(1.0f, std::max(0.0f, v)) * 255.0f));
+}
+} // namespace
+
+struct vtkSparseGridRayCastMapper::Internals
+{
+  std::vector<sparsegrid::IsoSurface> Surfaces;
+  std::string Key;
+  std::unique_ptr<sparsegrid::RayCaster> Caster;
+  std::shared_ptr<const sparsegrid::PixelOrder> Order;
+  std::unique_ptr<sparsegrid::RayDistribution> Distribution;
+  std::vector<std::int64_t> MyPixels;
+  std::int64_t SlotsDone = 0;
+  int Passes = 0;
+  std::atomic<bool> Interrupted{ false };
+  int Width = 0, Height = 0;
+  sparsegrid::RayCamera Camera;
+  std::vector<float> DepthLimit;
+  std::vector<unsigned char> Image; // rank 0: premultiplied RGBA8 of the rendered pixels
+  std::vector<unsigned char> Shown; // rank 0: what was last drawn (straight RGBA8)
+  sparsegrid::RayStatistics Stats;
+  std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
+};
+
+//------------------------------------------------------------------------------
+vtkSparseGridRayCastMapper::vtkSparseGridRayCastMapper()
+  : Internal(new Internals)
+{
+  this->SetSelection("default");
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+//------------------------------------------------------------------------------
+vtkSparseGridRayCastMapper::~vtkSparseGridRayCastMapper()
+{
+  this->SetSelection(nullptr);
+  this->SetController(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* modes[] = { "dvr", "xray", "mip", "iso" };
+  os << indent << "RenderMode: " << modes[this->RenderMode] << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "XRayScale: " << this->XRayScale << "\n";
+  os << indent << "IsoSurfaces: " << this->Internal->Surfaces.size() << "\n";
+  os << indent << "RaysPerPass: " << this->RaysPerPass << "\n";
+  os << indent << "ShowPreview: " << this->ShowPreview << "\n";
+  os << indent << "ColorByRank: " << this->ColorByRank << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Selection: " << (this->Selection ? this->Selection : "(none)") << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "FractionDone: " << this->GetFractionDone() << "\n";
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridRayCastMapper::SetRenderModeByName(const char* name)
+{
+  try
+  {
+    this->SetRenderMode(static_cast<int>(sparsegrid::RenderModeFromName(name ? name : "")));
+    return true;
+  }
+  catch (const std::invalid_argument& error)
+  {
+    vtkErrorMacro(<< error.what());
+    return false;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::AddIsoSurface(double value, double r, double g, double b, double opacity)
+{
+  this->Internal->Surfaces.push_back({ value, { r, g, b }, opacity });
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::RemoveAllIsoSurfaces()
+{
+  this->Internal->Surfaces.clear();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridRayCastMapper::GetNumberOfIsoSurfaces()
+{
+  return static_cast<int>(this->Internal->Surfaces.size());
+}
+
+//------------------------------------------------------------------------------
+double vtkSparseGridRayCastMapper::GetFractionDone()
+{
+  const Internals& in = *this->Internal;
+  if (!in.Order || !in.Distribution)
+    return 0.0;
+  const std::int64_t total = in.Order->GetNumberOfPixels();
+  const std::int64_t done = std::min(total, in.SlotsDone * in.Distribution->GetNumberOfParts());
+  return static_cast<double>(done) / static_cast<double>(total);
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridRayCastMapper::GetNumberOfPassesDone()
+{
+  return this->Internal->Passes;
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::Interrupt()
+{
+  this->Internal->Interrupted = true;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSparseGridRayCastMapper::GetRays()
+{
+  return this->Internal->Stats.Rays;
+}
+vtkIdType vtkSparseGridRayCastMapper::GetSamples()
+{
+  return this->Internal->Stats.Samples;
+}
+double vtkSparseGridRayCastMapper::GetRenderSeconds()
+{
+  return this->Internal->Stats.Seconds;
+}
+int vtkSparseGridRayCastMapper::GetNumberOfRanks()
+{
+  return static_cast<int>(this->Internal->RankStats.size() / 3);
+}
+vtkIdType vtkSparseGridRayCastMapper::GetRankRays(int rank)
+{
+  return rank >= 0 && rank < this->GetNumberOfRanks()
+    ? static_cast<vtkIdType>(this->Internal->RankStats[3 * rank])
+    : -1;
+}
+vtkIdType vtkSparseGridRayCastMapper::GetRankSamples(int rank)
+{
+  return rank >= 0 && rank < this->GetNumberOfRanks()
+    ? static_cast<vtkIdType>(this->Internal->RankStats[3 * rank + 1])
+    : -1;
+}
+double vtkSparseGridRayCastMapper::GetRankSeconds(int rank)
+{
+  return rank >= 0 && rank < this->GetNumberOfRanks() ? this->Internal->RankStats[3 * rank + 2] : -1.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkSparseGridRayCastMapper::GetLoadBalance()
+{
+  const int ranks = this->GetNumberOfRanks();
+  if (ranks == 0)
+    return 0.0;
+  double fastest = VTK_DOUBLE_MAX, slowest = 0.0;
+  for (int r = 0; r < ranks; ++r)
+  {
+    fastest = std::min(fastest, this->GetRankSeconds(r));
+    slowest = std::max(slowest, this->GetRankSeconds(r));
+  }
+  return slowest > 0.0 ? fastest / slowest : 1.0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::GetLastImage(int size[2])
+{
+  size[0] = this->Internal->Shown.empty() ? 0 : this->Internal->Width;
+  size[1] = this->Internal->Shown.empty() ? 0 : this->Internal->Height;
+}
+
+//------------------------------------------------------------------------------
+const unsigned char* vtkSparseGridRayCastMapper::GetLastImagePointer()
+{
+  return this->Internal->Shown.empty() ? nullptr : this->Internal->Shown.data();
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  Internals& in = *this->Internal;
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
+  {
+    producer->Update();
+  }
+  vtkDataSet* input = this->GetInput();
+  sparsegrid::SparseGrid grid(1);
+  std::string error;
+  if (!vtkSparseGridImage::Extract(input, grid, error))
+  {
+    vtkErrorMacro("Cannot render: " << error);
+    return;
+  }
+  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+
+  int width, height, x0, y0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  if (width < 1 || height < 1)
+    return;
+
+  // Camera: world -> clip of the renderer times the volume's model matrix.
+  vtkNew<vtkMatrix4x4> viewProjection;
+  vtkMatrix4x4::Multiply4x4(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+                              renderer->GetTiledAspectRatio(), -1, 1),
+    volume->GetMatrix(), viewProjection);
+  sparsegrid::RayCamera camera;
+  for (int k = 0; k < 16; ++k)
+    camera.ViewProjection[k] = viewProjection->GetElement(k / 4, k % 4);
+  camera.Width = width;
+  camera.Height = height;
+
+  // Settings from the mapper and the volume property.
+  sparsegrid::RenderSettings settings;
+  settings.Mode = static_cast<sparsegrid::RenderMode>(this->RenderMode);
+  settings.StepSize = this->SampleDistance;
+  settings.Epsilon = this->Epsilon;
+  settings.XRayScale = this->XRayScale;
+  settings.Surfaces = in.Surfaces;
+  vtkVolumeProperty* property = volume->GetProperty();
+  vtkColorTransferFunction* colors = property->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  double range[2] = { 0.0, 1.0 };
+  colors->GetRange(range);
+  double opacityRange[2];
+  opacity->GetRange(opacityRange);
+  if (opacity->GetSize() > 0)
+  {
+    range[0] = std::min(range[0], opacityRange[0]);
+    range[1] = std::max(range[1], opacityRange[1]);
+  }
+  if (!(range[1] > range[0]))
+    range[1] = range[0] + 1.0;
+  settings.Transfer.Min = range[0];
+  settings.Transfer.Max = range[1];
+  settings.Transfer.UnitDistance = property->GetScalarOpacityUnitDistance(0);
+  settings.Transfer.Table.resize(TableSize);
+  for (int k = 0; k < TableSize; ++k)
+  {
+    const double v = range[0] + (range[1] - range[0]) * k / (TableSize - 1);
+    double rgb[3];
+    colors->GetColor(v, rgb);
+    settings.Transfer.Table[k] = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+      static_cast<float>(rgb[2]), static_cast<float>(opacity->GetValue(v)) };
+  }
+  settings.Shade = property->GetShade(0) != 0;
+  settings.Ambient = property->GetAmbient(0);
+  settings.Diffuse = property->GetDiffuse(0);
+  settings.Specular = property->GetSpecular(0);
+  settings.SpecularPower = property->GetSpecularPower(0);
+
+  // Rays stop at the opaque geometry already drawn.
+  vtkRenderWindow* window = renderer->GetRenderWindow();
+  std::vector<float> depthLimit(static_cast<std::size_t>(width) * height, 1.0f);
+  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, depthLimit.data());
+
+  // Anything that changes the image restarts the progressive sequence.
+  std::ostringstream key;
+  key.precision(17);
+  for (double v : camera.ViewProjection)
+    key << v << ' ';
+  key << width << ' ' << height << ' ' << this->RenderMode << ' ' << this->SampleDistance << ' '
+      << this->Epsilon << ' ' << this->XRayScale << ' ' << range[0] << ' ' << range[1] << ' '
+      << settings.Transfer.UnitDistance << ' ' << settings.Shade << ' ' << settings.Ambient << ' '
+      << settings.Diffuse << ' ' << settings.Specular << ' ' << settings.SpecularPower << ' '
+      << ranks << ' ' << (this->Selection ? this->Selection : "") << ' '
+      << grid.GetCoefficients() << ' ' << input->GetMTime() << ' ';
+  for (const auto& e : settings.Transfer.Table)
+    key << e[0] << ',' << e[1] << ',' << e[2] << ',' << e[3] << ' ';
+  for (const auto& s : in.Surfaces)
+    key << s.Value << ',' << s.Color[0] << ',' << s.Color[1] << ',' << s.Color[2] << ',' << s.Opacity << ' ';
+  std::uint64_t depthHash = 0xcbf29ce484222325ULL;
+  for (float z : depthLimit)
+  {
+    std::uint32_t bits;
+    std::memcpy(&bits, &z, 4);
+    depthHash = (depthHash ^ bits) * 0x100000001b3ULL;
+  }
+  key << depthHash;
+
+  try
+  {
+    if (key.str() != in.Key)
+    {
+      in.Key = key.str();
+      in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, settings);
+      in.Order = sparsegrid::PixelOrder::Get(width, height);
+      in.Distribution = std::make_unique<sparsegrid::RayDistribution>(in.Order->GetOrder(), width,
+        height, ranks, sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default"));
+      in.MyPixels = in.Distribution->PositionsOf(rank);
+      for (auto& p : in.MyPixels)
+        p = in.Order->GetOrder()[static_cast<std::size_t>(p)];
+      in.SlotsDone = 0;
+      in.Passes = 0;
+      in.Interrupted = false;
+      in.Width = width;
+      in.Height = height;
+      in.Camera = camera;
+      in.DepthLimit = std::move(depthLimit);
+      in.Stats = sparsegrid::RayStatistics();
+      in.Image.assign(4 * static_cast<std::size_t>(width) * height, 0);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot render: " << e.what());
+    in.Key.clear();
+    return;
+  }
+
+  // One pass: the next slots of this rank's rays.
+  const std::int64_t mine = static_cast<std::int64_t>(in.MyPixels.size());
+  const std::int64_t totalSlots = (in.Order->GetNumberOfPixels() + ranks - 1) / ranks;
+  std::int64_t slots = 0;
+  if (!in.Interrupted && in.SlotsDone < totalSlots)
+  {
+    slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, totalSlots - in.SlotsDone)
+                                  : totalSlots - in.SlotsDone;
+  }
+  const std::int64_t first = std::min(in.SlotsDone, mine);
+  const std::int64_t last = std::min(in.SlotsDone + slots, mine);
+  std::vector<float> rgba(4 * static_cast<std::size_t>(last - first));
+  std::vector<float> depth(static_cast<std::size_t>(last - first));
+  in.Caster->Render(in.Camera, in.MyPixels.data() + first, last - first, rgba.data(), depth.data(),
+    in.DepthLimit.data(), this->NumberOfThreads, in.Stats);
+  in.SlotsDone += slots;
+  ++in.Passes;
+
+  // The seed's stream: every rank sends (index, RGBA8) of its new pixels to rank 0.
+  std::vector<int> packet(2 * static_cast<std::size_t>(last - first));
+  for (std::int64_t k = 0; k < last - first; ++k)
+  {
+    std::uint32_t color = 0;
+    for (int c = 0; c < 4; ++c)
+      color |= static_cast<std::uint32_t>(Quantize(rgba[4 * k + c])) << (8 * c);
+    packet[2 * k] = static_cast<int>(in.MyPixels[first + k]);
+    std::memcpy(&packet[2 * k + 1], &color, 4);
+  }
+  std::vector<int> received;
+  std::vector<double> stats = { static_cast<double>(in.Stats.Rays),
+    static_cast<double>(in.Stats.Samples), in.Stats.Seconds };
+  in.RankStats.assign(3 * static_cast<std::size_t>(ranks), 0.0);
+  if (ranks > 1)
+  {
+    vtkIdType length = static_cast<vtkIdType>(packet.size());
+    std::vector<vtkIdType> lengths(ranks, 0), offsets(ranks, 0);
+    this->Controller->Gather(&length, lengths.data(), 1, 0);
+    if (rank == 0)
+    {
+      for (int r = 1; r < ranks; ++r)
+        offsets[r] = offsets[r - 1] + lengths[r - 1];
+      received.resize(static_cast<std::size_t>(offsets[ranks - 1] + lengths[ranks - 1]));
+    }
+    this->Controller->GatherV(packet.data(), received.data(), length, lengths.data(), offsets.data(), 0);
+    this->Controller->Gather(stats.data(), in.RankStats.data(), 3, 0);
+  }
+  else
+  {
+    received = std::move(packet);
+    in.RankStats = stats;
+  }
+  if (rank != 0)
+    return;
+
+  for (std::size_t k = 0; 2 * k < received.size(); ++k)
+  {
+    std::memcpy(&in.Image[4 * static_cast<std::size_t>(received[2 * k])], &received[2 * k + 1], 4);
+  }
+
+  // Rank 0 draws: rendered pixels, the rest from their preview source, blended over the geometry.
+  const std::int64_t pixels = in.Order->GetNumberOfPixels();
+  const std::int64_t rendered = std::min(pixels, in.SlotsDone * ranks);
+  std::vector<std::int64_t> sources;
+  if (this->ShowPreview || rendered == pixels)
+  {
+    sources = sparsegrid::PreviewSources(*in.Order, rendered);
+  }
+  else
+  {
+    sources.assign(static_cast<std::size_t>(pixels), -1);
+    for (std::int64_t x = 0; x < rendered; ++x)
+      sources[static_cast<std::size_t>(in.Order->GetOrder()[x])] = in.Order->GetOrder()[x];
+  }
+  std::vector<float> straight(4 * static_cast<std::size_t>(pixels), 0.0f);
+  in.Shown.assign(4 * static_cast<std::size_t>(pixels), 0);
+  for (std::int64_t p = 0; p < pixels; ++p)
+  {
+    const std::int64_t source = sources[static_cast<std::size_t>(p)];
+    if (source < 0)
+      continue;
+    const unsigned char* c = &in.Image[4 * static_cast<std::size_t>(source)];
+    float* out = &straight[4 * static_cast<std::size_t>(p)];
+    const float a = c[3] / 255.0f;
+    if (this->ColorByRank)
+    {
+      const auto rc = RankColor(in.Distribution->OwnerOf(in.Order->GetPositions()[source]));
+      const float shade = 0.35f + 0.65f * a;
+      out[0] = static_cast<float>(rc[0]) * shade;
+      out[1] = static_cast<float>(rc[1]) * shade;
+      out[2] = static_cast<float>(rc[2]) * shade;
+      out[3] = 1.0f;
+    }
+    else if (a > 0.0f)
+    {
+      for (int k = 0; k < 3; ++k)
+        out[k] = std::min(1.0f, c[k] / 255.0f / a);
+      out[3] = a;
+    }
+    for (int k = 0; k < 4; ++k)
+      in.Shown[4 * static_cast<std::size_t>(p) + k] = Quantize(out[k]);
+  }
+  window->SetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, straight.data(), 0, 1);
+}

@@ -1,0 +1,175 @@
+/**
+ * @class   vtkSparseGridRayCastMapper
+ * @brief   ray casts a sparse grid image straight from its coefficients, progressively and in parallel
+ *
+ * The input is a sparse grid image (vtkSparseGridImage); nothing is resampled to a uniform grid.
+ * Colours and opacities come from the vtkVolumeProperty of the vtkVolume (component 0: colour
+ * transfer function, scalar opacity, scalar opacity unit distance, shading parameters).
+ *
+ * Render modes: EMISSION_ABSORPTION (opacity corrected for the step), XRAY (1 - exp(-XRayScale *
+ * line integral), integrated exactly per piece of the piecewise cubic along the ray),
+ * MAXIMUM_INTENSITY and ISO_SURFACES (semi-transparent, Phong-shaded with the grid's gradient,
+ * hits refined by bisection). Any vtkCamera works: perspective or parallel, inside the volume,
+ * clipping range, volume matrix. Rays stop at opaque geometry already in the depth buffer, and the
+ * result is blended over it, so outlines and axes compose with the volume.
+ *
+ * Pixels are rendered in the progressive order of sgPixelOrder.h, shared among MPI ranks (the
+ * Controller, by default the global controller) and threads by the implicit slot scheme of
+ * sgRayDistribution.h: no communication decides who renders what. Each Render() renders one pass
+ * (RaysPerPass rays on every rank; 0 = all); rank 0 gathers the new pixels of every rank (index
+ * and RGBA8: 8 bytes a pixel) and draws the image, filling not-yet-rendered pixels from their
+ * preview source. Calling Render() again continues; any change of camera, property, input,
+ * window size or mapper setting restarts. Images are bit-identical for any number of ranks and
+ * threads. All ranks must call Render() the same number of times (the gather is collective).
+ *
+ * @sa vtkSparseGridImage vtkVolumeMapper
+ */
+#ifndef vtkSparseGridRayCastMapper_h
+#define vtkSparseGridRayCastMapper_h
+
+#include "SparseGridRenderingModule.h" // For export macro
+#include "vtkVolumeMapper.h"
+
+#include <memory> // For the PIMPL
+
+class vtkMultiProcessController;
+
+class SPARSEGRIDRENDERING_EXPORT vtkSparseGridRayCastMapper : public vtkVolumeMapper
+{
+public:
+  static vtkSparseGridRayCastMapper* New();
+  vtkTypeMacro(vtkSparseGridRayCastMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum RenderModes
+  {
+    EMISSION_ABSORPTION = 0,
+    XRAY,
+    MAXIMUM_INTENSITY,
+    ISO_SURFACES
+  };
+
+  ///@{
+  /// How rays combine samples. Default: EMISSION_ABSORPTION.
+  vtkSetClampMacro(RenderMode, int, EMISSION_ABSORPTION, ISO_SURFACES);
+  vtkGetMacro(RenderMode, int);
+  /// By name: dvr, xray, mip, iso. Returns false (with an error) for another name.
+  bool SetRenderModeByName(const char* name);
+  ///@}
+
+  ///@{
+  /// Distance between samples in world units; 0 picks 1/256 of the smallest box side. Default: 0.
+  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /// Level-of-detail tolerance in data units: values are within Epsilon of the full grid.
+  /// Default: 0 (exact).
+  vtkSetClampMacro(Epsilon, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Epsilon, double);
+  ///@}
+
+  ///@{
+  /// X-ray: intensity 1 - exp(-XRayScale * integral). Default: 1.
+  vtkSetClampMacro(XRayScale, double, 1e-300, VTK_DOUBLE_MAX);
+  vtkGetMacro(XRayScale, double);
+  ///@}
+
+  ///@{
+  /// Iso-surfaces for ISO_SURFACES: value, colour and opacity of each.
+  void AddIsoSurface(double value, double r, double g, double b, double opacity);
+  void RemoveAllIsoSurfaces();
+  int GetNumberOfIsoSurfaces();
+  ///@}
+
+  ///@{
+  /// Rays each rank renders per Render() call; 0 renders everything in one pass. Default: 0.
+  vtkSetClampMacro(RaysPerPass, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(RaysPerPass, vtkIdType);
+  ///@}
+
+  ///@{
+  /// Fill not-yet-rendered pixels from the rays rendered so far. Default: on.
+  vtkSetMacro(ShowPreview, bool);
+  vtkGetMacro(ShowPreview, bool);
+  vtkBooleanMacro(ShowPreview, bool);
+  ///@}
+
+  ///@{
+  /// Debug view: colour each pixel by the rank that rendered it (shaded by its opacity).
+  /// Default: off.
+  vtkSetMacro(ColorByRank, bool);
+  vtkGetMacro(ColorByRank, bool);
+  vtkBooleanMacro(ColorByRank, bool);
+  ///@}
+
+  ///@{
+  /// Threads per rank (0: all cores). Default: 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// The selection function that spreads rays over ranks and threads: default, constant, linear,
+  /// tiles, golden, random. Default: "default".
+  vtkSetStringMacro(Selection);
+  vtkGetStringMacro(Selection);
+  ///@}
+
+  ///@{
+  /// The ranks that share the rays. Default: the global controller (none: one process).
+  void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  /// Fraction of all rays rendered since the last restart (identical on every rank).
+  double GetFractionDone();
+  /// Render() passes since the last restart.
+  int GetNumberOfPassesDone();
+  /// Stops the progressive refinement: later passes show what exists until something restarts.
+  void Interrupt();
+
+  ///@{
+  /// Statistics since the last restart. This rank's own, and (on rank 0, after a pass) every
+  /// rank's; load balance = fastest / slowest rank render time.
+  vtkIdType GetRays();
+  vtkIdType GetSamples();
+  double GetRenderSeconds();
+  int GetNumberOfRanks();
+  vtkIdType GetRankRays(int rank);
+  vtkIdType GetRankSamples(int rank);
+  double GetRankSeconds(int rank);
+  double GetLoadBalance();
+  ///@}
+
+  /// The RGBA8 image (bottom row first) last shown on rank 0, width * height * 4 values.
+  void GetLastImage(int size[2]);
+  const unsigned char* GetLastImagePointer();
+
+  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+
+protected:
+  vtkSparseGridRayCastMapper();
+  ~vtkSparseGridRayCastMapper() override;
+
+  int RenderMode = EMISSION_ABSORPTION;
+  double SampleDistance = 0.0;
+  double Epsilon = 0.0;
+  double XRayScale = 1.0;
+  vtkIdType RaysPerPass = 0;
+  bool ShowPreview = true;
+  bool ColorByRank = false;
+  int NumberOfThreads = 0;
+  char* Selection = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
+
+private:
+  vtkSparseGridRayCastMapper(const vtkSparseGridRayCastMapper&) = delete;
+  void operator=(const vtkSparseGridRayCastMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
