@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""Render a sparse grid with the parallel progressive ray caster, on any number of MPI ranks.
+
+    mpiexec -n K /usr/bin/python3 Python/scripts/sgrender.py --scene galaxy --level 10 \
+        --size 400 300 --mode dvr --out out/galaxy --previews 0.625,3.125,6.25 --stats stats.json
+
+Writes PREFIX_final.png and PREFIX_preview_<percent>.png (rank 0). Every rank renders only its own
+rays; rank 0 assembles them. Exit status 1 with a message for bad arguments or input.
+"""
+import argparse
+import json
+import math
+import os
+import signal
+import sys
+import time
+
+RENDER_MODES = ("dvr", "xray", "mip", "iso")
+
+
+def parse(argv):
+    import sparsegrid
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    source = parser.add_mutually_exclusive_group()
+    source.add_argument("--scene", choices=sparsegrid.scene_names(), default=None,
+                        help="built-in scene (default: marschner-lobb)")
+    source.add_argument("--file", help="a .sgrid file")
+    parser.add_argument("--level", type=int, default=8, help="level of a built-in scene (finest mesh 2^-n)")
+    parser.add_argument("--size", type=int, nargs=2, default=(400, 300), metavar=("W", "H"))
+    parser.add_argument("--mode", choices=RENDER_MODES, default="dvr")
+    parser.add_argument("--out", default="sgrender", help="output prefix")
+    parser.add_argument("--previews", default="", help="comma-separated percentages, e.g. 0.625,3.125,6.25")
+    parser.add_argument("--stats", help="write statistics JSON here (rank 0)")
+    parser.add_argument("--step", type=float, default=0.0, help="sample distance (0: automatic)")
+    parser.add_argument("--epsilon", type=float, default=0.0, help="level-of-detail tolerance (data units)")
+    parser.add_argument("--threads", type=int, default=0, help="threads per rank (0: cores / ranks)")
+    parser.add_argument("--selection", default="default", choices=sparsegrid.selection_names())
+    parser.add_argument("--color-by-rank", action="store_true", help="colour pixels by the rank that rendered them")
+    args = parser.parse_args(argv)
+    if args.scene is None and args.file is None:
+        args.scene = "marschner-lobb"
+    if min(args.size) < 1 or max(args.size) > 16384:
+        parser.error("--size must be within 1..16384")
+    try:
+        args.previews = sorted({float(p) for p in args.previews.split(",") if p.strip()})
+    except ValueError:
+        parser.error("--previews must be comma-separated numbers")
+    if any(not 0 < p < 100 for p in args.previews):
+        parser.error("--previews must be percentages strictly between 0 and 100")
+    if args.step < 0 or args.epsilon < 0 or args.threads < 0:
+        parser.error("--step, --epsilon and --threads must be >= 0")
+    return args
+
+
+def main(argv=None):
+    from mpi4py import MPI  # initializes MPI before VTK's controller
+    from vtkmodules.vtkParallelMPI import vtkMPIController
+
+    import sparsegrid
+    from sparsegrid.rendering import Scene, write_png
+
+    args = parse(argv)
+    controller = vtkMPIController()
+    controller.Initialize()
+    rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+
+    if args.file:
+        source = sparsegrid.vtkSparseGridReader()
+        source.SetFileName(args.file)
+    else:
+        source = sparsegrid.vtkSparseGridSource()
+        source.SetSceneName(args.scene)
+        source.SetLevel(args.level)
+    source.Update()
+    image = source.GetOutput()
+    if not sparsegrid.vtkSparseGridImage.IsSparseGridImage(image):
+        print(f"sgrender: cannot load the sparse grid ({args.file or args.scene})", file=sys.stderr)
+        return 1
+    scene = Scene(source.GetOutputPort(), image, tuple(args.size), args.mode, controller=controller)
+    mapper = scene.mapper
+    mapper.SetSampleDistance(args.step)
+    mapper.SetEpsilon(args.epsilon)
+    mapper.SetSelection(args.selection)
+    mapper.SetColorByRank(args.color_by_rank)
+    mapper.SetNumberOfThreads(args.threads or max(1, (os.cpu_count() or 1) // ranks))
+
+    total = args.size[0] * args.size[1]
+    total_slots = math.ceil(total / ranks)
+    # Passes end exactly where the previews are due, then one pass renders the rest.
+    stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]
+    written = []
+    start = time.perf_counter()
+    done = 0
+    for percent, slot in stops:
+        mapper.SetRaysPerPass(max(0, slot - done))
+        if slot > done:
+            scene.window.Render()
+            done = slot
+        if rank == 0:
+            name = f"{args.out}_final.png" if percent is None else f"{args.out}_preview_{percent:g}.png"
+            written.append(name)
+            write_png(scene.screenshot(), name + ".part")
+            os.replace(name + ".part", name)
+    total_seconds = time.perf_counter() - start
+    if rank == 0:
+        stats = {
+            "total_seconds": total_seconds,
+            "load_balance": mapper.GetLoadBalance(),
+            "width": args.size[0], "height": args.size[1], "mode": args.mode,
+            "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
+                       "seconds": mapper.GetRankSeconds(r)} for r in range(mapper.GetNumberOfRanks())],
+            "images": written,
+        }
+        if args.stats:
+            with open(args.stats + ".part", "w") as f:
+                json.dump(stats, f, indent=1)
+            os.replace(args.stats + ".part", args.stats)
+        print(f"sgrender: {total} rays on {ranks} rank(s) in {total_seconds:.2f} s, load balance "
+              f"(fastest/slowest) {stats['load_balance']:.3f}; wrote {', '.join(written)}")
+    MPI.COMM_WORLD.Barrier()
+    return 0
+
+
+if __name__ == "__main__":
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
+    sys.exit(main())

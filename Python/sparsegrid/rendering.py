@@ -1,0 +1,123 @@
+"""A ready VTK rendering pipeline for a sparse grid image: default transfer function and camera
+that show a scene well, used by sgrender.py, the tests and ParaView-free scripts."""
+import numpy as np
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkFiltersModeling import vtkOutlineFilter
+from vtkmodules.vtkRenderingCore import (
+    vtkActor,
+    vtkColorTransferFunction,
+    vtkPolyDataMapper,
+    vtkRenderer,
+    vtkRenderWindow,
+    vtkVolume,
+    vtkVolumeProperty,
+    vtkWindowToImageFilter,
+)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+
+from .SparseGridRendering import vtkSparseGridRayCastMapper
+from ._vtk import from_image
+
+MODES = ("dvr", "xray", "mip", "iso")
+
+
+def value_range(image):
+    """(min, max) of the sparse grid's nodal values (a cheap, exact range of the data at its nodes)."""
+    values = from_image(image).nodal_values()
+    lo, hi = float(values.min()), float(values.max())
+    return (lo, hi) if hi > lo else (lo, lo + 1.0)
+
+
+def default_property(lo, hi, box_size):
+    """Cool-to-warm colours over [lo, hi], opacity ramping up from 15 % of the range."""
+    colors = vtkColorTransferFunction()
+    for t, rgb in ((0.0, (0.23, 0.30, 0.75)), (0.35, (0.40, 0.60, 0.98)), (0.5, (0.87, 0.87, 0.87)),
+                   (0.75, (0.96, 0.60, 0.48)), (1.0, (0.71, 0.02, 0.15))):
+        colors.AddRGBPoint(lo + t * (hi - lo), *rgb)
+    opacity = vtkPiecewiseFunction()
+    opacity.AddPoint(lo, 0.0)
+    opacity.AddPoint(lo + 0.15 * (hi - lo), 0.0)
+    opacity.AddPoint(lo + 0.6 * (hi - lo), 0.35)
+    opacity.AddPoint(hi, 0.9)
+    prop = vtkVolumeProperty()
+    prop.SetColor(colors)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(box_size / 40.0)
+    prop.SetInterpolationTypeToLinear()
+    return prop
+
+
+class Scene:
+    """Renderer, window, volume and outline around one sparse grid image."""
+
+    def __init__(self, port, image, size=(400, 300), mode="dvr", outline=True, controller=None):
+        if mode not in MODES:
+            raise ValueError(f"unknown mode '{mode}'; choose one of {', '.join(MODES)}")
+        self.mapper = vtkSparseGridRayCastMapper()
+        if controller is not None:
+            self.mapper.SetController(controller)
+        self.mapper.SetInputConnection(port)
+        self.mapper.SetRenderModeByName(mode)
+        lo, hi = value_range(image)
+        bounds = image.GetBounds()
+        box = min(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+        if mode == "iso":
+            for t, rgb, a in ((0.3, (0.3, 0.5, 1.0), 0.35), (0.6, (1.0, 0.6, 0.2), 1.0)):
+                self.mapper.AddIsoSurface(lo + t * (hi - lo), *rgb, a)
+        if mode == "xray":
+            self.mapper.SetXRayScale(2.0 / (max(abs(lo), abs(hi)) * box))
+        self.volume = vtkVolume()
+        self.volume.SetMapper(self.mapper)
+        self.volume.SetProperty(default_property(lo, hi, box))
+        self.renderer = vtkRenderer()
+        self.renderer.SetBackground(0.08, 0.08, 0.1)
+        self.renderer.AddVolume(self.volume)
+        if outline:
+            self.outline = vtkOutlineFilter()
+            self.outline.SetInputConnection(port)
+            outline_mapper = vtkPolyDataMapper()
+            outline_mapper.SetInputConnection(self.outline.GetOutputPort())
+            actor = vtkActor()
+            actor.SetMapper(outline_mapper)
+            actor.GetProperty().SetColor(0.9, 0.9, 0.9)
+            self.renderer.AddActor(actor)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(*size)
+        self.renderer.ResetCamera(bounds)
+        camera = self.renderer.GetActiveCamera()
+        camera.Azimuth(30)
+        camera.Elevation(20)
+        camera.OrthogonalizeViewUp()
+        camera.Zoom(1.15)
+        self.renderer.ResetCameraClippingRange(bounds)
+
+    def screenshot(self):
+        """The window's pixels as an (H, W, 3) uint8 array, top row first."""
+        from vtkmodules.util import numpy_support
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()  # a re-render would run an extra (collective) pass
+        grab.Update()
+        out = grab.GetOutput()
+        w, h, _ = out.GetDimensions()
+        pixels = numpy_support.vtk_to_numpy(out.GetPointData().GetScalars()).reshape(h, w, -1)
+        return pixels[::-1, :, :3].copy()
+
+
+def write_png(pixels, path):
+    """Writes an (H, W, 3) uint8 array (top row first) as PNG."""
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    h, w, c = pixels.shape
+    image = vtkImageData()
+    image.SetDimensions(w, h, 1)
+    array = numpy_support.numpy_to_vtk(np.ascontiguousarray(pixels[::-1]).reshape(-1, c), deep=True)
+    image.GetPointData().SetScalars(array)
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()
