@@ -16,6 +16,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -224,16 +225,14 @@ double vtkSparseGridRayCastMapper::GetLoadBalance()
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::GetLastImage(int size[2])
+void vtkSparseGridRayCastMapper::GetLastImage(int size[2], vtkUnsignedCharArray* rgba)
 {
-  size[0] = this->Internal->Shown.empty() ? 0 : this->Internal->Width;
-  size[1] = this->Internal->Shown.empty() ? 0 : this->Internal->Height;
-}
-
-//------------------------------------------------------------------------------
-const unsigned char* vtkSparseGridRayCastMapper::GetLastImagePointer()
-{
-  return this->Internal->Shown.empty() ? nullptr : this->Internal->Shown.data();
+  const std::vector<unsigned char>& shown = this->Internal->Shown;
+  size[0] = shown.empty() ? 0 : this->Internal->Width;
+  size[1] = shown.empty() ? 0 : this->Internal->Height;
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(shown.size() / 4));
+  std::copy(shown.begin(), shown.end(), rgba->GetPointer(0));
 }
 
 //------------------------------------------------------------------------------

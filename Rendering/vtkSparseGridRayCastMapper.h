@@ -33,6 +33,7 @@
 #include <memory> // For the PIMPL
 
 class vtkMultiProcessController;
+class vtkUnsignedCharArray;
 
 class SPARSEGRIDRENDERING_EXPORT vtkSparseGridRayCastMapper : public vtkVolumeMapper
 {
@@ -143,9 +144,9 @@ public:
   double GetLoadBalance();
   ///@}
 
-  /// The RGBA8 image (bottom row first) last shown on rank 0, width * height * 4 values.
-  void GetLastImage(int size[2]);
-  const unsigned char* GetLastImagePointer();
+  /// The straight RGBA8 image last shown on rank 0 (before blending over the background), bottom
+  /// row first, into `rgba` (4 components, width * height tuples); `size` receives width, height.
+  void GetLastImage(int size[2], vtkUnsignedCharArray* rgba);
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
 

@@ -90,7 +90,7 @@ class Scene:
         camera.Azimuth(30)
         camera.Elevation(20)
         camera.OrthogonalizeViewUp()
-        camera.Zoom(1.15)
+        camera.Zoom(1.0)
         self.renderer.ResetCameraClippingRange(bounds)
 
     def screenshot(self):

@@ -1,0 +1,315 @@
+"""vtkSparseGridRayCastMapper: regression images, accuracy against independent references,
+progressive passes, rank and thread independence."""
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkWindowToImageFilter
+from vtkmodules.vtkTestingRendering import vtkTesting
+
+import sparsegrid
+from conftest import VTKErrors, shared_data
+from sparsegrid.rendering import Scene
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+BASELINES = os.path.join(ROOT, "Data", "Baseline")
+
+
+def scene_source(name, level):
+    source = sparsegrid.vtkSparseGridSource()
+    source.SetSceneName(name)
+    source.SetLevel(level)
+    source.Update()
+    return source
+
+
+def ct_head_source(level):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(shared_data("ct_head_64x64x93.vti"))
+    convert = sparsegrid.vtkImageDataToSparseGrid()
+    convert.SetInputConnection(reader.GetOutputPort())
+    convert.SetLevel(level)
+    convert.Update()
+    return convert
+
+
+def regression(scene, name, tmp_path, threshold=10.0):
+    """VTK's image comparison against Data/Baseline/<name>.png (SPARSEGRID_UPDATE_BASELINES=1
+    writes a missing or changed baseline instead)."""
+    baseline = os.path.join(BASELINES, name + ".png")
+    if os.environ.get("SPARSEGRID_UPDATE_BASELINES") == "1":
+        from sparsegrid.rendering import write_png
+        write_png(scene.screenshot(), baseline)
+    assert os.path.exists(baseline), f"missing baseline {baseline}"
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(scene.window)
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    testing = vtkTesting()
+    for argument in ("-V", baseline, "-T", str(tmp_path)):
+        testing.AddArgument(argument)
+    assert testing.RegressionTest(grab, threshold) == vtkTesting.PASSED, f"{name} differs from its baseline"
+
+
+@pytest.mark.parametrize("scene_name,level,mode", [
+    ("galaxy", 7, "dvr"), ("marschner-lobb", 7, "xray"), ("orbital", 7, "mip"), ("marschner-lobb", 7, "iso")])
+def test_render_modes_match_baselines(scene_name, level, mode, tmp_path):
+    source = scene_source(scene_name, level)
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), (160, 120), mode)
+    scene.window.Render()
+    assert scene.mapper.GetFractionDone() == 1.0
+    regression(scene, f"TestRayCast_{scene_name}_{mode}", tmp_path)
+
+
+def test_ct_head_matches_baseline(tmp_path):
+    source = ct_head_source(8)
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), (150, 150), "dvr")
+    scene.renderer.GetActiveCamera().Elevation(-80)
+    scene.renderer.GetActiveCamera().OrthogonalizeViewUp()
+    scene.renderer.ResetCameraClippingRange()
+    scene.window.Render()
+    regression(scene, "TestRayCast_ct_head", tmp_path)
+
+
+def test_preview_odd_window_camera_inside_and_no_outline(tmp_path):
+    source = scene_source("galaxy", 7)
+    preview = Scene(source.GetOutputPort(), source.GetOutput(), (160, 120), "dvr")
+    preview.mapper.SetRaysPerPass(math.ceil(0.0625 * 160 * 120))
+    preview.window.Render()
+    assert preview.mapper.GetFractionDone() == pytest.approx(0.0625, abs=1e-4)
+    regression(preview, "TestRayCast_preview_6_25", tmp_path)
+
+    odd = Scene(source.GetOutputPort(), source.GetOutput(), (301, 199), "mip")
+    odd.window.Render()
+    regression(odd, "TestRayCast_301x199", tmp_path)
+
+    inside = Scene(source.GetOutputPort(), source.GetOutput(), (160, 120), "dvr", outline=False)
+    camera = inside.renderer.GetActiveCamera()
+    camera.SetPosition(0.1, -0.2, 0.05)
+    camera.SetFocalPoint(0.0, 1.0, 0.0)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetViewAngle(70)
+    camera.SetClippingRange(0.01, 10)
+    inside.window.Render()
+    regression(inside, "TestRayCast_camera_inside", tmp_path)
+
+
+def camera_matrix(width, height, parallel=False):
+    camera = vtkCamera()
+    camera.SetPosition(0.3, -3.5, 1.2)
+    camera.SetFocalPoint(0.05, 0.0, 0.1)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetClippingRange(1.0, 8.0)
+    if parallel:
+        camera.ParallelProjectionOn()
+        camera.SetParallelScale(1.3)
+    m = camera.GetCompositeProjectionTransformMatrix(width / height, -1, 1)
+    return np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
+
+
+def rays_through_box(matrix, width, height, pixels, bounds):
+    """Entry point, direction (unit) and length inside the box of each pixel's ray."""
+    inverse = np.linalg.inv(matrix)
+    result = []
+    for p in pixels:
+        x, y = p % width, p // width
+        ndc = [2 * (x + 0.5) / width - 1, 2 * (y + 0.5) / height - 1]
+        ends = []
+        for z in (-1.0, 1.0):
+            h = inverse @ np.array([ndc[0], ndc[1], z, 1.0])
+            ends.append(h[:3] / h[3])
+        o, d = ends[0], ends[1] - ends[0]
+        lo, hi = np.array(bounds[0::2]), np.array(bounds[1::2])
+        with np.errstate(divide="ignore"):
+            ta, tb = (lo - o) / d, (hi - o) / d
+        t0 = max(0.0, np.max(np.minimum(ta, tb)))
+        t1 = min(1.0, np.min(np.maximum(ta, tb)))
+        result.append((o + t0 * d, d / np.linalg.norm(d), max(0.0, (t1 - t0) * np.linalg.norm(d))))
+    return result
+
+
+@pytest.mark.parametrize("parallel", [False, True])
+def test_xray_equals_an_independent_quadrature(parallel):
+    from scipy.integrate import quad
+    grid = sparsegrid.scene("marschner-lobb", 6)
+    width, height = 40, 30
+    matrix = camera_matrix(width, height, parallel)
+    pixels = np.array([p for p in range(0, width * height, 37)])
+    scale = 0.5
+    rgba, _, _ = sparsegrid.render(grid, matrix, width, height, mode="xray", xray_scale=scale, pixels=pixels)
+    bounds = [v for pair in grid.bounds for v in pair]
+    checked = 0
+    for p, (entry, direction, length) in zip(pixels, rays_through_box(matrix, width, height, pixels, bounds)):
+        intensity = float(rgba.reshape(-1, 4)[p, 0])
+        if length <= 0:
+            assert intensity == 0.0
+            continue
+        f = lambda s: grid.evaluate((entry + s * direction).reshape(1, 3))[0]
+        # The interpolant has kinks on the planes x_k = lo + m (hi - lo) 2^-level: tell quad.
+        kinks = []
+        for axis in range(3):
+            lo, hi = grid.bounds[axis]
+            if direction[axis] != 0:
+                for m in range(2 ** grid.level + 1):
+                    s = (lo + m * (hi - lo) / 2 ** grid.level - entry[axis]) / direction[axis]
+                    if 0 < s < length:
+                        kinks.append(s)
+        reference, _ = quad(f, 0.0, length, epsabs=0, epsrel=1e-12, limit=5000, points=sorted(kinks))
+        if reference <= 0:  # negative overshoot of the interpolant: no X-ray absorption
+            assert intensity == 0.0
+            continue
+        measured = -math.log1p(-intensity) / scale
+        assert measured == pytest.approx(reference, rel=1e-6), (p, measured, reference)
+        checked += 1
+    assert checked > 10
+
+
+def brute_force_dvr(grid, matrix, width, height, step, lo, hi, table, unit_distance):
+    """Emission-absorption written plainly: every ray sampled at the midpoints of steps of `step`
+    from its box entry, transfer function by linear interpolation, no early termination."""
+    bounds = [v for pair in grid.bounds for v in pair]
+    image = np.zeros((height * width, 4))
+    xs = np.linspace(lo, hi, len(table))
+    for p, (entry, direction, length) in enumerate(
+            rays_through_box(matrix, width, height, range(width * height), bounds)):
+        n = int(math.ceil(length / step))
+        if n == 0:
+            continue
+        s = np.minimum(length, (np.arange(n) + 0.5) * step)
+        values = grid.evaluate(entry + s[:, None] * direction)
+        rgb = np.stack([np.interp(values, xs, table[:, c]) for c in range(3)], axis=1)
+        a = 1 - (1 - np.clip(np.interp(values, xs, table[:, 3]), 0, 1)) ** (step / unit_distance)
+        transmittance = np.concatenate([[1.0], np.cumprod(1 - a)[:-1]])
+        image[p, :3] = np.sum((transmittance * a)[:, None] * rgb, axis=0)
+        image[p, 3] = 1 - np.prod(1 - a)
+    return image.reshape(height, width, 4)
+
+
+def test_emission_absorption_equals_a_brute_force_reference():
+    grid = sparsegrid.scene("galaxy", 6)
+    width, height = 48, 36
+    matrix = camera_matrix(width, height)
+    table = np.array([[0, 0, 0, 0], [0.2, 0.4, 1.0, 0.05], [1.0, 0.8, 0.3, 0.6], [1, 1, 1, 0.9]])
+    step = 0.02
+    rgba, _, _ = sparsegrid.render(grid, matrix, width, height, mode="dvr", step=step, tf_range=(0.0, 1.0),
+                                   tf_table=table, unit_distance=0.1)
+    reference = brute_force_dvr(grid, matrix, width, height, step, 0.0, 1.0, table, 0.1)
+    close = np.all(np.abs(rgba - reference) <= 1 / 255, axis=2)
+    assert close.mean() >= 0.99, close.mean()
+    assert reference[..., 3].max() > 0.3  # the image is not empty
+
+
+def test_progressive_passes_previews_and_restart():
+    source = scene_source("orbital", 6)
+    width, height = 96, 64
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), (width, height), "dvr")
+    mapper = scene.mapper
+    total = width * height
+    fractions, shown = [], {}
+    checkpoints = [math.ceil(p / 100 * total) for p in (0.625, 3.125, 6.25)]
+    done = 0
+    for target in checkpoints + [total]:
+        mapper.SetRaysPerPass(target - done)
+        scene.window.Render()
+        done = target
+        fractions.append(mapper.GetFractionDone())
+        shown[target] = last_image(mapper, width, height)
+    assert fractions == sorted(fractions) and fractions[-1] == 1.0
+    assert mapper.GetNumberOfPassesDone() == 4
+    final = shown[total]
+    for k in checkpoints:
+        assert np.array_equal(shown[k], sparsegrid.preview(final, k)), k
+    # More Render() calls change nothing once done; a camera change restarts.
+    mapper.SetRaysPerPass(checkpoints[0])
+    scene.window.Render()
+    assert mapper.GetFractionDone() == 1.0
+    scene.renderer.GetActiveCamera().Azimuth(15)
+    scene.window.Render()
+    assert mapper.GetFractionDone() == pytest.approx(checkpoints[0] / total)
+    assert mapper.GetNumberOfPassesDone() == 1
+
+
+def last_image(mapper, width, height):
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+    size, rgba = [0, 0], vtkUnsignedCharArray()
+    mapper.GetLastImage(size, rgba)
+    assert size == [width, height]
+    return numpy_support.vtk_to_numpy(rgba).reshape(height, width, 4).copy()
+
+
+def test_thread_count_does_not_change_the_image():
+    grid = sparsegrid.scene("galaxy", 6)
+    matrix = camera_matrix(64, 48)
+    table = np.array([[0, 0, 0, 0], [1, 0.5, 0.2, 0.5]])
+    images = [sparsegrid.render(grid, matrix, 64, 48, tf_table=table, unit_distance=0.1, threads=t)[0]
+              for t in (1, 2, 3)]
+    assert np.array_equal(images[0], images[1]) and np.array_equal(images[0], images[2])
+
+
+def test_mapper_errors_are_reported_not_crashes():
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    source = scene_source("hdr", 4)
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), (32, 32))
+    errors = VTKErrors(scene.mapper)
+    assert not scene.mapper.SetRenderModeByName("phong")
+    assert "unknown render mode 'phong'" in errors.text()
+    empty = vtkImageData()
+    empty.SetDimensions(4, 4, 4)
+    scene.mapper.SetInputData(empty)
+    scene.window.Render()
+    assert "carries no sparse grid" in errors.text()
+
+
+def run_sgrender(ranks, out, *extra):
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    result = subprocess.run(
+        ["mpiexec", "-n", str(ranks), sys.executable, os.path.join(ROOT, "Python", "scripts", "sgrender.py"),
+         "--scene", "galaxy", "--level", "6", "--size", "90", "61", "--out", str(out), "--threads", "1",
+         "--stats", str(out) + ".json", *extra],
+        capture_output=True, text=True, timeout=300, env=env)
+    assert result.returncode == 0, result.stdout + result.stderr
+    return result
+
+
+def read_png(path):
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).copy()
+
+
+def test_one_two_and_three_ranks_render_identical_images(tmp_path):
+    import json
+    images = {}
+    for ranks in (1, 2, 3):
+        run_sgrender(ranks, tmp_path / f"r{ranks}", "--previews", "6.25")
+        images[ranks] = read_png(tmp_path / f"r{ranks}_final.png")
+        stats = json.loads((tmp_path / f"r{ranks}.json").read_text())
+        assert len(stats["ranks"]) == ranks
+        assert sum(r["rays"] for r in stats["ranks"]) == 90 * 61
+        assert all(r["rays"] > 0 and r["samples"] > 0 for r in stats["ranks"])
+        assert 0 < stats["load_balance"] <= 1
+    assert np.array_equal(images[1], images[2]) and np.array_equal(images[1], images[3])
+    assert images[1].max() > 50
+
+
+def test_sgrender_rejects_bad_arguments(tmp_path):
+    script = os.path.join(ROOT, "Python", "scripts", "sgrender.py")
+    for bad in (["--size", "0", "10"], ["--previews", "150"], ["--mode", "phong"], ["--scene", "teapot"]):
+        result = subprocess.run([sys.executable, script, "--out", str(tmp_path / "x"), *bad],
+                                capture_output=True, text=True, timeout=120)
+        assert result.returncode != 0 and "error" in result.stderr, bad
+    missing = subprocess.run([sys.executable, script, "--file", str(tmp_path / "none.sgrid"),
+                              "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120)
+    assert missing.returncode == 1 and "cannot load" in missing.stderr
+    assert not list(tmp_path.glob("x*"))
