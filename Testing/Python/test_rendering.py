@@ -313,3 +313,42 @@ def test_sgrender_rejects_bad_arguments(tmp_path):
                               "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120)
     assert missing.returncode == 1 and "cannot load" in missing.stderr
     assert not list(tmp_path.glob("x*"))
+
+
+def test_interrupt_stops_refinement_until_a_restart():
+    source = scene_source("galaxy", 5)
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), (64, 48), "dvr")
+    scene.mapper.SetRaysPerPass(300)
+    scene.window.Render()
+    first = scene.mapper.GetFractionDone()
+    scene.mapper.Interrupt()
+    scene.window.Render()
+    assert scene.mapper.GetFractionDone() == first
+    scene.renderer.GetActiveCamera().Elevation(5)
+    scene.window.Render()
+    assert scene.mapper.GetFractionDone() == first  # restarted, then one pass of 300 rays
+    scene.window.Render()
+    assert scene.mapper.GetFractionDone() == pytest.approx(2 * first)
+
+
+def test_data_away_from_the_origin_and_parallel_projection():
+    source = scene_source("orbital", 6)
+    images = []
+    for offset in ((0.0, 0.0, 0.0), (1000.0, -250.0, 40.0)):
+        scene = Scene(source.GetOutputPort(), source.GetOutput(), (80, 60), "mip", outline=False)
+        scene.volume.SetPosition(*offset)
+        camera = scene.renderer.GetActiveCamera()
+        camera.SetPosition(*(np.array(camera.GetPosition()) + offset))
+        camera.SetFocalPoint(*(np.array(camera.GetFocalPoint()) + offset))
+        scene.renderer.ResetCameraClippingRange()
+        scene.window.Render()
+        images.append(last_image(scene.mapper, 80, 60))
+    # Rounding of the shifted coordinates may move a colour by one level, never more.
+    assert np.abs(images[0].astype(int) - images[1].astype(int)).max() <= 1
+    assert images[0][..., 3].max() > 200
+    parallel = Scene(source.GetOutputPort(), source.GetOutput(), (80, 60), "mip", outline=False)
+    parallel.renderer.GetActiveCamera().ParallelProjectionOn()
+    parallel.renderer.ResetCamera()
+    parallel.window.Render()
+    image = last_image(parallel.mapper, 80, 60)
+    assert image[..., 3].max() > 200 and (image[..., 3] == 0).mean() > 0.3
