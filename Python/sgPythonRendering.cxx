@@ -122,18 +122,40 @@ void BindRendering(py::module_& m)
     "the coarsest digit fastest, cropped from the enclosing power-of-two square.");
   m.def(
     "rank_pixels",
-    [](int width, int height, int nranks, int rank, const std::string& selection) {
+    [](int width, int height, int nranks, int rank, const std::string& selection,
+      std::int64_t firstSlot, std::int64_t lastSlot) {
       const Selection s = SelectionFromName(selection);
       std::vector<std::int64_t> pixels;
       {
         py::gil_scoped_release release;
-        pixels = RankPixels(width, height, nranks, rank, s);
+        pixels = RankPixels(width, height, nranks, rank, s, firstSlot, lastSlot);
       }
       return ToArray(std::move(pixels));
     },
     py::arg("width"), py::arg("height"), py::arg("nranks"), py::arg("rank"),
-    py::arg("selection") = "default",
-    "The pixels rank `rank` of `nranks` renders, in its render order (one per slot of nranks rays).");
+    py::arg("selection") = "default", py::arg("first_slot") = 0, py::arg("last_slot") = -1,
+    "The pixels rank `rank` of `nranks` renders, in its render order (one per slot of nranks rays), "
+    "optionally only those of slots [first_slot, last_slot).");
+  py::class_<RayDistribution>(m, "RayDistribution",
+    "The implicit assignment of an image's pixel order to ranks; shifts are computed on demand "
+    "and kept, as the mapper keeps them across camera changes.")
+    .def(py::init([](int width, int height, int nranks, const std::string& selection) {
+      return std::make_unique<RayDistribution>(PixelOrder::Get(width, height), nranks, SelectionFromName(selection));
+    }),
+      py::arg("width"), py::arg("height"), py::arg("nranks"), py::arg("selection") = "default")
+    .def(
+      "pixels",
+      [](const RayDistribution& d, int rank, std::int64_t firstSlot, std::int64_t lastSlot) {
+        std::vector<std::int64_t> pixels;
+        {
+          py::gil_scoped_release release;
+          pixels = d.PixelsOf(rank, firstSlot, lastSlot);
+        }
+        return ToArray(std::move(pixels));
+      },
+      py::arg("rank"), py::arg("first_slot") = 0, py::arg("last_slot") = -1,
+      "Flat pixels `rank` renders in slots [first_slot, last_slot), in its render order.")
+    .def_property_readonly("slots", &RayDistribution::GetNumberOfSlots);
   m.def(
     "pixel_owners",
     [](int width, int height, int nranks, const std::string& selection) {
@@ -142,7 +164,7 @@ void BindRendering(py::module_& m)
       {
         py::gil_scoped_release release;
         auto order = PixelOrder::Get(width, height);
-        const RayDistribution distribution(order->GetOrder(), width, height, nranks, s);
+        const RayDistribution distribution(order, nranks, s);
         owners.resize(static_cast<std::size_t>(order->GetNumberOfPixels()));
         for (std::size_t x = 0; x < owners.size(); ++x)
           owners[static_cast<std::size_t>(order->GetOrder()[x])] = distribution.OwnerOf(static_cast<std::int64_t>(x));

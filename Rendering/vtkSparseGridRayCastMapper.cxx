@@ -70,7 +70,7 @@ struct vtkSparseGridRayCastMapper::Internals
   std::unique_ptr<sparsegrid::RayCaster> Caster;
   std::shared_ptr<const sparsegrid::PixelOrder> Order;
   std::unique_ptr<sparsegrid::RayDistribution> Distribution;
-  std::vector<std::int64_t> MyPixels;
+  sparsegrid::Selection Choice = sparsegrid::DefaultSelection;
   std::int64_t SlotsDone = 0;
   int Passes = 0;
   std::atomic<bool> Interrupted{ false };
@@ -344,12 +344,16 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     {
       in.Key = key.str();
       in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, settings);
-      in.Order = sparsegrid::PixelOrder::Get(width, height);
-      in.Distribution = std::make_unique<sparsegrid::RayDistribution>(in.Order->GetOrder(), width,
-        height, ranks, sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default"));
-      in.MyPixels = in.Distribution->PositionsOf(rank);
-      for (auto& p : in.MyPixels)
-        p = in.Order->GetOrder()[static_cast<std::size_t>(p)];
+      // The assignment depends only on size, ranks and selection: camera changes keep it.
+      const sparsegrid::Selection selection =
+        sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default");
+      if (!in.Distribution || in.Width != width || in.Height != height ||
+        in.Distribution->GetNumberOfParts() != ranks || in.Choice != selection)
+      {
+        in.Order = sparsegrid::PixelOrder::Get(width, height);
+        in.Distribution = std::make_unique<sparsegrid::RayDistribution>(in.Order, ranks, selection);
+        in.Choice = selection;
+      }
       in.SlotsDone = 0;
       in.Passes = 0;
       in.Interrupted = false;
@@ -368,32 +372,31 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     return;
   }
 
-  // One pass: the next slots of this rank's rays.
-  const std::int64_t mine = static_cast<std::int64_t>(in.MyPixels.size());
-  const std::int64_t totalSlots = (in.Order->GetNumberOfPixels() + ranks - 1) / ranks;
+  // One pass: this rank's rays in the next slots, found in time proportional to their number.
+  const std::int64_t totalSlots = in.Distribution->GetNumberOfSlots();
   std::int64_t slots = 0;
   if (!in.Interrupted && in.SlotsDone < totalSlots)
   {
     slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, totalSlots - in.SlotsDone)
                                   : totalSlots - in.SlotsDone;
   }
-  const std::int64_t first = std::min(in.SlotsDone, mine);
-  const std::int64_t last = std::min(in.SlotsDone + slots, mine);
-  std::vector<float> rgba(4 * static_cast<std::size_t>(last - first));
-  std::vector<float> depth(static_cast<std::size_t>(last - first));
-  in.Caster->Render(in.Camera, in.MyPixels.data() + first, last - first, rgba.data(), depth.data(),
-    in.DepthLimit.data(), this->NumberOfThreads, in.Stats);
+  const std::vector<std::int64_t> rays = in.Distribution->PixelsOf(rank, in.SlotsDone, in.SlotsDone + slots);
+  const std::int64_t count = static_cast<std::int64_t>(rays.size());
+  std::vector<float> rgba(4 * static_cast<std::size_t>(count));
+  std::vector<float> depth(static_cast<std::size_t>(count));
+  in.Caster->Render(in.Camera, rays.data(), count, rgba.data(), depth.data(), in.DepthLimit.data(),
+    this->NumberOfThreads, in.Stats);
   in.SlotsDone += slots;
   ++in.Passes;
 
   // The seed's stream: every rank sends (index, RGBA8) of its new pixels to rank 0.
-  std::vector<int> packet(2 * static_cast<std::size_t>(last - first));
-  for (std::int64_t k = 0; k < last - first; ++k)
+  std::vector<int> packet(2 * static_cast<std::size_t>(count));
+  for (std::int64_t k = 0; k < count; ++k)
   {
     std::uint32_t color = 0;
     for (int c = 0; c < 4; ++c)
       color |= static_cast<std::uint32_t>(Quantize(rgba[4 * k + c])) << (8 * c);
-    packet[2 * k] = static_cast<int>(in.MyPixels[first + k]);
+    packet[2 * k] = static_cast<int>(rays[static_cast<std::size_t>(k)]);
     std::memcpy(&packet[2 * k + 1], &color, 4);
   }
   std::vector<int> received;
@@ -439,7 +442,10 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   {
     sources.assign(static_cast<std::size_t>(pixels), -1);
     for (std::int64_t x = 0; x < rendered; ++x)
-      sources[static_cast<std::size_t>(in.Order->GetOrder()[x])] = in.Order->GetOrder()[x];
+    {
+      const std::int64_t pixel = in.Order->PixelAt(x);
+      sources[static_cast<std::size_t>(pixel)] = pixel;
+    }
   }
   std::vector<float> straight(4 * static_cast<std::size_t>(pixels), 0.0f);
   in.Shown.assign(4 * static_cast<std::size_t>(pixels), 0);

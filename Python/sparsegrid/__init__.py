@@ -13,6 +13,7 @@ from ._core import (  # noqa: F401
     MAX_LEVEL,
     MIN_LEVEL,
     FormatError,
+    RayDistribution,
     SparseGrid,
     pixel_order,
     pixel_owners,
@@ -40,6 +41,6 @@ __all__ = [
     "SparseGrid", "FormatError", "point_count", "scene", "scene_names", "MIN_LEVEL", "MAX_LEVEL",
     "vtkImageDataToSparseGrid", "vtkSparseGridImage", "vtkSparseGridProbe", "vtkSparseGridReader",
     "vtkSparseGridSource", "vtkSparseGridWriter", "vtkSparseGridRayCastMapper", "to_image", "from_image",
-    "render", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
+    "render", "RayDistribution", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
     "DEFAULT_SELECTION",
 ]

@@ -14,13 +14,17 @@
  * 2^k x 2^k grid (x and y multiples of 2^(m-k)). Any other size uses the smallest enclosing power
  * of two, drops the pixels outside the image and renumbers the rest keeping their order.
  *
- * Pixels are identified by their flat index y * width + x.
+ * Pixels are identified by their flat index y * width + x. Single pixels and positions are computed
+ * in O(m) without the list (so a rank finds its own rays in time proportional to their number);
+ * the whole list is built in O(pixels) the first time it is asked for.
  */
 #ifndef sgPixelOrder_h
 #define sgPixelOrder_h
 
+#include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace sparsegrid
@@ -29,7 +33,7 @@ namespace sparsegrid
 class PixelOrder
 {
 public:
-  /// The order of a width x height image, built in O(pixels).
+  /// The order of a width x height image (O(m) set-up; the list is built on first use).
   /// @throws std::invalid_argument unless 1 <= width, height <= 2^20 and width * height <= 2^31.
   PixelOrder(int width, int height);
 
@@ -38,14 +42,20 @@ public:
 
   int GetWidth() const { return this->Width; }
   int GetHeight() const { return this->Height; }
-  std::int64_t GetNumberOfPixels() const { return static_cast<std::int64_t>(this->Order.size()); }
+  std::int64_t GetNumberOfPixels() const { return static_cast<std::int64_t>(this->Width) * this->Height; }
   /// m: the enclosing square is 2^m x 2^m.
   int GetExponent() const { return this->Exponent; }
 
-  /// Flat pixel indices in render order.
-  const std::vector<std::int64_t>& GetOrder() const { return this->Order; }
-  /// Render position of every flat pixel index (the inverse permutation).
-  const std::vector<std::int64_t>& GetPositions() const { return this->Positions; }
+  /// Flat pixel indices in render order, built in O(pixels) on first use (thread-safe).
+  const std::vector<std::int64_t>& GetOrder() const;
+  /// Render position of every flat pixel index (the inverse permutation), built with GetOrder().
+  const std::vector<std::int64_t>& GetPositions() const;
+
+  /// The flat pixel rendered at `position`, computed in O(m) without the list.
+  std::int64_t PixelAt(std::int64_t position) const;
+
+  /// The flat pixels at positions [first, first + count), O(m + count) without the list.
+  void PixelsAt(std::int64_t first, std::int64_t count, std::int64_t* pixels) const;
 
   /// Index of (x, y) in the order of the enclosing 2^m square, O(m).
   static std::uint64_t SquareIndex(std::uint32_t x, std::uint32_t y, int exponent);
@@ -58,11 +68,17 @@ public:
   std::uint64_t SquareIndexAt(std::int64_t position) const;
 
 private:
+  void BuildList() const;
+
   int Width;
   int Height;
   int Exponent;
-  std::vector<std::int64_t> Order;
-  std::vector<std::int64_t> Positions;
+  /// Completions[b][cu][cv]: in-image ways to choose the bits b.. of (u, v) given the comparison
+  /// states (0 <, 1 =, 2 >) of the lower bits against width and height.
+  std::vector<std::array<std::array<std::int64_t, 3>, 3>> Completions;
+  mutable std::once_flag Built;
+  mutable std::vector<std::int64_t> Order;
+  mutable std::vector<std::int64_t> Positions;
 };
 
 } // namespace sparsegrid

@@ -159,12 +159,15 @@ void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std:
   if (count > 0)
   {
     // Threads share the list with the same implicit slot scheme as ranks.
-    const std::vector<std::int64_t> list(pixels, pixels + count);
-    const RayDistribution split(list, camera.Width, camera.Height, used);
+    const RayDistribution split(count, [pixels](std::int64_t k) { return pixels[k]; }, camera.Width,
+      camera.Height, used);
+    std::vector<std::vector<std::int64_t>> shares(static_cast<std::size_t>(used));
+    for (int t = 0; t < used; ++t)
+      shares[static_cast<std::size_t>(t)] = split.PositionsOf(t);
     ParallelFor(used, used, 1, [&](std::int64_t first, std::int64_t last) {
       for (std::int64_t t = first; t < last; ++t)
       {
-        for (std::int64_t k : split.PositionsOf(static_cast<int>(t)))
+        for (std::int64_t k : shares[static_cast<std::size_t>(t)])
         {
           this->CastRay(camera, inverse, pixels[k], depthLimit, rgba + 4 * k, depth + k,
             samples[static_cast<std::size_t>(t)]);

@@ -14,6 +14,7 @@ namespace
 {
 constexpr int MaxParts = 1 << 20;
 constexpr int TileCandidates = 32;
+constexpr int CostSamples = 128;
 
 std::uint64_t SplitMix64(std::uint64_t z)
 {
@@ -54,62 +55,25 @@ private:
   int Width, Side, TilesX, Parts;
   std::vector<std::int32_t> Counts;
 };
+} // namespace
 
 /// The seed's tile-counting heuristic (see the header), counted on two tile sizes at once: tiles
 /// of a bit more than n pixels balance the fine scale, tiles three times wider the coarse one.
-std::vector<std::int32_t> TileCountingShifts(
-  const std::vector<std::int64_t>& sequence, int width, int height, int parts)
+struct RayDistribution::TileState
 {
-  const std::int64_t length = static_cast<std::int64_t>(sequence.size());
-  const std::int64_t slots = (length + parts - 1) / parts;
-  std::vector<std::int32_t> shifts(static_cast<std::size_t>(slots), 0);
-  const int side = std::max(1, static_cast<int>(std::ceil(std::sqrt(1.25 * parts))));
-  TileCounts fine(width, height, side, parts), coarse(width, height, 3 * side, parts);
-  std::vector<std::int64_t> fineRow(static_cast<std::size_t>(parts)), coarseRow(fineRow.size());
-  const int candidates = std::min(parts, TileCandidates);
-  for (std::int64_t t = 0; t < slots; ++t)
+  TileState(int width, int height, int parts)
+    : Side(std::max(1, static_cast<int>(std::ceil(std::sqrt(1.25 * parts)))))
+    , Fine(width, height, Side, parts)
+    , Coarse(width, height, 3 * Side, parts)
+    , FineRow(static_cast<std::size_t>(parts))
+    , CoarseRow(static_cast<std::size_t>(parts))
+    , Pixels(static_cast<std::size_t>(parts))
   {
-    const std::int64_t first = t * parts;
-    const int size = static_cast<int>(std::min<std::int64_t>(parts, length - first));
-    for (int i = 0; i < size; ++i)
-    {
-      const std::int64_t pixel = sequence[static_cast<std::size_t>(first + i)];
-      fineRow[i] = fine.Row(pixel);
-      coarseRow[i] = coarse.Row(pixel);
-    }
-    // Candidates spread evenly over the shifts, rotated by a golden-ratio offset per slot.
-    const int base = GoldenShift(t, parts);
-    std::int64_t bestCost = std::numeric_limits<std::int64_t>::max();
-    int best = base;
-    for (int c = 0; c < candidates; ++c)
-    {
-      const int shift = static_cast<int>((base + static_cast<std::int64_t>(c) * parts / candidates) % parts);
-      std::int64_t cost = 0;
-      for (int i = 0; i < size; ++i)
-      {
-        int part = i - shift;
-        part += part < 0 ? parts : 0;
-        const std::int64_t a = fine.At(fineRow[i], part), b = coarse.At(coarseRow[i], part);
-        cost += a * a + b * b;
-      }
-      if (cost < bestCost)
-      {
-        bestCost = cost;
-        best = shift;
-      }
-    }
-    shifts[static_cast<std::size_t>(t)] = best;
-    for (int i = 0; i < size; ++i)
-    {
-      int part = i - best;
-      part += part < 0 ? parts : 0;
-      ++fine.At(fineRow[i], part);
-      ++coarse.At(coarseRow[i], part);
-    }
   }
-  return shifts;
-}
-} // namespace
+  int Side;
+  TileCounts Fine, Coarse;
+  std::vector<std::int64_t> FineRow, CoarseRow, Pixels;
+};
 
 //------------------------------------------------------------------------------
 Selection SelectionFromName(const std::string& name)
@@ -146,50 +110,137 @@ const char* SelectionName(Selection selection)
 }
 
 //------------------------------------------------------------------------------
-RayDistribution::RayDistribution(const std::vector<std::int64_t>& sequence, int width, int height,
+RayDistribution::RayDistribution(std::int64_t length, PixelOf pixelOf, int width, int height,
   int parts, Selection selection)
-  : Length(static_cast<std::int64_t>(sequence.size()))
+  : Length(length)
+  , Pixel(std::move(pixelOf))
+  , Width(width)
+  , Height(height)
   , Parts(parts)
+  , Choice(selection)
 {
   if (parts < 1 || parts > MaxParts)
   {
-    throw std::invalid_argument(
-      "the number of ranks or threads must be in 1.." + std::to_string(MaxParts) + ", got " +
-      std::to_string(parts));
+    throw std::invalid_argument("the number of ranks or threads must be in 1.." +
+      std::to_string(MaxParts) + ", got " + std::to_string(parts));
   }
-  if (width < 1 || height < 1)
+  if (width < 1 || height < 1 || length < 0)
   {
     throw std::invalid_argument("image size must be positive");
   }
-  const std::int64_t slots = (this->Length + parts - 1) / parts;
-  if (selection == Selection::TileCounting)
+}
+
+//------------------------------------------------------------------------------
+RayDistribution::RayDistribution(
+  const std::vector<std::int64_t>& sequence, int width, int height, int parts, Selection selection)
+  : RayDistribution(static_cast<std::int64_t>(sequence.size()),
+      [copy = std::make_shared<const std::vector<std::int64_t>>(sequence)](
+        std::int64_t x) { return (*copy)[static_cast<std::size_t>(x)]; },
+      width, height, parts, selection)
+{
+}
+
+//------------------------------------------------------------------------------
+RayDistribution::RayDistribution(std::shared_ptr<const PixelOrder> order, int parts, Selection selection)
+  : RayDistribution(order->GetNumberOfPixels(),
+      [order](std::int64_t x) { return order->PixelAt(x); }, order->GetWidth(), order->GetHeight(),
+      parts, selection)
+{
+  this->Order = std::move(order);
+}
+
+//------------------------------------------------------------------------------
+RayDistribution::~RayDistribution() = default;
+
+//------------------------------------------------------------------------------
+void RayDistribution::Extend(std::int64_t slots) const
+{
+  if (!this->Tiles)
   {
-    this->Shifts = TileCountingShifts(sequence, width, height, parts);
-    return;
+    this->Tiles = std::make_unique<TileState>(this->Width, this->Height, this->Parts);
   }
-  this->Shifts.resize(static_cast<std::size_t>(slots));
-  for (std::int64_t t = 0; t < slots; ++t)
+  TileState& state = *this->Tiles;
+  const int parts = this->Parts;
+  const int candidates = std::min(parts, TileCandidates);
+  for (std::int64_t t = static_cast<std::int64_t>(this->Shifts.size()); t < slots; ++t)
   {
-    int shift = 0;
-    switch (selection)
+    const std::int64_t first = t * parts;
+    const int size = static_cast<int>(std::min<std::int64_t>(parts, this->Length - first));
+    if (this->Order)
     {
-      case Selection::Constant:
-        shift = 0;
-        break;
-      case Selection::Linear:
-        shift = static_cast<int>(t % parts);
-        break;
-      case Selection::GoldenRatio:
-        shift = GoldenShift(t, parts);
-        break;
-      case Selection::Random:
-        shift = static_cast<int>(SplitMix64(static_cast<std::uint64_t>(t)) % static_cast<std::uint64_t>(parts));
-        break;
-      case Selection::TileCounting:
-        break;
+      this->Order->PixelsAt(first, size, state.Pixels.data());
     }
-    this->Shifts[static_cast<std::size_t>(t)] = shift;
+    else
+    {
+      for (int i = 0; i < size; ++i)
+        state.Pixels[i] = this->Pixel(first + i);
+    }
+    for (int i = 0; i < size; ++i)
+    {
+      state.FineRow[i] = state.Fine.Row(state.Pixels[i]);
+      state.CoarseRow[i] = state.Coarse.Row(state.Pixels[i]);
+    }
+    // Candidates spread evenly over the shifts, rotated by a golden-ratio offset per slot; each
+    // is scored on at most CostSamples evenly spread rays of the slot (all rays update the counts).
+    const int base = GoldenShift(t, parts);
+    const int stride = std::max(1, size / CostSamples);
+    std::int64_t bestCost = std::numeric_limits<std::int64_t>::max();
+    int best = base;
+    for (int c = 0; c < candidates; ++c)
+    {
+      const int shift = static_cast<int>((base + static_cast<std::int64_t>(c) * parts / candidates) % parts);
+      std::int64_t cost = 0;
+      for (int i = 0; i < size; i += stride)
+      {
+        int part = i - shift;
+        part += part < 0 ? parts : 0;
+        const std::int64_t a = state.Fine.At(state.FineRow[i], part);
+        const std::int64_t b = state.Coarse.At(state.CoarseRow[i], part);
+        cost += a * a + b * b;
+      }
+      if (cost < bestCost)
+      {
+        bestCost = cost;
+        best = shift;
+      }
+    }
+    this->Shifts.push_back(best);
+    for (int i = 0; i < size; ++i)
+    {
+      int part = i - best;
+      part += part < 0 ? parts : 0;
+      ++state.Fine.At(state.FineRow[i], part);
+      ++state.Coarse.At(state.CoarseRow[i], part);
+    }
   }
+}
+
+//------------------------------------------------------------------------------
+int RayDistribution::ShiftOf(std::int64_t t) const
+{
+  if (t < 0 || t >= this->GetNumberOfSlots())
+  {
+    throw std::out_of_range("slot " + std::to_string(t) + " outside the distribution");
+  }
+  switch (this->Choice)
+  {
+    case Selection::Constant:
+      return 0;
+    case Selection::Linear:
+      return static_cast<int>(t % this->Parts);
+    case Selection::GoldenRatio:
+      return GoldenShift(t, this->Parts);
+    case Selection::Random:
+      return static_cast<int>(SplitMix64(static_cast<std::uint64_t>(t)) % static_cast<std::uint64_t>(this->Parts));
+    case Selection::TileCounting:
+      break;
+  }
+  std::lock_guard<std::mutex> guard(this->Lock);
+  if (t >= static_cast<std::int64_t>(this->Shifts.size()))
+  {
+    this->Extend(t + 1);
+  }
+  return this->Shifts[static_cast<std::size_t>(t)];
 }
 
 //------------------------------------------------------------------------------
@@ -199,24 +250,25 @@ int RayDistribution::OwnerOf(std::int64_t x) const
   {
     throw std::out_of_range("sequence position outside the distribution");
   }
-  const std::int64_t t = x / this->Parts;
-  const int i = static_cast<int>(x % this->Parts);
-  const int part = i - this->Shifts[static_cast<std::size_t>(t)];
+  const int part = static_cast<int>(x % this->Parts) - this->ShiftOf(x / this->Parts);
   return part < 0 ? part + this->Parts : part;
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::int64_t> RayDistribution::PositionsOf(int part) const
+std::vector<std::int64_t> RayDistribution::PositionsOf(int part, std::int64_t firstSlot, std::int64_t lastSlot) const
 {
   if (part < 0 || part >= this->Parts)
   {
     throw std::out_of_range("part " + std::to_string(part) + " outside 0.." + std::to_string(this->Parts - 1));
   }
+  const std::int64_t slots = this->GetNumberOfSlots();
+  lastSlot = lastSlot < 0 ? slots : std::min(lastSlot, slots);
+  firstSlot = std::max<std::int64_t>(0, firstSlot);
   std::vector<std::int64_t> positions;
-  positions.reserve(static_cast<std::size_t>(this->Length / this->Parts + 1));
-  for (std::size_t t = 0; t < this->Shifts.size(); ++t)
+  positions.reserve(static_cast<std::size_t>(std::max<std::int64_t>(0, lastSlot - firstSlot)));
+  for (std::int64_t t = firstSlot; t < lastSlot; ++t)
   {
-    const std::int64_t x = static_cast<std::int64_t>(t) * this->Parts + (this->Shifts[t] + part) % this->Parts;
+    const std::int64_t x = t * this->Parts + (this->ShiftOf(t) + part) % this->Parts;
     if (x < this->Length)
     {
       positions.push_back(x);
@@ -226,16 +278,23 @@ std::vector<std::int64_t> RayDistribution::PositionsOf(int part) const
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::int64_t> RankPixels(int width, int height, int ranks, int rank, Selection selection)
+std::vector<std::int64_t> RayDistribution::PixelsOf(int part, std::int64_t firstSlot, std::int64_t lastSlot) const
 {
-  const auto order = PixelOrder::Get(width, height);
-  const RayDistribution distribution(order->GetOrder(), width, height, ranks, selection);
-  std::vector<std::int64_t> pixels = distribution.PositionsOf(rank);
+  std::vector<std::int64_t> pixels = this->PositionsOf(part, firstSlot, lastSlot);
   for (auto& p : pixels)
   {
-    p = order->GetOrder()[static_cast<std::size_t>(p)];
+    p = this->Order ? this->Order->PixelAt(p) : this->Pixel(p);
   }
   return pixels;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::int64_t> RankPixels(int width, int height, int ranks, int rank, Selection selection,
+  std::int64_t firstSlot, std::int64_t lastSlot)
+{
+  const auto order = PixelOrder::Get(width, height);
+  const RayDistribution distribution(order, ranks, selection);
+  return distribution.PixelsOf(rank, firstSlot, lastSlot);
 }
 
 } // namespace sparsegrid

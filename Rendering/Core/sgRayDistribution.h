@@ -23,6 +23,9 @@
 #define sgRayDistribution_h
 
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -46,35 +49,62 @@ constexpr Selection DefaultSelection = Selection::TileCounting;
 Selection SelectionFromName(const std::string& name);
 const char* SelectionName(Selection selection);
 
+class PixelOrder;
+
 class RayDistribution
 {
 public:
-  /// Distributes `sequence` (flat pixel indices of a width x height image, in render order)
-  /// over `parts` parts.
-  /// @throws std::invalid_argument for parts < 1 or parts > 2^20.
+  /// The pixel at sequence position x (read only by TileCounting).
+  using PixelOf = std::function<std::int64_t(std::int64_t)>;
+
+  /// Distributes positions [0, length) of a sequence of pixels of a width x height image over
+  /// `parts` parts. Shifts are computed on demand, slot by slot, so the cost grows with the slots
+  /// asked for, not with the image.
+  /// @throws std::invalid_argument for parts < 1 or parts > 2^20, or an empty image.
+  RayDistribution(std::int64_t length, PixelOf pixelOf, int width, int height, int parts,
+    Selection selection = DefaultSelection);
+  /// Over an explicit sequence of flat pixel indices (copied).
   RayDistribution(const std::vector<std::int64_t>& sequence, int width, int height, int parts,
     Selection selection = DefaultSelection);
+  /// Over the progressive order of an image.
+  RayDistribution(std::shared_ptr<const PixelOrder> order, int parts, Selection selection = DefaultSelection);
+  ~RayDistribution();
 
   int GetNumberOfParts() const { return this->Parts; }
   std::int64_t GetLength() const { return this->Length; }
-  /// pi(t) for every slot t.
-  const std::vector<std::int32_t>& GetShifts() const { return this->Shifts; }
+  std::int64_t GetNumberOfSlots() const { return (this->Length + this->Parts - 1) / this->Parts; }
 
-  /// The part that renders sequence position x, O(1).
+  /// pi(t), thread-safe.
+  int ShiftOf(std::int64_t slot) const;
+
+  /// The part that renders sequence position x.
   int OwnerOf(std::int64_t x) const;
 
-  /// Sequence positions that `part` renders, in its render order (increasing t).
-  std::vector<std::int64_t> PositionsOf(int part) const;
+  /// Sequence positions that `part` renders in slots [firstSlot, lastSlot) (lastSlot < 0: to the
+  /// end), in its render order (increasing t).
+  std::vector<std::int64_t> PositionsOf(int part, std::int64_t firstSlot = 0, std::int64_t lastSlot = -1) const;
+
+  /// The pixels (pixelOf of the positions) that `part` renders in slots [firstSlot, lastSlot).
+  std::vector<std::int64_t> PixelsOf(int part, std::int64_t firstSlot = 0, std::int64_t lastSlot = -1) const;
 
 private:
+  struct TileState;
+  void Extend(std::int64_t slots) const;
+
   std::int64_t Length;
-  int Parts;
-  std::vector<std::int32_t> Shifts;
+  PixelOf Pixel;
+  int Width, Height, Parts;
+  Selection Choice;
+  std::shared_ptr<const PixelOrder> Order; ///< set when distributing an image's order
+  mutable std::mutex Lock;
+  mutable std::vector<std::int32_t> Shifts; ///< TileCounting: the slots computed so far
+  mutable std::unique_ptr<TileState> Tiles;
 };
 
-/// Flat pixel indices that `rank` of `ranks` renders, in the order it renders them.
-std::vector<std::int64_t> RankPixels(
-  int width, int height, int ranks, int rank, Selection selection = DefaultSelection);
+/// Flat pixel indices that `rank` of `ranks` renders in slots [firstSlot, lastSlot) (lastSlot < 0:
+/// to the end), in the order it renders them.
+std::vector<std::int64_t> RankPixels(int width, int height, int ranks, int rank,
+  Selection selection = DefaultSelection, std::int64_t firstSlot = 0, std::int64_t lastSlot = -1);
 
 } // namespace sparsegrid
 

@@ -6,6 +6,7 @@ rank counts (for the test that keeps this script working).
 """
 import argparse
 import json
+import math
 import os
 import sys
 import time
@@ -211,6 +212,43 @@ def plot_lines(path, title, xlabel, ylabel, series, logx=False):
     p.close(fig)
 
 
+def distribution_cost(width, height, ranks, level):
+    """Time for one rank to find its rays (every rank does the same work, no messages), for the
+    first 6.25 % preview and for the whole image, against the time that rank needs to render its
+    rays of that preview (level-n Marschner-Lobb, default step, emission-absorption)."""
+    from vtkmodules.vtkRenderingCore import vtkCamera
+    preview_slots = math.ceil(0.0625 * width * height / ranks)
+    rank = ranks // 2
+    result = {"width": width, "height": height, "ranks": ranks, "preview_slots": preview_slots, "seconds": {}}
+    for selection in SLOT_SELECTIONS:
+        times = {}
+        for name, last in (("first_preview", preview_slots), ("whole_image", -1)):
+            start = time.perf_counter()
+            sparsegrid.rank_pixels(width, height, ranks, rank, selection, 0, last)
+            times[name] = time.perf_counter() - start
+        # After a camera change the mapper keeps its distribution: only the lookup remains.
+        kept = sparsegrid.RayDistribution(width, height, ranks, selection)
+        kept.pixels(rank, 0, preview_slots)
+        start = time.perf_counter()
+        kept.pixels(rank, 0, preview_slots)
+        times["first_preview_after_restart"] = time.perf_counter() - start
+        result["seconds"][selection] = times
+    grid = sparsegrid.scene("marschner-lobb", level)
+    camera = vtkCamera()
+    camera.SetPosition(2.5, -3.5, 2.0)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetClippingRange(1.0, 10.0)
+    m = camera.GetCompositeProjectionTransformMatrix(width / height, -1, 1)
+    matrix = np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
+    mine = sparsegrid.rank_pixels(width, height, ranks, rank, "default", 0, preview_slots)
+    table = np.array([[0.2, 0.3, 0.8, 0.0], [0.9, 0.9, 0.9, 0.3], [0.8, 0.1, 0.1, 0.9]])
+    start = time.perf_counter()
+    sparsegrid.render(grid, matrix, width, height, tf_table=table, unit_distance=0.05, threads=1, pixels=mine)
+    result["render_first_preview_s"] = time.perf_counter() - start
+    result["render_level"] = level
+    return result
+
+
 def commit():
     import subprocess
     try:
@@ -254,9 +292,16 @@ def write_report(report, path, figures):
         cells = [("-" if row[s] is None else f"{row[s]:.3f}") for s in SLOT_SELECTIONS]
         lines.append(f"| {row['width']}x{row['height']} | {row['ranks']} | " + " | ".join(cells) + " |")
     d = report["distribution_seconds"]
-    lines += ["", f"Computing one rank's list for {d['width']}x{d['height']} and {d['ranks']} ranks "
-              "(the whole slot table, as every rank does it): " +
-              ", ".join(f"{s} {t * 1000:.0f} ms" for s, t in d["seconds"].items()) + ".", ""]
+    lines += ["", f"### Cost of the assignment ({d['width']}x{d['height']}, {d['ranks']} ranks)", "",
+              "Every rank computes its own rays, slot by slot, on demand (no messages). Time for one rank to "
+              f"find its rays of the first 6.25 % preview ({d['preview_slots']} slots) and of the whole image, "
+              f"against the {d['render_first_preview_s'] * 1000:.0f} ms that rank needs to render its rays of "
+              f"that preview (level-{d['render_level']} Marschner-Lobb, one thread):", "",
+              "| selection | first preview, new size (ms) | whole image, new size (ms) | first preview after a camera change (ms) |",
+              "|---|---|---|---|"]
+    lines += [f"| {s} | {t['first_preview'] * 1000:.2f} | {t['whole_image'] * 1000:.1f} | "
+              f"{t['first_preview_after_restart'] * 1000:.3f} |" for s, t in d["seconds"].items()]
+    lines.append("")
     lines += ["## Load balance", "",
               "Per-pixel ray costs come from a proxy ray caster (Testing/Performance/proxy_render.py: 1 per "
               "ray, 1 per shaded sample before early termination, 0.05 per empty sample). Each scheme assigns "
@@ -310,14 +355,8 @@ def main(argv=None):
     counts = [2, 3, 4, 5, 8, 16] if args.quick else [2, 3, 4, 5, 8, 16, 64, 96, 256, 1024]
     report["spread"] = spread_table(sizes, counts)
 
-    # Cost of the distribution itself: every rank computes the whole slot table.
-    w, h, n = (256, 144, 64) if args.quick else (1920, 1080, 1024)
-    timing = {}
-    for selection in SLOT_SELECTIONS:
-        start = time.perf_counter()
-        sparsegrid.rank_pixels(w, h, n, n // 2, selection)
-        timing[selection] = time.perf_counter() - start
-    report["distribution_seconds"] = {"width": w, "height": h, "ranks": n, "seconds": timing}
+    report["distribution_seconds"] = distribution_cost(*((256, 144, 64) if args.quick else (1920, 1080, 1024)),
+                                                       level=6 if args.quick else 12)
 
     size = 128 if args.quick else 512
     balance_counts = [2, 4, 8, 16] if args.quick else [2, 3, 4, 5, 8, 16, 32, 64, 96, 128, 256, 512, 1024]

@@ -48,6 +48,7 @@ def test_pixel_order_benchmark_writes_its_results(tmp_path):
     for scene in report["preview"].values():
         assert len(scene["sparsegrid order (block preview)"]) == 5
     assert report["spread"] and set(report["distribution_seconds"]["seconds"]) >= {"tiles", "golden"}
+    assert report["distribution_seconds"]["render_first_preview_s"] > 0
     assert finite_numbers({k: v for k, v in report.items() if k != "spread"})
     for name in ("pixel_first_rays.png", "pixel_distributions.png", "pixel_balance_galaxy.png",
                  "pixel_preview_ct-head.png"):

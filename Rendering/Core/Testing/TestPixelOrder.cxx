@@ -58,11 +58,21 @@ TEST(PixelOrder, CroppingKeepsTheSquareOrder)
   }
 }
 
-TEST(PixelOrder, PositionOfMatchesTheList)
+TEST(PixelOrder, PositionOfAndPixelAtMatchTheList)
 {
   for (auto [w, h] : TestSizes())
   {
     const PixelOrder order(w, h);
+    for (std::int64_t k = 0; k < order.GetNumberOfPixels(); ++k)
+      ASSERT_EQ(order.PixelAt(k), order.GetOrder()[static_cast<std::size_t>(k)]) << w << "x" << h;
+    for (std::int64_t first : { std::int64_t(0), order.GetNumberOfPixels() / 3, order.GetNumberOfPixels() - 1 })
+    {
+      const std::int64_t count = std::min<std::int64_t>(50, order.GetNumberOfPixels() - first);
+      std::vector<std::int64_t> run(static_cast<std::size_t>(count));
+      order.PixelsAt(first, count, run.data());
+      for (std::int64_t k = 0; k < count; ++k)
+        ASSERT_EQ(run[k], order.GetOrder()[static_cast<std::size_t>(first + k)]) << w << "x" << h;
+    }
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
         ASSERT_EQ(order.PositionOf(x, y), order.GetPositions()[static_cast<std::size_t>(y) * w + x])
@@ -91,4 +101,5 @@ TEST(PixelOrder, BadSizesAreRejected)
   EXPECT_THROW(PixelOrder(1 << 20, 1 << 20), std::invalid_argument);
   const PixelOrder order(4, 4);
   EXPECT_THROW(order.PositionOf(4, 0), std::out_of_range);
+  EXPECT_THROW(order.PixelAt(16), std::out_of_range);
 }

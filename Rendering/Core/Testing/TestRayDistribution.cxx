@@ -70,10 +70,10 @@ TEST(RayDistribution, ConstantAndLinearSelectionsAreTheirFormulas)
   const auto order = PixelOrder::Get(10, 10);
   const RayDistribution constant(order->GetOrder(), 10, 10, 7, Selection::Constant);
   const RayDistribution linear(order->GetOrder(), 10, 10, 7, Selection::Linear);
-  for (std::int64_t t = 0; t < static_cast<std::int64_t>(constant.GetShifts().size()); ++t)
+  for (std::int64_t t = 0; t < constant.GetNumberOfSlots(); ++t)
   {
-    EXPECT_EQ(constant.GetShifts()[t], 0);
-    EXPECT_EQ(linear.GetShifts()[t], t % 7);
+    EXPECT_EQ(constant.ShiftOf(t), 0);
+    EXPECT_EQ(linear.ShiftOf(t), t % 7);
   }
   EXPECT_EQ(constant.PositionsOf(2)[3], 3 * 7 + 2);
 }
@@ -103,4 +103,24 @@ TEST(RayDistribution, BadArgumentsAreRejected)
   const RayDistribution d(order->GetOrder(), 8, 8, 3);
   EXPECT_THROW(d.PositionsOf(3), std::out_of_range);
   EXPECT_THROW(d.OwnerOf(64), std::out_of_range);
+}
+
+TEST(RayDistribution, OnDemandSlotsEqualTheWholeTable)
+{
+  const auto order = PixelOrder::Get(123, 77);
+  for (Selection selection : AllSelections)
+  {
+    const RayDistribution whole(order->GetOrder(), 123, 77, 6, selection);
+    const RayDistribution lazy(order, 6, selection);
+    for (int part = 0; part < 6; ++part)
+    {
+      std::vector<std::int64_t> pieces;
+      for (std::int64_t first = 0; first < lazy.GetNumberOfSlots(); first += 97)
+      {
+        const auto piece = lazy.PositionsOf(part, first, first + 97);
+        pieces.insert(pieces.end(), piece.begin(), piece.end());
+      }
+      ASSERT_EQ(pieces, whole.PositionsOf(part)) << SelectionName(selection) << " part " << part;
+    }
+  }
 }
