@@ -61,6 +61,23 @@ vtk_module_wrap_python(
 find_package(pybind11 CONFIG REQUIRED)
 add_subdirectory(Python)
 
+# The ParaView plugin (RemotingViews and friends do not need Qt, unlike ParaView's full config).
+option(SPARSEGRID_BUILD_PARAVIEW_PLUGIN "Build the SparseGridVis ParaView plugin" ON)
+if(SPARSEGRID_BUILD_PARAVIEW_PLUGIN)
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
+    PROVIDES_PLUGINS sparsegrid_plugins
+    ENABLE_BY_DEFAULT ON)
+  set(SPARSEGRID_PLUGIN_SUBDIR "paraview-5.11/plugins")
+  paraview_plugin_build(
+    PLUGINS ${sparsegrid_plugins}
+    LIBRARY_SUBDIRECTORY "${SPARSEGRID_PLUGIN_SUBDIR}"
+    TARGET SparseGrid::ParaViewPlugins)
+  set(SPARSEGRID_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${SPARSEGRID_PLUGIN_SUBDIR}/SparseGridVis")
+endif()
+
+
 if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()

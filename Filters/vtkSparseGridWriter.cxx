@@ -6,6 +6,7 @@
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkSparseGridWriter);
@@ -41,6 +42,12 @@ void vtkSparseGridWriter::WriteData()
   {
     vtkErrorMacro("No FileName set: nothing written.");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return;
+  }
+  // The grid is replicated on every rank: one file, written by rank 0.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetLocalProcessId() > 0)
+  {
     return;
   }
   sparsegrid::SparseGrid grid(1);

@@ -5,7 +5,8 @@
  * The file is written to a temporary file beside FileName and renamed over it only when
  * complete, so a failed or interrupted write leaves the previous file intact. Errors (an input
  * that carries no sparse grid, an unwritable path) are reported with vtkErrorMacro and leave
- * GetErrorCode() non-zero.
+ * GetErrorCode() non-zero. Under MPI (a global controller with several ranks) the grid is
+ * replicated, so only rank 0 writes.
  *
  * @sa vtkSparseGridReader vtkSparseGridImage
  */

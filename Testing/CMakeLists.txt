@@ -7,6 +7,6 @@ foreach(test_file ${SPARSEGRID_PYTESTS})
   add_test(NAME "python.${test_name}"
     COMMAND "${SPARSEGRID_TEST_PYTHON}" -m pytest -q -p no:cacheprovider "${test_file}")
   set_tests_properties("python.${test_name}" PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${SPARSEGRID_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "PYTHONPATH=${SPARSEGRID_PYTHON_DIR};PV_PLUGIN_PATH=${SPARSEGRID_PLUGIN_DIR};PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 900)
 endforeach()

@@ -1,0 +1,157 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="SparseGridSource" class="vtkSparseGridSource" label="Sparse Grid Source">
+      <Documentation short_help="A built-in scene as a level-n sparse grid."
+        long_help="A built-in analytic scene on [-1, 1]^3 as a regular sparse grid of level n (finest mesh 2^-n; SG++ regular(n), Tasmanian depth n-1). The output is a sparse grid image: an image whose extent is the equivalent full grid and which carries the sparse grid in field data. It is never expanded.">
+        Scenes: marschner-lobb (fM, alpha), galaxy (seed, blobs), orbital (scale), step-sphere
+        (radius), hdr (decades). The whole grid is produced on every rank.
+      </Documentation>
+      <IntVectorProperty name="Scene" command="SetScene" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="marschner-lobb"/>
+          <Entry value="1" text="galaxy"/>
+          <Entry value="2" text="orbital"/>
+          <Entry value="3" text="step-sphere"/>
+          <Entry value="4" text="hdr"/>
+        </EnumerationDomain>
+        <Documentation>Which built-in scene.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="30"/>
+        <Documentation>Sparse grid level n: finest mesh width 2^-n of the box.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Boundary" command="SetBoundary" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add boundary hats (level 0): the scenes do not vanish on the box.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Frequency" command="SetFrequency" number_of_elements="1" default_values="6">
+        <Documentation>marschner-lobb: the frequency fM.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>marschner-lobb: alpha.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1">
+        <Documentation>galaxy: random seed.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfBlobs" command="SetNumberOfBlobs" number_of_elements="1" default_values="64">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>galaxy: number of anisotropic Gaussians.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OrbitalScale" command="SetOrbitalScale" number_of_elements="1" default_values="20">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>orbital: half the box width in Bohr radii.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="0.6">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>step-sphere: radius.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Decades" command="SetDecades" number_of_elements="1" default_values="6">
+        <DoubleRangeDomain name="range" min="0" max="300"/>
+        <Documentation>hdr: values span 10^-Decades .. 10^Decades.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+
+    <SourceProxy name="SparseGridReader" class="vtkSparseGridReader" label="Sparse Grid Reader">
+      <Documentation short_help="Reads a .sgrid sparse grid file."
+        long_help="Reads a .sgrid file (docs/FORMAT.md) into a sparse grid image on every rank. Malformed files fail with an error naming the defect.">
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
+        panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .sgrid file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="sgrid" file_description="Sparse Grid Files"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="SparseGridProbe" class="vtkSparseGridProbe" label="Sparse Grid Probe">
+      <Documentation short_help="Evaluates a sparse grid at the points of a data set."
+        long_help="Evaluates the sparse grid of the Source at the points of the Input (a plane, a line, a small image), adding the values and vtkValidPointMask. Nothing is expanded.">
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Documentation>Where to evaluate.</Documentation>
+      </InputProperty>
+      <InputProperty name="Source" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>The sparse grid image.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MemoryLimit" command="SetMemoryLimit" number_of_elements="1" default_values="4096">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest size of the new arrays, in MB; larger requests fail.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Level-of-detail tolerance (data units): values within Epsilon of the full grid.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+
+    <SourceProxy name="ImageDataToSparseGrid" class="vtkImageDataToSparseGrid" label="Volume To Sparse Grid">
+      <Documentation short_help="Builds a level-n sparse grid from a uniform volume."
+        long_help="Samples a point array of a uniform volume trilinearly at the nodes of a level-n sparse grid spanning its bounds and hierarchizes it. Boundary hats keep data that does not vanish on the box.">
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>A uniform volume with a point array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" label="Scalars">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array to sample.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="30"/>
+        <Documentation>Sparse grid level n.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Boundary" command="SetBoundary" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add boundary hats (recommended for real volumes).</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="writers">
+    <WriterProxy name="SparseGridWriter" class="vtkSparseGridWriter" label="Sparse Grid Writer"
+      supports_parallel="1">
+      <Documentation short_help="Writes a sparse grid image as a .sgrid file."/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write (atomically).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="sgrid" file_description="Sparse Grid File"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,86 @@
+"""The SparseGridVis ParaView plugin through paraview.simple (pvpython, pvbatch)."""
+import os
+import subprocess
+import sys
+
+import sparsegrid
+from conftest import shared_data
+
+# `source build/env.sh` (and ctest) put the plugin on PV_PLUGIN_PATH, which ParaView loads at start-up
+# in every process: pvpython, pvbatch ranks, pvserver ranks and the GUI.
+PREAMBLE = """
+from paraview.simple import *
+"""
+
+
+def run_paraview(tmp_path, body, program="pvpython", ranks=None):
+    script = tmp_path / "script.py"
+    script.write_text(PREAMBLE + body)
+    command = [program, str(script)]
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    if ranks:
+        command = ["mpiexec", "-n", str(ranks)] + command
+    result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=env)
+    assert result.returncode == 0, result.stdout + result.stderr
+    return result
+
+
+def test_source_reader_writer_and_filters(tmp_path):
+    out = tmp_path / "galaxy.sgrid"
+    result = run_paraview(tmp_path, f"""
+src = SparseGridSource(Scene="galaxy", Level=6)
+src.UpdatePipeline()
+print("SOURCE", src.GetDataInformation().GetBounds(), src.GetDataInformation().GetNumberOfPoints())
+print("REPRESENTATION", Show(src).Representation)
+SaveData(r"{out}", proxy=src)
+reader = OpenDataFile(r"{out}")
+reader.UpdatePipeline()
+print("READER", reader.GetXMLName(), reader.GetDataInformation().GetBounds())
+probe = SparseGridProbe(Input=Line(Point1=[-1, -1, -1], Point2=[1, 1, 1], Resolution=20), Source=reader)
+probe.UpdatePipeline()
+fetched = servermanager.Fetch(probe)
+values = fetched.GetPointData().GetArray("galaxy")
+print("PROBE", " ".join(repr(values.GetValue(k)) for k in range(values.GetNumberOfTuples())))
+head = XMLImageDataReader(FileName=[r"{shared_data('ct_head_64x64x93.vti')}"])
+grid = VolumeToSparseGrid(Input=head, Level=6, Scalars=['POINTS', 'scalars'])
+grid.UpdatePipeline()
+print("VOLUME", grid.GetDataInformation().GetBounds())
+""")
+    lines = {line.split()[0]: line.split(maxsplit=1)[1] for line in result.stdout.splitlines()
+             if line.split() and line.split()[0].isupper()}
+    assert lines["SOURCE"] == "(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0) 274625"
+    assert lines["REPRESENTATION"] == "'Outline'"  # never expands the 2^n extent
+    assert lines["READER"].startswith("SparseGridReader (-1.0, 1.0")
+    assert lines["VOLUME"] == "(0.0, 201.60000000000002, 0.0, 201.60000000000002, 0.0, 138.0)"
+    # The probe through ParaView equals the core evaluation of the file it wrote.
+    grid = sparsegrid.SparseGrid.load(str(out))
+    import numpy as np
+    # vtkLineSource stores float32 points: evaluate where the probe did.
+    points = (np.linspace(-1, 1, 21)[:, None] * np.ones((1, 3))).astype(np.float32).astype(np.float64)
+    assert [float(v) for v in lines["PROBE"].split()] == list(grid.evaluate(points))
+    assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == \
+        sparsegrid.scene("galaxy", 6).surpluses.tobytes()
+
+
+def test_bad_files_give_errors_not_crashes(tmp_path):
+    bad = tmp_path / "bad.sgrid"
+    bad.write_bytes(b"SGVISGRD" + bytes(100))
+    result = run_paraview(tmp_path, f"""
+reader = SparseGridReader(FileName=r"{bad}")
+reader.UpdatePipeline()
+print("POINTS", reader.GetDataInformation().GetNumberOfPoints())
+""")
+    assert "unsupported format version 0" in result.stderr
+    assert "POINTS 0" in result.stdout
+
+
+def test_pvbatch_on_two_ranks_writes_one_file(tmp_path):
+    out = tmp_path / "orbital.sgrid"
+    run_paraview(tmp_path, f"""
+src = SparseGridSource(Scene="orbital", Level=5)
+SaveData(r"{out}", proxy=src)
+""", program="pvbatch", ranks=2)
+    assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == \
+        sparsegrid.scene("orbital", 5).surpluses.tobytes()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["orbital.sgrid", "script.py"]
