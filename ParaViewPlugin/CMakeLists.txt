@@ -1,8 +1,32 @@
-# The ParaView plugin: glue only. The VTK modules it serves are built by the top-level build.
+# The ParaView plugin: glue only. SparseGrid::Filters and SparseGrid::Rendering are built by the
+# top-level build; the ParaView-only representation module is built here.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+  REQUEST_MODULES SparseGrid::Representation
+  PROVIDES_MODULES sparsegrid_representation_modules)
+vtk_module_build(
+  MODULES ${sparsegrid_representation_modules}
+  PACKAGE SparseGridRepresentation
+  INSTALL_EXPORT SparseGridRepresentation
+  ENABLE_WRAPPING ON
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SparseGridVis"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid")
+
 paraview_add_plugin(SparseGridVis
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   XML_DOCUMENTATION OFF
-  MODULES SparseGrid::Filters SparseGrid::Rendering
-  SERVER_MANAGER_XML SparseGridVis.xml)
+  MODULES SparseGrid::Filters SparseGrid::Rendering SparseGrid::Representation
+  SERVER_MANAGER_XML SparseGridVis.xml SparseGridVolume.xml)
+
+# Python sees the representation's own methods (statistics) as sparsegrid.SparseGridRepresentation.
+vtk_module_wrap_python(
+  MODULES SparseGrid::Representation
+  TARGET SparseGrid::RepresentationPython
+  INSTALL_EXPORT SparseGridRepresentationPython
+  PYTHON_PACKAGE "sparsegrid"
+  MODULE_DESTINATION "${SPARSEGRID_PYTHON_SITE}"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SparseGridVis"
+  BUILD_STATIC OFF
+  INSTALL_HEADERS OFF)

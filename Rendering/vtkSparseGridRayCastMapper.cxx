@@ -9,9 +9,11 @@
 #include "vtkAlgorithm.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
@@ -77,7 +79,8 @@ struct vtkSparseGridRayCastMapper::Internals
   int Width = 0, Height = 0;
   sparsegrid::RayCamera Camera;
   std::vector<float> DepthLimit;
-  std::vector<unsigned char> Image; // rank 0: premultiplied RGBA8 of the rendered pixels
+  std::vector<unsigned char> Image; // premultiplied RGBA8 of the rendered pixels (rank 0, or own)
+  std::vector<float> Depth;         // local mode: first-hit window depth of own rendered pixels
   std::vector<unsigned char> Shown; // rank 0: what was last drawn (straight RGBA8)
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
@@ -109,11 +112,13 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "XRayScale: " << this->XRayScale << "\n";
   os << indent << "IsoSurfaces: " << this->Internal->Surfaces.size() << "\n";
   os << indent << "RaysPerPass: " << this->RaysPerPass << "\n";
+  os << indent << "RaysLimit: " << this->RaysLimit << "\n";
   os << indent << "ShowPreview: " << this->ShowPreview << "\n";
   os << indent << "ColorByRank: " << this->ColorByRank << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Selection: " << (this->Selection ? this->Selection : "(none)") << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "CompositeMode: " << (this->CompositeMode == LOCAL_PIXELS ? "local" : "gather") << "\n";
   os << indent << "FractionDone: " << this->GetFractionDone() << "\n";
 }
 
@@ -363,6 +368,7 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       in.DepthLimit = std::move(depthLimit);
       in.Stats = sparsegrid::RayStatistics();
       in.Image.assign(4 * static_cast<std::size_t>(width) * height, 0);
+      in.Depth.assign(static_cast<std::size_t>(width) * height, 1.0f);
     }
   }
   catch (const std::exception& e)
@@ -373,7 +379,9 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   }
 
   // One pass: this rank's rays in the next slots, found in time proportional to their number.
-  const std::int64_t totalSlots = in.Distribution->GetNumberOfSlots();
+  const std::int64_t totalSlots = this->RaysLimit > 0
+    ? std::min<std::int64_t>(this->RaysLimit, in.Distribution->GetNumberOfSlots())
+    : in.Distribution->GetNumberOfSlots();
   std::int64_t slots = 0;
   if (!in.Interrupted && in.SlotsDone < totalSlots)
   {
@@ -399,38 +407,52 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     packet[2 * k] = static_cast<int>(rays[static_cast<std::size_t>(k)]);
     std::memcpy(&packet[2 * k + 1], &color, 4);
   }
-  std::vector<int> received;
   std::vector<double> stats = { static_cast<double>(in.Stats.Rays),
     static_cast<double>(in.Stats.Samples), in.Stats.Seconds };
   in.RankStats.assign(3 * static_cast<std::size_t>(ranks), 0.0);
   if (ranks > 1)
-  {
-    vtkIdType length = static_cast<vtkIdType>(packet.size());
-    std::vector<vtkIdType> lengths(ranks, 0), offsets(ranks, 0);
-    this->Controller->Gather(&length, lengths.data(), 1, 0);
-    if (rank == 0)
-    {
-      for (int r = 1; r < ranks; ++r)
-        offsets[r] = offsets[r - 1] + lengths[r - 1];
-      received.resize(static_cast<std::size_t>(offsets[ranks - 1] + lengths[ranks - 1]));
-    }
-    this->Controller->GatherV(packet.data(), received.data(), length, lengths.data(), offsets.data(), 0);
     this->Controller->Gather(stats.data(), in.RankStats.data(), 3, 0);
+  else
+    in.RankStats = stats;
+
+  const bool local = this->CompositeMode == LOCAL_PIXELS;
+  if (local)
+  {
+    // Each rank keeps and draws its own pixels; a compositor (IceT) merges them by depth.
+    for (std::int64_t k = 0; k < count; ++k)
+    {
+      std::memcpy(&in.Image[4 * static_cast<std::size_t>(rays[k])], &packet[2 * k + 1], 4);
+      in.Depth[static_cast<std::size_t>(rays[k])] = depth[static_cast<std::size_t>(k)];
+    }
   }
   else
   {
-    received = std::move(packet);
-    in.RankStats = stats;
+    std::vector<int> received;
+    if (ranks > 1)
+    {
+      vtkIdType length = static_cast<vtkIdType>(packet.size());
+      std::vector<vtkIdType> lengths(ranks, 0), offsets(ranks, 0);
+      this->Controller->Gather(&length, lengths.data(), 1, 0);
+      if (rank == 0)
+      {
+        for (int r = 1; r < ranks; ++r)
+          offsets[r] = offsets[r - 1] + lengths[r - 1];
+        received.resize(static_cast<std::size_t>(offsets[ranks - 1] + lengths[ranks - 1]));
+      }
+      this->Controller->GatherV(packet.data(), received.data(), length, lengths.data(), offsets.data(), 0);
+    }
+    else
+    {
+      received = std::move(packet);
+    }
+    if (rank != 0)
+      return;
+    for (std::size_t k = 0; 2 * k < received.size(); ++k)
+      std::memcpy(&in.Image[4 * static_cast<std::size_t>(received[2 * k])], &received[2 * k + 1], 4);
   }
-  if (rank != 0)
-    return;
 
-  for (std::size_t k = 0; 2 * k < received.size(); ++k)
-  {
-    std::memcpy(&in.Image[4 * static_cast<std::size_t>(received[2 * k])], &received[2 * k + 1], 4);
-  }
-
-  // Rank 0 draws: rendered pixels, the rest from their preview source, blended over the geometry.
+  // Draw: rendered pixels, the rest from their preview source, blended over the geometry. In
+  // local mode only the pixels whose source is one of this rank's rays, with their depth.
   const std::int64_t pixels = in.Order->GetNumberOfPixels();
   const std::int64_t rendered = std::min(pixels, in.SlotsDone * ranks);
   std::vector<std::int64_t> sources;
@@ -447,19 +469,34 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       sources[static_cast<std::size_t>(pixel)] = pixel;
     }
   }
-  std::vector<float> straight(4 * static_cast<std::size_t>(pixels), 0.0f);
+  // The frame so far (background and geometry); the volume is composited over it here rather
+  // than by GL blending, so colour and alpha both come out right for a later compositor.
+  vtkNew<vtkFloatArray> frameArray;
+  window->GetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, 0, frameArray);
+  std::vector<float> frame(4 * static_cast<std::size_t>(pixels), 0.0f);
+  if (frameArray->GetNumberOfValues() == static_cast<vtkIdType>(frame.size()))
+    std::copy_n(frameArray->GetPointer(0), frame.size(), frame.data());
   in.Shown.assign(4 * static_cast<std::size_t>(pixels), 0);
+  const std::vector<std::int64_t>* positions = (local || this->ColorByRank) ? &in.Order->GetPositions() : nullptr;
+  std::vector<float> zbuffer;
+  if (local)
+    zbuffer = in.DepthLimit; // the geometry's depth, with this rank's volume pixels put in front
   for (std::int64_t p = 0; p < pixels; ++p)
   {
     const std::int64_t source = sources[static_cast<std::size_t>(p)];
     if (source < 0)
       continue;
+    const int owner = positions
+      ? in.Distribution->OwnerOf((*positions)[static_cast<std::size_t>(source)])
+      : 0;
+    if (local && owner != rank)
+      continue;
     const unsigned char* c = &in.Image[4 * static_cast<std::size_t>(source)];
-    float* out = &straight[4 * static_cast<std::size_t>(p)];
+    float out[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
     const float a = c[3] / 255.0f;
     if (this->ColorByRank)
     {
-      const auto rc = RankColor(in.Distribution->OwnerOf(in.Order->GetPositions()[source]));
+      const auto rc = RankColor(owner);
       const float shade = 0.35f + 0.65f * a;
       out[0] = static_cast<float>(rc[0]) * shade;
       out[1] = static_cast<float>(rc[1]) * shade;
@@ -472,8 +509,19 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
         out[k] = std::min(1.0f, c[k] / 255.0f / a);
       out[3] = a;
     }
+    if (local && out[3] > 0.0f)
+    {
+      float& z = zbuffer[static_cast<std::size_t>(p)];
+      z = std::min(z, in.Depth[static_cast<std::size_t>(source)]);
+    }
     for (int k = 0; k < 4; ++k)
       in.Shown[4 * static_cast<std::size_t>(p) + k] = Quantize(out[k]);
+    float* f = &frame[4 * static_cast<std::size_t>(p)];
+    for (int k = 0; k < 3; ++k)
+      f[k] = out[3] * out[k] + (1.0f - out[3]) * f[k];
+    f[3] = out[3] + (1.0f - out[3]) * f[3];
   }
-  window->SetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, straight.data(), 0, 1);
+  window->SetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, frame.data(), 0, 0);
+  if (local) // after the colour: drawing pixels may touch the depth buffer
+    window->SetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
 }

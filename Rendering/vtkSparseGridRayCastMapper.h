@@ -91,6 +91,14 @@ public:
   ///@}
 
   ///@{
+  /// Stop refining once every rank has rendered this many rays (0: no limit), so that extra
+  /// renders (a screenshot, an expose) show the same preview. Changing it does not restart.
+  /// Default: 0.
+  vtkSetClampMacro(RaysLimit, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(RaysLimit, vtkIdType);
+  ///@}
+
+  ///@{
   /// Fill not-yet-rendered pixels from the rays rendered so far. Default: on.
   vtkSetMacro(ShowPreview, bool);
   vtkGetMacro(ShowPreview, bool);
@@ -116,6 +124,20 @@ public:
   /// tiles, golden, random. Default: "default".
   vtkSetStringMacro(Selection);
   vtkGetStringMacro(Selection);
+  ///@}
+
+  enum CompositeModes
+  {
+    GATHER_TO_ROOT = 0,
+    LOCAL_PIXELS
+  };
+
+  ///@{
+  /// GATHER_TO_ROOT: rank 0 gathers every rank's pixels and draws the whole image (plain VTK).
+  /// LOCAL_PIXELS: every rank draws only its own pixels and the preview blocks they own, writing
+  /// their depth, for a depth compositor such as ParaView's IceT. Default: GATHER_TO_ROOT.
+  vtkSetClampMacro(CompositeMode, int, GATHER_TO_ROOT, LOCAL_PIXELS);
+  vtkGetMacro(CompositeMode, int);
   ///@}
 
   ///@{
@@ -159,11 +181,13 @@ protected:
   double Epsilon = 0.0;
   double XRayScale = 1.0;
   vtkIdType RaysPerPass = 0;
+  vtkIdType RaysLimit = 0;
   bool ShowPreview = true;
   bool ColorByRank = false;
   int NumberOfThreads = 0;
   char* Selection = nullptr;
   vtkMultiProcessController* Controller = nullptr;
+  int CompositeMode = GATHER_TO_ROOT;
 
 private:
   vtkSparseGridRayCastMapper(const vtkSparseGridRayCastMapper&) = delete;

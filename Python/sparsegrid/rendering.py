@@ -16,16 +16,9 @@ from vtkmodules.vtkRenderingCore import (
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
 from .SparseGridRendering import vtkSparseGridRayCastMapper
-from ._vtk import from_image
+from ._vtk import value_range
 
 MODES = ("dvr", "xray", "mip", "iso")
-
-
-def value_range(image):
-    """(min, max) of the sparse grid's nodal values (a cheap, exact range of the data at its nodes)."""
-    values = from_image(image).nodal_values()
-    lo, hi = float(values.min()), float(values.max())
-    return (lo, hi) if hi > lo else (lo, lo + 1.0)
 
 
 def default_property(lo, hi, box_size):

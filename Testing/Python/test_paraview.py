@@ -84,3 +84,30 @@ SaveData(r"{out}", proxy=src)
     assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == \
         sparsegrid.scene("orbital", 5).surpluses.tobytes()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["orbital.sgrid", "script.py"]
+
+
+def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
+    import json
+
+    import numpy as np
+    from test_rendering import read_png
+
+    script = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                          "Python", "scripts", "pvsgrender.py")
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    for ranks in (1, 2):
+        out = tmp_path / f"r{ranks}"
+        command = ["pvbatch", script, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
+                   "--out", str(out), "--previews", "0.625,6.25", "--stats", str(out) + ".json"]
+        result = subprocess.run(["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True,
+                                timeout=300, env=env)
+        assert result.returncode == 0, result.stdout + result.stderr
+        stats = json.loads((tmp_path / f"r{ranks}.json").read_text())
+        assert len(stats["ranks"]) == ranks
+        assert sum(r["rays"] for r in stats["ranks"]) == 120 * 90
+        assert all(r["rays"] > 0 and r["samples"] > 0 for r in stats["ranks"])
+        images = [read_png(f"{out}_preview_0.625.png"), read_png(f"{out}_preview_6.25.png"),
+                  read_png(f"{out}_final.png")]
+        assert not np.array_equal(images[0], images[1]) and not np.array_equal(images[1], images[2])
+        assert images[2].std() > 5  # the volume and outline are there, not a flat background

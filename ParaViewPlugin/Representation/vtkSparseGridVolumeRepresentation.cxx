@@ -1,0 +1,233 @@
+#include "vtkSparseGridVolumeRepresentation.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVRenderView.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderer.h"
+#include "vtkSparseGridImage.h"
+#include "vtkSparseGridRayCastMapper.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+vtkStandardNewMacro(vtkSparseGridVolumeRepresentation);
+
+//------------------------------------------------------------------------------
+vtkSparseGridVolumeRepresentation::vtkSparseGridVolumeRepresentation()
+  : Mapper(vtkSmartPointer<vtkSparseGridRayCastMapper>::New())
+{
+  // Every rank draws its own pixels with their depth; IceT composites them.
+  this->Mapper->SetCompositeMode(vtkSparseGridRayCastMapper::LOCAL_PIXELS);
+  this->Volume->SetMapper(this->Mapper);
+  this->Volume->SetProperty(this->Property);
+  this->Property->SetInterpolationTypeToLinear();
+  vtkMath::UninitializeBounds(this->DataBounds);
+}
+
+//------------------------------------------------------------------------------
+vtkSparseGridVolumeRepresentation::~vtkSparseGridVolumeRepresentation() = default;
+
+//------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mapper:\n";
+  this->Mapper->PrintSelf(os, indent.GetNextIndent());
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridVolumeRepresentation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMath::UninitializeBounds(this->DataBounds);
+  this->Cache = nullptr;
+  if (inputVector[0]->GetNumberOfInformationObjects() == 1)
+  {
+    vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
+    if (input && vtkSparseGridImage::IsSparseGridImage(input))
+    {
+      this->Cache = vtkSmartPointer<vtkImageData>::New();
+      this->Cache->ShallowCopy(input);
+      this->Cache->GetBounds(this->DataBounds);
+    }
+    else if (input && input->GetNumberOfPoints() > 0)
+    {
+      vtkErrorMacro("Sparse Grid Volume needs a sparse grid image (a Sparse Grid Source, reader or "
+                    "Volume To Sparse Grid output).");
+    }
+  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request == vtkPVView::REQUEST_UPDATE())
+  {
+    // Replicated data stays where it is; the rays must be cast on the server ranks.
+    vtkPVRenderView::SetPiece(inInfo, this, this->Cache);
+    vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
+    vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+  }
+  else if (request == vtkPVView::REQUEST_UPDATE_LOD())
+  {
+    vtkPVRenderView::SetRequiresDistributedRenderingLOD(inInfo, this, true);
+  }
+  else if (request == vtkPVView::REQUEST_RENDER())
+  {
+    vtkDataObject* piece = vtkPVView::GetDeliveredPiece(inInfo, this);
+    this->Mapper->SetInputDataObject(piece);
+    this->Volume->SetVisibility(this->GetVisibility() && vtkSparseGridImage::IsSparseGridImage(piece));
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridVolumeRepresentation::AddToView(vtkView* view)
+{
+  if (vtkPVRenderView* renderView = vtkPVRenderView::SafeDownCast(view))
+  {
+    renderView->GetRenderer()->AddVolume(this->Volume);
+    return this->Superclass::AddToView(view);
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  if (vtkPVRenderView* renderView = vtkPVRenderView::SafeDownCast(view))
+  {
+    renderView->GetRenderer()->RemoveVolume(this->Volume);
+    return this->Superclass::RemoveFromView(view);
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::SetVisibility(bool visible)
+{
+  this->Superclass::SetVisibility(visible);
+  this->Volume->SetVisibility(visible);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::SetLookupTable(vtkScalarsToColors* lookupTable)
+{
+  if (auto* colors = vtkColorTransferFunction::SafeDownCast(lookupTable))
+  {
+    this->Property->SetColor(colors);
+  }
+}
+
+void vtkSparseGridVolumeRepresentation::SetScalarOpacityFunction(vtkPiecewiseFunction* opacity)
+{
+  if (opacity)
+  {
+    this->Property->SetScalarOpacity(opacity);
+  }
+}
+
+void vtkSparseGridVolumeRepresentation::SetScalarOpacityUnitDistance(double distance)
+{
+  this->Property->SetScalarOpacityUnitDistance(distance);
+}
+
+void vtkSparseGridVolumeRepresentation::SetShade(bool shade)
+{
+  this->Property->SetShade(shade);
+}
+
+void vtkSparseGridVolumeRepresentation::SetAmbient(double value)
+{
+  this->Property->SetAmbient(value);
+}
+
+void vtkSparseGridVolumeRepresentation::SetDiffuse(double value)
+{
+  this->Property->SetDiffuse(value);
+}
+
+void vtkSparseGridVolumeRepresentation::SetSpecular(double value)
+{
+  this->Property->SetSpecular(value);
+}
+
+void vtkSparseGridVolumeRepresentation::SetSpecularPower(double value)
+{
+  this->Property->SetSpecularPower(value);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::SetRenderMode(int mode)
+{
+  this->Mapper->SetRenderMode(mode);
+}
+
+void vtkSparseGridVolumeRepresentation::SetSampleDistance(double distance)
+{
+  this->Mapper->SetSampleDistance(distance);
+}
+
+void vtkSparseGridVolumeRepresentation::SetEpsilon(double epsilon)
+{
+  this->Mapper->SetEpsilon(epsilon);
+}
+
+void vtkSparseGridVolumeRepresentation::SetXRayScale(double scale)
+{
+  this->Mapper->SetXRayScale(scale);
+}
+
+void vtkSparseGridVolumeRepresentation::SetRaysPerPass(vtkIdType rays)
+{
+  this->Mapper->SetRaysPerPass(rays);
+}
+
+void vtkSparseGridVolumeRepresentation::SetRaysLimit(vtkIdType rays)
+{
+  this->Mapper->SetRaysLimit(rays);
+}
+
+void vtkSparseGridVolumeRepresentation::SetShowPreview(bool show)
+{
+  this->Mapper->SetShowPreview(show);
+}
+
+void vtkSparseGridVolumeRepresentation::SetColorByRank(bool color)
+{
+  this->Mapper->SetColorByRank(color);
+}
+
+void vtkSparseGridVolumeRepresentation::AddIsoSurface(
+  double value, double r, double g, double b, double opacity)
+{
+  this->Mapper->AddIsoSurface(value, r, g, b, opacity);
+}
+
+void vtkSparseGridVolumeRepresentation::RemoveAllIsoSurfaces()
+{
+  this->Mapper->RemoveAllIsoSurfaces();
+}
+
+vtkSparseGridRayCastMapper* vtkSparseGridVolumeRepresentation::GetMapper()
+{
+  return this->Mapper;
+}

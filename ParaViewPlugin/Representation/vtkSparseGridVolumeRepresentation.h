@@ -1,0 +1,89 @@
+/**
+ * @class   vtkSparseGridVolumeRepresentation
+ * @brief   ParaView representation "Sparse Grid Volume": ray casts sparse grid images on the server
+ *
+ * Renders a sparse grid image with vtkSparseGridRayCastMapper on every render-server rank; each
+ * rank renders only its own rays (the implicit slot scheme) and draws them with their depth, and
+ * IceT composites the ranks by depth. The data is replicated (every rank holds the whole grid), so
+ * nothing is redistributed, and distributed rendering is required: the client never evaluates the
+ * grid. Colours and opacities come from ParaView's colour map (LookupTable) and opacity editor
+ * (ScalarOpacityFunction). Each render adds one progressive pass of RaysPerPass rays per rank.
+ *
+ * @sa vtkSparseGridRayCastMapper vtkPVDataRepresentation
+ */
+#ifndef vtkSparseGridVolumeRepresentation_h
+#define vtkSparseGridVolumeRepresentation_h
+
+#include "SparseGridRepresentationModule.h" // For export macro
+#include "vtkNew.h"                         // For members
+#include "vtkPVDataRepresentation.h"
+#include "vtkSmartPointer.h" // For members
+
+class vtkImageData;
+class vtkPiecewiseFunction;
+class vtkScalarsToColors;
+class vtkSparseGridRayCastMapper;
+class vtkVolume;
+class vtkVolumeProperty;
+
+class SPARSEGRIDREPRESENTATION_EXPORT vtkSparseGridVolumeRepresentation : public vtkPVDataRepresentation
+{
+public:
+  static vtkSparseGridVolumeRepresentation* New();
+  vtkTypeMacro(vtkSparseGridVolumeRepresentation, vtkPVDataRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+  void SetVisibility(bool visible) override;
+
+  ///@{
+  /// Forwarded to the vtkVolumeProperty.
+  void SetLookupTable(vtkScalarsToColors* lookupTable);
+  void SetScalarOpacityFunction(vtkPiecewiseFunction* opacity);
+  void SetScalarOpacityUnitDistance(double distance);
+  void SetShade(bool shade);
+  void SetAmbient(double value);
+  void SetDiffuse(double value);
+  void SetSpecular(double value);
+  void SetSpecularPower(double value);
+  ///@}
+
+  ///@{
+  /// Forwarded to the mapper (vtkSparseGridRayCastMapper documents them).
+  void SetRenderMode(int mode);
+  void SetSampleDistance(double distance);
+  void SetEpsilon(double epsilon);
+  void SetXRayScale(double scale);
+  void SetRaysPerPass(vtkIdType rays);
+  void SetRaysLimit(vtkIdType rays);
+  void SetShowPreview(bool show);
+  void SetColorByRank(bool color);
+  void AddIsoSurface(double value, double r, double g, double b, double opacity);
+  void RemoveAllIsoSurfaces();
+  ///@}
+
+  /// The mapper, for statistics (GetRankRays, GetLoadBalance, GetFractionDone ...).
+  vtkSparseGridRayCastMapper* GetMapper();
+
+protected:
+  vtkSparseGridVolumeRepresentation();
+  ~vtkSparseGridVolumeRepresentation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
+  vtkSmartPointer<vtkImageData> Cache;
+  double DataBounds[6];
+
+private:
+  vtkSparseGridVolumeRepresentation(const vtkSparseGridVolumeRepresentation&) = delete;
+  void operator=(const vtkSparseGridVolumeRepresentation&) = delete;
+};
+
+#endif

@@ -1,0 +1,101 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="SparseGridVolumeRepresentation" class="vtkSparseGridVolumeRepresentation"
+      processes="client|renderserver|dataserver">
+      <Documentation short_help="Ray casts a sparse grid image on the server ranks."/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="Visibility" command="SetVisibility" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <ProxyProperty name="LookupTable" command="SetLookupTable">
+        <ProxyGroupDomain name="groups">
+          <Group name="lookup_tables"/>
+        </ProxyGroupDomain>
+        <Documentation>Colour map (ParaView's colour map editor).</Documentation>
+      </ProxyProperty>
+      <ProxyProperty name="ScalarOpacityFunction" command="SetScalarOpacityFunction">
+        <ProxyGroupDomain name="groups">
+          <Group name="piecewise_functions"/>
+        </ProxyGroupDomain>
+        <Documentation>Opacity (ParaView's opacity editor).</Documentation>
+      </ProxyProperty>
+      <DoubleVectorProperty name="ScalarOpacityUnitDistance" command="SetScalarOpacityUnitDistance"
+        number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Ray length over which the opacity value applies.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Shade" command="SetShade" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1" default_values="0.2"/>
+      <DoubleVectorProperty name="Diffuse" command="SetDiffuse" number_of_elements="1" default_values="0.7"/>
+      <DoubleVectorProperty name="Specular" command="SetSpecular" number_of_elements="1" default_values="0.3"/>
+      <DoubleVectorProperty name="SpecularPower" command="SetSpecularPower" number_of_elements="1" default_values="20"/>
+      <IntVectorProperty name="SparseGridRenderMode" command="SetRenderMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Emission-Absorption"/>
+          <Entry value="1" text="X-Ray"/>
+          <Entry value="2" text="Maximum Intensity"/>
+          <Entry value="3" text="Iso-Surfaces"/>
+        </EnumerationDomain>
+        <Documentation>How rays combine samples.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SparseGridIsoSurfaces" command="AddIsoSurface" clean_command="RemoveAllIsoSurfaces"
+        repeat_command="1" number_of_elements_per_command="5" number_of_elements="0" default_values="">
+        <Documentation>Iso-surfaces: value, red, green, blue, opacity for each.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SparseGridSampleDistance" command="SetSampleDistance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Sample spacing in world units (0: 1/256 of the smallest box side).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SparseGridEpsilon" command="SetEpsilon" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Level-of-detail tolerance in data units.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SparseGridXRayScale" command="SetXRayScale" number_of_elements="1" default_values="1">
+        <Documentation>X-ray intensity is 1 - exp(-scale * line integral).</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="SparseGridRaysPerPass" command="SetRaysPerPass" number_of_elements="1" default_values="0">
+        <Documentation>Rays each server rank renders per render (0: all): progressive previews.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="SparseGridRaysLimit" command="SetRaysLimit" number_of_elements="1" default_values="0">
+        <Documentation>Stop refining after this many rays per rank (0: no limit).</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="SparseGridShowPreview" command="SetShowPreview" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fill not-yet-rendered pixels from the rays rendered so far.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SparseGridColorByRank" command="SetColorByRank" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Debug: colour each pixel by the server rank that rendered it.</Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <Documentation>Adds the Sparse Grid Volume representation for sparse grid images.</Documentation>
+      <RepresentationType subproxy="SparseGridVolume" text="Sparse Grid Volume"/>
+      <SubProxy>
+        <Proxy name="SparseGridVolume" proxygroup="representations" proxyname="SparseGridVolumeRepresentation"/>
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+        </ShareProperties>
+        <ExposedProperties>
+          <Property name="SparseGridRenderMode"/>
+          <Property name="SparseGridIsoSurfaces"/>
+          <Property name="SparseGridSampleDistance"/>
+          <Property name="SparseGridEpsilon"/>
+          <Property name="SparseGridXRayScale"/>
+          <Property name="SparseGridRaysPerPass"/>
+          <Property name="SparseGridRaysLimit"/>
+          <Property name="SparseGridShowPreview"/>
+          <Property name="SparseGridColorByRank"/>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

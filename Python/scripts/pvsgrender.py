@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""Render a sparse grid in ParaView with the Sparse Grid Volume representation (pvbatch).
+
+    mpiexec -n K pvbatch Python/scripts/pvsgrender.py --scene galaxy --level 10 --size 400 300 \
+        --mode dvr --out out/galaxy --previews 0.625,3.125,6.25 --stats stats.json
+
+Same options as sgrender.py. The SparseGridVis plugin must be on PV_PLUGIN_PATH (source
+build/env.sh). Every pvbatch rank renders its own rays; IceT composites them.
+"""
+import json
+import math
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sgrender import parse  # noqa: E402  (one set of options for both entry points)
+
+MODES = {"dvr": "Emission-Absorption", "xray": "X-Ray", "mip": "Maximum Intensity", "iso": "Iso-Surfaces"}
+
+
+def main(argv=None):
+    import paraview.simple as pv
+    import sparsegrid.SparseGridRepresentation  # noqa: F401  (typed access to the statistics)
+    from paraview import servermanager
+    from sparsegrid._vtk import value_range
+
+    args = parse(argv)
+    if args.file:
+        source = pv.SparseGridReader(FileName=args.file)
+    else:
+        source = pv.SparseGridSource(Scene=args.scene, Level=args.level)
+    source.UpdatePipeline()
+    if source.GetDataInformation().GetNumberOfPoints() == 0:
+        print(f"pvsgrender: cannot load the sparse grid ({args.file or args.scene})", file=sys.stderr)
+        return 1
+    image = source.GetClientSideObject().GetOutputDataObject(0)  # pvbatch: rank 0 holds the whole grid
+    lo, hi = value_range(image)
+    bounds = image.GetBounds()
+    box = min(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+
+    view = pv.CreateView("RenderView")
+    view.ViewSize = list(args.size)
+    view.Background = [0.08, 0.08, 0.1]
+    view.OrientationAxesVisibility = 0
+    outline = pv.Show(source, view)
+    outline.SetRepresentationType("Outline")
+    outline.AmbientColor = outline.DiffuseColor = [0.9, 0.9, 0.9]
+    volume = pv.Show(pv.PassArrays(Input=source), view)
+    volume.SetRepresentationType("Sparse Grid Volume")
+    lut = pv.GetColorTransferFunction("sparsegrid")
+    lut.ApplyPreset("Cool to Warm", True)
+    lut.RescaleTransferFunction(lo, hi)
+    opacity = pv.GetOpacityTransferFunction("sparsegrid")
+    opacity.Points = [lo, 0, 0.5, 0, lo + 0.15 * (hi - lo), 0, 0.5, 0, lo + 0.6 * (hi - lo), 0.35, 0.5, 0,
+                      hi, 0.9, 0.5, 0]
+    volume.LookupTable = lut
+    volume.ScalarOpacityFunction = opacity
+    volume.ScalarOpacityUnitDistance = box / 40.0
+    volume.SparseGridRenderMode = MODES[args.mode]
+    volume.SparseGridSampleDistance = args.step
+    volume.SparseGridEpsilon = args.epsilon
+    volume.SparseGridColorByRank = int(args.color_by_rank)
+    if args.mode == "iso":
+        volume.SparseGridIsoSurfaces = [lo + 0.3 * (hi - lo), 0.3, 0.5, 1.0, 0.35,
+                                        lo + 0.6 * (hi - lo), 1.0, 0.6, 0.2, 1.0]
+    if args.mode == "xray":
+        volume.SparseGridXRayScale = 2.0 / (max(abs(lo), abs(hi)) * box)
+    view.ResetCamera(bounds)
+    camera = view.GetActiveCamera()
+    camera.Azimuth(30)
+    camera.Elevation(20)
+    camera.OrthogonalizeViewUp()
+    view.ResetCamera(bounds)
+
+    controller = servermanager.vtkProcessModule.GetProcessModule().GetGlobalController()
+    ranks = controller.GetNumberOfProcesses() if controller else 1
+    total = args.size[0] * args.size[1]
+    stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, math.ceil(total / ranks))]
+    written, done = [], 0
+    start = time.perf_counter()
+    for percent, slot in stops:
+        # The limit keeps the screenshot's own render from adding rays.
+        volume.SparseGridRaysLimit = slot
+        volume.SparseGridRaysPerPass = max(1, slot - done)
+        pv.Render(view)
+        done = slot
+        name = f"{args.out}_final.png" if percent is None else f"{args.out}_preview_{percent:g}.png"
+        pv.SaveScreenshot(name + ".part.png", view, ImageResolution=list(args.size))
+        os.replace(name + ".part.png", name)
+        written.append(name)
+    total_seconds = time.perf_counter() - start
+    mapper = volume.GetClientSideObject().GetActiveRepresentation().GetMapper()
+    stats = {
+        "total_seconds": total_seconds,
+        "load_balance": mapper.GetLoadBalance(),
+        "width": args.size[0], "height": args.size[1], "mode": args.mode,
+        "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
+                   "seconds": mapper.GetRankSeconds(r)} for r in range(mapper.GetNumberOfRanks())],
+        "images": written,
+    }
+    if args.stats:
+        with open(args.stats + ".part", "w") as f:
+            json.dump(stats, f, indent=1)
+        os.replace(args.stats + ".part", args.stats)
+    print(f"pvsgrender: {total} rays on {ranks} rank(s) in {total_seconds:.2f} s, load balance "
+          f"{stats['load_balance']:.3f}; wrote {', '.join(written)}")
+    return 0
+
+
+if __name__ == "__main__":
+    # pvbatch tears down its render windows badly on SystemExit: exit explicitly only on failure.
+    status = main()
+    if status:
+        sys.exit(status)
