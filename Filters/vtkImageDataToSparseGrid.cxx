@@ -153,10 +153,8 @@ int vtkImageDataToSparseGrid::RequestData(
         vtkErrorMacro("Unsupported array type " << array->GetDataTypeAsString() << ".");
         return 0;
     }
-    sparsegrid::SparseGrid grid = vtkSparseGridImage::NewGrid(this->Level, volume.GetBounds(),
-      this->Boundary, array->GetName() ? array->GetName() : "value");
-    grid.Interpolate(sampler, this->NumberOfThreads);
-    vtkSparseGridImage::Store(grid, output);
+    vtkSparseGridImage::Interpolate(output, this->Level, volume.GetBounds(), this->Boundary,
+      array->GetName() ? array->GetName() : "value", sampler, this->NumberOfThreads);
   }
   catch (const std::exception& error)
   {

@@ -75,6 +75,15 @@ sparsegrid::SparseGrid vtkSparseGridImage::NewGrid(
 }
 
 //------------------------------------------------------------------------------
+void vtkSparseGridImage::Interpolate(vtkImageData* image, int level, const sparsegrid::Bounds& bounds,
+  bool boundary, const std::string& valueName, const sparsegrid::FieldFunction& field, int threads)
+{
+  sparsegrid::SparseGrid grid = NewGrid(level, bounds, boundary, valueName);
+  grid.Interpolate(field, threads);
+  Store(grid, image);
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridImage::StoreInformation(
   int level, const sparsegrid::Bounds& bounds, vtkInformation* info)
 {

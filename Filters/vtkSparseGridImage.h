@@ -84,6 +84,11 @@ public:
   /// others are copied once.
   static void Store(const sparsegrid::SparseGrid& grid, vtkImageData* image);
 
+  /// Makes `image` the sparse grid image of the level-n interpolant of `field` (coefficients in a
+  /// new vtkDoubleArray, no copies). @throws what sparsegrid::SparseGrid::Interpolate throws.
+  static void Interpolate(vtkImageData* image, int level, const sparsegrid::Bounds& bounds,
+    bool boundary, const std::string& valueName, const sparsegrid::FieldFunction& field, int threads);
+
   /// Writes the geometry of the equivalent full grid of a level-n grid into pipeline information
   /// (WHOLE_EXTENT, ORIGIN, SPACING), for RequestInformation.
   static void StoreInformation(int level, const sparsegrid::Bounds& bounds, vtkInformation* info);

@@ -88,11 +88,8 @@ int vtkSparseGridSource::RequestData(
     parameters.Radius = this->Radius;
     parameters.Decades = this->Decades;
     const auto scene = static_cast<sparsegrid::Scene>(this->Scene);
-    const sparsegrid::FieldFunction field = sparsegrid::SceneFunction(scene, parameters);
-    sparsegrid::SparseGrid grid = vtkSparseGridImage::NewGrid(
-      this->Level, sparsegrid::SceneBounds, this->Boundary, sparsegrid::SceneName(scene));
-    grid.Interpolate(field, this->NumberOfThreads);
-    vtkSparseGridImage::Store(grid, output);
+    vtkSparseGridImage::Interpolate(output, this->Level, sparsegrid::SceneBounds, this->Boundary,
+      sparsegrid::SceneName(scene), sparsegrid::SceneFunction(scene, parameters), this->NumberOfThreads);
   }
   catch (const std::exception& error)
   {

@@ -7,14 +7,13 @@
 Same options as sgrender.py. The SparseGridVis plugin must be on PV_PLUGIN_PATH (source
 build/env.sh). Every pvbatch rank renders its own rays; IceT composites them.
 """
-import json
 import math
 import os
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sgrender import parse  # noqa: E402  (one set of options for both entry points)
+from sgrender import parse, report  # noqa: E402  (one set of options for both entry points)
 
 MODES = {"dvr": "Emission-Absorption", "xray": "X-Ray", "mip": "Maximum Intensity", "iso": "Iso-Surfaces"}
 
@@ -91,20 +90,7 @@ def main(argv=None):
         written.append(name)
     total_seconds = time.perf_counter() - start
     mapper = volume.GetClientSideObject().GetActiveRepresentation().GetMapper()
-    stats = {
-        "total_seconds": total_seconds,
-        "load_balance": mapper.GetLoadBalance(),
-        "width": args.size[0], "height": args.size[1], "mode": args.mode,
-        "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
-                   "seconds": mapper.GetRankSeconds(r)} for r in range(mapper.GetNumberOfRanks())],
-        "images": written,
-    }
-    if args.stats:
-        with open(args.stats + ".part", "w") as f:
-            json.dump(stats, f, indent=1)
-        os.replace(args.stats + ".part", args.stats)
-    print(f"pvsgrender: {total} rays on {ranks} rank(s) in {total_seconds:.2f} s, load balance "
-          f"{stats['load_balance']:.3f}; wrote {', '.join(written)}")
+    report("pvsgrender", mapper, args, ranks, total_seconds, written)
     return 0
 
 

@@ -52,6 +52,24 @@ def parse(argv):
     return args
 
 
+def report(program, mapper, args, ranks, total_seconds, written):
+    """Prints the summary line and writes --stats (atomically): the same for both entry points."""
+    stats = {
+        "total_seconds": total_seconds,
+        "load_balance": mapper.GetLoadBalance(),
+        "width": args.size[0], "height": args.size[1], "mode": args.mode,
+        "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
+                   "seconds": mapper.GetRankSeconds(r)} for r in range(mapper.GetNumberOfRanks())],
+        "images": written,
+    }
+    if args.stats:
+        with open(args.stats + ".part", "w") as f:
+            json.dump(stats, f, indent=1)
+        os.replace(args.stats + ".part", args.stats)
+    print(f"{program}: {args.size[0] * args.size[1]} rays on {ranks} rank(s) in {total_seconds:.2f} s, "
+          f"load balance (fastest/slowest) {stats['load_balance']:.3f}; wrote {', '.join(written)}")
+
+
 def main(argv=None):
     from mpi4py import MPI  # initializes MPI before VTK's controller
     from vtkmodules.vtkParallelMPI import vtkMPIController
@@ -103,20 +121,7 @@ def main(argv=None):
             os.replace(name + ".part", name)
     total_seconds = time.perf_counter() - start
     if rank == 0:
-        stats = {
-            "total_seconds": total_seconds,
-            "load_balance": mapper.GetLoadBalance(),
-            "width": args.size[0], "height": args.size[1], "mode": args.mode,
-            "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
-                       "seconds": mapper.GetRankSeconds(r)} for r in range(mapper.GetNumberOfRanks())],
-            "images": written,
-        }
-        if args.stats:
-            with open(args.stats + ".part", "w") as f:
-                json.dump(stats, f, indent=1)
-            os.replace(args.stats + ".part", args.stats)
-        print(f"sgrender: {total} rays on {ranks} rank(s) in {total_seconds:.2f} s, load balance "
-              f"(fastest/slowest) {stats['load_balance']:.3f}; wrote {', '.join(written)}")
+        report("sgrender", mapper, args, ranks, total_seconds, written)
     MPI.COMM_WORLD.Barrier()
     return 0
 
