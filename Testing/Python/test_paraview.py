@@ -111,3 +111,58 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
                   read_png(f"{out}_final.png")]
         assert not np.array_equal(images[0], images[1]) and not np.array_equal(images[1], images[2])
         assert images[2].std() > 5  # the volume and outline are there, not a flat background
+
+
+CLIENT = """
+import sys
+from paraview.simple import *
+import sparsegrid.SparseGridRepresentation  # typed access to the client's own mapper
+Connect("localhost", int(sys.argv[1]))
+src = SparseGridSource(Scene="galaxy", Level=6)
+view = CreateView("RenderView")
+view.ViewSize = [120, 90]
+rep = Show(src, view)
+rep.SetRepresentationType("Sparse Grid Volume")
+rep.LookupTable = GetColorTransferFunction("sparsegrid")
+rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
+rep.SparseGridColorByRank = 1
+rep.SparseGridRaysPerPass = 2000
+for _ in range(3):
+    Render(view)
+SaveScreenshot(sys.argv[2], view, ImageResolution=[120, 90])
+client_mapper = rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
+print("CLIENT-RAYS", client_mapper.GetRays())
+"""
+
+
+def test_client_server_renders_on_both_server_ranks(tmp_path):
+    import random
+    import time
+
+    import numpy as np
+    from test_rendering import read_png
+
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    port = random.randint(20000, 40000)
+    server = subprocess.Popen(["mpiexec", "-n", "2", "pvserver", f"--server-port={port}"],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    try:
+        time.sleep(4)
+        (tmp_path / "client.py").write_text(CLIENT)
+        shot = tmp_path / "cs.png"
+        result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(shot)],
+                                capture_output=True, text=True, timeout=240, env=env)
+        assert result.returncode == 0, result.stdout + result.stderr
+        # The client rendered no ray itself: the server ranks did.
+        assert "CLIENT-RAYS 0" in result.stdout
+        pixels = read_png(shot).astype(int)
+        rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
+        rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
+        assert rank0 > 100 and rank1 > 100, (rank0, rank1)
+    finally:
+        server.terminate()
+        try:
+            server.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            server.kill()
