@@ -23,6 +23,20 @@ def rng():
     return np.random.default_rng(20261214)
 
 
+X_REFUSED = "bad X server connection"
+
+
+def run_retrying(command, **kwargs):
+    """Runs a rendering process; under Xvfb an X connection is now and then refused at start-up
+    (XOpenDisplay fails), which is the machine, not the code: such a run is repeated, twice at most."""
+    import subprocess
+    for _ in range(3):
+        result = subprocess.run(command, capture_output=True, text=True, **kwargs)
+        if X_REFUSED not in result.stdout + result.stderr:
+            return result
+    return result
+
+
 def shared_data(name):
     """Path of a real volume in the project's shared data (../shared/data beside the checkout)."""
     import os

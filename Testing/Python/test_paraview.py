@@ -4,7 +4,7 @@ import subprocess
 import sys
 
 import sparsegrid
-from conftest import shared_data
+from conftest import X_REFUSED, run_retrying, shared_data
 
 # `source build/env.sh` (and ctest) put the plugin on PV_PLUGIN_PATH, which ParaView loads at start-up
 # in every process: pvpython, pvbatch ranks, pvserver ranks and the GUI.
@@ -21,7 +21,7 @@ def run_paraview(tmp_path, body, program="pvpython", ranks=None):
                OMPI_MCA_rmaps_base_oversubscribe="1")
     if ranks:
         command = ["mpiexec", "-n", str(ranks)] + command
-    result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=env)
+    result = run_retrying(command, timeout=300, env=env)
     assert result.returncode == 0, result.stdout + result.stderr
     return result
 
@@ -100,8 +100,7 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
         out = tmp_path / f"r{ranks}"
         command = ["pvbatch", script, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
                    "--out", str(out), "--previews", "0.625,6.25", "--stats", str(out) + ".json"]
-        result = subprocess.run(["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True,
-                                timeout=300, env=env)
+        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=300, env=env)
         assert result.returncode == 0, result.stdout + result.stderr
         stats = json.loads((tmp_path / f"r{ranks}.json").read_text())
         assert len(stats["ranks"]) == ranks
@@ -136,14 +135,31 @@ print("CLIENT-RAYS", client_mapper.GetRays())
 
 
 def test_client_server_renders_on_both_server_ranks(tmp_path):
-    import random
-    import time
-
-    import numpy as np
     from test_rendering import read_png
 
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
+    for _ in range(3):
+        outcome = client_server_once(tmp_path, env)
+        if outcome is not None:
+            break
+    else:
+        raise AssertionError("the X server refused a connection in all 3 attempts")
+    stdout, shot = outcome
+    # The client rendered no ray itself: the server ranks did.
+    assert "CLIENT-RAYS 0" in stdout
+    pixels = read_png(shot).astype(int)
+    rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
+    rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
+    assert rank0 > 100 and rank1 > 100, (rank0, rank1)
+
+
+def client_server_once(tmp_path, env):
+    """One pvserver (2 ranks) + pvpython client run: (client output, screenshot), or None when the
+    X server refused a connection (see run_retrying)."""
+    import random
+    import time
+
     port = random.randint(20000, 40000)
     server = subprocess.Popen(["mpiexec", "-n", "2", "pvserver", f"--server-port={port}"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
@@ -153,16 +169,14 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
         shot = tmp_path / "cs.png"
         result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(shot)],
                                 capture_output=True, text=True, timeout=240, env=env)
-        assert result.returncode == 0, result.stdout + result.stderr
-        # The client rendered no ray itself: the server ranks did.
-        assert "CLIENT-RAYS 0" in result.stdout
-        pixels = read_png(shot).astype(int)
-        rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
-        rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
-        assert rank0 > 100 and rank1 > 100, (rank0, rank1)
     finally:
         server.terminate()
         try:
-            server.wait(timeout=30)
+            server_output = server.communicate(timeout=30)[0]
         except subprocess.TimeoutExpired:
             server.kill()
+            server_output = server.communicate()[0]
+    if X_REFUSED in result.stdout + result.stderr + server_output:
+        return None
+    assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server_output[-5000:]
+    return result.stdout, shot
