@@ -95,7 +95,6 @@ public:
   double GetStepSize() const { return this->Step; }
 
 private:
-  struct Ray;
   void CastRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
     const float* depthLimit, float* rgba, float* depth, std::int64_t& samples) const;
 
