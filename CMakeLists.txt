@@ -24,7 +24,9 @@ set(SPARSEGRID_PYTHON_SITE
 set(SPARSEGRID_PYTHON_DIR "${CMAKE_BINARY_DIR}/${SPARSEGRID_PYTHON_SITE}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# Relative, so an install tree works wherever it is put: libraries find each other in lib/, Python
+# modules (lib/pythonX.Y/site-packages/sparsegrid) and the plugin (lib/paraview-5.11/plugins/X) find lib/.
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../../..")
 
 add_subdirectory(Filters/Core)
 add_subdirectory(Rendering/Core)
