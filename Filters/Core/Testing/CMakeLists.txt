@@ -7,3 +7,15 @@ foreach(test_name TestLayout TestHierarchize TestEvaluator TestHardCases TestFor
   gtest_discover_tests(${test_name} TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The fuzz targets' seed corpus and every crash they ever found, replayed by the normal build.
+set(fuzz_dir "${PROJECT_SOURCE_DIR}/Testing/Fuzz")
+foreach(target read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid)
+  string(REPLACE ":" ";" parts "${target}")
+  list(GET parts 0 name)
+  list(GET parts 1 source)
+  add_executable(Replay${source} "${fuzz_dir}/${source}.cxx" "${fuzz_dir}/FuzzReplay.cxx")
+  target_link_libraries(Replay${source} PRIVATE SparseGrid::Core)
+  add_test(NAME core.fuzz_replay.${name}
+    COMMAND Replay${source} "${fuzz_dir}/corpus/${name}" "${fuzz_dir}/regressions/${name}")
+endforeach()
