@@ -147,14 +147,14 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
 }
 
 //------------------------------------------------------------------------------
-bool vtkSparseGridImage::Extract(vtkDataObject* data, sparsegrid::SparseGrid& grid, std::string& error)
+std::optional<sparsegrid::SparseGrid> vtkSparseGridImage::Extract(vtkDataObject* data, std::string& error)
 {
   vtkImageData* image = vtkImageData::SafeDownCast(data);
   if (!image)
   {
     error = data ? std::string("a ") + data->GetClassName() + " is not a sparse grid image"
                  : "no data object";
-    return false;
+    return std::nullopt;
   }
   vtkFieldData* fields = image->GetFieldData();
   auto* header = vtkDoubleArray::SafeDownCast(fields ? fields->GetAbstractArray(HeaderName) : nullptr);
@@ -164,12 +164,12 @@ bool vtkSparseGridImage::Extract(vtkDataObject* data, sparsegrid::SparseGrid& gr
   {
     error = "the image carries no sparse grid (field data '" + std::string(HeaderName) +
       "' and '" + CoefficientsName + "' as float64 arrays)";
-    return false;
+    return std::nullopt;
   }
   if (header->GetNumberOfValues() != 9 || header->GetValue(0) != LayoutVersion)
   {
     error = "the image's sparse grid header has an unknown layout";
-    return false;
+    return std::nullopt;
   }
   const double level = header->GetValue(1);
   const double boundary = header->GetValue(2);
@@ -177,7 +177,7 @@ bool vtkSparseGridImage::Extract(vtkDataObject* data, sparsegrid::SparseGrid& gr
     (boundary != 0.0 && boundary != 1.0))
   {
     error = "the image's sparse grid header names an invalid level or boundary flag";
-    return false;
+    return std::nullopt;
   }
   sparsegrid::Bounds bounds;
   for (int k = 0; k < 6; ++k)
@@ -191,86 +191,82 @@ bool vtkSparseGridImage::Extract(vtkDataObject* data, sparsegrid::SparseGrid& gr
     error = "the image holds " + std::to_string(coefficients->GetNumberOfValues()) +
       " sparse grid coefficients but a level " + std::to_string(static_cast<int>(level)) +
       " grid has " + std::to_string(expected);
-    return false;
+    return std::nullopt;
   }
   auto* name = vtkStringArray::SafeDownCast(fields->GetAbstractArray(ValueNameName));
   try
   {
-    grid = sparsegrid::SparseGrid(static_cast<int>(level), bounds, boundary == 1.0,
+    return sparsegrid::SparseGrid(static_cast<int>(level), bounds, boundary == 1.0,
       name && name->GetNumberOfValues() > 0 ? name->GetValue(0) : std::string("value"),
       Share(coefficients));
   }
   catch (const std::exception& e)
   {
     error = e.what();
-    return false;
+    return std::nullopt;
   }
-  return true;
 }
+
+namespace
+{
+/// The grid `data` carries, or nothing (the reason is not needed by the accessors).
+std::optional<sparsegrid::SparseGrid> Carried(vtkDataObject* data)
+{
+  std::string error;
+  return vtkSparseGridImage::Extract(data, error);
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 bool vtkSparseGridImage::IsSparseGridImage(vtkDataObject* data)
 {
-  sparsegrid::SparseGrid grid(1);
-  std::string error;
-  return Extract(data, grid, error);
+  return Carried(data).has_value();
 }
 
 //------------------------------------------------------------------------------
 int vtkSparseGridImage::GetLevel(vtkDataObject* data)
 {
-  sparsegrid::SparseGrid grid(1);
-  std::string error;
-  return Extract(data, grid, error) ? grid.GetLevel() : -1;
+  const auto grid = Carried(data);
+  return grid ? grid->GetLevel() : -1;
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkSparseGridImage::GetNumberOfCoefficients(vtkDataObject* data)
 {
-  sparsegrid::SparseGrid grid(1);
-  std::string error;
-  return Extract(data, grid, error) ? grid.GetNumberOfPoints() : -1;
+  const auto grid = Carried(data);
+  return grid ? grid->GetNumberOfPoints() : -1;
 }
 
 //------------------------------------------------------------------------------
 vtkDoubleArray* vtkSparseGridImage::GetCoefficients(vtkDataObject* data)
 {
-  sparsegrid::SparseGrid grid(1);
-  std::string error;
-  if (!Extract(data, grid, error))
-  {
-    return nullptr;
-  }
-  return std::get_deleter<ArrayKeeper>(grid.GetCoefficientBuffer())->Array;
+  const auto grid = Carried(data);
+  return grid ? std::get_deleter<ArrayKeeper>(grid->GetCoefficientBuffer())->Array.Get() : nullptr;
 }
 
 //------------------------------------------------------------------------------
 int vtkSparseGridImage::GetBoundary(vtkDataObject* data)
 {
-  sparsegrid::SparseGrid grid(1);
-  std::string error;
-  return Extract(data, grid, error) ? (grid.HasBoundary() ? 1 : 0) : -1;
+  const auto grid = Carried(data);
+  return grid ? (grid->HasBoundary() ? 1 : 0) : -1;
 }
 
 //------------------------------------------------------------------------------
 bool vtkSparseGridImage::GetBounds(vtkDataObject* data, double bounds[6])
 {
-  sparsegrid::SparseGrid grid(1);
-  std::string error;
-  if (!Extract(data, grid, error))
+  const auto grid = Carried(data);
+  if (grid)
   {
-    return false;
+    std::copy(grid->GetBounds().begin(), grid->GetBounds().end(), bounds);
   }
-  std::copy(grid.GetBounds().begin(), grid.GetBounds().end(), bounds);
-  return true;
+  return grid.has_value();
 }
 
 //------------------------------------------------------------------------------
 std::string vtkSparseGridImage::GetValueName(vtkDataObject* data)
 {
-  sparsegrid::SparseGrid grid(1);
-  std::string error;
-  return Extract(data, grid, error) ? grid.GetValueName() : std::string();
+  const auto grid = Carried(data);
+  return grid ? grid->GetValueName() : std::string();
 }
 
 //------------------------------------------------------------------------------

@@ -29,6 +29,7 @@
 
 #ifndef __VTK_WRAP__
 #include "sgSparseGrid.h" // For sparsegrid::SparseGrid
+#include <optional>       // For Extract
 #endif
 
 class vtkDataObject;
@@ -93,9 +94,9 @@ public:
   /// (WHOLE_EXTENT, ORIGIN, SPACING), for RequestInformation.
   static void StoreInformation(int level, const sparsegrid::Bounds& bounds, vtkInformation* info);
 
-  /// The sparse grid `data` carries, sharing its coefficients (no copy). Returns false and sets
-  /// `error` to what is missing or inconsistent when it carries none.
-  static bool Extract(vtkDataObject* data, sparsegrid::SparseGrid& grid, std::string& error);
+  /// The sparse grid `data` carries, sharing its coefficients (no copy); empty, with `error` set
+  /// to what is missing or inconsistent, when it carries none.
+  static std::optional<sparsegrid::SparseGrid> Extract(vtkDataObject* data, std::string& error);
 #endif
 
 protected:

@@ -72,13 +72,14 @@ int vtkSparseGridProbe::RequestData(
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkDataObject* source = vtkDataObject::GetData(inputVector[1], 0);
   vtkDataSet* output = vtkDataSet::GetData(outputVector, 0);
-  sparsegrid::SparseGrid grid(1);
   std::string error;
-  if (!vtkSparseGridImage::Extract(source, grid, error))
+  const std::optional<sparsegrid::SparseGrid> carried = vtkSparseGridImage::Extract(source, error);
+  if (!carried)
   {
     vtkErrorMacro("The source is not a sparse grid image: " << error);
     return 0;
   }
+  const sparsegrid::SparseGrid& grid = *carried;
   const vtkIdType count = input->GetNumberOfPoints();
   const double bytes = 9.0 * static_cast<double>(count) + 24.0 * static_cast<double>(count);
   if (bytes > this->MemoryLimit * 1e6)

@@ -50,14 +50,15 @@ void vtkSparseGridWriter::WriteData()
   {
     return;
   }
-  sparsegrid::SparseGrid grid(1);
   std::string error;
-  if (!vtkSparseGridImage::Extract(this->GetInput(), grid, error))
+  const std::optional<sparsegrid::SparseGrid> carried = vtkSparseGridImage::Extract(this->GetInput(), error);
+  if (!carried)
   {
     vtkErrorMacro("Cannot write " << this->FileName << ": " << error);
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
+  const sparsegrid::SparseGrid& grid = *carried;
   try
   {
     sparsegrid::WriteGrid(grid, this->FileName);

@@ -249,13 +249,14 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     producer->Update();
   }
   vtkDataSet* input = this->GetInput();
-  sparsegrid::SparseGrid grid(1);
   std::string error;
-  if (!vtkSparseGridImage::Extract(input, grid, error))
+  const std::optional<sparsegrid::SparseGrid> carried = vtkSparseGridImage::Extract(input, error);
+  if (!carried)
   {
     vtkErrorMacro("Cannot render: " << error);
     return;
   }
+  const sparsegrid::SparseGrid& grid = *carried;
   const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
   const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
 
