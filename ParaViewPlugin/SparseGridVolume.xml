@@ -56,6 +56,25 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Level-of-detail tolerance in data units.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SparseGridEvaluation" command="SetEvaluation" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Direct"/>
+          <Entry value="2" text="Incremental"/>
+        </EnumerationDomain>
+        <Documentation>Direct: every sample evaluates the grid. Incremental: exact cubic pieces between the grid's planes. Automatic: incremental unless emission-absorption samples more than two finest cells apart.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SparseGridLevelOfDetail" command="SetLevelOfDetail" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Blockwise"/>
+          <Entry value="1" text="Global"/>
+        </EnumerationDomain>
+        <Documentation>How the tolerance drops subspaces on the incremental path: per block or for the whole grid.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SparseGridSkipEmptySpace" command="SetSkipEmptySpace" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Jump over blocks that cannot contribute (never changes the image).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SparseGridXRayScale" command="SetXRayScale" number_of_elements="1" default_values="1">
         <Documentation>X-ray intensity is 1 - exp(-scale * line integral).</Documentation>
       </DoubleVectorProperty>
@@ -89,6 +108,9 @@
           <Property name="SparseGridIsoSurfaces"/>
           <Property name="SparseGridSampleDistance"/>
           <Property name="SparseGridEpsilon"/>
+          <Property name="SparseGridEvaluation"/>
+          <Property name="SparseGridLevelOfDetail"/>
+          <Property name="SparseGridSkipEmptySpace"/>
           <Property name="SparseGridXRayScale"/>
           <Property name="SparseGridRaysPerPass"/>
           <Property name="SparseGridRaysLimit"/>

@@ -29,7 +29,8 @@ void BindRendering(py::module_& m)
       int width, int height, const std::string& mode, double step, double eps,
       std::pair<double, double> tfRange, py::array_t<double, py::array::c_style | py::array::forcecast> tfTable,
       double unitDistance, double xrayScale, std::vector<std::tuple<double, std::array<double, 3>, double>> iso,
-      bool shade, int threads, py::object pixels, py::object depthLimit) {
+      bool shade, int threads, py::object pixels, py::object depthLimit, const std::string& evaluation,
+      const std::string& lod, bool skipEmpty, int blockLevel) {
       if (matrix.size() != 16)
         throw py::value_error("view_projection must be a 4x4 matrix");
       if (tfTable.ndim() != 2 || tfTable.shape(1) != 4)
@@ -49,6 +50,12 @@ void BindRendering(py::module_& m)
       for (const auto& [value, color, opacity] : iso)
         settings.Surfaces.push_back({ value, color, opacity });
       settings.Shade = shade;
+      settings.Evaluation = EvaluationMethodFromName(evaluation);
+      if (lod != "blockwise" && lod != "global")
+        throw py::value_error("lod must be 'blockwise' or 'global', got '" + lod + "'");
+      settings.LevelOfDetail = lod == "global" ? Truncation::Global : Truncation::Blockwise;
+      settings.SkipEmptySpace = skipEmpty;
+      settings.BlockLevel = blockLevel;
       RayCamera camera;
       std::copy(matrix.data(), matrix.data() + 16, camera.ViewProjection.begin());
       camera.Width = width;
@@ -97,6 +104,13 @@ void BindRendering(py::module_& m)
       statistics["samples"] = stats.Samples;
       statistics["seconds"] = stats.Seconds;
       statistics["step"] = caster.GetStepSize();
+      statistics["evaluation"] = caster.IsIncremental() ? "incremental" : "direct";
+      if (const BlockTable* blocks = caster.GetBlockTable())
+      {
+        statistics["block_level"] = blocks->GetBlockLevel();
+        statistics["mean_kept_subspaces"] = blocks->GetMeanKeptSubspaces();
+        statistics["dropped_bound"] = blocks->GetDroppedBound();
+      }
       return py::make_tuple(rgba, depth, statistics);
     },
     py::arg("grid"), py::arg("view_projection"), py::arg("width"), py::arg("height"),
@@ -107,9 +121,12 @@ void BindRendering(py::module_& m)
     py::arg("unit_distance") = 1.0, py::arg("xray_scale") = 1.0,
     py::arg("iso") = std::vector<std::tuple<double, std::array<double, 3>, double>>{},
     py::arg("shade") = false, py::arg("threads") = 0, py::arg("pixels") = py::none(),
-    py::arg("depth_limit") = py::none(),
+    py::arg("depth_limit") = py::none(), py::arg("evaluation") = "auto", py::arg("lod") = "blockwise",
+    py::arg("skip_empty") = true, py::arg("block_level") = -1,
     "Ray-cast `grid` for a camera given by its row-major world->clip matrix. Returns (rgba, depth, "
-    "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom.");
+    "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom. "
+    "evaluation: auto, direct or incremental; lod: how eps drops subspaces on the incremental path "
+    "(blockwise or global); skip_empty: jump over blocks that cannot contribute.");
 
   m.def(
     "pixel_order",

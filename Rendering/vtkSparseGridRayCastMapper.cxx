@@ -70,6 +70,7 @@ struct vtkSparseGridRayCastMapper::Internals
   std::vector<sparsegrid::IsoSurface> Surfaces;
   std::string Key;
   std::unique_ptr<sparsegrid::RayCaster> Caster;
+  std::string DataKey; ///< the grid the Caster's level-of-detail table was built for
   std::shared_ptr<const sparsegrid::PixelOrder> Order;
   std::unique_ptr<sparsegrid::RayDistribution> Distribution;
   sparsegrid::Selection Choice = sparsegrid::DefaultSelection;
@@ -109,6 +110,9 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderMode: " << modes[this->RenderMode] << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "Evaluation: " << this->Evaluation << "\n";
+  os << indent << "LevelOfDetail: " << this->LevelOfDetail << "\n";
+  os << indent << "SkipEmptySpace: " << this->SkipEmptySpace << "\n";
   os << indent << "XRayScale: " << this->XRayScale << "\n";
   os << indent << "IsoSurfaces: " << this->Internal->Surfaces.size() << "\n";
   os << indent << "RaysPerPass: " << this->RaysPerPass << "\n";
@@ -281,6 +285,10 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   settings.Mode = static_cast<sparsegrid::RenderMode>(this->RenderMode);
   settings.StepSize = this->SampleDistance;
   settings.Epsilon = this->Epsilon;
+  settings.Evaluation = static_cast<sparsegrid::EvaluationMethod>(this->Evaluation);
+  settings.LevelOfDetail =
+    this->LevelOfDetail == GLOBAL ? sparsegrid::Truncation::Global : sparsegrid::Truncation::Blockwise;
+  settings.SkipEmptySpace = this->SkipEmptySpace;
   settings.XRayScale = this->XRayScale;
   settings.Surfaces = in.Surfaces;
   vtkVolumeProperty* property = volume->GetProperty();
@@ -326,7 +334,8 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   for (double v : camera.ViewProjection)
     key << v << ' ';
   key << width << ' ' << height << ' ' << this->RenderMode << ' ' << this->SampleDistance << ' '
-      << this->Epsilon << ' ' << this->XRayScale << ' ' << range[0] << ' ' << range[1] << ' '
+      << this->Epsilon << ' ' << this->Evaluation << ' ' << this->LevelOfDetail << ' '
+      << this->SkipEmptySpace << ' ' << this->XRayScale << ' ' << range[0] << ' ' << range[1] << ' '
       << settings.Transfer.UnitDistance << ' ' << settings.Shade << ' ' << settings.Ambient << ' '
       << settings.Diffuse << ' ' << settings.Specular << ' ' << settings.SpecularPower << ' '
       << ranks << ' ' << (this->Selection ? this->Selection : "") << ' '
@@ -349,7 +358,14 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     if (key.str() != in.Key)
     {
       in.Key = key.str();
-      in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, settings);
+      // The level-of-detail table depends on the data only: camera changes keep it.
+      std::ostringstream data;
+      data << grid.GetCoefficients() << ' ' << input->GetMTime();
+      std::shared_ptr<const sparsegrid::BlockTable> blocks;
+      if (in.Caster && in.DataKey == data.str())
+        blocks = in.Caster->GetSharedBlockTable();
+      in.DataKey = data.str();
+      in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, settings, blocks);
       // The assignment depends only on size, ranks and selection: camera changes keep it.
       const sparsegrid::Selection selection =
         sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default");

@@ -71,6 +71,41 @@ public:
   vtkGetMacro(Epsilon, double);
   ///@}
 
+  /// How values along a ray are found: AUTOMATIC (incremental, except emission-absorption with a
+  /// sample distance above two finest cells), DIRECT (every sample evaluates the grid) or
+  /// INCREMENTAL (exact cubic pieces between the grid's planes: exact X-ray integrals, iso hits
+  /// and maxima).
+  enum EvaluationMethods
+  {
+    AUTOMATIC,
+    DIRECT,
+    INCREMENTAL
+  };
+  ///@{
+  /// Default: AUTOMATIC.
+  vtkSetClampMacro(Evaluation, int, AUTOMATIC, INCREMENTAL);
+  vtkGetMacro(Evaluation, int);
+  ///@}
+
+  enum LevelOfDetailModes
+  {
+    BLOCKWISE, ///< each of 16^3 blocks drops what its own coefficients allow
+    GLOBAL     ///< one choice of dropped subspaces for the whole grid
+  };
+  ///@{
+  /// How Epsilon drops subspaces on the incremental path (direct: always GLOBAL). Default: BLOCKWISE.
+  vtkSetClampMacro(LevelOfDetail, int, BLOCKWISE, GLOBAL);
+  vtkGetMacro(LevelOfDetail, int);
+  ///@}
+
+  ///@{
+  /// Incremental path: jump over blocks whose value bounds cannot contribute (zero opacity, no iso
+  /// value, below the maximum so far). Never changes the image. Default: on.
+  vtkSetMacro(SkipEmptySpace, bool);
+  vtkGetMacro(SkipEmptySpace, bool);
+  vtkBooleanMacro(SkipEmptySpace, bool);
+  ///@}
+
   ///@{
   /// X-ray: intensity 1 - exp(-XRayScale * integral). Default: 1.
   vtkSetClampMacro(XRayScale, double, 1e-300, VTK_DOUBLE_MAX);
@@ -179,6 +214,9 @@ protected:
   int RenderMode = EMISSION_ABSORPTION;
   double SampleDistance = 0.0;
   double Epsilon = 0.0;
+  int Evaluation = AUTOMATIC;
+  int LevelOfDetail = BLOCKWISE;
+  bool SkipEmptySpace = true;
   double XRayScale = 1.0;
   vtkIdType RaysPerPass = 0;
   vtkIdType RaysLimit = 0;

@@ -32,6 +32,26 @@ enum PointKind : unsigned char
 } // namespace
 
 //------------------------------------------------------------------------------
+std::vector<bool> TruncateSubspaces(const std::vector<double>& maxAbs, double eps, double& dropped)
+{
+  std::vector<bool> kept(maxAbs.size(), true);
+  dropped = 0.0;
+  std::vector<int> order(maxAbs.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return maxAbs[a] < maxAbs[b]; });
+  for (int s : order)
+  {
+    if (dropped + maxAbs[s] > eps)
+    {
+      break;
+    }
+    dropped += maxAbs[s];
+    kept[s] = false;
+  }
+  return kept;
+}
+
+//------------------------------------------------------------------------------
 Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
   : Coefficients(grid.GetCoefficientBuffer())
   , WorldBounds(grid.GetBounds())
@@ -44,25 +64,9 @@ Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
     throw std::invalid_argument("truncation tolerance eps must be >= 0, got " + std::to_string(eps));
   }
   const auto& subspaces = grid.GetLayout().GetSubspaces();
-  std::vector<bool> kept(subspaces.size(), true);
-  if (eps > 0.0)
-  {
-    // Drop the smallest subspaces first while their bound still fits under eps.
-    const std::vector<double> maxAbs = grid.SubspaceMaxAbs(threads);
-    std::vector<int> order(subspaces.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(
-      order.begin(), order.end(), [&](int a, int b) { return maxAbs[a] < maxAbs[b]; });
-    for (int s : order)
-    {
-      if (this->DroppedBound + maxAbs[s] > eps)
-      {
-        break;
-      }
-      this->DroppedBound += maxAbs[s];
-      kept[s] = false;
-    }
-  }
+  const std::vector<bool> kept = eps > 0.0
+    ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, this->DroppedBound)
+    : std::vector<bool>(subspaces.size(), true);
 
   std::map<std::pair<int, int>, std::vector<Term>> bySlots;
   std::map<std::pair<int, int>, std::pair<std::int64_t, std::int64_t>> extents;

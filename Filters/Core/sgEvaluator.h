@@ -29,6 +29,10 @@
 namespace sparsegrid
 {
 
+/// The truncation rule: drops the subspaces of smallest max |alpha| (stable order) while the sum of
+/// the dropped maxima stays <= eps. Returns kept[s]; `dropped` receives that sum.
+std::vector<bool> TruncateSubspaces(const std::vector<double>& maxAbs, double eps, double& dropped);
+
 class Evaluator
 {
 public:

@@ -191,6 +191,21 @@ void vtkSparseGridVolumeRepresentation::SetEpsilon(double epsilon)
   this->Mapper->SetEpsilon(epsilon);
 }
 
+void vtkSparseGridVolumeRepresentation::SetEvaluation(int method)
+{
+  this->Mapper->SetEvaluation(method);
+}
+
+void vtkSparseGridVolumeRepresentation::SetLevelOfDetail(int mode)
+{
+  this->Mapper->SetLevelOfDetail(mode);
+}
+
+void vtkSparseGridVolumeRepresentation::SetSkipEmptySpace(bool skip)
+{
+  this->Mapper->SetSkipEmptySpace(skip);
+}
+
 void vtkSparseGridVolumeRepresentation::SetXRayScale(double scale)
 {
   this->Mapper->SetXRayScale(scale);

@@ -54,6 +54,9 @@ public:
   void SetRenderMode(int mode);
   void SetSampleDistance(double distance);
   void SetEpsilon(double epsilon);
+  void SetEvaluation(int method);
+  void SetLevelOfDetail(int mode);
+  void SetSkipEmptySpace(bool skip);
   void SetXRayScale(double scale);
   void SetRaysPerPass(vtkIdType rays);
   void SetRaysLimit(vtkIdType rays);

@@ -13,7 +13,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sgrender import parse, report  # noqa: E402  (one set of options for both entry points)
+from sgrender import EVALUATIONS, LEVELS_OF_DETAIL, parse, report, world_step  # noqa: E402  (one set of options for both entry points)
 
 MODES = {"dvr": "Emission-Absorption", "xray": "X-Ray", "mip": "Maximum Intensity", "iso": "Iso-Surfaces"}
 
@@ -57,8 +57,11 @@ def main(argv=None):
     volume.ScalarOpacityFunction = opacity
     volume.ScalarOpacityUnitDistance = box / 40.0
     volume.SparseGridRenderMode = MODES[args.mode]
-    volume.SparseGridSampleDistance = args.step
+    volume.SparseGridSampleDistance = world_step(args.step, image)
     volume.SparseGridEpsilon = args.epsilon
+    volume.SparseGridEvaluation = EVALUATIONS.index(args.evaluation)
+    volume.SparseGridLevelOfDetail = LEVELS_OF_DETAIL.index(args.lod)
+    volume.SparseGridSkipEmptySpace = int(not args.no_skip)
     volume.SparseGridColorByRank = int(args.color_by_rank)
     if args.mode == "iso":
         volume.SparseGridIsoSurfaces = [lo + 0.3 * (hi - lo), 0.3, 0.5, 1.0, 0.35,

@@ -16,6 +16,17 @@ import sys
 import time
 
 RENDER_MODES = ("dvr", "xray", "mip", "iso")
+EVALUATIONS = ("auto", "direct", "incremental")
+LEVELS_OF_DETAIL = ("blockwise", "global")
+
+
+def world_step(step, image):
+    """--step in finest mesh widths -> world units (0 stays automatic)."""
+    import sparsegrid
+    bounds = [0.0] * 6
+    sparsegrid.vtkSparseGridImage.GetBounds(image, bounds)
+    smallest = min(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+    return step * smallest / 2 ** sparsegrid.vtkSparseGridImage.GetLevel(image)
 
 
 def parse(argv):
@@ -31,8 +42,16 @@ def parse(argv):
     parser.add_argument("--out", default="sgrender", help="output prefix")
     parser.add_argument("--previews", default="", help="comma-separated percentages, e.g. 0.625,3.125,6.25")
     parser.add_argument("--stats", help="write statistics JSON here (rank 0)")
-    parser.add_argument("--step", type=float, default=0.0, help="sample distance (0: automatic)")
+    parser.add_argument("--step", type=float, default=0.0,
+                        help="sample distance in finest mesh widths 2^-n of the smallest box side "
+                             "(0: automatic, 1/256 of that side)")
     parser.add_argument("--epsilon", type=float, default=0.0, help="level-of-detail tolerance (data units)")
+    parser.add_argument("--evaluation", choices=EVALUATIONS, default="auto",
+                        help="direct: every sample evaluates the grid; incremental: exact cubic pieces "
+                             "between the grid's planes; auto: incremental unless dvr steps over 2 cells")
+    parser.add_argument("--lod", choices=LEVELS_OF_DETAIL, default="blockwise",
+                        help="how --epsilon drops subspaces on the incremental path")
+    parser.add_argument("--no-skip", action="store_true", help="do not skip empty blocks (incremental path)")
     parser.add_argument("--threads", type=int, default=0, help="threads per rank (0: cores / ranks)")
     parser.add_argument("--selection", default="default", choices=sparsegrid.selection_names())
     parser.add_argument("--color-by-rank", action="store_true", help="colour pixels by the rank that rendered them")
@@ -96,8 +115,11 @@ def main(argv=None):
         return 1
     scene = Scene(source.GetOutputPort(), image, tuple(args.size), args.mode, controller=controller)
     mapper = scene.mapper
-    mapper.SetSampleDistance(args.step)
+    mapper.SetSampleDistance(world_step(args.step, image))
     mapper.SetEpsilon(args.epsilon)
+    mapper.SetEvaluation(EVALUATIONS.index(args.evaluation))
+    mapper.SetLevelOfDetail(LEVELS_OF_DETAIL.index(args.lod))
+    mapper.SetSkipEmptySpace(not args.no_skip)
     mapper.SetSelection(args.selection)
     mapper.SetColorByRank(args.color_by_rank)
     mapper.SetNumberOfThreads(args.threads or max(1, (os.cpu_count() or 1) // ranks))

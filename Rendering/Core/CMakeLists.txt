@@ -1,10 +1,13 @@
 # VTK-free rendering core: the progressive pixel order, its distribution over ranks and threads,
 # preview reconstruction and the ray caster. Namespace sparsegrid, static library sgrender.
 add_library(sgrender STATIC
+  sgBlockTable.cxx
+  sgCubic.cxx
   sgPixelOrder.cxx
   sgPreview.cxx
   sgRayCaster.cxx
-  sgRayDistribution.cxx)
+  sgRayDistribution.cxx
+  sgRayWalker.cxx)
 add_library(SparseGrid::RenderCore ALIAS sgrender)
 target_include_directories(sgrender PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -14,7 +17,7 @@ target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h
+install(FILES sgBlockTable.h sgCubic.h sgRayWalker.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

@@ -2,6 +2,7 @@
 
 #include "sgParallel.h"
 #include "sgRayDistribution.h"
+#include "sgRayWalker.h"
 
 #include <algorithm>
 #include <chrono>
@@ -50,6 +51,37 @@ std::array<double, 4> Lookup(const TransferFunction& tf, double value)
   return out;
 }
 
+/// Opacity of one sample of a step of `correction` unit distances.
+double SampleOpacity(double opacity, double correction)
+{
+  return 1.0 - std::pow(1.0 - std::min(opacity, 1.0), correction);
+}
+
+/// Clamped float RGBA of an accumulated premultiplied colour.
+void StoreColor(const double color[3], double alpha, float* rgba)
+{
+  for (int k = 0; k < 3; ++k)
+    rgba[k] = static_cast<float>(std::min(1.0, std::max(0.0, color[k])));
+  rgba[3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
+}
+
+/// True when the transfer function's opacity is zero for every value in [lo, hi].
+bool ZeroOpacity(const TransferFunction& tf, double lo, double hi)
+{
+  if (!(lo <= hi))
+    return false;
+  const double last = static_cast<double>(tf.Table.size() - 1);
+  auto index = [&](double v) {
+    return std::min(last, std::max(0.0, (v - tf.Min) / (tf.Max - tf.Min) * last));
+  };
+  const std::size_t first = static_cast<std::size_t>(std::floor(index(lo)));
+  const std::size_t end = static_cast<std::size_t>(std::ceil(index(hi)));
+  for (std::size_t i = first; i <= end; ++i)
+    if (tf.Table[i][3] > 0.0f)
+      return false;
+  return true;
+}
+
 /// Ambient + diffuse colour plus specular highlight with a headlight (light along the view).
 std::array<double, 3> Shade(const RenderSettings& s, const std::array<double, 3>& color,
   const Vec3& gradient, const Vec3& view)
@@ -68,6 +100,18 @@ std::array<double, 3> Shade(const RenderSettings& s, const std::array<double, 3>
     color[2] * diffuse + specular };
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+EvaluationMethod EvaluationMethodFromName(const std::string& name)
+{
+  if (name == "auto")
+    return EvaluationMethod::Automatic;
+  if (name == "direct")
+    return EvaluationMethod::Direct;
+  if (name == "incremental")
+    return EvaluationMethod::Incremental;
+  throw std::invalid_argument("unknown evaluation '" + name + "'; choose auto, direct or incremental");
+}
 
 //------------------------------------------------------------------------------
 RenderMode RenderModeFromName(const std::string& name)
@@ -120,7 +164,8 @@ std::array<double, 16> InvertMatrix(const std::array<double, 16>& m)
 }
 
 //------------------------------------------------------------------------------
-RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings)
+RayCaster::RayCaster(
+  const SparseGrid& grid, const RenderSettings& settings, std::shared_ptr<const BlockTable> blocks)
   : Grid(grid)
   , Settings(settings)
   , Eval(grid, settings.Epsilon, 1)
@@ -144,6 +189,24 @@ RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings)
       throw std::invalid_argument("iso values must be finite with opacity in [0, 1]");
   if (!(settings.XRayScale > 0.0) || !std::isfinite(settings.XRayScale))
     throw std::invalid_argument("the X-ray scale must be positive");
+  if (!(settings.Epsilon >= 0.0) || !std::isfinite(settings.Epsilon))
+    throw std::invalid_argument("the level-of-detail tolerance must be finite and >= 0");
+
+  const double finestCell = std::ldexp(smallest, -grid.GetLevel());
+  const bool incremental = settings.Evaluation == EvaluationMethod::Incremental ||
+    (settings.Evaluation == EvaluationMethod::Automatic &&
+      (settings.Mode != RenderMode::EmissionAbsorption || this->Step <= IncrementalStepLimit * finestCell));
+  if (incremental)
+  {
+    const int blockLevel =
+      settings.BlockLevel < 0 ? BlockTable::DefaultBlockLevel(grid.GetLevel()) : settings.BlockLevel;
+    if (blocks && blocks->GetEpsilon() == settings.Epsilon &&
+      blocks->GetTruncation() == settings.LevelOfDetail && blocks->GetBlockLevel() == blockLevel)
+      this->Blocks = std::move(blocks);
+    else
+      this->Blocks =
+        std::make_shared<const BlockTable>(grid, settings.Epsilon, settings.LevelOfDetail, blockLevel);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -167,10 +230,13 @@ void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std:
     ParallelFor(used, used, 1, [&](std::int64_t first, std::int64_t last) {
       for (std::int64_t t = first; t < last; ++t)
       {
+        std::unique_ptr<RayWalker> walker;
+        if (this->Blocks)
+          walker = std::make_unique<RayWalker>(this->Grid, *this->Blocks);
         for (std::int64_t k : shares[static_cast<std::size_t>(t)])
         {
-          this->CastRay(camera, inverse, pixels[k], depthLimit, rgba + 4 * k, depth + k,
-            samples[static_cast<std::size_t>(t)]);
+          this->CastRay(camera, inverse, pixels[k], depthLimit, walker.get(), rgba + 4 * k,
+            depth + k, samples[static_cast<std::size_t>(t)]);
         }
       }
     });
@@ -182,8 +248,27 @@ void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std:
 }
 
 //------------------------------------------------------------------------------
+struct RayCaster::Ray
+{
+  const RayCamera& Camera;
+  Vec3 Near, D;     ///< p(t) = Near + t D, t in [0, 1] from the near to the far plane
+  double Length;    ///< |D|
+  double T0, T1;    ///< the part inside the box and before opaque geometry
+  Vec3 View;        ///< unit vector towards the viewer
+
+  Vec3 At(double t) const { return { Near[0] + t * D[0], Near[1] + t * D[1], Near[2] + t * D[2] }; }
+  float WindowDepth(double t) const
+  {
+    const Vec3 p = this->At(t);
+    const Vec3 clip = Transform(this->Camera.ViewProjection, p[0], p[1], p[2]);
+    return static_cast<float>(std::min(1.0, std::max(0.0, 0.5 * (clip[2] + 1.0))));
+  }
+};
+
+//------------------------------------------------------------------------------
 void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& inverse,
-  std::int64_t pixel, const float* depthLimit, float* rgba, float* depthOut, std::int64_t& samples) const
+  std::int64_t pixel, const float* depthLimit, RayWalker* walker, float* rgba, float* depthOut,
+  std::int64_t& samples) const
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
   *depthOut = 1.0f;
@@ -231,16 +316,32 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
   if (!(t1 > t0))
     return;
 
+  const Ray ray{ camera, nearPoint, d, length, t0, t1, view };
+  if (walker)
+    this->Walk(ray, *walker, rgba, depthOut, samples);
+  else
+    this->Sample(ray, rgba, depthOut, samples);
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_t& samples) const
+{
+  const Vec3& nearPoint = ray.Near;
+  const Vec3& d = ray.D;
+  const Vec3& view = ray.View;
+  const double length = ray.Length, t0 = ray.T0, t1 = ray.T1;
+  const Bounds& b = this->Grid.GetBounds();
   const RenderSettings& s = this->Settings;
   const TransferFunction& tf = s.Transfer;
+  // Samples on the box faces must not round to outside (where the grid is 0).
   auto at = [&](double t) {
-    return Vec3{ nearPoint[0] + t * d[0], nearPoint[1] + t * d[1], nearPoint[2] + t * d[2] };
+    Vec3 p = ray.At(t);
+    for (int a = 0; a < 3; ++a)
+      p[a] = std::min(b[2 * a + 1], std::max(b[2 * a], p[a]));
+    return p;
   };
-  auto windowDepth = [&](double t) {
-    const Vec3 p = at(t);
-    const Vec3 clip = Transform(camera.ViewProjection, p[0], p[1], p[2]);
-    return static_cast<float>(std::min(1.0, std::max(0.0, 0.5 * (clip[2] + 1.0))));
-  };
+  auto windowDepth = [&](double t) { return ray.WindowDepth(t); };
+
 
   if (s.Mode == RenderMode::XRay)
   {
@@ -353,7 +454,7 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
           const auto c = Lookup(tf, v);
           if (c[3] <= 0.0)
             break;
-          const double a = 1.0 - std::pow(1.0 - std::min(c[3], 1.0), correction);
+          const double a = SampleOpacity(c[3], correction);
           std::array<double, 3> rgb = { c[0], c[1], c[2] };
           if (s.Shade)
             rgb = Shade(s, rgb, gradientAt(t), view);
@@ -425,9 +526,155 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
     alpha = a;
     *depthOut = windowDepth(maxT);
   }
-  for (int k = 0; k < 3; ++k)
-    rgba[k] = static_cast<float>(std::min(1.0, std::max(0.0, color[k])));
-  rgba[3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
+  StoreColor(color, alpha, rgba);
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::Walk(const Ray& ray, RayWalker& walker, float* rgba, float* depthOut,
+  std::int64_t& samples) const
+{
+  const RenderSettings& s = this->Settings;
+  const TransferFunction& tf = s.Transfer;
+  // World distance w along the unit direction; ray parameter t = w / Length.
+  const double origin[3] = { ray.Near[0], ray.Near[1], ray.Near[2] };
+  const double direction[3] = { ray.D[0] / ray.Length, ray.D[1] / ray.Length, ray.D[2] / ray.Length };
+  const double w0 = ray.T0 * ray.Length, w1 = ray.T1 * ray.Length;
+  auto depthAt = [&](double w) { return ray.WindowDepth(w / ray.Length); };
+  auto gradientAt = [&](double w) {
+    const double p[3] = { origin[0] + w * direction[0], origin[1] + w * direction[1],
+      origin[2] + w * direction[2] };
+    Vec3 g;
+    this->Eval.Gradient(p, 1, g.data());
+    return g;
+  };
+  const bool skipping = s.SkipEmptySpace;
+  auto never = [](const BlockTable::Block&) { return false; };
+  double color[3] = { 0, 0, 0 }, alpha = 0.0;
+  bool depthSet = false;
+  auto composite = [&](const std::array<double, 3>& c, double a, double w) {
+    const double weight = (1.0 - alpha) * a;
+    for (int k = 0; k < 3; ++k)
+      color[k] += weight * c[k];
+    alpha += weight;
+    if (!depthSet && a > 0.0)
+    {
+      *depthOut = depthAt(w);
+      depthSet = true;
+    }
+  };
+
+  switch (s.Mode)
+  {
+    case RenderMode::XRay:
+    {
+      double integral = 0.0;
+      samples += walker.Walk(origin, direction, w0, w1, never, [&](double, double h, const Cubic& c) {
+        integral += IntegrateCubic(c, h);
+        return true;
+      });
+      const double intensity = 1.0 - std::exp(-s.XRayScale * std::max(0.0, integral));
+      rgba[0] = rgba[1] = rgba[2] = rgba[3] = static_cast<float>(intensity);
+      *depthOut = depthAt(w0);
+      return;
+    }
+    case RenderMode::MaximumIntensity:
+    {
+      double best = -INFINITY, bestW = w0;
+      auto below = [&](const BlockTable::Block& block) { return skipping && block.Max <= best; };
+      samples += walker.Walk(origin, direction, w0, w1, below, [&](double w, double h, const Cubic& c) {
+        double where;
+        const double m = CubicMaximum(c, h, where);
+        if (m > best)
+        {
+          best = m;
+          bestW = w + where;
+        }
+        return true;
+      });
+      if (best == -INFINITY)
+        return;
+      const auto c = Lookup(tf, best);
+      const double a = std::min(1.0, c[3]);
+      const double premultiplied[3] = { a * c[0], a * c[1], a * c[2] };
+      *depthOut = depthAt(bestW);
+      StoreColor(premultiplied, a, rgba);
+      return;
+    }
+    case RenderMode::IsoSurfaces:
+    {
+      auto missed = [&](const BlockTable::Block& block) {
+        if (!skipping)
+          return false;
+        for (const IsoSurface& iso : s.Surfaces)
+          if (!(iso.Value < block.Min || iso.Value > block.Max))
+            return false;
+        return true;
+      };
+      double end = -INFINITY, endValue = 0.0;
+      std::vector<std::pair<double, const IsoSurface*>> hits;
+      samples += walker.Walk(origin, direction, w0, w1, missed, [&](double w, double h, const Cubic& c) {
+        // A piece after a gap (or the first) starts on the side it is on.
+        const double before = w == end ? endValue : c[0];
+        hits.clear();
+        for (const IsoSurface& iso : s.Surfaces)
+        {
+          double roots[4];
+          const int n = CubicRoots(c, iso.Value, h, before - iso.Value, roots);
+          for (int k = 0; k < n; ++k)
+            hits.emplace_back(w + roots[k], &iso);
+        }
+        std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+        for (const auto& hit : hits)
+        {
+          composite(Shade(s, hit.second->Color, gradientAt(hit.first), ray.View), hit.second->Opacity, hit.first);
+          if (alpha >= s.TerminationOpacity)
+            return false;
+        }
+        end = w + h;
+        endValue = EvaluateCubic(c, h);
+        return true;
+      });
+      break;
+    }
+    case RenderMode::EmissionAbsorption:
+    {
+      // The same sample positions as the direct path: w0 + (k + 1/2) step, the last clamped to w1.
+      const double step = this->Step;
+      const std::int64_t count = static_cast<std::int64_t>(std::ceil((w1 - w0) / step));
+      const double correction = step / tf.UnitDistance;
+      auto position = [&](std::int64_t k) {
+        return std::min(w1, w0 + (static_cast<double>(k) + 0.5) * step);
+      };
+      std::int64_t k = 0;
+      auto transparent = [&](const BlockTable::Block& block) {
+        return skipping && ZeroOpacity(tf, block.Min, block.Max);
+      };
+      samples += walker.Walk(origin, direction, w0, w1, transparent, [&](double w, double h, const Cubic& c) {
+        // Samples in skipped blocks before this piece contribute nothing.
+        k = std::max(k, static_cast<std::int64_t>(std::floor((w - w0) / step - 0.5)) - 1);
+        while (k < count && position(k) < w)
+          ++k;
+        const double end = w + h;
+        const bool last = end >= w1;
+        for (; k < count && (position(k) < end || last); ++k)
+        {
+          const double at = position(k);
+          const auto rgbaAt = Lookup(tf, EvaluateCubic(c, at - w));
+          if (rgbaAt[3] <= 0.0)
+            continue;
+          std::array<double, 3> rgb = { rgbaAt[0], rgbaAt[1], rgbaAt[2] };
+          if (s.Shade)
+            rgb = Shade(s, rgb, gradientAt(at), ray.View);
+          composite(rgb, SampleOpacity(rgbaAt[3], correction), at);
+          if (alpha >= s.TerminationOpacity)
+            return false;
+        }
+        return true;
+      });
+      break;
+    }
+  }
+  StoreColor(color, alpha, rgba);
 }
 
 } // namespace sparsegrid

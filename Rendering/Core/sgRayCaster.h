@@ -15,10 +15,12 @@
 #ifndef sgRayCaster_h
 #define sgRayCaster_h
 
+#include "sgBlockTable.h"
 #include "sgEvaluator.h"
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace sparsegrid
@@ -34,6 +36,17 @@ enum class RenderMode
 
 /// @throws std::invalid_argument listing the valid names: dvr, xray, mip, iso.
 RenderMode RenderModeFromName(const std::string& name);
+
+/// How values along a ray are found.
+enum class EvaluationMethod
+{
+  Automatic,  ///< incremental, except dvr with a step above RayCaster::IncrementalStepLimit cells
+  Direct,     ///< every sample evaluates every kept subspace (sgEvaluator)
+  Incremental ///< exact cubic pieces between plane crossings (sgRayWalker)
+};
+
+/// @throws std::invalid_argument listing the valid names: auto, direct, incremental.
+EvaluationMethod EvaluationMethodFromName(const std::string& name);
 
 /// A transfer function sampled on a regular table over [Min, Max]: straight (not premultiplied)
 /// RGB and opacity per UnitDistance of ray length. Values outside the range clamp.
@@ -55,7 +68,7 @@ struct IsoSurface
 struct RenderSettings
 {
   RenderMode Mode = RenderMode::EmissionAbsorption;
-  double StepSize = 0.0;            ///< world units; 0: half the finest cell diagonal / sqrt(3)
+  double StepSize = 0.0;            ///< world units; 0: the smallest box side / 256
   double Epsilon = 0.0;             ///< truncation tolerance in data units (sgEvaluator.h)
   TransferFunction Transfer;        ///< dvr and mip colours
   double XRayScale = 1.0;           ///< xray: intensity 1 - exp(-XRayScale * integral)
@@ -63,6 +76,12 @@ struct RenderSettings
   bool Shade = false;               ///< dvr: Phong with the grid's gradient (always on for iso)
   double Ambient = 0.2, Diffuse = 0.7, Specular = 0.3, SpecularPower = 20.0;
   double TerminationOpacity = 0.99; ///< early ray termination
+  EvaluationMethod Evaluation = EvaluationMethod::Automatic;
+  /// Incremental path: which subspaces Epsilon drops, per block or for the whole grid (the direct
+  /// path always drops them for the whole grid).
+  Truncation LevelOfDetail = Truncation::Blockwise;
+  bool SkipEmptySpace = true; ///< incremental path: jump over blocks that cannot contribute
+  int BlockLevel = -1;        ///< 2^BlockLevel blocks per axis; -1: BlockTable::DefaultBlockLevel
 };
 
 /// The camera: view-projection matrix and image size.
@@ -76,7 +95,7 @@ struct RayCamera
 struct RayStatistics
 {
   std::int64_t Rays = 0;
-  std::int64_t Samples = 0;
+  std::int64_t Samples = 0; ///< direct: evaluated points; incremental: cubic pieces visited
   double Seconds = 0.0;
 };
 
@@ -84,7 +103,11 @@ class RayCaster
 {
 public:
   /// @throws std::invalid_argument for bad settings (non-positive step, empty transfer table...).
-  RayCaster(const SparseGrid& grid, const RenderSettings& settings);
+  /// `blocks`: a level-of-detail table of this grid from an earlier caster (GetSharedBlockTable),
+  /// used when its tolerance, truncation and block level are the ones asked for, so camera changes
+  /// do not rebuild it.
+  RayCaster(const SparseGrid& grid, const RenderSettings& settings,
+    std::shared_ptr<const BlockTable> blocks = nullptr);
 
   /// Renders `count` pixels (flat indices y * width + x), writing rgba[4k..4k+3] and depth[k];
   /// `depthLimit` (window depth per flat pixel of the image, or null) ends rays at opaque geometry.
@@ -93,15 +116,27 @@ public:
     float* depth, const float* depthLimit, int threads, RayStatistics& statistics) const;
 
   double GetStepSize() const { return this->Step; }
+  bool IsIncremental() const { return this->Blocks != nullptr; }
+  /// The incremental path's level-of-detail table (null on the direct path).
+  const BlockTable* GetBlockTable() const { return this->Blocks.get(); }
+  const std::shared_ptr<const BlockTable>& GetSharedBlockTable() const { return this->Blocks; }
+
+  /// Automatic evaluation uses the incremental path for dvr up to this step, in finest cells.
+  static constexpr double IncrementalStepLimit = 2.0;
 
 private:
+  struct Ray;
   void CastRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
-    const float* depthLimit, float* rgba, float* depth, std::int64_t& samples) const;
+    const float* depthLimit, class RayWalker* walker, float* rgba, float* depth,
+    std::int64_t& samples) const;
+  void Sample(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
+  void Walk(const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
 
   SparseGrid Grid;
   RenderSettings Settings;
   Evaluator Eval;
   double Step;
+  std::shared_ptr<const BlockTable> Blocks;
 };
 
 /// Row-major 4x4 inverse; @throws std::invalid_argument for a singular matrix.

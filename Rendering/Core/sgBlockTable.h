@@ -1,0 +1,80 @@
+/**
+ * @file sgBlockTable.h
+ * @brief Per-block level of detail and value bounds of a sparse grid, for the ray walker.
+ *
+ * The unit cube is cut into 2^B blocks per axis (B = the block level). For each block the table
+ * holds
+ * - the subspaces kept there: with eps > 0 the subspaces whose largest |alpha| over the hats whose
+ *   support meets the block is smallest are dropped while their sum stays <= eps, either with one
+ *   choice for the whole grid (Truncation::Global, the Evaluator's rule) or block by block
+ *   (Truncation::Blockwise: a block keeps only what its own coefficients need). Either way
+ *   |f - f_eps| <= eps at every point of the block, since at most one hat per subspace is non-zero
+ *   there (boundary pairs sum to 1);
+ * - conservative bounds [Min, Max] of f_eps over the block: the subspaces of levels <= B in every
+ *   axis form a trilinear function inside a block, equal to f at the block's corners (all finer hats
+ *   vanish there), so it lies between the smallest and largest corner value; each finer subspace adds
+ *   a value between min(0, min alpha) and max(0, max alpha) of its hats meeting the block; dropped
+ *   subspaces widen the range by their bound.
+ */
+#ifndef sgBlockTable_h
+#define sgBlockTable_h
+
+#include "sgSparseGrid.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace sparsegrid
+{
+
+enum class Truncation
+{
+  Global,   ///< one set of kept subspaces for the whole grid
+  Blockwise ///< each block keeps the subspaces its own coefficients need
+};
+
+class BlockTable
+{
+public:
+  struct Block
+  {
+    double Min, Max;               ///< bounds of f_eps over the block
+    double DroppedBound;           ///< sum of max |alpha| of the subspaces dropped here (<= eps)
+    std::int64_t KeptBegin, KeptEnd; ///< range of GetKept(): subspace indices, Layout order
+    std::array<int, 3> FinestLevel;  ///< finest kept 1D level per axis (0: boundary hats only)
+  };
+
+  /// @param blockLevel blocks per axis 2^blockLevel, 0 <= blockLevel <= min(grid level, 6).
+  /// @throws std::invalid_argument for a negative or NaN eps or a bad block level.
+  BlockTable(const SparseGrid& grid, double eps, Truncation truncation, int blockLevel, int threads = 0);
+
+  /// The block level used when none is asked for: 16^3 blocks, fewer for coarse grids.
+  static int DefaultBlockLevel(int gridLevel);
+
+  int GetBlockLevel() const { return this->Level; }
+  std::int64_t GetBlocksPerAxis() const { return std::int64_t(1) << this->Level; }
+  const Block& GetBlock(std::int64_t bx, std::int64_t by, std::int64_t bz) const
+  {
+    return this->Blocks[static_cast<std::size_t>((bz * this->GetBlocksPerAxis() + by) * this->GetBlocksPerAxis() + bx)];
+  }
+  const std::vector<Block>& GetBlocks() const { return this->Blocks; }
+  const std::vector<int>& GetKept() const { return this->Kept; }
+  double GetEpsilon() const { return this->Epsilon; }
+  Truncation GetTruncation() const { return this->Mode; }
+  /// Largest DroppedBound over the blocks: the guaranteed bound on |f - f_eps|.
+  double GetDroppedBound() const;
+  /// Mean number of kept subspaces per block.
+  double GetMeanKeptSubspaces() const;
+
+private:
+  int Level;
+  double Epsilon;
+  Truncation Mode;
+  std::vector<Block> Blocks;
+  std::vector<int> Kept;
+};
+
+} // namespace sparsegrid
+
+#endif

@@ -1,0 +1,228 @@
+/**
+ * @file sgRayWalker.h
+ * @brief Exact incremental evaluation of a sparse grid along a ray, as a sequence of cubics.
+ *
+ * Along a ray the interpolant is a cubic in the distance between consecutive crossings of the
+ * dyadic planes x_d = m 2^-L (L: the finest kept level of axis d in the current block). The walker
+ * visits those crossings in order; at a crossing of a plane of level L in axis d only the hats of
+ * levels >= L of that axis change (a hat's peak at level L, hat indices above), so it updates the
+ * cubic by the difference of the changed terms only. The cubic is kept in coordinates local to the
+ * current piece (a Taylor shift per crossing keeps the numbers small) and recomputed from scratch
+ * on entering a block with other terms than the last and after every `ReseedInterval` crossings, so rounding cannot accumulate
+ * beyond that many updates: the result equals direct evaluation to rounding at any ray length.
+ *
+ * Blocks of the BlockTable set which subspaces are summed (level of detail) and may be skipped
+ * whole (empty space). Values are those of the BlockTable's f_eps.
+ */
+#ifndef sgRayWalker_h
+#define sgRayWalker_h
+
+#include "sgBlockTable.h"
+#include "sgCubic.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace sparsegrid
+{
+
+class RayWalker
+{
+public:
+  /// Crossings between two recomputations of the cubic from all its terms.
+  static constexpr int ReseedInterval = 128;
+
+  /// The grid and table must outlive the walker. One walker per thread (it holds scratch state).
+  RayWalker(const SparseGrid& grid, const BlockTable& table);
+
+  /// Walks the world-space ray p(s) = origin + s * direction over [s0, s1] (inside the grid's box).
+  /// For each piece [s, s + h] (h > 0) of a block that `skip(block)` does not reject, in order,
+  /// calls `piece(s, h, cubic)` with f_eps(p(s + t)) = cubic(t) for t in [0, h]; stops when it
+  /// returns false. Returns the number of pieces visited.
+  template <class Skip, class Piece>
+  std::int64_t Walk(const double origin[3], const double direction[3], double s0, double s1,
+    Skip&& skip, Piece&& piece);
+
+private:
+  struct Term
+  {
+    std::int64_t Offset;                ///< first coefficient of its subspace
+    std::array<std::int64_t, 3> Stride; ///< coefficient stride of each axis' hat index
+    std::array<std::uint8_t, 3> Slot;   ///< 0, 1: the boundary hats 1-u, u; l + 1: level l >= 1
+    std::array<std::uint8_t, 3> Level;
+  };
+  /// The active linear piece of one slot: value k0 + k1 u at unit coordinate u, hat index j.
+  struct SlotState
+  {
+    double K0, K1;
+    std::int64_t J;
+  };
+  static constexpr int MaxSlots = MaxLevel + 2;
+
+  void UseBlock(const BlockTable::Block& block);
+  void SetCells(const std::array<std::int64_t, 3>& cells);
+  Cubic Seed(const double u[3]) const;
+  void Cross(int axis, double s, Cubic& cubic);
+  double NextCrossing(int axis) const;
+
+  const double* Alpha;
+  const std::vector<Subspace>& Subspaces;
+  const BlockTable& Table;
+  std::array<double, 6> GridBounds;
+  std::array<std::vector<int>, 3> SubspacesByLevel; ///< per axis, finest level first
+
+  // The current ray (unit coordinates u_d = A_d + s B_d) and block.
+  std::array<double, 3> A, B;
+  std::int64_t CurrentKeptBegin = -1, CurrentKeptEnd = -1;
+  std::array<int, 3> Finest;
+  std::array<std::vector<Term>, 3> TermsByAxis; ///< kept terms, finest level of the axis first
+  std::array<std::array<int, MaxSlots + 1>, 3> ChangedTerms; ///< [L]: terms of axis level >= L
+  std::array<std::int64_t, 3> Cell, CellMin, CellMax;
+  std::array<std::array<SlotState, MaxSlots>, 3> Slots;
+  std::vector<char> KeptFlag;
+};
+
+//------------------------------------------------------------------------------
+template <class Skip, class Piece>
+std::int64_t RayWalker::Walk(const double origin[3], const double direction[3], double s0,
+  double s1, Skip&& skip, Piece&& piece)
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    const double extent = this->GridBounds[2 * d + 1] - this->GridBounds[2 * d];
+    this->A[d] = (origin[d] - this->GridBounds[2 * d]) / extent;
+    this->B[d] = direction[d] / extent;
+  }
+  const int level = this->Table.GetBlockLevel();
+  const std::int64_t perAxis = this->Table.GetBlocksPerAxis();
+  // The block DDA: block cell per axis, entered at s0.
+  std::array<std::int64_t, 3> block;
+  auto planeAt = [this](int d, std::int64_t m, int L) {
+    return (std::ldexp(static_cast<double>(m), -L) - this->A[d]) / this->B[d];
+  };
+  auto cellAt = [&](int d, double s, int L, std::int64_t lo, std::int64_t hi) {
+    const double u = this->A[d] + s * this->B[d];
+    std::int64_t c = static_cast<std::int64_t>(std::floor(std::ldexp(u, L)));
+    // Agree with planeAt, so that a ray starting on a plane is in the cell it enters.
+    if (this->B[d] > 0.0 && planeAt(d, c + 1, L) <= s)
+      ++c;
+    else if (this->B[d] < 0.0 && planeAt(d, c, L) <= s)
+      --c;
+    return std::min(hi, std::max(lo, c));
+  };
+  for (int d = 0; d < 3; ++d)
+    block[d] = cellAt(d, s0, level, 0, perAxis - 1);
+
+  std::int64_t pieces = 0;
+  double s = s0;
+  Cubic cubic = { 0.0, 0.0, 0.0, 0.0 };
+  bool live = false; // cubic and cells hold at s, left by the previous (walked) block
+  int sinceSeed = 0;
+  // An axis whose block index would leave the grid before s1 (rounding at the exit face) stays in
+  // its last block.
+  std::array<bool, 3> done = { false, false, false };
+  while (s < s1)
+  {
+    double exit = s1;
+    std::array<double, 3> next;
+    for (int d = 0; d < 3; ++d)
+    {
+      next[d] = done[d]        ? s1
+        : this->B[d] > 0.0     ? planeAt(d, block[d] + 1, level)
+        : this->B[d] < 0.0     ? planeAt(d, block[d], level)
+                               : s1;
+      exit = std::min(exit, next[d]);
+    }
+    exit = std::max(exit, s);
+    const BlockTable::Block& info = this->Table.GetBlock(block[0], block[1], block[2]);
+    if (exit > s && !skip(info))
+    {
+      // A neighbour with the same terms continues the walk; any other block starts afresh.
+      const bool continues = live && info.KeptBegin == this->CurrentKeptBegin &&
+        info.KeptEnd == this->CurrentKeptEnd && info.FinestLevel == this->Finest;
+      this->UseBlock(info);
+      std::array<std::int64_t, 3> cells;
+      for (int d = 0; d < 3; ++d)
+      {
+        const int L = this->Finest[d];
+        this->CellMin[d] = L >= level ? block[d] << (L - level) : block[d] >> (level - L);
+        this->CellMax[d] = L >= level ? ((block[d] + 1) << (L - level)) - 1 : this->CellMin[d];
+        cells[d] = continues ? std::min(this->CellMax[d], std::max(this->CellMin[d], this->Cell[d]))
+                             : cellAt(d, s, L, this->CellMin[d], this->CellMax[d]);
+      }
+      double u[3];
+      if (continues)
+      {
+        for (int d = 0; d < 3; ++d)
+          if (cells[d] != this->Cell[d])
+            this->Cross(d, s, cubic);
+      }
+      else
+      {
+        this->SetCells(cells);
+        for (int d = 0; d < 3; ++d)
+          u[d] = this->A[d] + s * this->B[d];
+        cubic = this->Seed(u);
+        sinceSeed = 0;
+      }
+      double t = s;
+      std::array<double, 3> fine;
+      for (int d = 0; d < 3; ++d)
+        fine[d] = this->NextCrossing(d);
+      while (true)
+      {
+        const double crossing = std::max(t, std::min({ exit, fine[0], fine[1], fine[2] }));
+        const double h = crossing - t;
+        if (h > 0.0)
+        {
+          ++pieces;
+          if (!piece(t, h, cubic))
+            return pieces;
+          // Taylor shift to the new origin.
+          cubic[0] += h * (cubic[1] + h * (cubic[2] + h * cubic[3]));
+          cubic[1] += h * (2.0 * cubic[2] + 3.0 * h * cubic[3]);
+          cubic[2] += 3.0 * h * cubic[3];
+        }
+        t = crossing;
+        if (t >= exit)
+          break;
+        for (int d = 0; d < 3; ++d)
+          if (fine[d] <= t)
+          {
+            this->Cross(d, t, cubic);
+            fine[d] = this->NextCrossing(d);
+          }
+        if (++sinceSeed == ReseedInterval)
+        {
+          for (int d = 0; d < 3; ++d)
+            u[d] = this->A[d] + t * this->B[d];
+          cubic = this->Seed(u);
+          sinceSeed = 0;
+        }
+      }
+      live = true;
+    }
+    else
+      live = false;
+    if (exit >= s1)
+      break;
+    for (int d = 0; d < 3; ++d)
+      if (!done[d] && next[d] <= exit)
+      {
+        const std::int64_t to = block[d] + (this->B[d] > 0.0 ? 1 : -1);
+        if (to < 0 || to >= perAxis)
+          done[d] = true;
+        else
+          block[d] = to;
+      }
+    s = exit;
+  }
+  return pieces;
+}
+
+} // namespace sparsegrid
+
+#endif
