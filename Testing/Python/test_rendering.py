@@ -134,15 +134,20 @@ def rays_through_box(matrix, width, height, pixels, bounds):
     return result
 
 
+@pytest.mark.parametrize("evaluation", ["direct", "incremental"])
 @pytest.mark.parametrize("parallel", [False, True])
-def test_xray_equals_an_independent_quadrature(parallel):
+def test_xray_equals_an_independent_quadrature(parallel, evaluation):
     from scipy.integrate import quad
     grid = sparsegrid.scene("marschner-lobb", 6)
     width, height = 40, 30
     matrix = camera_matrix(width, height, parallel)
     pixels = np.array([p for p in range(0, width * height, 37)])
     scale = 0.5
-    rgba, _, _ = sparsegrid.render(grid, matrix, width, height, mode="xray", xray_scale=scale, pixels=pixels)
+    # The direct path is exact only when its step resolves the finest planes.
+    step = 2.0 / 2 ** grid.level if evaluation == "direct" else 0.0
+    rgba, _, stats = sparsegrid.render(grid, matrix, width, height, mode="xray", xray_scale=scale, pixels=pixels,
+                                       evaluation=evaluation, step=step)
+    assert stats["evaluation"] == evaluation
     bounds = [v for pair in grid.bounds for v in pair]
     checked = 0
     for p, (entry, direction, length) in zip(pixels, rays_through_box(matrix, width, height, pixels, bounds)):

@@ -1,0 +1,233 @@
+#!/usr/bin/env python3
+"""Speed against error of the ray caster's evaluation paths (issue #6).
+
+Writes results/speed.json and results/speed_*.png:
+  per_ray      per-ray time of direct vs incremental evaluation over levels and steps (dvr), with the
+               largest pixel difference between the two images;
+  equal_error  for xray, dvr and iso on the galaxy scene: the frame time each path needs to come
+               within 1/255 of the exact image (direct: the coarsest step that reaches it);
+  lod          frame time and image error over an eps sweep, global vs blockwise truncation;
+  level16      (--full) a level-16 scene at 512x512: time to the 6.25 % preview and the final frame.
+All times on one thread unless said; medians of --repeat runs.
+Usage: bench_speed.py [--quick | --full] [--repeat N] [--out DIR]
+"""
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import time
+
+import numpy as np
+
+import sparsegrid
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Python"))
+from test_rendering import camera_matrix  # noqa: E402  (the tests' camera: one view for both)
+
+TABLE = np.array([[0, 0, 0, 0], [0.9, 0.5, 0.2, 0.0], [1.0, 0.8, 0.4, 0.6], [1, 1, 1, 1.0]])
+CELL_STEPS = [0.125, 0.25, 0.5, 1.0, 2.0, 4.0]
+
+
+def timed(work, repeat):
+    times, result = [], None
+    for _ in range(repeat):
+        start = time.perf_counter()
+        result = work()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times), result
+
+
+def difference_255(a, b):
+    return float(np.abs(a - b).max() * 255)
+
+
+def options(mode):
+    return dict(mode=mode, tf_table=TABLE, tf_range=(0.0, 1.0), unit_distance=0.05, xray_scale=1.0,
+                iso=[(0.5, (1.0, 0.6, 0.3), 1.0)])
+
+
+def cell(grid):
+    return 2.0 / 2 ** grid.level  # the scenes live on [-1, 1]^3
+
+
+def per_ray(levels, size, repeat):
+    rows = []
+    w, h = size
+    matrix = camera_matrix(w, h)
+    for level in levels:
+        grid = sparsegrid.scene("galaxy", level)
+        for steps in CELL_STEPS:
+            entry = {"level": level, "step_cells": steps}
+            images = {}
+            for evaluation in ("direct", "incremental"):
+                seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(
+                    grid, matrix, w, h, step=steps * cell(grid), evaluation=evaluation, threads=1,
+                    **options("dvr")), repeat)
+                entry[f"{evaluation}_us_per_ray"] = stats["seconds"] / stats["rays"] * 1e6
+                images[evaluation] = rgba
+            entry["speedup"] = entry["direct_us_per_ray"] / entry["incremental_us_per_ray"]
+            entry["max_difference_255"] = difference_255(images["direct"], images["incremental"])
+            rows.append(entry)
+            print(f"per-ray n={level} step={steps} cells: direct {entry['direct_us_per_ray']:.0f} us, "
+                  f"incremental {entry['incremental_us_per_ray']:.0f} us ({entry['speedup']:.1f}x), "
+                  f"max diff {entry['max_difference_255']:.2g}/255", flush=True)
+    return rows
+
+
+def frame(grid, matrix, size, repeat, **extra):
+    seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(grid, matrix, *size, threads=1, **extra), repeat)
+    return stats["seconds"], rgba, stats
+
+
+def equal_error(level, size, repeat):
+    """Frame time to reach 1/255 of the exact image, per mode and path."""
+    grid = sparsegrid.scene("galaxy", level)
+    matrix = camera_matrix(*size)
+    result = {}
+    for mode in ("xray", "dvr", "iso"):
+        base = options(mode)
+        # The exact image: incremental (exact per piece for xray and iso; a 1/8-cell step for dvr).
+        fine = 0.125 * cell(grid) if mode == "dvr" else 0.0
+        _, reference, _ = frame(grid, matrix, size, 1, evaluation="incremental", step=fine, **base)
+        rows = {"direct": [], "incremental": [], "incremental_lod": []}
+        for steps in reversed(CELL_STEPS):  # coarsest first
+            seconds, rgba, _ = frame(grid, matrix, size, repeat, evaluation="direct", step=steps * cell(grid), **base)
+            rows["direct"].append({"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference)})
+        walk_step = 0.0 if mode != "dvr" else None
+        for steps in ([0.0] if mode != "dvr" else list(reversed(CELL_STEPS))):
+            seconds, rgba, _ = frame(grid, matrix, size, repeat, evaluation="incremental", step=steps * cell(grid), **base)
+            rows["incremental"].append({"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference)})
+        # Level of detail on top of the incremental path's best step.
+        for eps in (1e-2, 3e-3, 1e-3, 3e-4, 1e-4):
+            steps = walk_step if walk_step is not None else best_step(rows["incremental"])
+            seconds, rgba, stats = frame(grid, matrix, size, repeat, evaluation="incremental",
+                                         step=(steps or 0.0) * cell(grid), eps=eps, **base)
+            rows["incremental_lod"].append({"eps": eps, "step_cells": steps, "seconds": seconds,
+                                            "max_difference_255": difference_255(rgba, reference),
+                                            "mean_kept_subspaces": stats["mean_kept_subspaces"]})
+        summary = {}
+        for path, entries in rows.items():
+            good = [e for e in entries if e["max_difference_255"] <= 1.0]
+            summary[path] = min(good, key=lambda e: e["seconds"]) if good else None
+        if summary["direct"]:
+            best = min(e["seconds"] for e in (summary["incremental"], summary["incremental_lod"]) if e)
+            summary["speedup_at_equal_error"] = summary["direct"]["seconds"] / best
+        result[mode] = {"rows": rows, "best": summary}
+        print(f"equal error {mode}: " + ", ".join(
+            f"{k} {v['seconds']:.2f}s" for k, v in summary.items() if isinstance(v, dict)) +
+            (f"; speed-up {summary['speedup_at_equal_error']:.1f}x" if "speedup_at_equal_error" in summary else ""), flush=True)
+    return result
+
+
+def best_step(entries):
+    good = [e for e in entries if e["max_difference_255"] <= 1.0]
+    return max(e["step_cells"] for e in good) if good else 0.125
+
+
+def lod_sweep(level, size, repeat):
+    result = {}
+    for scene in ("orbital", "galaxy"):
+        grid = sparsegrid.scene(scene, level)
+        matrix = camera_matrix(*size)
+        base = options("xray")
+        exact_seconds, exact, _ = frame(grid, matrix, size, repeat, evaluation="incremental", **base)
+        rows = []
+        for eps in (1e-4, 1e-3, 3e-3, 1e-2, 3e-2):
+            for lod in ("global", "blockwise"):
+                seconds, rgba, stats = frame(grid, matrix, size, repeat, evaluation="incremental", eps=eps, lod=lod, **base)
+                rows.append({"eps": eps, "lod": lod, "seconds": seconds, "speedup": exact_seconds / seconds,
+                             "max_difference_255": difference_255(rgba, exact),
+                             "mean_kept_subspaces": stats["mean_kept_subspaces"]})
+                print(f"lod {scene} eps={eps:g} {lod}: {seconds:.2f}s ({exact_seconds / seconds:.1f}x), "
+                      f"{rows[-1]['max_difference_255']:.2f}/255, {stats['mean_kept_subspaces']:.0f} subspaces", flush=True)
+        result[scene] = {"exact_seconds": exact_seconds, "rows": rows}
+    return result
+
+
+def level16(size):
+    """Time to the 6.25 % preview and the final frame at the largest eps within 2/255 of eps = 0."""
+    grid = sparsegrid.scene("galaxy", 16)
+    matrix = camera_matrix(*size)
+    base = options("xray")
+    order = sparsegrid.pixel_order(*size)
+    first = order[: len(order) // 16]
+    entry = {"size": list(size), "level": 16}
+    _, exact, _ = frame(grid, matrix, size, 1, evaluation="incremental", pixels=first, **base)
+    for eps in (1e-2, 3e-3, 1e-3):
+        seconds, rgba, _ = frame(grid, matrix, size, 1, evaluation="incremental", pixels=first, eps=eps, **base)
+        if difference_255(rgba, exact) <= 2.0:
+            break
+    entry["eps"] = eps
+    entry["preview_seconds"] = frame(grid, matrix, size, 1, evaluation="incremental", pixels=first, eps=eps,
+                                     **base)[0]
+    entry["final_seconds"] = frame(grid, matrix, size, 1, evaluation="incremental", eps=eps, **base)[0]
+    return entry
+
+
+def plot(report, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4))
+    for level in sorted({r["level"] for r in report["per_ray"]}):
+        rows = [r for r in report["per_ray"] if r["level"] == level]
+        axes[0].loglog([r["step_cells"] for r in rows], [r["direct_us_per_ray"] for r in rows], "o--", label=f"direct n={level}")
+        axes[0].loglog([r["step_cells"] for r in rows], [r["incremental_us_per_ray"] for r in rows], "s-", label=f"incremental n={level}")
+    axes[0].set(xlabel="step (finest cells)", ylabel="time per ray (us)", title="dvr, galaxy")
+    axes[0].legend(fontsize=7)
+    for mode, entry in report["equal_error"].items():
+        for path, marker in (("direct", "o--"), ("incremental", "s-"), ("incremental_lod", "^-")):
+            rows = entry["rows"][path]
+            axes[1].loglog([r["seconds"] for r in rows], [max(r["max_difference_255"], 1e-3) for r in rows], marker,
+                           label=f"{mode} {path}")
+    axes[1].axhline(1.0, color="gray", lw=0.8)
+    axes[1].set(xlabel="frame time (s)", ylabel="max pixel difference (1/255)", title="speed against error")
+    axes[1].legend(fontsize=6)
+    for scene, entry in report["lod"].items():
+        for lod in ("global", "blockwise"):
+            rows = [r for r in entry["rows"] if r["lod"] == lod]
+            axes[2].loglog([r["eps"] for r in rows], [r["seconds"] for r in rows], "o-" if lod == "blockwise" else "o--",
+                           label=f"{scene} {lod}")
+    axes[2].set(xlabel="eps", ylabel="frame time (s)", title="level of detail (xray)")
+    axes[2].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "speed.png"), dpi=90)
+    plt.close(fig)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    size = parser.add_mutually_exclusive_group()
+    size.add_argument("--quick", action="store_true", help="tiny sizes (for the tests)")
+    size.add_argument("--full", action="store_true", help="larger images, level 14 and the level-16 scene")
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--out", default=os.path.join(HERE, "results"))
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    if args.quick:
+        levels, image, level, repeat = [5, 6], (8, 6), 6, 1
+    elif args.full:
+        levels, image, level, repeat = [8, 10, 12, 14], (64, 48), 12, args.repeat
+    else:
+        levels, image, level, repeat = [8, 10, 12], (24, 18), 12, args.repeat
+    report = {
+        "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count()},
+        "date": time.strftime("%Y-%m-%d"),
+        "image": list(image),
+        "per_ray": per_ray(levels, image, repeat),
+        "equal_error": equal_error(level, image, repeat),
+        "lod": lod_sweep(level, image, repeat),
+    }
+    if args.full:
+        report["level16"] = level16((512, 512))
+    with open(os.path.join(args.out, "speed.json.part"), "w") as f:
+        json.dump(report, f, indent=1)
+    os.replace(os.path.join(args.out, "speed.json.part"), os.path.join(args.out, "speed.json"))
+    plot(report, args.out)
+
+
+if __name__ == "__main__":
+    main()
