@@ -58,6 +58,15 @@ RayWalker::RayWalker(const SparseGrid& grid, const BlockTable& table)
 }
 
 //------------------------------------------------------------------------------
+void RayWalker::TermList::Clear()
+{
+  for (auto* list : { &this->Offset, &this->StrideD, &this->Stride1, &this->Stride2 })
+    list->clear();
+  for (auto* list : { &this->SlotD, &this->Slot1, &this->Slot2 })
+    list->clear();
+}
+
+//------------------------------------------------------------------------------
 void RayWalker::UseBlock(const BlockTable::Block& block)
 {
   this->Finest = block.FinestLevel;
@@ -70,8 +79,9 @@ void RayWalker::UseBlock(const BlockTable::Block& block)
     this->KeptFlag[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])] = 1;
   for (int d = 0; d < 3; ++d)
   {
-    std::vector<Term>& terms = this->TermsByAxis[d];
-    terms.clear();
+    TermList& terms = this->TermsByAxis[d];
+    terms.Clear();
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
     this->ChangedTerms[d].fill(0);
     for (int s : this->SubspacesByLevel[d])
     {
@@ -90,14 +100,14 @@ void RayWalker::UseBlock(const BlockTable::Block& block)
         for (int y = 0; y < count[1]; ++y)
           for (int x = 0; x < count[0]; ++x)
           {
-            Term term;
-            term.Offset = sub.Offset;
-            term.Stride = stride;
-            term.Slot = { static_cast<std::uint8_t>(first[0] + x), static_cast<std::uint8_t>(first[1] + y),
-              static_cast<std::uint8_t>(first[2] + z) };
-            term.Level = { static_cast<std::uint8_t>(sub.Level[0]), static_cast<std::uint8_t>(sub.Level[1]),
-              static_cast<std::uint8_t>(sub.Level[2]) };
-            terms.push_back(term);
+            const std::array<int, 3> slot = { first[0] + x, first[1] + y, first[2] + z };
+            terms.Offset.push_back(sub.Offset);
+            terms.StrideD.push_back(stride[d]);
+            terms.Stride1.push_back(stride[e1]);
+            terms.Stride2.push_back(stride[e2]);
+            terms.SlotD.push_back(slot[d]);
+            terms.Slot1.push_back(slot[e1]);
+            terms.Slot2.push_back(slot[e2]);
           }
       for (int L = 0; L <= sub.Level[d]; ++L)
         this->ChangedTerms[d][static_cast<std::size_t>(L)] += count[0] * count[1] * count[2];
@@ -113,40 +123,43 @@ void RayWalker::SetCells(const std::array<std::int64_t, 3>& cells)
   this->Cell = cells;
   for (int d = 0; d < 3; ++d)
   {
-    this->Slots[d][0] = { 1.0, -1.0, 0 };
-    this->Slots[d][1] = { 0.0, 1.0, 1 };
+    this->K0[d][0] = 1.0;
+    this->K1[d][0] = -1.0;
+    this->J[d][0] = 0;
+    this->K0[d][1] = 0.0;
+    this->K1[d][1] = 1.0;
+    this->J[d][1] = 1;
     const int L = this->Finest[d];
     for (int l = 1; l <= L; ++l)
-    {
-      SlotState& slot = this->Slots[d][static_cast<std::size_t>(l + 1)];
-      PieceOfCell(l, cells[d] >> (L - l), slot.K0, slot.K1, slot.J);
-    }
+      PieceOfCell(l, cells[d] >> (L - l), this->K0[d][l + 1], this->K1[d][l + 1], this->J[d][l + 1]);
   }
 }
 
 //------------------------------------------------------------------------------
 Cubic RayWalker::Seed(const double u[3]) const
 {
-  Cubic c = { 0.0, 0.0, 0.0, 0.0 };
-  for (const Term& term : this->TermsByAxis[0])
-  {
-    double v[3], g[3];
-    std::int64_t index = term.Offset;
-    for (int d = 0; d < 3; ++d)
+  // Value at u and slope of every slot of every axis.
+  double v[3][MaxSlots], g[3][MaxSlots];
+  for (int d = 0; d < 3; ++d)
+    for (int k = 0; k < this->Finest[d] + 2; ++k)
     {
-      const SlotState& slot = this->Slots[d][term.Slot[d]];
-      v[d] = slot.K0 + slot.K1 * u[d];
-      g[d] = slot.K1 * this->B[d];
-      index += term.Stride[d] * slot.J;
+      v[d][k] = this->K0[d][k] + this->K1[d][k] * u[d];
+      g[d][k] = this->K1[d][k] * this->B[d];
     }
-    const double a = this->Alpha[index];
-    const double p0 = v[1] * v[2], p1 = v[1] * g[2] + g[1] * v[2], p2 = g[1] * g[2];
-    c[0] += a * (v[0] * p0);
-    c[1] += a * (v[0] * p1 + g[0] * p0);
-    c[2] += a * (v[0] * p2 + g[0] * p1);
-    c[3] += a * (g[0] * p2);
+  const TermList& terms = this->TermsByAxis[0];
+  double c0 = 0.0, c1 = 0.0, c2 = 0.0, c3 = 0.0;
+  for (std::size_t k = 0; k < terms.Size(); ++k)
+  {
+    const int x = terms.SlotD[k], y = terms.Slot1[k], z = terms.Slot2[k];
+    const double a = this->Alpha[terms.Offset[k] + terms.StrideD[k] * this->J[0][x] +
+      terms.Stride1[k] * this->J[1][y] + terms.Stride2[k] * this->J[2][z]];
+    const double p0 = v[1][y] * v[2][z], p1 = v[1][y] * g[2][z] + g[1][y] * v[2][z], p2 = g[1][y] * g[2][z];
+    c0 += a * (v[0][x] * p0);
+    c1 += a * (v[0][x] * p1 + g[0][x] * p0);
+    c2 += a * (v[0][x] * p2 + g[0][x] * p1);
+    c3 += a * (g[0][x] * p2);
   }
-  return c;
+  return { c0, c1, c2, c3 };
 }
 
 //------------------------------------------------------------------------------
@@ -173,43 +186,58 @@ void RayWalker::Cross(int d, double s, Cubic& c)
   const int planeLevel = L - TrailingZeros(plane);
 
   // The pieces after the crossing, for the levels that change.
-  std::array<SlotState, MaxSlots> after;
+  double afterK0[MaxSlots], afterK1[MaxSlots];
+  std::int64_t afterJ[MaxSlots];
   for (int l = planeLevel; l <= L; ++l)
-  {
-    SlotState& slot = after[static_cast<std::size_t>(l + 1)];
-    PieceOfCell(l, to >> (L - l), slot.K0, slot.K1, slot.J);
-  }
+    PieceOfCell(l, to >> (L - l), afterK0[l + 1], afterK1[l + 1], afterJ[l + 1]);
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+  // Value at s and slope of every slot of the two other axes.
+  double v1[MaxSlots], g1[MaxSlots], v2[MaxSlots], g2[MaxSlots];
   const double u1 = this->A[e1] + s * this->B[e1];
   const double u2 = this->A[e2] + s * this->B[e2];
+  for (int k = 0; k < this->Finest[e1] + 2; ++k)
+  {
+    v1[k] = this->K0[e1][k] + this->K1[e1][k] * u1;
+    g1[k] = this->K1[e1][k] * this->B[e1];
+  }
+  for (int k = 0; k < this->Finest[e2] + 2; ++k)
+  {
+    v2[k] = this->K0[e2][k] + this->K1[e2][k] * u2;
+    g2[k] = this->K1[e2][k] * this->B[e2];
+  }
   const double b = this->B[d];
-  const std::vector<Term>& terms = this->TermsByAxis[d];
+  const TermList& terms = this->TermsByAxis[d];
   const int changed = this->ChangedTerms[d][static_cast<std::size_t>(planeLevel)];
+  const std::int64_t* offset = terms.Offset.data();
+  const std::int64_t *strideD = terms.StrideD.data(), *stride1 = terms.Stride1.data(), *stride2 = terms.Stride2.data();
+  const std::int32_t *slotD = terms.SlotD.data(), *slot1 = terms.Slot1.data(), *slot2 = terms.Slot2.data();
+  const std::int64_t *jBefore = this->J[d].data(), *j1 = this->J[e1].data(), *j2 = this->J[e2].data();
+  const double* kBefore = this->K1[d].data();
+  const double* alpha = this->Alpha;
+  double c1 = 0.0, c2 = 0.0, c3 = 0.0;
+  // On the plane the old and new pieces agree (both 1 at the level-L peak, same hat; both 0 at
+  // support edges): only the slope changes, so the difference is a1 t times the other axes.
+#pragma omp simd reduction(+ : c1, c2, c3)
   for (int k = 0; k < changed; ++k)
   {
-    const Term& term = terms[static_cast<std::size_t>(k)];
-    const int l = term.Level[d];
-    const SlotState& before = this->Slots[d][term.Slot[d]];
-    const SlotState& now = after[term.Slot[d]];
-    const SlotState& s1 = this->Slots[e1][term.Slot[e1]];
-    const SlotState& s2 = this->Slots[e2][term.Slot[e2]];
-    const std::int64_t base = term.Offset + term.Stride[e1] * s1.J + term.Stride[e2] * s2.J;
-    const double alphaBefore = this->Alpha[base + term.Stride[d] * before.J];
-    const double alphaNow = this->Alpha[base + term.Stride[d] * now.J];
-    // On the plane the changing hats are exactly 1 (the level-L peak) or 0 (support edges).
-    const double v = l == planeLevel ? 1.0 : 0.0;
-    const double a0 = (alphaNow - alphaBefore) * v;
-    const double a1 = (alphaNow * now.K1 - alphaBefore * before.K1) * b;
-    const double v1 = s1.K0 + s1.K1 * u1, g1 = s1.K1 * this->B[e1];
-    const double v2 = s2.K0 + s2.K1 * u2, g2 = s2.K1 * this->B[e2];
-    const double p0 = v1 * v2, p1 = v1 * g2 + g1 * v2, p2 = g1 * g2;
-    c[0] += a0 * p0;
-    c[1] += a0 * p1 + a1 * p0;
-    c[2] += a0 * p2 + a1 * p1;
-    c[3] += a1 * p2;
+    const int sd = slotD[k], s1 = slot1[k], s2 = slot2[k];
+    const std::int64_t base = offset[k] + stride1[k] * j1[s1] + stride2[k] * j2[s2];
+    const double alphaBefore = alpha[base + strideD[k] * jBefore[sd]];
+    const double alphaNow = alpha[base + strideD[k] * afterJ[sd]];
+    const double a1 = (alphaNow * afterK1[sd] - alphaBefore * kBefore[sd]) * b;
+    c1 += a1 * (v1[s1] * v2[s2]);
+    c2 += a1 * (v1[s1] * g2[s2] + g1[s1] * v2[s2]);
+    c3 += a1 * (g1[s1] * g2[s2]);
   }
+  c[1] += c1;
+  c[2] += c2;
+  c[3] += c3;
   for (int l = planeLevel; l <= L; ++l)
-    this->Slots[d][static_cast<std::size_t>(l + 1)] = after[static_cast<std::size_t>(l + 1)];
+  {
+    this->K0[d][l + 1] = afterK0[l + 1];
+    this->K1[d][l + 1] = afterK1[l + 1];
+    this->J[d][l + 1] = afterJ[l + 1];
+  }
   this->Cell[d] = to;
 }
 

@@ -33,7 +33,7 @@ class RayWalker
 {
 public:
   /// Crossings between two recomputations of the cubic from all its terms.
-  static constexpr int ReseedInterval = 128;
+  static constexpr int ReseedInterval = 256;
 
   /// The grid and table must outlive the walker. One walker per thread (it holds scratch state).
   RayWalker(const SparseGrid& grid, const BlockTable& table);
@@ -47,18 +47,16 @@ public:
     Skip&& skip, Piece&& piece);
 
 private:
-  struct Term
+  /// Terms seen from axis d (the others are d + 1 and d + 2 mod 3), as arrays so the update loop
+  /// vectorizes. A term is a subspace with one hat per axis: a slot is 0 or 1 for the boundary hats
+  /// 1-u and u of level 0, l + 1 for level l >= 1.
+  struct TermList
   {
-    std::int64_t Offset;                ///< first coefficient of its subspace
-    std::array<std::int64_t, 3> Stride; ///< coefficient stride of each axis' hat index
-    std::array<std::uint8_t, 3> Slot;   ///< 0, 1: the boundary hats 1-u, u; l + 1: level l >= 1
-    std::array<std::uint8_t, 3> Level;
-  };
-  /// The active linear piece of one slot: value k0 + k1 u at unit coordinate u, hat index j.
-  struct SlotState
-  {
-    double K0, K1;
-    std::int64_t J;
+    std::vector<std::int64_t> Offset;               ///< first coefficient of its subspace
+    std::vector<std::int64_t> StrideD, Stride1, Stride2; ///< coefficient strides of the hat indices
+    std::vector<std::int32_t> SlotD, Slot1, Slot2;
+    void Clear();
+    std::size_t Size() const { return this->Offset.size(); }
   };
   static constexpr int MaxSlots = MaxLevel + 2;
 
@@ -78,10 +76,12 @@ private:
   std::array<double, 3> A, B;
   std::int64_t CurrentKeptBegin = -1, CurrentKeptEnd = -1;
   std::array<int, 3> Finest;
-  std::array<std::vector<Term>, 3> TermsByAxis; ///< kept terms, finest level of the axis first
+  std::array<TermList, 3> TermsByAxis; ///< kept terms, finest level of the axis first
   std::array<std::array<int, MaxSlots + 1>, 3> ChangedTerms; ///< [L]: terms of axis level >= L
   std::array<std::int64_t, 3> Cell, CellMin, CellMax;
-  std::array<std::array<SlotState, MaxSlots>, 3> Slots;
+  // The active linear piece of every slot: value K0 + K1 u at unit coordinate u, hat index J.
+  std::array<std::array<double, MaxSlots>, 3> K0, K1;
+  std::array<std::array<std::int64_t, MaxSlots>, 3> J;
   std::vector<char> KeptFlag;
 };
 
