@@ -1,7 +1,6 @@
 #include "sgBlockTable.h"
 
 #include "sgEvaluator.h"
-#include "sgMemory.h"
 #include "sgParallel.h"
 
 #include <algorithm>
@@ -17,25 +16,53 @@ namespace sparsegrid
 namespace
 {
 constexpr int MaxBlockLevel = 6;
+constexpr int MaxDetailLevel = 4; // blocks of the level-of-detail choice: at most 16^3
 
-/// Blocks [first, last] along one axis whose interior meets the open support of the j-th hat of
-/// 1D level l, for 2^B blocks per axis.
-std::pair<std::int64_t, std::int64_t> BlocksOfHat(int l, std::int64_t j, int B)
+/// Hats j in [first, last] of 1D level l whose support meets the interior of block k of 2^B.
+std::pair<std::int64_t, std::int64_t> HatsInBlock(int l, std::int64_t k, int B)
 {
   if (l == 0)
-    return { 0, (std::int64_t(1) << B) - 1 };
-  const std::int64_t i = 2 * j + 1; // support (i - 1, i + 1) / 2^l
+    return { 0, 1 };
   if (l <= B)
-    return { (i - 1) << (B - l), ((i + 1) << (B - l)) - 1 };
-  const std::int64_t block = (i - 1) >> (l - B);
-  return { block, block };
+  {
+    const std::int64_t j = (k >> (B - l)) >> 1; // the hat over the level-l cell holding the block
+    return { j, j };
+  }
+  return { (k << (l - B)) >> 1, (((k + 1) << (l - B)) >> 1) - 1 };
+}
+
+/// Smallest and largest coefficient of a subspace over its hats meeting a block of level B.
+void CoefficientRange(const double* alpha, const Subspace& sub, const std::array<std::int64_t, 3>& block,
+  int B, double& lo, double& hi)
+{
+  std::pair<std::int64_t, std::int64_t> r[3];
+  for (int d = 0; d < 3; ++d)
+    r[d] = HatsInBlock(sub.Level[d], block[d], B);
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (std::int64_t jz = r[2].first; jz <= r[2].second; ++jz)
+    for (std::int64_t jy = r[1].first; jy <= r[1].second; ++jy)
+    {
+      const double* row = alpha + sub.Offset + (jz * sub.Extent[1] + jy) * sub.Extent[0];
+      for (std::int64_t jx = r[0].first; jx <= r[0].second; ++jx)
+      {
+        lo = std::min(lo, row[jx]);
+        hi = std::max(hi, row[jx]);
+      }
+    }
+}
+
+std::array<std::int64_t, 3> BlockCoordinates(std::int64_t b, std::int64_t perAxis)
+{
+  return { b % perAxis, (b / perAxis) % perAxis, b / (perAxis * perAxis) };
 }
 } // namespace
 
 //------------------------------------------------------------------------------
 int BlockTable::DefaultBlockLevel(int gridLevel)
 {
-  return std::min(4, std::max(0, gridLevel));
+  // Finer blocks skip more empty space; building them costs (subspaces x blocks).
+  return std::min(6, std::max(0, gridLevel - 4));
 }
 
 //------------------------------------------------------------------------------
@@ -52,47 +79,62 @@ BlockTable::BlockTable(
       ", got " + std::to_string(blockLevel));
   const auto& subspaces = grid.GetLayout().GetSubspaces();
   const std::size_t S = subspaces.size();
+  const double* alpha = grid.GetCoefficients();
+
+  // The choice of subspaces, on blocks of at most 16^3 (each a cube of 2^(B - D) blocks).
+  const int D = std::min(blockLevel, MaxDetailLevel);
+  const std::int64_t detailPerAxis = std::int64_t(1) << D;
+  const std::size_t detailBlocks = static_cast<std::size_t>(detailPerAxis * detailPerAxis * detailPerAxis);
+  std::vector<std::vector<bool>> detailKept(truncation == Truncation::Blockwise ? detailBlocks : 1);
+  std::vector<double> detailDropped(detailKept.size(), 0.0);
+  if (truncation == Truncation::Global)
+    detailKept[0] = eps > 0.0 ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, detailDropped[0])
+                              : std::vector<bool>(S, true);
+  else
+    ParallelFor(static_cast<std::int64_t>(detailBlocks), threads, 1, [&](std::int64_t first, std::int64_t last) {
+      std::vector<double> maxAbs(S);
+      for (std::int64_t b = first; b < last; ++b)
+      {
+        const auto block = BlockCoordinates(b, detailPerAxis);
+        for (std::size_t s = 0; s < S; ++s)
+        {
+          double lo, hi;
+          CoefficientRange(alpha, subspaces[s], block, D, lo, hi);
+          maxAbs[s] = std::max(std::abs(lo), std::abs(hi));
+        }
+        detailKept[static_cast<std::size_t>(b)] = eps > 0.0
+          ? TruncateSubspaces(maxAbs, eps, detailDropped[static_cast<std::size_t>(b)])
+          : std::vector<bool>(S, true);
+      }
+    });
+  // Kept lists; detail blocks with the same subspaces share one range, so the walker goes on
+  // across them.
+  std::map<std::vector<bool>, std::pair<std::int64_t, std::int64_t>> ranges;
+  std::vector<std::pair<std::int64_t, std::int64_t>> detailRange(detailKept.size());
+  std::vector<std::array<int, 3>> detailFinest(detailKept.size(), { 0, 0, 0 });
+  for (std::size_t b = 0; b < detailKept.size(); ++b)
+  {
+    auto found = ranges.find(detailKept[b]);
+    if (found == ranges.end())
+    {
+      const std::int64_t begin = static_cast<std::int64_t>(this->Kept.size());
+      for (std::size_t s = 0; s < S; ++s)
+        if (detailKept[b][s])
+          this->Kept.push_back(static_cast<int>(s));
+      found = ranges.emplace(detailKept[b], std::make_pair(begin, static_cast<std::int64_t>(this->Kept.size()))).first;
+    }
+    detailRange[b] = found->second;
+    for (std::size_t s = 0; s < S; ++s)
+      if (detailKept[b][s])
+        for (int d = 0; d < 3; ++d)
+          detailFinest[b][d] = std::max(detailFinest[b][d], subspaces[s].Level[d]);
+  }
+
+  // Value bounds on the (finer) walker blocks. The grid at the block corners equals its part of
+  // levels <= B in every axis, trilinear inside a block.
   const int B = blockLevel;
   const std::int64_t perAxis = std::int64_t(1) << B;
   const std::size_t blocks = static_cast<std::size_t>(perAxis * perAxis * perAxis);
-  RequireMemory(2.0 * 8.0 * static_cast<double>(blocks) * static_cast<double>(S),
-    "the per-block coefficient ranges of the level-of-detail table");
-
-  // Smallest and largest coefficient of every subspace among the hats meeting every block.
-  std::vector<double> lowest(blocks * S, std::numeric_limits<double>::infinity());
-  std::vector<double> highest(blocks * S, -std::numeric_limits<double>::infinity());
-  const double* alpha = grid.GetCoefficients();
-  ParallelFor(static_cast<std::int64_t>(S), threads, 1, [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t s = first; s < last; ++s)
-    {
-      const Subspace& sub = subspaces[static_cast<std::size_t>(s)];
-      std::int64_t k = sub.Offset;
-      for (std::int64_t jz = 0; jz < sub.Extent[2]; ++jz)
-      {
-        const auto rz = BlocksOfHat(sub.Level[2], jz, B);
-        for (std::int64_t jy = 0; jy < sub.Extent[1]; ++jy)
-        {
-          const auto ry = BlocksOfHat(sub.Level[1], jy, B);
-          for (std::int64_t jx = 0; jx < sub.Extent[0]; ++jx, ++k)
-          {
-            const auto rx = BlocksOfHat(sub.Level[0], jx, B);
-            const double a = alpha[k];
-            for (std::int64_t bz = rz.first; bz <= rz.second; ++bz)
-              for (std::int64_t by = ry.first; by <= ry.second; ++by)
-                for (std::int64_t bx = rx.first; bx <= rx.second; ++bx)
-                {
-                  const std::size_t at =
-                    static_cast<std::size_t>((bz * perAxis + by) * perAxis + bx) * S + static_cast<std::size_t>(s);
-                  lowest[at] = std::min(lowest[at], a);
-                  highest[at] = std::max(highest[at], a);
-                }
-          }
-        }
-      }
-    }
-  });
-
-  // The grid at the block corners: there it equals its part of levels <= B in every axis.
   const std::int64_t corners = perAxis + 1;
   const Bounds& wb = grid.GetBounds();
   std::vector<double> cornerXYZ(static_cast<std::size_t>(3 * corners * corners * corners));
@@ -113,92 +155,55 @@ BlockTable::BlockTable(
   for (std::size_t s = 0; s < S; ++s)
     coarse[s] = std::max({ subspaces[s].Level[0], subspaces[s].Level[1], subspaces[s].Level[2] }) <= B;
 
-  std::vector<bool> globalKept(S, true);
-  double globalDropped = 0.0;
-  if (truncation == Truncation::Global && eps > 0.0)
-    globalKept = TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, globalDropped);
-  if (truncation == Truncation::Global)
-    for (std::size_t s = 0; s < S; ++s)
-      if (globalKept[s])
-        this->Kept.push_back(static_cast<int>(s));
-
   this->Blocks.resize(blocks);
-  std::vector<std::vector<int>> blockKept(truncation == Truncation::Blockwise ? blocks : 0);
-  ParallelFor(static_cast<std::int64_t>(blocks), threads, 16, [&](std::int64_t first, std::int64_t last) {
-    std::vector<double> maxAbs(S);
+  ParallelFor(static_cast<std::int64_t>(blocks), threads, 64, [&](std::int64_t first, std::int64_t last) {
     for (std::int64_t b = first; b < last; ++b)
     {
-      const double* lo = &lowest[static_cast<std::size_t>(b) * S];
-      const double* hi = &highest[static_cast<std::size_t>(b) * S];
-      Block& block = this->Blocks[static_cast<std::size_t>(b)];
-      std::vector<bool> kept = globalKept;
-      block.DroppedBound = globalDropped;
-      if (truncation == Truncation::Blockwise)
-      {
-        for (std::size_t s = 0; s < S; ++s)
-          maxAbs[s] = std::max(std::abs(lo[s]), std::abs(hi[s]));
-        kept = eps > 0.0 ? TruncateSubspaces(maxAbs, eps, block.DroppedBound) : std::vector<bool>(S, true);
-      }
-      const std::int64_t bx = b % perAxis, by = (b / perAxis) % perAxis, bz = b / (perAxis * perAxis);
-      double cornerMin = std::numeric_limits<double>::infinity(), cornerMax = -cornerMin;
+      const auto block = BlockCoordinates(b, perAxis);
+      const std::size_t parent = truncation == Truncation::Global
+        ? 0
+        : static_cast<std::size_t>(((block[2] >> (B - D)) * detailPerAxis + (block[1] >> (B - D))) * detailPerAxis +
+            (block[0] >> (B - D)));
+      const std::vector<bool>& kept = detailKept[parent];
+      Block& info = this->Blocks[static_cast<std::size_t>(b)];
+      info.KeptBegin = detailRange[parent].first;
+      info.KeptEnd = detailRange[parent].second;
+      info.FinestLevel = detailFinest[parent];
+      info.DroppedBound = detailDropped[parent];
+      info.Min = std::numeric_limits<double>::infinity();
+      info.Max = -info.Min;
       for (int c = 0; c < 8; ++c)
       {
-        const std::int64_t at = ((bz + (c >> 2 & 1)) * corners + by + (c >> 1 & 1)) * corners + bx + (c & 1);
-        cornerMin = std::min(cornerMin, cornerValue[static_cast<std::size_t>(at)]);
-        cornerMax = std::max(cornerMax, cornerValue[static_cast<std::size_t>(at)]);
+        const std::int64_t at = ((block[2] + (c >> 2 & 1)) * corners + block[1] + (c >> 1 & 1)) * corners +
+          block[0] + (c & 1);
+        info.Min = std::min(info.Min, cornerValue[static_cast<std::size_t>(at)]);
+        info.Max = std::max(info.Max, cornerValue[static_cast<std::size_t>(at)]);
       }
-      block.Min = cornerMin;
-      block.Max = cornerMax;
-      block.FinestLevel = { 0, 0, 0 };
+      // Kept fine subspaces add their range; dropped coarse ones (inside the corner values) are
+      // taken out again.
       for (std::size_t s = 0; s < S; ++s)
       {
+        if (kept[s] == coarse[s])
+          continue;
+        double lo, hi;
+        CoefficientRange(alpha, subspaces[s], block, B, lo, hi);
         if (kept[s])
         {
-          for (int d = 0; d < 3; ++d)
-            block.FinestLevel[d] = std::max(block.FinestLevel[d], subspaces[s].Level[d]);
-          if (truncation == Truncation::Blockwise)
-            blockKept[static_cast<std::size_t>(b)].push_back(static_cast<int>(s));
+          info.Min += std::min(0.0, lo);
+          info.Max += std::max(0.0, hi);
         }
-        // Kept fine subspaces add their range; dropped coarse ones (inside the corner values) are
-        // taken out again.
-        if (kept[s] && !coarse[s])
+        else
         {
-          block.Min += std::min(0.0, lo[s]);
-          block.Max += std::max(0.0, hi[s]);
-        }
-        else if (!kept[s] && coarse[s])
-        {
-          block.Min -= std::max(0.0, hi[s]);
-          block.Max -= std::min(0.0, lo[s]);
+          info.Min -= std::max(0.0, hi);
+          info.Max -= std::min(0.0, lo);
         }
       }
       // Rounding of the corner values and of the walker's sums.
-      const double margin = 1e-12 * (std::abs(block.Min) + std::abs(block.Max)) + 1e-300;
-      block.Min -= margin;
-      block.Max += margin;
+      const double margin = 1e-12 * (std::abs(info.Min) + std::abs(info.Max)) + 1e-300;
+      info.Min -= margin;
+      info.Max += margin;
     }
   });
-  std::map<std::vector<int>, std::pair<std::int64_t, std::int64_t>> ranges;
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    Block& block = this->Blocks[b];
-    if (truncation == Truncation::Global)
-    {
-      block.KeptBegin = 0;
-      block.KeptEnd = static_cast<std::int64_t>(this->Kept.size());
-      continue;
-    }
-    // Blocks with the same terms share one range, so the walker goes on across them.
-    auto found = ranges.find(blockKept[b]);
-    if (found == ranges.end())
-    {
-      const std::int64_t begin = static_cast<std::int64_t>(this->Kept.size());
-      this->Kept.insert(this->Kept.end(), blockKept[b].begin(), blockKept[b].end());
-      found = ranges.emplace(blockKept[b], std::make_pair(begin, static_cast<std::int64_t>(this->Kept.size()))).first;
-    }
-    block.KeptBegin = found->second.first;
-    block.KeptEnd = found->second.second;
-  }
 }
 
 //------------------------------------------------------------------------------

@@ -7,7 +7,9 @@
  * - the subspaces kept there: with eps > 0 the subspaces whose largest |alpha| over the hats whose
  *   support meets the block is smallest are dropped while their sum stays <= eps, either with one
  *   choice for the whole grid (Truncation::Global, the Evaluator's rule) or block by block
- *   (Truncation::Blockwise: a block keeps only what its own coefficients need). Either way
+ *   (Truncation::Blockwise: a block keeps only what its own coefficients need; the choice is made
+ *   on blocks of at most 16^3, shared by the finer blocks inside, so the walker re-seeds less
+ *   often than it skips). Either way
  *   |f - f_eps| <= eps at every point of the block, since at most one hat per subspace is non-zero
  *   there (boundary pairs sum to 1);
  * - conservative bounds [Min, Max] of f_eps over the block: the subspaces of levels <= B in every
@@ -49,7 +51,7 @@ public:
   /// @throws std::invalid_argument for a negative or NaN eps or a bad block level.
   BlockTable(const SparseGrid& grid, double eps, Truncation truncation, int blockLevel, int threads = 0);
 
-  /// The block level used when none is asked for: 16^3 blocks, fewer for coarse grids.
+  /// The block level used when none is asked for: 64^3 blocks from grid level 10, fewer below.
   static int DefaultBlockLevel(int gridLevel);
 
   int GetBlockLevel() const { return this->Level; }

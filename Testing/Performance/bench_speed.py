@@ -147,6 +147,36 @@ def lod_sweep(level, size, repeat):
     return result
 
 
+def pixels_across_box(matrix, size):
+    """Width in pixels of the box's projection: the footprint of one pixel is box / this."""
+    corners = np.array([[x, y, z, 1.0] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+    clip = corners @ matrix.T
+    ndc = clip[:, :2] / clip[:, 3:4]
+    return float(max((ndc[:, 0].max() - ndc[:, 0].min()) * size[0], (ndc[:, 1].max() - ndc[:, 1].min()) * size[1]) / 2)
+
+
+def footprint(level, size, repeat):
+    """Does dropping subspaces finer than a pixel change the image? The level-k interpolant of a
+    scene is the level-n one without the subspaces above level k (surpluses are hierarchical), so
+    rendering the level-k scene measures exactly that truncation."""
+    matrix = camera_matrix(*size)
+    across = pixels_across_box(matrix, size)
+    result = {"pixels_across_box": across, "pixel_level": float(np.log2(across)), "rows": []}
+    for scene in ("orbital", "galaxy"):
+        full = sparsegrid.scene(scene, level)
+        base = options("dvr")
+        step = 0.5 * cell(full)
+        exact_seconds, exact, _ = frame(full, matrix, size, repeat, evaluation="incremental", step=step, **base)
+        for k in range(max(3, level - 6), level):
+            coarse = sparsegrid.scene(scene, k)
+            seconds, rgba, _ = frame(coarse, matrix, size, repeat, evaluation="incremental", step=step, **base)
+            result["rows"].append({"scene": scene, "level": k, "seconds": seconds, "speedup": exact_seconds / seconds,
+                                   "max_difference_255": difference_255(rgba, exact)})
+            print(f"footprint {scene}: level {k} of {level} ({across:.0f} pixels across): "
+                  f"{result['rows'][-1]['max_difference_255']:.1f}/255, {exact_seconds / seconds:.1f}x", flush=True)
+    return result
+
+
 def level16(size):
     """Time to the 6.25 % preview and the final frame at the largest eps within 2/255 of eps = 0."""
     grid = sparsegrid.scene("galaxy", 16)
@@ -220,6 +250,7 @@ def main():
         "per_ray": per_ray(levels, image, repeat),
         "equal_error": equal_error(level, image, repeat),
         "lod": lod_sweep(level, image, repeat),
+        "footprint": footprint(level, image, repeat),
     }
     if args.full:
         report["level16"] = level16((512, 512))
