@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -31,25 +32,62 @@ std::pair<std::int64_t, std::int64_t> HatsInBlock(int l, std::int64_t k, int B)
   return { (k << (l - B)) >> 1, (((k + 1) << (l - B)) >> 1) - 1 };
 }
 
-/// Smallest and largest coefficient of a subspace over its hats meeting a block of level B.
-void CoefficientRange(const double* alpha, const Subspace& sub, const std::array<std::int64_t, 3>& block,
-  int B, double& lo, double& hi)
+/// Smallest and largest coefficient of one subspace over the hats meeting each block, on an array
+/// whose axes are hats (before reduction) or blocks (after), x fastest.
+struct BlockRanges
 {
-  std::pair<std::int64_t, std::int64_t> r[3];
-  for (int d = 0; d < 3; ++d)
-    r[d] = HatsInBlock(sub.Level[d], block[d], B);
-  lo = std::numeric_limits<double>::infinity();
-  hi = -lo;
-  for (std::int64_t jz = r[2].first; jz <= r[2].second; ++jz)
-    for (std::int64_t jy = r[1].first; jy <= r[1].second; ++jy)
+  std::array<std::int64_t, 3> Dims;
+  std::vector<double> Lo, Hi;
+};
+
+/// Replaces the hats of one axis by the 2^B blocks: each block takes the range of the hats whose
+/// support meets it.
+void ReduceAxis(const BlockRanges& in, int axis, int level, int B, BlockRanges& out)
+{
+  const std::int64_t m = std::int64_t(1) << B;
+  out.Dims = in.Dims;
+  out.Dims[axis] = m;
+  const std::size_t total = static_cast<std::size_t>(out.Dims[0] * out.Dims[1] * out.Dims[2]);
+  out.Lo.resize(total);
+  out.Hi.resize(total);
+  const std::int64_t inStride[3] = { 1, in.Dims[0], in.Dims[0] * in.Dims[1] };
+  const std::int64_t outStride[3] = { 1, out.Dims[0], out.Dims[0] * out.Dims[1] };
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  for (std::int64_t i2 = 0; i2 < out.Dims[a2]; ++i2)
+    for (std::int64_t i1 = 0; i1 < out.Dims[a1]; ++i1)
     {
-      const double* row = alpha + sub.Offset + (jz * sub.Extent[1] + jy) * sub.Extent[0];
-      for (std::int64_t jx = r[0].first; jx <= r[0].second; ++jx)
+      const std::int64_t from = i1 * inStride[a1] + i2 * inStride[a2];
+      const std::int64_t to = i1 * outStride[a1] + i2 * outStride[a2];
+      for (std::int64_t b = 0; b < m; ++b)
       {
-        lo = std::min(lo, row[jx]);
-        hi = std::max(hi, row[jx]);
+        const auto hats = HatsInBlock(level, b, B);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (std::int64_t j = hats.first; j <= hats.second; ++j)
+        {
+          const std::size_t k = static_cast<std::size_t>(from + j * inStride[axis]);
+          lo = std::min(lo, in.Lo[k]);
+          hi = std::max(hi, in.Hi[k]);
+        }
+        out.Lo[static_cast<std::size_t>(to + b * outStride[axis])] = lo;
+        out.Hi[static_cast<std::size_t>(to + b * outStride[axis])] = hi;
       }
     }
+}
+
+/// The ranges of a subspace on all blocks of level B (x fastest): finest axis first, so the work
+/// is about the subspace's size plus the number of blocks.
+void SubspaceRanges(const double* alpha, const Subspace& sub, int B, BlockRanges& result, BlockRanges& scratch)
+{
+  result.Dims = sub.Extent;
+  result.Lo.assign(alpha + sub.Offset, alpha + sub.Offset + sub.Size);
+  result.Hi = result.Lo;
+  std::array<int, 3> axes = { 0, 1, 2 };
+  std::sort(axes.begin(), axes.end(), [&](int a, int b) { return sub.Level[a] > sub.Level[b]; });
+  for (int axis : axes)
+  {
+    ReduceAxis(result, axis, sub.Level[axis], B, scratch);
+    std::swap(result, scratch);
+  }
 }
 
 std::array<std::int64_t, 3> BlockCoordinates(std::int64_t b, std::int64_t perAxis)
@@ -91,22 +129,28 @@ BlockTable::BlockTable(
     detailKept[0] = eps > 0.0 ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, detailDropped[0])
                               : std::vector<bool>(S, true);
   else
-    ParallelFor(static_cast<std::int64_t>(detailBlocks), threads, 1, [&](std::int64_t first, std::int64_t last) {
-      std::vector<double> maxAbs(S);
+  {
+    std::vector<double> maxAbs(detailBlocks * S); // [block][subspace]
+    ParallelFor(static_cast<std::int64_t>(S), threads, 1, [&](std::int64_t first, std::int64_t last) {
+      BlockRanges ranges, scratch;
+      for (std::int64_t s = first; s < last; ++s)
+      {
+        SubspaceRanges(alpha, subspaces[static_cast<std::size_t>(s)], D, ranges, scratch);
+        for (std::size_t b = 0; b < detailBlocks; ++b)
+          maxAbs[b * S + static_cast<std::size_t>(s)] = std::max(std::abs(ranges.Lo[b]), std::abs(ranges.Hi[b]));
+      }
+    });
+    ParallelFor(static_cast<std::int64_t>(detailBlocks), threads, 16, [&](std::int64_t first, std::int64_t last) {
       for (std::int64_t b = first; b < last; ++b)
       {
-        const auto block = BlockCoordinates(b, detailPerAxis);
-        for (std::size_t s = 0; s < S; ++s)
-        {
-          double lo, hi;
-          CoefficientRange(alpha, subspaces[s], block, D, lo, hi);
-          maxAbs[s] = std::max(std::abs(lo), std::abs(hi));
-        }
+        const std::vector<double> block(maxAbs.begin() + b * static_cast<std::int64_t>(S),
+          maxAbs.begin() + (b + 1) * static_cast<std::int64_t>(S));
         detailKept[static_cast<std::size_t>(b)] = eps > 0.0
-          ? TruncateSubspaces(maxAbs, eps, detailDropped[static_cast<std::size_t>(b)])
+          ? TruncateSubspaces(block, eps, detailDropped[static_cast<std::size_t>(b)])
           : std::vector<bool>(S, true);
       }
     });
+  }
   // Kept lists; detail blocks with the same subspaces share one range, so the walker goes on
   // across them.
   std::map<std::vector<bool>, std::pair<std::int64_t, std::int64_t>> ranges;
@@ -155,55 +199,79 @@ BlockTable::BlockTable(
   for (std::size_t s = 0; s < S; ++s)
     coarse[s] = std::max({ subspaces[s].Level[0], subspaces[s].Level[1], subspaces[s].Level[2] }) <= B;
 
-  this->Blocks.resize(blocks);
-  ParallelFor(static_cast<std::int64_t>(blocks), threads, 64, [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t b = first; b < last; ++b)
+  std::vector<std::uint32_t> parentOf(blocks, 0); // the detail block holding each block
+  if (truncation == Truncation::Blockwise)
+    for (std::size_t b = 0; b < blocks; ++b)
     {
-      const auto block = BlockCoordinates(b, perAxis);
-      const std::size_t parent = truncation == Truncation::Global
-        ? 0
-        : static_cast<std::size_t>(((block[2] >> (B - D)) * detailPerAxis + (block[1] >> (B - D))) * detailPerAxis +
-            (block[0] >> (B - D)));
-      const std::vector<bool>& kept = detailKept[parent];
-      Block& info = this->Blocks[static_cast<std::size_t>(b)];
-      info.KeptBegin = detailRange[parent].first;
-      info.KeptEnd = detailRange[parent].second;
-      info.FinestLevel = detailFinest[parent];
-      info.DroppedBound = detailDropped[parent];
-      info.Min = std::numeric_limits<double>::infinity();
-      info.Max = -info.Min;
-      for (int c = 0; c < 8; ++c)
+      const auto block = BlockCoordinates(static_cast<std::int64_t>(b), perAxis);
+      parentOf[b] = static_cast<std::uint32_t>(
+        ((block[2] >> (B - D)) * detailPerAxis + (block[1] >> (B - D))) * detailPerAxis + (block[0] >> (B - D)));
+    }
+  // Kept fine subspaces add their range; dropped coarse ones (inside the corner values) are taken
+  // out again. Summed per thread over its subspaces, then merged.
+  std::vector<double> low(blocks, 0.0), high(blocks, 0.0);
+  std::mutex merge;
+  ParallelFor(static_cast<std::int64_t>(S), threads, 1, [&](std::int64_t first, std::int64_t last) {
+    std::vector<double> myLow(blocks, 0.0), myHigh(blocks, 0.0);
+    BlockRanges ranges, scratch;
+    for (std::int64_t s = first; s < last; ++s)
+    {
+      const std::size_t si = static_cast<std::size_t>(s);
+      bool matters = false;
+      for (const std::vector<bool>& kept : detailKept)
+        matters = matters || kept[si] != coarse[si];
+      if (!matters)
+        continue;
+      SubspaceRanges(alpha, subspaces[si], B, ranges, scratch);
+      for (std::size_t b = 0; b < blocks; ++b)
       {
-        const std::int64_t at = ((block[2] + (c >> 2 & 1)) * corners + block[1] + (c >> 1 & 1)) * corners +
-          block[0] + (c & 1);
-        info.Min = std::min(info.Min, cornerValue[static_cast<std::size_t>(at)]);
-        info.Max = std::max(info.Max, cornerValue[static_cast<std::size_t>(at)]);
-      }
-      // Kept fine subspaces add their range; dropped coarse ones (inside the corner values) are
-      // taken out again.
-      for (std::size_t s = 0; s < S; ++s)
-      {
-        if (kept[s] == coarse[s])
-          continue;
-        double lo, hi;
-        CoefficientRange(alpha, subspaces[s], block, B, lo, hi);
-        if (kept[s])
+        const bool kept = detailKept[parentOf[b]][si];
+        if (kept && !coarse[si])
         {
-          info.Min += std::min(0.0, lo);
-          info.Max += std::max(0.0, hi);
+          myLow[b] += std::min(0.0, ranges.Lo[b]);
+          myHigh[b] += std::max(0.0, ranges.Hi[b]);
         }
-        else
+        else if (!kept && coarse[si])
         {
-          info.Min -= std::max(0.0, hi);
-          info.Max -= std::min(0.0, lo);
+          myLow[b] -= std::max(0.0, ranges.Hi[b]);
+          myHigh[b] -= std::min(0.0, ranges.Lo[b]);
         }
       }
-      // Rounding of the corner values and of the walker's sums.
-      const double margin = 1e-12 * (std::abs(info.Min) + std::abs(info.Max)) + 1e-300;
-      info.Min -= margin;
-      info.Max += margin;
+    }
+    const std::lock_guard<std::mutex> lock(merge);
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      low[b] += myLow[b];
+      high[b] += myHigh[b];
     }
   });
+
+  this->Blocks.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    const auto block = BlockCoordinates(static_cast<std::int64_t>(b), perAxis);
+    const std::size_t parent = parentOf[b];
+    Block& info = this->Blocks[b];
+    info.KeptBegin = detailRange[parent].first;
+    info.KeptEnd = detailRange[parent].second;
+    info.FinestLevel = detailFinest[parent];
+    info.DroppedBound = detailDropped[parent];
+    info.Min = std::numeric_limits<double>::infinity();
+    info.Max = -info.Min;
+    for (int c = 0; c < 8; ++c)
+    {
+      const std::int64_t at = ((block[2] + (c >> 2 & 1)) * corners + block[1] + (c >> 1 & 1)) * corners +
+        block[0] + (c & 1);
+      info.Min = std::min(info.Min, cornerValue[static_cast<std::size_t>(at)]);
+      info.Max = std::max(info.Max, cornerValue[static_cast<std::size_t>(at)]);
+    }
+    info.Min += low[b];
+    info.Max += high[b];
+    // Rounding of the corner values and of the walker's sums.
+    const double margin = 1e-12 * (std::abs(info.Min) + std::abs(info.Max)) + 1e-300;
+    info.Min -= margin;
+    info.Max += margin;
+  }
 }
 
 //------------------------------------------------------------------------------
