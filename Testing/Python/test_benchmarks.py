@@ -53,3 +53,81 @@ def test_pixel_order_benchmark_writes_its_results(tmp_path):
     for name in ("pixel_first_rays.png", "pixel_distributions.png", "pixel_balance_galaxy.png",
                  "pixel_preview_ct-head.png"):
         assert (tmp_path / name).stat().st_size > 1000
+
+
+# The rendering benchmarks and the report (they need X: ctest runs under Xvfb).
+def test_uniform_benchmark_writes_its_results(tmp_path):
+    run("bench_uniform.py", tmp_path, "--tiny")
+    report = json.loads((tmp_path / "uniform.json").read_text())
+    assert report["mode"] == "tiny" and report["machine"]["mem_total_bytes"] > 0
+    for entry in report["scenes"]:
+        for name in ("reference", "reference_check", "sparse"):
+            assert entry[name]["render"]["render_s"] > 0 and entry[name]["coefficient_bytes"] > 0
+        assert entry["sparse"]["error"]["rms"] >= 0 and entry["reference_check"]["error"]["psnr_db"] > 0
+        measured = [u for u in entry["uniform"] if "skipped" not in u]
+        assert measured
+        for u in measured:
+            assert u["expand_s"] > 0 and u["array_bytes"] == u["n"] ** 3 * 8
+            assert u["peak_rss_expand_bytes"] > 0
+            for mapper in ("fixed_point", "smart"):
+                m = u[mapper]
+                assert m["render_s"] > 0 and m["first_render_s"] > 0 and m["peak_rss_bytes"] > 0
+                assert set(m["error"]) >= {"max_abs", "rms", "psnr_db"}
+            assert u["smart"]["render_mode"]
+    ct = report["ct_head"]
+    assert ct["voxels"]["array_bytes"] > 0 and ct["voxels"]["fixed_point"]["render_s"] > 0
+    assert ct["voxels"]["smart"]["error_vs_fixed_point"]["rms"] >= 0
+    for e in ct["sparse"]:
+        assert e["render"]["render_s"] > 0 and e["error_vs_fixed_point"]["rms"] > 0 and e["error_vs_smart"]
+    assert finite_numbers(report)
+    for name in ("uniform_speed_error.png", "uniform_images_galaxy.png", "uniform_images_ct_head.png"):
+        assert (tmp_path / name).stat().st_size > 1000
+
+
+def test_levels_benchmark_writes_its_results(tmp_path):
+    run("bench_levels.py", tmp_path, "--tiny")
+    report = json.loads((tmp_path / "levels.json").read_text())
+    assert [r["level"] for r in report["levels"]] == [4, 5, 6]
+    for row in report["levels"]:
+        assert row["coefficient_bytes"] == row["points"] * 8
+        assert row["build_s"] > 0 and row["frame_s"] > 0 and row["peak_rss_bytes"] > 0
+        assert row["uniform_bytes"] == (2 ** row["level"] + 1) ** 3 * 4 and row["uniform_fits_in_memory"]
+    level = report["uniform_stops_fitting_at_level"]
+    assert (2 ** level + 1) ** 3 * 4 > report["mem_total_bytes"] >= (2 ** (level - 1) + 1) ** 3 * 4
+    assert finite_numbers(report)
+    assert (tmp_path / "levels.png").stat().st_size > 1000
+
+
+def test_parallel_benchmark_writes_its_results(tmp_path):
+    run("bench_parallel.py", tmp_path, "--tiny")
+    report = json.loads((tmp_path / "parallel.json").read_text())
+    assert [(r["ranks"], r["threads"]) for r in report["runs"]] == [(1, 1), (2, 1), (1, 2)]
+    for r in report["runs"]:
+        assert r["total_s"] > 0 and 0 < r["load_balance"] <= 1 and len(r["rank_seconds"]) == r["ranks"]
+    assert finite_numbers(report)
+    assert (tmp_path / "parallel.png").stat().st_size > 1000
+
+
+def report_text(results, out):
+    result = subprocess.run([sys.executable, os.path.join(PERFORMANCE, "report.py"), "--results", str(results),
+                             "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stdout + result.stderr
+    return out.read_text()
+
+
+SECTION_HEADINGS = ["## 1. Against uniform grids", "## 2. Level scaling", "## 3. Speed against error",
+                    "## 4. Parallel rendering", "## 5. Preview quality", "## 6. Sparse grid evaluation"]
+
+
+def test_report_has_every_section_with_or_without_results(tmp_path):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    text = report_text(empty, tmp_path / "empty.md")
+    assert all(h in text for h in SECTION_HEADINGS)
+    assert text.count("Not measured yet: run `./sgvis bench`") >= 6
+    results = tmp_path / "results"
+    run("bench_levels.py", results, "--tiny")
+    run("bench_core.py", results, "--quick")
+    text = report_text(results, tmp_path / "report.md")
+    assert all(h in text for h in SECTION_HEADINGS)
+    assert "| 6 | 3713 |" in text and "levels.png" in text and "model name" not in text

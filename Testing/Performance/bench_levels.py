@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Level scaling: coefficient memory, build time and frame time of a built-in scene for n = 6..18.
+
+Each level runs in its own process, so its peak RSS is its own. The uniform grid of the same
+resolution, (2^n + 1)^3 float32 values, is computed (not built) and compared with this machine's
+MemTotal to mark where it stops fitting. Needs X (run under xvfb-run).
+Writes results/levels.json and results/levels.png.
+Usage: bench_levels.py [--full | --tiny] [--out DIR]
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_util as bu  # noqa: E402
+
+SCRIPT = os.path.abspath(__file__)
+UNIFORM_BYTES_PER_VALUE = 4   # float32, the smallest type a user would render a smooth field in
+
+MODES = {
+    "full": {"scene": "galaxy", "levels": list(range(6, 19)), "image": [128, 96], "repeat": 3},
+    "quick": {"scene": "galaxy", "levels": list(range(6, 15)), "image": [64, 48], "repeat": 3},
+    "tiny": {"scene": "galaxy", "levels": [4, 5, 6], "image": [24, 18], "repeat": 1},
+}
+
+
+def run_child(case):
+    import sparsegrid
+    from sparsegrid.rendering import Scene
+    source = sparsegrid.vtkSparseGridSource()
+    source.SetSceneName(case["scene"])
+    source.SetLevel(case["level"])
+    rss_before = bu.status_bytes("VmRSS")
+    start = time.perf_counter()
+    source.Update()
+    build_s = time.perf_counter() - start
+    image = source.GetOutput()
+    grid = sparsegrid.from_image(image)
+    result = {"build_s": build_s, "points": grid.num_points, "coefficient_bytes": int(grid.surpluses.nbytes),
+              "rss_before_build_bytes": rss_before, "peak_rss_build_bytes": bu.status_bytes("VmHWM")}
+    scene = Scene(source.GetOutputPort(), image, tuple(case["image"]), "dvr", outline=False)
+    start = time.perf_counter()
+    scene.window.Render()
+    result["first_frame_s"] = time.perf_counter() - start
+
+    def frame():
+        image.Modified()   # the mapper keeps a finished image until its input or view changes
+        scene.window.Render()
+    result["frame_s"], result["frame_times_s"] = bu.median_seconds(frame, case["repeat"])
+    result["samples_per_frame"] = scene.mapper.GetSamples()
+    result["peak_rss_bytes"] = bu.status_bytes("VmHWM")
+    bu.emit_case(result)
+
+
+def plot(report, path):
+    plt = bu.pyplot()
+    rows = report["levels"]
+    levels = [r["level"] for r in rows]
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4))
+    left.semilogy(levels, [r["coefficient_bytes"] for r in rows], "o-", label="sparse grid coefficients")
+    left.semilogy(levels, [r["peak_rss_bytes"] for r in rows], "s-", label="peak RSS of the run (sparse)")
+    left.semilogy(levels, [r["uniform_bytes"] for r in rows], "^--", label="uniform (2^n+1)^3 float32")
+    left.axhline(report["mem_total_bytes"], color="k", lw=0.8)
+    left.annotate("MemTotal", (levels[0], report["mem_total_bytes"]), fontsize=8, xytext=(0, 3),
+                  textcoords="offset points")
+    if report["uniform_stops_fitting_at_level"] in levels:
+        left.axvline(report["uniform_stops_fitting_at_level"] - 0.5, color="r", ls=":",
+                     label="uniform grid stops fitting")
+    left.set_xlabel("level n")
+    left.set_ylabel("bytes")
+    left.legend(fontsize=8)
+    left.grid(True, which="both", alpha=0.3)
+    right.semilogy(levels, [r["build_s"] for r in rows], "o-", label="build (scene construction)")
+    right.semilogy(levels, [r["frame_s"] for r in rows], "s-",
+                   label=f"frame {report['config']['image'][0]}x{report['config']['image'][1]} (median)")
+    right.set_xlabel("level n")
+    right.set_ylabel("seconds")
+    right.legend(fontsize=8)
+    right.grid(True, which="both", alpha=0.3)
+    fig.suptitle(f"Level scaling, {report['config']['scene']}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--full", action="store_true", help="n = 6..18, 128x96")
+    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
+                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
+    parser.add_argument("--out", default=bu.RESULTS)
+    parser.add_argument("--case", help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    if args.case:
+        run_child(json.loads(args.case))
+        return 0
+    mode = "full" if args.full else "tiny" if args.tiny else "quick"
+    config = MODES[mode]
+    os.makedirs(args.out, exist_ok=True)
+    report = bu.header("level scaling", mode)
+    report["config"] = config
+    mem_total = bu.meminfo_bytes("MemTotal")
+    report["mem_total_bytes"] = mem_total
+    report["uniform_bytes_per_value"] = UNIFORM_BYTES_PER_VALUE
+    start = time.perf_counter()
+    rows = []
+    for level in config["levels"]:
+        row = bu.run_case(SCRIPT, {"scene": config["scene"], "level": level, "image": config["image"],
+                                   "repeat": config["repeat"]})
+        row["level"] = level
+        row["uniform_bytes"] = (2 ** level + 1) ** 3 * UNIFORM_BYTES_PER_VALUE
+        row["uniform_fits_in_memory"] = row["uniform_bytes"] <= mem_total
+        rows.append(row)
+        print(f"bench_levels: n={level}: {row['points']} points, build {row['build_s']:.3f} s, "
+              f"frame {row['frame_s']:.3f} s", file=sys.stderr, flush=True)
+    report["levels"] = rows
+    # Uniform sizes grow monotonically with n, so the first level that does not fit is the mark.
+    too_big = [level for level in range(1, 31) if (2 ** level + 1) ** 3 * UNIFORM_BYTES_PER_VALUE > mem_total]
+    report["uniform_stops_fitting_at_level"] = too_big[0] if too_big else None
+    report["seconds"] = time.perf_counter() - start
+    with open(os.path.join(args.out, "levels.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    plot(report, os.path.join(args.out, "levels.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

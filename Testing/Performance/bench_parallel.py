@@ -1,0 +1,105 @@
+#!/usr/bin/env python3
+"""Parallel rendering measured: 1 vs 2 MPI ranks (one thread each) and 1 vs 2 threads (one rank).
+
+Runs Python/scripts/sgrender.py under mpiexec with --stats and takes the median of its total
+render time (scene construction and MPI start-up excluded) over --repeat runs, with the load
+balance (fastest / slowest rank) of each run. Needs X (run under xvfb-run).
+Writes results/parallel.json and results/parallel.png.
+Usage: bench_parallel.py [--full | --tiny] [--out DIR]
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_util as bu  # noqa: E402
+
+SGRENDER = os.path.join(bu.ROOT, "Python", "scripts", "sgrender.py")
+CONFIGURATIONS = [(1, 1), (2, 1), (1, 2)]   # (ranks, threads per rank)
+
+MODES = {
+    "full": {"scene": "galaxy", "level": 12, "image": [400, 300], "repeat": 3},
+    "quick": {"scene": "galaxy", "level": 10, "image": [200, 150], "repeat": 3},
+    "tiny": {"scene": "galaxy", "level": 5, "image": [32, 24], "repeat": 1},
+}
+
+
+def render_once(config, ranks, threads, workdir):
+    stats_path = os.path.join(workdir, f"stats_{ranks}_{threads}.json")
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    command = ["mpiexec", "-n", str(ranks), sys.executable, SGRENDER, "--scene", config["scene"],
+               "--level", str(config["level"]), "--size", *map(str, config["image"]), "--mode", "dvr",
+               "--threads", str(threads), "--out", os.path.join(workdir, "image"), "--stats", stats_path]
+    for attempt in range(3):
+        result = subprocess.run(command, capture_output=True, text=True, env=env, timeout=1800)
+        # Xvfb now and then refuses an X connection at start-up: the machine, not the code; retry.
+        if result.returncode == 0 or "bad X server connection" not in result.stdout + result.stderr:
+            break
+    if result.returncode != 0:
+        raise RuntimeError(f"{' '.join(command)} failed:\n{result.stdout[-2000:]}\n{result.stderr[-2000:]}")
+    with open(stats_path) as f:
+        return json.load(f)
+
+
+def plot(report, path):
+    plt = bu.pyplot()
+    rows = report["runs"]
+    labels = [f"{r['ranks']} rank(s) x {r['threads']} thread(s)" for r in rows]
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.bar(labels, [r["total_s"] for r in rows], color=["#888", "#36c", "#c63"])
+    for k, r in enumerate(rows):
+        ax.annotate(f"{r['speedup_vs_serial']:.2f}x", (k, r["total_s"]), ha="center", fontsize=8,
+                    xytext=(0, 3), textcoords="offset points")
+    ax.set_ylabel("render time (s, median)")
+    c = report["config"]
+    ax.set_title(f"{c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--full", action="store_true", help="level 12, 400x300")
+    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
+                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
+    parser.add_argument("--out", default=bu.RESULTS)
+    args = parser.parse_args(argv)
+    mode = "full" if args.full else "tiny" if args.tiny else "quick"
+    config = MODES[mode]
+    os.makedirs(args.out, exist_ok=True)
+    report = bu.header("parallel rendering: ranks and threads", mode)
+    report["config"] = config
+    start = time.perf_counter()
+    runs = []
+    with tempfile.TemporaryDirectory() as workdir:
+        for ranks, threads in CONFIGURATIONS:
+            stats = [render_once(config, ranks, threads, workdir) for _ in range(config["repeat"])]
+            runs.append({"ranks": ranks, "threads": threads,
+                         "total_s": statistics.median(s["total_seconds"] for s in stats),
+                         "total_times_s": [s["total_seconds"] for s in stats],
+                         "load_balance": statistics.median(s["load_balance"] for s in stats),
+                         "rank_seconds": stats[-1]["ranks"]})
+            print(f"bench_parallel: {ranks} rank(s) x {threads} thread(s): {runs[-1]['total_s']:.3f} s",
+                  file=sys.stderr, flush=True)
+    serial = runs[0]["total_s"]
+    for r in runs:
+        r["speedup_vs_serial"] = serial / r["total_s"]
+        r["parallel_efficiency"] = r["speedup_vs_serial"] / (r["ranks"] * r["threads"])
+    report["runs"] = runs
+    report["seconds"] = time.perf_counter() - start
+    with open(os.path.join(args.out, "parallel.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    plot(report, os.path.join(args.out, "parallel.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,391 @@
+#!/usr/bin/env python3
+"""Against uniform grids: the same sparse grid expanded to N^3 and rendered by VTK's mappers.
+
+For each built-in scene, the sparse grid is expanded with vtkSparseGridProbe to uniform N^3 grids
+(N = 64, 128, 256, 512 where memory allows) and rendered with vtkFixedPointVolumeRayCastMapper and
+vtkSmartVolumeMapper; the same view is rendered by the project's mapper directly from the sparse
+grid. Same transfer function, camera, image size and sample distance for all. Errors are against a
+reference render of the sparse grid by the project's mapper at an eighth of its default step. For
+the CT head volume the roles turn: its original voxels rendered by VTK are the reference, its
+sparse grids (levels 8, 10) are rendered by the project.
+
+Each case runs in its own process (peak RSS is its own). Needs X (run under xvfb-run).
+Writes results/uniform.json, results/uniform_*.png.
+Usage: bench_uniform.py [--full | --tiny] [--out DIR]
+"""
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_util as bu  # noqa: E402
+
+SCRIPT = os.path.abspath(__file__)
+# The project's mapper samples every 1/256 of the smallest box side when SampleDistance is 0
+# (vtkSparseGridRayCastMapper.h); the VTK mappers get the same distance.
+DEFAULT_STEP_FRACTION = 1.0 / 256.0
+REFERENCE_REFINEMENT = 8      # reference step = default step / 8
+CHECK_REFINEMENT = 4          # a second, coarser reference shows how converged the reference is
+# Bytes per voxel while expanding and rendering: float64 values + 1-byte valid mask (probe), the
+# fixed-point mapper's 16-bit copy, the GPU path's float texture staging: a conservative bound.
+BYTES_PER_VOXEL_NEEDED = 8 + 1 + 2 + 4 + 4
+
+MODES = {
+    "full": {"scenes": ["galaxy", "orbital"], "level": 12, "sizes": [64, 128, 256, 512],
+             "image": [400, 300], "repeat": 3, "ct_levels": [8, 10]},
+    "quick": {"scenes": ["galaxy", "orbital"], "level": 8, "sizes": [64, 128, 256, 512],
+              "image": [200, 150], "repeat": 3, "ct_levels": [8, 10]},
+    "tiny": {"scenes": ["galaxy"], "level": 5, "sizes": [16, 24], "image": [48, 36], "repeat": 1,
+             "ct_levels": [5]},
+}
+
+
+# ---------------------------------------------------------------------------------------------
+# Child side: one case per process
+def analytic_scene(case):
+    import sparsegrid
+    from sparsegrid.rendering import Scene
+    source = sparsegrid.vtkSparseGridSource()
+    source.SetSceneName(case["scene"])
+    source.SetLevel(case["level"])
+    start = time.perf_counter()
+    source.Update()
+    build_s = time.perf_counter() - start
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), tuple(case["image"]), "dvr", outline=False)
+    return source, scene, build_s
+
+
+def ct_reader():
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    reader = vtkXMLImageDataReader()
+    reader.SetFileName(ct_head_path())
+    reader.Update()
+    return reader
+
+
+def ct_scene(case, level):
+    """A Scene of the CT head's level-`level` sparse grid, with the voxels' transfer function and
+    the face-on camera of the rendering tests, so every CT render shares property and view."""
+    import sparsegrid
+    from sparsegrid.rendering import Scene, default_property
+    reader = ct_reader()
+    voxels = reader.GetOutput()
+    convert = sparsegrid.vtkImageDataToSparseGrid()
+    convert.SetInputConnection(reader.GetOutputPort())
+    convert.SetLevel(level)
+    start = time.perf_counter()
+    convert.Update()
+    convert_s = time.perf_counter() - start
+    scene = Scene(convert.GetOutputPort(), convert.GetOutput(), tuple(case["image"]), "dvr", outline=False)
+    lo, hi = voxels.GetPointData().GetScalars().GetRange()
+    b = voxels.GetBounds()
+    scene.volume.SetProperty(default_property(lo, hi, min(b[1] - b[0], b[3] - b[2], b[5] - b[4])))
+    camera = scene.renderer.GetActiveCamera()
+    camera.Elevation(-80)
+    camera.OrthogonalizeViewUp()
+    scene.renderer.ResetCameraClippingRange(voxels.GetBounds())
+    return reader, convert, scene, convert_s
+
+
+def ct_head_path():
+    root = os.environ.get("SPARSEGRID_SHARED_DATA") or os.path.join(bu.ROOT, "..", "shared", "data")
+    return os.path.join(root, "ct_head_64x64x93.vti")
+
+
+def default_step(image):
+    b = image.GetBounds()
+    return DEFAULT_STEP_FRACTION * min(b[1] - b[0], b[3] - b[2], b[5] - b[4])
+
+
+def time_renders(scene, restart, repeat):
+    """First render, then the median of `repeat` more; `restart` makes the next render start over."""
+    start = time.perf_counter()
+    scene.window.Render()
+    first = time.perf_counter() - start
+
+    if repeat == 0:
+        return {"first_render_s": first, "render_s": first, "render_times_s": []}
+
+    def again():
+        restart()
+        scene.window.Render()
+    median, times = bu.median_seconds(again, repeat)
+    return {"first_render_s": first, "render_s": median, "render_times_s": times}
+
+
+def render_sparse(case, scene, image_data, step):
+    mapper = scene.mapper
+    mapper.SetSampleDistance(step)
+    bu.reset_peak_rss()
+    # The mapper keeps a finished image until something changes; touching the input restarts it.
+    timing = time_renders(scene, image_data.Modified, case["repeat"])
+    timing["peak_rss_bytes"] = bu.status_bytes("VmHWM")
+    timing["samples"] = mapper.GetSamples()
+    timing["step"] = step
+    return timing
+
+
+def render_vtk(case, scene, volume_data, mapper_name, step):
+    """Renders `volume_data` with a VTK mapper in place of the scene's volume; returns timings."""
+    from vtkmodules.vtkRenderingCore import vtkVolume
+    from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper
+    from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkSmartVolumeMapper
+    if mapper_name == "fixed_point":
+        mapper = vtkFixedPointVolumeRayCastMapper()
+        mapper.SetLockSampleDistanceToInputSpacing(0)
+    else:
+        mapper = vtkSmartVolumeMapper()
+        mapper.SetRequestedRenderModeToDefault()
+        mapper.SetInteractiveAdjustSampleDistances(0)
+    mapper.SetAutoAdjustSampleDistances(0)
+    mapper.SetSampleDistance(step)
+    mapper.SetInputData(volume_data)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(scene.volume.GetProperty())
+    renderer = scene.renderer
+    renderer.RemoveVolume(scene.volume)
+    renderer.AddVolume(volume)
+    bu.reset_peak_rss()
+    timing = time_renders(scene, lambda: None, case["repeat"])
+    timing["peak_rss_bytes"] = bu.status_bytes("VmHWM")
+    timing["step"] = step
+    if mapper_name == "smart":
+        used = mapper.GetLastUsedRenderMode()
+        names = {getattr(vtkSmartVolumeMapper, n): n for n in dir(vtkSmartVolumeMapper) if n.endswith("RenderMode")
+                 and isinstance(getattr(vtkSmartVolumeMapper, n), int)}
+        timing["render_mode"] = names.get(used, str(used))
+    pixels = scene.screenshot()
+    renderer.RemoveVolume(volume)
+    renderer.AddVolume(scene.volume)
+    del volume, mapper
+    return timing, pixels
+
+
+def expand(source, n, volume_bounds):
+    """The sparse grid probed at an n^3 uniform grid spanning its bounds (values only, float64)."""
+    import sparsegrid
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    target = vtkImageData()
+    target.SetDimensions(n, n, n)
+    lo = volume_bounds[0::2]
+    hi = volume_bounds[1::2]
+    target.SetOrigin(*lo)
+    target.SetSpacing(*[(h - l) / (n - 1) for l, h in zip(lo, hi)])
+    probe = sparsegrid.vtkSparseGridProbe()
+    probe.SetInputData(target)
+    probe.SetSourceConnection(source.GetOutputPort())
+    probe.SetMemoryLimit(1e9)
+    start = time.perf_counter()
+    probe.Update()
+    seconds = time.perf_counter() - start
+    out = vtkImageData()
+    out.ShallowCopy(probe.GetOutput())
+    # The mask is the probe's bookkeeping, not part of the volume a user renders.
+    out.GetPointData().RemoveArray("vtkValidPointMask")
+    values = out.GetPointData().GetArray(0)
+    out.GetPointData().SetActiveScalars(values.GetName())
+    return out, seconds, values.GetNumberOfValues() * values.GetDataTypeSize(), values.GetDataTypeAsString()
+
+
+def run_child(case):
+    import sparsegrid
+    images = case["images"]
+    result = {"rss_after_import_bytes": bu.status_bytes("VmRSS")}
+    kind = case["kind"]
+    if kind in ("sparse", "uniform"):
+        source, scene, build_s = analytic_scene(case)
+        image_data = source.GetOutput()
+        result["build_s"] = build_s
+        result["coefficient_bytes"] = int(sparsegrid.from_image(image_data).surpluses.nbytes)
+        step = default_step(image_data)
+        if kind == "sparse":
+            result["render"] = render_sparse(case, scene, image_data, step / case["refinement"])
+            np.save(os.path.join(images, case["name"] + ".npy"), scene.screenshot())
+        else:
+            bu.reset_peak_rss()
+            before = bu.status_bytes("VmRSS")
+            volume, seconds, nbytes, dtype = expand(source, case["n"], image_data.GetBounds())
+            result.update({"expand_s": seconds, "array_bytes": nbytes, "dtype": dtype,
+                           "rss_before_expand_bytes": before, "peak_rss_expand_bytes": bu.status_bytes("VmHWM")})
+            for name in ("fixed_point", "smart"):
+                result[name], pixels = render_vtk(case, scene, volume, name, step)
+                np.save(os.path.join(images, f"{case['name']}_{name}.npy"), pixels)
+    elif kind == "ct_sparse":
+        reader, convert, scene, convert_s = ct_scene(case, case["level"])
+        result["convert_s"] = convert_s
+        result["coefficient_bytes"] = int(sparsegrid.from_image(convert.GetOutput()).surpluses.nbytes)
+        result["render"] = render_sparse(case, scene, convert.GetOutput(), default_step(reader.GetOutput()))
+        np.save(os.path.join(images, case["name"] + ".npy"), scene.screenshot())
+    elif kind == "ct_voxels":
+        reader, convert, scene, _ = ct_scene(case, case["level"])
+        voxels = reader.GetOutput()
+        scalars = voxels.GetPointData().GetScalars()
+        result["array_bytes"] = scalars.GetNumberOfValues() * scalars.GetDataTypeSize()
+        result["dtype"] = scalars.GetDataTypeAsString()
+        result["dimensions"] = list(voxels.GetDimensions())
+        for name in ("fixed_point", "smart"):
+            result[name], pixels = render_vtk(case, scene, voxels, name, default_step(voxels))
+            np.save(os.path.join(images, f"{case['name']}_{name}.npy"), pixels)
+    else:
+        raise ValueError(kind)
+    bu.emit_case(result)
+
+
+# ---------------------------------------------------------------------------------------------
+# Parent side
+def load(images, name):
+    return np.load(os.path.join(images, name + ".npy"))
+
+
+def analytic_entry(scene_name, config, images, log):
+    base = {"scene": scene_name, "level": config["level"], "image": config["image"], "repeat": config["repeat"],
+            "images": images}
+    entry = {"scene": scene_name, "level": config["level"]}
+    for name, refinement in (("reference", REFERENCE_REFINEMENT), ("reference_check", CHECK_REFINEMENT),
+                             ("sparse", 1)):
+        # The reference is rendered once: its timing is not the point, and it is the slowest render.
+        repeat = config["repeat"] if name == "sparse" else 0
+        entry[name] = bu.run_case(SCRIPT, dict(base, kind="sparse", name=f"{scene_name}_{name}",
+                                               refinement=refinement, repeat=repeat))
+        log(f"{scene_name} {name}: {entry[name]['render']['first_render_s']:.2f} s")
+    reference = load(images, f"{scene_name}_reference")
+    entry["reference_check"]["error"] = bu.image_errors(load(images, f"{scene_name}_reference_check"), reference)
+    entry["sparse"]["error"] = bu.image_errors(load(images, f"{scene_name}_sparse"), reference)
+    entry["uniform"] = []
+    for n in config["sizes"]:
+        needed = n ** 3 * BYTES_PER_VOXEL_NEEDED
+        available = bu.meminfo_bytes("MemAvailable")
+        if needed > 0.8 * available:
+            entry["uniform"].append({"n": n, "skipped": f"needs about {needed} bytes, {available} available"})
+            log(f"{scene_name} {n}^3 skipped")
+            continue
+        result = bu.run_case(SCRIPT, dict(base, kind="uniform", n=n, name=f"{scene_name}_{n}"))
+        result["n"] = n
+        for name in ("fixed_point", "smart"):
+            result[name]["error"] = bu.image_errors(load(images, f"{scene_name}_{n}_{name}"), reference)
+        entry["uniform"].append(result)
+        log(f"{scene_name} {n}^3: expand {result['expand_s']:.2f} s, fixed point {result['fixed_point']['render_s']:.3f} s"
+            f" (rms {result['fixed_point']['error']['rms']:.2f}), smart {result['smart']['render_s']:.3f} s"
+            f" ({result['smart']['render_mode']}, rms {result['smart']['error']['rms']:.2f})")
+    return entry
+
+
+def ct_entry(config, images, log):
+    base = {"image": config["image"], "repeat": config["repeat"], "images": images}
+    entry = {"volume": os.path.basename(ct_head_path())}
+    entry["voxels"] = bu.run_case(SCRIPT, dict(base, kind="ct_voxels", name="ct_voxels", level=config["ct_levels"][0]))
+    reference = load(images, "ct_voxels_fixed_point")
+    entry["voxels"]["smart"]["error_vs_fixed_point"] = bu.image_errors(load(images, "ct_voxels_smart"), reference)
+    entry["sparse"] = []
+    for level in config["ct_levels"]:
+        result = bu.run_case(SCRIPT, dict(base, kind="ct_sparse", name=f"ct_sparse_{level}", level=level))
+        result["level"] = level
+        mine = load(images, f"ct_sparse_{level}")
+        result["error_vs_fixed_point"] = bu.image_errors(mine, reference)
+        result["error_vs_smart"] = bu.image_errors(mine, load(images, "ct_voxels_smart"))
+        entry["sparse"].append(result)
+        log(f"ct head level {level}: render {result['render']['render_s']:.3f} s, "
+            f"rms vs VTK fixed point {result['error_vs_fixed_point']['rms']:.2f}")
+    return entry
+
+
+def montage(path, title, panels):
+    """One row of labelled renders."""
+    plt = bu.pyplot()
+    fig, axes = plt.subplots(1, len(panels), figsize=(2.6 * len(panels), 2.6))
+    for ax, (label, pixels) in zip(np.atleast_1d(axes), panels):
+        ax.imshow(pixels)
+        ax.set_title(label, fontsize=8)
+        ax.axis("off")
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_speed_error(path, entries):
+    """Render time against RMS error: each uniform size per VTK mapper, and the sparse grid render."""
+    plt = bu.pyplot()
+    fig, axes = plt.subplots(1, len(entries), figsize=(5.2 * len(entries), 4), squeeze=False)
+    for ax, entry in zip(axes[0], entries):
+        done = [u for u in entry["uniform"] if "skipped" not in u]
+        for name, marker in (("fixed_point", "o-"), ("smart", "s-")):
+            xs = [u[name]["render_s"] for u in done]
+            ys = [u[name]["error"]["rms"] for u in done]
+            ax.plot(xs, ys, marker, label=f"VTK {name.replace('_', ' ')} (uniform)")
+            for u, x, y in zip(done, xs, ys):
+                ax.annotate(f"{u['n']}^3", (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        sparse = entry["sparse"]
+        ax.plot([sparse["render"]["render_s"]], [sparse["error"]["rms"]], "r*", markersize=12,
+                label=f"sparse grid, level {entry['level']}")
+        ax.set_xscale("log")
+        ax.set_yscale("symlog", linthresh=0.1)
+        ax.set_xlabel("render time (s, median)")
+        ax.set_ylabel("RMS pixel error (0..255)")
+        ax.set_title(f"{entry['scene']}, level {entry['level']}")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--full", action="store_true", help="level 12, 400x300")
+    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
+                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
+    parser.add_argument("--out", default=bu.RESULTS)
+    parser.add_argument("--case", help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    if args.case:
+        run_child(json.loads(args.case))
+        return 0
+    mode = "full" if args.full else "tiny" if args.tiny else "quick"
+    config = MODES[mode]
+    os.makedirs(args.out, exist_ok=True)
+
+    def log(message):
+        print(f"bench_uniform: {message}", file=sys.stderr, flush=True)
+
+    report = bu.header("sparse grid against uniform grids in VTK", mode)
+    report["config"] = {k: v for k, v in config.items()}
+    report["config"].update({"reference_step": f"default step / {REFERENCE_REFINEMENT}",
+                             "reference_check_step": f"default step / {CHECK_REFINEMENT}",
+                             "sample_distance": "default step of the project's mapper for every mapper",
+                             "default_step_fraction_of_box": DEFAULT_STEP_FRACTION})
+    start = time.perf_counter()
+    with tempfile.TemporaryDirectory() as images:
+        report["scenes"] = [analytic_entry(s, config, images, log) for s in config["scenes"]]
+        report["ct_head"] = ct_entry(config, images, log)
+        for entry in report["scenes"]:
+            s = entry["scene"]
+            panels = [(f"reference (step/{REFERENCE_REFINEMENT})", load(images, f"{s}_reference")),
+                      (f"sparse grid, level {entry['level']}", load(images, f"{s}_sparse"))]
+            for u in entry["uniform"]:
+                if "skipped" not in u:
+                    panels += [(f"{u['n']}^3 fixed point", load(images, f"{s}_{u['n']}_fixed_point")),
+                               (f"{u['n']}^3 smart", load(images, f"{s}_{u['n']}_smart"))]
+            montage(os.path.join(args.out, f"uniform_images_{s}.png"), f"{s}: renders compared", panels)
+        panels = [("voxels, VTK fixed point", load(images, "ct_voxels_fixed_point")),
+                  ("voxels, VTK smart", load(images, "ct_voxels_smart"))]
+        panels += [(f"sparse grid, level {e['level']}", load(images, f"ct_sparse_{e['level']}"))
+                   for e in report["ct_head"]["sparse"]]
+        montage(os.path.join(args.out, "uniform_images_ct_head.png"), "CT head: renders compared", panels)
+    plot_speed_error(os.path.join(args.out, "uniform_speed_error.png"), report["scenes"])
+    report["seconds"] = time.perf_counter() - start
+    with open(os.path.join(args.out, "uniform.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    log(f"done in {report['seconds']:.0f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

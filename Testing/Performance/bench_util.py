@@ -1,0 +1,131 @@
+"""Helpers shared by the rendering benchmarks: machine facts, timing, memory and image errors.
+
+Each measured case runs in its own child process (run_case) so that its peak resident memory is its
+own and not the maximum of everything run before it.
+"""
+import json
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+RESULTS = os.path.join(HERE, "results")
+CASE_MARK = "CASE-RESULT "
+
+
+def commit():
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                              cwd=HERE).stdout.strip() or "unknown"
+    except OSError:
+        return "unknown"
+
+
+def meminfo_bytes(field):
+    """A /proc/meminfo field (MemTotal, MemAvailable) in bytes."""
+    with open("/proc/meminfo") as f:
+        for line in f:
+            if line.startswith(field + ":"):
+                return int(line.split()[1]) * 1024
+    raise KeyError(field)
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def machine():
+    return {"cpu": cpu_model(), "cores": os.cpu_count(), "mem_total_bytes": meminfo_bytes("MemTotal")}
+
+
+def header(benchmark, mode):
+    return {"benchmark": benchmark, "mode": mode, "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+            "commit": commit(), "machine": machine()}
+
+
+def status_bytes(field):
+    """A /proc/self/status memory field (VmRSS, VmHWM) in bytes."""
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(field + ":"):
+                return int(line.split()[1]) * 1024
+    raise KeyError(field)
+
+
+def reset_peak_rss():
+    """Restarts the peak-RSS counter (VmHWM) from the current RSS, so the next phase's peak is its own."""
+    try:
+        with open("/proc/self/clear_refs", "w") as f:
+            f.write("5")
+        return True
+    except OSError:
+        return False
+
+
+def median_seconds(work, repeat):
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        work()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times), times
+
+
+def image_errors(image, reference):
+    """Max abs and RMS difference of two (H, W, 3) uint8 images in 0..255, and PSNR in dB."""
+    diff = image.astype(np.float64) - reference.astype(np.float64)
+    rms = float(np.sqrt(np.mean(diff ** 2)))
+    # A bit-identical pair has no finite PSNR: JSON gets a large finite stand-in, flagged.
+    psnr = 20.0 * math.log10(255.0 / rms) if rms > 0 else 999.0
+    return {"max_abs": float(np.abs(diff).max()), "rms": rms, "psnr_db": psnr, "identical": rms == 0}
+
+
+def run_case(script, case, timeout=1800):
+    """Runs `script --case JSON` in a child process and returns the dict it prints after CASE_MARK."""
+    command = [sys.executable, script, "--case", json.dumps(case)]
+    for attempt in range(3):
+        result = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
+        # Xvfb now and then refuses an X connection at start-up: the machine, not the code; retry.
+        if "bad X server connection" in result.stdout + result.stderr and attempt < 2:
+            continue
+        break
+    for line in result.stdout.splitlines():
+        if line.startswith(CASE_MARK):
+            return json.loads(line[len(CASE_MARK):])
+    raise RuntimeError(f"case {case} failed (exit {result.returncode}):\n{result.stdout[-3000:]}\n"
+                       f"{result.stderr[-3000:]}")
+
+
+def emit_case(result):
+    print(CASE_MARK + json.dumps(result), flush=True)
+
+
+def finite(value):
+    if isinstance(value, dict):
+        return all(finite(v) for v in value.values())
+    if isinstance(value, (list, tuple)):
+        return all(finite(v) for v in value)
+    if isinstance(value, float):
+        return math.isfinite(value)
+    return True
+
+
+def pyplot():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt

@@ -1,0 +1,339 @@
+#!/usr/bin/env python3
+"""Writes docs/PERFORMANCE.md from the benchmark results (results/*.json): every number in it comes
+from those files; a section whose file is missing says how to produce it instead of failing.
+
+Usage: report.py [--results DIR] [--out FILE]
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_util as bu  # noqa: E402
+
+NOT_MEASURED = "_Not measured yet: run `./sgvis bench`._"
+SECTIONS = [
+    "1. Against uniform grids rendered by VTK",
+    "2. Level scaling",
+    "3. Speed against error",
+    "4. Parallel rendering",
+    "5. Preview quality",
+    "6. Sparse grid evaluation against Tasmanian",
+]
+
+
+def load(results, name):
+    path = os.path.join(results, name)
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def size(nbytes):
+    for unit, scale in (("GiB", 2 ** 30), ("MiB", 2 ** 20), ("KiB", 2 ** 10)):
+        if nbytes >= scale:
+            return f"{nbytes / scale:.3g} {unit}"
+    return f"{nbytes:.0f} B"
+
+
+def sec(seconds):
+    if seconds >= 100:
+        return f"{seconds:.0f} s"
+    if seconds >= 1:
+        return f"{seconds:.2f} s"
+    return f"{seconds * 1000:.3g} ms"
+
+
+def num(value, digits=3):
+    return f"{value:.{digits}g}" if isinstance(value, float) else str(value)
+
+
+def err(e):
+    """max / RMS / PSNR of an image_errors dict."""
+    if e.get("identical"):
+        return "0 / 0 / identical"
+    return f"{e['max_abs']:.0f} / {e['rms']:.2f} / {e['psnr_db']:.1f} dB"
+
+
+def table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return lines + [""]
+
+
+def source_line(data, name):
+    return (f"_From `{name}`: mode {data.get('mode', data.get('quick', '?'))}, run {data.get('date', '?')} "
+            f"at commit {data.get('commit', '?')}._")
+
+
+class Report:
+    def __init__(self, results, out):
+        self.results = results
+        self.link_base = os.path.relpath(results, os.path.dirname(os.path.abspath(out)))
+        self.lines = []
+
+    def image(self, name, alt):
+        if os.path.exists(os.path.join(self.results, name)):
+            self.lines.append(f"![{alt}]({self.link_base}/{name})")
+            self.lines.append("")
+
+    def add(self, *lines):
+        self.lines.extend(lines)
+
+
+# ---------------------------------------------------------------------------------------------
+def headline(uniform, levels):
+    """The few numbers the README quotes."""
+    lines = []
+    if uniform:
+        for entry in uniform["scenes"]:
+            sparse = entry["sparse"]
+            done = [u for u in entry["uniform"] if "skipped" not in u]
+            if not done:
+                continue
+            largest = done[-1]
+            fp = largest["fixed_point"]
+            lines.append(
+                f"- **{entry['scene']}, level {entry['level']}, {uniform['config']['image'][0]}x"
+                f"{uniform['config']['image'][1]}**: the sparse grid ({size(sparse['coefficient_bytes'])} of "
+                f"coefficients) renders in {sec(sparse['render']['render_s'])} with RMS error "
+                f"{sparse['error']['rms']:.2f} (0..255) against the fine-step reference; expanded to "
+                f"{largest['n']}^3 ({size(largest['array_bytes'])}, {sec(largest['expand_s'])} to expand) VTK's "
+                f"fixed-point mapper takes {sec(fp['render_s'])} with RMS error {fp['error']['rms']:.2f}, "
+                f"the smart mapper ({largest['smart']['render_mode']}) {sec(largest['smart']['render_s'])} with "
+                f"{largest['smart']['error']['rms']:.2f}.")
+    if levels and levels["levels"]:
+        top = levels["levels"][-1]
+        lines.append(
+            f"- **Level {top['level']}** ({top['points']} points): {size(top['coefficient_bytes'])} of coefficients, "
+            f"built in {sec(top['build_s'])}, a {levels['config']['image'][0]}x{levels['config']['image'][1]} "
+            f"frame in {sec(top['frame_s'])}; the uniform grid of the same resolution would need "
+            f"{size(top['uniform_bytes'])}. On this machine a uniform float32 grid stops fitting in memory at "
+            f"level {levels['uniform_stops_fitting_at_level']}.")
+    return lines
+
+
+def section_uniform(r, data):
+    r.add(f"## {SECTIONS[0]}", "")
+    if data is None:
+        r.add(NOT_MEASURED, "")
+        return
+    c = data["config"]
+    r.add(source_line(data, "uniform.json"), "",
+          f"Each built-in scene is built as a level-{c['level']} sparse grid, expanded with `vtkSparseGridProbe` "
+          f"to uniform N^3 float64 grids and rendered by `vtkFixedPointVolumeRayCastMapper` and "
+          f"`vtkSmartVolumeMapper` at {c['image'][0]}x{c['image'][1]}, with the transfer function, camera and "
+          f"sample distance of the project's mapper ({num(c['default_step_fraction_of_box'])} of the smallest box side, "
+          f"its default). Errors (max abs / RMS in "
+          f"0..255 / PSNR) are against the project's render at {c['reference_step']}; the same render at "
+          f"{c['reference_check_step']} shows how converged that reference is. Times are medians of "
+          f"{c['repeat']} renders after the first; the first render (uploads, tables) is listed apart. "
+          "Peak RSS is per phase (expanding, rendering with one mapper), in a process of its own that holds "
+          f"about {size(data['scenes'][0]['sparse']['rss_after_import_bytes'])} after importing VTK and the "
+          "project, before any data.", "")
+    for entry in data["scenes"]:
+        s = entry["sparse"]
+        r.add(f"### {entry['scene']}, level {entry['level']}", "")
+        rows = [["sparse grid, project mapper", size(s["coefficient_bytes"]), sec(s["build_s"]) + " (build)",
+                 size(s["render"]["peak_rss_bytes"]), sec(s["render"]["first_render_s"]),
+                 sec(s["render"]["render_s"]), err(s["error"])],
+                [f"reference check ({c['reference_check_step']})", "", "", "",
+                 sec(entry["reference_check"]["render"]["first_render_s"]), "",
+                 err(entry["reference_check"]["error"])]]
+        for u in entry["uniform"]:
+            if "skipped" in u:
+                rows.append([f"uniform {u['n']}^3", "skipped: " + u["skipped"], "", "", "", "", ""])
+                continue
+            for name, label in (("fixed_point", "fixed point"), ("smart", "smart")):
+                m = u[name]
+                mode = f" ({m['render_mode']})" if name == "smart" else ""
+                rows.append([f"uniform {u['n']}^3, VTK {label}{mode}", size(u["array_bytes"]),
+                             sec(u["expand_s"]) + " (expand)", size(m["peak_rss_bytes"]),
+                             sec(m["first_render_s"]), sec(m["render_s"]), err(m["error"])])
+        r.add(*table(["render", "data memory", "preparation", "peak RSS while rendering", "first render",
+                      "render (median)", "error max / RMS / PSNR"], rows))
+        r.add(f"Peak RSS while expanding: " + ", ".join(
+            f"{u['n']}^3 {size(u['peak_rss_expand_bytes'])}" for u in entry["uniform"] if "skipped" not in u) + ".", "")
+        r.image(f"uniform_images_{entry['scene']}.png", f"{entry['scene']} renders")
+    r.image("uniform_speed_error.png", "render time against error")
+    ct = data["ct_head"]
+    v = ct["voxels"]
+    r.add(f"### CT head ({ct['volume']}, {'x'.join(map(str, v['dimensions']))} {v['dtype']} voxels)", "",
+          "Here the original voxels rendered by VTK's fixed-point mapper are the reference; the sparse "
+          "grids are built from the voxels (`vtkImageDataToSparseGrid`, trilinear samples, boundary "
+          "hats) and rendered by the project. Error columns: against the VTK fixed-point render, and "
+          "against the VTK smart-mapper render.", "")
+    rows = [["voxels, VTK fixed point", size(v["array_bytes"]), "", size(v["fixed_point"]["peak_rss_bytes"]),
+             sec(v["fixed_point"]["render_s"]), "reference", ""],
+            [f"voxels, VTK smart ({v['smart']['render_mode']})", size(v["array_bytes"]), "",
+             size(v["smart"]["peak_rss_bytes"]), sec(v["smart"]["render_s"]), err(v["smart"]["error_vs_fixed_point"]),
+             "reference"]]
+    for e in ct["sparse"]:
+        rows.append([f"sparse grid level {e['level']}, project mapper", size(e["coefficient_bytes"]),
+                     sec(e["convert_s"]) + " (convert)", size(e["render"]["peak_rss_bytes"]),
+                     sec(e["render"]["render_s"]), err(e["error_vs_fixed_point"]), err(e["error_vs_smart"])])
+    r.add(*table(["render", "data memory", "preparation", "peak RSS while rendering", "render (median)",
+                  "error vs VTK fixed point", "error vs VTK smart"], rows))
+    r.image("uniform_images_ct_head.png", "CT head renders")
+
+
+def section_levels(r, data):
+    r.add(f"## {SECTIONS[1]}", "")
+    if data is None:
+        r.add(NOT_MEASURED, "")
+        return
+    c = data["config"]
+    r.add(source_line(data, "levels.json"), "",
+          f"Scene {c['scene']}; build is `vtkSparseGridSource` (sampling and hierarchization); frame is a "
+          f"{c['image'][0]}x{c['image'][1]} render by the project's mapper, median of {c['repeat']} after the first. "
+          f"The uniform column is (2^n+1)^3 values of {data['uniform_bytes_per_value']} bytes, computed, not built, "
+          f"against MemTotal = {size(data['mem_total_bytes'])}: it stops fitting at level "
+          f"{data['uniform_stops_fitting_at_level']}.", "")
+    rows = [[row["level"], row["points"], size(row["coefficient_bytes"]), size(row["peak_rss_bytes"]),
+             sec(row["build_s"]), sec(row["frame_s"]), size(row["uniform_bytes"]),
+             "yes" if row["uniform_fits_in_memory"] else "**no**"] for row in data["levels"]]
+    r.add(*table(["n", "points", "coefficients", "peak RSS", "build", "frame", "uniform grid",
+                  "uniform fits"], rows))
+    r.image("levels.png", "level scaling")
+
+
+def generic_rows(value, prefix=""):
+    """Flattens a JSON document into (key path, number) pairs: for results whose layout this report
+    does not know (speed.json is written by another benchmark)."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            yield from generic_rows(v, f"{prefix}.{k}" if prefix else str(k))
+    elif isinstance(value, list):
+        for k, v in enumerate(value):
+            yield from generic_rows(v, f"{prefix}[{k}]")
+    elif isinstance(value, (int, float)) and not isinstance(value, bool):
+        yield prefix, value
+    elif isinstance(value, str) and prefix.split(".")[-1] in ("name", "mode", "scene", "label"):
+        yield prefix, value
+
+
+def section_speed(r, data):
+    r.add(f"## {SECTIONS[2]}", "")
+    if data is None:
+        r.add(NOT_MEASURED + " (`results/speed.json`: level-of-detail eps, step and modes, from the "
+              "speed benchmark)", "")
+        return
+    r.add(source_line(data, "speed.json"), "")
+    rows = [[k, num(v) if isinstance(v, float) else v] for k, v in generic_rows(data)
+            if k not in ("date", "commit") and not k.startswith("machine")]
+    r.add(*table(["quantity", "value"], rows))
+    for name in sorted(os.listdir(r.results)):
+        if name.startswith("speed") and name.endswith(".png"):
+            r.image(name, name[:-4])
+
+
+def section_parallel(r, parallel, pixel):
+    r.add(f"## {SECTIONS[3]}", "")
+    if parallel is None:
+        r.add("### Measured", "", NOT_MEASURED, "")
+    else:
+        c = parallel["config"]
+        r.add("### Measured", "", source_line(parallel, "parallel.json"), "",
+              f"`sgrender.py --stats` on {c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, "
+              f"median of {c['repeat']} runs (render time only; start-up and scene construction excluded). "
+              "The machine has "
+              f"{parallel['machine']['cores']} cores, so 2 ranks or 2 threads is its whole width.", "")
+        rows = [[r_["ranks"], r_["threads"], sec(r_["total_s"]), f"{r_['speedup_vs_serial']:.2f}",
+                 f"{r_['parallel_efficiency']:.2f}", f"{r_['load_balance']:.3f}"] for r_ in parallel["runs"]]
+        r.add(*table(["ranks", "threads per rank", "render time", "speed-up", "efficiency",
+                      "load balance (fastest/slowest)"], rows))
+        r.image("parallel.png", "ranks and threads")
+    r.add("### Load balance simulated to many ranks", "")
+    if pixel is None:
+        r.add(NOT_MEASURED, "")
+        return
+    r.add(source_line(pixel, "pixel_order.json"), "",
+          "Per-pixel costs are the samples per ray of a proxy render; each scheme assigns the pixels to "
+          "ranks and the table gives fastest / slowest rank load (1 is perfect).", "")
+    for name, scene in pixel["load_balance"].items():
+        schemes = scene["schemes"]
+        counts = [row["ranks"] for row in next(iter(schemes.values()))]
+        shown = sorted({counts[0], counts[len(counts) // 2], counts[-1]})
+        rows = []
+        for scheme, entries in schemes.items():
+            by_count = {e["ranks"]: e for e in entries}
+            rows.append([scheme] + [f"{by_count[n]['fastest_over_slowest']:.3f}" for n in shown])
+        r.add(f"**{name}** ({scene['image'][0]}x{scene['image'][1]})", "")
+        r.add(*table(["scheme"] + [f"{n} ranks" for n in shown], rows))
+        r.image(f"pixel_balance_{name}.png", f"load balance {name}")
+
+
+def section_preview(r, pixel):
+    r.add(f"## {SECTIONS[4]}", "")
+    if pixel is None:
+        r.add(NOT_MEASURED, "")
+        return
+    r.add(source_line(pixel, "pixel_order.json"), "",
+          "PSNR (dB) / SSIM of the preview after a fraction of the rays against the final image.", "")
+    for name, orders in pixel["preview"].items():
+        fractions = [e["fraction"] for e in next(iter(orders.values()))]
+        rows = [[order] + [f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in entries] for order, entries in orders.items()]
+        r.add(f"**{name}**", "")
+        r.add(*table(["order"] + [f"{100 * f:g} %" for f in fractions], rows))
+        r.image(f"pixel_preview_{name}.png", f"preview {name}")
+
+
+def section_core(r, data):
+    r.add(f"## {SECTIONS[5]}", "")
+    if data is None:
+        r.add(NOT_MEASURED, "")
+        return
+    r.add(source_line(data, "core.json"), "",
+          f"Evaluation of the same interpolant at {data['evaluation_points']} random points (Tasmanian on a "
+          f"subset), median of {data['repeat']}. SG++ is not measured here (not installed by `./sgvis setup`).", "")
+    rows = []
+    for e in data["results"]:
+        t = e.get("tasmanian")
+        rows.append([e["level"], e["grid_points"], f"{e['points_per_s']['1']:.3g}", f"{e['points_per_s']['2']:.3g}",
+                     f"{t['points_per_s']:.3g}" if t else "not installed",
+                     f"{e['speedup_1thread_vs_tasmanian']:.1f}" if t else "", sec(e["hierarchize_s"]),
+                     f"{e['max_error']:.2g}"])
+    r.add(*table(["n", "grid points", "points/s, 1 thread", "points/s, 2 threads", "Tasmanian points/s",
+                  "speed-up (1 thread)", "hierarchize", "max error"], rows))
+    r.image("core_throughput.png", "core throughput")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", default=bu.RESULTS)
+    parser.add_argument("--out", default=os.path.join(bu.ROOT, "docs", "PERFORMANCE.md"))
+    args = parser.parse_args(argv)
+    uniform, levels = load(args.results, "uniform.json"), load(args.results, "levels.json")
+    pixel = load(args.results, "pixel_order.json")
+    m = bu.machine()
+    r = Report(args.results, args.out)
+    r.add("# Performance: speed against error", "",
+          "Generated by `Testing/Performance/report.py` from `Testing/Performance/results/*.json` "
+          "(`./sgvis bench` runs the benchmarks in quick mode, `./sgvis bench --full` with the larger "
+          "sizes); do not edit by hand.", "",
+          f"- machine: {m['cpu']}, {m['cores']} cores, {size(m['mem_total_bytes'])} memory",
+          f"- report written {time.strftime('%Y-%m-%d %H:%M:%S')} at commit {bu.commit()}; each section "
+          "names the run and commit of its results.",
+          "- level n: finest mesh width 2^-n (SG++ `regular(n)`, Tasmanian depth n-1); image errors are "
+          "in 8-bit pixel units (0..255).", "")
+    top = headline(uniform, levels)
+    if top:
+        r.add("## Headline", "", *top, "")
+    section_uniform(r, uniform)
+    section_levels(r, levels)
+    section_speed(r, load(args.results, "speed.json"))
+    section_parallel(r, load(args.results, "parallel.json"), pixel)
+    section_preview(r, pixel)
+    section_core(r, load(args.results, "core.json"))
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(args.out, "w") as f:
+        f.write("\n".join(r.lines).rstrip() + "\n")
+    print(f"report: wrote {args.out}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
