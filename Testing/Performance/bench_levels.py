@@ -106,6 +106,7 @@ def main(argv=None):
     report["mem_total_bytes"] = mem_total
     report["uniform_bytes_per_value"] = UNIFORM_BYTES_PER_VALUE
     start = time.perf_counter()
+    cpu_start = bu.cpu_snapshot()
     rows = []
     for level in config["levels"]:
         row = bu.run_case(SCRIPT, {"scene": config["scene"], "level": level, "image": config["image"],
@@ -120,6 +121,7 @@ def main(argv=None):
     # Uniform sizes grow monotonically with n, so the first level that does not fit is the mark.
     too_big = [level for level in range(1, 31) if (2 ** level + 1) ** 3 * UNIFORM_BYTES_PER_VALUE > mem_total]
     report["uniform_stops_fitting_at_level"] = too_big[0] if too_big else None
+    report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
     with open(os.path.join(args.out, "levels.json"), "w") as f:
         json.dump(report, f, indent=1)

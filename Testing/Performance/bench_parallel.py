@@ -23,8 +23,9 @@ SGRENDER = os.path.join(bu.ROOT, "Python", "scripts", "sgrender.py")
 CONFIGURATIONS = [(1, 1), (2, 1), (1, 2)]   # (ranks, threads per rank)
 
 MODES = {
-    "full": {"scene": "galaxy", "level": 12, "image": [400, 300], "repeat": 3},
-    "quick": {"scene": "galaxy", "level": 10, "image": [200, 150], "repeat": 3},
+    "full": {"scene": "galaxy", "level": 12, "image": [400, 300], "repeat": 5},
+    # Five runs: the median then holds against another process taking a core for a moment.
+    "quick": {"scene": "galaxy", "level": 10, "image": [200, 150], "repeat": 5},
     "tiny": {"scene": "galaxy", "level": 5, "image": [32, 24], "repeat": 1},
 }
 
@@ -78,6 +79,7 @@ def main(argv=None):
     report = bu.header("parallel rendering: ranks and threads", mode)
     report["config"] = config
     start = time.perf_counter()
+    cpu_start = bu.cpu_snapshot()
     runs = []
     with tempfile.TemporaryDirectory() as workdir:
         for ranks, threads in CONFIGURATIONS:
@@ -94,6 +96,7 @@ def main(argv=None):
         r["speedup_vs_serial"] = serial / r["total_s"]
         r["parallel_efficiency"] = r["speedup_vs_serial"] / (r["ranks"] * r["threads"])
     report["runs"] = runs
+    report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
     with open(os.path.join(args.out, "parallel.json"), "w") as f:
         json.dump(report, f, indent=1)

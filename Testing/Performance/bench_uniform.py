@@ -309,28 +309,38 @@ def montage(path, title, panels):
     plt.close(fig)
 
 
+ERROR_FLOOR = 0.01   # RMS errors below this (bit-identical renders) are drawn on the floor of the log axis
+
+
 def plot_speed_error(path, entries):
-    """Render time against RMS error: each uniform size per VTK mapper, and the sparse grid render."""
+    """RMS error against render time (top) and against the time to the first image, expansion or
+    build included (bottom): each uniform size per VTK mapper, and the sparse grid render."""
     plt = bu.pyplot()
-    fig, axes = plt.subplots(1, len(entries), figsize=(5.2 * len(entries), 4), squeeze=False)
-    for ax, entry in zip(axes[0], entries):
+    fig, axes = plt.subplots(2, len(entries), figsize=(5.2 * len(entries), 7.5), squeeze=False)
+    for column, entry in enumerate(entries):
         done = [u for u in entry["uniform"] if "skipped" not in u]
-        for name, marker in (("fixed_point", "o-"), ("smart", "s-")):
-            xs = [u[name]["render_s"] for u in done]
-            ys = [u[name]["error"]["rms"] for u in done]
-            ax.plot(xs, ys, marker, label=f"VTK {name.replace('_', ' ')} (uniform)")
-            for u, x, y in zip(done, xs, ys):
-                ax.annotate(f"{u['n']}^3", (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
         sparse = entry["sparse"]
-        ax.plot([sparse["render"]["render_s"]], [sparse["error"]["rms"]], "r*", markersize=12,
-                label=f"sparse grid, level {entry['level']}")
-        ax.set_xscale("log")
-        ax.set_yscale("symlog", linthresh=0.1)
-        ax.set_xlabel("render time (s, median)")
-        ax.set_ylabel("RMS pixel error (0..255)")
-        ax.set_title(f"{entry['scene']}, level {entry['level']}")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
+        for row, (label, uniform_time, sparse_time) in enumerate((
+                ("render time (s, median)", lambda u, m: u[m]["render_s"], sparse["render"]["render_s"]),
+                ("expansion + first render (s)", lambda u, m: u["expand_s"] + u[m]["first_render_s"],
+                 sparse["build_s"] + sparse["render"]["first_render_s"]))):
+            ax = axes[row][column]
+            for name, marker in (("fixed_point", "o-"), ("smart", "s-")):
+                xs = [uniform_time(u, name) for u in done]
+                ys = [max(ERROR_FLOOR, u[name]["error"]["rms"]) for u in done]
+                ax.plot(xs, ys, marker, label=f"VTK {name.replace('_', ' ')} (uniform)")
+                for u, x, y in zip(done, xs, ys):
+                    ax.annotate(f"{u['n']}^3", (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
+            ax.plot([sparse_time], [max(ERROR_FLOOR, sparse["error"]["rms"])], "r*", markersize=12,
+                    label=f"sparse grid, level {entry['level']} (build + render)" if row else
+                    f"sparse grid, level {entry['level']}")
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel(label)
+            ax.set_ylabel("RMS pixel error (0..255)")
+            ax.set_title(f"{entry['scene']}, level {entry['level']}")
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -362,6 +372,7 @@ def main(argv=None):
                              "sample_distance": "default step of the project's mapper for every mapper",
                              "default_step_fraction_of_box": DEFAULT_STEP_FRACTION})
     start = time.perf_counter()
+    cpu_start = bu.cpu_snapshot()
     with tempfile.TemporaryDirectory() as images:
         report["scenes"] = [analytic_entry(s, config, images, log) for s in config["scenes"]]
         report["ct_head"] = ct_entry(config, images, log)
@@ -380,6 +391,7 @@ def main(argv=None):
                    for e in report["ct_head"]["sparse"]]
         montage(os.path.join(args.out, "uniform_images_ct_head.png"), "CT head: renders compared", panels)
     plot_speed_error(os.path.join(args.out, "uniform_speed_error.png"), report["scenes"])
+    report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
     with open(os.path.join(args.out, "uniform.json"), "w") as f:
         json.dump(report, f, indent=1)

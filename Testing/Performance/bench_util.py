@@ -57,6 +57,25 @@ def header(benchmark, mode):
             "commit": commit(), "machine": machine()}
 
 
+def cpu_snapshot():
+    """(wall, machine-wide busy CPU seconds, CPU seconds of this process and its reaped children)."""
+    with open("/proc/stat") as f:
+        fields = [int(v) for v in f.readline().split()[1:]]
+    idle = fields[3] + fields[4]   # idle + iowait
+    busy = (sum(fields[:8]) - idle) / os.sysconf("SC_CLK_TCK")
+    t = os.times()
+    return time.perf_counter(), busy, t.user + t.system + t.children_user + t.children_system
+
+
+def other_cpu_share(start):
+    """The share of the machine's CPU time that other processes used since `start` (a cpu_snapshot):
+    near 0 on a quiet machine; on a shared one it says how pessimistic the run's times are."""
+    wall0, busy0, own0 = start
+    wall1, busy1, own1 = cpu_snapshot()
+    others = max(0.0, (busy1 - busy0) - (own1 - own0))
+    return others / max(1e-9, (wall1 - wall0) * (os.cpu_count() or 1))
+
+
 def status_bytes(field):
     """A /proc/self/status memory field (VmRSS, VmHWM) in bytes."""
     with open("/proc/self/status") as f:

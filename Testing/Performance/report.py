@@ -13,6 +13,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_util as bu  # noqa: E402
 
+OTHERS_NOTICEABLE = 0.1   # share of CPU time taken by other processes that makes timings suspect
 NOT_MEASURED = "_Not measured yet: run `./sgvis bench`._"
 SECTIONS = [
     "1. Against uniform grids rendered by VTK",
@@ -33,7 +34,7 @@ def load(results, name):
 
 
 def size(nbytes):
-    for unit, scale in (("GiB", 2 ** 30), ("MiB", 2 ** 20), ("KiB", 2 ** 10)):
+    for unit, scale in (("TiB", 2 ** 40), ("GiB", 2 ** 30), ("MiB", 2 ** 20), ("KiB", 2 ** 10)):
         if nbytes >= scale:
             return f"{nbytes / scale:.3g} {unit}"
     return f"{nbytes:.0f} B"
@@ -65,8 +66,17 @@ def table(header, rows):
 
 
 def source_line(data, name):
-    return (f"_From `{name}`: mode {data.get('mode', data.get('quick', '?'))}, run {data.get('date', '?')} "
-            f"at commit {data.get('commit', '?')}._")
+    share = data.get("other_processes_cpu_share")
+    busy = ""
+    if share is not None:
+        busy = f"; other processes used {100 * share:.0f} % of the machine's CPU time meanwhile"
+        if share > OTHERS_NOTICEABLE:
+            busy += " (**times pessimistic: the cores were shared**)"
+    if "mode" in data:
+        mode = data["mode"]
+    else:   # the older benchmarks say only whether they ran with --quick (tiny sizes)
+        mode = "--quick (tiny sizes)" if data.get("quick") else "default sizes"
+    return f"_From `{name}`: mode {mode}, run {data.get('date', '?')} at commit {data.get('commit', '?')}{busy}._"
 
 
 class Report:
@@ -189,6 +199,7 @@ def section_levels(r, data):
     r.add(source_line(data, "levels.json"), "",
           f"Scene {c['scene']}; build is `vtkSparseGridSource` (sampling and hierarchization); frame is a "
           f"{c['image'][0]}x{c['image'][1]} render by the project's mapper, median of {c['repeat']} after the first. "
+          "The built-in scenes carry boundary hats, hence more points than the README's count without. "
           f"The uniform column is (2^n+1)^3 values of {data['uniform_bytes_per_value']} bytes, computed, not built, "
           f"against MemTotal = {size(data['mem_total_bytes'])}: it stops fitting at level "
           f"{data['uniform_stops_fitting_at_level']}.", "")
