@@ -137,7 +137,7 @@ def section_uniform(r, data):
           f"to uniform N^3 float64 grids and rendered by `vtkFixedPointVolumeRayCastMapper` and "
           f"`vtkSmartVolumeMapper` at {c['image'][0]}x{c['image'][1]}, with the transfer function, camera and "
           f"sample distance of the project's mapper ({num(c['default_step_fraction_of_box'])} of the smallest box side, "
-          f"its default). Errors (max abs / RMS in "
+          f"its default; otherwise the project's mapper keeps its defaults, exact: no level of detail). Errors (max abs / RMS in "
           f"0..255 / PSNR) are against the project's render at {c['reference_step']}; the same render at "
           f"{c['reference_check_step']} shows how converged that reference is. Times are medians of "
           f"{c['repeat']} renders after the first; the first render (uploads, tables) is listed apart. "
