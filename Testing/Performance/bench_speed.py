@@ -14,7 +14,6 @@ Usage: bench_speed.py [--quick | --full] [--repeat N] [--out DIR]
 import argparse
 import json
 import os
-import platform
 import statistics
 import sys
 import time
@@ -24,7 +23,9 @@ import numpy as np
 import sparsegrid
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
+import bench_util as bu  # noqa: E402
 from test_rendering import camera_matrix  # noqa: E402  (the tests' camera: one view for both)
 
 TABLE = np.array([[0, 0, 0, 0], [0.9, 0.5, 0.2, 0.0], [1.0, 0.8, 0.4, 0.6], [1, 1, 1, 1.0]])
@@ -78,7 +79,9 @@ def per_ray(levels, size, repeat):
 
 
 def frame(grid, matrix, size, repeat, **extra):
-    seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(grid, matrix, *size, threads=1, **extra), repeat)
+    """Render time (the caster's own clock: rays only, not the level-of-detail table), image, stats."""
+    extra.setdefault("threads", 1)
+    seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(grid, matrix, *size, **extra), repeat)
     return stats["seconds"], rgba, stats
 
 
@@ -178,22 +181,29 @@ def footprint(level, size, repeat):
 
 
 def level16(size):
-    """Time to the 6.25 % preview and the final frame at the largest eps within 2/255 of eps = 0."""
+    """Emission-absorption of the level-16 galaxy on both cores: the largest eps whose image stays
+    within 2/255 of eps = 0 (checked on 1024 of the preview's rays), then the time to the 6.25 %
+    preview and to the final frame at that eps, with the level-of-detail table built first."""
+    start = time.perf_counter()
     grid = sparsegrid.scene("galaxy", 16)
+    entry = {"size": list(size), "level": 16, "build_seconds": time.perf_counter() - start,
+             "step_cells": 16.0}
     matrix = camera_matrix(*size)
-    base = options("xray")
+    common = dict(options("dvr"), evaluation="incremental", step=16.0 * cell(grid), threads=0)
     order = sparsegrid.pixel_order(*size)
-    first = order[: len(order) // 16]
-    entry = {"size": list(size), "level": 16}
-    _, exact, _ = frame(grid, matrix, size, 1, evaluation="incremental", pixels=first, **base)
-    for eps in (1e-2, 3e-3, 1e-3):
-        seconds, rgba, _ = frame(grid, matrix, size, 1, evaluation="incremental", pixels=first, eps=eps, **base)
-        if difference_255(rgba, exact) <= 2.0:
+    preview = order[: len(order) // 16]
+    check = preview[:1024]
+    exact = frame(grid, matrix, size, 1, pixels=check, **common)[1]
+    for eps in (3e-2, 1e-2, 3e-3, 1e-3):
+        if difference_255(frame(grid, matrix, size, 1, pixels=check, eps=eps, **common)[1], exact) <= 2.0:
             break
     entry["eps"] = eps
-    entry["preview_seconds"] = frame(grid, matrix, size, 1, evaluation="incremental", pixels=first, eps=eps,
-                                     **base)[0]
-    entry["final_seconds"] = frame(grid, matrix, size, 1, evaluation="incremental", eps=eps, **base)[0]
+    start = time.perf_counter()
+    entry["preview_seconds"] = frame(grid, matrix, size, 1, pixels=preview, eps=eps, **common)[0]
+    entry["preview_with_table_seconds"] = time.perf_counter() - start
+    entry["final_seconds"] = frame(grid, matrix, size, 1, eps=eps, **common)[0]
+    print(f"level 16: eps {eps:g}, preview {entry['preview_seconds']:.1f} s, final {entry['final_seconds']:.1f} s",
+          flush=True)
     return entry
 
 
@@ -238,22 +248,24 @@ def main():
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     if args.quick:
-        levels, image, level, repeat = [5, 6], (8, 6), 6, 1
+        mode, levels, image, level, repeat = "tiny", [5, 6], (8, 6), 6, 1
     elif args.full:
-        levels, image, level, repeat = [8, 10, 12, 14], (64, 48), 12, args.repeat
+        mode, levels, image, level, repeat = "full", [8, 10, 12, 14], (64, 48), 12, args.repeat
     else:
-        levels, image, level, repeat = [8, 10, 12], (24, 18), 12, args.repeat
-    report = {
-        "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count()},
-        "date": time.strftime("%Y-%m-%d"),
+        mode, levels, image, level, repeat = "quick", [8, 10, 12], (24, 18), 12, args.repeat
+    start = bu.cpu_snapshot()
+    report = bu.header("speed against error", mode)
+    report.update({
         "image": list(image),
+        "repeat": repeat,
         "per_ray": per_ray(levels, image, repeat),
         "equal_error": equal_error(level, image, repeat),
         "lod": lod_sweep(level, image, repeat),
         "footprint": footprint(level, image, repeat),
-    }
+    })
     if args.full:
         report["level16"] = level16((512, 512))
+    report["other_processes_cpu_share"] = bu.other_cpu_share(start)
     with open(os.path.join(args.out, "speed.json.part"), "w") as f:
         json.dump(report, f, indent=1)
     os.replace(os.path.join(args.out, "speed.json.part"), os.path.join(args.out, "speed.json"))

@@ -211,34 +211,60 @@ def section_levels(r, data):
     r.image("levels.png", "level scaling")
 
 
-def generic_rows(value, prefix=""):
-    """Flattens a JSON document into (key path, number) pairs: for results whose layout this report
-    does not know (speed.json is written by another benchmark)."""
-    if isinstance(value, dict):
-        for k, v in value.items():
-            yield from generic_rows(v, f"{prefix}.{k}" if prefix else str(k))
-    elif isinstance(value, list):
-        for k, v in enumerate(value):
-            yield from generic_rows(v, f"{prefix}[{k}]")
-    elif isinstance(value, (int, float)) and not isinstance(value, bool):
-        yield prefix, value
-    elif isinstance(value, str) and prefix.split(".")[-1] in ("name", "mode", "scene", "label"):
-        yield prefix, value
-
-
 def section_speed(r, data):
     r.add(f"## {SECTIONS[2]}", "")
     if data is None:
-        r.add(NOT_MEASURED + " (`results/speed.json`: level-of-detail eps, step and modes, from the "
-              "speed benchmark)", "")
+        r.add(NOT_MEASURED + " (`results/speed.json`, from `bench_speed.py`)", "")
         return
-    r.add(source_line(data, "speed.json"), "")
-    rows = [[k, num(v) if isinstance(v, float) else v] for k, v in generic_rows(data)
-            if k not in ("date", "commit") and not k.startswith("machine")]
-    r.add(*table(["quantity", "value"], rows))
-    for name in sorted(os.listdir(r.results)):
-        if name.startswith("speed") and name.endswith(".png"):
-            r.image(name, name[:-4])
+    w, h = data["image"]
+    r.add(source_line(data, "speed.json"), "",
+          f"Galaxy scene unless said, {w}x{h} pixels, one thread, median of {data['repeat']}. Steps are in "
+          "finest mesh widths 2^-n of the box. _Direct_ evaluates every kept subspace at every sample; "
+          "_incremental_ walks the exact cubic pieces between the grid's planes (`--evaluation`), with "
+          "empty-space skipping; _LOD_ adds the blockwise `--epsilon` truncation.", "")
+    r.add("### Per-ray cost (emission-absorption)", "")
+    rows = [[e["level"], num(e["step_cells"]), f"{e['direct_us_per_ray']:.0f}", f"{e['incremental_us_per_ray']:.0f}",
+             f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.2g}"] for e in data["per_ray"]]
+    r.add(*table(["n", "step", "direct (us/ray)", "incremental (us/ray)", "speed-up", "max difference (1/255)"], rows))
+    r.add("### Frame time at equal error (within 1/255 of the exact image)", "")
+    rows = []
+    for mode, entry in data["equal_error"].items():
+        best = entry["best"]
+
+        def cell(path):
+            e = best.get(path)
+            if not e:
+                return "not reached"
+            what = f"step {num(e['step_cells'])}" if e.get("step_cells") else "exact pieces"
+            if "eps" in e:
+                what += f", eps {num(e['eps'])}"
+            return f"{sec(e['seconds'])} ({what}, {e['max_difference_255']:.2f}/255)"
+        speedup = best.get("speedup_at_equal_error")
+        rows.append([mode, cell("direct"), cell("incremental"), cell("incremental_lod"),
+                     f"**{speedup:.1f}x**" if speedup else "-"])
+    r.add(*table(["mode", "direct", "incremental", "incremental + LOD", "speed-up"], rows))
+    r.add("### Level of detail (X-ray): global against blockwise truncation", "")
+    for scene, entry in data["lod"].items():
+        r.add(f"{scene}: exact frame {sec(entry['exact_seconds'])}.", "")
+        rows = [[num(e["eps"]), e["lod"], sec(e["seconds"]), f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.2f}",
+                 f"{e['mean_kept_subspaces']:.0f}"] for e in entry["rows"]]
+        r.add(*table(["eps", "truncation", "frame", "speed-up", "max difference (1/255)", "kept subspaces per block"], rows))
+    fp = data.get("footprint")
+    if fp:
+        r.add("### Dropping subspaces finer than a pixel", "",
+              f"The box spans {fp['pixels_across_box']:.0f} pixels (pixel level {fp['pixel_level']:.1f}). Rendering the "
+              "level-k scene equals dropping every subspace above level k. Measured, not kept: the errors below "
+              "are far above 1/255.", "")
+        rows = [[e["scene"], e["level"], sec(e["seconds"]), f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.1f}"]
+                for e in fp["rows"]]
+        r.add(*table(["scene", "kept up to level", "frame", "speed-up", "max difference (1/255)"], rows))
+    l16 = data.get("level16")
+    if l16:
+        r.add("### A level-16 scene", "",
+              f"Galaxy at level 16 (full grid 65535^3), {l16['size'][0]}x{l16['size'][1]}, eps {num(l16['eps'])} "
+              f"(within 2/255 of eps = 0 on the preview rays): 6.25 % preview in {sec(l16['preview_seconds'])}, "
+              f"final frame in {sec(l16['final_seconds'])}.", "")
+    r.image("speed.png", "speed against error")
 
 
 def section_parallel(r, parallel, pixel):

@@ -131,3 +131,18 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
     text = report_text(results, tmp_path / "report.md")
     assert all(h in text for h in SECTION_HEADINGS)
     assert "| 6 | 3713 |" in text and "levels.png" in text and "model name" not in text
+
+
+def test_speed_benchmark_writes_its_results(tmp_path):
+    run("bench_speed.py", tmp_path, "--quick")
+    report = json.loads((tmp_path / "speed.json").read_text())
+    assert report["mode"] == "tiny" and finite_numbers(report)
+    assert {(r["level"], r["step_cells"]) for r in report["per_ray"]} >= {(5, 0.5), (6, 4.0)}
+    # Direct and incremental sample the same points: the images agree.
+    assert all(r["max_difference_255"] <= 1.0 for r in report["per_ray"])
+    assert set(report["equal_error"]) == {"xray", "dvr", "iso"}
+    for entry in report["equal_error"].values():
+        assert entry["best"]["incremental"] is not None  # the exact path always reaches 1/255
+    assert {r["lod"] for r in report["lod"]["galaxy"]["rows"]} == {"global", "blockwise"}
+    assert report["footprint"]["rows"]
+    assert (tmp_path / "speed.png").stat().st_size > 1000
