@@ -361,11 +361,11 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       // The level-of-detail table depends on the data only: camera changes keep it.
       std::ostringstream data;
       data << grid.GetCoefficients() << ' ' << input->GetMTime();
-      std::shared_ptr<const sparsegrid::BlockTable> blocks;
+      std::shared_ptr<const sparsegrid::WalkTerms> walk;
       if (in.Caster && in.DataKey == data.str())
-        blocks = in.Caster->GetSharedBlockTable();
+        walk = in.Caster->GetSharedWalkTerms();
       in.DataKey = data.str();
-      in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, settings, blocks);
+      in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, settings, walk);
       // The assignment depends only on size, ranks and selection: camera changes keep it.
       const sparsegrid::Selection selection =
         sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default");

@@ -153,21 +153,22 @@ BlockTable::BlockTable(
   }
   // Kept lists; detail blocks with the same subspaces share one range, so the walker goes on
   // across them.
-  std::map<std::vector<bool>, std::pair<std::int64_t, std::int64_t>> ranges;
-  std::vector<std::pair<std::int64_t, std::int64_t>> detailRange(detailKept.size());
+  std::map<std::vector<bool>, std::int32_t> sets;
+  std::vector<std::int32_t> detailSet(detailKept.size());
   std::vector<std::array<int, 3>> detailFinest(detailKept.size(), { 0, 0, 0 });
   for (std::size_t b = 0; b < detailKept.size(); ++b)
   {
-    auto found = ranges.find(detailKept[b]);
-    if (found == ranges.end())
+    auto found = sets.find(detailKept[b]);
+    if (found == sets.end())
     {
       const std::int64_t begin = static_cast<std::int64_t>(this->Kept.size());
       for (std::size_t s = 0; s < S; ++s)
         if (detailKept[b][s])
           this->Kept.push_back(static_cast<int>(s));
-      found = ranges.emplace(detailKept[b], std::make_pair(begin, static_cast<std::int64_t>(this->Kept.size()))).first;
+      this->KeptSets.emplace_back(begin, static_cast<std::int64_t>(this->Kept.size()));
+      found = sets.emplace(detailKept[b], static_cast<std::int32_t>(this->KeptSets.size() - 1)).first;
     }
-    detailRange[b] = found->second;
+    detailSet[b] = found->second;
     for (std::size_t s = 0; s < S; ++s)
       if (detailKept[b][s])
         for (int d = 0; d < 3; ++d)
@@ -252,8 +253,9 @@ BlockTable::BlockTable(
     const auto block = BlockCoordinates(static_cast<std::int64_t>(b), perAxis);
     const std::size_t parent = parentOf[b];
     Block& info = this->Blocks[b];
-    info.KeptBegin = detailRange[parent].first;
-    info.KeptEnd = detailRange[parent].second;
+    info.KeptSet = detailSet[parent];
+    info.KeptBegin = this->KeptSets[static_cast<std::size_t>(info.KeptSet)].first;
+    info.KeptEnd = this->KeptSets[static_cast<std::size_t>(info.KeptSet)].second;
     info.FinestLevel = detailFinest[parent];
     info.DroppedBound = detailDropped[parent];
     info.Min = std::numeric_limits<double>::infinity();

@@ -25,6 +25,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace sparsegrid
@@ -44,6 +45,7 @@ public:
     double Min, Max;               ///< bounds of f_eps over the block
     double DroppedBound;           ///< sum of max |alpha| of the subspaces dropped here (<= eps)
     std::int64_t KeptBegin, KeptEnd; ///< range of GetKept(): subspace indices, Layout order
+    std::int32_t KeptSet;            ///< index of that range in GetKeptSets()
     std::array<int, 3> FinestLevel;  ///< finest kept 1D level per axis (0: boundary hats only)
   };
 
@@ -62,6 +64,8 @@ public:
   }
   const std::vector<Block>& GetBlocks() const { return this->Blocks; }
   const std::vector<int>& GetKept() const { return this->Kept; }
+  /// The distinct kept ranges [begin, end) of GetKept(); blocks with the same subspaces share one.
+  const std::vector<std::pair<std::int64_t, std::int64_t>>& GetKeptSets() const { return this->KeptSets; }
   double GetEpsilon() const { return this->Epsilon; }
   Truncation GetTruncation() const { return this->Mode; }
   /// Largest DroppedBound over the blocks: the guaranteed bound on |f - f_eps|.
@@ -75,6 +79,7 @@ private:
   Truncation Mode;
   std::vector<Block> Blocks;
   std::vector<int> Kept;
+  std::vector<std::pair<std::int64_t, std::int64_t>> KeptSets;
 };
 
 } // namespace sparsegrid

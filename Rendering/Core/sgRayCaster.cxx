@@ -2,7 +2,6 @@
 
 #include "sgParallel.h"
 #include "sgRayDistribution.h"
-#include "sgRayWalker.h"
 
 #include <algorithm>
 #include <chrono>
@@ -165,7 +164,7 @@ std::array<double, 16> InvertMatrix(const std::array<double, 16>& m)
 
 //------------------------------------------------------------------------------
 RayCaster::RayCaster(
-  const SparseGrid& grid, const RenderSettings& settings, std::shared_ptr<const BlockTable> blocks)
+  const SparseGrid& grid, const RenderSettings& settings, std::shared_ptr<const WalkTerms> walk)
   : Grid(grid)
   , Settings(settings)
   , Eval(grid, settings.Epsilon, 1)
@@ -200,12 +199,13 @@ RayCaster::RayCaster(
   {
     const int blockLevel =
       settings.BlockLevel < 0 ? BlockTable::DefaultBlockLevel(grid.GetLevel()) : settings.BlockLevel;
-    if (blocks && blocks->GetEpsilon() == settings.Epsilon &&
-      blocks->GetTruncation() == settings.LevelOfDetail && blocks->GetBlockLevel() == blockLevel)
-      this->Blocks = std::move(blocks);
+    const BlockTable* table = walk ? &walk->GetTable() : nullptr;
+    if (table && table->GetEpsilon() == settings.Epsilon && table->GetTruncation() == settings.LevelOfDetail &&
+      table->GetBlockLevel() == blockLevel)
+      this->Walk = std::move(walk);
     else
-      this->Blocks =
-        std::make_shared<const BlockTable>(grid, settings.Epsilon, settings.LevelOfDetail, blockLevel);
+      this->Walk = std::make_shared<const WalkTerms>(grid,
+        std::make_shared<const BlockTable>(grid, settings.Epsilon, settings.LevelOfDetail, blockLevel));
   }
 }
 
@@ -231,8 +231,8 @@ void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std:
       for (std::int64_t t = first; t < last; ++t)
       {
         std::unique_ptr<RayWalker> walker;
-        if (this->Blocks)
-          walker = std::make_unique<RayWalker>(this->Grid, *this->Blocks);
+        if (this->Walk)
+          walker = std::make_unique<RayWalker>(this->Grid, *this->Walk);
         for (std::int64_t k : shares[static_cast<std::size_t>(t)])
         {
           this->CastRay(camera, inverse, pixels[k], depthLimit, walker.get(), rgba + 4 * k,
@@ -318,7 +318,7 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
 
   const Ray ray{ camera, nearPoint, d, length, t0, t1, view };
   if (walker)
-    this->Walk(ray, *walker, rgba, depthOut, samples);
+    this->WalkRay(ray, *walker, rgba, depthOut, samples);
   else
     this->Sample(ray, rgba, depthOut, samples);
 }
@@ -530,7 +530,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
 }
 
 //------------------------------------------------------------------------------
-void RayCaster::Walk(const Ray& ray, RayWalker& walker, float* rgba, float* depthOut,
+void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* depthOut,
   std::int64_t& samples) const
 {
   const RenderSettings& s = this->Settings;

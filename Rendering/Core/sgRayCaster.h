@@ -17,6 +17,7 @@
 
 #include "sgBlockTable.h"
 #include "sgEvaluator.h"
+#include "sgRayWalker.h"
 
 #include <array>
 #include <cstdint>
@@ -103,11 +104,11 @@ class RayCaster
 {
 public:
   /// @throws std::invalid_argument for bad settings (non-positive step, empty transfer table...).
-  /// `blocks`: a level-of-detail table of this grid from an earlier caster (GetSharedBlockTable),
-  /// used when its tolerance, truncation and block level are the ones asked for, so camera changes
-  /// do not rebuild it.
+  /// `walk`: the level-of-detail table and walker terms of this grid from an earlier caster
+  /// (GetSharedWalkTerms), used when its tolerance, truncation and block level are the ones asked
+  /// for, so camera changes do not rebuild them.
   RayCaster(const SparseGrid& grid, const RenderSettings& settings,
-    std::shared_ptr<const BlockTable> blocks = nullptr);
+    std::shared_ptr<const WalkTerms> walk = nullptr);
 
   /// Renders `count` pixels (flat indices y * width + x), writing rgba[4k..4k+3] and depth[k];
   /// `depthLimit` (window depth per flat pixel of the image, or null) ends rays at opaque geometry.
@@ -116,10 +117,10 @@ public:
     float* depth, const float* depthLimit, int threads, RayStatistics& statistics) const;
 
   double GetStepSize() const { return this->Step; }
-  bool IsIncremental() const { return this->Blocks != nullptr; }
+  bool IsIncremental() const { return this->Walk != nullptr; }
   /// The incremental path's level-of-detail table (null on the direct path).
-  const BlockTable* GetBlockTable() const { return this->Blocks.get(); }
-  const std::shared_ptr<const BlockTable>& GetSharedBlockTable() const { return this->Blocks; }
+  const BlockTable* GetBlockTable() const { return this->Walk ? &this->Walk->GetTable() : nullptr; }
+  const std::shared_ptr<const WalkTerms>& GetSharedWalkTerms() const { return this->Walk; }
 
   /// Automatic evaluation uses the incremental path for dvr up to this step, in finest cells.
   static constexpr double IncrementalStepLimit = 2.0;
@@ -127,16 +128,16 @@ public:
 private:
   struct Ray;
   void CastRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
-    const float* depthLimit, class RayWalker* walker, float* rgba, float* depth,
+    const float* depthLimit, RayWalker* walker, float* rgba, float* depth,
     std::int64_t& samples) const;
   void Sample(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
-  void Walk(const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
+  void WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
 
   SparseGrid Grid;
   RenderSettings Settings;
   Evaluator Eval;
   double Step;
-  std::shared_ptr<const BlockTable> Blocks;
+  std::shared_ptr<const WalkTerms> Walk;
 };
 
 /// Row-major 4x4 inverse; @throws std::invalid_argument for a singular matrix.

@@ -39,82 +39,75 @@ int TrailingZeros(std::int64_t m)
 } // namespace
 
 //------------------------------------------------------------------------------
-RayWalker::RayWalker(const SparseGrid& grid, const BlockTable& table)
-  : Alpha(grid.GetCoefficients())
-  , Subspaces(grid.GetLayout().GetSubspaces())
-  , Table(table)
-  , GridBounds(grid.GetBounds())
-  , KeptFlag(grid.GetLayout().GetSubspaces().size(), 0)
+WalkTerms::WalkTerms(const SparseGrid& grid, std::shared_ptr<const BlockTable> table)
+  : Table(std::move(table))
 {
-  for (int d = 0; d < 3; ++d)
+  const auto& subspaces = grid.GetLayout().GetSubspaces();
+  // Terms of every subspace, in Layout order; the same order in all three orientations.
+  std::vector<std::pair<std::int32_t, std::int32_t>> termsOf(subspaces.size()); // first, count
+  std::vector<std::array<int, 3>> termLevel;
+  for (std::size_t s = 0; s < subspaces.size(); ++s)
   {
-    std::vector<int>& order = this->SubspacesByLevel[d];
-    order.resize(this->Subspaces.size());
-    for (std::size_t s = 0; s < order.size(); ++s)
-      order[s] = static_cast<int>(s);
-    std::stable_sort(order.begin(), order.end(),
-      [&](int a, int b) { return this->Subspaces[a].Level[d] > this->Subspaces[b].Level[d]; });
-  }
-}
-
-//------------------------------------------------------------------------------
-void RayWalker::TermList::Clear()
-{
-  for (auto* list : { &this->Offset, &this->StrideD, &this->Stride1, &this->Stride2 })
-    list->clear();
-  for (auto* list : { &this->SlotD, &this->Slot1, &this->Slot2 })
-    list->clear();
-}
-
-//------------------------------------------------------------------------------
-void RayWalker::UseBlock(const BlockTable::Block& block)
-{
-  this->Finest = block.FinestLevel;
-  if (block.KeptBegin == this->CurrentKeptBegin && block.KeptEnd == this->CurrentKeptEnd)
-    return;
-  this->CurrentKeptBegin = block.KeptBegin;
-  this->CurrentKeptEnd = block.KeptEnd;
-  const std::vector<int>& kept = this->Table.GetKept();
-  for (std::int64_t k = block.KeptBegin; k < block.KeptEnd; ++k)
-    this->KeptFlag[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])] = 1;
-  for (int d = 0; d < 3; ++d)
-  {
-    TermList& terms = this->TermsByAxis[d];
-    terms.Clear();
-    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    this->ChangedTerms[d].fill(0);
-    for (int s : this->SubspacesByLevel[d])
+    const Subspace& sub = subspaces[s];
+    const std::array<std::int64_t, 3> stride = { 1, sub.Extent[0], sub.Extent[0] * sub.Extent[1] };
+    std::array<int, 3> first, count;
+    for (int e = 0; e < 3; ++e)
     {
-      if (!this->KeptFlag[static_cast<std::size_t>(s)])
-        continue;
-      const Subspace& sub = this->Subspaces[static_cast<std::size_t>(s)];
-      const std::array<std::int64_t, 3> stride = { 1, sub.Extent[0], sub.Extent[0] * sub.Extent[1] };
-      // A boundary level splits into its two hats, so one hat per axis is active everywhere.
-      std::array<int, 3> first, count;
-      for (int e = 0; e < 3; ++e)
-      {
-        first[e] = sub.Level[e] == 0 ? 0 : sub.Level[e] + 1;
-        count[e] = sub.Level[e] == 0 ? 2 : 1;
-      }
-      for (int z = 0; z < count[2]; ++z)
-        for (int y = 0; y < count[1]; ++y)
-          for (int x = 0; x < count[0]; ++x)
-          {
-            const std::array<int, 3> slot = { first[0] + x, first[1] + y, first[2] + z };
-            terms.Offset.push_back(sub.Offset);
-            terms.StrideD.push_back(stride[d]);
-            terms.Stride1.push_back(stride[e1]);
-            terms.Stride2.push_back(stride[e2]);
-            terms.SlotD.push_back(slot[d]);
-            terms.Slot1.push_back(slot[e1]);
-            terms.Slot2.push_back(slot[e2]);
-          }
-      for (int L = 0; L <= sub.Level[d]; ++L)
-        this->ChangedTerms[d][static_cast<std::size_t>(L)] += count[0] * count[1] * count[2];
+      first[e] = sub.Level[e] == 0 ? 0 : sub.Level[e] + 1;
+      count[e] = sub.Level[e] == 0 ? 2 : 1;
     }
+    termsOf[s] = { static_cast<std::int32_t>(termLevel.size()), count[0] * count[1] * count[2] };
+    for (int z = 0; z < count[2]; ++z)
+      for (int y = 0; y < count[1]; ++y)
+        for (int x = 0; x < count[0]; ++x)
+        {
+          const std::array<int, 3> slot = { first[0] + x, first[1] + y, first[2] + z };
+          for (int d = 0; d < 3; ++d)
+          {
+            const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+            Arrays& a = this->ByAxis[d];
+            a.Offset.push_back(sub.Offset);
+            a.StrideD.push_back(stride[d]);
+            a.Stride1.push_back(stride[e1]);
+            a.Stride2.push_back(stride[e2]);
+            a.SlotD.push_back(slot[d]);
+            a.Slot1.push_back(slot[e1]);
+            a.Slot2.push_back(slot[e2]);
+          }
+          termLevel.push_back(sub.Level);
+        }
   }
-  for (std::int64_t k = block.KeptBegin; k < block.KeptEnd; ++k)
-    this->KeptFlag[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])] = 0;
+  const auto& kept = this->Table->GetKept();
+  for (const auto& range : this->Table->GetKeptSets())
+  {
+    Set set;
+    for (int d = 0; d < 3; ++d)
+    {
+      std::vector<std::int32_t>& terms = set.Terms[d];
+      for (std::int64_t k = range.first; k < range.second; ++k)
+      {
+        const auto [first, count] = termsOf[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])];
+        for (std::int32_t t = first; t < first + count; ++t)
+          terms.push_back(t);
+      }
+      std::stable_sort(terms.begin(), terms.end(),
+        [&](std::int32_t a, std::int32_t b) { return termLevel[a][d] > termLevel[b][d]; });
+      set.Changed[d].fill(0);
+      for (std::int32_t t : terms)
+        for (int L = 0; L <= termLevel[t][d]; ++L)
+          ++set.Changed[d][static_cast<std::size_t>(L)];
+    }
+    this->Sets.push_back(std::move(set));
+  }
+}
+
+//------------------------------------------------------------------------------
+RayWalker::RayWalker(const SparseGrid& grid, const WalkTerms& terms)
+  : Alpha(grid.GetCoefficients())
+  , Terms(terms)
+  , Table(terms.GetTable())
+  , GridBounds(grid.GetBounds())
+{
 }
 
 //------------------------------------------------------------------------------
@@ -146,18 +139,26 @@ Cubic RayWalker::Seed(const double u[3]) const
       v[d][k] = this->K0[d][k] + this->K1[d][k] * u[d];
       g[d][k] = this->K1[d][k] * this->B[d];
     }
-  const TermList& terms = this->TermsByAxis[0];
+  const WalkTerms::Arrays& a = this->Terms.GetArrays(0);
+  const std::vector<std::int32_t>& terms = this->Current->Terms[0];
+  const std::int64_t *offset = a.Offset.data(), *sx = a.StrideD.data(), *sy = a.Stride1.data(), *sz = a.Stride2.data();
+  const std::int32_t *slotX = a.SlotD.data(), *slotY = a.Slot1.data(), *slotZ = a.Slot2.data();
+  const std::int64_t *jx = this->J[0].data(), *jy = this->J[1].data(), *jz = this->J[2].data();
+  const double* alpha = this->Alpha;
+  const int n = static_cast<int>(terms.size());
+  const std::int32_t* index = terms.data();
   double c0 = 0.0, c1 = 0.0, c2 = 0.0, c3 = 0.0;
-  for (std::size_t k = 0; k < terms.Size(); ++k)
+#pragma omp simd reduction(+ : c0, c1, c2, c3)
+  for (int k = 0; k < n; ++k)
   {
-    const int x = terms.SlotD[k], y = terms.Slot1[k], z = terms.Slot2[k];
-    const double a = this->Alpha[terms.Offset[k] + terms.StrideD[k] * this->J[0][x] +
-      terms.Stride1[k] * this->J[1][y] + terms.Stride2[k] * this->J[2][z]];
+    const std::int32_t t = index[k];
+    const int x = slotX[t], y = slotY[t], z = slotZ[t];
+    const double c = alpha[offset[t] + sx[t] * jx[x] + sy[t] * jy[y] + sz[t] * jz[z]];
     const double p0 = v[1][y] * v[2][z], p1 = v[1][y] * g[2][z] + g[1][y] * v[2][z], p2 = g[1][y] * g[2][z];
-    c0 += a * (v[0][x] * p0);
-    c1 += a * (v[0][x] * p1 + g[0][x] * p0);
-    c2 += a * (v[0][x] * p2 + g[0][x] * p1);
-    c3 += a * (g[0][x] * p2);
+    c0 += c * (v[0][x] * p0);
+    c1 += c * (v[0][x] * p1 + g[0][x] * p0);
+    c2 += c * (v[0][x] * p2 + g[0][x] * p1);
+    c3 += c * (g[0][x] * p2);
   }
   return { c0, c1, c2, c3 };
 }
@@ -206,8 +207,9 @@ void RayWalker::Cross(int d, double s, Cubic& c)
     g2[k] = this->K1[e2][k] * this->B[e2];
   }
   const double b = this->B[d];
-  const TermList& terms = this->TermsByAxis[d];
-  const int changed = this->ChangedTerms[d][static_cast<std::size_t>(planeLevel)];
+  const WalkTerms::Arrays& terms = this->Terms.GetArrays(d);
+  const std::int32_t* index = this->Current->Terms[d].data();
+  const int changed = this->Current->Changed[d][static_cast<std::size_t>(planeLevel)];
   const std::int64_t* offset = terms.Offset.data();
   const std::int64_t *strideD = terms.StrideD.data(), *stride1 = terms.Stride1.data(), *stride2 = terms.Stride2.data();
   const std::int32_t *slotD = terms.SlotD.data(), *slot1 = terms.Slot1.data(), *slot2 = terms.Slot2.data();
@@ -220,10 +222,11 @@ void RayWalker::Cross(int d, double s, Cubic& c)
 #pragma omp simd reduction(+ : c1, c2, c3)
   for (int k = 0; k < changed; ++k)
   {
-    const int sd = slotD[k], s1 = slot1[k], s2 = slot2[k];
-    const std::int64_t base = offset[k] + stride1[k] * j1[s1] + stride2[k] * j2[s2];
-    const double alphaBefore = alpha[base + strideD[k] * jBefore[sd]];
-    const double alphaNow = alpha[base + strideD[k] * afterJ[sd]];
+    const std::int32_t t = index[k];
+    const int sd = slotD[t], s1 = slot1[t], s2 = slot2[t];
+    const std::int64_t base = offset[t] + stride1[t] * j1[s1] + stride2[t] * j2[s2];
+    const double alphaBefore = alpha[base + strideD[t] * jBefore[sd]];
+    const double alphaNow = alpha[base + strideD[t] * afterJ[sd]];
     const double a1 = (alphaNow * afterK1[sd] - alphaBefore * kBefore[sd]) * b;
     c1 += a1 * (v1[s1] * v2[s2]);
     c2 += a1 * (v1[s1] * g2[s2] + g1[s1] * v2[s2]);

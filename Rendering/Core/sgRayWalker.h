@@ -24,10 +24,46 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace sparsegrid
 {
+
+/// What the walkers of one block table share: every subspace split into terms with one hat per
+/// axis (a boundary level gives two: slots 0 and 1 are the hats 1-u and u of level 0, slot l + 1 is
+/// level l >= 1), as arrays seen from each axis d (the others are d + 1 and d + 2 mod 3) so the
+/// update loop vectorizes; and for every kept set of the table its terms per axis, finest level of
+/// that axis first, so a walker switches sets in O(1).
+class WalkTerms
+{
+public:
+  static constexpr int MaxSlots = MaxLevel + 2;
+
+  struct Arrays
+  {
+    std::vector<std::int64_t> Offset;                    ///< first coefficient of its subspace
+    std::vector<std::int64_t> StrideD, Stride1, Stride2; ///< coefficient strides of the hat indices
+    std::vector<std::int32_t> SlotD, Slot1, Slot2;
+  };
+  struct Set
+  {
+    std::array<std::vector<std::int32_t>, 3> Terms;          ///< per axis, finest level first
+    std::array<std::array<int, MaxSlots + 1>, 3> Changed;    ///< [d][L]: terms of axis level >= L
+  };
+
+  WalkTerms(const SparseGrid& grid, std::shared_ptr<const BlockTable> table);
+
+  const BlockTable& GetTable() const { return *this->Table; }
+  const std::shared_ptr<const BlockTable>& GetSharedTable() const { return this->Table; }
+  const Arrays& GetArrays(int axis) const { return this->ByAxis[axis]; }
+  const Set& GetSet(std::int32_t set) const { return this->Sets[static_cast<std::size_t>(set)]; }
+
+private:
+  std::shared_ptr<const BlockTable> Table;
+  std::array<Arrays, 3> ByAxis;
+  std::vector<Set> Sets;
+};
 
 class RayWalker
 {
@@ -35,8 +71,8 @@ public:
   /// Crossings between two recomputations of the cubic from all its terms.
   static constexpr int ReseedInterval = 256;
 
-  /// The grid and table must outlive the walker. One walker per thread (it holds scratch state).
-  RayWalker(const SparseGrid& grid, const BlockTable& table);
+  /// The grid and terms must outlive the walker. One walker per thread (it holds scratch state).
+  RayWalker(const SparseGrid& grid, const WalkTerms& terms);
 
   /// Walks the world-space ray p(s) = origin + s * direction over [s0, s1] (inside the grid's box).
   /// For each piece [s, s + h] (h > 0) of a block that `skip(block)` does not reject, in order,
@@ -47,42 +83,27 @@ public:
     Skip&& skip, Piece&& piece);
 
 private:
-  /// Terms seen from axis d (the others are d + 1 and d + 2 mod 3), as arrays so the update loop
-  /// vectorizes. A term is a subspace with one hat per axis: a slot is 0 or 1 for the boundary hats
-  /// 1-u and u of level 0, l + 1 for level l >= 1.
-  struct TermList
-  {
-    std::vector<std::int64_t> Offset;               ///< first coefficient of its subspace
-    std::vector<std::int64_t> StrideD, Stride1, Stride2; ///< coefficient strides of the hat indices
-    std::vector<std::int32_t> SlotD, Slot1, Slot2;
-    void Clear();
-    std::size_t Size() const { return this->Offset.size(); }
-  };
-  static constexpr int MaxSlots = MaxLevel + 2;
+  static constexpr int MaxSlots = WalkTerms::MaxSlots;
 
-  void UseBlock(const BlockTable::Block& block);
   void SetCells(const std::array<std::int64_t, 3>& cells);
   Cubic Seed(const double u[3]) const;
   void Cross(int axis, double s, Cubic& cubic);
   double NextCrossing(int axis) const;
 
   const double* Alpha;
-  const std::vector<Subspace>& Subspaces;
+  const WalkTerms& Terms;
   const BlockTable& Table;
   std::array<double, 6> GridBounds;
-  std::array<std::vector<int>, 3> SubspacesByLevel; ///< per axis, finest level first
 
   // The current ray (unit coordinates u_d = A_d + s B_d) and block.
   std::array<double, 3> A, B;
-  std::int64_t CurrentKeptBegin = -1, CurrentKeptEnd = -1;
+  const WalkTerms::Set* Current = nullptr;
+  std::int32_t CurrentSet = -1;
   std::array<int, 3> Finest;
-  std::array<TermList, 3> TermsByAxis; ///< kept terms, finest level of the axis first
-  std::array<std::array<int, MaxSlots + 1>, 3> ChangedTerms; ///< [L]: terms of axis level >= L
   std::array<std::int64_t, 3> Cell, CellMin, CellMax;
   // The active linear piece of every slot: value K0 + K1 u at unit coordinate u, hat index J.
   std::array<std::array<double, MaxSlots>, 3> K0, K1;
   std::array<std::array<std::int64_t, MaxSlots>, 3> J;
-  std::vector<char> KeptFlag;
 };
 
 //------------------------------------------------------------------------------
@@ -141,9 +162,10 @@ std::int64_t RayWalker::Walk(const double origin[3], const double direction[3], 
     if (exit > s && !skip(info))
     {
       // A neighbour with the same terms continues the walk; any other block starts afresh.
-      const bool continues = live && info.KeptBegin == this->CurrentKeptBegin &&
-        info.KeptEnd == this->CurrentKeptEnd && info.FinestLevel == this->Finest;
-      this->UseBlock(info);
+      const bool continues = live && info.KeptSet == this->CurrentSet && info.FinestLevel == this->Finest;
+      this->CurrentSet = info.KeptSet;
+      this->Current = &this->Terms.GetSet(info.KeptSet);
+      this->Finest = info.FinestLevel;
       std::array<std::int64_t, 3> cells;
       for (int d = 0; d < 3; ++d)
       {

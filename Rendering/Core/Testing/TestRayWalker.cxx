@@ -24,10 +24,10 @@ struct RayCheck
 };
 
 /// Walks the ray and compares each piece with direct evaluation at its ends and 3 inner points.
-RayCheck CheckRay(const SparseGrid& grid, const BlockTable& table, const Evaluator& direct,
+RayCheck CheckRay(const SparseGrid& grid, const WalkTerms& terms, const Evaluator& direct,
   const double o[3], const double d[3], double s0, double s1)
 {
-  RayWalker walker(grid, table);
+  RayWalker walker(grid, terms);
   RayCheck check;
   double expected = s0;
   auto never = [](const BlockTable::Block&) { return false; };
@@ -101,7 +101,8 @@ TEST_P(WalkerRays, HardRaysEqualDirectEvaluation)
   const auto [level, boundary] = GetParam();
   const SparseGrid grid = RandomGrid(level, boundary, 7 + level);
   const Evaluator direct(grid);
-  const BlockTable table(grid, 0.0, Truncation::Global, BlockTable::DefaultBlockLevel(level));
+  const WalkTerms terms(grid,
+    std::make_shared<const BlockTable>(grid, 0.0, Truncation::Global, BlockTable::DefaultBlockLevel(level)));
   const double h = std::ldexp(2.0, -level); // finest mesh width in world units
   struct Case
   {
@@ -134,7 +135,7 @@ TEST_P(WalkerRays, HardRaysEqualDirectEvaluation)
       continue;
     if (std::string(c.Name) == "starting inside")
       s0 = 0.0;
-    const RayCheck check = CheckRay(grid, table, direct, c.O, c.D, s0, s1);
+    const RayCheck check = CheckRay(grid, terms, direct, c.O, c.D, s0, s1);
     EXPECT_LE(check.MaxError, 1e-12) << c.Name;
     EXPECT_NEAR(check.Covered, s1 - s0, 1e-12) << c.Name;
     EXPECT_GT(check.Pieces, 0) << c.Name;
@@ -149,8 +150,8 @@ TEST(RayWalker, ZeroLengthAndVeryLongRays)
 {
   const SparseGrid grid = RandomGrid(7, false, 3);
   const Evaluator direct(grid);
-  const BlockTable table(grid, 0.0, Truncation::Global, 4);
-  RayWalker walker(grid, table);
+  const WalkTerms terms(grid, std::make_shared<const BlockTable>(grid, 0.0, Truncation::Global, 4));
+  RayWalker walker(grid, terms);
   double o[3] = { 0.1, 0.2, 0.3 }, d[3] = { 1, 2, 3 };
   Normalize(d);
   int calls = 0;
@@ -163,7 +164,7 @@ TEST(RayWalker, ZeroLengthAndVeryLongRays)
   Normalize(along);
   double s0, s1;
   ASSERT_TRUE(Clip(far, along, s0, s1));
-  const RayCheck check = CheckRay(grid, table, direct, far, along, s0, s1);
+  const RayCheck check = CheckRay(grid, terms, direct, far, along, s0, s1);
   // Positions far along the ray carry its absolute rounding: 1e6 * 1e-16 world units.
   EXPECT_LE(check.MaxError, 1e-8);
   EXPECT_GT(check.Pieces, 100);
@@ -175,7 +176,9 @@ TEST(BlockTable, BoundsHoldAndTruncationKeepsTheErrorBound)
   for (Truncation mode : { Truncation::Global, Truncation::Blockwise })
   {
     const double eps = std::getenv("EPS") ? std::atof(std::getenv("EPS")) : 1e-3;
-    const BlockTable table(grid, eps, mode, 3);
+    const auto shared = std::make_shared<const BlockTable>(grid, eps, mode, 3);
+    const BlockTable& table = *shared;
+    const WalkTerms terms(grid, shared);
     EXPECT_LE(table.GetDroppedBound(), eps);
     const Evaluator full(grid);
     std::mt19937_64 random(5);
@@ -189,7 +192,7 @@ TEST(BlockTable, BoundsHoldAndTruncationKeepsTheErrorBound)
       for (int a = 0; a < 3; ++a)
         o[a] = b[2 * a] + (b[2 * a + 1] - b[2 * a]) * uniform(random);
       Normalize(dir);
-      RayWalker walker(grid, table);
+      RayWalker walker(grid, terms);
       auto never = [](const BlockTable::Block&) { return false; };
       walker.Walk(o, dir, 0.0, 1e-3, never, [&](double s, double h, const Cubic& c) {
         const double v = EvaluateCubic(c, 0.5 * h);
