@@ -50,10 +50,14 @@ std::array<double, 4> Lookup(const TransferFunction& tf, double value)
   return out;
 }
 
-/// Opacity of one sample of a step of `correction` unit distances.
-double SampleOpacity(double opacity, double correction)
+/// The transfer function with each entry's opacity turned into the opacity of one sample of a step
+/// of `correction` unit distances (then interpolated like the colours: no pow per sample).
+TransferFunction StepCorrected(const TransferFunction& tf, double correction)
 {
-  return 1.0 - std::pow(1.0 - std::min(opacity, 1.0), correction);
+  TransferFunction corrected = tf;
+  for (auto& entry : corrected.Table)
+    entry[3] = static_cast<float>(1.0 - std::pow(1.0 - std::min(static_cast<double>(entry[3]), 1.0), correction));
+  return corrected;
 }
 
 /// Clamped float RGBA of an accumulated premultiplied colour.
@@ -190,6 +194,8 @@ RayCaster::RayCaster(
     throw std::invalid_argument("the X-ray scale must be positive");
   if (!(settings.Epsilon >= 0.0) || !std::isfinite(settings.Epsilon))
     throw std::invalid_argument("the level-of-detail tolerance must be finite and >= 0");
+
+  this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
 
   const double finestCell = std::ldexp(smallest, -grid.GetLevel());
   const bool incremental = settings.Evaluation == EvaluationMethod::Incremental ||
@@ -401,7 +407,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
 
   const double dt = this->Step / length;
   const std::int64_t count = static_cast<std::int64_t>(std::ceil((t1 - t0) / dt));
-  const double correction = this->Step / tf.UnitDistance;
+  const TransferFunction& stepTransfer = this->StepTransfer;
   double color[3] = { 0, 0, 0 }, alpha = 0.0;
   double maxValue = -INFINITY, maxT = t0;
   double previousValue = 0.0, previousT = t0;
@@ -451,10 +457,10 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
       {
         case RenderMode::EmissionAbsorption:
         {
-          const auto c = Lookup(tf, v);
+          const auto c = Lookup(stepTransfer, v);
           if (c[3] <= 0.0)
             break;
-          const double a = SampleOpacity(c[3], correction);
+          const double a = c[3];
           std::array<double, 3> rgb = { c[0], c[1], c[2] };
           if (s.Shade)
             rgb = Shade(s, rgb, gradientAt(t), view);
@@ -641,7 +647,7 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
       // The same sample positions as the direct path: w0 + (k + 1/2) step, the last clamped to w1.
       const double step = this->Step;
       const std::int64_t count = static_cast<std::int64_t>(std::ceil((w1 - w0) / step));
-      const double correction = step / tf.UnitDistance;
+      const TransferFunction& stepTransfer = this->StepTransfer;
       auto position = [&](std::int64_t k) {
         return std::min(w1, w0 + (static_cast<double>(k) + 0.5) * step);
       };
@@ -659,13 +665,13 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
         for (; k < count && (position(k) < end || last); ++k)
         {
           const double at = position(k);
-          const auto rgbaAt = Lookup(tf, EvaluateCubic(c, at - w));
+          const auto rgbaAt = Lookup(stepTransfer, EvaluateCubic(c, at - w));
           if (rgbaAt[3] <= 0.0)
             continue;
           std::array<double, 3> rgb = { rgbaAt[0], rgbaAt[1], rgbaAt[2] };
           if (s.Shade)
             rgb = Shade(s, rgb, gradientAt(at), ray.View);
-          composite(rgb, SampleOpacity(rgbaAt[3], correction), at);
+          composite(rgb, rgbaAt[3], at);
           if (alpha >= s.TerminationOpacity)
             return false;
         }

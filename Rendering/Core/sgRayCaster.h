@@ -50,7 +50,9 @@ enum class EvaluationMethod
 EvaluationMethod EvaluationMethodFromName(const std::string& name);
 
 /// A transfer function sampled on a regular table over [Min, Max]: straight (not premultiplied)
-/// RGB and opacity per UnitDistance of ray length. Values outside the range clamp.
+/// RGB and opacity per UnitDistance of ray length. Values outside the range clamp. Emission-
+/// absorption corrects each entry's opacity to the step, 1 - (1 - a)^(step / UnitDistance), and
+/// interpolates the corrected entries.
 struct TransferFunction
 {
   double Min = 0.0;
@@ -137,6 +139,7 @@ private:
   RenderSettings Settings;
   Evaluator Eval;
   double Step;
+  TransferFunction StepTransfer; ///< dvr: opacities per sample of one step
   std::shared_ptr<const WalkTerms> Walk;
 };
 

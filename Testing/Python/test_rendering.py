@@ -177,7 +177,8 @@ def test_xray_equals_an_independent_quadrature(parallel, evaluation):
 
 def brute_force_dvr(grid, matrix, width, height, step, lo, hi, table, unit_distance):
     """Emission-absorption written plainly: every ray sampled at the midpoints of steps of `step`
-    from its box entry, transfer function by linear interpolation, no early termination."""
+    from its box entry, transfer function by linear interpolation of colours and of the entries'
+    opacities corrected to the step, no early termination."""
     bounds = [v for pair in grid.bounds for v in pair]
     image = np.zeros((height * width, 4))
     xs = np.linspace(lo, hi, len(table))
@@ -189,7 +190,8 @@ def brute_force_dvr(grid, matrix, width, height, step, lo, hi, table, unit_dista
         s = np.minimum(length, (np.arange(n) + 0.5) * step)
         values = grid.evaluate(entry + s[:, None] * direction)
         rgb = np.stack([np.interp(values, xs, table[:, c]) for c in range(3)], axis=1)
-        a = 1 - (1 - np.clip(np.interp(values, xs, table[:, 3]), 0, 1)) ** (step / unit_distance)
+        corrected = 1 - (1 - np.clip(table[:, 3], 0, 1)) ** (step / unit_distance)
+        a = np.interp(values, xs, corrected)
         transmittance = np.concatenate([[1.0], np.cumprod(1 - a)[:-1]])
         image[p, :3] = np.sum((transmittance * a)[:, None] * rgb, axis=0)
         image[p, 3] = 1 - np.prod(1 - a)
