@@ -110,6 +110,7 @@ void BindRendering(py::module_& m)
         statistics["block_level"] = blocks->GetBlockLevel();
         statistics["mean_kept_subspaces"] = blocks->GetMeanKeptSubspaces();
         statistics["dropped_bound"] = blocks->GetDroppedBound();
+        statistics["prepare_seconds"] = caster.GetPreparationSeconds();
       }
       return py::make_tuple(rgba, depth, statistics);
     },

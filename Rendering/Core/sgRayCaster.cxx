@@ -210,8 +210,12 @@ RayCaster::RayCaster(
       table->GetBlockLevel() == blockLevel)
       this->Walk = std::move(walk);
     else
+    {
+      const auto start = std::chrono::steady_clock::now();
       this->Walk = std::make_shared<const WalkTerms>(grid,
         std::make_shared<const BlockTable>(grid, settings.Epsilon, settings.LevelOfDetail, blockLevel));
+      this->PreparationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
   }
 }
 

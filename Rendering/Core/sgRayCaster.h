@@ -123,6 +123,9 @@ public:
   /// The incremental path's level-of-detail table (null on the direct path).
   const BlockTable* GetBlockTable() const { return this->Walk ? &this->Walk->GetTable() : nullptr; }
   const std::shared_ptr<const WalkTerms>& GetSharedWalkTerms() const { return this->Walk; }
+  /// Seconds the constructor spent building the level-of-detail table and walker terms (0 when
+  /// reused or on the direct path).
+  double GetPreparationSeconds() const { return this->PreparationSeconds; }
 
   /// Automatic evaluation uses the incremental path for dvr up to this step, in finest cells.
   static constexpr double IncrementalStepLimit = 2.0;
@@ -141,6 +144,7 @@ private:
   double Step;
   TransferFunction StepTransfer; ///< dvr: opacities per sample of one step
   std::shared_ptr<const WalkTerms> Walk;
+  double PreparationSeconds = 0.0;
 };
 
 /// Row-major 4x4 inverse; @throws std::invalid_argument for a singular matrix.

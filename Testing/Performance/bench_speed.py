@@ -63,17 +63,23 @@ def per_ray(levels, size, repeat):
         for steps in CELL_STEPS:
             entry = {"level": level, "step_cells": steps}
             images = {}
-            for evaluation in ("direct", "incremental"):
+            for name, evaluation, skip in (("direct", "direct", True), ("incremental", "incremental", True),
+                                           ("incremental_noskip", "incremental", False)):
                 seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(
                     grid, matrix, w, h, step=steps * cell(grid), evaluation=evaluation, threads=1,
-                    **options("dvr")), repeat)
-                entry[f"{evaluation}_us_per_ray"] = stats["seconds"] / stats["rays"] * 1e6
-                images[evaluation] = rgba
+                    skip_empty=skip, **options("dvr")), repeat)
+                entry[f"{name}_us_per_ray"] = stats["seconds"] / stats["rays"] * 1e6
+                if evaluation == "incremental":
+                    entry["prepare_seconds"] = stats["prepare_seconds"]
+                images[name] = rgba
             entry["speedup"] = entry["direct_us_per_ray"] / entry["incremental_us_per_ray"]
-            entry["max_difference_255"] = difference_255(images["direct"], images["incremental"])
+            entry["speedup_noskip"] = entry["direct_us_per_ray"] / entry["incremental_noskip_us_per_ray"]
+            entry["max_difference_255"] = max(difference_255(images["direct"], images[k])
+                                              for k in ("incremental", "incremental_noskip"))
             rows.append(entry)
             print(f"per-ray n={level} step={steps} cells: direct {entry['direct_us_per_ray']:.0f} us, "
                   f"incremental {entry['incremental_us_per_ray']:.0f} us ({entry['speedup']:.1f}x), "
+                  f"without skipping {entry['incremental_noskip_us_per_ray']:.0f} us ({entry['speedup_noskip']:.1f}x), "
                   f"max diff {entry['max_difference_255']:.2g}/255", flush=True)
     return rows
 
@@ -101,8 +107,9 @@ def equal_error(level, size, repeat):
             rows["direct"].append({"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference)})
         walk_step = 0.0 if mode != "dvr" else None
         for steps in ([0.0] if mode != "dvr" else list(reversed(CELL_STEPS))):
-            seconds, rgba, _ = frame(grid, matrix, size, repeat, evaluation="incremental", step=steps * cell(grid), **base)
-            rows["incremental"].append({"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference)})
+            seconds, rgba, stats = frame(grid, matrix, size, repeat, evaluation="incremental", step=steps * cell(grid), **base)
+            rows["incremental"].append({"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference),
+                                        "prepare_seconds": stats["prepare_seconds"]})
         # Level of detail on top of the incremental path's best step.
         for eps in (1e-2, 3e-3, 1e-3, 3e-4, 1e-4):
             steps = walk_step if walk_step is not None else best_step(rows["incremental"])
@@ -110,7 +117,8 @@ def equal_error(level, size, repeat):
                                          step=(steps or 0.0) * cell(grid), eps=eps, **base)
             rows["incremental_lod"].append({"eps": eps, "step_cells": steps, "seconds": seconds,
                                             "max_difference_255": difference_255(rgba, reference),
-                                            "mean_kept_subspaces": stats["mean_kept_subspaces"]})
+                                            "mean_kept_subspaces": stats["mean_kept_subspaces"],
+                                            "prepare_seconds": stats["prepare_seconds"]})
         summary = {}
         for path, entries in rows.items():
             good = [e for e in entries if e["max_difference_255"] <= 1.0]

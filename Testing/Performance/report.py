@@ -223,9 +223,13 @@ def section_speed(r, data):
           "_incremental_ walks the exact cubic pieces between the grid's planes (`--evaluation`), with "
           "empty-space skipping; _LOD_ adds the blockwise `--epsilon` truncation.", "")
     r.add("### Per-ray cost (emission-absorption)", "")
+    r.add("Ray time only; the level-of-detail table (built once per data set and kept across camera "
+          "changes) is the last column.", "")
     rows = [[e["level"], num(e["step_cells"]), f"{e['direct_us_per_ray']:.0f}", f"{e['incremental_us_per_ray']:.0f}",
-             f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.2g}"] for e in data["per_ray"]]
-    r.add(*table(["n", "step", "direct (us/ray)", "incremental (us/ray)", "speed-up", "max difference (1/255)"], rows))
+             f"{e['speedup']:.1f}x", f"{e['incremental_noskip_us_per_ray']:.0f}", f"{e['speedup_noskip']:.1f}x",
+             f"{e['max_difference_255']:.2g}", sec(e["prepare_seconds"])] for e in data["per_ray"]]
+    r.add(*table(["n", "step", "direct (us/ray)", "incremental (us/ray)", "speed-up", "without skipping (us/ray)",
+                  "speed-up", "max difference (1/255)", "table"], rows))
     r.add("### Frame time at equal error (within 1/255 of the exact image)", "")
     rows = []
     for mode, entry in data["equal_error"].items():
@@ -238,7 +242,8 @@ def section_speed(r, data):
             what = f"step {num(e['step_cells'])}" if e.get("step_cells") else "exact pieces"
             if "eps" in e:
                 what += f", eps {num(e['eps'])}"
-            return f"{sec(e['seconds'])} ({what}, {e['max_difference_255']:.2f}/255)"
+            table_time = f", table {sec(e['prepare_seconds'])}" if e.get("prepare_seconds") else ""
+            return f"{sec(e['seconds'])} ({what}, {e['max_difference_255']:.2f}/255{table_time})"
         speedup = best.get("speedup_at_equal_error")
         rows.append([mode, cell("direct"), cell("incremental"), cell("incremental_lod"),
                      f"**{speedup:.1f}x**" if speedup else "-"])
