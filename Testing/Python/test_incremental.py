@@ -105,3 +105,26 @@ def test_bad_evaluation_options_are_errors():
         render(grid, 4, 3, lod="local")
     with pytest.raises(ValueError, match="block level"):
         render(grid, 4, 3, evaluation="incremental", block_level=9)
+
+
+def test_mapper_evaluation_properties_render_the_same_image():
+    from sparsegrid.rendering import Scene
+    from test_rendering import last_image, scene_source
+    source = scene_source("galaxy", 7)
+    images = {}
+    for name, evaluation, lod, skip in (("direct", 1, 0, True), ("incremental", 2, 0, True),
+                                        ("no skipping", 2, 0, False), ("global", 2, 1, True)):
+        scene = Scene(source.GetOutputPort(), source.GetOutput(), (40, 30), "dvr", outline=False)
+        mapper = scene.mapper
+        mapper.SetSampleDistance(0.5 * 2.0 / 2 ** 7)
+        mapper.SetEvaluation(evaluation)
+        mapper.SetLevelOfDetail(lod)
+        mapper.SetSkipEmptySpace(skip)
+        assert (mapper.GetEvaluation(), mapper.GetLevelOfDetail(), mapper.GetSkipEmptySpace()) == (evaluation, lod, skip)
+        scene.window.Render()
+        images[name] = last_image(mapper, 40, 30).astype(int)
+    assert images["direct"][..., 3].max() > 100
+    for name, image in images.items():
+        assert np.abs(image - images["direct"]).max() <= 1, name
+    mapper.SetEvaluation(7)  # out of range: clamped, not trusted
+    assert mapper.GetEvaluation() == 2
