@@ -202,7 +202,7 @@ def level16(size):
     preview = order[: len(order) // 16]
     check = preview[:1024]
     exact = frame(grid, matrix, size, 1, pixels=check, **common)[1]
-    for eps in (3e-2, 1e-2, 3e-3, 1e-3):
+    for eps in (1e-1, 3e-2, 1e-2, 3e-3, 1e-3):
         if difference_255(frame(grid, matrix, size, 1, pixels=check, eps=eps, **common)[1], exact) <= 2.0:
             break
     entry["eps"] = eps
