@@ -4,8 +4,9 @@
     mpiexec -n K pvbatch Python/scripts/pvsgrender.py --scene galaxy --level 10 --size 400 300 \
         --mode dvr --out out/galaxy --previews 0.625,3.125,6.25 --stats stats.json
 
-Same options as sgrender.py. The SparseGridVis plugin must be on PV_PLUGIN_PATH (source
-build/env.sh). Every pvbatch rank renders its own rays; IceT composites them.
+Same options, exit statuses and output guarantees as sgrender.py (atomic outputs; SIGINT or SIGTERM
+ends the run with 128 + signal and no partial file). The SparseGridVis plugin must be on
+PV_PLUGIN_PATH (source build/env.sh). Every pvbatch rank renders its own rays; IceT composites them.
 """
 import math
 import os
@@ -13,7 +14,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sgrender import EVALUATIONS, LEVELS_OF_DETAIL, parse, report, world_step  # noqa: E402  (one set of options for both entry points)
+from sgrender import EVALUATIONS, LEVELS_OF_DETAIL, PassPlanner, parse, report, world_step  # noqa: E402  (one set of options for both entry points)
 
 MODES = {"dvr": "Emission-Absorption", "xray": "X-Ray", "mip": "Maximum Intensity", "iso": "Iso-Surfaces"}
 
@@ -22,6 +23,7 @@ def main(argv=None):
     import paraview.simple as pv
     import sparsegrid.SparseGridRepresentation  # noqa: F401  (typed access to the statistics)
     from paraview import servermanager
+    from sparsegrid._outputs import atomic_output
     from sparsegrid._vtk import value_range
 
     args = parse(argv)
@@ -78,18 +80,29 @@ def main(argv=None):
     controller = servermanager.vtkProcessModule.GetProcessModule().GetGlobalController()
     ranks = controller.GetNumberOfProcesses() if controller else 1
     total = args.size[0] * args.size[1]
-    stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, math.ceil(total / ranks))]
+    total_slots = math.ceil(total / ranks)
+    stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]
     written, done = [], 0
+    planner = PassPlanner()
     start = time.perf_counter()
     for percent, slot in stops:
         # The limit keeps the screenshot's own render from adding rays.
         volume.SparseGridRaysLimit = slot
-        volume.SparseGridRaysPerPass = max(1, slot - done)
-        pv.Render(view)
-        done = slot
+        # Short passes: signals are handled between them (see PassPlanner).
+        while True:
+            rays = planner.next(slot - done)
+            volume.SparseGridRaysPerPass = max(1, rays)
+            begin = time.perf_counter()
+            pv.Render(view)
+            planner.measured(rays, time.perf_counter() - begin)
+            done += rays
+            if done >= slot:
+                break
         name = f"{args.out}_final.png" if percent is None else f"{args.out}_preview_{percent:g}.png"
-        pv.SaveScreenshot(name + ".part.png", view, ImageResolution=list(args.size))
-        os.replace(name + ".part.png", name)
+        # SaveScreenshot picks the format by extension: the temporary name ends in .png.
+        with atomic_output(name, suffix=".png") as temp:
+            if not pv.SaveScreenshot(temp, view, ImageResolution=list(args.size)):
+                raise OSError(f"cannot save the screenshot {name}")
         written.append(name)
     total_seconds = time.perf_counter() - start
     mapper = volume.GetClientSideObject().GetActiveRepresentation().GetMapper()
@@ -99,6 +112,7 @@ def main(argv=None):
 
 if __name__ == "__main__":
     # pvbatch tears down its render windows badly on SystemExit: exit explicitly only on failure.
-    status = main()
+    from sparsegrid._outputs import run_main
+    status = run_main("pvsgrender", main)
     if status:
         sys.exit(status)

@@ -5,17 +5,22 @@
         --size 400 300 --mode dvr --out out/galaxy --previews 0.625,3.125,6.25 --stats stats.json
 
 Writes PREFIX_final.png and PREFIX_preview_<percent>.png (rank 0). Every rank renders only its own
-rays; rank 0 assembles them. Exit status 1 with a message for bad arguments or input.
+rays; rank 0 assembles them. Exit status 2 with a message naming the option for bad arguments, 1 for
+bad input. Every output is written atomically (complete or absent); SIGINT or SIGTERM ends the run
+with status 128 + signal, keeping the images already complete and writing no others (the final
+image and --stats only exist after a finished run).
 """
 import argparse
 import json
 import math
 import os
-import signal
 import sys
 import time
 
 RENDER_MODES = ("dvr", "xray", "mip", "iso")
+MAX_SIZE = 16384     # pixels per side
+MAX_THREADS = 1024   # the mapper's own bound (it would clamp silently)
+MAX_PREVIEWS = 100   # each preview is one pass and one image
 EVALUATIONS = ("auto", "direct", "incremental")
 LEVELS_OF_DETAIL = ("blockwise", "global")
 
@@ -58,21 +63,56 @@ def parse(argv):
     args = parser.parse_args(argv)
     if args.scene is None and args.file is None:
         args.scene = "marschner-lobb"
-    if min(args.size) < 1 or max(args.size) > 16384:
-        parser.error("--size must be within 1..16384")
+    if min(args.size) < 1 or max(args.size) > MAX_SIZE:
+        parser.error(f"--size must be within 1..{MAX_SIZE}, got {args.size[0]} {args.size[1]}")
+    if args.file is None and not sparsegrid.MIN_LEVEL <= args.level <= sparsegrid.MAX_LEVEL:
+        parser.error(f"--level must be within {sparsegrid.MIN_LEVEL}..{sparsegrid.MAX_LEVEL}, got {args.level}")
     try:
         args.previews = sorted({float(p) for p in args.previews.split(",") if p.strip()})
     except ValueError:
         parser.error("--previews must be comma-separated numbers")
     if any(not 0 < p < 100 for p in args.previews):
         parser.error("--previews must be percentages strictly between 0 and 100")
-    if args.step < 0 or args.epsilon < 0 or args.threads < 0:
-        parser.error("--step, --epsilon and --threads must be >= 0")
+    if len(args.previews) > MAX_PREVIEWS:
+        parser.error(f"--previews takes at most {MAX_PREVIEWS} percentages, got {len(args.previews)}")
+    for name in ("step", "epsilon"):
+        value = getattr(args, name)
+        if not (math.isfinite(value) and value >= 0):
+            parser.error(f"--{name} must be a finite number >= 0, got {value}")
+    if not 0 <= args.threads <= MAX_THREADS:
+        parser.error(f"--threads must be within 0..{MAX_THREADS} (0: cores / ranks), got {args.threads}")
+    # Checked before rendering: a missing directory would otherwise fail only at the first write.
+    for option, path in (("--out", args.out), ("--stats", args.stats)):
+        if path is not None and not os.path.isdir(os.path.dirname(os.path.abspath(path))):
+            parser.error(f"{option}: the directory of '{path}' does not exist")
     return args
+
+
+class PassPlanner:
+    """Rays per rank of each pass. Python runs signal handlers only between passes (a pass is one
+    C++ call), so a pass should last about TARGET seconds: short enough that SIGINT/SIGTERM act
+    within about a second, long enough that the work each pass does on the whole frame (about
+    0.07 s at 800 x 600 on this machine) stays a small share. Passes never change a pixel of the
+    final image. Under MPI every rank must render the same passes: rank 0's plan is broadcast."""
+    TARGET = 1.0
+    FIRST, SMALLEST = 4096, 1024
+
+    def __init__(self):
+        self.chunk = self.FIRST
+
+    def next(self, remaining):
+        return min(self.chunk, remaining)
+
+    def measured(self, rays, seconds):
+        """Scales the chunk (by 1/2 .. 2) towards TARGET seconds; only full passes tell the speed."""
+        if rays == self.chunk and seconds > 0:
+            scale = min(2.0, max(0.5, self.TARGET / seconds))
+            self.chunk = max(self.SMALLEST, int(self.chunk * scale))
 
 
 def report(program, mapper, args, ranks, total_seconds, written):
     """Prints the summary line and writes --stats (atomically): the same for both entry points."""
+    from sparsegrid._outputs import write_text
     stats = {
         "total_seconds": total_seconds,
         "load_balance": mapper.GetLoadBalance(),
@@ -80,11 +120,10 @@ def report(program, mapper, args, ranks, total_seconds, written):
         "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
                    "seconds": mapper.GetRankSeconds(r)} for r in range(mapper.GetNumberOfRanks())],
         "images": written,
+        "passes": mapper.GetNumberOfPassesDone(),
     }
     if args.stats:
-        with open(args.stats + ".part", "w") as f:
-            json.dump(stats, f, indent=1)
-        os.replace(args.stats + ".part", args.stats)
+        write_text(args.stats, json.dumps(stats, indent=1))
     print(f"{program}: {args.size[0] * args.size[1]} rays on {ranks} rank(s) in {total_seconds:.2f} s, "
           f"load balance (fastest/slowest) {stats['load_balance']:.3f}; wrote {', '.join(written)}")
 
@@ -126,21 +165,25 @@ def main(argv=None):
 
     total = args.size[0] * args.size[1]
     total_slots = math.ceil(total / ranks)
-    # Passes end exactly where the previews are due, then one pass renders the rest.
+    # Passes end exactly where the previews are due; short passes (PassPlanner) render the rest.
     stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]
     written = []
     start = time.perf_counter()
     done = 0
+    planner = PassPlanner()
     for percent, slot in stops:
-        mapper.SetRaysPerPass(max(0, slot - done))
-        if slot > done:
+        while done < slot:
+            rays = planner.next(slot - done)
+            mapper.SetRaysPerPass(rays)
+            begin = time.perf_counter()
             scene.window.Render()
-            done = slot
+            planner.measured(rays, time.perf_counter() - begin)
+            planner.chunk = MPI.COMM_WORLD.bcast(planner.chunk, root=0)
+            done += rays
         if rank == 0:
             name = f"{args.out}_final.png" if percent is None else f"{args.out}_preview_{percent:g}.png"
+            write_png(scene.screenshot(), name)  # atomic
             written.append(name)
-            write_png(scene.screenshot(), name + ".part")
-            os.replace(name + ".part", name)
     total_seconds = time.perf_counter() - start
     if rank == 0:
         report("sgrender", mapper, args, ranks, total_seconds, written)
@@ -149,5 +192,5 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
-    sys.exit(main())
+    from sparsegrid._outputs import run_main
+    sys.exit(run_main("sgrender", main))

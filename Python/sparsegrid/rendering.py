@@ -16,6 +16,7 @@ from vtkmodules.vtkRenderingCore import (
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
 from .SparseGridRendering import vtkSparseGridRayCastMapper
+from ._outputs import atomic_output
 from ._vtk import value_range
 
 MODES = ("dvr", "xray", "mip", "iso")
@@ -101,7 +102,8 @@ class Scene:
 
 
 def write_png(pixels, path):
-    """Writes an (H, W, 3) uint8 array (top row first) as PNG."""
+    """Writes an (H, W, 3) uint8 array (top row first) as PNG, atomically: `path` is either the
+    previous file or the complete new one, never a truncated image."""
     from vtkmodules.util import numpy_support
     from vtkmodules.vtkCommonDataModel import vtkImageData
     from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -110,7 +112,10 @@ def write_png(pixels, path):
     image.SetDimensions(w, h, 1)
     array = numpy_support.numpy_to_vtk(np.ascontiguousarray(pixels[::-1]).reshape(-1, c), deep=True)
     image.GetPointData().SetScalars(array)
-    writer = vtkPNGWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(image)
-    writer.Write()
+    with atomic_output(path) as temp:
+        writer = vtkPNGWriter()
+        writer.SetFileName(temp)
+        writer.SetInputData(image)
+        writer.Write()
+        if writer.GetErrorCode():
+            raise OSError(f"cannot write the PNG image {path} (VTK error code {writer.GetErrorCode()})")
