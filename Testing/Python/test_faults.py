@@ -28,10 +28,10 @@ PVSGRENDER = os.path.join(ROOT, "Python", "scripts", "pvsgrender.py")
 PYTHON = "/usr/bin/python3"  # the interpreter the README runs sgrender.py with
 MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
-# About 17 s on 2 ranks of this 2-core machine, the 1 % preview after well under a second of rays:
+# About 13 s on 2 ranks of this 2-core machine, the 1 % preview after well under a second of rays:
 # a fault injected after the preview lands mid-render.
-LONG_RENDER = ["--scene", "galaxy", "--level", "11", "--size", "640", "480", "--step", "0.004",
-               "--threads", "1", "--previews", "1"]
+LONG_RENDER = ["--scene", "galaxy", "--level", "11", "--size", "640", "480", "--threads", "1",
+               "--previews", "1"]
 PREVIEW = "g_preview_1.png"
 ENDS_WITHIN = 60  # seconds a faulted job may take to end by itself
 
@@ -368,6 +368,8 @@ def test_signal_mid_render_leaves_no_partial_output(tmp_path, jobs, program, ran
             # mpiexec passes the first failing rank's status on.
             assert status == 128 + signum, output[-4000:]
             assert f"{program}: stopped by {signum.name}" in output
+            # Within a pass or two (about a second each), not at the end of the render.
+            assert elapsed < 8, elapsed
         assert_only_the_complete_preview(out_dir, output)
         wait_until(lambda: not processes_with(str(out_dir)), 10, "no process of the run left")
         print(f"\n{program} on {ranks or 'no'} mpiexec ranks, {signum.name} to {target}: "
