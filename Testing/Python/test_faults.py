@@ -34,6 +34,10 @@ LONG_RENDER = ["--scene", "galaxy", "--level", "11", "--size", "640", "480", "--
                "--previews", "1"]
 PREVIEW = "g_preview_1.png"
 ENDS_WITHIN = 60  # seconds a faulted job may take to end by itself
+# Start-up refusals of this machine's Xvfb (see conftest.run_retrying): the X connection itself, or
+# ParaView's OpenGL probe failing on a rank, after which a 2-rank pvbatch waits forever in the
+# representation's first collective (seen about once in 15 pvbatch runs here).
+REFUSALS = (X_REFUSED, "require remote rendering which, however, is not available")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -60,6 +64,10 @@ class Job:
     def done(self):
         return self.process.poll() is not None
 
+    def refused(self):
+        output = self.output()
+        return any(refusal in output for refusal in REFUSALS)
+
     def wait(self, timeout, what):
         try:
             return self.process.wait(timeout=timeout)
@@ -67,10 +75,11 @@ class Job:
             raise AssertionError(f"{what}: still running after {timeout} s (hang)\n{self.output()[-4000:]}")
 
     def check_started(self, what):
-        """Raises XRefused when the job died of an X refusal, fails when it died otherwise."""
+        """Raises XRefused after a start-up refusal (stopping the job), fails when it died otherwise."""
+        if self.refused():
+            self.stop()
+            raise XRefused()
         if self.done():
-            if X_REFUSED in self.output():
-                raise XRefused()
             raise AssertionError(f"{what} ended early (status {self.process.returncode}):\n"
                                  f"{self.output()[-4000:]}")
 
@@ -100,16 +109,17 @@ def jobs():
         job.stop()
 
 
-def attempts(tmp_path, body):
-    """Runs body(directory) again (3 tries in all) when Xvfb refused a connection."""
-    for attempt in range(3):
+def attempts(tmp_path, body, tries=5):
+    """Runs body(directory) again when Xvfb refused a connection at start-up. The refusals come in
+    bursts here (three pvbatch starts in a row seen refused), hence more tries than conftest's."""
+    for attempt in range(tries):
         directory = tmp_path / f"attempt{attempt}"
         directory.mkdir()
         try:
             return body(directory)
         except XRefused:
             continue
-    raise AssertionError("the X server refused a connection in all 3 attempts")
+    raise AssertionError(f"the X server refused a connection in all {tries} attempts")
 
 
 def wait_until(condition, timeout, what, interval=0.02):
@@ -222,7 +232,8 @@ def start_long_render(jobs, directory, program, ranks):
     out_dir = directory / "out"
     out_dir.mkdir()
     job = jobs.start(render_command(program, ranks, out_dir), directory / "log")
-    wait_until(lambda: (out_dir / PREVIEW).exists() or job.done(), 240, f"the first preview of {program}")
+    wait_until(lambda: (out_dir / PREVIEW).exists() or job.done() or job.refused(), 240,
+               f"the first preview of {program}")
     job.check_started(program)
     return job, out_dir
 
@@ -532,7 +543,8 @@ print("SAVED", flush=True)
 
 def start_server(jobs, directory, port, name):
     server = jobs.start(["mpiexec", "-n", "2", "pvserver", f"--server-port={port}"], directory / f"{name}.log")
-    wait_until(lambda: "Accepting connection" in server.output() or server.done(), 120, f"{name} to listen")
+    wait_until(lambda: "Accepting connection" in server.output() or server.done() or server.refused(), 120,
+               f"{name} to listen")
     server.check_started(name)
     return server
 
@@ -545,9 +557,10 @@ def test_client_killed_mid_render_leaves_a_clean_server(tmp_path, jobs):
         server = start_server(jobs, directory, port, "server")
         (directory / "client.py").write_text(PROGRESSIVE_CLIENT)
         client = jobs.start(["pvpython", str(directory / "client.py"), str(port)], directory / "client.log")
-        wait_until(lambda: "PASS 0" in client.output() or client.done(), 180, "the client's first pass")
-        if client.done() or X_REFUSED in server.output():
-            if X_REFUSED in client.output() + server.output():
+        wait_until(lambda: "PASS 0" in client.output() or client.done() or client.refused() or server.refused(),
+                   180, "the client's first pass")
+        if client.done() or client.refused() or server.refused():
+            if client.refused() or server.refused():
                 raise XRefused()
             raise AssertionError(client.output()[-4000:] + "\nserver:\n" + server.output()[-4000:])
         ranks = wait_until(lambda: mpi_ranks(server.pid, "pvserver", 2), 30, "both server ranks")
@@ -575,9 +588,10 @@ def test_client_killed_mid_render_leaves_a_clean_server(tmp_path, jobs):
         shot = directory / "second.png"
         second = jobs.start(["pvpython", str(directory / "second.py"), str(port), str(shot)],
                             directory / "second.log")
-        second_status = second.wait(240, "the second client")
-        if second_status != 0 and X_REFUSED in second.output() + again.output():
+        wait_until(lambda: second.done() or second.refused() or again.refused(), 240, "the second client")
+        if second.refused() or again.refused():
             raise XRefused()
+        second_status = second.wait(10, "the second client")
         assert second_status == 0, second.output()[-4000:] + "\nserver:\n" + again.output()[-4000:]
         assert again.wait(ENDS_WITHIN, "pvserver after a clean disconnect") == 0
         pixels = read_png(shot).astype(int)
