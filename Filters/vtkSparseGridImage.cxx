@@ -70,7 +70,8 @@ sparsegrid::SparseGrid vtkSparseGridImage::NewGrid(
   sparsegrid::CheckBounds(bounds);
   const std::int64_t count = sparsegrid::Layout::CountPoints(level, boundary);
   sparsegrid::RequireMemory(8.0 * static_cast<double>(count),
-    "a level " + std::to_string(level) + " sparse grid (" + std::to_string(count) + " coefficients)");
+    "a level " + std::to_string(level) + (boundary ? " boundary sparse grid (" : " sparse grid (") +
+      std::to_string(count) + " coefficients)");
   return sparsegrid::SparseGrid(level, bounds, boundary, valueName, NewCoefficients(count));
 }
 

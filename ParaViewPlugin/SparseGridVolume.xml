@@ -75,6 +75,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Jump over blocks that cannot contribute (never changes the image).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SparseGridNumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads per server rank (0: all cores of the rank's machine).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SparseGridXRayScale" command="SetXRayScale" number_of_elements="1" default_values="1">
         <Documentation>X-ray intensity is 1 - exp(-scale * line integral).</Documentation>
       </DoubleVectorProperty>
@@ -111,6 +115,7 @@
           <Property name="SparseGridEvaluation"/>
           <Property name="SparseGridLevelOfDetail"/>
           <Property name="SparseGridSkipEmptySpace"/>
+          <Property name="SparseGridNumberOfThreads"/>
           <Property name="SparseGridXRayScale"/>
           <Property name="SparseGridRaysPerPass"/>
           <Property name="SparseGridRaysLimit"/>

@@ -4,7 +4,9 @@
 
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
@@ -32,13 +34,34 @@ std::string SystemError(const std::string& what, const std::string& path)
   return what + " '" + path + "': " + std::strerror(errno);
 }
 
+/// Removes the temporaries `<target>.tmp.<pid>.*` of writers that died (SIGKILL) before they could
+/// remove their own: a process id that no longer exists cannot be writing.
+void RemoveDeadWritersTemporaries(const std::string& target)
+{
+  const std::filesystem::path path(target);
+  const std::string prefix = path.filename().string() + ".tmp.";
+  std::error_code error;
+  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    char* end = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+    if (pid > 0 && end && *end == '.' && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      std::filesystem::remove(entry.path(), error);
+  }
+}
+
 /// Closes a descriptor and, unless released, removes the temporary file it belongs to.
 class TemporaryFile
 {
 public:
   explicit TemporaryFile(const std::string& target)
-    : Path(target + ".tmp.XXXXXX")
+    : Path(target + ".tmp." + std::to_string(getpid()) + ".XXXXXX")
   {
+    RemoveDeadWritersTemporaries(target);
     this->Descriptor = mkstemp(&this->Path[0]);
     if (this->Descriptor < 0)
     {

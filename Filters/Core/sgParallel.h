@@ -8,15 +8,26 @@
 #include <algorithm>
 #include <cstdint>
 #include <exception>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
 namespace sparsegrid
 {
 
+/// The most threads a request may name.
+constexpr int MaxThreads = 1024;
+
 /// Thread count used for a request of `threads` (0 means one per hardware thread).
+/// @throws std::invalid_argument outside 0..MaxThreads.
 inline int ResolveThreads(int threads)
 {
+  if (threads < 0 || threads > MaxThreads)
+  {
+    throw std::invalid_argument("the thread count must be within 0 (one per core).." +
+      std::to_string(MaxThreads) + ", got " + std::to_string(threads));
+  }
   if (threads > 0)
   {
     return threads;

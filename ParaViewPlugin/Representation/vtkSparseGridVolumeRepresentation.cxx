@@ -206,6 +206,11 @@ void vtkSparseGridVolumeRepresentation::SetSkipEmptySpace(bool skip)
   this->Mapper->SetSkipEmptySpace(skip);
 }
 
+void vtkSparseGridVolumeRepresentation::SetNumberOfThreads(int threads)
+{
+  this->Mapper->SetNumberOfThreads(threads);
+}
+
 void vtkSparseGridVolumeRepresentation::SetXRayScale(double scale)
 {
   this->Mapper->SetXRayScale(scale);

@@ -57,6 +57,7 @@ public:
   void SetEvaluation(int method);
   void SetLevelOfDetail(int mode);
   void SetSkipEmptySpace(bool skip);
+  void SetNumberOfThreads(int threads);
   void SetXRayScale(double scale);
   void SetRaysPerPass(vtkIdType rays);
   void SetRaysLimit(vtkIdType rays);

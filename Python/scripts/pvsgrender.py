@@ -79,6 +79,8 @@ def main(argv=None):
 
     controller = servermanager.vtkProcessModule.GetProcessModule().GetGlobalController()
     ranks = controller.GetNumberOfProcesses() if controller else 1
+    # As sgrender.py: 0 shares this machine's cores among the ranks.
+    volume.SparseGridNumberOfThreads = args.threads or max(1, (os.cpu_count() or 1) // ranks)
     total = args.size[0] * args.size[1]
     total_slots = math.ceil(total / ranks)
     stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]

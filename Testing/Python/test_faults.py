@@ -469,7 +469,7 @@ def test_writer_killed_mid_write_leaves_the_previous_file_intact(tmp_path, way):
         writer.stdin.flush()
 
         def growing_temporary():
-            # sgFormat.cxx writes to <target>.tmp.XXXXXX (mkstemp) and renames it when complete.
+            # sgFormat.cxx writes to <target>.tmp.<pid>.XXXXXX and renames it when complete.
             for name in os.listdir(tmp_path):
                 if name.startswith("field.sgrid.tmp.") and os.path.getsize(tmp_path / name) > 0:
                     return name
@@ -490,14 +490,15 @@ def test_writer_killed_mid_write_leaves_the_previous_file_intact(tmp_path, way):
     # The previous file is intact, bit for bit, and loads.
     assert target.read_bytes() == old_bytes
     assert sparsegrid.SparseGrid.load(str(target)).surpluses.tobytes() == old_grid.surpluses.tobytes()
-    # What is true: the dead writer's temporary stays (nothing can remove it at SIGKILL); the
-    # reader never looks at it, and the next write succeeds under a new temporary name, leaving
-    # the stale one where it is.
+    # The dead writer's temporary stays until the next write (nothing runs at SIGKILL); it names
+    # its writer's process, so the next write removes it, and the reader never looks at it.
+    assert temporary.startswith(f"field.sgrid.tmp.{writer.pid}.")
     assert sorted(os.listdir(tmp_path)) == sorted(["field.sgrid", temporary])
+    assert sparsegrid.SparseGrid.load(str(target)).surpluses.tobytes() == old_grid.surpluses.tobytes()
     new_grid = sparsegrid.scene("orbital", 5)
     new_grid.save(str(target))
     assert sparsegrid.SparseGrid.load(str(target)).surpluses.tobytes() == new_grid.surpluses.tobytes()
-    assert sorted(os.listdir(tmp_path)) == sorted(["field.sgrid", temporary])
+    assert os.listdir(tmp_path) == ["field.sgrid"]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -721,6 +722,9 @@ def test_python_api_limits():
         sparsegrid.rank_pixels(10, 10, 2, 5, "default")
     with pytest.raises(ValueError, match="a level 5 grid has"):
         sparsegrid.SparseGrid.from_surpluses(5, np.zeros(7))
+    for threads in (-1, 10 ** 6):
+        with pytest.raises(ValueError, match=f"thread count must be within 0 .*got {threads}"):
+            grid.evaluate(np.zeros((2, 3)), threads=threads)
 
 
 def test_probe_refuses_a_huge_request_before_allocating():
