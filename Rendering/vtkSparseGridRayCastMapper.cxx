@@ -2,6 +2,7 @@
 
 #include "sgPixelOrder.h"
 #include "sgPreview.h"
+#include "sgMemory.h"
 #include "sgRayCaster.h"
 #include "sgRayDistribution.h"
 #include "vtkSparseGridImage.h"
@@ -255,19 +256,46 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   vtkDataSet* input = this->GetInput();
   std::string error;
   const std::optional<sparsegrid::SparseGrid> carried = vtkSparseGridImage::Extract(input, error);
-  if (!carried)
+  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+  // Every rank must take the same way through the collectives below: a failure anywhere stops all.
+  auto everywhere = [&](bool ok) {
+    int mine = ok ? 1 : 0, all = mine;
+    if (ranks > 1)
+      this->Controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+    return all == 1;
+  };
+  if (!everywhere(carried.has_value()))
   {
-    vtkErrorMacro("Cannot render: " << error);
+    if (carried)
+      vtkErrorMacro("Cannot render: another rank could not");
+    else
+      vtkErrorMacro("Cannot render: " << error);
     return;
   }
   const sparsegrid::SparseGrid& grid = *carried;
-  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
-  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+  error.clear();
 
   int width, height, x0, y0;
   renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
   if (width < 1 || height < 1)
     return;
+  // The per-pixel buffers (image, depths, frame, preview sources, the pixel order): about 64 bytes
+  // a pixel, refused up front rather than failing half-way.
+  try
+  {
+    sparsegrid::RequireMemory(64.0 * width * height,
+      "the ray caster's buffers for a " + std::to_string(width) + " x " + std::to_string(height) + " image");
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+  }
+  if (!everywhere(error.empty()))
+  {
+    vtkErrorMacro("Cannot render: " << (error.empty() ? "another rank could not" : error));
+    return;
+  }
 
   // Camera: world -> clip of the renderer times the volume's model matrix.
   vtkNew<vtkMatrix4x4> viewProjection;
@@ -390,8 +418,13 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro("Cannot render: " << e.what());
+    error = e.what();
+  }
+  if (!everywhere(error.empty()))
+  {
+    vtkErrorMacro("Cannot render: " << (error.empty() ? "another rank could not" : error));
     in.Key.clear();
+    in.Caster.reset();
     return;
   }
 

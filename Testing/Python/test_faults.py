@@ -741,3 +741,51 @@ def test_probe_refuses_a_huge_request_before_allocating():
     probe.Update()
     assert "Probing 8000000000 points needs 264000 MB, above the MemoryLimit of 4096 MB" in errors.text()
     assert probe.GetOutput().GetNumberOfPoints() == 0
+
+
+# ---------------------------------------------------------------------------------------------
+# Limits in the mapper: a failure on one rank stops every rank (no hang in a collective)
+# ---------------------------------------------------------------------------------------------
+
+MAPPER_ON_RANKS = r"""
+from mpi4py import MPI
+from vtkmodules.vtkParallelMPI import vtkMPIController
+import sparsegrid
+from sparsegrid.rendering import Scene
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+controller = vtkMPIController()
+controller.Initialize()
+source = sparsegrid.vtkSparseGridSource()
+source.SetSceneName("marschner-lobb")
+source.SetLevel(5)
+source.Update()
+scene = Scene(source.GetOutputPort(), source.GetOutput(), (200, 150), "dvr", controller=controller)
+messages = []
+@calldata_type(VTK_STRING)
+def collect(_obj, _event, message):
+    messages.append(message)
+scene.mapper.AddObserver("ErrorEvent", collect)
+scene.window.Render()
+scene.window.Render()
+text = " | ".join(m.replace("\n", " ") for m in messages)
+print(f"RANK {controller.GetLocalProcessId()} ERRORS {len(messages)}: {text}", flush=True)
+"""
+
+
+def test_a_rank_refusing_the_image_buffers_stops_every_rank_without_a_hang(tmp_path):
+    script = tmp_path / "mapper_on_ranks.py"
+    script.write_text(MAPPER_ON_RANKS)
+    # Rank 1 alone may allocate only 1 MB: its source fits, the 200x150 image buffers do not.
+    command = ["mpiexec", "-n", "1", PYTHON, str(script), ":",
+               "-n", "1", "-x", "SPARSEGRID_MEMORY_LIMIT=1000000", PYTHON, str(script)]
+    for attempt in range(5):
+        result = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 640x480x24", *command], capture_output=True,
+                                text=True, timeout=120, env=MPI_ENV)
+        if X_REFUSED not in result.stdout + result.stderr:
+            break
+    assert result.returncode == 0, result.stdout + result.stderr
+    lines = sorted(line for line in result.stdout.splitlines() if line.startswith("RANK"))
+    assert len(lines) == 2, result.stdout
+    assert lines[0].startswith("RANK 0 ERRORS 2: ") and "another rank could not" in lines[0]
+    assert lines[1].startswith("RANK 1 ERRORS 2: ") and "the ray caster's buffers for a 200 x 150 image" in lines[1]
