@@ -689,7 +689,7 @@ def test_absurd_level_is_refused_before_allocating(tmp_path):
                             env=MPI_ENV)
     elapsed = time.monotonic() - start
     assert result.returncode == 1, result.stderr
-    assert "a level 30 sparse grid (667867414529 coefficients) needs" in result.stderr
+    assert "a level 30 boundary sparse grid (667867414529 coefficients) needs" in result.stderr
     assert "(5342939316232 bytes) but only" in result.stderr
     assert "sgrender: cannot load the sparse grid (galaxy)" in result.stderr
     peak_kb = int(result.stderr.split("MAXRSS_KB")[1].split()[0])
