@@ -95,9 +95,34 @@ class Report:
 
 
 # ---------------------------------------------------------------------------------------------
-def headline(uniform, levels):
+def headline(uniform, levels, speed=None, core=None):
     """The few numbers the README quotes."""
     lines = []
+    if speed:
+        at = [e for e in speed["per_ray"] if e["level"] == 12 and e["step_cells"] == 0.5]
+        if at:
+            e = at[0]
+            lines.append(
+                f"- **Incremental evaluation** (level-12 galaxy, emission-absorption at half-cell steps): "
+                f"{e['incremental_us_per_ray']:.0f} us per ray against {e['direct_us_per_ray']:.0f} us for direct "
+                f"evaluation ({e['speedup']:.1f}x; {e['speedup_noskip']:.1f}x without empty-space skipping), "
+                f"images within {e['max_difference_255']:.2g}/255.")
+        gains = [f"{mode} {entry['best']['speedup_at_equal_error']:.1f}x" for mode, entry in speed["equal_error"].items()
+                 if entry["best"].get("speedup_at_equal_error")]
+        if gains:
+            lines.append(f"- **At equal error** (within 1/255 of the exact image, level-12 galaxy) the incremental and "
+                         f"level-of-detail paths are faster than the best direct render by: {', '.join(gains)}.")
+        if speed.get("level16"):
+            l16 = speed["level16"]
+            lines.append(f"- **Level 16** (full grid 65535^3) at {l16['size'][0]}x{l16['size'][1]} on this machine's "
+                         f"cores: 6.25 % preview in {sec(l16['preview_seconds'])}, final frame in "
+                         f"{sec(l16['final_seconds'])} (eps {num(l16['eps'])}, within 2/255 of eps = 0).")
+    if core:
+        top = core["results"][-1]
+        if top.get("tasmanian"):
+            lines.append(f"- **Evaluation** at level {top['level']}: {top['points_per_s']['1']:.2g} points/s on one "
+                         f"thread, {top['points_per_s']['1'] / top['tasmanian']['points_per_s']:.0f}x Tasmanian "
+                         f"{top['tasmanian']['version']} in the same run.")
     if uniform:
         for entry in uniform["scenes"]:
             sparse = entry["sparse"]
@@ -346,7 +371,7 @@ def section_core(r, data):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", default=bu.RESULTS)
-    parser.add_argument("--out", default=os.path.join(bu.ROOT, "docs", "PERFORMANCE.md"))
+    parser.add_argument("--out", default=DEFAULT_OUT)
     args = parser.parse_args(argv)
     uniform, levels = load(args.results, "uniform.json"), load(args.results, "levels.json")
     pixel = load(args.results, "pixel_order.json")
@@ -361,20 +386,41 @@ def main(argv=None):
           "names the run and commit of its results.",
           "- level n: finest mesh width 2^-n (SG++ `regular(n)`, Tasmanian depth n-1); image errors are "
           "in 8-bit pixel units (0..255).", "")
-    top = headline(uniform, levels)
+    speed, core = load(args.results, "speed.json"), load(args.results, "core.json")
+    top = headline(uniform, levels, speed, core)
     if top:
         r.add("## Headline", "", *top, "")
     section_uniform(r, uniform)
     section_levels(r, levels)
-    section_speed(r, load(args.results, "speed.json"))
+    section_speed(r, speed)
     section_parallel(r, load(args.results, "parallel.json"), pixel)
     section_preview(r, pixel)
-    section_core(r, load(args.results, "core.json"))
+    section_core(r, core)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")
     print(f"report: wrote {args.out}", file=sys.stderr)
+    if os.path.abspath(args.out) == os.path.abspath(DEFAULT_OUT):
+        update_readme(top)
     return 0
+
+
+README = os.path.join(bu.ROOT, "README.md")
+DEFAULT_OUT = os.path.join(bu.ROOT, "docs", "PERFORMANCE.md")
+BEGIN, END = "<!-- headline: written by Testing/Performance/report.py -->", "<!-- end of headline -->"
+
+
+def update_readme(lines):
+    """Puts the headline between the README's markers, so its numbers are the run's too."""
+    with open(README) as f:
+        text = f.read()
+    if BEGIN not in text or END not in text:
+        return
+    before, rest = text.split(BEGIN, 1)
+    after = rest.split(END, 1)[1]
+    with open(README + ".part", "w") as f:
+        f.write(before + BEGIN + "\n" + "\n".join(lines) + "\n" + END + after)
+    os.replace(README + ".part", README)
 
 
 if __name__ == "__main__":
