@@ -10,6 +10,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommunicator.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -64,6 +65,18 @@ unsigned char Quantize(float v)
 {
   return static_cast<unsigned char>(std::lround(std::min(1.0f, std::max(0.0f, v)) * 255.0f));
 }
+
+/// A pixel as (depth bits, RGBA8): the smallest value is the nearest fragment, and ties between
+/// ranks resolve the same way in any reduction order.
+unsigned long long PackFragment(float depth, const float* rgba)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &depth, 4);
+  std::uint32_t color = 0;
+  for (int c = 0; c < 4; ++c)
+    color |= static_cast<std::uint32_t>(Quantize(rgba[c])) << (8 * c);
+  return (static_cast<unsigned long long>(bits) << 32) | color;
+}
 } // namespace
 
 struct vtkSparseGridRayCastMapper::Internals
@@ -82,8 +95,9 @@ struct vtkSparseGridRayCastMapper::Internals
   sparsegrid::RayCamera Camera;
   std::vector<float> DepthLimit;
   std::vector<unsigned char> Image; // premultiplied RGBA8 of the rendered pixels (rank 0, or own)
-  std::vector<float> Depth;         // local mode: first-hit window depth of own rendered pixels
   std::vector<unsigned char> Shown; // rank 0: what was last drawn (straight RGBA8)
+  std::uint64_t LocalFrameHash = 0;           // local mode: this rank's geometry last merged
+  std::vector<unsigned long long> MergedFrame; // local mode: every rank's nearest geometry
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
 };
@@ -246,6 +260,58 @@ void vtkSparseGridRayCastMapper::GetLastImage(int size[2], vtkUnsignedCharArray*
 }
 
 //------------------------------------------------------------------------------
+std::vector<float> vtkSparseGridRayCastMapper::ReadFrame(
+  vtkRenderWindow* window, int x0, int y0, int width, int height)
+{
+  vtkNew<vtkFloatArray> frameArray;
+  window->GetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, 0, frameArray);
+  std::vector<float> frame(4 * static_cast<std::size_t>(width) * height, 0.0f);
+  if (frameArray->GetNumberOfValues() == static_cast<vtkIdType>(frame.size()))
+    std::copy_n(frameArray->GetPointer(0), frame.size(), frame.data());
+  return frame;
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::MergeGeometry(std::vector<float>& depth, const std::vector<float>& frame)
+{
+  // A compositor gives each rank only part of the geometry (ParaView draws an outline on rank 0
+  // only), but a ray must stop at and blend over the nearest geometry of all ranks, as on one rank.
+  Internals& in = *this->Internal;
+  const std::size_t count = depth.size();
+  std::vector<unsigned long long> packed(count);
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    packed[p] = PackFragment(depth[p], &frame[4 * p]);
+    hash = (hash ^ packed[p]) * 0x100000001b3ULL;
+  }
+  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  if (ranks == 1)
+  {
+    in.MergedFrame = std::move(packed);
+  }
+  else
+  {
+    // Merge only when some rank's geometry changed: progressive passes keep the frame.
+    int changed = hash != in.LocalFrameHash || in.MergedFrame.size() != count ? 1 : 0;
+    int anyChanged = 0;
+    this->Controller->AllReduce(&changed, &anyChanged, 1, vtkCommunicator::MAX_OP);
+    if (anyChanged)
+    {
+      in.MergedFrame.assign(count, 0);
+      this->Controller->AllReduce(packed.data(), in.MergedFrame.data(),
+        static_cast<vtkIdType>(count), vtkCommunicator::MIN_OP);
+    }
+  }
+  in.LocalFrameHash = hash;
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    const std::uint32_t bits = static_cast<std::uint32_t>(in.MergedFrame[p] >> 32);
+    std::memcpy(&depth[p], &bits, 4);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   Internals& in = *this->Internal;
@@ -353,8 +419,18 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
 
   // Rays stop at the opaque geometry already drawn.
   vtkRenderWindow* window = renderer->GetRenderWindow();
-  std::vector<float> depthLimit(static_cast<std::size_t>(width) * height, 1.0f);
+  const std::size_t pixelCount = static_cast<std::size_t>(width) * height;
+  std::vector<float> depthLimit(pixelCount, 1.0f);
   window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, depthLimit.data());
+  const bool local = this->CompositeMode == LOCAL_PIXELS;
+  std::vector<float> frame; // the frame so far (background and geometry)
+  std::vector<float> localDepth;
+  if (local)
+  {
+    frame = this->ReadFrame(window, x0, y0, width, height);
+    localDepth = depthLimit;
+    this->MergeGeometry(depthLimit, frame);
+  }
 
   // Anything that changes the image restarts the progressive sequence.
   std::ostringstream key;
@@ -413,7 +489,6 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       in.DepthLimit = std::move(depthLimit);
       in.Stats = sparsegrid::RayStatistics();
       in.Image.assign(4 * static_cast<std::size_t>(width) * height, 0);
-      in.Depth.assign(static_cast<std::size_t>(width) * height, 1.0f);
     }
   }
   catch (const std::exception& e)
@@ -465,14 +540,12 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   else
     in.RankStats = stats;
 
-  const bool local = this->CompositeMode == LOCAL_PIXELS;
   if (local)
   {
     // Each rank keeps and draws its own pixels; a compositor (IceT) merges them by depth.
     for (std::int64_t k = 0; k < count; ++k)
     {
       std::memcpy(&in.Image[4 * static_cast<std::size_t>(rays[k])], &packet[2 * k + 1], 4);
-      in.Depth[static_cast<std::size_t>(rays[k])] = depth[static_cast<std::size_t>(k)];
     }
   }
   else
@@ -519,18 +592,18 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       sources[static_cast<std::size_t>(pixel)] = pixel;
     }
   }
-  // The frame so far (background and geometry); the volume is composited over it here rather
-  // than by GL blending, so colour and alpha both come out right for a later compositor.
-  vtkNew<vtkFloatArray> frameArray;
-  window->GetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, 0, frameArray);
-  std::vector<float> frame(4 * static_cast<std::size_t>(pixels), 0.0f);
-  if (frameArray->GetNumberOfValues() == static_cast<vtkIdType>(frame.size()))
-    std::copy_n(frameArray->GetPointer(0), frame.size(), frame.data());
+  // The volume is composited over the frame here rather than by GL blending, so colour and alpha
+  // both come out right for a later compositor.
+  if (!local)
+    frame = this->ReadFrame(window, x0, y0, width, height);
   in.Shown.assign(4 * static_cast<std::size_t>(pixels), 0);
   const std::vector<std::int64_t>* positions = (local || this->ColorByRank) ? &in.Order->GetPositions() : nullptr;
-  std::vector<float> zbuffer;
-  if (local)
-    zbuffer = in.DepthLimit; // the geometry's depth, with this rank's volume pixels put in front
+  // Local mode: this rank's own geometry and depth stay as drawn except at its volume pixels,
+  // which already hold every rank's geometry and so must win the depth composite.
+  std::vector<float> zbuffer = std::move(localDepth);
+  float background[3];
+  for (int k = 0; k < 3; ++k) // as a frame buffer holds it, the same on every rank
+    background[k] = Quantize(static_cast<float>(this->CompositeBackground[k])) / 255.0f;
   for (std::int64_t p = 0; p < pixels; ++p)
   {
     const std::int64_t source = sources[static_cast<std::size_t>(p)];
@@ -559,14 +632,26 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
         out[k] = std::min(1.0f, c[k] / 255.0f / a);
       out[3] = a;
     }
-    if (local && out[3] > 0.0f)
-    {
-      float& z = zbuffer[static_cast<std::size_t>(p)];
-      z = std::min(z, in.Depth[static_cast<std::size_t>(source)]);
-    }
     for (int k = 0; k < 4; ++k)
       in.Shown[4 * static_cast<std::size_t>(p) + k] = Quantize(out[k]);
     float* f = &frame[4 * static_cast<std::size_t>(p)];
+    if (local)
+    {
+      if (out[3] <= 0.0f)
+        continue; // identical on every rank: left to the compositor
+      // Over the nearest geometry of all ranks, or the compositor's background behind it.
+      const unsigned long long merged = in.MergedFrame[static_cast<std::size_t>(p)];
+      float under[3];
+      for (int k = 0; k < 3; ++k)
+        under[k] = in.DepthLimit[static_cast<std::size_t>(p)] < 1.0f
+          ? static_cast<float>((merged >> (8 * k)) & 0xff) / 255.0f
+          : background[k];
+      for (int k = 0; k < 3; ++k)
+        f[k] = out[3] * out[k] + (1.0f - out[3]) * under[k];
+      f[3] = 1.0f;
+      zbuffer[static_cast<std::size_t>(p)] = 0.0f;
+      continue;
+    }
     for (int k = 0; k < 3; ++k)
       f[k] = out[3] * out[k] + (1.0f - out[3]) * f[k];
     f[3] = out[3] + (1.0f - out[3]) * f[3];

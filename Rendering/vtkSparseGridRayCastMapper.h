@@ -31,8 +31,10 @@
 #include "vtkVolumeMapper.h"
 
 #include <memory> // For the PIMPL
+#include <vector> // For the frame helpers
 
 class vtkMultiProcessController;
+class vtkRenderWindow;
 class vtkUnsignedCharArray;
 
 class SPARSEGRIDRENDERING_EXPORT vtkSparseGridRayCastMapper : public vtkVolumeMapper
@@ -169,10 +171,21 @@ public:
 
   ///@{
   /// GATHER_TO_ROOT: rank 0 gathers every rank's pixels and draws the whole image (plain VTK).
-  /// LOCAL_PIXELS: every rank draws only its own pixels and the preview blocks they own, writing
-  /// their depth, for a depth compositor such as ParaView's IceT. Default: GATHER_TO_ROOT.
+  /// LOCAL_PIXELS: every rank draws only its own pixels and the preview blocks they own, opaque
+  /// and in front of the geometry, for a depth compositor such as ParaView's IceT; rays stop at
+  /// the geometry of all ranks (a collective merges the ranks' frames by depth whenever one
+  /// changes). Default: GATHER_TO_ROOT.
   vtkSetClampMacro(CompositeMode, int, GATHER_TO_ROOT, LOCAL_PIXELS);
   vtkGetMacro(CompositeMode, int);
+  ///@}
+
+  ///@{
+  /// LOCAL_PIXELS: the colour behind the volume where no geometry is drawn. A compositor renders
+  /// on a transparent black frame and adds its background afterwards, so the mapper blends its
+  /// pixels over this colour and over the geometry of all ranks (merged by depth), and draws them
+  /// opaque and in front: the composite then equals a one-rank image bit for bit. Default: black.
+  vtkSetVector3Macro(CompositeBackground, double);
+  vtkGetVector3Macro(CompositeBackground, double);
   ///@}
 
   ///@{
@@ -226,10 +239,17 @@ protected:
   char* Selection = nullptr;
   vtkMultiProcessController* Controller = nullptr;
   int CompositeMode = GATHER_TO_ROOT;
+  double CompositeBackground[3] = { 0.0, 0.0, 0.0 };
 
 private:
   vtkSparseGridRayCastMapper(const vtkSparseGridRayCastMapper&) = delete;
   void operator=(const vtkSparseGridRayCastMapper&) = delete;
+
+  /// The window's RGBA over the renderer's area (zeros when it cannot be read).
+  std::vector<float> ReadFrame(vtkRenderWindow* window, int x0, int y0, int width, int height);
+  /// Local mode: replaces `depth` by the nearest depth over all ranks and keeps the matching
+  /// colours in MergedFrame (collective when there are several ranks).
+  void MergeGeometry(std::vector<float>& depth, const std::vector<float>& frame);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -5,6 +5,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
@@ -85,6 +86,8 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
     vtkPVRenderView::SetPiece(inInfo, this, this->Cache);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
     vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+    // The mapper's collectives need every rank in every frame, even one IceT finds empty.
+    outInfo->Set(vtkPVRenderView::RENDER_EMPTY_IMAGES(), 1);
   }
   else if (request == vtkPVView::REQUEST_UPDATE_LOD())
   {
@@ -94,7 +97,32 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
   {
     vtkDataObject* piece = vtkPVView::GetDeliveredPiece(inInfo, this);
     this->Mapper->SetInputDataObject(piece);
-    this->Volume->SetVisibility(this->GetVisibility() && vtkSparseGridImage::IsSparseGridImage(piece));
+    bool show = this->GetVisibility() && vtkSparseGridImage::IsSparseGridImage(piece);
+    auto* view = vtkPVRenderView::SafeDownCast(inInfo->Get(vtkPVView::VIEW()));
+    vtkMultiProcessController* controller = this->Mapper->GetController();
+    if (show && view && !view->GetRemoteRenderingAvailable() && controller &&
+      controller->GetNumberOfProcesses() > 1)
+    {
+      // A rank without a display renders nothing, and the others would wait for it forever in
+      // the mapper's collectives.
+      vtkErrorMacro("Sparse Grid Volume: a render-server rank cannot render (no display); not drawn.");
+      show = false;
+    }
+    if (view)
+    {
+      // The view's background now; while rendering, the compositor replaces it by transparent
+      // black (FixBackground) and blends the composite over it.
+      this->Mapper->SetCompositeBackground(view->GetRenderer()->GetBackground());
+      // FXAA runs before volumes on one rank but over the composite, volume included, on
+      // several (and on the client): the image would depend on the rank count. Off while this
+      // is shown, also on the client, which has no data but smooths the image it receives.
+      if (this->GetVisibility() && view->GetUseFXAA())
+      {
+        view->SetUseFXAA(false);
+        this->FXAAView = view;
+      }
+    }
+    this->Volume->SetVisibility(show);
   }
   return 1;
 }
@@ -115,6 +143,7 @@ bool vtkSparseGridVolumeRepresentation::RemoveFromView(vtkView* view)
 {
   if (vtkPVRenderView* renderView = vtkPVRenderView::SafeDownCast(view))
   {
+    this->RestoreFXAA();
     renderView->GetRenderer()->RemoveVolume(this->Volume);
     return this->Superclass::RemoveFromView(view);
   }
@@ -126,6 +155,18 @@ void vtkSparseGridVolumeRepresentation::SetVisibility(bool visible)
 {
   this->Superclass::SetVisibility(visible);
   this->Volume->SetVisibility(visible);
+  if (!visible)
+    this->RestoreFXAA();
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::RestoreFXAA()
+{
+  if (this->FXAAView)
+  {
+    this->FXAAView->SetUseFXAA(true);
+    this->FXAAView = nullptr;
+  }
 }
 
 //------------------------------------------------------------------------------

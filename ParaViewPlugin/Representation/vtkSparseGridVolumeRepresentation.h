@@ -18,9 +18,11 @@
 #include "vtkNew.h"                         // For members
 #include "vtkPVDataRepresentation.h"
 #include "vtkSmartPointer.h" // For members
+#include "vtkWeakPointer.h"  // For members
 
 class vtkImageData;
 class vtkPiecewiseFunction;
+class vtkPVRenderView;
 class vtkScalarsToColors;
 class vtkSparseGridRayCastMapper;
 class vtkVolume;
@@ -84,6 +86,9 @@ protected:
   vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
   vtkSmartPointer<vtkImageData> Cache;
   double DataBounds[6];
+  /// The view whose FXAA this turned off (restored when hidden or removed).
+  vtkWeakPointer<vtkPVRenderView> FXAAView;
+  void RestoreFXAA();
 
 private:
   vtkSparseGridVolumeRepresentation(const vtkSparseGridVolumeRepresentation&) = delete;
