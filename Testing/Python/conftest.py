@@ -24,6 +24,8 @@ def rng():
 
 
 X_REFUSED = "bad X server connection"
+# A refused display can also surface as ParaView finding no OpenGL on a render-server rank.
+X_UNAVAILABLE = "require remote rendering which, however, is not available"
 
 
 def run_retrying(command, **kwargs):
@@ -38,10 +40,10 @@ def run_retrying(command, **kwargs):
             # A rank whose display was refused can leave the others waiting in a collective.
             output = "".join(o.decode() if isinstance(o, bytes) else o
                              for o in (hung.stdout, hung.stderr) if o)
-            if X_REFUSED not in output or attempt == 2:
+            if (X_REFUSED not in output and X_UNAVAILABLE not in output) or attempt == 2:
                 raise
             continue
-        if X_REFUSED not in result.stdout + result.stderr:
+        if X_REFUSED not in result.stdout + result.stderr and X_UNAVAILABLE not in result.stdout + result.stderr:
             return result
     return result
 

@@ -3,8 +3,15 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 import sparsegrid
-from conftest import X_REFUSED, run_retrying, shared_data
+from conftest import X_REFUSED, X_UNAVAILABLE, run_retrying, shared_data
+
+PVSGRENDER = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                          "Python", "scripts", "pvsgrender.py")
+MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
 
 # `source build/env.sh` (and ctest) put the plugin on PV_PLUGIN_PATH, which ParaView loads at start-up
 # in every process: pvpython, pvbatch ranks, pvserver ranks and the GUI.
@@ -92,15 +99,11 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
     import numpy as np
     from test_rendering import read_png
 
-    script = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                          "Python", "scripts", "pvsgrender.py")
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
     for ranks in (1, 2):
         out = tmp_path / f"r{ranks}"
-        command = ["pvbatch", script, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
+        command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
                    "--out", str(out), "--previews", "0.625,6.25", "--stats", str(out) + ".json"]
-        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=300, env=env)
+        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=300, env=MPI_ENV)
         assert result.returncode == 0, result.stdout + result.stderr
         stats = json.loads((tmp_path / f"r{ranks}.json").read_text())
         assert len(stats["ranks"]) == ranks
@@ -112,11 +115,40 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
         assert images[2].std() > 5  # the volume and outline are there, not a flat background
 
 
+@pytest.mark.parametrize("mode", ["dvr", "iso"])
+def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path):
+    """1, 2 and 3 pvbatch ranks (IceT composites from 2 on; the outline exists on rank 0 only)
+    give bit-identical previews and final images, which match the baseline."""
+    import numpy as np
+    from test_rendering import read_png, regression_png
+
+    images = {}
+    for ranks in (1, 2, 3):
+        out = tmp_path / f"r{ranks}"
+        # 6.25 % of 160 x 120 is 1200 rays: whole slots for 1, 2 and 3 ranks.
+        command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "7", "--size", "160", "120",
+                   "--mode", mode, "--out", str(out), "--previews", "6.25"]
+        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=300, env=MPI_ENV)
+        assert result.returncode == 0, result.stdout + result.stderr
+        images[ranks] = [read_png(f"{out}_preview_6.25.png"), read_png(f"{out}_final.png")]
+    for ranks in (2, 3):
+        for k in range(2):
+            differ = int((images[ranks][k] != images[1][k]).any(axis=-1).sum())
+            assert differ == 0, f"{ranks} ranks: {differ} pixels differ from 1 rank ({['preview', 'final'][k]})"
+    assert images[1][1].std() > 5
+    regression_png(tmp_path / "r1_final.png", f"TestPVBatch_galaxy_{mode}", tmp_path)
+
+
+# Run by the pvpython client (argv: port, output prefix) or, with "builtin", by pvbatch itself.
 CLIENT = """
+import math
 import sys
 from paraview.simple import *
 import sparsegrid.SparseGridRepresentation  # typed access to the client's own mapper
-Connect("localhost", int(sys.argv[1]))
+if sys.argv[1] != "builtin":
+    Connect("localhost", int(sys.argv[1]))
+out = sys.argv[2]
+ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 src = SparseGridSource(Scene="galaxy", Level=6)
 view = CreateView("RenderView")
 view.ViewSize = [120, 90]
@@ -124,38 +156,58 @@ rep = Show(src, view)
 rep.SetRepresentationType("Sparse Grid Volume")
 rep.LookupTable = GetColorTransferFunction("sparsegrid")
 rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
-rep.SparseGridColorByRank = 1
-rep.SparseGridRaysPerPass = 2000
-for _ in range(3):
+# ParaView's default comes from the data information, which counts the replicated cells once a rank.
+rep.ScalarOpacityUnitDistance = 0.05
+# Progressive: each Render() adds one pass; the limit keeps the screenshot's render from adding rays.
+done = 0
+for k, fraction in enumerate([0.02, 0.1, 0.4, 1.0]):
+    slots = math.ceil(fraction * 120 * 90 / ranks)
+    rep.SparseGridRaysLimit = slots
+    rep.SparseGridRaysPerPass = slots - done
+    done = slots
     Render(view)
-SaveScreenshot(sys.argv[2], view, ImageResolution=[120, 90])
+    SaveScreenshot(f"{out}_pass{k}.png", view, ImageResolution=[120, 90])
+rep.SparseGridColorByRank = 1  # drawn from the finished rays: no restart
+Render(view)
+SaveScreenshot(f"{out}_ranks.png", view, ImageResolution=[120, 90])
 client_mapper = rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
-print("CLIENT-RAYS", client_mapper.GetRays())
+print("CLIENT-RAYS", client_mapper.GetRays(), "RANKS", ranks)
 """
 
 
 def test_client_server_renders_on_both_server_ranks(tmp_path):
+    import numpy as np
     from test_rendering import read_png
 
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
     for _ in range(3):
-        outcome = client_server_once(tmp_path, env)
+        outcome = client_server_once(tmp_path, MPI_ENV)
         if outcome is not None:
             break
     else:
         raise AssertionError("the X server refused a connection in all 3 attempts")
-    stdout, shot = outcome
+    stdout, out = outcome
     # The client rendered no ray itself: the server ranks did.
-    assert "CLIENT-RAYS 0" in stdout
-    pixels = read_png(shot).astype(int)
+    assert "CLIENT-RAYS 0 RANKS 2" in stdout
+    pixels = read_png(f"{out}_ranks.png").astype(int)
     rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
     rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
     assert rank0 > 100 and rank1 > 100, (rank0, rank1)
+    # The progressive previews approach the final image, which is complete.
+    passes = [read_png(f"{out}_pass{k}.png").astype(int) for k in range(4)]
+    errors = [np.abs(p - passes[-1]).mean() for p in passes]
+    assert errors[0] > errors[1] > errors[2] > 0, errors
+    # The same script in pvbatch (one process, no compositing) gives the same image bit for bit.
+    script = tmp_path / "client.py"
+    batch = run_retrying(["pvbatch", str(script), "builtin", str(tmp_path / "batch")], timeout=300, env=MPI_ENV)
+    assert batch.returncode == 0, batch.stdout + batch.stderr
+    reference = read_png(tmp_path / "batch_pass3.png").astype(int)
+    differ = int((passes[-1] != reference).any(axis=-1).sum())
+    assert differ == 0, f"client-server and pvbatch differ at {differ} pixels"
+    assert reference.std() > 5
 
 
 def client_server_once(tmp_path, env):
-    """One pvserver (2 ranks) + pvpython client run: (client output, screenshot), or None when the
+    """One pvserver (2 ranks) + pvpython client run: (client output, screenshot prefix), or None when the
     X server refused a connection (see run_retrying)."""
     import random
     import time
@@ -166,8 +218,8 @@ def client_server_once(tmp_path, env):
     try:
         time.sleep(4)
         (tmp_path / "client.py").write_text(CLIENT)
-        shot = tmp_path / "cs.png"
-        result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(shot)],
+        out = tmp_path / "cs"
+        result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
                                 capture_output=True, text=True, timeout=240, env=env)
     finally:
         server.terminate()
@@ -176,7 +228,7 @@ def client_server_once(tmp_path, env):
         except subprocess.TimeoutExpired:
             server.kill()
             server_output = server.communicate()[0]
-    if X_REFUSED in result.stdout + result.stderr + server_output:
+    if X_REFUSED in result.stdout + result.stderr + server_output or X_UNAVAILABLE in result.stdout + result.stderr:
         return None
     assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server_output[-5000:]
-    return result.stdout, shot
+    return result.stdout, out

@@ -45,16 +45,33 @@ def regression(scene, name, tmp_path, threshold=10.0):
     if os.environ.get("SPARSEGRID_UPDATE_BASELINES") == "1":
         from sparsegrid.rendering import write_png
         write_png(scene.screenshot(), baseline)
-    assert os.path.exists(baseline), f"missing baseline {baseline}"
     grab = vtkWindowToImageFilter()
     grab.SetInput(scene.window)
     grab.ReadFrontBufferOff()
     grab.ShouldRerenderOff()
     grab.Update()
+    compare_with_baseline(grab, name, tmp_path, threshold)
+
+
+def regression_png(path, name, tmp_path, threshold=10.0):
+    """The same comparison for an image file (SPARSEGRID_UPDATE_BASELINES=1 copies it)."""
+    import shutil
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    if os.environ.get("SPARSEGRID_UPDATE_BASELINES") == "1":
+        shutil.copyfile(path, os.path.join(BASELINES, name + ".png"))
+    reader = vtkPNGReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    compare_with_baseline(reader, name, tmp_path, threshold)
+
+
+def compare_with_baseline(image_source, name, tmp_path, threshold):
+    baseline = os.path.join(BASELINES, name + ".png")
+    assert os.path.exists(baseline), f"missing baseline {baseline}"
     testing = vtkTesting()
     for argument in ("-V", baseline, "-T", str(tmp_path)):
         testing.AddArgument(argument)
-    assert testing.RegressionTest(grab, threshold) == vtkTesting.PASSED, f"{name} differs from its baseline"
+    assert testing.RegressionTest(image_source, threshold) == vtkTesting.PASSED, f"{name} differs from its baseline"
 
 
 @pytest.mark.parametrize("scene_name,level,mode", [
