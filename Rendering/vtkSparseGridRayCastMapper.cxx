@@ -347,10 +347,12 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   if (width < 1 || height < 1)
     return;
   // The per-pixel buffers (image, depths, frame, preview sources, the pixel order): about 64 bytes
-  // a pixel, refused up front rather than failing half-way.
+  // a pixel, refused up front rather than failing half-way; the local mode's merge of the ranks'
+  // frames (packed, merged, the local depth) adds about 24.
+  const double bytesPerPixel = this->CompositeMode == LOCAL_PIXELS ? 88.0 : 64.0;
   try
   {
-    sparsegrid::RequireMemory(64.0 * width * height,
+    sparsegrid::RequireMemory(bytesPerPixel * width * height,
       "the ray caster's buffers for a " + std::to_string(width) + " x " + std::to_string(height) + " image");
   }
   catch (const std::exception& e)
