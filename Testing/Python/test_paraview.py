@@ -192,7 +192,7 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
     rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
     assert rank0 > 100 and rank1 > 100, (rank0, rank1)
-    # The progressive previews approach the final image, which is complete.
+    # The progressive previews approach the last image, which equals the complete pvbatch one below.
     passes = [read_png(f"{out}_pass{k}.png").astype(int) for k in range(4)]
     errors = [np.abs(p - passes[-1]).mean() for p in passes]
     assert errors[0] > errors[1] > errors[2] > 0, errors
