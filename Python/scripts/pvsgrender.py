@@ -42,6 +42,7 @@ def main(argv=None):
 
     view = pv.CreateView("RenderView")
     view.ViewSize = list(args.size)
+    view.UseColorPaletteForBackground = 0  # else the palette's colour replaces ours
     view.Background = [0.08, 0.08, 0.1]
     view.OrientationAxesVisibility = 0
     outline = pv.Show(source, view)

@@ -66,12 +66,29 @@ def regression_png(path, name, tmp_path, threshold=10.0):
 
 
 def compare_with_baseline(image_source, name, tmp_path, threshold):
+    """VTK's regression test (it writes the difference image) and, because VTK 9.2's comparison
+    ignores per-channel differences up to 105, a strict one: at most 0.5 % of the pixels may differ
+    by more than 2 levels (rounding of another CPU's arithmetic), none by more than 64."""
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkIOImage import vtkPNGReader
     baseline = os.path.join(BASELINES, name + ".png")
     assert os.path.exists(baseline), f"missing baseline {baseline}"
     testing = vtkTesting()
     for argument in ("-V", baseline, "-T", str(tmp_path)):
         testing.AddArgument(argument)
     assert testing.RegressionTest(image_source, threshold) == vtkTesting.PASSED, f"{name} differs from its baseline"
+    reader = vtkPNGReader()
+    reader.SetFileName(baseline)
+    reader.Update()
+    image_source.Update()
+    arrays = []
+    for image in (image_source.GetOutput(), reader.GetOutput()):
+        values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).astype(int)
+        arrays.append(values.reshape(values.shape[0], -1)[:, :3])
+    assert arrays[0].shape == arrays[1].shape, f"{name}: size differs from its baseline"
+    difference = np.abs(arrays[0] - arrays[1]).max(axis=1)
+    assert (difference > 2).mean() <= 0.005 and difference.max() <= 64, \
+        f"{name}: {(difference > 2).mean():.2%} of the pixels differ by more than 2, the most by {difference.max()}"
 
 
 @pytest.mark.parametrize("scene_name,level,mode", [
