@@ -15,6 +15,12 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "sgEvaluator.h"
+
+#include <algorithm>
+#include <optional>
+#include <vector>
+
 vtkStandardNewMacro(vtkSparseGridVolumeRepresentation);
 
 //------------------------------------------------------------------------------
@@ -26,6 +32,8 @@ vtkSparseGridVolumeRepresentation::vtkSparseGridVolumeRepresentation()
   this->Volume->SetMapper(this->Mapper);
   this->Volume->SetProperty(this->Property);
   this->Property->SetInterpolationTypeToLinear();
+  this->Property->SetColor(this->DefaultColors);
+  this->Property->SetScalarOpacity(this->DefaultOpacity);
   vtkMath::UninitializeBounds(this->DataBounds);
 }
 
@@ -62,6 +70,7 @@ int vtkSparseGridVolumeRepresentation::RequestData(
       this->Cache = vtkSmartPointer<vtkImageData>::New();
       this->Cache->ShallowCopy(input);
       this->Cache->GetBounds(this->DataBounds);
+      this->UpdateDefaultTransferFunction();
     }
     else if (input && input->GetNumberOfPoints() > 0)
     {
@@ -112,7 +121,7 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
     {
       // The view's background now; while rendering, the compositor replaces it by transparent
       // black (FixBackground) and blends the composite over it.
-      this->Mapper->SetCompositeBackground(view->GetRenderer()->GetBackground());
+      this->Mapper->SetCompositeBackground(view->GetBackground());
       // FXAA runs before volumes on one rank but over the composite, volume included, on
       // several (and on the client): the image would depend on the rank count. Off while this
       // is shown, also on the client, which has no data but smooths the image it receives.
@@ -170,20 +179,48 @@ void vtkSparseGridVolumeRepresentation::RestoreFXAA()
 }
 
 //------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::UpdateDefaultTransferFunction()
+{
+  std::string error;
+  const std::optional<sparsegrid::SparseGrid> grid = vtkSparseGridImage::Extract(this->Cache, error);
+  if (!grid)
+    return;
+  // The range at a 17^3 lattice of points: cheap, and enough for a first colour map.
+  constexpr int n = 17;
+  const sparsegrid::Bounds& b = grid->GetBounds();
+  std::vector<double> xyz;
+  xyz.reserve(3 * n * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (int d = 0, c[3] = { i, j, k }; d < 3; ++d)
+          xyz.push_back(b[2 * d] + (b[2 * d + 1] - b[2 * d]) * c[d] / (n - 1));
+  std::vector<double> values(n * n * n);
+  sparsegrid::Evaluator(*grid).Evaluate(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
+  double lo = *std::min_element(values.begin(), values.end());
+  double hi = *std::max_element(values.begin(), values.end());
+  if (!(hi > lo))
+    hi = lo + 1.0;
+  this->DefaultColors->RemoveAllPoints();
+  this->DefaultColors->AddRGBPoint(lo, 0.23, 0.30, 0.75);
+  this->DefaultColors->AddRGBPoint(0.5 * (lo + hi), 0.87, 0.87, 0.87);
+  this->DefaultColors->AddRGBPoint(hi, 0.71, 0.02, 0.15);
+  this->DefaultOpacity->RemoveAllPoints();
+  this->DefaultOpacity->AddPoint(lo, 0.0);
+  this->DefaultOpacity->AddPoint(lo + 0.15 * (hi - lo), 0.0);
+  this->DefaultOpacity->AddPoint(hi, 0.8);
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridVolumeRepresentation::SetLookupTable(vtkScalarsToColors* lookupTable)
 {
-  if (auto* colors = vtkColorTransferFunction::SafeDownCast(lookupTable))
-  {
-    this->Property->SetColor(colors);
-  }
+  auto* colors = vtkColorTransferFunction::SafeDownCast(lookupTable);
+  this->Property->SetColor(colors ? colors : this->DefaultColors.GetPointer());
 }
 
 void vtkSparseGridVolumeRepresentation::SetScalarOpacityFunction(vtkPiecewiseFunction* opacity)
 {
-  if (opacity)
-  {
-    this->Property->SetScalarOpacity(opacity);
-  }
+  this->Property->SetScalarOpacity(opacity ? opacity : this->DefaultOpacity.GetPointer());
 }
 
 void vtkSparseGridVolumeRepresentation::SetScalarOpacityUnitDistance(double distance)

@@ -27,6 +27,8 @@ class vtkScalarsToColors;
 class vtkSparseGridRayCastMapper;
 class vtkVolume;
 class vtkVolumeProperty;
+class vtkColorTransferFunction;
+class vtkPiecewiseFunction;
 
 class SPARSEGRIDREPRESENTATION_EXPORT vtkSparseGridVolumeRepresentation : public vtkPVDataRepresentation
 {
@@ -83,6 +85,12 @@ protected:
 
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
+  // Used until ParaView's colour map and opacity function are given (a sparse grid image has no
+  // point array to colour by, so none is assigned by default): a ramp over the data's range.
+  void UpdateDefaultTransferFunction();
+  vtkNew<vtkColorTransferFunction> DefaultColors;
+  vtkNew<vtkPiecewiseFunction> DefaultOpacity;
+
   vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
   vtkSmartPointer<vtkImageData> Cache;
   double DataBounds[6];

@@ -28,7 +28,7 @@ def run_paraview(tmp_path, body, program="pvpython", ranks=None):
                OMPI_MCA_rmaps_base_oversubscribe="1")
     if ranks:
         command = ["mpiexec", "-n", str(ranks)] + command
-    result = run_retrying(command, timeout=300, env=env)
+    result = run_retrying(command, timeout=120, env=env)
     assert result.returncode == 0, result.stdout + result.stderr
     return result
 
@@ -103,7 +103,7 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
         out = tmp_path / f"r{ranks}"
         command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
                    "--out", str(out), "--previews", "0.625,6.25", "--stats", str(out) + ".json"]
-        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=300, env=MPI_ENV)
+        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=120, env=MPI_ENV)
         assert result.returncode == 0, result.stdout + result.stderr
         stats = json.loads((tmp_path / f"r{ranks}.json").read_text())
         assert len(stats["ranks"]) == ranks
@@ -128,7 +128,7 @@ def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path):
         # 6.25 % of 160 x 120 is 1200 rays: whole slots for 1, 2 and 3 ranks.
         command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "7", "--size", "160", "120",
                    "--mode", mode, "--out", str(out), "--previews", "6.25"]
-        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=300, env=MPI_ENV)
+        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=120, env=MPI_ENV)
         assert result.returncode == 0, result.stdout + result.stderr
         images[ranks] = [read_png(f"{out}_preview_6.25.png"), read_png(f"{out}_final.png")]
     for ranks in (2, 3):
@@ -198,7 +198,7 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     assert errors[0] > errors[1] > errors[2] > 0, errors
     # The same script in pvbatch (one process, no compositing) gives the same image bit for bit.
     script = tmp_path / "client.py"
-    batch = run_retrying(["pvbatch", str(script), "builtin", str(tmp_path / "batch")], timeout=300, env=MPI_ENV)
+    batch = run_retrying(["pvbatch", str(script), "builtin", str(tmp_path / "batch")], timeout=120, env=MPI_ENV)
     assert batch.returncode == 0, batch.stdout + batch.stderr
     reference = read_png(tmp_path / "batch_pass3.png").astype(int)
     differ = int((passes[-1] != reference).any(axis=-1).sum())
@@ -232,3 +232,45 @@ def client_server_once(tmp_path, env):
         return None
     assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server_output[-5000:]
     return result.stdout, out
+
+
+GUI_SCRIPT = """
+import os, traceback
+out = os.environ["SPARSEGRID_GUI_OUT"]
+try:
+    from paraview.simple import *
+    src = SparseGridSource(Scene="galaxy", Level=6)
+    view = GetActiveViewOrCreate("RenderView")
+    rep = Show(src, view)
+    rep.SetRepresentationType("Sparse Grid Volume")  # no colour map given: the representation's default
+    rep.ScalarOpacityUnitDistance = 0.05
+    view.ViewSize = [160, 120]
+    view.OrientationAxesVisibility = 0
+    ResetCamera(view)
+    Render(view)
+    SaveScreenshot(os.path.join(out, "gui.png"), view, ImageResolution=[160, 120])
+    with open(os.path.join(out, "done.txt"), "w") as f:
+        f.write(rep.GetProperty("Representation").GetElement(0))
+    code = 0
+except Exception:
+    traceback.print_exc()
+    code = 1
+os._exit(code)  # the GUI would otherwise wait for its user
+"""
+
+
+def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
+    import numpy as np
+    from test_rendering import read_png
+    script = tmp_path / "gui.py"
+    script.write_text(GUI_SCRIPT)
+    result = run_retrying(["paraview", f"--script={script}"], timeout=120,
+                          env=dict(os.environ, SPARSEGRID_GUI_OUT=str(tmp_path)))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert (tmp_path / "done.txt").read_text() == "Sparse Grid Volume"
+    image = read_png(tmp_path / "gui.png").reshape(120, 160, -1).astype(int)
+    background = image[0, 0]
+    # The volume, coloured by the default map, covers the middle; the corners show the background.
+    middle = image[40:80, 60:100]
+    assert (np.abs(middle - background).max(axis=-1) > 10).mean() > 0.5
+    assert (np.abs(image[:5, :5] - background).max() == 0)

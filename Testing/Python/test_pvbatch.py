@@ -16,7 +16,7 @@ print("coefficients", grid.num_points, "value", grid.evaluate([[0.0, 0.0, 0.3]])
 def test_pvbatch_imports_and_runs_the_filters(tmp_path):
     script = tmp_path / "pv.py"
     script.write_text(SCRIPT)
-    result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=300,
+    result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120,
                             env=dict(os.environ))
     assert result.returncode == 0, result.stdout + result.stderr
     import sparsegrid
