@@ -7,7 +7,6 @@ MemTotal to mark where it stops fitting. Needs X (run under xvfb-run).
 Writes results/levels.json and results/levels.png.
 Usage: bench_levels.py [--full | --tiny] [--out DIR]
 """
-import argparse
 import json
 import os
 import sys
@@ -86,18 +85,10 @@ def plot(report, path):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    group = parser.add_mutually_exclusive_group()
-    group.add_argument("--full", action="store_true", help="n = 6..18, 128x96")
-    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
-                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
-    parser.add_argument("--out", default=bu.RESULTS)
-    parser.add_argument("--case", help=argparse.SUPPRESS)
-    args = parser.parse_args(argv)
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "n = 6..18, 128x96", argv, child_cases=True)
     if args.case:
         run_child(json.loads(args.case))
         return 0
-    mode = "full" if args.full else "tiny" if args.tiny else "quick"
     config = MODES[mode]
     os.makedirs(args.out, exist_ok=True)
     report = bu.header("level scaling", mode)

@@ -7,7 +7,6 @@ balance (fastest / slowest rank) of each run. Needs X (run under xvfb-run).
 Writes results/parallel.json and results/parallel.png.
 Usage: bench_parallel.py [--full | --tiny] [--out DIR]
 """
-import argparse
 import json
 import os
 import statistics
@@ -66,14 +65,7 @@ def plot(report, path):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    group = parser.add_mutually_exclusive_group()
-    group.add_argument("--full", action="store_true", help="level 12, 400x300")
-    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
-                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
-    parser.add_argument("--out", default=bu.RESULTS)
-    args = parser.parse_args(argv)
-    mode = "full" if args.full else "tiny" if args.tiny else "quick"
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "level 12, 400x300", argv, child_cases=False)
     config = MODES[mode]
     os.makedirs(args.out, exist_ok=True)
     report = bu.header("parallel rendering: ranks and threads", mode)

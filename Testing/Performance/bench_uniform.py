@@ -13,7 +13,6 @@ Each case runs in its own process (peak RSS is its own). Needs X (run under xvfb
 Writes results/uniform.json, results/uniform_*.png.
 Usage: bench_uniform.py [--full | --tiny] [--out DIR]
 """
-import argparse
 import json
 import os
 import sys
@@ -347,18 +346,10 @@ def plot_speed_error(path, entries):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    group = parser.add_mutually_exclusive_group()
-    group.add_argument("--full", action="store_true", help="level 12, 400x300")
-    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
-                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
-    parser.add_argument("--out", default=bu.RESULTS)
-    parser.add_argument("--case", help=argparse.SUPPRESS)
-    args = parser.parse_args(argv)
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "level 12, 400x300", argv, child_cases=True)
     if args.case:
         run_child(json.loads(args.case))
         return 0
-    mode = "full" if args.full else "tiny" if args.tiny else "quick"
     config = MODES[mode]
     os.makedirs(args.out, exist_ok=True)
 

@@ -148,3 +148,21 @@ def pyplot():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
+
+
+def parse_mode(description, full_help, argv=None, child_cases=False):
+    """The benchmarks' shared command line: quick mode by default, --full for the larger sizes,
+    --tiny (or --quick, as the older benchmarks call it) to check the machinery; --out DIR.
+    With child_cases, a hidden --case JSON runs one measured case in a child process.
+    Returns (args, mode) with mode one of "quick", "full", "tiny"."""
+    import argparse
+    parser = argparse.ArgumentParser(description=description)
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--full", action="store_true", help=full_help)
+    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
+                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
+    parser.add_argument("--out", default=RESULTS)
+    if child_cases:
+        parser.add_argument("--case", help=argparse.SUPPRESS)
+    args = parser.parse_args(argv)
+    return args, "full" if args.full else "tiny" if args.tiny else "quick"
