@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Core benchmark: evaluation throughput and hierarchization time against Tasmanian 8.3.
+"""Core benchmark: evaluation throughput and hierarchization time against Tasmanian 8.3 and SG++ 3.3.1.
 
 Writes results/core.json and results/core_throughput.png (median of --repeat runs per entry).
 Usage: bench_core.py [--levels 6 8 10 12] [--points 1000000] [--repeat 3] [--out DIR]
@@ -44,6 +44,27 @@ def tasmanian_entry(level, x, repeat):
             "points_per_s": len(x) / seconds, "max_error": float(np.abs(grid.evaluateBatch(x)[:, 0] - field(x)).max())}
 
 
+def sgpp_entry(level, x, repeat):
+    """SG++ 3.3's linear grid regular(level) (our level convention), batched evaluation."""
+    try:
+        import pysgpp
+    except ImportError:
+        return None
+    grid = pysgpp.Grid.createLinearGrid(3)
+    grid.getGenerator().regular(level)
+    storage = grid.getStorage()
+    nodes = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)]
+                      for i in range(storage.getSize())])
+    alpha = pysgpp.DataVector(field(nodes))
+    pysgpp.createOperationHierarchisation(grid).doHierarchisation(alpha)
+    points = pysgpp.DataMatrix(x)
+    result = pysgpp.DataVector(len(x))
+    evaluation = pysgpp.createOperationMultipleEval(grid, points)
+    seconds = median_time(lambda: evaluation.eval(alpha, result), repeat)
+    return {"version": "3.3.1", "points": len(x), "points_per_s": len(x) / seconds,
+            "max_error": float(np.abs(result.array() - field(x)).max())}
+
+
 def commit():
     try:
         return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
@@ -62,6 +83,8 @@ def plot(results, path):
     ax.semilogy(levels, [r["points_per_s"]["2"] for r in results], "s-", label="SparseGridVis, 2 threads")
     tas = [r["tasmanian"]["points_per_s"] if r["tasmanian"] else np.nan for r in results]
     ax.semilogy(levels, tas, "^--", label="Tasmanian 8.3")
+    sgpp = [r["sgpp"]["points_per_s"] if r.get("sgpp") else np.nan for r in results]
+    ax.semilogy(levels, sgpp, "v--", label="SG++ 3.3.1")
     ax.set_xlabel("level n")
     ax.set_ylabel("points / s")
     ax.set_title("Sparse grid evaluation at random points")
@@ -106,9 +129,12 @@ def main(argv=None):
             "points_per_s": rates,
             "max_error": float(np.abs(grid.evaluate(x) - field(x)).max()),
             "tasmanian": tasmanian_entry(level, x[: args.tasmanian_points], args.repeat),
+            "sgpp": sgpp_entry(level, x[: args.tasmanian_points], args.repeat),
         }
         if entry["tasmanian"]:
             entry["speedup_1thread_vs_tasmanian"] = rates["1"] / entry["tasmanian"]["points_per_s"]
+        if entry["sgpp"]:
+            entry["speedup_1thread_vs_sgpp"] = rates["1"] / entry["sgpp"]["points_per_s"]
         results.append(entry)
         print(json.dumps(entry))
     report = {

@@ -120,9 +120,11 @@ def headline(uniform, levels, speed=None, core=None):
     if core:
         top = core["results"][-1]
         if top.get("tasmanian"):
+            sgpp = (f" and {top['points_per_s']['1'] / top['sgpp']['points_per_s']:.0f}x SG++ {top['sgpp']['version']}"
+                    if top.get("sgpp") else "")
             lines.append(f"- **Evaluation** at level {top['level']}: {top['points_per_s']['1']:.2g} points/s on one "
                          f"thread, {top['points_per_s']['1'] / top['tasmanian']['points_per_s']:.0f}x Tasmanian "
-                         f"{top['tasmanian']['version']} in the same run.")
+                         f"{top['tasmanian']['version']}{sgpp} in the same run.")
     if uniform:
         for entry in uniform["scenes"]:
             sparse = entry["sparse"]
@@ -354,17 +356,20 @@ def section_core(r, data):
         r.add(NOT_MEASURED, "")
         return
     r.add(source_line(data, "core.json"), "",
-          f"Evaluation of the same interpolant at {data['evaluation_points']} random points (Tasmanian on a "
-          f"subset), median of {data['repeat']}. SG++ is not measured here (not installed by `./sgvis setup`).", "")
+          f"Evaluation of the same interpolant (level n without boundary; Tasmanian depth n-1, SG++ "
+          f"regular(n)) at {data['evaluation_points']} random points (the libraries on a subset), median of "
+          f"{data['repeat']}; speed-ups are SparseGridVis on one thread over the library.", "")
     rows = []
     for e in data["results"]:
-        t = e.get("tasmanian")
+        t, g = e.get("tasmanian"), e.get("sgpp")
         rows.append([e["level"], e["grid_points"], f"{e['points_per_s']['1']:.3g}", f"{e['points_per_s']['2']:.3g}",
                      f"{t['points_per_s']:.3g}" if t else "not installed",
-                     f"{e['speedup_1thread_vs_tasmanian']:.1f}" if t else "", sec(e["hierarchize_s"]),
-                     f"{e['max_error']:.2g}"])
+                     f"{e['speedup_1thread_vs_tasmanian']:.1f}x" if t else "",
+                     f"{g['points_per_s']:.3g}" if g else "not installed",
+                     f"{e['speedup_1thread_vs_sgpp']:.1f}x" if g else "",
+                     sec(e["hierarchize_s"]), f"{e['max_error']:.2g}"])
     r.add(*table(["n", "grid points", "points/s, 1 thread", "points/s, 2 threads", "Tasmanian points/s",
-                  "speed-up (1 thread)", "hierarchize", "max error"], rows))
+                  "speed-up", "SG++ points/s", "speed-up", "hierarchize", "max error"], rows))
     r.image("core_throughput.png", "core throughput")
 
 

@@ -33,6 +33,7 @@ def test_core_benchmark_writes_its_results(tmp_path):
     for entry in report["results"]:
         assert entry["points_per_s"]["1"] > 0 and entry["points_per_s"]["2"] > 0
         assert entry["tasmanian"]["points_per_s"] > 0
+        assert entry["sgpp"]["points_per_s"] > 0 and entry["sgpp"]["max_error"] < 1
         assert entry["hierarchize_s"] >= 0
     assert finite_numbers(report)
     assert (tmp_path / "core_throughput.png").stat().st_size > 1000
