@@ -56,12 +56,13 @@ def cell(grid):
 
 def per_ray(levels, size, repeat):
     rows = []
-    w, h = size
-    matrix = camera_matrix(w, h)
     for level in levels:
+        # Level 14's direct path is slow: a quarter of the rays.
+        w, h = size if level < 14 else (max(1, size[0] // 2), max(1, size[1] // 2))
+        matrix = camera_matrix(w, h)
         grid = sparsegrid.scene("galaxy", level)
         for steps in CELL_STEPS:
-            entry = {"level": level, "step_cells": steps}
+            entry = {"level": level, "step_cells": steps, "image": [w, h]}
             images = {}
             for name, evaluation, skip in (("direct", "direct", True), ("incremental", "incremental", True),
                                            ("incremental_noskip", "incremental", False)):
@@ -260,7 +261,7 @@ def main():
     elif args.full:
         mode, levels, image, level, repeat = "full", [8, 10, 12, 14], (64, 48), 12, args.repeat
     else:
-        mode, levels, image, level, repeat = "quick", [8, 10, 12], (24, 18), 12, args.repeat
+        mode, levels, image, level, repeat = "quick", [8, 10, 12, 14], (24, 18), 12, args.repeat
     start = bu.cpu_snapshot()
     report = bu.header("speed against error", mode)
     report.update({

@@ -250,8 +250,10 @@ def section_speed(r, data):
           "_incremental_ walks the exact cubic pieces between the grid's planes (`--evaluation`), with "
           "empty-space skipping; _LOD_ adds the blockwise `--epsilon` truncation.", "")
     r.add("### Per-ray cost (emission-absorption)", "")
+    images = sorted({tuple(e.get("image", data["image"])) for e in data["per_ray"]}, reverse=True)
     r.add("Ray time only; the level-of-detail table (built once per data set and kept across camera "
-          "changes) is the last column.", "")
+          "changes) is the last column. Images: " + ", ".join(f"{a}x{b}" for a, b in images) +
+          " (the finest level on the smallest).", "")
     rows = [[e["level"], num(e["step_cells"]), f"{e['direct_us_per_ray']:.0f}", f"{e['incremental_us_per_ray']:.0f}",
              f"{e['speedup']:.1f}x", f"{e['incremental_noskip_us_per_ray']:.0f}", f"{e['speedup_noskip']:.1f}x",
              f"{e['max_difference_255']:.2g}", sec(e["prepare_seconds"])] for e in data["per_ray"]]
