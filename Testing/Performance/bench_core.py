@@ -129,7 +129,7 @@ def main(argv=None):
             "points_per_s": rates,
             "max_error": float(np.abs(grid.evaluate(x) - field(x)).max()),
             "tasmanian": tasmanian_entry(level, x[: args.tasmanian_points], args.repeat),
-            "sgpp": sgpp_entry(level, x[: args.tasmanian_points], args.repeat),
+            "sgpp": sgpp_entry(level, x[: args.tasmanian_points // 10], args.repeat),
         }
         if entry["tasmanian"]:
             entry["speedup_1thread_vs_tasmanian"] = rates["1"] / entry["tasmanian"]["points_per_s"]

@@ -57,8 +57,9 @@ def cell(grid):
 def per_ray(levels, size, repeat):
     rows = []
     for level in levels:
-        # Level 14's direct path is slow: a quarter of the rays.
+        # Level 14's direct path is slow: a quarter of the rays, measured once.
         w, h = size if level < 14 else (max(1, size[0] // 2), max(1, size[1] // 2))
+        runs = repeat if level < 14 else 1
         matrix = camera_matrix(w, h)
         grid = sparsegrid.scene("galaxy", level)
         for steps in CELL_STEPS:
@@ -68,7 +69,7 @@ def per_ray(levels, size, repeat):
                                            ("incremental_noskip", "incremental", False)):
                 seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(
                     grid, matrix, w, h, step=steps * cell(grid), evaluation=evaluation, threads=1,
-                    skip_empty=skip, **options("dvr")), repeat)
+                    skip_empty=skip, **options("dvr")), runs)
                 entry[f"{name}_us_per_ray"] = stats["seconds"] / stats["rays"] * 1e6
                 if evaluation == "incremental":
                     entry["prepare_seconds"] = stats["prepare_seconds"]
