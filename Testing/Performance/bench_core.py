@@ -17,9 +17,8 @@ import numpy as np
 
 import sparsegrid
 
-
-def field(p):
-    return np.prod(4.0 * p * (1.0 - p), axis=1) * np.exp(p[:, 0] * p[:, 1] + p[:, 2])
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+from conftest import smooth_bump as field  # noqa: E402  (the tests' SPEC §5 function)
 
 
 def median_time(work, repeat):
@@ -32,13 +31,12 @@ def median_time(work, repeat):
 
 
 def tasmanian_entry(level, x, repeat):
-    try:
+    try:  # the grid the tests compare against
         import Tasmanian
+        from test_tasmanian import tasmanian_grid
     except ImportError:
         return None
-    grid = Tasmanian.makeLocalPolynomialGrid(3, 1, level - 1, 1, "localp-zero")
-    grid.setDomainTransform(np.array([[0.0, 1.0]] * 3))
-    grid.loadNeededPoints(field(grid.getNeededPoints()).reshape(-1, 1))
+    grid = tasmanian_grid(level, field)
     seconds = median_time(lambda: grid.evaluateBatch(x), repeat)
     return {"version": Tasmanian.__version__, "points": len(x),
             "points_per_s": len(x) / seconds, "max_error": float(np.abs(grid.evaluateBatch(x)[:, 0] - field(x)).max())}
@@ -46,17 +44,12 @@ def tasmanian_entry(level, x, repeat):
 
 def sgpp_entry(level, x, repeat):
     """SG++ 3.3's linear grid regular(level) (our level convention), batched evaluation."""
-    try:
+    try:  # the interpolant the tests compare against
         import pysgpp
+        from test_sgpp import sgpp_interpolant
     except ImportError:
         return None
-    grid = pysgpp.Grid.createLinearGrid(3)
-    grid.getGenerator().regular(level)
-    storage = grid.getStorage()
-    nodes = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)]
-                      for i in range(storage.getSize())])
-    alpha = pysgpp.DataVector(field(nodes))
-    pysgpp.createOperationHierarchisation(grid).doHierarchisation(alpha)
+    grid, alpha = sgpp_interpolant(level, field)
     points = pysgpp.DataMatrix(x)
     result = pysgpp.DataVector(len(x))
     evaluation = pysgpp.createOperationMultipleEval(grid, points)
