@@ -254,8 +254,6 @@ BlockTable::BlockTable(
     const std::size_t parent = parentOf[b];
     Block& info = this->Blocks[b];
     info.KeptSet = detailSet[parent];
-    info.KeptBegin = this->KeptSets[static_cast<std::size_t>(info.KeptSet)].first;
-    info.KeptEnd = this->KeptSets[static_cast<std::size_t>(info.KeptSet)].second;
     info.FinestLevel = detailFinest[parent];
     info.DroppedBound = detailDropped[parent];
     info.Min = std::numeric_limits<double>::infinity();
@@ -290,7 +288,10 @@ double BlockTable::GetMeanKeptSubspaces() const
 {
   double sum = 0.0;
   for (const Block& block : this->Blocks)
-    sum += static_cast<double>(block.KeptEnd - block.KeptBegin);
+  {
+    const auto& range = this->KeptSets[static_cast<std::size_t>(block.KeptSet)];
+    sum += static_cast<double>(range.second - range.first);
+  }
   return sum / static_cast<double>(this->Blocks.size());
 }
 

@@ -44,8 +44,7 @@ public:
   {
     double Min, Max;               ///< bounds of f_eps over the block
     double DroppedBound;           ///< sum of max |alpha| of the subspaces dropped here (<= eps)
-    std::int64_t KeptBegin, KeptEnd; ///< range of GetKept(): subspace indices, Layout order
-    std::int32_t KeptSet;            ///< index of that range in GetKeptSets()
+    std::int32_t KeptSet;            ///< its kept subspaces: GetKeptSets()[KeptSet] of GetKept()
     std::array<int, 3> FinestLevel;  ///< finest kept 1D level per axis (0: boundary hats only)
   };
 
