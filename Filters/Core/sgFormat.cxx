@@ -330,13 +330,12 @@ GridHeader ReadHeader(InputFile& file, const std::string& path, std::vector<std:
       " unexpected bytes after the checksum");
   }
 
-  std::vector<unsigned char> nameBytes(paddedName);
-  file.Read(nameBytes.data(), paddedName);
+  // The name is read straight into the checksummed words; an empty name reads nothing.
   words.resize(HeaderBytes / 8 + paddedName / 8);
   std::memcpy(words.data(), head, HeaderBytes);
-  std::memcpy(words.data() + HeaderBytes / 8, nameBytes.data(), paddedName);
-  return { static_cast<int>(level), boundary, bounds,
-    std::string(reinterpret_cast<const char*>(nameBytes.data()), nameLength),
+  const auto* name = reinterpret_cast<const char*>(words.data() + HeaderBytes / 8);
+  file.Read(words.data() + HeaderBytes / 8, paddedName);
+  return { static_cast<int>(level), boundary, bounds, std::string(name, nameLength),
     static_cast<std::int64_t>(count) };
 }
 } // namespace

@@ -14,7 +14,9 @@ for target in read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid; do
   name="${target%%:*}"
   source="${target##*:}"
   binary="$OUT/$source"
-  if [[ ! -x "$binary" || "$HERE/$source.cxx" -nt "$binary" ]]; then
+  # Rebuilt whenever the target or any core file it compiles is newer than the binary.
+  stale=$(find "$HERE/$source.cxx" "$ROOT"/Filters/Core/sg*.{h,cxx} -maxdepth 0 -newer "$binary" 2>/dev/null | head -1 || true)
+  if [[ ! -x "$binary" || -n "$stale" ]]; then
     clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
       -I"$ROOT/Filters/Core" "${CORE[@]}" "$HERE/$source.cxx" -o "$binary" -pthread
   fi

@@ -86,9 +86,14 @@ std::vector<std::string> Listing(const std::string& dir)
 TEST(Format, RoundTripIsBitExact)
 {
   const std::string dir = TempDir();
-  for (bool boundary : { false, true })
+  for (int variant = 0; variant < 3; ++variant)
   {
-    const SparseGrid grid = Sample(boundary);
+    const bool boundary = variant == 1;
+    SparseGrid grid = Sample(boundary);
+    if (variant == 2)
+    {
+      grid.SetValueName(""); // no name bytes at all
+    }
     const std::string path = dir + "/grid.sgrid";
     WriteGrid(grid, path);
     const SparseGrid back = ReadGrid(path);
