@@ -37,10 +37,17 @@ add_subdirectory(Filters/Core)
 add_subdirectory(Rendering/Core)
 
 # VTK modules, built against ParaView 5.11's bundled VTK 9.2 (never Debian's libvtk9-dev).
-# ParaView's own config needs Qt; its VTK config does not, so the VTK modules use that directly.
+option(SPARSEGRID_BUILD_PARAVIEW_PLUGIN "Build the SparseGridVis ParaView plugin" ON)
+set(sparsegrid_vtk_components CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
+  IOCore ParallelCore RenderingCore RenderingVolume WrappingPythonCore)
+if(SPARSEGRID_BUILD_PARAVIEW_PLUGIN)
+  # The plugin's GUI part (continuous refinement) links pqComponents, whose link closure reaches
+  # these VTK modules: requesting them finds the system libraries they wrap (Qt 5 development
+  # files, libxml2, HDF5, NetCDF, Boost), which ParaView's config does not request itself.
+  list(APPEND sparsegrid_vtk_components GUISupportQt libxml2 hdf5 netcdf xdmf3)
+endif()
 find_package(VTK 9.2 REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc IOCore
-    ParallelCore RenderingCore RenderingVolume WrappingPythonCore
+  COMPONENTS ${sparsegrid_vtk_components}
   HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
 vtk_module_find_modules(sparsegrid_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
@@ -68,10 +75,10 @@ vtk_module_wrap_python(
 find_package(pybind11 CONFIG REQUIRED)
 add_subdirectory(Python)
 
-# The ParaView plugin (RemotingViews and friends do not need Qt, unlike ParaView's full config).
-option(SPARSEGRID_BUILD_PARAVIEW_PLUGIN "Build the SparseGridVis ParaView plugin" ON)
+# The ParaView plugin.
 if(SPARSEGRID_BUILD_PARAVIEW_PLUGIN)
-  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager RemotingViews)
+  find_package(ParaView 5.11 REQUIRED
+    COMPONENTS RemotingCore RemotingServerManager RemotingViews pqComponents)
   paraview_plugin_scan(
     PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/ParaViewPlugin/paraview.plugin"
     PROVIDES_PLUGINS sparsegrid_plugins

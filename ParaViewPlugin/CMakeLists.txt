@@ -12,13 +12,24 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/SparseGridVis"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid")
 
+# GUI only: keeps rendering a view while one of its Sparse Grid Volumes refines.
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqSparseGridRefinement
+  STARTUP onStartup
+  SHUTDOWN onShutdown
+  INTERFACES refinement_interfaces
+  SOURCES refinement_sources)
+
 paraview_add_plugin(SparseGridVis
   REQUIRED_ON_SERVER
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   XML_DOCUMENTATION OFF
   MODULES SparseGrid::Filters SparseGrid::Rendering SparseGrid::Representation
-  SERVER_MANAGER_XML SparseGridVis.xml SparseGridVolume.xml)
+  SERVER_MANAGER_XML SparseGridVis.xml SparseGridVolume.xml
+  UI_INTERFACES ${refinement_interfaces}
+  SOURCES GUI/pqSparseGridRefinement.cxx GUI/pqSparseGridRefinement.h ${refinement_sources})
+target_include_directories(SparseGridVis PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/GUI")
 
 # Python sees the representation's own methods (statistics) as sparsegrid.SparseGridRepresentation.
 vtk_module_wrap_python(

@@ -83,7 +83,7 @@
         <Documentation>X-ray intensity is 1 - exp(-scale * line integral).</Documentation>
       </DoubleVectorProperty>
       <IdTypeVectorProperty name="SparseGridRaysPerPass" command="SetRaysPerPass" number_of_elements="1" default_values="0">
-        <Documentation>Rays each server rank renders per render (0: all): progressive previews.</Documentation>
+        <Documentation>Rays each server rank renders per render (0: all): progressive previews. In the GUI the view keeps rendering passes until the image is complete; interaction restarts the sequence.</Documentation>
       </IdTypeVectorProperty>
       <IdTypeVectorProperty name="SparseGridRaysLimit" command="SetRaysLimit" number_of_elements="1" default_values="0">
         <Documentation>Stop refining after this many rays per rank (0: no limit).</Documentation>

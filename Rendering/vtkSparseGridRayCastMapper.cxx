@@ -89,6 +89,7 @@ struct vtkSparseGridRayCastMapper::Internals
   std::unique_ptr<sparsegrid::RayDistribution> Distribution;
   sparsegrid::Selection Choice = sparsegrid::DefaultSelection;
   std::int64_t SlotsDone = 0;
+  std::int64_t SlotsWanted = 0; ///< all slots, or those RaysLimit leaves
   int Passes = 0;
   std::atomic<bool> Interrupted{ false };
   int Width = 0, Height = 0;
@@ -191,6 +192,13 @@ double vtkSparseGridRayCastMapper::GetFractionDone()
 int vtkSparseGridRayCastMapper::GetNumberOfPassesDone()
 {
   return this->Internal->Passes;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridRayCastMapper::IsRefining()
+{
+  const Internals& in = *this->Internal;
+  return in.Caster && !in.Interrupted && in.SlotsDone < in.SlotsWanted;
 }
 
 //------------------------------------------------------------------------------
@@ -506,14 +514,14 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   }
 
   // One pass: this rank's rays in the next slots, found in time proportional to their number.
-  const std::int64_t totalSlots = this->RaysLimit > 0
+  in.SlotsWanted = this->RaysLimit > 0
     ? std::min<std::int64_t>(this->RaysLimit, in.Distribution->GetNumberOfSlots())
     : in.Distribution->GetNumberOfSlots();
   std::int64_t slots = 0;
-  if (!in.Interrupted && in.SlotsDone < totalSlots)
+  if (!in.Interrupted && in.SlotsDone < in.SlotsWanted)
   {
-    slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, totalSlots - in.SlotsDone)
-                                  : totalSlots - in.SlotsDone;
+    slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, in.SlotsWanted - in.SlotsDone)
+                                  : in.SlotsWanted - in.SlotsDone;
   }
   const std::vector<std::int64_t> rays = in.Distribution->PixelsOf(rank, in.SlotsDone, in.SlotsDone + slots);
   const std::int64_t count = static_cast<std::int64_t>(rays.size());

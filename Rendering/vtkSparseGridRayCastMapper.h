@@ -198,6 +198,10 @@ public:
   double GetFractionDone();
   /// Render() passes since the last restart.
   int GetNumberOfPassesDone();
+  /// Whether another Render() of the same view would add rays: the sequence last rendered is
+  /// neither complete (all rays, or RaysLimit) nor interrupted. False before any render and after
+  /// a failed one. Identical on every rank.
+  bool IsRefining();
   /// Stops the progressive refinement: later passes show what exists until something restarts.
   void Interrupt();
 

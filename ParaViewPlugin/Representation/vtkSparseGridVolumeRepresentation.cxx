@@ -325,6 +325,11 @@ void vtkSparseGridVolumeRepresentation::RemoveAllIsoSurfaces()
   this->Mapper->RemoveAllIsoSurfaces();
 }
 
+bool vtkSparseGridVolumeRepresentation::GetRefining()
+{
+  return this->GetVisibility() && this->Volume->GetVisibility() && this->Mapper->IsRefining();
+}
+
 vtkSparseGridRayCastMapper* vtkSparseGridVolumeRepresentation::GetMapper()
 {
   return this->Mapper;

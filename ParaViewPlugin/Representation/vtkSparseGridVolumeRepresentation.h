@@ -7,7 +7,8 @@
  * IceT composites the ranks by depth. The data is replicated (every rank holds the whole grid), so
  * nothing is redistributed, and distributed rendering is required: the client never evaluates the
  * grid. Colours and opacities come from ParaView's colour map (LookupTable) and opacity editor
- * (ScalarOpacityFunction). Each render adds one progressive pass of RaysPerPass rays per rank.
+ * (ScalarOpacityFunction). Each render adds one progressive pass of RaysPerPass rays per rank;
+ * the GUI renders again while GetRefining() holds (pqSparseGridRefinement).
  *
  * @sa vtkSparseGridRayCastMapper vtkPVDataRepresentation
  */
@@ -70,6 +71,11 @@ public:
   void AddIsoSurface(double value, double r, double g, double b, double opacity);
   void RemoveAllIsoSurfaces();
   ///@}
+
+  /// Whether the next render would refine the image: shown, and the mapper's progressive
+  /// sequence is neither complete nor interrupted (vtkSparseGridRayCastMapper::IsRefining). The
+  /// GUI keeps rendering while this holds: continuous refinement.
+  bool GetRefining();
 
   /// The mapper, for statistics (GetRankRays, GetLoadBalance, GetFractionDone ...).
   vtkSparseGridRayCastMapper* GetMapper();

@@ -1,4 +1,6 @@
 """The SparseGridVis ParaView plugin through paraview.simple (pvpython, pvbatch)."""
+import contextlib
+import json
 import os
 import subprocess
 import sys
@@ -206,31 +208,44 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     assert reference.std() > 5
 
 
-def client_server_once(tmp_path, env):
-    """One pvserver (2 ranks) + pvpython client run: (client output, screenshot prefix), or None when the
-    X server refused a connection (see run_retrying)."""
+@contextlib.contextmanager
+def pvserver(ranks, env):
+    """`mpiexec -n ranks pvserver` on a random port for the duration of the block: yields the port and a
+    ServerLog whose text is the server's output once the block has ended."""
     import random
     import time
 
     port = random.randint(20000, 40000)
-    server = subprocess.Popen(["mpiexec", "-n", "2", "pvserver", f"--server-port={port}"],
+    server = subprocess.Popen(["mpiexec", "-n", str(ranks), "pvserver", f"--server-port={port}"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    log = ServerLog()
     try:
         time.sleep(4)
+        yield port, log
+    finally:
+        server.terminate()
+        try:
+            log.text = server.communicate(timeout=30)[0]
+        except subprocess.TimeoutExpired:
+            server.kill()
+            log.text = server.communicate()[0]
+
+
+class ServerLog:
+    text = ""
+
+
+def client_server_once(tmp_path, env):
+    """One pvserver (2 ranks) + pvpython client run: (client output, screenshot prefix), or None when the
+    X server refused a connection (see run_retrying)."""
+    with pvserver(2, env) as (port, server):
         (tmp_path / "client.py").write_text(CLIENT)
         out = tmp_path / "cs"
         result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
                                 capture_output=True, text=True, timeout=240, env=env)
-    finally:
-        server.terminate()
-        try:
-            server_output = server.communicate(timeout=30)[0]
-        except subprocess.TimeoutExpired:
-            server.kill()
-            server_output = server.communicate()[0]
-    if X_REFUSED in result.stdout + result.stderr + server_output or X_UNAVAILABLE in result.stdout + result.stderr:
+    if X_REFUSED in result.stdout + result.stderr + server.text or X_UNAVAILABLE in result.stdout + result.stderr:
         return None
-    assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server_output[-5000:]
+    assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server.text[-5000:]
     return result.stdout, out
 
 
@@ -259,13 +274,21 @@ os._exit(code)  # the GUI would otherwise wait for its user
 """
 
 
+def gui_env(tmp_path, env, **extra):
+    """The GUI's environment: its own settings (no welcome dialog, which would block a connection to a
+    server given on the command line), and nothing from the user's."""
+    config = tmp_path / "config"
+    (config / "ParaView").mkdir(parents=True, exist_ok=True)
+    (config / "ParaView" / "ParaView5.11.0.ini").write_text("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
+    return dict(env, XDG_CONFIG_HOME=str(config), SPARSEGRID_GUI_OUT=str(tmp_path), **extra)
+
+
 def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
     import numpy as np
     from test_rendering import read_png
     script = tmp_path / "gui.py"
     script.write_text(GUI_SCRIPT)
-    result = run_retrying(["paraview", f"--script={script}"], timeout=120,
-                          env=dict(os.environ, SPARSEGRID_GUI_OUT=str(tmp_path)))
+    result = run_retrying(["paraview", f"--script={script}"], timeout=120, env=gui_env(tmp_path, os.environ))
     assert result.returncode == 0, result.stdout + result.stderr
     assert (tmp_path / "done.txt").read_text() == "Sparse Grid Volume"
     image = read_png(tmp_path / "gui.png").reshape(120, 160, -1).astype(int)
@@ -274,3 +297,161 @@ def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
     middle = image[40:80, 60:100]
     assert (np.abs(middle - background).max(axis=-1) > 10).mean() > 0.5
     assert (np.abs(image[:5, :5] - background).max() == 0)
+
+
+# Continuous refinement: after the script's one Render() the GUI's event loop renders pass after pass
+# (pqSparseGridRefinement) until the image is complete, then stops (a phase ends after a second without
+# a render); a simulated mouse interaction restarts the sequence, which completes again. Built-in: the
+# passes are read from the mapper, and a one-pass render of the first camera equals the refined image.
+# Client-server: the mapper is on the server, so only the renders are counted.
+GUI_REFINEMENT_SCRIPT = """
+import hashlib, json, os, traceback
+out = os.environ["SPARSEGRID_GUI_OUT"]
+builtin = os.environ.get("SPARSEGRID_GUI_SERVER") is None
+
+
+def fail(code):  # the GUI shows tracebacks in its own window: keep them for the test
+    with open(os.path.join(out, "error.txt"), "w") as f:
+        f.write(traceback.format_exc())
+    os._exit(code)
+
+
+def finish(code, **result):
+    with open(os.path.join(out, "refinement.json"), "w") as f:
+        json.dump(result, f)
+    os._exit(code)
+
+
+try:
+    from paraview.simple import *
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_INT
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+    import sparsegrid.SparseGridRepresentation  # typed access to the mapper
+    src = SparseGridSource(Scene="galaxy", Level=6)
+    view = GetActiveViewOrCreate("RenderView")
+    rep = Show(src, view)
+    rep.SetRepresentationType("Sparse Grid Volume")
+    rep.ScalarOpacityUnitDistance = 0.05
+    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    rays_per_pass = 160 * 120 // (6 * ranks)  # six passes
+    rep.SparseGridRaysPerPass = rays_per_pass
+    view.ViewSize = [160, 120]
+    view.OrientationAxesVisibility = 0
+    ResetCamera(view)
+    camera = view.GetActiveCamera()
+    camera.Azimuth(20)  # restarts whatever the GUI rendered on Show
+    interactor = view.GetInteractor()
+    state = {"phase": 1, "log": [], "images": {}, "camera": None, "quiet": None}
+
+    def sparse_grid_mapper():  # the active representation exists once a render updated it
+        return rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
+
+    def image():
+        size, rgba = [0, 0], vtkUnsignedCharArray()
+        sparse_grid_mapper().GetLastImage(size, rgba)
+        return size, hashlib.sha256(bytes(memoryview(rgba))).hexdigest()
+
+    def rendered(caller, event):
+        try:
+            mapper = sparse_grid_mapper()
+            passes = mapper.GetNumberOfPassesDone() if builtin else None
+            fraction = mapper.GetFractionDone() if builtin else None
+            state["log"].append([state["phase"], passes, fraction])
+            if state["quiet"] is not None:
+                interactor.DestroyTimer(state["quiet"])
+            state["quiet"] = interactor.CreateOneShotTimer(1000)
+        except Exception:
+            fail(4)
+
+    def phase_done():
+        phase = state["phase"]
+        if builtin:
+            state["images"][phase] = image()
+        if phase == 1:
+            # A mouse drag as ParaView sees it: an interactive render, then a still one.
+            state["camera"] = [camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()]
+            state["phase"] = 2
+            interactor.InvokeEvent("StartInteractionEvent")
+            camera.Azimuth(40)
+            interactor.Render()
+            interactor.InvokeEvent("EndInteractionEvent")
+        elif phase == 2 and builtin:
+            state["phase"] = 3
+            rep.SparseGridRaysPerPass = 0
+            position, focal, up = state["camera"]
+            camera.SetPosition(position)
+            camera.SetFocalPoint(focal)
+            camera.SetViewUp(up)
+            Render(view)
+        else:
+            finish(0, log=state["log"], images=state["images"], passes=6, ranks=ranks)
+
+    @calldata_type(VTK_INT)
+    def timer(caller, event, timer_id):
+        try:
+            if timer_id == state["watchdog"]:
+                finish(3, log=state["log"][-20:], phase=state["phase"])
+            if timer_id == state["quiet"]:
+                state["quiet"] = None
+                phase_done()
+        except Exception:
+            fail(5)
+
+    # Never leave a GUI behind (an event-loop timer: Python threads do not run while the GUI idles);
+    # what happened so far goes to the test.
+    state["watchdog"] = interactor.CreateOneShotTimer(60000)
+    view.GetRenderWindow().AddObserver("EndEvent", rendered)
+    interactor.AddObserver("TimerEvent", timer)
+    Render(view)  # the first pass; the GUI renders the others
+except Exception:
+    fail(1)
+"""
+
+
+def run_gui_refinement(tmp_path, env, server=None):
+    script = tmp_path / "gui.py"
+    script.write_text(GUI_REFINEMENT_SCRIPT)
+    command = ["paraview", f"--script={script}"]
+    if server:
+        command.insert(1, f"--server-url={server}")
+        env = dict(env, SPARSEGRID_GUI_SERVER=server)
+    result = run_retrying(command, timeout=120, env=gui_env(tmp_path, env))
+    error, outcome = tmp_path / "error.txt", tmp_path / "refinement.json"
+    assert result.returncode == 0, result.stdout + result.stderr + "".join(
+        path.read_text() for path in (error, outcome) if path.exists())
+    return json.loads(outcome.read_text())
+
+
+def renders_of(outcome, phase):
+    return [(p, f) for ph, p, f in outcome["log"] if ph == phase]
+
+
+def test_gui_refines_continuously_and_interaction_restarts(tmp_path):
+    outcome = run_gui_refinement(tmp_path, os.environ)
+    (width, height), _ = outcome["images"]["1"]
+    assert (width, height) == (160, 120)
+    for phase in (1, 2):
+        steps = renders_of(outcome, phase)
+        # Every pass rendered once, in order, up to the complete image, with no one driving but the GUI
+        # (the interaction's render restarts at pass 1), and nothing rendered after it.
+        assert [p for p, _ in steps] == list(range(1, outcome["passes"] + 1)), steps
+        fractions = [f for _, f in steps]
+        assert fractions == sorted(fractions) and fractions[-1] == 1.0
+    # The interaction moved the camera (another image); the refined first image equals a one-pass render.
+    assert outcome["images"]["2"][1] != outcome["images"]["1"][1]
+    assert outcome["images"]["3"] == outcome["images"]["1"]
+    assert renders_of(outcome, 3) == [(1, 1.0)]
+
+
+def test_gui_refines_continuously_in_client_server_mode(tmp_path):
+    # The GUI asks the first server rank whether to render again (the client's copy of the mapper has no
+    # data): with two ranks each renders its share of every pass; the GUI renders the six passes, then
+    # stops.
+    with pvserver(2, MPI_ENV) as (port, _):
+        outcome = run_gui_refinement(tmp_path, MPI_ENV, f"cs://localhost:{port}")
+    assert outcome["ranks"] == 2
+    assert len(renders_of(outcome, 1)) == outcome["passes"], outcome["log"]
+    # After the drag ParaView's interactor helper may add one still render of its own, which can land
+    # after the last pass (it then adds no rays); the refinement itself stops at the last pass.
+    assert outcome["passes"] <= len(renders_of(outcome, 2)) <= outcome["passes"] + 1, outcome["log"]

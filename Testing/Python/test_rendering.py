@@ -252,7 +252,7 @@ def test_progressive_passes_previews_and_restart():
     scene = Scene(source.GetOutputPort(), source.GetOutput(), (width, height), "dvr")
     mapper = scene.mapper
     total = width * height
-    fractions, shown = [], {}
+    fractions, refining, shown = [], [], {}
     checkpoints = [math.ceil(p / 100 * total) for p in (0.625, 3.125, 6.25)]
     done = 0
     for target in checkpoints + [total]:
@@ -260,8 +260,10 @@ def test_progressive_passes_previews_and_restart():
         scene.window.Render()
         done = target
         fractions.append(mapper.GetFractionDone())
+        refining.append(mapper.IsRefining())
         shown[target] = last_image(mapper, width, height)
     assert fractions == sorted(fractions) and fractions[-1] == 1.0
+    assert refining == [True, True, True, False]
     assert mapper.GetNumberOfPassesDone() == 4
     final = shown[total]
     for k in checkpoints:
@@ -362,12 +364,15 @@ def test_interrupt_stops_refinement_until_a_restart():
     scene.mapper.SetRaysPerPass(300)
     scene.window.Render()
     first = scene.mapper.GetFractionDone()
+    assert scene.mapper.IsRefining()
     scene.mapper.Interrupt()
+    assert not scene.mapper.IsRefining()
     scene.window.Render()
     assert scene.mapper.GetFractionDone() == first
     scene.renderer.GetActiveCamera().Elevation(5)
     scene.window.Render()
     assert scene.mapper.GetFractionDone() == first  # restarted, then one pass of 300 rays
+    assert scene.mapper.IsRefining()
     scene.window.Render()
     assert scene.mapper.GetFractionDone() == pytest.approx(2 * first)
 
