@@ -305,7 +305,7 @@ def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
 # passes are read from the mapper, and a one-pass render of the first camera equals the refined image.
 # Client-server: the mapper is on the server, so only the renders are counted.
 GUI_REFINEMENT_SCRIPT = """
-import hashlib, json, os, traceback
+import hashlib, json, os, time, traceback
 out = os.environ["SPARSEGRID_GUI_OUT"]
 builtin = os.environ.get("SPARSEGRID_GUI_SERVER") is None
 
@@ -357,7 +357,7 @@ try:
             mapper = sparse_grid_mapper()
             passes = mapper.GetNumberOfPassesDone() if builtin else None
             fraction = mapper.GetFractionDone() if builtin else None
-            state["log"].append([state["phase"], passes, fraction])
+            state["log"].append([state["phase"], passes, fraction, time.time()])
             if state["quiet"] is not None:
                 interactor.DestroyTimer(state["quiet"])
             state["quiet"] = interactor.CreateOneShotTimer(1000)
@@ -369,11 +369,13 @@ try:
         if builtin:
             state["images"][phase] = image()
         if phase == 1:
-            # A mouse drag as ParaView sees it: an interactive render, then a still one.
+            # A mouse drag as ParaView's interactor helper sees it: an interactive render, then (at
+            # the end of an interaction that moved something) a still one.
             state["camera"] = [camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()]
             state["phase"] = 2
             interactor.InvokeEvent("StartInteractionEvent")
             camera.Azimuth(40)
+            interactor.InvokeEvent("InteractionEvent")
             interactor.Render()
             interactor.InvokeEvent("EndInteractionEvent")
         elif phase == 2 and builtin:
@@ -424,7 +426,7 @@ def run_gui_refinement(tmp_path, env, server=None):
 
 
 def renders_of(outcome, phase):
-    return [(p, f) for ph, p, f in outcome["log"] if ph == phase]
+    return [(p, f) for ph, p, f, _ in outcome["log"] if ph == phase]
 
 
 def test_gui_refines_continuously_and_interaction_restarts(tmp_path):
