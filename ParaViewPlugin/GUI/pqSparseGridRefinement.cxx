@@ -17,8 +17,6 @@
 #include <QPointer>
 #include <QTimer>
 
-#include <algorithm>
-
 //------------------------------------------------------------------------------
 pqSparseGridRefinement::pqSparseGridRefinement(QObject* parent)
   : QObject(parent)
@@ -42,6 +40,7 @@ void pqSparseGridRefinement::onStartup()
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::onShutdown()
 {
+  this->InteractorConnections->Disconnect();
   this->disconnect();
 }
 
@@ -54,55 +53,52 @@ void pqSparseGridRefinement::watch(pqView* view)
     return;
   }
   // Checked from the event loop, after the render that emitted endRender has fully finished.
-  QPointer<pqView> guarded(view);
-  QObject::connect(view, &pqView::endRender, this, [this, guarded]() {
-    QTimer::singleShot(0, this, [this, guarded]() {
-      if (guarded)
-      {
-        this->refine(guarded);
-      }
-    });
-  });
+  QObject::connect(view, &pqView::endRender, this, [this, view]() { this->refineLater(view, 0); });
   if (vtkRenderWindowInteractor* interactor = proxy->GetInteractor())
   {
-    interactor->AddObserver(
-      vtkCommand::StartInteractionEvent, this, &pqSparseGridRefinement::onStartInteraction);
-    interactor->AddObserver(
-      vtkCommand::EndInteractionEvent, this, &pqSparseGridRefinement::onEndInteraction);
+    this->InteractorConnections->Connect(
+      interactor, vtkCommand::StartInteractionEvent, this, SLOT(onStartInteraction()));
+    this->InteractorConnections->Connect(
+      interactor, vtkCommand::EndInteractionEvent, this, SLOT(onEndInteraction()));
   }
 }
 
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::onStartInteraction()
 {
-  ++this->Interactions;
+  this->Interacting = true;
 }
 
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::onEndInteraction()
 {
-  this->Interactions = std::max(0, this->Interactions - 1);
+  this->Interacting = false;
+}
+
+//------------------------------------------------------------------------------
+void pqSparseGridRefinement::refineLater(pqView* view, int milliseconds)
+{
+  QPointer<pqView> guarded(view);
+  QTimer::singleShot(milliseconds, this, [this, guarded]() {
+    if (guarded)
+    {
+      this->refine(guarded);
+    }
+  });
 }
 
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::refine(pqView* view)
 {
   // While the user drags, the interaction renders; its final still render brings us back here.
-  if (this->Interactions > 0)
+  if (this->Interacting)
   {
     return;
   }
   pqServer* server = view->getServer();
   if (!server || server->isProcessingPending() || server->session()->GetPendingProgress())
   {
-    // Busy (a filter is executing): try again once it is idle.
-    QPointer<pqView> guarded(view);
-    QTimer::singleShot(50, this, [this, guarded]() {
-      if (guarded)
-      {
-        this->refine(guarded);
-      }
-    });
+    this->refineLater(view, 50); // busy (a filter is executing): try again once it is idle
     return;
   }
   for (pqRepresentation* representation : view->getRepresentations())

@@ -16,6 +16,9 @@
 #ifndef pqSparseGridRefinement_h
 #define pqSparseGridRefinement_h
 
+#include "vtkEventQtSlotConnect.h" // For the member
+#include "vtkNew.h"                // For the member
+
 #include <QObject>
 
 class pqView;
@@ -33,17 +36,22 @@ public:
   void onStartup();
   void onShutdown();
 
+private Q_SLOTS:
+  void onStartInteraction();
+  void onEndInteraction();
+
 private:
   void watch(pqView* view);
   /// Renders `view` again when one of its Sparse Grid Volumes is still refining.
   void refine(pqView* view);
+  /// refine(view) from the event loop after `milliseconds`, unless the view is gone by then.
+  void refineLater(pqView* view, int milliseconds);
   /// Whether a (visible) representation proxy is a Sparse Grid Volume whose next render would
   /// add rays, asked of the first render-server rank.
   static bool IsRefining(vtkSMProxy* representation);
-  void onStartInteraction();
-  void onEndInteraction();
 
-  int Interactions = 0; ///< views being interacted with now
+  vtkNew<vtkEventQtSlotConnect> InteractorConnections; ///< its observers go with this object
+  bool Interacting = false; ///< a view is being dragged now
   Q_DISABLE_COPY(pqSparseGridRefinement)
 };
 

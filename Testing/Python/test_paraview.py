@@ -301,7 +301,7 @@ def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
 
 # Continuous refinement: after the script's one Render() the GUI's event loop renders pass after pass
 # (pqSparseGridRefinement) until the image is complete, then stops (a phase ends after a second without
-# a render); a simulated mouse interaction restarts the sequence, which completes again. Built-in: the
+# a render); a simulated mouse drag pauses it and restarts the sequence, which completes again. Built-in: the
 # passes are read from the mapper, and a one-pass render of the first camera equals the refined image.
 # Client-server: the mapper is on the server, so only the renders are counted.
 GUI_REFINEMENT_SCRIPT = """
@@ -342,7 +342,8 @@ try:
     camera = view.GetActiveCamera()
     camera.Azimuth(20)  # restarts whatever the GUI rendered on Show
     interactor = view.GetInteractor()
-    state = {"phase": 1, "log": [], "images": {}, "camera": None, "quiet": None}
+    state = {"phase": 1, "log": [], "images": {}, "camera": None, "quiet": None, "dragging": False,
+             "release": None, "drag_renders": None}
 
     def sparse_grid_mapper():  # the active representation exists once a render updated it
         return rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
@@ -360,7 +361,9 @@ try:
             state["log"].append([state["phase"], passes, fraction, time.time()])
             if state["quiet"] is not None:
                 interactor.DestroyTimer(state["quiet"])
-            state["quiet"] = interactor.CreateOneShotTimer(1000)
+                state["quiet"] = None
+            if not state["dragging"]:
+                state["quiet"] = interactor.CreateOneShotTimer(1000)
         except Exception:
             fail(4)
 
@@ -369,15 +372,17 @@ try:
         if builtin:
             state["images"][phase] = image()
         if phase == 1:
-            # A mouse drag as ParaView's interactor helper sees it: an interactive render, then (at
-            # the end of an interaction that moved something) a still one.
+            # A mouse drag as ParaView's interactor helper sees it: an interactive render, the
+            # button held for 1.5 s (nothing may render meanwhile), then released, which makes the
+            # helper render once more (still).
             state["camera"] = [camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()]
             state["phase"] = 2
+            state["dragging"] = True
             interactor.InvokeEvent("StartInteractionEvent")
             camera.Azimuth(40)
             interactor.InvokeEvent("InteractionEvent")
             interactor.Render()
-            interactor.InvokeEvent("EndInteractionEvent")
+            state["release"] = interactor.CreateOneShotTimer(1500)
         elif phase == 2 and builtin:
             state["phase"] = 3
             rep.SparseGridRaysPerPass = 0
@@ -387,7 +392,8 @@ try:
             camera.SetViewUp(up)
             Render(view)
         else:
-            finish(0, log=state["log"], images=state["images"], passes=6, ranks=ranks)
+            finish(0, log=state["log"], images=state["images"], passes=6, ranks=ranks,
+                   drag_renders=state["drag_renders"])
 
     @calldata_type(VTK_INT)
     def timer(caller, event, timer_id):
@@ -397,6 +403,10 @@ try:
             if timer_id == state["quiet"]:
                 state["quiet"] = None
                 phase_done()
+            if timer_id == state["release"]:
+                state["dragging"] = False
+                state["drag_renders"] = len([e for e in state["log"] if e[0] == 2])
+                interactor.InvokeEvent("EndInteractionEvent")
         except Exception:
             fail(5)
 
@@ -440,6 +450,7 @@ def test_gui_refines_continuously_and_interaction_restarts(tmp_path):
         assert [p for p, _ in steps] == list(range(1, outcome["passes"] + 1)), steps
         fractions = [f for _, f in steps]
         assert fractions == sorted(fractions) and fractions[-1] == 1.0
+    assert outcome["drag_renders"] == 1  # the drag's own render: no refinement while the button is down
     # The interaction moved the camera (another image); the refined first image equals a one-pass render.
     assert outcome["images"]["2"][1] != outcome["images"]["1"][1]
     assert outcome["images"]["3"] == outcome["images"]["1"]
@@ -453,6 +464,7 @@ def test_gui_refines_continuously_in_client_server_mode(tmp_path):
     with pvserver(2, MPI_ENV) as (port, _):
         outcome = run_gui_refinement(tmp_path, MPI_ENV, f"cs://localhost:{port}")
     assert outcome["ranks"] == 2
+    assert outcome["drag_renders"] == 1
     assert len(renders_of(outcome, 1)) == outcome["passes"], outcome["log"]
     # After the drag ParaView's interactor helper may add one still render of its own, which can land
     # after the last pass (it then adds no rays); the refinement itself stops at the last pass.
