@@ -466,6 +466,6 @@ def test_gui_refines_continuously_in_client_server_mode(tmp_path):
     assert outcome["ranks"] == 2
     assert outcome["drag_renders"] == 1
     assert len(renders_of(outcome, 1)) == outcome["passes"], outcome["log"]
-    # After the drag ParaView's interactor helper may add one still render of its own, which can land
-    # after the last pass (it then adds no rays); the refinement itself stops at the last pass.
+    # After the drag the client-server GUI renders once more than there are passes (7 for 6 in every run
+    # here, exactly 6 built in); the refinement itself stops, which the quiet second shows.
     assert outcome["passes"] <= len(renders_of(outcome, 2)) <= outcome["passes"] + 1, outcome["log"]
