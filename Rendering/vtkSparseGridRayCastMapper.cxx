@@ -77,6 +77,12 @@ unsigned long long PackFragment(float depth, const float* rgba)
     color |= static_cast<std::uint32_t>(Quantize(rgba[c])) << (8 * c);
   return (static_cast<unsigned long long>(bits) << 32) | color;
 }
+/// The slots a progressive sequence renders in all: every slot, or those a ray limit leaves.
+std::int64_t SlotsWanted(vtkIdType raysLimit, const sparsegrid::RayDistribution& distribution)
+{
+  const std::int64_t all = distribution.GetNumberOfSlots();
+  return raysLimit > 0 ? std::min<std::int64_t>(raysLimit, all) : all;
+}
 } // namespace
 
 struct vtkSparseGridRayCastMapper::Internals
@@ -89,7 +95,6 @@ struct vtkSparseGridRayCastMapper::Internals
   std::unique_ptr<sparsegrid::RayDistribution> Distribution;
   sparsegrid::Selection Choice = sparsegrid::DefaultSelection;
   std::int64_t SlotsDone = 0;
-  std::int64_t SlotsWanted = 0; ///< all slots, or those RaysLimit leaves
   int Passes = 0;
   std::atomic<bool> Interrupted{ false };
   int Width = 0, Height = 0;
@@ -198,7 +203,8 @@ int vtkSparseGridRayCastMapper::GetNumberOfPassesDone()
 bool vtkSparseGridRayCastMapper::IsRefining()
 {
   const Internals& in = *this->Internal;
-  return in.Caster && !in.Interrupted && in.SlotsDone < in.SlotsWanted;
+  return in.Caster && in.Distribution && !in.Interrupted &&
+    in.SlotsDone < SlotsWanted(this->RaysLimit, *in.Distribution);
 }
 
 //------------------------------------------------------------------------------
@@ -514,14 +520,12 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   }
 
   // One pass: this rank's rays in the next slots, found in time proportional to their number.
-  in.SlotsWanted = this->RaysLimit > 0
-    ? std::min<std::int64_t>(this->RaysLimit, in.Distribution->GetNumberOfSlots())
-    : in.Distribution->GetNumberOfSlots();
+  const std::int64_t wanted = SlotsWanted(this->RaysLimit, *in.Distribution);
   std::int64_t slots = 0;
-  if (!in.Interrupted && in.SlotsDone < in.SlotsWanted)
+  if (!in.Interrupted && in.SlotsDone < wanted)
   {
-    slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, in.SlotsWanted - in.SlotsDone)
-                                  : in.SlotsWanted - in.SlotsDone;
+    slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, wanted - in.SlotsDone)
+                                  : wanted - in.SlotsDone;
   }
   const std::vector<std::int64_t> rays = in.Distribution->PixelsOf(rank, in.SlotsDone, in.SlotsDone + slots);
   const std::int64_t count = static_cast<std::int64_t>(rays.size());

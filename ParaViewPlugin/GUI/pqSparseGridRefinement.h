@@ -6,9 +6,9 @@
  * server rank). After every render of a view this asks each visible Sparse Grid Volume of that
  * view, on the first render-server rank, whether the next render would add rays
  * (vtkSparseGridVolumeRepresentation::GetRefining) and, while one would, renders the view again
- * from the event loop. The
- * GUI stays responsive between passes; no render is requested while the user interacts, and the
- * interaction's own renders restart the sequence (a camera change restarts the mapper).
+ * from the event loop. The GUI stays responsive between passes; no render is requested while the
+ * user interacts, and the interaction's own renders restart the sequence (a camera change
+ * restarts the mapper).
  *
  * Loaded by the plugin's auto-start interface in the GUI only; pvpython and pvbatch scripts
  * step the passes themselves with Render().
