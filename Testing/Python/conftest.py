@@ -1,4 +1,6 @@
 """Shared helpers for the pytest suite."""
+import os
+
 import numpy as np
 import pytest
 
@@ -21,6 +23,24 @@ def ridge(p):
 @pytest.fixture
 def rng():
     return np.random.default_rng(20261214)
+
+
+# Open MPI refuses to run as root without these (CI runs as root); oversubscribe: more ranks than cores.
+MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+
+def show_galaxy_script(level, size):
+    """Lines of a paraview.simple script: the galaxy scene of `level` in a new render view of `size`,
+    shown as a Sparse Grid Volume with the "sparsegrid" colour map and opacity (names src, view, rep)."""
+    return f"""
+src = SparseGridSource(Scene="galaxy", Level={level})
+view = CreateView("RenderView")
+view.ViewSize = [{size[0]}, {size[1]}]
+rep = Show(src, view)
+rep.SetRepresentationType("Sparse Grid Volume")
+rep.LookupTable = GetColorTransferFunction("sparsegrid")
+rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
+"""
 
 
 X_REFUSED = "bad X server connection"

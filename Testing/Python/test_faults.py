@@ -19,15 +19,13 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import VTKErrors, X_REFUSED
+from conftest import MPI_ENV, VTKErrors, X_REFUSED, show_galaxy_script
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SGRENDER = os.path.join(ROOT, "Python", "scripts", "sgrender.py")
 PVSGRENDER = os.path.join(ROOT, "Python", "scripts", "pvsgrender.py")
 PYTHON = "/usr/bin/python3"  # the interpreter the README runs sgrender.py with
-MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
 # About 13 s on 2 ranks of this 2-core machine, the 1 % preview after well under a second of rays:
 # a fault injected after the preview lands mid-render.
 LONG_RENDER = ["--scene", "galaxy", "--level", "11", "--size", "640", "480", "--threads", "1",
@@ -508,13 +506,7 @@ PROGRESSIVE_CLIENT = """
 import sys
 from paraview.simple import *
 Connect("localhost", int(sys.argv[1]))
-src = SparseGridSource(Scene="galaxy", Level=11)
-view = CreateView("RenderView")
-view.ViewSize = [640, 480]
-rep = Show(src, view)
-rep.SetRepresentationType("Sparse Grid Volume")
-rep.LookupTable = GetColorTransferFunction("sparsegrid")
-rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
+""" + show_galaxy_script(11, (640, 480)) + """
 rep.SparseGridSampleDistance = 0.004
 rep.SparseGridRaysPerPass = 20000  # a pass of a few seconds on the server
 for k in range(100):
@@ -526,13 +518,7 @@ SECOND_CLIENT = """
 import sys
 from paraview.simple import *
 Connect("localhost", int(sys.argv[1]))
-src = SparseGridSource(Scene="galaxy", Level=6)
-view = CreateView("RenderView")
-view.ViewSize = [120, 90]
-rep = Show(src, view)
-rep.SetRepresentationType("Sparse Grid Volume")
-rep.LookupTable = GetColorTransferFunction("sparsegrid")
-rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
+""" + show_galaxy_script(6, (120, 90)) + """
 rep.SparseGridColorByRank = 1
 rep.SparseGridRaysPerPass = 2000
 for _ in range(3):

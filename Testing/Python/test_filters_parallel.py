@@ -4,22 +4,16 @@ import subprocess
 import sys
 
 import sparsegrid
+from conftest import MPI_ENV
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def mpi_environment():
-    env = dict(os.environ)
-    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    return env
 
 
 def test_both_ranks_hold_the_complete_identical_grid(tmp_path):
     result = subprocess.run(
         ["mpiexec", "-n", "2", sys.executable, os.path.join(HERE, "mpi_replicated.py"),
          str(tmp_path / "galaxy.sgrid")],
-        capture_output=True, text=True, timeout=300, env=mpi_environment())
+        capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     lines = [line.split(maxsplit=3) for line in result.stdout.strip().splitlines()]
     assert [int(line[0]) for line in lines] == [0, 0, 1, 1]

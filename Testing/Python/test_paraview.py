@@ -8,12 +8,10 @@ import sys
 import pytest
 
 import sparsegrid
-from conftest import X_REFUSED, X_UNAVAILABLE, run_retrying, shared_data
+from conftest import MPI_ENV, X_REFUSED, X_UNAVAILABLE, run_retrying, shared_data, show_galaxy_script
 
 PVSGRENDER = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                           "Python", "scripts", "pvsgrender.py")
-MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
 
 # `source build/env.sh` (and ctest) put the plugin on PV_PLUGIN_PATH, which ParaView loads at start-up
 # in every process: pvpython, pvbatch ranks, pvserver ranks and the GUI.
@@ -26,11 +24,9 @@ def run_paraview(tmp_path, body, program="pvpython", ranks=None):
     script = tmp_path / "script.py"
     script.write_text(PREAMBLE + body)
     command = [program, str(script)]
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
     if ranks:
         command = ["mpiexec", "-n", str(ranks)] + command
-    result = run_retrying(command, timeout=120, env=env)
+    result = run_retrying(command, timeout=120, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     return result
 
@@ -151,13 +147,7 @@ if sys.argv[1] != "builtin":
     Connect("localhost", int(sys.argv[1]))
 out = sys.argv[2]
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-src = SparseGridSource(Scene="galaxy", Level=6)
-view = CreateView("RenderView")
-view.ViewSize = [120, 90]
-rep = Show(src, view)
-rep.SetRepresentationType("Sparse Grid Volume")
-rep.LookupTable = GetColorTransferFunction("sparsegrid")
-rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
+""" + show_galaxy_script(6, (120, 90)) + """
 # ParaView's default comes from the data information, which counts the replicated cells once a rank.
 rep.ScalarOpacityUnitDistance = 0.05
 # Progressive: each Render() adds one pass; the limit keeps the screenshot's render from adding rays.
