@@ -1,5 +1,6 @@
 """The benchmark scripts keep working: quick runs on tiny sizes write complete, finite results.
 (Speeds are not asserted: they are measured by ./sgvis bench.)"""
+# ctest labels: benchmarks
 import json
 import math
 import os

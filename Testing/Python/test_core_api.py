@@ -1,4 +1,5 @@
 """The sparsegrid Python API over the numeric core."""
+# ctest labels: core
 import threading
 import time
 

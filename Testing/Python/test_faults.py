@@ -5,6 +5,7 @@ parameters the scripts and the Python API refuse.
 Every fault is injected at a point the test has observed (a preview on disk, a temporary file
 growing, the server's CPU time rising), never after a fixed sleep; every wait is bounded. Timings
 are printed (pytest -s shows them)."""
+# ctest labels: rendering paraview mpi
 import importlib.util
 import os
 import signal

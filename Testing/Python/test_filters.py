@@ -1,4 +1,5 @@
 """SparseGrid::Filters: the sparse grid image in VTK pipelines."""
+# ctest labels: filters
 import os
 
 import numpy as np

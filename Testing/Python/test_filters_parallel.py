@@ -1,4 +1,5 @@
 """Filters under MPI and at scale: replicated data on every rank, bounded memory at level 16."""
+# ctest labels: filters mpi large
 import os
 import subprocess
 import sys

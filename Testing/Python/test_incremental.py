@@ -1,5 +1,6 @@
 """The incremental ray walker, level of detail and empty-space skipping through the renderer:
 against direct evaluation, bisection on direct evaluation and the same render without skipping."""
+# ctest labels: rendering
 import numpy as np
 import pytest
 

@@ -1,4 +1,5 @@
 """`cmake --install` gives a relocatable tree: the package and the plugin work from any prefix."""
+# ctest labels: paraview install
 import glob
 import os
 import subprocess

@@ -1,4 +1,5 @@
 """The SparseGridVis ParaView plugin through paraview.simple (pvpython, pvbatch)."""
+# ctest labels: paraview mpi
 import contextlib
 import json
 import os

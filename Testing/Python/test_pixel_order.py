@@ -1,4 +1,5 @@
 """The progressive pixel order, its distribution over ranks and previews, through the Python API."""
+# ctest labels: rendering
 import numpy as np
 import pytest
 

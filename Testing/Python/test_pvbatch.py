@@ -1,4 +1,5 @@
 """The sparsegrid package in ParaView's pvbatch (after `source build/env.sh`)."""
+# ctest labels: paraview
 import os
 import subprocess
 

@@ -1,5 +1,6 @@
 """vtkSparseGridRayCastMapper: regression images, accuracy against independent references,
 progressive passes, rank and thread independence."""
+# ctest labels: rendering mpi
 import math
 import os
 import subprocess

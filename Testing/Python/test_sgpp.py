@@ -1,5 +1,6 @@
 """Evaluation equals SG++ 3.3's linear grid without boundary (SPEC §2, §5): a second independent
 library, with the same level convention (SG++ regular(n) is our level n)."""
+# ctest labels: core
 import numpy as np
 import pytest
 

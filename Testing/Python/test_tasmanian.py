@@ -1,4 +1,5 @@
 """Evaluation equals Tasmanian 8.3's local polynomial grid (SPEC §2, §5): an independent library."""
+# ctest labels: core
 import numpy as np
 import pytest
 

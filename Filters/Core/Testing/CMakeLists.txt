@@ -5,7 +5,7 @@ foreach(test_name TestLayout TestHierarchize TestEvaluator TestHardCases TestFor
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::Core GTest::gtest_main)
   gtest_discover_tests(${test_name} TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600)
+    PROPERTIES TIMEOUT 600 LABELS core)
 endforeach()
 
 # The fuzz targets' seed corpus and every crash they ever found, replayed by the normal build.
@@ -18,4 +18,5 @@ foreach(target read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid)
   target_link_libraries(Replay${source} PRIVATE SparseGrid::Core)
   add_test(NAME core.fuzz_replay.${name}
     COMMAND Replay${source} "${fuzz_dir}/corpus/${name}" "${fuzz_dir}/regressions/${name}")
+  set_tests_properties(core.fuzz_replay.${name} PROPERTIES LABELS core)
 endforeach()

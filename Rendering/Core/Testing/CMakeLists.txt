@@ -5,5 +5,5 @@ foreach(test_name TestPixelOrder TestRayDistribution TestPreview TestRayWalker)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::RenderCore GTest::gtest_main)
   gtest_discover_tests(${test_name} TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600)
+    PROPERTIES TIMEOUT 600 LABELS rendering)
 endforeach()
