@@ -43,31 +43,6 @@ rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
 """
 
 
-X_REFUSED = "bad X server connection"
-# A refused display can also surface as ParaView finding no OpenGL on a render-server rank.
-X_UNAVAILABLE = "require remote rendering which, however, is not available"
-
-
-def run_retrying(command, **kwargs):
-    """Runs a rendering process; under Xvfb an X connection is now and then refused at start-up
-    (XOpenDisplay fails), which is the machine, not the code: such a run (or one that then hangs
-    with the refusal in its output) is repeated, twice at most."""
-    import subprocess
-    for attempt in range(3):
-        try:
-            result = subprocess.run(command, capture_output=True, text=True, **kwargs)
-        except subprocess.TimeoutExpired as hung:
-            # A rank whose display was refused can leave the others waiting in a collective.
-            output = "".join(o.decode() if isinstance(o, bytes) else o
-                             for o in (hung.stdout, hung.stderr) if o)
-            if (X_REFUSED not in output and X_UNAVAILABLE not in output) or attempt == 2:
-                raise
-            continue
-        if X_REFUSED not in result.stdout + result.stderr and X_UNAVAILABLE not in result.stdout + result.stderr:
-            return result
-    return result
-
-
 def shared_data(name):
     """Path of a real volume in the project's shared data (../shared/data beside the checkout)."""
     import os

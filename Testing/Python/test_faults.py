@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import MPI_ENV, VTKErrors, X_REFUSED, show_galaxy_script
+from conftest import MPI_ENV, VTKErrors, show_galaxy_script
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -33,18 +33,10 @@ LONG_RENDER = ["--scene", "galaxy", "--level", "11", "--size", "640", "480", "--
                "--previews", "1"]
 PREVIEW = "g_preview_1.png"
 ENDS_WITHIN = 60  # seconds a faulted job may take to end by itself
-# Start-up refusals of this machine's Xvfb (see conftest.run_retrying): the X connection itself, or
-# ParaView's OpenGL probe failing on a rank, after which a 2-rank pvbatch waits forever in the
-# representation's first collective (seen about once in 15 pvbatch runs here).
-REFUSALS = (X_REFUSED, "require remote rendering which, however, is not available")
 
 
 # ---------------------------------------------------------------------------------------------
 # Helpers: processes, /proc, polling, PNG validation
-
-class XRefused(Exception):
-    """Xvfb refused an X connection at start-up: the machine, not the code (see conftest)."""
-
 
 class Job:
     """A process (group) whose output goes to a file, so that no pipe can fill and block it."""
@@ -63,10 +55,6 @@ class Job:
     def done(self):
         return self.process.poll() is not None
 
-    def refused(self):
-        output = self.output()
-        return any(refusal in output for refusal in REFUSALS)
-
     def wait(self, timeout, what):
         try:
             return self.process.wait(timeout=timeout)
@@ -74,10 +62,7 @@ class Job:
             raise AssertionError(f"{what}: still running after {timeout} s (hang)\n{self.output()[-4000:]}")
 
     def check_started(self, what):
-        """Raises XRefused after a start-up refusal (stopping the job), fails when it died otherwise."""
-        if self.refused():
-            self.stop()
-            raise XRefused()
+        """Fails when the job has already ended."""
         if self.done():
             raise AssertionError(f"{what} ended early (status {self.process.returncode}):\n"
                                  f"{self.output()[-4000:]}")
@@ -106,19 +91,6 @@ def jobs():
     yield Jobs
     for job in started:
         job.stop()
-
-
-def attempts(tmp_path, body, tries=5):
-    """Runs body(directory) again when Xvfb refused a connection at start-up. The refusals come in
-    bursts here (three pvbatch starts in a row seen refused), hence more tries than conftest's."""
-    for attempt in range(tries):
-        directory = tmp_path / f"attempt{attempt}"
-        directory.mkdir()
-        try:
-            return body(directory)
-        except XRefused:
-            continue
-    raise AssertionError(f"the X server refused a connection in all {tries} attempts")
 
 
 def wait_until(condition, timeout, what, interval=0.02):
@@ -231,7 +203,7 @@ def start_long_render(jobs, directory, program, ranks):
     out_dir = directory / "out"
     out_dir.mkdir()
     job = jobs.start(render_command(program, ranks, out_dir), directory / "log")
-    wait_until(lambda: (out_dir / PREVIEW).exists() or job.done() or job.refused(), 240,
+    wait_until(lambda: (out_dir / PREVIEW).exists() or job.done(), 240,
                f"the first preview of {program}")
     job.check_started(program)
     return job, out_dir
@@ -322,22 +294,19 @@ def test_signal_during_an_atomic_write_keeps_the_previous_file(tmp_path, signum)
 
 @pytest.mark.parametrize("victim", [0, 1])
 def test_rank_killed_mid_render_ends_the_job(tmp_path, jobs, victim):
-    def body(directory):
-        job, out_dir = start_long_render(jobs, directory, "sgrender", 2)
-        ranks = wait_until(lambda: mpi_ranks(job.pid, "sgrender.py", 2), 30, "both ranks in /proc")
-        start = time.monotonic()
-        os.kill(ranks[victim], signal.SIGKILL)
-        status = job.wait(ENDS_WITHIN, "mpiexec after a rank was killed")
-        elapsed = time.monotonic() - start
-        output = job.output()
-        assert status == 128 + signal.SIGKILL, output[-4000:]
-        assert f"process rank {victim} with PID" in output and "exited on signal 9 (Killed)" in output
-        survivor = ranks[1 - victim]
-        wait_until(lambda: not alive(survivor), 10, f"the surviving rank {1 - victim} to end")
-        assert_only_the_complete_preview(out_dir, output)
-        print(f"\nrank {victim} SIGKILLed mid-render: mpiexec exited {status} after {elapsed:.2f} s")
-
-    attempts(tmp_path, body)
+    job, out_dir = start_long_render(jobs, tmp_path, "sgrender", 2)
+    ranks = wait_until(lambda: mpi_ranks(job.pid, "sgrender.py", 2), 30, "both ranks in /proc")
+    start = time.monotonic()
+    os.kill(ranks[victim], signal.SIGKILL)
+    status = job.wait(ENDS_WITHIN, "mpiexec after a rank was killed")
+    elapsed = time.monotonic() - start
+    output = job.output()
+    assert status == 128 + signal.SIGKILL, output[-4000:]
+    assert f"process rank {victim} with PID" in output and "exited on signal 9 (Killed)" in output
+    survivor = ranks[1 - victim]
+    wait_until(lambda: not alive(survivor), 10, f"the surviving rank {1 - victim} to end")
+    assert_only_the_complete_preview(out_dir, output)
+    print(f"\nrank {victim} SIGKILLed mid-render: mpiexec exited {status} after {elapsed:.2f} s")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -359,33 +328,30 @@ SIGNAL_CASES = [
 @pytest.mark.parametrize("program,ranks,target,signum", SIGNAL_CASES,
                          ids=[f"{p}-n{n}-{t.replace(' ', '')}-{s.name}" for p, n, t, s in SIGNAL_CASES])
 def test_signal_mid_render_leaves_no_partial_output(tmp_path, jobs, program, ranks, target, signum):
-    def body(directory):
-        job, out_dir = start_long_render(jobs, directory, program, ranks)
-        if target == "rank 0":
-            pid = wait_until(lambda: mpi_ranks(job.pid, "sgrender.py", 2), 30, "both ranks in /proc")[0]
-        else:
-            pid = job.pid
-        start = time.monotonic()
-        os.kill(pid, signum)
-        status = job.wait(ENDS_WITHIN, f"{program} after {signum.name}")
-        elapsed = time.monotonic() - start
-        output = job.output()
-        if target == "mpiexec":
-            # mpiexec turns the signal into SIGTERM to every rank, then SIGKILL a second later.
-            assert status != 0, output[-4000:]
-        else:
-            # The rank's handler ran (between two short passes): 128 + signal, with a message;
-            # mpiexec passes the first failing rank's status on.
-            assert status == 128 + signum, output[-4000:]
-            assert f"{program}: stopped by {signum.name}" in output
-            # Within a pass or two (about a second each), not at the end of the render.
-            assert elapsed < 8, elapsed
-        assert_only_the_complete_preview(out_dir, output)
-        wait_until(lambda: not processes_with(str(out_dir)), 10, "no process of the run left")
-        print(f"\n{program} on {ranks or 'no'} mpiexec ranks, {signum.name} to {target}: "
-              f"exit {status} after {elapsed:.2f} s")
-
-    attempts(tmp_path, body)
+    job, out_dir = start_long_render(jobs, tmp_path, program, ranks)
+    if target == "rank 0":
+        pid = wait_until(lambda: mpi_ranks(job.pid, "sgrender.py", 2), 30, "both ranks in /proc")[0]
+    else:
+        pid = job.pid
+    start = time.monotonic()
+    os.kill(pid, signum)
+    status = job.wait(ENDS_WITHIN, f"{program} after {signum.name}")
+    elapsed = time.monotonic() - start
+    output = job.output()
+    if target == "mpiexec":
+        # mpiexec turns the signal into SIGTERM to every rank, then SIGKILL a second later.
+        assert status != 0, output[-4000:]
+    else:
+        # The rank's handler ran (between two short passes): 128 + signal, with a message;
+        # mpiexec passes the first failing rank's status on.
+        assert status == 128 + signum, output[-4000:]
+        assert f"{program}: stopped by {signum.name}" in output
+        # Within a pass or two (about a second each), not at the end of the render.
+        assert elapsed < 8, elapsed
+    assert_only_the_complete_preview(out_dir, output)
+    wait_until(lambda: not processes_with(str(out_dir)), 10, "no process of the run left")
+    print(f"\n{program} on {ranks or 'no'} mpiexec ranks, {signum.name} to {target}: "
+          f"exit {status} after {elapsed:.2f} s")
 
 
 def test_pass_planner_aims_at_one_second_passes():
@@ -413,8 +379,6 @@ def test_short_passes_do_not_change_the_image(tmp_path):
     command = [PYTHON, SGRENDER, "--scene", "galaxy", "--level", "6", "--size", *map(str, size),
                "--threads", "1", "--out", str(tmp_path / "g"), "--stats", str(tmp_path / "g.json")]
     result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=MPI_ENV)
-    if X_REFUSED in result.stdout + result.stderr:
-        result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     assert json.loads((tmp_path / "g.json").read_text())["passes"] >= 2
     source = sparsegrid.vtkSparseGridSource()
@@ -531,7 +495,7 @@ print("SAVED", flush=True)
 
 def start_server(jobs, directory, port, name):
     server = jobs.start(["mpiexec", "-n", "2", "pvserver", f"--server-port={port}"], directory / f"{name}.log")
-    wait_until(lambda: "Accepting connection" in server.output() or server.done() or server.refused(), 120,
+    wait_until(lambda: "Accepting connection" in server.output() or server.done(), 120,
                f"{name} to listen")
     server.check_started(name)
     return server
@@ -540,54 +504,45 @@ def start_server(jobs, directory, port, name):
 def test_client_killed_mid_render_leaves_a_clean_server(tmp_path, jobs):
     from test_rendering import read_png
 
-    def body(directory):
-        port = free_port()
-        server = start_server(jobs, directory, port, "server")
-        (directory / "client.py").write_text(PROGRESSIVE_CLIENT)
-        client = jobs.start(["pvpython", str(directory / "client.py"), str(port)], directory / "client.log")
-        wait_until(lambda: "PASS 0" in client.output() or client.done() or client.refused() or server.refused(),
-                   180, "the client's first pass")
-        if client.done() or client.refused() or server.refused():
-            if client.refused() or server.refused():
-                raise XRefused()
-            raise AssertionError(client.output()[-4000:] + "\nserver:\n" + server.output()[-4000:])
-        ranks = wait_until(lambda: mpi_ranks(server.pid, "pvserver", 2), 30, "both server ranks")
-        # Kill the client while the server casts the rays of a later pass: rank 0 burns CPU.
-        busy_from = proc_stat(ranks[0])[2]
-        wait_until(lambda: (proc_stat(ranks[0]) or (0, 0, busy_from + 1))[2] > busy_from + 0.3, 60,
-                   "the server to render the next pass")
-        passes = client.output().count("PASS")
-        start = time.monotonic()
-        os.killpg(client.pid, signal.SIGKILL)
-        client.wait(30, "the killed client")
-        status = server.wait(ENDS_WITHIN, "pvserver after its client was killed")
-        elapsed = time.monotonic() - start
-        output = server.output()
-        assert status == 0, output[-4000:]
-        assert output.count("Exiting...") == 2  # both ranks left their event loop
-        wait_until(lambda: not any(alive(pid) for pid in ranks.values()), 10, "the server ranks to end")
-        wait_until(lambda: not processes_with(f"--server-port={port}"), 10, "no pvserver process left")
-        print(f"\nclient SIGKILLed during pass {passes} of a progressive render: pvserver (2 ranks) "
-              f"exited {status} after {elapsed:.2f} s")
+    port = free_port()
+    server = start_server(jobs, tmp_path, port, "server")
+    (tmp_path / "client.py").write_text(PROGRESSIVE_CLIENT)
+    client = jobs.start(["pvpython", str(tmp_path / "client.py"), str(port)], tmp_path / "client.log")
+    wait_until(lambda: "PASS 0" in client.output() or client.done(), 180, "the client's first pass")
+    if client.done():
+        raise AssertionError(client.output()[-4000:] + "\nserver:\n" + server.output()[-4000:])
+    ranks = wait_until(lambda: mpi_ranks(server.pid, "pvserver", 2), 30, "both server ranks")
+    # Kill the client while the server casts the rays of a later pass: rank 0 burns CPU.
+    busy_from = proc_stat(ranks[0])[2]
+    wait_until(lambda: (proc_stat(ranks[0]) or (0, 0, busy_from + 1))[2] > busy_from + 0.3, 60,
+               "the server to render the next pass")
+    passes = client.output().count("PASS")
+    start = time.monotonic()
+    os.killpg(client.pid, signal.SIGKILL)
+    client.wait(30, "the killed client")
+    status = server.wait(ENDS_WITHIN, "pvserver after its client was killed")
+    elapsed = time.monotonic() - start
+    output = server.output()
+    assert status == 0, output[-4000:]
+    assert output.count("Exiting...") == 2  # both ranks left their event loop
+    wait_until(lambda: not any(alive(pid) for pid in ranks.values()), 10, "the server ranks to end")
+    wait_until(lambda: not processes_with(f"--server-port={port}"), 10, "no pvserver process left")
+    print(f"\nclient SIGKILLed during pass {passes} of a progressive render: pvserver (2 ranks) "
+          f"exited {status} after {elapsed:.2f} s")
 
-        # Nothing of it is left: a new server listens on the same port at once and renders right.
-        again = start_server(jobs, directory, port, "server-again")
-        (directory / "second.py").write_text(SECOND_CLIENT)
-        shot = directory / "second.png"
-        second = jobs.start(["pvpython", str(directory / "second.py"), str(port), str(shot)],
-                            directory / "second.log")
-        wait_until(lambda: second.done() or second.refused() or again.refused(), 240, "the second client")
-        if second.refused() or again.refused():
-            raise XRefused()
-        second_status = second.wait(10, "the second client")
-        assert second_status == 0, second.output()[-4000:] + "\nserver:\n" + again.output()[-4000:]
-        assert again.wait(ENDS_WITHIN, "pvserver after a clean disconnect") == 0
-        pixels = read_png(shot).astype(int)
-        rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
-        rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
-        assert rank0 > 100 and rank1 > 100, (rank0, rank1)
-
-    attempts(tmp_path, body)
+    # Nothing of it is left: a new server listens on the same port at once and renders right.
+    again = start_server(jobs, tmp_path, port, "server-again")
+    (tmp_path / "second.py").write_text(SECOND_CLIENT)
+    shot = tmp_path / "second.png"
+    second = jobs.start(["pvpython", str(tmp_path / "second.py"), str(port), str(shot)],
+                        tmp_path / "second.log")
+    second_status = second.wait(240, "the second client")
+    assert second_status == 0, second.output()[-4000:] + "\nserver:\n" + again.output()[-4000:]
+    assert again.wait(ENDS_WITHIN, "pvserver after a clean disconnect") == 0
+    pixels = read_png(shot).astype(int)
+    rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
+    rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
+    assert rank0 > 100 and rank1 > 100, (rank0, rank1)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -766,11 +721,7 @@ def test_a_rank_refusing_the_image_buffers_stops_every_rank_without_a_hang(tmp_p
     # Rank 1 alone may allocate only 1 MB: its source fits, the 200x150 image buffers do not.
     command = ["mpiexec", "-n", "1", PYTHON, str(script), ":",
                "-n", "1", "-x", "SPARSEGRID_MEMORY_LIMIT=1000000", PYTHON, str(script)]
-    for attempt in range(5):
-        result = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 640x480x24", *command], capture_output=True,
-                                text=True, timeout=120, env=MPI_ENV)
-        if X_REFUSED not in result.stdout + result.stderr:
-            break
+    result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     lines = sorted(line for line in result.stdout.splitlines() if line.startswith("RANK"))
     assert len(lines) == 2, result.stdout

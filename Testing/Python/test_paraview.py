@@ -9,7 +9,7 @@ import sys
 import pytest
 
 import sparsegrid
-from conftest import MPI_ENV, X_REFUSED, X_UNAVAILABLE, run_retrying, shared_data, show_galaxy_script
+from conftest import MPI_ENV, shared_data, show_galaxy_script
 
 PVSGRENDER = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
                           "Python", "scripts", "pvsgrender.py")
@@ -27,7 +27,7 @@ def run_paraview(tmp_path, body, program="pvpython", ranks=None):
     command = [program, str(script)]
     if ranks:
         command = ["mpiexec", "-n", str(ranks)] + command
-    result = run_retrying(command, timeout=120, env=MPI_ENV)
+    result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     return result
 
@@ -102,7 +102,8 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
         out = tmp_path / f"r{ranks}"
         command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
                    "--out", str(out), "--previews", "0.625,6.25", "--stats", str(out) + ".json"]
-        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=120, env=MPI_ENV)
+        result = subprocess.run(["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True,
+                                timeout=120, env=MPI_ENV)
         assert result.returncode == 0, result.stdout + result.stderr
         stats = json.loads((tmp_path / f"r{ranks}.json").read_text())
         assert len(stats["ranks"]) == ranks
@@ -127,7 +128,8 @@ def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path):
         # 6.25 % of 160 x 120 is 1200 rays: whole slots for 1, 2 and 3 ranks.
         command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "7", "--size", "160", "120",
                    "--mode", mode, "--out", str(out), "--previews", "6.25"]
-        result = run_retrying(["mpiexec", "-n", str(ranks)] + command, timeout=120, env=MPI_ENV)
+        result = subprocess.run(["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True,
+                                timeout=120, env=MPI_ENV)
         assert result.returncode == 0, result.stdout + result.stderr
         images[ranks] = [read_png(f"{out}_preview_6.25.png"), read_png(f"{out}_final.png")]
     for ranks in (2, 3):
@@ -172,15 +174,14 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     import numpy as np
     from test_rendering import read_png
 
-    for _ in range(3):
-        outcome = client_server_once(tmp_path, MPI_ENV)
-        if outcome is not None:
-            break
-    else:
-        raise AssertionError("the X server refused a connection in all 3 attempts")
-    stdout, out = outcome
+    with pvserver(2, MPI_ENV) as (port, server):
+        (tmp_path / "client.py").write_text(CLIENT)
+        out = tmp_path / "cs"
+        result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
+                                capture_output=True, text=True, timeout=240, env=MPI_ENV)
+    assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server.text[-5000:]
     # The client rendered no ray itself: the server ranks did.
-    assert "CLIENT-RAYS 0 RANKS 2" in stdout
+    assert "CLIENT-RAYS 0 RANKS 2" in result.stdout
     pixels = read_png(f"{out}_ranks.png").astype(int)
     rank0 = (pixels[:, 0] > pixels[:, 2] + 60).sum()  # rank 0 is drawn red, rank 1 blue
     rank1 = (pixels[:, 2] > pixels[:, 0] + 60).sum()
@@ -191,7 +192,8 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     assert errors[0] > errors[1] > errors[2] > 0, errors
     # The same script in pvbatch (one process, no compositing) gives the same image bit for bit.
     script = tmp_path / "client.py"
-    batch = run_retrying(["pvbatch", str(script), "builtin", str(tmp_path / "batch")], timeout=120, env=MPI_ENV)
+    batch = subprocess.run(["pvbatch", str(script), "builtin", str(tmp_path / "batch")], capture_output=True,
+                           text=True, timeout=120, env=MPI_ENV)
     assert batch.returncode == 0, batch.stdout + batch.stderr
     reference = read_png(tmp_path / "batch_pass3.png").astype(int)
     differ = int((passes[-1] != reference).any(axis=-1).sum())
@@ -224,20 +226,6 @@ def pvserver(ranks, env):
 
 class ServerLog:
     text = ""
-
-
-def client_server_once(tmp_path, env):
-    """One pvserver (2 ranks) + pvpython client run: (client output, screenshot prefix), or None when the
-    X server refused a connection (see run_retrying)."""
-    with pvserver(2, env) as (port, server):
-        (tmp_path / "client.py").write_text(CLIENT)
-        out = tmp_path / "cs"
-        result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
-                                capture_output=True, text=True, timeout=240, env=env)
-    if X_REFUSED in result.stdout + result.stderr + server.text or X_UNAVAILABLE in result.stdout + result.stderr:
-        return None
-    assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server.text[-5000:]
-    return result.stdout, out
 
 
 GUI_SCRIPT = """
@@ -279,7 +267,8 @@ def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
     from test_rendering import read_png
     script = tmp_path / "gui.py"
     script.write_text(GUI_SCRIPT)
-    result = run_retrying(["paraview", f"--script={script}"], timeout=120, env=gui_env(tmp_path, os.environ))
+    result = subprocess.run(["paraview", f"--script={script}"], capture_output=True, text=True, timeout=120,
+                            env=gui_env(tmp_path, os.environ))
     assert result.returncode == 0, result.stdout + result.stderr
     assert (tmp_path / "done.txt").read_text() == "Sparse Grid Volume"
     image = read_png(tmp_path / "gui.png").reshape(120, 160, -1).astype(int)
@@ -419,7 +408,7 @@ def run_gui_refinement(tmp_path, env, server=None):
     if server:
         command.insert(1, f"--server-url={server}")
         env = dict(env, SPARSEGRID_GUI_SERVER=server)
-    result = run_retrying(command, timeout=120, env=gui_env(tmp_path, env))
+    result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=gui_env(tmp_path, env))
     error, outcome = tmp_path / "error.txt", tmp_path / "refinement.json"
     assert result.returncode == 0, result.stdout + result.stderr + "".join(
         path.read_text() for path in (error, outcome) if path.exists())

@@ -12,7 +12,7 @@ from vtkmodules.vtkRenderingCore import vtkCamera, vtkWindowToImageFilter
 from vtkmodules.vtkTestingRendering import vtkTesting
 
 import sparsegrid
-from conftest import MPI_ENV, VTKErrors, run_retrying, shared_data
+from conftest import MPI_ENV, VTKErrors, shared_data
 from sparsegrid.rendering import Scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -312,11 +312,11 @@ def test_mapper_errors_are_reported_not_crashes():
 
 
 def run_sgrender(ranks, out, *extra):
-    result = run_retrying(
+    result = subprocess.run(
         ["mpiexec", "-n", str(ranks), sys.executable, os.path.join(ROOT, "Python", "scripts", "sgrender.py"),
          "--scene", "galaxy", "--level", "6", "--size", "90", "61", "--out", str(out), "--threads", "1",
          "--stats", str(out) + ".json", *extra],
-        timeout=300, env=MPI_ENV)
+        capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     return result
 
