@@ -193,18 +193,28 @@ void BindRendering(py::module_& m)
     "The rank that renders each flat pixel.");
   m.def(
     "preview_sources",
-    [](int width, int height, std::int64_t rendered) {
+    [](int width, int height, std::int64_t rendered, py::object depthLimit) {
       auto order = PixelOrder::Get(width, height);
+      std::vector<float> depth;
+      if (!depthLimit.is_none())
+      {
+        auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(depthLimit);
+        if (!array)
+          throw py::value_error("depth_limit must be an array of numbers");
+        depth.assign(array.data(), array.data() + array.size());
+      }
       std::vector<std::int64_t> sources;
       {
         py::gil_scoped_release release;
-        sources = PreviewSources(*order, rendered);
+        sources = depthLimit.is_none() ? PreviewSources(*order, rendered) : PreviewSources(*order, rendered, depth);
       }
       return ToArray(std::move(sources));
     },
-    py::arg("width"), py::arg("height"), py::arg("rendered"),
+    py::arg("width"), py::arg("height"), py::arg("rendered"), py::arg("depth_limit") = py::none(),
     "For each flat pixel, the flat pixel whose value it shows after the first `rendered` rays "
-    "(-1 while none is rendered).");
+    "(-1 while none is rendered). With `depth_limit` (one depth per pixel, 1 where nothing stops "
+    "the ray), a pixel only shows a ray that ended as its own: both at the far plane or both on "
+    "geometry (-1 where none is rendered yet).");
   m.def("selection_names", [] {
     return std::vector<std::string>{ "default", "constant", "linear", "tiles", "golden", "random" };
   });

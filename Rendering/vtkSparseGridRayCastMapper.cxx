@@ -595,7 +595,8 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   std::vector<std::int64_t> sources;
   if (this->ShowPreview || rendered == pixels)
   {
-    sources = sparsegrid::PreviewSources(*in.Order, rendered);
+    // Depth-aware: a ray stopped by geometry does not stand in for one that goes on.
+    sources = sparsegrid::PreviewSources(*in.Order, rendered, in.DepthLimit);
   }
   else
   {

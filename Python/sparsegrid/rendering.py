@@ -76,6 +76,9 @@ class Scene:
             actor.GetProperty().SetColor(0.9, 0.9, 0.9)
             self.renderer.AddActor(actor)
         self.window = vtkRenderWindow()
+        # No multisampling: the ray caster stops at the depth buffer, and a multisampled frame's
+        # resolved colours and depths disagree at edges (as ParaView, which does not multisample).
+        self.window.SetMultiSamples(0)
         self.window.SetOffScreenRendering(1)
         self.window.AddRenderer(self.renderer)
         self.window.SetSize(*size)

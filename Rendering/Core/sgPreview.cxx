@@ -7,8 +7,11 @@
 namespace sparsegrid
 {
 
-//------------------------------------------------------------------------------
-std::vector<std::int64_t> PreviewSources(const PixelOrder& order, std::int64_t rendered)
+namespace
+{
+/// Every pixel's finest rendered corner that `accepts(pixel, corner)`, or -1.
+template <typename Accepts>
+std::vector<std::int64_t> Sources(const PixelOrder& order, std::int64_t rendered, Accepts accepts)
 {
   const std::int64_t pixels = order.GetNumberOfPixels();
   if (rendered < 0 || rendered > pixels)
@@ -38,13 +41,40 @@ std::vector<std::int64_t> PreviewSources(const PixelOrder& order, std::int64_t r
       if (corner < limit)
       {
         const std::uint32_t keep = ~((std::uint32_t(1) << (m - j)) - 1);
-        sources[static_cast<std::size_t>(p)] =
+        const std::int64_t source =
           static_cast<std::int64_t>(y & keep) * width + static_cast<std::int64_t>(x & keep);
-        break;
+        if (accepts(p, source))
+        {
+          sources[static_cast<std::size_t>(p)] = source;
+          break;
+        }
       }
     }
   }
   return sources;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::vector<std::int64_t> PreviewSources(const PixelOrder& order, std::int64_t rendered)
+{
+  return Sources(order, rendered, [](std::int64_t, std::int64_t) { return true; });
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::int64_t> PreviewSources(
+  const PixelOrder& order, std::int64_t rendered, const std::vector<float>& depthLimit)
+{
+  if (static_cast<std::int64_t>(depthLimit.size()) != order.GetNumberOfPixels())
+  {
+    throw std::invalid_argument("depth limits for " + std::to_string(depthLimit.size()) +
+      " pixels, the image has " + std::to_string(order.GetNumberOfPixels()));
+  }
+  return Sources(order, rendered, [&depthLimit](std::int64_t pixel, std::int64_t corner) {
+    const bool pixelOpen = !(depthLimit[static_cast<std::size_t>(pixel)] < 1.0f);
+    const bool cornerOpen = !(depthLimit[static_cast<std::size_t>(corner)] < 1.0f);
+    return pixelOpen == cornerOpen;
+  });
 }
 
 } // namespace sparsegrid

@@ -267,8 +267,12 @@ def test_progressive_passes_previews_and_restart():
     assert refining == [True, True, True, False]
     assert mapper.GetNumberOfPassesDone() == 4
     final = shown[total]
+    # The outline stops some rays: previews take only rays that ended as their own pixel's would.
+    depth = outline_depth(scene, width, height)
+    assert (depth < 1).sum() > 50
     for k in checkpoints:
-        assert np.array_equal(shown[k], sparsegrid.preview(final, k)), k
+        assert np.array_equal(shown[k], sparsegrid.preview(final, k, depth_limit=depth)), k
+    assert any(not np.array_equal(shown[k], sparsegrid.preview(final, k)) for k in checkpoints)
     # More Render() calls change nothing once done; a camera change restarts.
     mapper.SetRaysPerPass(checkpoints[0])
     scene.window.Render()
@@ -277,6 +281,17 @@ def test_progressive_passes_previews_and_restart():
     scene.window.Render()
     assert mapper.GetFractionDone() == pytest.approx(checkpoints[0] / total)
     assert mapper.GetNumberOfPassesDone() == 1
+
+
+def outline_depth(scene, width, height):
+    """The depth buffer of the scene without its volume: where the outline stops each ray."""
+    from vtkmodules.vtkCommonCore import vtkFloatArray
+    scene.volume.VisibilityOff()
+    scene.window.Render()
+    depth = vtkFloatArray()
+    scene.window.GetZbufferData(0, 0, width - 1, height - 1, depth)
+    scene.volume.VisibilityOn()
+    return np.array([depth.GetValue(k) for k in range(width * height)], dtype=np.float32).reshape(height, width)
 
 
 def last_image(mapper, width, height):
