@@ -23,8 +23,9 @@ def main(argv=None):
     import paraview.simple as pv
     import sparsegrid.SparseGridRepresentation  # noqa: F401  (typed access to the statistics)
     from paraview import servermanager
+    from sparsegrid import look
     from sparsegrid._outputs import atomic_output
-    from sparsegrid._vtk import value_range
+    from sparsegrid.rendering import image_levels
 
     args = parse(argv)
     if args.file:
@@ -36,7 +37,7 @@ def main(argv=None):
         print(f"pvsgrender: cannot load the sparse grid ({args.file or args.scene})", file=sys.stderr)
         return 1
     image = source.GetClientSideObject().GetOutputDataObject(0)  # pvbatch: rank 0 holds the whole grid
-    lo, hi = value_range(image)
+    lo, hi, start = image_levels(image)
     bounds = image.GetBounds()
     box = min(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
 
@@ -50,12 +51,11 @@ def main(argv=None):
     outline.AmbientColor = outline.DiffuseColor = [0.9, 0.9, 0.9]
     volume = pv.Show(pv.PassArrays(Input=source), view)
     volume.SetRepresentationType("Sparse Grid Volume")
+    # The look of sgrender.py (sparsegrid.look): the same control points.
     lut = pv.GetColorTransferFunction("sparsegrid")
-    lut.ApplyPreset("Cool to Warm", True)
-    lut.RescaleTransferFunction(lo, hi)
+    lut.RGBPoints = [v for point in look.color_points(start, hi, args.colormap) for v in point]
     opacity = pv.GetOpacityTransferFunction("sparsegrid")
-    opacity.Points = [lo, 0, 0.5, 0, lo + 0.15 * (hi - lo), 0, 0.5, 0, lo + 0.6 * (hi - lo), 0.35, 0.5, 0,
-                      hi, 0.9, 0.5, 0]
+    opacity.Points = [v for value, alpha in look.opacity_points(lo, hi, start) for v in (value, alpha, 0.5, 0.0)]
     volume.LookupTable = lut
     volume.ScalarOpacityFunction = opacity
     volume.ScalarOpacityUnitDistance = box / 40.0
@@ -67,14 +67,14 @@ def main(argv=None):
     volume.SparseGridSkipEmptySpace = int(not args.no_skip)
     volume.SparseGridColorByRank = int(args.color_by_rank)
     if args.mode == "iso":
-        volume.SparseGridIsoSurfaces = [lo + 0.3 * (hi - lo), 0.3, 0.5, 1.0, 0.35,
-                                        lo + 0.6 * (hi - lo), 1.0, 0.6, 0.2, 1.0]
+        volume.SparseGridIsoSurfaces = [v for surface in look.iso_surfaces(lo, hi, start, args.colormap, args.iso)
+                                        for v in surface]
     if args.mode == "xray":
         volume.SparseGridXRayScale = 2.0 / (max(abs(lo), abs(hi)) * box)
     view.ResetCamera(bounds)
     camera = view.GetActiveCamera()
-    camera.Azimuth(30)
-    camera.Elevation(20)
+    camera.Azimuth(args.azimuth)
+    camera.Elevation(args.elevation)
     camera.OrthogonalizeViewUp()
     view.ResetCamera(bounds)
 
@@ -85,9 +85,9 @@ def main(argv=None):
     total = args.size[0] * args.size[1]
     total_slots = math.ceil(total / ranks)
     stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]
-    written, done = [], 0
+    written, done, first_image = [], 0, None
     planner = PassPlanner()
-    start = time.perf_counter()
+    begun = time.perf_counter()
     for percent, slot in stops:
         # The limit keeps the screenshot's own render from adding rays.
         volume.SparseGridRaysLimit = slot
@@ -107,9 +107,10 @@ def main(argv=None):
             if not pv.SaveScreenshot(temp, view, ImageResolution=list(args.size)):
                 raise OSError(f"cannot save the screenshot {name}")
         written.append(name)
-    total_seconds = time.perf_counter() - start
+        first_image = first_image or time.perf_counter() - begun
+    total_seconds = time.perf_counter() - begun
     mapper = volume.GetClientSideObject().GetActiveRepresentation().GetMapper()
-    report("pvsgrender", mapper, args, ranks, total_seconds, written)
+    report("pvsgrender", mapper, args, ranks, total_seconds, first_image, written)
     return 0
 
 

@@ -34,8 +34,26 @@ def world_step(step, image):
     return step * smallest / 2 ** sparsegrid.vtkSparseGridImage.GetLevel(image)
 
 
+def parse_iso(text):
+    """'v:a,v:a' -> [(v, a)], or None for ''; ValueError naming the bad entry."""
+    if not text.strip():
+        return None
+    surfaces = []
+    for entry in text.split(","):
+        value, _, opacity = entry.partition(":")
+        try:
+            surface = (float(value), float(opacity) if opacity else 1.0)
+        except ValueError:
+            raise ValueError(f"'{entry}' is not VALUE:OPACITY") from None
+        if not (math.isfinite(surface[0]) and 0.0 <= surface[1] <= 1.0):
+            raise ValueError(f"'{entry}' needs a finite value and an opacity within 0..1")
+        surfaces.append(surface)
+    return surfaces
+
+
 def parse(argv):
     import sparsegrid
+    from sparsegrid import look
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     source = parser.add_mutually_exclusive_group()
     source.add_argument("--scene", choices=sparsegrid.scene_names(), default=None,
@@ -44,6 +62,14 @@ def parse(argv):
     parser.add_argument("--level", type=int, default=8, help="level of a built-in scene (finest mesh 2^-n)")
     parser.add_argument("--size", type=int, nargs=2, default=(400, 300), metavar=("W", "H"))
     parser.add_argument("--mode", choices=RENDER_MODES, default="dvr")
+    parser.add_argument("--colormap", choices=tuple(look.COLORMAPS), default="cool-to-warm",
+                        help="colour map (over the values above the median, where opacity starts)")
+    parser.add_argument("--iso", default="", metavar="VALUE:OPACITY,...",
+                        help="iso-surfaces for --mode iso, e.g. 0.5:1,0.25:0.3 (default: at 30 %% and "
+                             "60 %% of the value range)")
+    parser.add_argument("--azimuth", type=float, default=30.0, help="camera azimuth in degrees")
+    parser.add_argument("--elevation", type=float, default=20.0,
+                        help="camera elevation in degrees (from the default view down the z axis)")
     parser.add_argument("--out", default="sgrender", help="output prefix")
     parser.add_argument("--previews", default="", help="comma-separated percentages, e.g. 0.625,3.125,6.25")
     parser.add_argument("--stats", help="write statistics JSON here (rank 0)")
@@ -68,6 +94,12 @@ def parse(argv):
     if args.file is None and not sparsegrid.MIN_LEVEL <= args.level <= sparsegrid.MAX_LEVEL:
         parser.error(f"--level must be within {sparsegrid.MIN_LEVEL}..{sparsegrid.MAX_LEVEL}, got {args.level}")
     try:
+        args.iso = parse_iso(args.iso)
+    except ValueError as error:
+        parser.error(f"--iso: {error}")
+    if args.iso is not None and args.mode != "iso":
+        parser.error("--iso needs --mode iso")
+    try:
         args.previews = sorted({float(p) for p in args.previews.split(",") if p.strip()})
     except ValueError:
         parser.error("--previews must be comma-separated numbers")
@@ -75,6 +107,9 @@ def parse(argv):
         parser.error("--previews must be percentages strictly between 0 and 100")
     if len(args.previews) > MAX_PREVIEWS:
         parser.error(f"--previews takes at most {MAX_PREVIEWS} percentages, got {len(args.previews)}")
+    for name in ("azimuth", "elevation"):
+        if not math.isfinite(getattr(args, name)):
+            parser.error(f"--{name} must be a finite number of degrees")
     for name in ("step", "epsilon"):
         value = getattr(args, name)
         if not (math.isfinite(value) and value >= 0):
@@ -110,11 +145,13 @@ class PassPlanner:
             self.chunk = max(self.SMALLEST, int(self.chunk * scale))
 
 
-def report(program, mapper, args, ranks, total_seconds, written):
-    """Prints the summary line and writes --stats (atomically): the same for both entry points."""
+def report(program, mapper, args, ranks, total_seconds, first_image_seconds, written):
+    """Prints the summary line and writes --stats (atomically): the same for both entry points.
+    `first_image_seconds`: from the first ray to the first image written (a preview, if any)."""
     from sparsegrid._outputs import write_text
     stats = {
         "total_seconds": total_seconds,
+        "first_image_seconds": first_image_seconds,
         "load_balance": mapper.GetLoadBalance(),
         "width": args.size[0], "height": args.size[1], "mode": args.mode,
         "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
@@ -124,8 +161,9 @@ def report(program, mapper, args, ranks, total_seconds, written):
     }
     if args.stats:
         write_text(args.stats, json.dumps(stats, indent=1))
-    print(f"{program}: {args.size[0] * args.size[1]} rays on {ranks} rank(s) in {total_seconds:.2f} s, "
-          f"load balance (fastest/slowest) {stats['load_balance']:.3f}; wrote {', '.join(written)}")
+    first = f"first preview after {first_image_seconds:.2f} s, " if len(written) > 1 else ""
+    print(f"{program}: {args.size[0] * args.size[1]} rays on {ranks} rank(s) in {total_seconds:.2f} s "
+          f"({first}load balance (fastest/slowest) {stats['load_balance']:.3f}); wrote {', '.join(written)}")
 
 
 def main(argv=None):
@@ -152,7 +190,8 @@ def main(argv=None):
     if not sparsegrid.vtkSparseGridImage.IsSparseGridImage(image):
         print(f"sgrender: cannot load the sparse grid ({args.file or args.scene})", file=sys.stderr)
         return 1
-    scene = Scene(source.GetOutputPort(), image, tuple(args.size), args.mode, controller=controller)
+    scene = Scene(source.GetOutputPort(), image, tuple(args.size), args.mode, controller=controller,
+                  colormap=args.colormap, iso=args.iso, view=(args.azimuth, args.elevation))
     mapper = scene.mapper
     mapper.SetSampleDistance(world_step(args.step, image))
     mapper.SetEpsilon(args.epsilon)
@@ -167,7 +206,7 @@ def main(argv=None):
     total_slots = math.ceil(total / ranks)
     # Passes end exactly where the previews are due; short passes (PassPlanner) render the rest.
     stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]
-    written = []
+    written, first_image = [], None
     start = time.perf_counter()
     done = 0
     planner = PassPlanner()
@@ -184,9 +223,10 @@ def main(argv=None):
             name = f"{args.out}_final.png" if percent is None else f"{args.out}_preview_{percent:g}.png"
             write_png(scene.screenshot(), name)  # atomic
             written.append(name)
+        first_image = first_image or time.perf_counter() - start
     total_seconds = time.perf_counter() - start
     if rank == 0:
-        report("sgrender", mapper, args, ranks, total_seconds, written)
+        report("sgrender", mapper, args, ranks, total_seconds, first_image, written)
     MPI.COMM_WORLD.Barrier()
     return 0
 

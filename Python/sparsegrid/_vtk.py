@@ -28,9 +28,3 @@ def from_image(image):
         bounds=((bounds[0], bounds[1]), (bounds[2], bounds[3]), (bounds[4], bounds[5])),
         boundary=vtkSparseGridImage.GetBoundary(image) == 1, name=vtkSparseGridImage.GetValueName(image))
 
-
-def value_range(image):
-    """(min, max) of the sparse grid's nodal values (a cheap, exact range of the data at its nodes)."""
-    values = from_image(image).nodal_values()
-    lo, hi = float(values.min()), float(values.max())
-    return (lo, hi) if hi > lo else (lo, lo + 1.0)

@@ -15,24 +15,24 @@ from vtkmodules.vtkRenderingCore import (
 )
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
+from . import look
 from .SparseGridRendering import vtkSparseGridRayCastMapper
 from ._outputs import atomic_output
-from ._vtk import value_range
+from ._vtk import from_image
 
 MODES = ("dvr", "xray", "mip", "iso")
 
 
-def default_property(lo, hi, box_size):
-    """Cool-to-warm colours over [lo, hi], opacity ramping up from 15 % of the range."""
+def default_property(lo, hi, box_size, start=None, colormap="cool-to-warm"):
+    """A volume property with the default look (see sparsegrid.look) over [lo, hi], opacity
+    starting at `start` (default lo)."""
+    start = lo if start is None else start
     colors = vtkColorTransferFunction()
-    for t, rgb in ((0.0, (0.23, 0.30, 0.75)), (0.35, (0.40, 0.60, 0.98)), (0.5, (0.87, 0.87, 0.87)),
-                   (0.75, (0.96, 0.60, 0.48)), (1.0, (0.71, 0.02, 0.15))):
-        colors.AddRGBPoint(lo + t * (hi - lo), *rgb)
+    for point in look.color_points(start, hi, colormap):
+        colors.AddRGBPoint(*point)
     opacity = vtkPiecewiseFunction()
-    opacity.AddPoint(lo, 0.0)
-    opacity.AddPoint(lo + 0.15 * (hi - lo), 0.0)
-    opacity.AddPoint(lo + 0.6 * (hi - lo), 0.35)
-    opacity.AddPoint(hi, 0.9)
+    for point in look.opacity_points(lo, hi, start):
+        opacity.AddPoint(*point)
     prop = vtkVolumeProperty()
     prop.SetColor(colors)
     prop.SetScalarOpacity(opacity)
@@ -41,10 +41,18 @@ def default_property(lo, hi, box_size):
     return prop
 
 
+def image_levels(image):
+    """(lo, hi, start) of a sparse grid image's nodal values (see sparsegrid.look.value_levels)."""
+    return look.value_levels(from_image(image).nodal_values())
+
+
 class Scene:
     """Renderer, window, volume and outline around one sparse grid image."""
 
-    def __init__(self, port, image, size=(400, 300), mode="dvr", outline=True, controller=None):
+    def __init__(self, port, image, size=(400, 300), mode="dvr", outline=True, controller=None,
+                 colormap="cool-to-warm", iso=None, view=(30.0, 20.0)):
+        """`iso`: [(value, opacity)] surfaces for mode "iso" (default: sparsegrid.look's); `view`:
+        the camera's (azimuth, elevation) in degrees from the default view down the z axis."""
         if mode not in MODES:
             raise ValueError(f"unknown mode '{mode}'; choose one of {', '.join(MODES)}")
         self.mapper = vtkSparseGridRayCastMapper()
@@ -52,17 +60,17 @@ class Scene:
             self.mapper.SetController(controller)
         self.mapper.SetInputConnection(port)
         self.mapper.SetRenderModeByName(mode)
-        lo, hi = value_range(image)
+        lo, hi, start = image_levels(image)
         bounds = image.GetBounds()
         box = min(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
         if mode == "iso":
-            for t, rgb, a in ((0.3, (0.3, 0.5, 1.0), 0.35), (0.6, (1.0, 0.6, 0.2), 1.0)):
-                self.mapper.AddIsoSurface(lo + t * (hi - lo), *rgb, a)
+            for surface in look.iso_surfaces(lo, hi, start, colormap, iso):
+                self.mapper.AddIsoSurface(*surface)
         if mode == "xray":
             self.mapper.SetXRayScale(2.0 / (max(abs(lo), abs(hi)) * box))
         self.volume = vtkVolume()
         self.volume.SetMapper(self.mapper)
-        self.volume.SetProperty(default_property(lo, hi, box))
+        self.volume.SetProperty(default_property(lo, hi, box, start, colormap))
         self.renderer = vtkRenderer()
         self.renderer.SetBackground(0.08, 0.08, 0.1)
         self.renderer.AddVolume(self.volume)
@@ -84,8 +92,8 @@ class Scene:
         self.window.SetSize(*size)
         self.renderer.ResetCamera(bounds)
         camera = self.renderer.GetActiveCamera()
-        camera.Azimuth(30)
-        camera.Elevation(20)
+        camera.Azimuth(view[0])
+        camera.Elevation(view[1])
         camera.OrthogonalizeViewUp()
         camera.Zoom(1.0)
         self.renderer.ResetCameraClippingRange(bounds)
