@@ -192,29 +192,61 @@ void BindRendering(py::module_& m)
     py::arg("width"), py::arg("height"), py::arg("nranks"), py::arg("selection") = "default",
     "The rank that renders each flat pixel.");
   m.def(
-    "preview_sources",
-    [](int width, int height, std::int64_t rendered, py::object depthLimit) {
-      auto order = PixelOrder::Get(width, height);
-      std::vector<float> depth;
+    "ray_ends",
+    [](py::array_t<double, py::array::c_style | py::array::forcecast> matrix, int width, int height,
+      const Bounds& bounds, py::object depthLimit) {
+      if (matrix.size() != 16)
+        throw py::value_error("view_projection must be a 4x4 matrix");
+      if (width < 1 || height < 1)
+        throw py::value_error("width and height must be positive");
+      RayCamera camera;
+      std::copy(matrix.data(), matrix.data() + 16, camera.ViewProjection.begin());
+      camera.Width = width;
+      camera.Height = height;
+      std::vector<float> limit;
       if (!depthLimit.is_none())
       {
         auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(depthLimit);
+        if (!array || array.size() != static_cast<py::ssize_t>(width) * height)
+          throw py::value_error("depth_limit must hold width * height window depths");
+        limit.assign(array.data(), array.data() + array.size());
+      }
+      std::vector<unsigned char> ends;
+      {
+        py::gil_scoped_release release;
+        ends = RayEnds(camera, bounds, limit.empty() ? nullptr : limit.data());
+      }
+      py::array_t<std::uint8_t> out(static_cast<py::ssize_t>(ends.size()));
+      std::copy(ends.begin(), ends.end(), out.mutable_data());
+      return out;
+    },
+    py::arg("view_projection"), py::arg("width"), py::arg("height"), py::arg("bounds"),
+    py::arg("depth_limit") = py::none(),
+    "How each flat pixel's ray ends for a volume filling `bounds` (xmin, xmax, ymin, ymax, zmin, "
+    "zmax): 0 crosses it, 1 is stopped by the geometry at `depth_limit` inside it, 2 misses it.");
+  m.def(
+    "preview_sources",
+    [](int width, int height, std::int64_t rendered, py::object rayEnds) {
+      auto order = PixelOrder::Get(width, height);
+      std::vector<unsigned char> ends;
+      if (!rayEnds.is_none())
+      {
+        auto array = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(rayEnds);
         if (!array)
-          throw py::value_error("depth_limit must be an array of numbers");
-        depth.assign(array.data(), array.data() + array.size());
+          throw py::value_error("ray_ends must be an array of ray ends (0, 1, 2)");
+        ends.assign(array.data(), array.data() + array.size());
       }
       std::vector<std::int64_t> sources;
       {
         py::gil_scoped_release release;
-        sources = depthLimit.is_none() ? PreviewSources(*order, rendered) : PreviewSources(*order, rendered, depth);
+        sources = rayEnds.is_none() ? PreviewSources(*order, rendered) : PreviewSources(*order, rendered, ends);
       }
       return ToArray(std::move(sources));
     },
-    py::arg("width"), py::arg("height"), py::arg("rendered"), py::arg("depth_limit") = py::none(),
+    py::arg("width"), py::arg("height"), py::arg("rendered"), py::arg("ray_ends") = py::none(),
     "For each flat pixel, the flat pixel whose value it shows after the first `rendered` rays "
-    "(-1 while none is rendered). With `depth_limit` (one depth per pixel, 1 where nothing stops "
-    "the ray), a pixel only shows a ray that ended as its own: both at the far plane or both on "
-    "geometry (-1 where none is rendered yet).");
+    "(-1 while none is rendered). With `ray_ends` (ray_ends()), a pixel only shows a ray that "
+    "ended as its own (-1 where none is rendered yet).");
   m.def("selection_names", [] {
     return std::vector<std::string>{ "default", "constant", "linear", "tiles", "golden", "random" };
   });

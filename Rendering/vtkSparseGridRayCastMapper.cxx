@@ -100,6 +100,7 @@ struct vtkSparseGridRayCastMapper::Internals
   int Width = 0, Height = 0;
   sparsegrid::RayCamera Camera;
   std::vector<float> DepthLimit;
+  std::vector<unsigned char> RayEnds; ///< how each pixel's ray ends (sparsegrid::RayEnd), for previews
   std::vector<unsigned char> Image; // premultiplied RGBA8 of the rendered pixels (rank 0, or own)
   std::vector<unsigned char> Shown; // rank 0: what was last drawn (straight RGBA8)
   std::uint64_t LocalFrameHash = 0;           // local mode: this rank's geometry last merged
@@ -503,6 +504,7 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       in.Height = height;
       in.Camera = camera;
       in.DepthLimit = std::move(depthLimit);
+      in.RayEnds = sparsegrid::RayEnds(camera, grid.GetBounds(), in.DepthLimit.data());
       in.Stats = sparsegrid::RayStatistics();
       in.Image.assign(4 * static_cast<std::size_t>(width) * height, 0);
     }
@@ -595,8 +597,8 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   std::vector<std::int64_t> sources;
   if (this->ShowPreview || rendered == pixels)
   {
-    // Depth-aware: a ray stopped by geometry does not stand in for one that goes on.
-    sources = sparsegrid::PreviewSources(*in.Order, rendered, in.DepthLimit);
+    // A ray stands in only for rays that end as it does (cross, stopped by geometry, miss).
+    sources = sparsegrid::PreviewSources(*in.Order, rendered, in.RayEnds);
   }
   else
   {

@@ -20,6 +20,7 @@ from ._core import (  # noqa: F401
     point_count,
     preview_sources,
     rank_pixels,
+    ray_ends,
     render,
     scene,
     scene_names,
@@ -41,6 +42,6 @@ __all__ = [
     "SparseGrid", "FormatError", "point_count", "scene", "scene_names", "MIN_LEVEL", "MAX_LEVEL",
     "vtkImageDataToSparseGrid", "vtkSparseGridImage", "vtkSparseGridProbe", "vtkSparseGridReader",
     "vtkSparseGridSource", "vtkSparseGridWriter", "vtkSparseGridRayCastMapper", "to_image", "from_image",
-    "render", "RayDistribution", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
+    "render", "RayDistribution", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "ray_ends", "preview", "selection_names",
     "DEFAULT_SELECTION",
 ]

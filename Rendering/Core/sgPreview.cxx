@@ -63,17 +63,15 @@ std::vector<std::int64_t> PreviewSources(const PixelOrder& order, std::int64_t r
 
 //------------------------------------------------------------------------------
 std::vector<std::int64_t> PreviewSources(
-  const PixelOrder& order, std::int64_t rendered, const std::vector<float>& depthLimit)
+  const PixelOrder& order, std::int64_t rendered, const std::vector<unsigned char>& rayEnds)
 {
-  if (static_cast<std::int64_t>(depthLimit.size()) != order.GetNumberOfPixels())
+  if (static_cast<std::int64_t>(rayEnds.size()) != order.GetNumberOfPixels())
   {
-    throw std::invalid_argument("depth limits for " + std::to_string(depthLimit.size()) +
+    throw std::invalid_argument("ray ends for " + std::to_string(rayEnds.size()) +
       " pixels, the image has " + std::to_string(order.GetNumberOfPixels()));
   }
-  return Sources(order, rendered, [&depthLimit](std::int64_t pixel, std::int64_t corner) {
-    const bool pixelOpen = !(depthLimit[static_cast<std::size_t>(pixel)] < 1.0f);
-    const bool cornerOpen = !(depthLimit[static_cast<std::size_t>(corner)] < 1.0f);
-    return pixelOpen == cornerOpen;
+  return Sources(order, rendered, [&rayEnds](std::int64_t pixel, std::int64_t corner) {
+    return rayEnds[static_cast<std::size_t>(pixel)] == rayEnds[static_cast<std::size_t>(corner)];
   });
 }
 

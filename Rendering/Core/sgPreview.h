@@ -8,14 +8,15 @@
  * rays are rendered from k alone, so a rank fills exactly the pixels whose source is one of its
  * own rays, and the composite of all ranks is the full preview.
  *
- * With opaque geometry in the scene (an outline, a slice) a ray stops at the geometry's depth, so a
- * rendered pixel on the geometry holds only the volume in front of it, over the geometry, while a
- * pixel beside it holds the whole ray. Neither may stand in for the other: a truncated ray over the
- * background shows as a dark hole, a whole ray over a front edge hides the edge. Given the depth
- * limit of every pixel, a pixel therefore takes the finest rendered corner whose ray ended the same
- * way (both at the far plane, depth 1, or both on geometry), and none if there is no such corner
- * (the frame behind shows: the geometry itself). The depth limits are the same on every rank, so
- * the ranks still agree without messages.
+ * A pixel may only stand in for pixels whose rays end the same way (RayEnds in sgRayCaster.h): rays
+ * that cross the volume, rays that opaque geometry (an outline, a slice) stops inside it, and rays
+ * that miss it. A stopped ray holds only the volume in front of the geometry: copied over the
+ * background it shows as a dark hole, and a whole ray copied over a front edge hides the edge; a
+ * preview block that reaches past the volume's silhouette would smear the volume outwards (and
+ * under IceT be cut off at each rank's projected bounds, so previews depended on the rank count).
+ * Given every pixel's ray end, a pixel therefore takes the finest rendered corner whose ray ended as
+ * its own did, and none if there is no such corner yet (the frame behind shows). The ray ends
+ * depend on the camera and the merged depth limits only, so every rank knows them without messages.
  */
 #ifndef sgPreview_h
 #define sgPreview_h
@@ -33,11 +34,11 @@ namespace sparsegrid
 /// @throws std::invalid_argument for rendered outside [0, pixels].
 std::vector<std::int64_t> PreviewSources(const PixelOrder& order, std::int64_t rendered);
 
-/// As above, where a pixel only takes a corner whose ray ended as its own does; `depthLimit` holds
-/// one value per flat pixel (1 where nothing stops the ray).
-/// @throws std::invalid_argument for rendered outside [0, pixels] or a depth limit of another size.
+/// As above, where a pixel only takes a corner whose ray ended as its own: `rayEnds` holds one
+/// RayEnd per flat pixel.
+/// @throws std::invalid_argument for rendered outside [0, pixels] or ray ends of another size.
 std::vector<std::int64_t> PreviewSources(
-  const PixelOrder& order, std::int64_t rendered, const std::vector<float>& depthLimit);
+  const PixelOrder& order, std::int64_t rendered, const std::vector<unsigned char>& rayEnds);
 
 } // namespace sparsegrid
 

@@ -34,6 +34,59 @@ double Dot(const Vec3& a, const Vec3& b)
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/// A pixel's ray: near + t d for t in [0, End], from the near plane to the far plane or to the
+/// opaque geometry at its depth limit.
+struct PixelRay
+{
+  Vec3 Near, D;
+  double Length, End;
+};
+
+/// False for a degenerate camera (no finite ray through the pixel centre).
+bool MakePixelRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
+  const float* depthLimit, PixelRay& r)
+{
+  const int px = static_cast<int>(pixel % camera.Width);
+  const int py = static_cast<int>(pixel / camera.Width);
+  const double nx = 2.0 * (px + 0.5) / camera.Width - 1.0;
+  const double ny = 2.0 * (py + 0.5) / camera.Height - 1.0;
+  r.Near = Transform(inverse, nx, ny, -1.0);
+  const Vec3 farPoint = Transform(inverse, nx, ny, 1.0);
+  r.D = { farPoint[0] - r.Near[0], farPoint[1] - r.Near[1], farPoint[2] - r.Near[2] };
+  r.Length = std::sqrt(Dot(r.D, r.D));
+  if (!(r.Length > 0.0) || !std::isfinite(r.Length))
+    return false;
+  r.End = 1.0;
+  if (depthLimit && depthLimit[pixel] < 1.0)
+  {
+    const Vec3 p = Transform(inverse, nx, ny, 2.0 * depthLimit[pixel] - 1.0);
+    const Vec3 q = { p[0] - r.Near[0], p[1] - r.Near[1], p[2] - r.Near[2] };
+    r.End = std::min(1.0, Dot(q, r.D) / (r.Length * r.Length));
+  }
+  return true;
+}
+
+/// Clips [t0, t1] of the ray to the box (slabs); false when nothing is left.
+bool ClipToBox(const Bounds& b, const PixelRay& r, double& t0, double& t1)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (r.D[a] == 0.0)
+    {
+      if (r.Near[a] < b[2 * a] || r.Near[a] > b[2 * a + 1])
+        return false;
+      continue;
+    }
+    double ta = (b[2 * a] - r.Near[a]) / r.D[a];
+    double tb = (b[2 * a + 1] - r.Near[a]) / r.D[a];
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t1 > t0;
+}
+
 /// Straight RGBA of the transfer function at `value` (linear between table entries).
 std::array<double, 4> Lookup(const TransferFunction& tf, double value)
 {
@@ -282,50 +335,16 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
   *depthOut = 1.0f;
-  const int px = static_cast<int>(pixel % camera.Width);
-  const int py = static_cast<int>(pixel / camera.Width);
-  const double nx = 2.0 * (px + 0.5) / camera.Width - 1.0;
-  const double ny = 2.0 * (py + 0.5) / camera.Height - 1.0;
-  const Vec3 nearPoint = Transform(inverse, nx, ny, -1.0);
-  const Vec3 farPoint = Transform(inverse, nx, ny, 1.0);
-  const Vec3 d = { farPoint[0] - nearPoint[0], farPoint[1] - nearPoint[1], farPoint[2] - nearPoint[2] };
-  const double length = std::sqrt(Dot(d, d));
-  if (!(length > 0.0) || !std::isfinite(length))
+  PixelRay r;
+  if (!MakePixelRay(camera, inverse, pixel, depthLimit, r))
     return;
+  double t0 = 0.0, t1 = r.End;
+  if (!ClipToBox(this->Grid.GetBounds(), r, t0, t1))
+    return;
+  const Vec3& nearPoint = r.Near;
+  const Vec3& d = r.D;
+  const double length = r.Length;
   const Vec3 view = { -d[0] / length, -d[1] / length, -d[2] / length };
-
-  double tEnd = 1.0;
-  if (depthLimit)
-  {
-    const double limit = depthLimit[pixel];
-    if (limit < 1.0)
-    {
-      const Vec3 p = Transform(inverse, nx, ny, 2.0 * limit - 1.0);
-      const Vec3 q = { p[0] - nearPoint[0], p[1] - nearPoint[1], p[2] - nearPoint[2] };
-      tEnd = std::min(1.0, Dot(q, d) / (length * length));
-    }
-  }
-  // Clip [0, tEnd] against the grid's box (slabs).
-  const Bounds& b = this->Grid.GetBounds();
-  double t0 = 0.0, t1 = tEnd;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (d[a] == 0.0)
-    {
-      if (nearPoint[a] < b[2 * a] || nearPoint[a] > b[2 * a + 1])
-        return;
-      continue;
-    }
-    double ta = (b[2 * a] - nearPoint[a]) / d[a];
-    double tb = (b[2 * a + 1] - nearPoint[a]) / d[a];
-    if (ta > tb)
-      std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  if (!(t1 > t0))
-    return;
-
   const Ray ray{ camera, nearPoint, d, length, t0, t1, view };
   if (walker)
     this->WalkRay(ray, *walker, rgba, depthOut, samples);
@@ -685,6 +704,23 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
     }
   }
   StoreColor(color, alpha, rgba);
+}
+
+//------------------------------------------------------------------------------
+std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box, const float* depthLimit)
+{
+  const std::int64_t pixels = static_cast<std::int64_t>(camera.Width) * camera.Height;
+  std::vector<unsigned char> ends(static_cast<std::size_t>(pixels), RayMissesVolume);
+  const std::array<double, 16> inverse = InvertMatrix(camera.ViewProjection);
+  for (std::int64_t p = 0; p < pixels; ++p)
+  {
+    PixelRay r;
+    double t0 = 0.0, t1 = 1.0;
+    if (!MakePixelRay(camera, inverse, p, depthLimit, r) || !ClipToBox(box, r, t0, t1) || !(r.End > t0))
+      continue;
+    ends[static_cast<std::size_t>(p)] = r.End < t1 ? RayStoppedInVolume : RayCrossesVolume;
+  }
+  return ends;
 }
 
 } // namespace sparsegrid

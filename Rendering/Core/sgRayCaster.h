@@ -150,6 +150,21 @@ private:
 /// Row-major 4x4 inverse; @throws std::invalid_argument for a singular matrix.
 std::array<double, 16> InvertMatrix(const std::array<double, 16>& m);
 
+/// How each pixel's ray ends, for previews (a pixel may only stand in for pixels whose rays end the
+/// same way): it misses the volume (nothing to sample before the far plane or the opaque geometry
+/// at its depth limit), crosses it, or is stopped by geometry inside it.
+enum RayEnd : unsigned char
+{
+  RayCrossesVolume = 0,
+  RayStoppedInVolume = 1,
+  RayMissesVolume = 2
+};
+
+/// The RayEnd of every flat pixel of `camera`'s image for a volume filling `box`; `depthLimit`
+/// (window depth per flat pixel, or null) is where opaque geometry stops the rays.
+/// @throws std::invalid_argument for a singular view-projection matrix.
+std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box, const float* depthLimit);
+
 } // namespace sparsegrid
 
 #endif

@@ -575,6 +575,12 @@ BAD_ARGUMENTS = [
     (["--selection", "zigzag"], "argument --selection: invalid choice: 'zigzag'"),
     (["--scene", "teapot"], "argument --scene: invalid choice: 'teapot'"),
     (["--scene", "galaxy", "--file", "x.sgrid"], "argument --file: not allowed with argument --scene"),
+    (["--mode", "iso", "--iso", "0.5:2"], "--iso: '0.5:2' needs a finite value and an opacity within 0..1"),
+    (["--mode", "iso", "--iso", "0.5,x"], "--iso: 'x' is not VALUE:OPACITY"),
+    (["--mode", "iso", "--iso", "nan:1"], "--iso: 'nan:1' needs a finite value"),
+    (["--iso", "0.5:1"], "--iso needs --mode iso"),
+    (["--colormap", "jet"], "argument --colormap: invalid choice: 'jet'"),
+    (["--elevation", "inf"], "--elevation must be a finite number of degrees"),
 ]
 
 

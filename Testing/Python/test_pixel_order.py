@@ -87,7 +87,9 @@ def test_bad_arguments_raise():
         sparsegrid.preview(np.zeros((4, 4)), 17)
     with pytest.raises(ValueError, match="rank 3"):
         sparsegrid.preview(np.zeros((4, 4)), 3, nranks=2, rank=3)
-    with pytest.raises(ValueError, match=r"depth_limit must be \(4, 4\)"):
-        sparsegrid.preview(np.zeros((4, 4)), 3, depth_limit=np.ones(15))
-    with pytest.raises(ValueError, match="depth limits for 15 pixels"):
-        sparsegrid.preview_sources(4, 4, 3, np.ones(15))
+    with pytest.raises(ValueError, match=r"ray_ends must be \(4, 4\)"):
+        sparsegrid.preview(np.zeros((4, 4)), 3, ray_ends=np.zeros(15))
+    with pytest.raises(ValueError, match="ray ends for 15 pixels"):
+        sparsegrid.preview_sources(4, 4, 3, np.zeros(15))
+    with pytest.raises(ValueError, match="singular"):
+        sparsegrid.ray_ends(np.zeros((4, 4)), 4, 4, (-1, 1, -1, 1, -1, 1))

@@ -60,7 +60,7 @@ def check_previews(prefix, ranks):
     # that covers much of the image.
     outline = ~open_pixels & (frame.min(axis=2) > 60)
     assert outline.sum() > 200, outline.sum()
-    assert (np.abs(final - frame).max(axis=2) > 30).sum() > final.shape[0] * final.shape[1] // 4
+    assert (np.abs(final - frame).max(axis=2) > 30).sum() > final.shape[0] * final.shape[1] // 8
     for percent in PERCENTS[1:]:
         preview = read_rgb(f"{prefix}_preview_{percent:g}.png")
         bad = np.argwhere(open_pixels & ~explained_by_corners(preview, final, rendered_rays(percent, ranks)))

@@ -267,11 +267,12 @@ def test_progressive_passes_previews_and_restart():
     assert refining == [True, True, True, False]
     assert mapper.GetNumberOfPassesDone() == 4
     final = shown[total]
-    # The outline stops some rays: previews take only rays that ended as their own pixel's would.
-    depth = outline_depth(scene, width, height)
-    assert (depth < 1).sum() > 50
+    # Previews take only rays that ended as their own pixel's would: the outline stops some, and
+    # those outside the box's silhouette miss the volume.
+    ends = scene_ray_ends(scene, source.GetOutput(), width, height)
+    assert {0, 1, 2} <= set(np.unique(ends))
     for k in checkpoints:
-        assert np.array_equal(shown[k], sparsegrid.preview(final, k, depth_limit=depth)), k
+        assert np.array_equal(shown[k], sparsegrid.preview(final, k, ray_ends=ends)), k
     assert any(not np.array_equal(shown[k], sparsegrid.preview(final, k)) for k in checkpoints)
     # More Render() calls change nothing once done; a camera change restarts.
     mapper.SetRaysPerPass(checkpoints[0])
@@ -283,15 +284,20 @@ def test_progressive_passes_previews_and_restart():
     assert mapper.GetNumberOfPassesDone() == 1
 
 
-def outline_depth(scene, width, height):
-    """The depth buffer of the scene without its volume: where the outline stops each ray."""
+def scene_ray_ends(scene, image, width, height):
+    """sparsegrid.ray_ends of a Scene: its camera, its volume's box and the depth buffer of the
+    scene drawn without its volume (where the outline stops each ray)."""
     from vtkmodules.vtkCommonCore import vtkFloatArray
     scene.volume.VisibilityOff()
     scene.window.Render()
     depth = vtkFloatArray()
     scene.window.GetZbufferData(0, 0, width - 1, height - 1, depth)
     scene.volume.VisibilityOn()
-    return np.array([depth.GetValue(k) for k in range(width * height)], dtype=np.float32).reshape(height, width)
+    camera = scene.renderer.GetActiveCamera()
+    matrix = camera.GetCompositeProjectionTransformMatrix(scene.renderer.GetTiledAspectRatio(), -1, 1)
+    view_projection = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+    limit = np.array([depth.GetValue(k) for k in range(width * height)], dtype=np.float32)
+    return sparsegrid.ray_ends(view_projection, width, height, image.GetBounds(), limit).reshape(height, width)
 
 
 def last_image(mapper, width, height):

@@ -1,6 +1,7 @@
 #include "TestSizes.h"
 #include "sgPixelOrder.h"
 #include "sgPreview.h"
+#include "sgRayCaster.h"
 #include "sgRayDistribution.h"
 
 #include <gtest/gtest.h>
@@ -11,9 +12,9 @@ namespace
 {
 /// Straightforward preview: the rendered set is the first k positions; a pixel shows the nearest
 /// rendered corner of the dyadic blocks that contain it, trying blocks from the smallest up, whose
-/// ray (where depths are given) ended as the pixel's: both at the far plane or both on geometry.
+/// ray (where ray ends are given) ended as the pixel's.
 std::vector<std::int64_t> ReferenceSources(
-  int w, int h, std::int64_t k, const std::vector<float>& depth = {})
+  int w, int h, std::int64_t k, const std::vector<unsigned char>& ends = {})
 {
   const PixelOrder order(w, h);
   std::vector<std::int64_t> sources(static_cast<std::size_t>(w) * h, -1);
@@ -25,8 +26,8 @@ std::vector<std::int64_t> ReferenceSources(
       for (int s = 0; s <= order.GetExponent(); ++s)
       {
         const int cx = (x >> s) << s, cy = (y >> s) << s;
-        const bool sameEnd = depth.empty() ||
-          (depth[static_cast<std::size_t>(cy) * w + cx] == 1.0f) == (depth[static_cast<std::size_t>(y) * w + x] == 1.0f);
+        const bool sameEnd = ends.empty() ||
+          ends[static_cast<std::size_t>(cy) * w + cx] == ends[static_cast<std::size_t>(y) * w + x];
         if (rendered(cx, cy) && sameEnd)
         {
           sources[static_cast<std::size_t>(y) * w + x] = static_cast<std::int64_t>(cy) * w + cx;
@@ -91,33 +92,38 @@ TEST(Preview, RanksFillingTheirOwnBlocksComposeTheFullPreview)
 
 namespace
 {
-/// Depth limits of a w x h frame with an outline drawn in it: two lines at nearer depths (one
-/// horizontal, one diagonal, crossing), 1 elsewhere.
-std::vector<float> OutlineDepths(int w, int h)
+/// Ray ends of a w x h image: the volume's silhouette is the middle of the image (rays outside miss
+/// it), an outline stops the rays on two lines (one horizontal, one diagonal, crossing), the rest
+/// cross the volume.
+std::vector<unsigned char> OutlineEnds(int w, int h)
 {
-  std::vector<float> depth(static_cast<std::size_t>(w) * h, 1.0f);
-  for (int x = 0; x < w; ++x)
+  std::vector<unsigned char> ends(static_cast<std::size_t>(w) * h, RayCrossesVolume);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (x < w / 5 || x >= w - w / 5 || y < h / 6)
+        ends[static_cast<std::size_t>(y) * w + x] = RayMissesVolume;
+  for (int x = w / 5; x < w - w / 5; ++x)
   {
-    depth[static_cast<std::size_t>(h / 3) * w + x] = 0.25f;
+    ends[static_cast<std::size_t>(h / 3) * w + x] = RayStoppedInVolume;
     const int y = h - 1 - x * h / w;
-    depth[static_cast<std::size_t>(y) * w + x] = 0.5f;
+    ends[static_cast<std::size_t>(y) * w + x] = RayStoppedInVolume;
   }
-  return depth;
+  return ends;
 }
 } // namespace
 
-TEST(Preview, WithDepthsEqualsTheStraightforwardReconstruction)
+TEST(Preview, WithRayEndsEqualsTheStraightforwardReconstruction)
 {
   for (auto [w, h] : TestSizes())
   {
     const PixelOrder order(w, h);
-    const std::vector<float> depth = OutlineDepths(w, h);
+    const std::vector<unsigned char> ends = OutlineEnds(w, h);
     const std::int64_t pixels = order.GetNumberOfPixels();
     for (std::int64_t k : { std::int64_t(1), std::int64_t(5), pixels / 64, pixels / 16, pixels / 3, pixels })
     {
       if (k < 1 || k > pixels)
         continue;
-      ASSERT_EQ(PreviewSources(order, k, depth), ReferenceSources(w, h, k, depth))
+      ASSERT_EQ(PreviewSources(order, k, ends), ReferenceSources(w, h, k, ends))
         << w << "x" << h << " k " << k;
     }
   }
@@ -127,31 +133,58 @@ TEST(Preview, NoPixelShowsARayThatEndedOtherwiseThanItsOwn)
 {
   const int w = 160, h = 120;
   const PixelOrder order(w, h);
-  const std::vector<float> depth = OutlineDepths(w, h);
-  const std::vector<float> open(depth.size(), 1.0f);
+  const std::vector<unsigned char> ends = OutlineEnds(w, h);
+  const std::vector<unsigned char> open(ends.size(), RayCrossesVolume);
   for (std::int64_t k : { std::int64_t(30), std::int64_t(600), std::int64_t(1200), std::int64_t(4800) })
   {
     const auto plain = PreviewSources(order, k);
-    const auto sources = PreviewSources(order, k, depth);
+    const auto sources = PreviewSources(order, k, ends);
     int mixedBefore = 0;
     for (std::size_t p = 0; p < sources.size(); ++p)
     {
-      mixedBefore += (depth[static_cast<std::size_t>(plain[p])] < 1.0f) != (depth[p] < 1.0f);
+      mixedBefore += ends[static_cast<std::size_t>(plain[p])] != ends[p];
       if (sources[p] < 0)
-      {
-        ASSERT_LT(depth[p], 1.0f) << "an open pixel always has the open corner (0, 0) here";
         continue;
-      }
-      ASSERT_EQ(depth[static_cast<std::size_t>(sources[p])] < 1.0f, depth[p] < 1.0f) << "pixel " << p << " k " << k;
+      ASSERT_EQ(ends[static_cast<std::size_t>(sources[p])], ends[p]) << "pixel " << p << " k " << k;
       ASSERT_LT(order.GetPositions()[static_cast<std::size_t>(sources[p])], k);
     }
-    EXPECT_GT(mixedBefore, 0) << "the outline must meet preview blocks for the test to mean anything";
-    // Where nothing stops a ray the depth-aware preview is the plain one.
+    EXPECT_GT(mixedBefore, 0) << "the outline and silhouette must meet preview blocks for the test to mean anything";
+    // Where every ray ends alike the preview is the plain one.
     ASSERT_EQ(PreviewSources(order, k, open), plain);
   }
   // A rendered pixel always shows itself, so the final image is unchanged.
-  const auto final = PreviewSources(order, order.GetNumberOfPixels(), depth);
+  const auto final = PreviewSources(order, order.GetNumberOfPixels(), ends);
   for (std::size_t p = 0; p < final.size(); ++p)
     ASSERT_EQ(final[p], static_cast<std::int64_t>(p));
-  EXPECT_THROW(PreviewSources(order, 10, std::vector<float>(5, 1.0f)), std::invalid_argument);
+  EXPECT_THROW(PreviewSources(order, 10, std::vector<unsigned char>(5, 0)), std::invalid_argument);
+}
+
+TEST(Preview, RayEndsOfABoxSeenFromAbove)
+{
+  // Orthographic, looking down -z: the 64 x 64 image spans [-2, 2]^2, window depth 0 at z = 3 and
+  // 1 at z = -3, so the box [-1, 1]^3 lies between depths 1/3 and 2/3 over the image's middle.
+  RayCamera camera;
+  camera.ViewProjection = { 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, -1.0 / 3.0, 0, 0, 0, 0, 1 };
+  camera.Width = camera.Height = 64;
+  const Bounds box = { -1, 1, -1, 1, -1, 1 };
+  const auto inside = [](int x, int y) { return x >= 16 && x < 48 && y >= 16 && y < 48; };
+  const auto open = RayEnds(camera, box, nullptr);
+  std::vector<float> depth(64 * 64, 1.0f);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+    {
+      ASSERT_EQ(open[y * 64 + x], inside(x, y) ? RayCrossesVolume : RayMissesVolume) << x << "," << y;
+      // Geometry in front of the box in the left third, inside it in the middle, behind on the right.
+      depth[y * 64 + x] = x < 24 ? 0.25f : (x < 40 ? 0.5f : 0.9f);
+    }
+  const auto stopped = RayEnds(camera, box, depth.data());
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+    {
+      const unsigned char expected = !inside(x, y) || x < 24 ? RayMissesVolume
+        : (x < 40 ? RayStoppedInVolume : RayCrossesVolume);
+      ASSERT_EQ(stopped[y * 64 + x], expected) << x << "," << y;
+    }
+  camera.ViewProjection.fill(0.0);
+  EXPECT_THROW(RayEnds(camera, box, nullptr), std::invalid_argument);
 }
