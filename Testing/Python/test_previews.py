@@ -1,12 +1,13 @@
-"""Progressive previews without artefacts where geometry (the outline) meets preview blocks, in
-sgrender.py, pvbatch and client-server, on 1, 2 and 3 ranks.
+"""Progressive previews without artefacts where geometry (the outline) meets preview blocks.
 
-The outline stops the rays that meet it. A preview pixel whose own ray would not meet the outline
-may only show a rendered ray that did not meet it either, taken from one of its dyadic block
-corners: its colour is then exactly that corner's colour in the final image. A ray that the outline
-stopped, shown over the background, is a dark hole that matches no such colour. Which pixels are
-on the outline is read from the preview after the first ray per rank: there every open pixel shows
-a corner's final colour and every outline pixel the bare outline."""
+The outline stops the rays that meet it inside the volume, and rays outside the box's silhouette
+miss the volume. A preview pixel may only show a rendered ray of one of its dyadic block corners
+that ended as its own ray would (sparsegrid.ray_ends), blended over its own frame, or nothing yet.
+Copying a stopped ray over the background showed black dashes along the box's hidden edges.
+
+The displayed previews of the VTK mapper are checked pixel for pixel against that rule, rebuilt in
+numpy from the final rays, the bare frame and the camera; sgrender.py, pvbatch and client-server
+then show the same previews on 1, 2 and 3 ranks (sgrender's equal the checked ones)."""
 # ctest labels: rendering paraview mpi
 import math
 import os
@@ -17,19 +18,20 @@ import pytest
 
 import sparsegrid
 from conftest import MPI_ENV
+from sparsegrid.rendering import Scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = os.path.join(HERE, "..", "..", "Python", "scripts")
 SIZE = (160, 120)
-FRAME = 1e-4  # percent: a preview after one ray per rank, which shows the bare outline
-PERCENTS = (FRAME, 3.125, 6.25)
+PERCENTS = (3.125, 6.25)
 COMMON = ["--scene", "marschner-lobb", "--level", "6", "--size", *map(str, SIZE), "--mode", "dvr",
           "--threads", "1", "--previews", ",".join(map(str, PERCENTS))]
 
 
 def read_rgb(path):
+    """A PNG as (H, W, 3) ints, bottom row first (as the pixel order and the mapper count rows)."""
     from test_rendering import read_png
-    return read_png(path).reshape(SIZE[1], SIZE[0], -1)[:, :, :3].astype(int)  # bottom row first, as the pixel order
+    return read_png(path).reshape(SIZE[1], SIZE[0], -1)[:, :, :3].astype(int)
 
 
 def rendered_rays(percent, ranks):
@@ -38,34 +40,57 @@ def rendered_rays(percent, ranks):
     return min(pixels, ranks * math.ceil(percent / 100 * pixels / ranks))
 
 
-def explained_by_corners(preview, final, rendered, tolerance=2):
-    """Per pixel: whether the preview shows the final colour of a rendered corner of its blocks."""
-    height, width = final.shape[:2]
-    flat = np.arange(width * height)
-    is_rendered = (sparsegrid.preview_sources(width, height, rendered) == flat).reshape(height, width)
-    y, x = np.mgrid[0:height, 0:width]
-    explained = np.zeros((height, width), dtype=bool)
-    for shift in range(max(width, height).bit_length() + 1):
-        cy, cx = (y >> shift) << shift, (x >> shift) << shift
-        same = np.all(np.abs(preview - final[cy, cx]) <= tolerance, axis=2)
-        explained |= is_rendered[cy, cx] & same
-    return explained
+def expected_preview(rays, frame, sources):
+    """Each pixel: its source's straight RGBA ray blended over the pixel's own frame, or the frame."""
+    flat_rays = rays.reshape(-1, 4).astype(float) / 255.0
+    flat_frame = frame.reshape(-1, 3).astype(float)
+    picked = flat_rays[np.maximum(sources, 0)]
+    alpha = picked[:, 3:4] * (sources[:, None] >= 0)
+    blended = alpha * picked[:, :3] * 255.0 + (1.0 - alpha) * flat_frame
+    return blended.reshape(frame.shape)
 
 
-def check_previews(prefix, ranks):
-    final = read_rgb(f"{prefix}_final.png")
-    frame = read_rgb(f"{prefix}_preview_{FRAME:g}.png")
-    open_pixels = explained_by_corners(frame, final, rendered_rays(FRAME, ranks))
-    # The scene must meet the case: a drawn outline (bright over the dark background) and a volume
-    # that covers much of the image.
-    outline = ~open_pixels & (frame.min(axis=2) > 60)
-    assert outline.sum() > 200, outline.sum()
-    assert (np.abs(final - frame).max(axis=2) > 30).sum() > final.shape[0] * final.shape[1] // 8
-    for percent in PERCENTS[1:]:
-        preview = read_rgb(f"{prefix}_preview_{percent:g}.png")
-        bad = np.argwhere(open_pixels & ~explained_by_corners(preview, final, rendered_rays(percent, ranks)))
-        assert len(bad) == 0, (f"{ranks} rank(s), {percent} % preview: {len(bad)} pixels show a ray "
-                               f"that ended otherwise than theirs, first (y, x) {bad[:8].tolist()}")
+def checked_vtk_previews():
+    """The VTK mapper's displayed previews of the test scene, each checked pixel for pixel against
+    the rule; (H, W, 3) arrays, bottom row first."""
+    from test_rendering import last_image, scene_ray_ends
+    source = sparsegrid.vtkSparseGridSource()
+    source.SetSceneName("marschner-lobb")
+    source.SetLevel(6)
+    source.Update()
+    width, height = SIZE
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), SIZE, "dvr")
+    scene.mapper.SetNumberOfThreads(1)
+    ends = scene_ray_ends(scene, source.GetOutput(), width, height).ravel()
+    scene.volume.VisibilityOff()
+    scene.window.Render()
+    frame = scene.screenshot()[::-1].astype(int)   # the bare frame: background and outline
+    scene.volume.VisibilityOn()
+    # The case is there: rays that cross, rays stopped by the outline, rays that miss.
+    assert min(np.count_nonzero(ends == e) for e in (0, 1, 2)) > 100
+
+    previews, done = {}, 0
+    for percent in PERCENTS + (100.0,):
+        k = rendered_rays(percent, 1)
+        scene.mapper.SetRaysPerPass(k - done)
+        scene.window.Render()
+        done = k
+        previews[percent] = scene.screenshot()[::-1].astype(int)
+    rays = last_image(scene.mapper, width, height)  # every pixel's own ray, straight RGBA8
+    for percent in PERCENTS:
+        k = rendered_rays(percent, 1)
+        sources = sparsegrid.preview_sources(width, height, k, ends)
+        error = np.abs(previews[percent] - expected_preview(rays, frame, sources)).max(axis=2)
+        bad = np.argwhere(error > 2)
+        assert len(bad) == 0, f"{percent} %: {len(bad)} pixels off the rule, first (y, x) {bad[:8].tolist()}"
+        # The rule matters here: the plain block preview would show other rays at many pixels.
+        plain = expected_preview(rays, frame, sparsegrid.preview_sources(width, height, k))
+        assert (np.abs(previews[percent] - plain).max(axis=2) > 20).sum() > 20
+    return [previews[p] for p in PERCENTS]
+
+
+def test_vtk_previews_show_only_rays_that_end_as_their_own():
+    checked_vtk_previews()
 
 
 def run(command):
@@ -74,20 +99,40 @@ def run(command):
     return result
 
 
-@pytest.mark.parametrize("ranks", [1, 2, 3])
-def test_sgrender_previews(tmp_path, ranks):
-    prefix = str(tmp_path / "ml")
-    run(["mpiexec", "-n", str(ranks), "/usr/bin/python3", os.path.join(SCRIPTS, "sgrender.py"),
-         *COMMON, "--out", prefix])
-    check_previews(prefix, ranks)
+def images(prefix):
+    return [read_rgb(f"{prefix}_preview_{p:g}.png") for p in PERCENTS] + [read_rgb(f"{prefix}_final.png")]
 
 
-@pytest.mark.parametrize("ranks", [1, 2, 3])
-def test_pvbatch_previews(tmp_path, ranks):
-    prefix = str(tmp_path / "ml")
-    run(["mpiexec", "-n", str(ranks), "pvbatch", os.path.join(SCRIPTS, "pvsgrender.py"), *COMMON,
-         "--out", prefix])
-    check_previews(prefix, ranks)
+def assert_rank_independent(render, tmp_path):
+    """render(ranks, prefix) for 1, 2 and 3 ranks: every preview and the final image bit-identical."""
+    results = {}
+    for ranks in (1, 2, 3):
+        prefix = str(tmp_path / f"r{ranks}")
+        render(ranks, prefix)
+        results[ranks] = images(prefix)
+    for ranks in (2, 3):
+        for name, a, b in zip([f"{p} %" for p in PERCENTS] + ["final"], results[1], results[ranks]):
+            differ = int((a != b).any(axis=-1).sum())
+            assert differ == 0, f"{ranks} ranks: {differ} pixels of the {name} image differ from 1 rank"
+    return results[1]
+
+
+def test_sgrender_previews_are_the_checked_ones_on_any_rank_count(tmp_path):
+    def render(ranks, prefix):
+        run(["mpiexec", "-n", str(ranks), "/usr/bin/python3", os.path.join(SCRIPTS, "sgrender.py"),
+             *COMMON, "--out", prefix])
+    one_rank = assert_rank_independent(render, tmp_path)
+    # The same scene rendered in-process, its previews checked pixel for pixel.
+    checked = checked_vtk_previews()
+    for k in range(len(PERCENTS)):
+        assert np.array_equal(one_rank[k], checked[k]), PERCENTS[k]
+
+
+def test_pvbatch_previews_do_not_depend_on_the_rank_count(tmp_path):
+    def render(ranks, prefix):
+        run(["mpiexec", "-n", str(ranks), "pvbatch", os.path.join(SCRIPTS, "pvsgrender.py"), *COMMON,
+             "--out", prefix])
+    assert_rank_independent(render, tmp_path)
 
 
 CLIENT = """
@@ -128,16 +173,17 @@ print("RANKS", ranks)
 """
 
 
-@pytest.mark.parametrize("ranks", [1, 2, 3])
-def test_client_server_previews(tmp_path, ranks):
+def test_client_server_previews_do_not_depend_on_the_rank_count(tmp_path):
     from test_paraview import pvserver
     client = tmp_path / "client.py"
     client.write_text(CLIENT)
-    prefix = str(tmp_path / "ml")
-    with pvserver(ranks, MPI_ENV) as (port, server):
-        result = subprocess.run(["pvpython", str(client), str(port), prefix, *map(str, SIZE),
-                                 ",".join(map(str, PERCENTS))], capture_output=True, text=True, timeout=240,
-                                env=MPI_ENV)
-    assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server.text[-3000:]
-    assert f"RANKS {ranks}" in result.stdout
-    check_previews(prefix, ranks)
+
+    def render(ranks, prefix):
+        with pvserver(ranks, MPI_ENV) as (port, server):
+            result = subprocess.run(["pvpython", str(client), str(port), prefix, *map(str, SIZE),
+                                     ",".join(map(str, PERCENTS))], capture_output=True, text=True,
+                                    timeout=240, env=MPI_ENV)
+        assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server.text[-3000:]
+        assert f"RANKS {ranks}" in result.stdout
+    first = assert_rank_independent(render, tmp_path)
+    assert first[-1].std() > 5  # the volume and outline are there
