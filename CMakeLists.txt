@@ -10,16 +10,15 @@ include(GNUInstallDirs)
 include(CTest)
 set(BUILD_SHARED_LIBS ON)
 
-option(SPARSEGRID_NATIVE "Tune the numeric kernels for this machine's CPU (-march=native)" ON)
 option(SPARSEGRID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(SPARSEGRID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-set(SPARSEGRID_OPTIMIZE_FLAGS -fopenmp-simd)
-if(SPARSEGRID_NATIVE)
-  list(APPEND SPARSEGRID_OPTIMIZE_FLAGS -march=native)
-endif()
+# Flags of the numeric kernels (sgcore, sgrender): SIMD pragmas and the instruction set that
+# SPARSEGRID_ARCH picks.
+include(cmake/sgArch.cmake)
+set(SPARSEGRID_OPTIMIZE_FLAGS -fopenmp-simd ${SPARSEGRID_ARCH_FLAGS})
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 # The sparsegrid package has the same layout in the build tree and under an install prefix, so
