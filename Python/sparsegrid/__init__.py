@@ -34,6 +34,7 @@ from .SparseGridFilters import (  # noqa: F401
     vtkSparseGridWriter,
 )
 from .SparseGridRendering import vtkSparseGridRayCastMapper  # noqa: F401
+from ._build import build_info  # noqa: F401
 from ._pixels import preview  # noqa: F401
 from ._vtk import from_image, to_image  # noqa: F401
 
@@ -42,5 +43,5 @@ __all__ = [
     "vtkImageDataToSparseGrid", "vtkSparseGridImage", "vtkSparseGridProbe", "vtkSparseGridReader",
     "vtkSparseGridSource", "vtkSparseGridWriter", "vtkSparseGridRayCastMapper", "to_image", "from_image",
     "render", "RayDistribution", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "preview", "selection_names",
-    "DEFAULT_SELECTION",
+    "DEFAULT_SELECTION", "build_info",
 ]

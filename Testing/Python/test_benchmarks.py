@@ -40,6 +40,15 @@ def test_core_benchmark_writes_its_results(tmp_path):
     assert (tmp_path / "core_throughput.png").stat().st_size > 1000
 
 
+def test_build_info_describes_this_build():
+    import sparsegrid
+    info = sparsegrid.build_info()
+    assert info["build_type"] and info["compiler"]["id"] and set(info["arch_flags"]) <= set(info["kernel_flags"])
+    expected = {"auto": (["-march=x86-64-v3"], []), "x86-64-v3": (["-march=x86-64-v3"],),
+                "native": (["-march=native"],), "none": ([],)}
+    assert info["arch_flags"] in expected[info["arch"]]
+
+
 def test_pixel_order_benchmark_writes_its_results(tmp_path):
     run("bench_pixel_order.py", tmp_path, "--quick")
     report = json.loads((tmp_path / "pixel_order.json").read_text())
