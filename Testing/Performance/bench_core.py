@@ -7,9 +7,7 @@ Usage: bench_core.py [--levels 6 8 10 12] [--points 1000000] [--repeat 3] [--out
 import argparse
 import json
 import os
-import platform
 import statistics
-import subprocess
 import sys
 import time
 
@@ -17,8 +15,11 @@ import numpy as np
 
 import sparsegrid
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
-from conftest import smooth_bump as field  # noqa: E402  (the tests' SPEC §5 function)
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "Python"))
+import bench_util as bu  # noqa: E402
+from conftest import smooth_bump as field  # noqa: E402  (the tests' function)
 
 
 def median_time(work, repeat):
@@ -58,14 +59,6 @@ def sgpp_entry(level, x, repeat):
             "max_error": float(np.abs(result.array() - field(x)).max())}
 
 
-def commit():
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                              cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
-    except OSError:
-        return "unknown"
-
-
 def plot(results, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -95,7 +88,7 @@ def main(argv=None):
     parser.add_argument("--tasmanian-points", type=int, default=200_000,
                         help="points for the (slower) Tasmanian timing")
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "results"))
+    parser.add_argument("--out", default=bu.RESULTS)
     parser.add_argument("--quick", action="store_true", help="tiny sizes, to check the machinery")
     args = parser.parse_args(argv)
     if args.quick:
@@ -130,15 +123,12 @@ def main(argv=None):
             entry["speedup_1thread_vs_sgpp"] = rates["1"] / entry["sgpp"]["points_per_s"]
         results.append(entry)
         print(json.dumps(entry))
-    report = {
-        "benchmark": "core evaluation",
-        "date": time.strftime("%Y-%m-%d %H:%M:%S"),
-        "commit": commit(),
-        "machine": {"cpus": os.cpu_count(), "processor": platform.processor() or platform.machine()},
+    report = bu.header("core evaluation", "tiny" if args.quick else "quick")
+    report.update({
         "evaluation_points": args.points,
         "repeat": args.repeat,
         "results": results,
-    }
+    })
     with open(os.path.join(args.out, "core.json"), "w") as out:
         json.dump(report, out, indent=2)
     plot(results, os.path.join(args.out, "core_throughput.png"))

@@ -37,24 +37,54 @@ def meminfo_bytes(field):
     raise KeyError(field)
 
 
-def cpu_model():
+# The vector extensions a results file lists, named as in /proc/cpuinfo's flags.
+VECTOR_FLAGS = ("sse4_1", "sse4_2", "avx", "avx2", "fma", "bmi2", "f16c", "avx512f", "avx512cd", "avx512bw",
+                "avx512dq", "avx512vl", "avx512_vnni", "avx512_bf16", "avx512_fp16")
+
+
+def cpu_info():
+    """The first CPU's fields of /proc/cpuinfo (name: value), {} where there is none."""
+    fields = {}
     try:
         with open("/proc/cpuinfo") as f:
             for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
+                if not line.strip():
+                    break
+                name, _, value = line.partition(":")
+                fields[name.strip()] = value.strip()
     except OSError:
         pass
-    return platform.processor() or platform.machine()
+    return fields
+
+
+def cpu_model():
+    return cpu_info().get("model name") or platform.processor() or platform.machine()
 
 
 def machine():
-    return {"cpu": cpu_model(), "cores": os.cpu_count(), "mem_total_bytes": meminfo_bytes("MemTotal")}
+    """What a timing depends on: the CPU (model, vendor, family/model/stepping, vector extensions),
+    the cores this process may use and the memory."""
+    info = cpu_info()
+
+    def number(name):
+        return int(info[name]) if info.get(name, "").isdigit() else None
+
+    flags = set(info.get("flags", "").split())
+    return {"cpu": cpu_model(), "vendor": info.get("vendor_id"), "family": number("cpu family"),
+            "model": number("model"), "stepping": number("stepping"),
+            "vector_flags": [f for f in VECTOR_FLAGS if f in flags], "cores": os.cpu_count(),
+            "usable_cores": len(os.sched_getaffinity(0)), "mem_total_bytes": meminfo_bytes("MemTotal")}
+
+
+def build():
+    """The sparsegrid build being measured: compiler, build type, kernel flags (sparsegrid.build_info)."""
+    import sparsegrid
+    return sparsegrid.build_info()
 
 
 def header(benchmark, mode):
     return {"benchmark": benchmark, "mode": mode, "date": time.strftime("%Y-%m-%d %H:%M:%S"),
-            "commit": commit(), "machine": machine()}
+            "commit": commit(), "machine": machine(), "build": build()}
 
 
 def cpu_snapshot():

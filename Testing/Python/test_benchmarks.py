@@ -27,9 +27,26 @@ def run(script, out, *args):
     assert result.returncode == 0, result.stdout + result.stderr
 
 
+def check_header(report, benchmark):
+    """Every results file says what ran where: the CPU, its vector extensions and the build."""
+    assert report["benchmark"] == benchmark and report["mode"] in ("tiny", "quick", "full") and report["commit"]
+    m = report["machine"]
+    assert m["cpu"] and "model name" not in m["cpu"] and m["cores"] >= m["usable_cores"] >= 1
+    for field in ("family", "model", "stepping"):
+        assert isinstance(m[field], int) and m[field] >= 0, field
+    assert m["vendor"] and isinstance(m["vector_flags"], list)
+    assert set(m["vector_flags"]) <= set(open("/proc/cpuinfo").read().split())
+    b = report["build"]
+    assert b["compiler"]["id"] and b["compiler"]["version"][0].isdigit() and b["build_type"]
+    assert b["arch"] in ("auto", "x86-64-v3", "native", "none")
+    assert set(b["arch_flags"]) <= set(b["kernel_flags"]) and isinstance(b["sanitize"], bool)
+    assert len(b["arch_flags"]) <= 1 and all(f.startswith("-march=") for f in b["arch_flags"])
+
+
 def test_core_benchmark_writes_its_results(tmp_path):
     run("bench_core.py", tmp_path, "--quick")
     report = json.loads((tmp_path / "core.json").read_text())
+    check_header(report, "core evaluation")
     assert [r["level"] for r in report["results"]] == [4, 6]
     for entry in report["results"]:
         assert entry["points_per_s"]["1"] > 0 and entry["points_per_s"]["2"] > 0
@@ -52,6 +69,7 @@ def test_build_info_describes_this_build():
 def test_pixel_order_benchmark_writes_its_results(tmp_path):
     run("bench_pixel_order.py", tmp_path, "--quick")
     report = json.loads((tmp_path / "pixel_order.json").read_text())
+    check_header(report, "pixel order")
     assert set(report["load_balance"]) == {"galaxy", "orbital", "ct-head"}
     for scene in report["load_balance"].values():
         for rows in scene["schemes"].values():
@@ -70,6 +88,7 @@ def test_pixel_order_benchmark_writes_its_results(tmp_path):
 def test_uniform_benchmark_writes_its_results(tmp_path):
     run("bench_uniform.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "uniform.json").read_text())
+    check_header(report, "sparse grid against uniform grids in VTK")
     assert report["mode"] == "tiny" and report["machine"]["mem_total_bytes"] > 0
     for entry in report["scenes"]:
         for name in ("reference", "reference_check", "sparse"):
@@ -98,6 +117,7 @@ def test_uniform_benchmark_writes_its_results(tmp_path):
 def test_levels_benchmark_writes_its_results(tmp_path):
     run("bench_levels.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "levels.json").read_text())
+    check_header(report, "level scaling")
     assert [r["level"] for r in report["levels"]] == [4, 5, 6]
     for row in report["levels"]:
         assert row["coefficient_bytes"] == row["points"] * 8
@@ -112,6 +132,7 @@ def test_levels_benchmark_writes_its_results(tmp_path):
 def test_parallel_benchmark_writes_its_results(tmp_path):
     run("bench_parallel.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "parallel.json").read_text())
+    check_header(report, "parallel rendering: ranks and threads")
     assert [(r["ranks"], r["threads"]) for r in report["runs"]] == [(1, 1), (2, 1), (1, 2)]
     for r in report["runs"]:
         assert r["total_s"] > 0 and 0 < r["load_balance"] <= 1 and len(r["rank_seconds"]) == r["ranks"]
@@ -147,6 +168,7 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
 def test_speed_benchmark_writes_its_results(tmp_path):
     run("bench_speed.py", tmp_path, "--quick")
     report = json.loads((tmp_path / "speed.json").read_text())
+    check_header(report, "speed against error")
     assert report["mode"] == "tiny" and finite_numbers(report)
     assert {(r["level"], r["step_cells"]) for r in report["per_ray"]} >= {(5, 0.5), (6, 4.0)}
     # Direct and incremental sample the same points: the images agree.
