@@ -2,14 +2,17 @@
 """Core benchmark: evaluation throughput and hierarchization time against Tasmanian 8.3 and SG++ 3.3.1.
 
 Writes results/core.json and results/core_throughput.png (median of --repeat runs per entry).
-Usage: bench_core.py [--levels 6 8 10 12] [--points 1000000] [--repeat 3] [--out DIR]
+Thread for thread: for every thread count we time ourselves, Tasmanian runs in a child process started
+with OMP_NUM_THREADS at that count (its evaluateBatch uses OpenMP on all cores otherwise, and OpenMP
+reads the variable when the library loads). SG++'s evaluation is single-threaded: it runs in a child
+with OMP_NUM_THREADS=1 and is compared with our one thread.
+Usage: bench_core.py [--levels 6 8 10 12] [--points 1000000] [--repeat 3] [--out DIR] [--quick]
 """
 import argparse
+import importlib.util
 import json
 import os
-import statistics
 import sys
-import time
 
 import numpy as np
 
@@ -23,59 +26,74 @@ from conftest import smooth_bump as field  # noqa: E402  (the tests' function)
 
 
 def median_time(work, repeat):
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        work()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+    return bu.median_seconds(work, repeat)[0]
 
 
-def tasmanian_entry(level, x, repeat):
-    try:  # the grid the tests compare against
+def random_points(count):
+    """The same points in every process: a library's subset is the first rows of ours."""
+    return np.random.default_rng(7).random((count, 3))
+
+
+def thread_counts():
+    """1, 2 and every core this process may use."""
+    return sorted({1, 2, len(os.sched_getaffinity(0))})
+
+
+def library_case(case):
+    """In a child process: one library's evaluation rate at one level (OMP_NUM_THREADS set by the parent)."""
+    x = random_points(case["points"])
+    if case["library"] == "tasmanian":
         import Tasmanian
         from test_tasmanian import tasmanian_grid
-    except ImportError:
-        return None
-    grid = tasmanian_grid(level, field)
-    seconds = median_time(lambda: grid.evaluateBatch(x), repeat)
-    return {"version": Tasmanian.__version__, "points": len(x),
-            "points_per_s": len(x) / seconds, "max_error": float(np.abs(grid.evaluateBatch(x)[:, 0] - field(x)).max())}
-
-
-def sgpp_entry(level, x, repeat):
-    """SG++ 3.3's linear grid regular(level) (our level convention), batched evaluation."""
-    try:  # the interpolant the tests compare against
+        grid = tasmanian_grid(case["level"], field)
+        values = []
+        seconds = median_time(lambda: values.append(grid.evaluateBatch(x)[:, 0]), case["repeat"])
+        version = Tasmanian.__version__
+    else:   # SG++ 3.3's linear grid regular(level) (our level convention), batched evaluation
         import pysgpp
         from test_sgpp import sgpp_interpolant
-    except ImportError:
+        grid, alpha = sgpp_interpolant(case["level"], field)
+        points = pysgpp.DataMatrix(x)   # the operation keeps a reference, not a copy: keep it alive
+        evaluation = pysgpp.createOperationMultipleEval(grid, points)
+        result = pysgpp.DataVector(len(x))
+        seconds = median_time(lambda: evaluation.eval(alpha, result), case["repeat"])
+        values = [result.array()]
+        version = "3.3.1"
+    bu.emit_case({"version": version, "points": len(x), "points_per_s": len(x) / seconds,
+                  "max_error": float(np.abs(values[-1] - field(x)).max())})
+
+
+def library_entry(library, level, points, repeat, threads):
+    """{"points_per_s": {t: rate}, ...} of `library` timed in one child per thread count; None if missing."""
+    if importlib.util.find_spec({"tasmanian": "Tasmanian", "sgpp": "pysgpp"}[library]) is None:
         return None
-    grid, alpha = sgpp_interpolant(level, field)
-    points = pysgpp.DataMatrix(x)
-    result = pysgpp.DataVector(len(x))
-    evaluation = pysgpp.createOperationMultipleEval(grid, points)
-    seconds = median_time(lambda: evaluation.eval(alpha, result), repeat)
-    return {"version": "3.3.1", "points": len(x), "points_per_s": len(x) / seconds,
-            "max_error": float(np.abs(result.array() - field(x)).max())}
+    entry = None
+    for t in threads:
+        case = {"library": library, "level": level, "points": points, "repeat": repeat}
+        result = bu.run_case(os.path.abspath(__file__), case, env=dict(os.environ, OMP_NUM_THREADS=str(t)))
+        if entry is None:
+            entry = {k: result[k] for k in ("version", "points", "max_error")}
+            entry["points_per_s"] = {}
+        entry["points_per_s"][str(t)] = result["points_per_s"]
+    return entry
 
 
 def plot(results, path):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = bu.pyplot()
     levels = [r["level"] for r in results]
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.semilogy(levels, [r["points_per_s"]["1"] for r in results], "o-", label="SparseGridVis, 1 thread")
-    ax.semilogy(levels, [r["points_per_s"]["2"] for r in results], "s-", label="SparseGridVis, 2 threads")
-    tas = [r["tasmanian"]["points_per_s"] if r["tasmanian"] else np.nan for r in results]
-    ax.semilogy(levels, tas, "^--", label="Tasmanian 8.3")
-    sgpp = [r["sgpp"]["points_per_s"] if r.get("sgpp") else np.nan for r in results]
-    ax.semilogy(levels, sgpp, "v--", label="SG++ 3.3.1")
+    for t, marker in zip(results[0]["points_per_s"], "os*Dx"):
+        label = f"{t} thread{'s' if t != '1' else ''}"
+        ax.semilogy(levels, [r["points_per_s"][t] for r in results], marker + "-", label=f"SparseGridVis, {label}")
+        tas = [r["tasmanian"]["points_per_s"][t] if r["tasmanian"] else np.nan for r in results]
+        ax.semilogy(levels, tas, marker + "--", label=f"Tasmanian 8.3, {label}")
+    sgpp = [r["sgpp"]["points_per_s"]["1"] if r.get("sgpp") else np.nan for r in results]
+    ax.semilogy(levels, sgpp, "v:", label="SG++ 3.3.1, 1 thread")
     ax.set_xlabel("level n")
     ax.set_ylabel("points / s")
     ax.set_title("Sparse grid evaluation at random points")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize="small")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -86,16 +104,20 @@ def main(argv=None):
     parser.add_argument("--levels", type=int, nargs="+", default=[6, 8, 10, 12])
     parser.add_argument("--points", type=int, default=1_000_000)
     parser.add_argument("--tasmanian-points", type=int, default=200_000,
-                        help="points for the (slower) Tasmanian timing")
+                        help="points for the (slower) Tasmanian timing; SG++ gets a tenth")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--out", default=bu.RESULTS)
     parser.add_argument("--quick", action="store_true", help="tiny sizes, to check the machinery")
+    parser.add_argument("--case", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
+    if args.case:
+        return library_case(json.loads(args.case))
     if args.quick:
         args.levels, args.points, args.tasmanian_points, args.repeat = [4, 6], 20000, 2000, 1
     os.makedirs(args.out, exist_ok=True)
-    rng = np.random.default_rng(7)
-    x = rng.random((args.points, 3))
+    start = bu.cpu_snapshot()
+    x = random_points(args.points)
+    threads = thread_counts()
     results = []
     for level in args.levels:
         grid = sparsegrid.SparseGrid(level)
@@ -107,30 +129,33 @@ def main(argv=None):
 
         hier = median_time(hierarchize, args.repeat)
         rates = {str(t): args.points / median_time(lambda: grid.evaluate(x, threads=t), args.repeat)
-                 for t in (1, 2)}
+                 for t in threads}
         entry = {
             "level": level,
             "grid_points": grid.num_points,
             "hierarchize_s": hier,
             "points_per_s": rates,
             "max_error": float(np.abs(grid.evaluate(x) - field(x)).max()),
-            "tasmanian": tasmanian_entry(level, x[: args.tasmanian_points], args.repeat),
-            "sgpp": sgpp_entry(level, x[: args.tasmanian_points // 10], args.repeat),
+            "tasmanian": library_entry("tasmanian", level, args.tasmanian_points, args.repeat, threads),
+            "sgpp": library_entry("sgpp", level, args.tasmanian_points // 10, args.repeat, [1]),
         }
         if entry["tasmanian"]:
-            entry["speedup_1thread_vs_tasmanian"] = rates["1"] / entry["tasmanian"]["points_per_s"]
+            entry["speedup_vs_tasmanian"] = {t: rates[t] / r for t, r in entry["tasmanian"]["points_per_s"].items()}
         if entry["sgpp"]:
-            entry["speedup_1thread_vs_sgpp"] = rates["1"] / entry["sgpp"]["points_per_s"]
+            entry["speedup_1thread_vs_sgpp"] = rates["1"] / entry["sgpp"]["points_per_s"]["1"]
         results.append(entry)
         print(json.dumps(entry))
     report = bu.header("core evaluation", "tiny" if args.quick else "quick")
     report.update({
         "evaluation_points": args.points,
         "repeat": args.repeat,
+        "threads": threads,
         "results": results,
+        "other_processes_cpu_share": bu.other_cpu_share(start),
     })
-    with open(os.path.join(args.out, "core.json"), "w") as out:
+    with open(os.path.join(args.out, "core.json.part"), "w") as out:
         json.dump(report, out, indent=2)
+    os.replace(os.path.join(args.out, "core.json.part"), os.path.join(args.out, "core.json"))
     plot(results, os.path.join(args.out, "core_throughput.png"))
     return 0
 

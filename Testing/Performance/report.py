@@ -131,13 +131,7 @@ def headline(uniform, levels, speed=None, core=None):
                          f"cores: 6.25 % preview in {sec(l16['preview_seconds'])}, final frame in "
                          f"{sec(l16['final_seconds'])} (eps {num(l16['eps'])}, within 2/255 of eps = 0).")
     if core:
-        top = core["results"][-1]
-        if top.get("tasmanian"):
-            sgpp = (f" and {top['points_per_s']['1'] / top['sgpp']['points_per_s']:.0f}x SG++ {top['sgpp']['version']}"
-                    if top.get("sgpp") else "")
-            lines.append(f"- **Evaluation** at level {top['level']}: {top['points_per_s']['1']:.2g} points/s on one "
-                         f"thread, {top['points_per_s']['1'] / top['tasmanian']['points_per_s']:.0f}x Tasmanian "
-                         f"{top['tasmanian']['version']}{sgpp} in the same run.")
+        lines += core_headline(core)
     if uniform:
         for entry in uniform["scenes"]:
             sparse = entry["sparse"]
@@ -365,26 +359,44 @@ def section_preview(r, pixel):
         r.image(f"pixel_preview_{name}.png", f"preview {name}")
 
 
+def core_headline(core):
+    top = core["results"][-1]
+    ours, tas, sgpp = top["points_per_s"], top.get("tasmanian"), top.get("sgpp")
+    more = "".join(f", {ours[t]:.2g} on {t}" for t in ours if t != "1")
+    line = f"- **Evaluation** at level {top['level']}: {ours['1']:.2g} points/s on one thread{more}"
+    if tas:
+        line += (f"; thread for thread {' / '.join(f'{x:.0f}x' for x in top['speedup_vs_tasmanian'].values())} "
+                 f"Tasmanian {tas['version']} on {' / '.join(top['speedup_vs_tasmanian'])} threads")
+    if sgpp:
+        line += f", {top['speedup_1thread_vs_sgpp']:.0f}x SG++ {sgpp['version']} (single-threaded) on one thread"
+    lines = [line + f"; measured on {machine_text(core['machine'])}, kernels {' '.join(core['build']['arch_flags']) or 'without -march'}."]
+    return lines
+
+
 def section_core(r, data):
     r.add(f"## {SECTIONS[5]}", "")
     if data is None:
         r.add(NOT_MEASURED, "")
         return
+    threads = [str(t) for t in data["threads"]]
     r.add(source_line(data, "core.json"), "",
           f"Evaluation of the same interpolant (level n without boundary; Tasmanian depth n-1, SG++ "
           f"regular(n)) at {data['evaluation_points']} random points (the libraries on a subset), median of "
-          f"{data['repeat']}; speed-ups are SparseGridVis on one thread over the library.", "")
+          f"{data['repeat']}. Thread for thread: Tasmanian's OpenMP runs in a child process with "
+          "OMP_NUM_THREADS at each of our thread counts, and a speed-up divides our rate by Tasmanian's "
+          "on as many threads. SG++'s evaluation is single-threaded; it is compared with our one thread.", "")
     rows = []
     for e in data["results"]:
         t, g = e.get("tasmanian"), e.get("sgpp")
-        rows.append([e["level"], e["grid_points"], f"{e['points_per_s']['1']:.3g}", f"{e['points_per_s']['2']:.3g}",
-                     f"{t['points_per_s']:.3g}" if t else "not installed",
-                     f"{e['speedup_1thread_vs_tasmanian']:.1f}x" if t else "",
-                     f"{g['points_per_s']:.3g}" if g else "not installed",
-                     f"{e['speedup_1thread_vs_sgpp']:.1f}x" if g else "",
-                     sec(e["hierarchize_s"]), f"{e['max_error']:.2g}"])
-    r.add(*table(["n", "grid points", "points/s, 1 thread", "points/s, 2 threads", "Tasmanian points/s",
-                  "speed-up", "SG++ points/s", "speed-up", "hierarchize", "max error"], rows))
+        row = [e["level"], e["grid_points"]] + [f"{e['points_per_s'][n]:.3g}" for n in threads]
+        for n in threads:
+            row += [f"{t['points_per_s'][n]:.3g}", f"{e['speedup_vs_tasmanian'][n]:.1f}x"] if t else ["not installed", ""]
+        row += [f"{g['points_per_s']['1']:.3g}", f"{e['speedup_1thread_vs_sgpp']:.1f}x"] if g else ["not installed", ""]
+        rows.append(row + [sec(e["hierarchize_s"]), f"{e['max_error']:.2g}"])
+    header = ["n", "grid points"] + [f"points/s, {n} thread{'s' * (n != '1')}" for n in threads]
+    for n in threads:
+        header += [f"Tasmanian points/s, {n} thread{'s' * (n != '1')}", "speed-up"]
+    r.add(*table(header + ["SG++ points/s, 1 thread", "speed-up", "hierarchize", "max error"], rows))
     r.image("core_throughput.png", "core throughput")
 
 

@@ -48,10 +48,16 @@ def test_core_benchmark_writes_its_results(tmp_path):
     report = json.loads((tmp_path / "core.json").read_text())
     check_header(report, "core evaluation")
     assert [r["level"] for r in report["results"]] == [4, 6]
+    threads = [str(t) for t in report["threads"]]
+    assert threads[:2] == ["1", "2"]
     for entry in report["results"]:
-        assert entry["points_per_s"]["1"] > 0 and entry["points_per_s"]["2"] > 0
-        assert entry["tasmanian"]["points_per_s"] > 0
-        assert entry["sgpp"]["points_per_s"] > 0 and entry["sgpp"]["max_error"] < 1
+        assert all(entry["points_per_s"][t] > 0 for t in threads)
+        # Tasmanian thread for thread (one child process per count), SG++ on one thread.
+        assert sorted(entry["tasmanian"]["points_per_s"]) == sorted(threads)
+        assert all(entry["tasmanian"]["points_per_s"][t] > 0 for t in threads)
+        assert sorted(entry["speedup_vs_tasmanian"]) == sorted(threads)
+        assert list(entry["sgpp"]["points_per_s"]) == ["1"] and entry["sgpp"]["points_per_s"]["1"] > 0
+        assert entry["sgpp"]["max_error"] < 1 and entry["tasmanian"]["max_error"] < 1
         assert entry["hierarchize_s"] >= 0
     assert finite_numbers(report)
     assert (tmp_path / "core_throughput.png").stat().st_size > 1000
@@ -163,6 +169,8 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
     text = report_text(results, tmp_path / "report.md")
     assert all(h in text for h in SECTION_HEADINGS)
     assert "| 6 | 3713 |" in text and "levels.png" in text and "model name" not in text
+    core = json.loads((results / "core.json").read_text())
+    assert f"measured on {core['machine']['cpu']} (" in text and "Tasmanian points/s, 2 threads" in text
 
 
 def test_speed_benchmark_writes_its_results(tmp_path):
