@@ -18,7 +18,8 @@ endif()
 # Flags of the numeric kernels (sgcore, sgrender): SIMD pragmas and the instruction set that
 # SPARSEGRID_ARCH picks.
 include(cmake/sgArch.cmake)
-set(SPARSEGRID_OPTIMIZE_FLAGS -fopenmp-simd ${SPARSEGRID_ARCH_FLAGS})
+set(SPARSEGRID_SIMD_FLAGS -fopenmp-simd)
+set(SPARSEGRID_OPTIMIZE_FLAGS ${SPARSEGRID_SIMD_FLAGS} ${SPARSEGRID_ARCH_FLAGS})
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 # The sparsegrid package has the same layout in the build tree and under an install prefix, so

@@ -1,17 +1,25 @@
 #!/usr/bin/env python3
-"""Core benchmark: evaluation throughput and hierarchization time against Tasmanian 8.3 and SG++ 3.3.1.
+"""Core benchmark: evaluation throughput and hierarchization time against Tasmanian 8.3 and SG++ 3.3.1,
+and the evaluator's x86-64-v3 build against its native build.
 
 Writes results/core.json and results/core_throughput.png (median of --repeat runs per entry).
 Thread for thread: for every thread count we time ourselves, Tasmanian runs in a child process started
 with OMP_NUM_THREADS at that count (its evaluateBatch uses OpenMP on all cores otherwise, and OpenMP
 reads the variable when the library loads). SG++'s evaluation is single-threaded: it runs in a child
 with OMP_NUM_THREADS=1 and is compared with our one thread.
-Usage: bench_core.py [--levels 6 8 10 12] [--points 1000000] [--repeat 3] [--out DIR] [--quick]
+Instruction sets: BenchEvaluate-<variant> (BenchEvaluate.cxx, one executable per -march, each over its
+own compilation of the core) times single-thread evaluation; the variants alternate round by round so
+that a change in the machine's load reaches both alike.
+Usage: bench_core.py [--levels 6 8 10 12] [--points 1000000] [--repeat 3] [--variant-levels 6 12]
+                     [--variant-rounds 5] [--out DIR] [--quick]
 """
 import argparse
 import importlib.util
 import json
 import os
+import signal
+import statistics
+import subprocess
 import sys
 
 import numpy as np
@@ -23,6 +31,8 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
 from conftest import smooth_bump as field  # noqa: E402  (the tests' function)
+
+VARIANTS = ("x86-64-v3", "native")
 
 
 def median_time(work, repeat):
@@ -78,6 +88,53 @@ def library_entry(library, level, points, repeat, threads):
     return entry
 
 
+def bench_executable(variant):
+    return os.path.join(os.environ.get("SPARSEGRID_BUILD_DIR", ""), "bin", f"BenchEvaluate-{variant}")
+
+
+def instruction_sets(levels, points, rounds, repeat):
+    """Single-thread points/s of each built variant of the evaluator, rounds alternating the variants.
+    A variant that fails (built for another CPU than this one) is recorded with its error."""
+    built = [v for v in VARIANTS if os.access(bench_executable(v), os.X_OK)]
+    report = {"points": points, "rounds": rounds, "repeat_per_round": repeat,
+              "not_built": [v for v in VARIANTS if v not in built], "results": []}
+    for level in levels:
+        runs, errors = {v: [] for v in built}, {}
+        for _ in range(rounds):
+            for variant in [v for v in built if v not in errors]:
+                result = subprocess.run([bench_executable(variant), str(level), str(points), str(repeat)],
+                                        capture_output=True, text=True, timeout=1800)
+                code = result.returncode
+                if code != 0:   # SIGILL: built for instructions this CPU lacks
+                    how = f"signal {signal.Signals(-code).name}" if code < 0 else f"exit {code}"
+                    errors[variant] = f"{how} {result.stderr.strip()[-300:]}".strip()
+                else:
+                    runs[variant].append(json.loads(result.stdout))
+        entry = {"level": level, "variants": {v: {"error": e} for v, e in errors.items()}}
+        for variant, done in runs.items():
+            if variant in errors:
+                continue
+            seconds = [s for r in done for s in r["seconds"]]
+            entry["grid_points"] = done[0]["grid_points"]
+            entry["variants"][variant] = {
+                "extensions": done[0]["extensions"], "checksum": done[0]["checksum"],
+                "points_per_s": points / statistics.median(seconds),
+                "points_per_s_range": [points / max(seconds), points / min(seconds)],
+                "round_medians_s": [statistics.median(r["seconds"]) for r in done]}
+        if all(v in entry["variants"] and "error" not in entry["variants"][v] for v in VARIANTS):
+            v3, native = (entry["variants"][v] for v in VARIANTS)
+            entry["native_over_x86_64_v3"] = native["points_per_s"] / v3["points_per_s"]
+            # The fastest runs are the ones least slowed by other processes.
+            entry["native_over_x86_64_v3_best"] = native["points_per_s_range"][1] / v3["points_per_s_range"][1]
+            # Each round ran both back to back: the spread of these is the run's noise.
+            entry["native_over_x86_64_v3_per_round"] = [
+                a / b for a, b in zip(v3["round_medians_s"], native["round_medians_s"])]
+            entry["checksums_agree"] = abs(v3["checksum"] - native["checksum"]) <= 1e-9 * abs(v3["checksum"])
+        report["results"].append(entry)
+        print(json.dumps(entry))
+    return report
+
+
 def plot(results, path):
     plt = bu.pyplot()
     levels = [r["level"] for r in results]
@@ -105,6 +162,10 @@ def main(argv=None):
     parser.add_argument("--points", type=int, default=1_000_000)
     parser.add_argument("--tasmanian-points", type=int, default=200_000,
                         help="points for the (slower) Tasmanian timing; SG++ gets a tenth")
+    parser.add_argument("--variant-levels", type=int, nargs="+", default=[6, 12],
+                        help="levels of the x86-64-v3 against native comparison")
+    parser.add_argument("--variant-rounds", type=int, default=5,
+                        help="rounds of that comparison, each running every variant --repeat times")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--out", default=bu.RESULTS)
     parser.add_argument("--quick", action="store_true", help="tiny sizes, to check the machinery")
@@ -114,6 +175,7 @@ def main(argv=None):
         return library_case(json.loads(args.case))
     if args.quick:
         args.levels, args.points, args.tasmanian_points, args.repeat = [4, 6], 20000, 2000, 1
+        args.variant_levels, args.variant_rounds = [6], 1
     os.makedirs(args.out, exist_ok=True)
     start = bu.cpu_snapshot()
     x = random_points(args.points)
@@ -151,6 +213,7 @@ def main(argv=None):
         "repeat": args.repeat,
         "threads": threads,
         "results": results,
+        "instruction_sets": instruction_sets(args.variant_levels, args.points, args.variant_rounds, args.repeat),
         "other_processes_cpu_share": bu.other_cpu_share(start),
     })
     with open(os.path.join(args.out, "core.json.part"), "w") as out:

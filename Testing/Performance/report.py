@@ -370,7 +370,21 @@ def core_headline(core):
     if sgpp:
         line += f", {top['speedup_1thread_vs_sgpp']:.0f}x SG++ {sgpp['version']} (single-threaded) on one thread"
     lines = [line + f"; measured on {machine_text(core['machine'])}, kernels {' '.join(core['build']['arch_flags']) or 'without -march'}."]
+    compared = [e for e in core["instruction_sets"]["results"] if "native_over_x86_64_v3" in e]
+    if compared:
+        e = compared[-1]
+        v = e["variants"]
+        lines.append(f"- **Instruction set** (level {e['level']}, one thread, the same evaluator built twice): "
+                     f"x86-64-v3 {v['x86-64-v3']['points_per_s']:.3g} points/s, native "
+                     f"{v['native']['points_per_s']:.3g} points/s: native/x86-64-v3 = "
+                     f"{e['native_over_x86_64_v3']:.2f} (rounds {ratio_range(e)}, fastest runs "
+                     f"{e['native_over_x86_64_v3_best']:.2f}).")
     return lines
+
+
+def ratio_range(entry):
+    rounds = entry["native_over_x86_64_v3_per_round"]
+    return f"{min(rounds):.2f}..{max(rounds):.2f}"
 
 
 def section_core(r, data):
@@ -398,6 +412,38 @@ def section_core(r, data):
         header += [f"Tasmanian points/s, {n} thread{'s' * (n != '1')}", "speed-up"]
     r.add(*table(header + ["SG++ points/s, 1 thread", "speed-up", "hierarchize", "max error"], rows))
     r.image("core_throughput.png", "core throughput")
+    section_instruction_sets(r, data)
+
+
+def section_instruction_sets(r, data):
+    sets = data["instruction_sets"]
+    native = data["build"].get("native_march")
+    r.add("### Instruction set: x86-64-v3 against native", "",
+          "`BenchEvaluate` (Testing/Performance) built twice from the same sources, the core compiled "
+          f"with `-march=x86-64-v3` (AVX2, FMA, BMI2) and with `-march=native`{f' ({native} here)' if native else ''}, "
+          f"evaluates {sets['points']} random points on one thread: {sets['rounds']} rounds that run both "
+          f"variants back to back, {sets['repeat_per_round']} evaluations each. Points/s from the median "
+          "time, the range from the slowest and fastest; the ratio's range over the rounds shows the noise, "
+          "and the ratio of the fastest runs is the one least slowed by other processes.", "")
+    if sets["not_built"]:
+        r.add(f"Not built here: {', '.join(sets['not_built'])} (the compiler or this CPU lacks it).", "")
+    rows = []
+    for e in sets["results"]:
+        row = [e["level"], e.get("grid_points", "")]
+        for variant in ("x86-64-v3", "native"):
+            v = e["variants"].get(variant)
+            if v is None:
+                row.append("not built")
+            elif "error" in v:
+                row.append("failed: " + " ".join(v["error"].split()).replace("|", "/"))
+            else:
+                low, high = v["points_per_s_range"]
+                row.append(f"{v['points_per_s']:.3g} ({low:.3g}..{high:.3g})")
+        ratio = e.get("native_over_x86_64_v3")
+        row.append(f"**{ratio:.2f}** (rounds {ratio_range(e)}, fastest {e['native_over_x86_64_v3_best']:.2f})"
+                   if ratio else "")
+        rows.append(row)
+    r.add(*table(["n", "grid points", "x86-64-v3 points/s", "native points/s", "native / x86-64-v3"], rows))
 
 
 def main(argv=None):

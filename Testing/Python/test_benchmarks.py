@@ -59,6 +59,20 @@ def test_core_benchmark_writes_its_results(tmp_path):
         assert list(entry["sgpp"]["points_per_s"]) == ["1"] and entry["sgpp"]["points_per_s"]["1"] > 0
         assert entry["sgpp"]["max_error"] < 1 and entry["tasmanian"]["max_error"] < 1
         assert entry["hierarchize_s"] >= 0
+    sets = report["instruction_sets"]
+    assert [e["level"] for e in sets["results"]] == [6]
+    for entry in sets["results"]:
+        built = [v for v in ("x86-64-v3", "native") if v not in sets["not_built"]]
+        assert sorted(entry["variants"]) == sorted(built)
+        assert entry["grid_points"] == report["results"][1]["grid_points"]   # both at level 6
+        for name, variant in entry["variants"].items():
+            assert variant["points_per_s"] > 0, name
+            assert variant["points_per_s_range"][0] <= variant["points_per_s"] <= variant["points_per_s_range"][1]
+        if len(built) == 2:
+            assert entry["native_over_x86_64_v3"] > 0 and entry["native_over_x86_64_v3_best"] > 0
+            assert len(entry["native_over_x86_64_v3_per_round"]) == sets["rounds"] and entry["checksums_agree"]
+        if {"avx2", "fma", "bmi2"} <= set(report["machine"]["vector_flags"]):   # GCC 12 builds it here
+            assert "x86-64-v3" in built and {"avx2", "fma"} <= set(entry["variants"]["x86-64-v3"]["extensions"])
     assert finite_numbers(report)
     assert (tmp_path / "core_throughput.png").stat().st_size > 1000
 
@@ -171,6 +185,7 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
     assert "| 6 | 3713 |" in text and "levels.png" in text and "model name" not in text
     core = json.loads((results / "core.json").read_text())
     assert f"measured on {core['machine']['cpu']} (" in text and "Tasmanian points/s, 2 threads" in text
+    assert "### Instruction set: x86-64-v3 against native" in text and "| native / x86-64-v3 |" in text
 
 
 def test_speed_benchmark_writes_its_results(tmp_path):
