@@ -65,6 +65,19 @@ def table(header, rows):
     return lines + [""]
 
 
+def machine_text(m):
+    """CPU model, family/model, core count and widest vector extension of a results file's machine."""
+    flags = m.get("vector_flags", [])
+    vectors = "AVX-512" if "avx512f" in flags else "AVX2, no AVX-512" if "avx2" in flags else "no AVX2"
+    ident = f"{m['vendor']} family {m['family']} model {m['model']}, " if m.get("vendor") else ""
+    return f"{m['cpu']} ({ident}{m['cores']} cores, {vectors})"
+
+
+def build_text(b):
+    """Compiler and kernel flags of a results file's build."""
+    return f"{b['compiler']['id']} {b['compiler']['version']} {' '.join(b['kernel_flags'])} (SPARSEGRID_ARCH={b['arch']})"
+
+
 def source_line(data, name):
     share = data.get("other_processes_cpu_share")
     busy = ""
@@ -72,11 +85,11 @@ def source_line(data, name):
         busy = f"; other processes used {100 * share:.0f} % of the machine's CPU time meanwhile"
         if share > OTHERS_NOTICEABLE:
             busy += " (**times pessimistic: the cores were shared**)"
-    if "mode" in data:
-        mode = data["mode"]
-    else:   # the older benchmarks say only whether they ran with --quick (tiny sizes)
-        mode = "--quick (tiny sizes)" if data.get("quick") else "default sizes"
-    return f"_From `{name}`: mode {mode}, run {data.get('date', '?')} at commit {data.get('commit', '?')}{busy}._"
+    where = f" on {machine_text(data['machine'])}" if "machine" in data else ""
+    if "build" in data:
+        where += f", kernels built by {build_text(data['build'])}"
+    return (f"_From `{name}`: mode {data.get('mode', '?')}, run {data.get('date', '?')} at commit "
+            f"{data.get('commit', '?')}{where}{busy}._")
 
 
 class Report:
@@ -118,13 +131,7 @@ def headline(uniform, levels, speed=None, core=None):
                          f"cores: 6.25 % preview in {sec(l16['preview_seconds'])}, final frame in "
                          f"{sec(l16['final_seconds'])} (eps {num(l16['eps'])}, within 2/255 of eps = 0).")
     if core:
-        top = core["results"][-1]
-        if top.get("tasmanian"):
-            sgpp = (f" and {top['points_per_s']['1'] / top['sgpp']['points_per_s']:.0f}x SG++ {top['sgpp']['version']}"
-                    if top.get("sgpp") else "")
-            lines.append(f"- **Evaluation** at level {top['level']}: {top['points_per_s']['1']:.2g} points/s on one "
-                         f"thread, {top['points_per_s']['1'] / top['tasmanian']['points_per_s']:.0f}x Tasmanian "
-                         f"{top['tasmanian']['version']}{sgpp} in the same run.")
+        lines += core_headline(core)
     if uniform:
         for entry in uniform["scenes"]:
             sparse = entry["sparse"]
@@ -352,27 +359,91 @@ def section_preview(r, pixel):
         r.image(f"pixel_preview_{name}.png", f"preview {name}")
 
 
+def core_headline(core):
+    top = core["results"][-1]
+    ours, tas, sgpp = top["points_per_s"], top.get("tasmanian"), top.get("sgpp")
+    more = "".join(f", {ours[t]:.2g} on {t}" for t in ours if t != "1")
+    line = f"- **Evaluation** at level {top['level']}: {ours['1']:.2g} points/s on one thread{more}"
+    if tas:
+        line += (f"; thread for thread {' / '.join(f'{x:.0f}x' for x in top['speedup_vs_tasmanian'].values())} "
+                 f"Tasmanian {tas['version']} on {' / '.join(top['speedup_vs_tasmanian'])} threads")
+    if sgpp:
+        line += f", {top['speedup_1thread_vs_sgpp']:.0f}x SG++ {sgpp['version']} (single-threaded) on one thread"
+    lines = [line + f"; measured on {machine_text(core['machine'])}, kernels {' '.join(core['build']['arch_flags']) or 'without -march'}."]
+    compared = [e for e in core["instruction_sets"]["results"] if "native_over_x86_64_v3" in e]
+    if compared:
+        e = compared[-1]
+        v = e["variants"]
+        lines.append(f"- **Instruction set** (level {e['level']}, one thread, the same evaluator built twice): "
+                     f"x86-64-v3 {v['x86-64-v3']['points_per_s']:.3g} points/s, native "
+                     f"{v['native']['points_per_s']:.3g} points/s: native/x86-64-v3 = "
+                     f"{e['native_over_x86_64_v3']:.2f} (rounds {ratio_range(e)}, fastest runs "
+                     f"{e['native_over_x86_64_v3_best']:.2f}).")
+    return lines
+
+
+def ratio_range(entry):
+    rounds = entry["native_over_x86_64_v3_per_round"]
+    return f"{min(rounds):.2f}..{max(rounds):.2f}"
+
+
 def section_core(r, data):
     r.add(f"## {SECTIONS[5]}", "")
     if data is None:
         r.add(NOT_MEASURED, "")
         return
+    threads = [str(t) for t in data["threads"]]
     r.add(source_line(data, "core.json"), "",
           f"Evaluation of the same interpolant (level n without boundary; Tasmanian depth n-1, SG++ "
           f"regular(n)) at {data['evaluation_points']} random points (the libraries on a subset), median of "
-          f"{data['repeat']}; speed-ups are SparseGridVis on one thread over the library.", "")
+          f"{data['repeat']}. Thread for thread: Tasmanian's OpenMP runs in a child process with "
+          "OMP_NUM_THREADS at each of our thread counts, and a speed-up divides our rate by Tasmanian's "
+          "on as many threads. SG++'s evaluation is single-threaded; it is compared with our one thread.", "")
     rows = []
     for e in data["results"]:
         t, g = e.get("tasmanian"), e.get("sgpp")
-        rows.append([e["level"], e["grid_points"], f"{e['points_per_s']['1']:.3g}", f"{e['points_per_s']['2']:.3g}",
-                     f"{t['points_per_s']:.3g}" if t else "not installed",
-                     f"{e['speedup_1thread_vs_tasmanian']:.1f}x" if t else "",
-                     f"{g['points_per_s']:.3g}" if g else "not installed",
-                     f"{e['speedup_1thread_vs_sgpp']:.1f}x" if g else "",
-                     sec(e["hierarchize_s"]), f"{e['max_error']:.2g}"])
-    r.add(*table(["n", "grid points", "points/s, 1 thread", "points/s, 2 threads", "Tasmanian points/s",
-                  "speed-up", "SG++ points/s", "speed-up", "hierarchize", "max error"], rows))
+        row = [e["level"], e["grid_points"]] + [f"{e['points_per_s'][n]:.3g}" for n in threads]
+        for n in threads:
+            row += [f"{t['points_per_s'][n]:.3g}", f"{e['speedup_vs_tasmanian'][n]:.1f}x"] if t else ["not installed", ""]
+        row += [f"{g['points_per_s']['1']:.3g}", f"{e['speedup_1thread_vs_sgpp']:.1f}x"] if g else ["not installed", ""]
+        rows.append(row + [sec(e["hierarchize_s"]), f"{e['max_error']:.2g}"])
+    header = ["n", "grid points"] + [f"points/s, {n} thread{'s' * (n != '1')}" for n in threads]
+    for n in threads:
+        header += [f"Tasmanian points/s, {n} thread{'s' * (n != '1')}", "speed-up"]
+    r.add(*table(header + ["SG++ points/s, 1 thread", "speed-up", "hierarchize", "max error"], rows))
     r.image("core_throughput.png", "core throughput")
+    section_instruction_sets(r, data)
+
+
+def section_instruction_sets(r, data):
+    sets = data["instruction_sets"]
+    native = data["build"].get("native_march")
+    r.add("### Instruction set: x86-64-v3 against native", "",
+          "`BenchEvaluate` (Testing/Performance) built twice from the same sources, the core compiled "
+          f"with `-march=x86-64-v3` (AVX2, FMA, BMI2) and with `-march=native`{f' ({native} here)' if native else ''}, "
+          f"evaluates {sets['points']} random points on one thread: {sets['rounds']} rounds that run both "
+          f"variants back to back, {sets['repeat_per_round']} evaluations each. Points/s from the median "
+          "time, the range from the slowest and fastest; the ratio's range over the rounds shows the noise, "
+          "and the ratio of the fastest runs is the one least slowed by other processes.", "")
+    if sets["not_built"]:
+        r.add(f"Not built here: {', '.join(sets['not_built'])} (the compiler or this CPU lacks it).", "")
+    rows = []
+    for e in sets["results"]:
+        row = [e["level"], e.get("grid_points", "")]
+        for variant in ("x86-64-v3", "native"):
+            v = e["variants"].get(variant)
+            if v is None:
+                row.append("not built")
+            elif "error" in v:
+                row.append("failed: " + " ".join(v["error"].split()).replace("|", "/"))
+            else:
+                low, high = v["points_per_s_range"]
+                row.append(f"{v['points_per_s']:.3g} ({low:.3g}..{high:.3g})")
+        ratio = e.get("native_over_x86_64_v3")
+        row.append(f"**{ratio:.2f}** (rounds {ratio_range(e)}, fastest {e['native_over_x86_64_v3_best']:.2f})"
+                   if ratio else "")
+        rows.append(row)
+    r.add(*table(["n", "grid points", "x86-64-v3 points/s", "native points/s", "native / x86-64-v3"], rows))
 
 
 def main(argv=None):
@@ -388,9 +459,9 @@ def main(argv=None):
           "Generated by `Testing/Performance/report.py` from `Testing/Performance/results/*.json` "
           "(`./sgvis bench` runs the benchmarks in quick mode, `./sgvis bench --full` with the larger "
           "sizes); do not edit by hand.", "",
-          f"- machine: {m['cpu']}, {m['cores']} cores, {size(m['mem_total_bytes'])} memory",
-          f"- report written {time.strftime('%Y-%m-%d %H:%M:%S')} at commit {bu.commit()}; each section "
-          "names the run and commit of its results.",
+          f"- report written {time.strftime('%Y-%m-%d %H:%M:%S')} at commit {bu.commit()} on "
+          f"{machine_text(m)}, {size(m['mem_total_bytes'])} memory; each section names the run, commit, "
+          "machine and build of its results.",
           "- level n: finest mesh width 2^-n (SG++ `regular(n)`, Tasmanian depth n-1); image errors are "
           "in 8-bit pixel units (0..255).", "")
     speed, core = load(args.results, "speed.json"), load(args.results, "core.json")
