@@ -3,7 +3,7 @@
 
 Each level runs in its own process, so its peak RSS is its own. The uniform grid of the same
 resolution, (2^n + 1)^3 float32 values, is computed (not built) and compared with this machine's
-MemTotal to mark where it stops fitting. Needs X (run under xvfb-run).
+MemTotal to mark where it stops fitting. Needs X (run under Testing/with_xvfb.sh).
 Writes results/levels.json and results/levels.png.
 Usage: bench_levels.py [--full | --tiny] [--out DIR]
 """

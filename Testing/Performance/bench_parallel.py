@@ -3,7 +3,7 @@
 
 Runs Python/scripts/sgrender.py under mpiexec with --stats and takes the median of its total
 render time (scene construction and MPI start-up excluded) over --repeat runs, with the load
-balance (fastest / slowest rank) of each run. Needs X (run under xvfb-run).
+balance (fastest / slowest rank) of each run. Needs X (run under Testing/with_xvfb.sh).
 Writes results/parallel.json and results/parallel.png.
 Usage: bench_parallel.py [--full | --tiny] [--out DIR]
 """
@@ -36,11 +36,7 @@ def render_once(config, ranks, threads, workdir):
     command = ["mpiexec", "-n", str(ranks), sys.executable, SGRENDER, "--scene", config["scene"],
                "--level", str(config["level"]), "--size", *map(str, config["image"]), "--mode", "dvr",
                "--threads", str(threads), "--out", os.path.join(workdir, "image"), "--stats", stats_path]
-    for attempt in range(3):
-        result = subprocess.run(command, capture_output=True, text=True, env=env, timeout=1800)
-        # Xvfb now and then refuses an X connection at start-up: the machine, not the code; retry.
-        if result.returncode == 0 or "bad X server connection" not in result.stdout + result.stderr:
-            break
+    result = subprocess.run(command, capture_output=True, text=True, env=env, timeout=1800)
     if result.returncode != 0:
         raise RuntimeError(f"{' '.join(command)} failed:\n{result.stdout[-2000:]}\n{result.stderr[-2000:]}")
     with open(stats_path) as f:

@@ -9,7 +9,7 @@ reference render of the sparse grid by the project's mapper at an eighth of its 
 the CT head volume the roles turn: its original voxels rendered by VTK are the reference, its
 sparse grids (levels 8, 10) are rendered by the project.
 
-Each case runs in its own process (peak RSS is its own). Needs X (run under xvfb-run).
+Each case runs in its own process (peak RSS is its own). Needs X (run under Testing/with_xvfb.sh).
 Writes results/uniform.json, results/uniform_*.png.
 Usage: bench_uniform.py [--full | --tiny] [--out DIR]
 """

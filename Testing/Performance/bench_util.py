@@ -147,12 +147,7 @@ def run_case(script, case, timeout=1800, env=None):
     """Runs `script --case JSON` in a child process (environment `env`, default this one's) and
     returns the dict it prints after CASE_MARK."""
     command = [sys.executable, script, "--case", json.dumps(case)]
-    for attempt in range(3):
-        result = subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env)
-        # Xvfb now and then refuses an X connection at start-up: the machine, not the code; retry.
-        if "bad X server connection" in result.stdout + result.stderr and attempt < 2:
-            continue
-        break
+    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env)
     for line in result.stdout.splitlines():
         if line.startswith(CASE_MARK):
             return json.loads(line[len(CASE_MARK):])
