@@ -19,6 +19,17 @@ py::array_t<std::int64_t> ToArray(std::vector<std::int64_t>&& values)
   py::capsule base(owned, [](void* p) { delete static_cast<std::vector<std::int64_t>*>(p); });
   return py::array_t<std::int64_t>(static_cast<py::ssize_t>(owned->size()), owned->data(), base);
 }
+
+/// A depth_limit argument: none (empty) or width * height window depths.
+std::vector<float> DepthLimits(const py::object& depthLimit, int width, int height)
+{
+  if (depthLimit.is_none())
+    return {};
+  auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(depthLimit);
+  if (!array || array.size() != static_cast<py::ssize_t>(width) * height)
+    throw py::value_error("depth_limit must hold width * height window depths");
+  return std::vector<float>(array.data(), array.data() + array.size());
+}
 } // namespace
 
 void BindRendering(py::module_& m)
@@ -72,14 +83,7 @@ void BindRendering(py::module_& m)
           if (p < 0 || p >= static_cast<std::int64_t>(width) * height)
             throw py::value_error("pixel index " + std::to_string(p) + " is outside the image");
       }
-      std::vector<float> limit;
-      if (!depthLimit.is_none())
-      {
-        auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(depthLimit);
-        if (!array || array.size() != static_cast<py::ssize_t>(width) * height)
-          throw py::value_error("depth_limit must hold width * height window depths");
-        limit.assign(array.data(), array.data() + array.size());
-      }
+      const std::vector<float> limit = DepthLimits(depthLimit, width, height);
       const RayCaster caster(grid, settings);
       py::array_t<float> rgba({ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width), py::ssize_t(4) });
       py::array_t<float> depth({ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width) });
@@ -203,14 +207,7 @@ void BindRendering(py::module_& m)
       std::copy(matrix.data(), matrix.data() + 16, camera.ViewProjection.begin());
       camera.Width = width;
       camera.Height = height;
-      std::vector<float> limit;
-      if (!depthLimit.is_none())
-      {
-        auto array = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(depthLimit);
-        if (!array || array.size() != static_cast<py::ssize_t>(width) * height)
-          throw py::value_error("depth_limit must hold width * height window depths");
-        limit.assign(array.data(), array.data() + array.size());
-      }
+      const std::vector<float> limit = DepthLimits(depthLimit, width, height);
       std::vector<unsigned char> ends;
       {
         py::gil_scoped_release release;
