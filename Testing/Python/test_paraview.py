@@ -203,29 +203,44 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
 
 @contextlib.contextmanager
 def pvserver(ranks, env):
-    """`mpiexec -n ranks pvserver` on a random port for the duration of the block: yields the port and a
-    ServerLog whose text is the server's output once the block has ended."""
+    """`mpiexec -n ranks pvserver` on a random port for the duration of the block, yielded once it
+    accepts connections (a fixed wait lost the race on a busy machine): yields the port and a
+    ServerLog whose text is the server's output so far, all of it once the block has ended."""
     import random
+    import threading
     import time
 
     port = random.randint(20000, 40000)
     server = subprocess.Popen(["mpiexec", "-n", str(ranks), "pvserver", f"--server-port={port}"],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     log = ServerLog()
+    reader = threading.Thread(target=log.read, args=(server.stdout,), daemon=True)
+    reader.start()
     try:
-        time.sleep(4)
+        deadline = time.monotonic() + 120
+        while "Accepting connection" not in log.text and server.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert "Accepting connection" in log.text, f"pvserver did not start listening:\n{log.text[-3000:]}"
         yield port, log
     finally:
         server.terminate()
         try:
-            log.text = server.communicate(timeout=30)[0]
+            server.wait(timeout=30)
         except subprocess.TimeoutExpired:
             server.kill()
-            log.text = server.communicate()[0]
+            server.wait()
+        reader.join(timeout=30)
 
 
 class ServerLog:
-    text = ""
+    """A server's output, collected line by line while it runs."""
+
+    def __init__(self):
+        self.text = ""
+
+    def read(self, stream):
+        for line in stream:
+            self.text += line
 
 
 GUI_SCRIPT = """
