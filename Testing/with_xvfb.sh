@@ -25,8 +25,9 @@ trap 'exit 130' INT
 trap 'exit 143' TERM
 
 # Xvfb writes the display number and a newline once it accepts connections.
+listening() { [[ -s "$dir/display" && -z "$(tail -c 1 "$dir/display")" ]]; }
 for ((tries = 0; tries < 300; ++tries)); do
-  [[ -s "$dir/display" && -z "$(tail -c 1 "$dir/display")" ]] && break
+  listening && break
   if ! kill -0 "$server" 2>/dev/null; then
     echo "with_xvfb.sh: Xvfb exited before it accepted connections:" >&2
     cat "$dir/log" >&2
@@ -34,7 +35,7 @@ for ((tries = 0; tries < 300; ++tries)); do
   fi
   sleep 0.1
 done
-if [[ ! -s "$dir/display" ]]; then
+if ! listening; then
   echo "with_xvfb.sh: Xvfb did not start within 30 s" >&2
   exit 1
 fi

@@ -199,7 +199,7 @@ def section_uniform(r, data):
                              sec(m["first_render_s"]), sec(m["render_s"]), err(m["error"])])
         r.add(*table(["render", "data memory", "preparation", "peak RSS while rendering", "first render",
                       "render (median)", "error max / RMS / PSNR"], rows))
-        r.add(f"Peak RSS while expanding: " + ", ".join(
+        r.add("Peak RSS while expanding: " + ", ".join(
             f"{u['n']}^3 {size(u['peak_rss_expand_bytes'])}" for u in entry["uniform"] if "skipped" not in u) + ".", "")
         r.image(f"uniform_images_{entry['scene']}.png", f"{entry['scene']} renders")
     r.image("uniform_speed_error.png", "render time against error")

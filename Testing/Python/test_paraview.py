@@ -4,7 +4,6 @@ import contextlib
 import json
 import os
 import subprocess
-import sys
 
 import pytest
 
@@ -119,7 +118,6 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
 def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path):
     """1, 2 and 3 pvbatch ranks (IceT composites from 2 on; the outline exists on rank 0 only)
     give bit-identical previews and final images, which match the baseline."""
-    import numpy as np
     from test_rendering import read_png, regression_png
 
     images = {}

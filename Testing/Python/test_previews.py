@@ -14,7 +14,6 @@ import os
 import subprocess
 
 import numpy as np
-import pytest
 
 import sparsegrid
 from conftest import MPI_ENV
