@@ -1,5 +1,7 @@
 set(classes
   vtkImageDataToSparseGrid
+  vtkSGppReader
+  vtkSGppWriter
   vtkSparseGridImage
   vtkSparseGridProbe
   vtkSparseGridReader

@@ -47,9 +47,16 @@ int vtkSparseGridReader::CanReadFile(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
+sparsegrid::SparseGrid vtkSparseGridReader::ReadGrid()
+{
+  return sparsegrid::ReadGrid(this->FileName, &vtkSparseGridImage::NewCoefficients);
+}
+
+//------------------------------------------------------------------------------
 int vtkSparseGridReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  this->GridOfInformation.reset();
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("No FileName set: nothing to read.");
@@ -57,9 +64,18 @@ int vtkSparseGridReader::RequestInformation(
   }
   try
   {
-    const sparsegrid::GridHeader header = sparsegrid::ReadGridHeader(this->FileName);
     vtkInformation* info = outputVector->GetInformationObject(0);
-    vtkSparseGridImage::StoreInformation(header.Level, header.WorldBounds, info);
+    if (this->InformationNeedsGrid)
+    {
+      this->GridOfInformation = std::make_shared<sparsegrid::SparseGrid>(this->ReadGrid());
+      const sparsegrid::SparseGrid& grid = *this->GridOfInformation;
+      vtkSparseGridImage::StoreInformation(grid.GetLevel(), grid.GetBounds(), info);
+    }
+    else
+    {
+      const sparsegrid::GridHeader header = sparsegrid::ReadGridHeader(this->FileName);
+      vtkSparseGridImage::StoreInformation(header.Level, header.WorldBounds, info);
+    }
     info->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
   }
   catch (const std::exception& error)
@@ -77,9 +93,8 @@ int vtkSparseGridReader::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   try
   {
-    const sparsegrid::SparseGrid grid =
-      sparsegrid::ReadGrid(this->FileName, &vtkSparseGridImage::NewCoefficients);
-    vtkSparseGridImage::Store(grid, output);
+    std::shared_ptr<sparsegrid::SparseGrid> grid = std::move(this->GridOfInformation);
+    vtkSparseGridImage::Store(grid ? *grid : this->ReadGrid(), output);
   }
   catch (const std::exception& error)
   {

@@ -7,6 +7,8 @@
  * in sgFormat.h and docs/FORMAT.md; a malformed file fails the request with an error naming the
  * defect.
  *
+ * Subclasses read the grids of other libraries (vtkSGppReader, vtkTasmanianReader).
+ *
  * @sa vtkSparseGridWriter vtkSparseGridImage
  */
 #ifndef vtkSparseGridReader_h
@@ -14,6 +16,11 @@
 
 #include "SparseGridFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+
+#ifndef __VTK_WRAP__
+#include "sgFormat.h" // For sparsegrid::GridHeader
+#include <memory>     // For the grid read with the information
+#endif
 
 class SPARSEGRIDFILTERS_EXPORT vtkSparseGridReader : public vtkImageAlgorithm
 {
@@ -37,6 +44,17 @@ protected:
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+#ifndef __VTK_WRAP__
+  /// The file's grid, its coefficients in a VTK array (vtkSparseGridImage::NewCoefficients).
+  /// Subclasses read other formats here. @throws std::exception naming the defect.
+  virtual sparsegrid::SparseGrid ReadGrid();
+
+  /// Formats without a header (SG++, Tasmanian) set this: RequestInformation then reads the whole
+  /// grid, and RequestData uses that grid instead of reading the file again.
+  bool InformationNeedsGrid = false;
+  std::shared_ptr<sparsegrid::SparseGrid> GridOfInformation;
+#endif
 
   char* FileName = nullptr;
 

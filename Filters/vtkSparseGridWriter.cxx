@@ -35,6 +35,12 @@ int vtkSparseGridWriter::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+void vtkSparseGridWriter::WriteGrid(const sparsegrid::SparseGrid& grid)
+{
+  sparsegrid::WriteGrid(grid, this->FileName);
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridWriter::WriteData()
 {
   this->SetErrorCode(vtkErrorCode::NoError);
@@ -61,7 +67,7 @@ void vtkSparseGridWriter::WriteData()
   const sparsegrid::SparseGrid& grid = *carried;
   try
   {
-    sparsegrid::WriteGrid(grid, this->FileName);
+    this->WriteGrid(grid);
   }
   catch (const std::exception& e)
   {

@@ -8,6 +8,8 @@
  * GetErrorCode() non-zero. Under MPI (a global controller with several ranks) the grid is
  * replicated, so only rank 0 writes.
  *
+ * Subclasses write the formats of other libraries (vtkSGppWriter, vtkTasmanianWriter).
+ *
  * @sa vtkSparseGridReader vtkSparseGridImage
  */
 #ifndef vtkSparseGridWriter_h
@@ -15,6 +17,10 @@
 
 #include "SparseGridFiltersModule.h" // For export macro
 #include "vtkWriter.h"
+
+#ifndef __VTK_WRAP__
+#include "sgSparseGrid.h" // For sparsegrid::SparseGrid
+#endif
 
 class SPARSEGRIDFILTERS_EXPORT vtkSparseGridWriter : public vtkWriter
 {
@@ -35,6 +41,12 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
+
+#ifndef __VTK_WRAP__
+  /// Writes `grid` to FileName (set). Subclasses write other formats here.
+  /// @throws std::exception naming the problem.
+  virtual void WriteGrid(const sparsegrid::SparseGrid& grid);
+#endif
 
   char* FileName = nullptr;
 

@@ -125,6 +125,7 @@ SparseGrid FromNodalValues(int level, const py::array_t<double, py::array::c_sty
 } // namespace
 
 void BindRendering(py::module_& m);
+void BindInterop(py::module_& m);
 
 PYBIND11_MODULE(_core, m)
 {
@@ -291,4 +292,5 @@ PYBIND11_MODULE(_core, m)
            << " points=" << g.GetNumberOfPoints() << " name='" << g.GetValueName() << "'>";
       return text.str();
     });
+  BindInterop(m); // after SparseGrid, so its signatures name the Python class
 }

@@ -1,11 +1,15 @@
 # VTK-free numeric core: plain C++17, namespace sparsegrid.
 add_library(sgcore STATIC
+  sgEmbedding.cxx
   sgEvaluator.cxx
+  sgFiles.cxx
   sgFormat.cxx
   sgLayout.cxx
   sgScenes.cxx
   sgMemory.cxx
-  sgSparseGrid.cxx)
+  sgSGpp.cxx
+  sgSparseGrid.cxx
+  sgTasmanian.cxx)
 add_library(SparseGrid::Core ALIAS sgcore)
 target_include_directories(sgcore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -18,7 +22,7 @@ target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgcore EXPORT SparseGridVTK
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgEvaluator.h sgFormat.h sgLayout.h sgMemory.h sgParallel.h sgScenes.h sgSparseGrid.h sgVolume.h
+install(FILES sgEmbedding.h sgEvaluator.h sgFiles.h sgFormat.h sgLayout.h sgMemory.h sgParallel.h sgScenes.h sgSGpp.h sgSparseGrid.h sgTasmanian.h sgVolume.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

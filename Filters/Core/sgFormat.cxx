@@ -2,17 +2,9 @@
 
 #include "sgMemory.h"
 
-#include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <cstring>
-#include <filesystem>
-#include <sstream>
 #include <vector>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace sparsegrid
 {
@@ -28,163 +20,6 @@ std::size_t PaddedNameBytes(std::size_t length)
 {
   return (length + 7) / 8 * 8;
 }
-
-std::string SystemError(const std::string& what, const std::string& path)
-{
-  return what + " '" + path + "': " + std::strerror(errno);
-}
-
-/// Removes the temporaries `<target>.tmp.<pid>.*` of writers that died (SIGKILL) before they could
-/// remove their own: a process id that no longer exists cannot be writing.
-void RemoveDeadWritersTemporaries(const std::string& target)
-{
-  const std::filesystem::path path(target);
-  const std::string prefix = path.filename().string() + ".tmp.";
-  std::error_code error;
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  for (const auto& entry : std::filesystem::directory_iterator(folder, error))
-  {
-    const std::string name = entry.path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0)
-      continue;
-    char* end = nullptr;
-    const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
-    if (pid > 0 && end && *end == '.' && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-      std::filesystem::remove(entry.path(), error);
-  }
-}
-
-/// Closes a descriptor and, unless released, removes the temporary file it belongs to.
-class TemporaryFile
-{
-public:
-  explicit TemporaryFile(const std::string& target)
-    : Path(target + ".tmp." + std::to_string(getpid()) + ".XXXXXX")
-  {
-    RemoveDeadWritersTemporaries(target);
-    this->Descriptor = mkstemp(&this->Path[0]);
-    if (this->Descriptor < 0)
-    {
-      throw std::runtime_error(SystemError("cannot create a temporary file beside", target));
-    }
-  }
-  ~TemporaryFile()
-  {
-    if (this->Descriptor >= 0)
-    {
-      close(this->Descriptor);
-    }
-    if (!this->Path.empty())
-    {
-      unlink(this->Path.c_str());
-    }
-  }
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-
-  void Write(const void* data, std::size_t bytes)
-  {
-    const char* cursor = static_cast<const char*>(data);
-    while (bytes > 0)
-    {
-      const ssize_t written = write(this->Descriptor, cursor, bytes);
-      if (written < 0 && errno == EINTR)
-      {
-        continue;
-      }
-      if (written <= 0)
-      {
-        throw std::runtime_error(SystemError("cannot write", this->Path));
-      }
-      cursor += written;
-      bytes -= static_cast<std::size_t>(written);
-    }
-  }
-
-  /// Flushes, closes and renames over `target`; afterwards the destructor leaves it alone.
-  void Commit(const std::string& target)
-  {
-    if (fchmod(this->Descriptor, 0644) != 0 || fsync(this->Descriptor) != 0)
-    {
-      throw std::runtime_error(SystemError("cannot flush", this->Path));
-    }
-    const int descriptor = this->Descriptor;
-    this->Descriptor = -1;
-    if (close(descriptor) != 0)
-    {
-      throw std::runtime_error(SystemError("cannot close", this->Path));
-    }
-    if (std::rename(this->Path.c_str(), target.c_str()) != 0)
-    {
-      throw std::runtime_error(SystemError("cannot rename the temporary file to", target));
-    }
-    this->Path.clear();
-  }
-
-private:
-  std::string Path;
-  int Descriptor = -1;
-};
-
-class InputFile
-{
-public:
-  explicit InputFile(const std::string& path)
-    : Path(path)
-  {
-    this->Descriptor = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (this->Descriptor < 0)
-    {
-      throw std::runtime_error(SystemError("cannot open", path));
-    }
-    struct stat info;
-    if (fstat(this->Descriptor, &info) != 0)
-    {
-      const std::string message = SystemError("cannot stat", path);
-      close(this->Descriptor);
-      throw std::runtime_error(message);
-    }
-    if (!S_ISREG(info.st_mode))
-    {
-      close(this->Descriptor);
-      throw FormatError("'" + path + "' is not a regular file");
-    }
-    this->Size = static_cast<std::uint64_t>(info.st_size);
-  }
-  ~InputFile() { close(this->Descriptor); }
-  InputFile(const InputFile&) = delete;
-  InputFile& operator=(const InputFile&) = delete;
-
-  std::uint64_t GetSize() const { return this->Size; }
-
-  void Read(void* data, std::size_t bytes)
-  {
-    char* cursor = static_cast<char*>(data);
-    while (bytes > 0)
-    {
-      const ssize_t got = read(this->Descriptor, cursor, bytes);
-      if (got < 0 && errno == EINTR)
-      {
-        continue;
-      }
-      if (got < 0)
-      {
-        throw std::runtime_error(SystemError("cannot read", this->Path));
-      }
-      if (got == 0)
-      {
-        throw FormatError("'" + this->Path + "' is truncated: it ended while being read");
-      }
-      cursor += got;
-      bytes -= static_cast<std::size_t>(got);
-    }
-  }
-
-private:
-  std::string Path;
-  int Descriptor = -1;
-  std::uint64_t Size = 0;
-};
 
 template <typename T>
 T Field(const unsigned char* header, std::size_t offset)
@@ -240,7 +75,7 @@ void WriteGrid(const SparseGrid& grid, const std::string& path)
   std::memcpy(words.data(), head.data(), head.size());
   std::uint64_t hash = ChecksumWords(words.data(), words.size());
 
-  TemporaryFile file(path);
+  AtomicFile file(path);
   file.Write(head.data(), head.size());
   const double* alpha = grid.GetCoefficients();
   for (std::int64_t begin = 0; begin < count; begin += ChunkWords)
@@ -252,7 +87,7 @@ void WriteGrid(const SparseGrid& grid, const std::string& path)
     file.Write(alpha + begin, 8 * static_cast<std::size_t>(n));
   }
   file.Write(&hash, sizeof(hash));
-  file.Commit(path);
+  file.Commit();
 }
 
 namespace

@@ -22,6 +22,7 @@
 #ifndef sgFormat_h
 #define sgFormat_h
 
+#include "sgFiles.h"
 #include "sgSparseGrid.h"
 
 #include <cstdint>
@@ -35,13 +36,6 @@ namespace sparsegrid
 
 constexpr std::uint32_t FormatVersion = 1;
 constexpr std::uint32_t MaxValueNameLength = 4096;
-
-/// Thrown for a file that is not a valid .sgrid file; the message names the defect.
-class FormatError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
 
 /// FNV-1a over `words` 64-bit words, continuing from `hash`.
 std::uint64_t ChecksumWords(const std::uint64_t* words, std::size_t count,
