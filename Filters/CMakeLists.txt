@@ -6,7 +6,9 @@ set(classes
   vtkSparseGridProbe
   vtkSparseGridReader
   vtkSparseGridSource
-  vtkSparseGridWriter)
+  vtkSparseGridWriter
+  vtkTasmanianReader
+  vtkTasmanianWriter)
 
 vtk_module_add_module(SparseGrid::Filters CLASSES ${classes})
 vtk_module_link(SparseGrid::Filters PUBLIC SparseGrid::Core)

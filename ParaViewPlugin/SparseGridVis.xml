@@ -65,6 +65,39 @@
         <ReaderFactory extensions="sgrid" file_description="Sparse Grid Files"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="SGppReader" class="vtkSGppReader" label="SGpp Grid Reader">
+      <Documentation short_help="Reads an SG++ grid and its surpluses."
+        long_help="Reads what SG++ writes with Grid.serialize() (linear or linearBoundary, 3D, with a bounding box, regular or adaptive) and its surplus vector (DataVector.toFile, or one number per line) into a sparse grid image. An adaptive grid becomes the smallest regular grid that holds all its points. Other grid types and malformed files fail with an error naming the problem.">
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
+        panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The grid file (Grid.serialize()).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="SurplusFileName" command="SetSurplusFileName" number_of_elements="1"
+        animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The surplus vector file; empty: the grid file's name with the extension .alpha.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="sgpp grid" file_description="SG++ Grid Files"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TasmanianReader" class="vtkTasmanianReader" label="Tasmanian Grid Reader">
+      <Documentation short_help="Reads a Tasmanian local polynomial grid."
+        long_help="Reads what TasmanianSparseGrid::write writes (ASCII or binary): a 3D local polynomial grid of order 1 with one output, rule localp, localp-zero or localp-boundary, with or without a domain transform, regular or adaptive. An adaptive grid becomes the smallest regular grid that holds all its points. Anything else fails with an error naming what is unsupported.">
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
+        panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The Tasmanian grid file.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="tsg grid" file_description="Tasmanian Grid Files"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="filters">
@@ -151,6 +184,45 @@
       </StringVectorProperty>
       <Hints>
         <WriterFactory extensions="sgrid" file_description="Sparse Grid File"/>
+      </Hints>
+    </WriterProxy>
+
+    <WriterProxy name="SGppWriter" class="vtkSGppWriter" label="SGpp Grid Writer"
+      supports_parallel="1">
+      <Documentation short_help="Writes a sparse grid image as an SG++ grid and surplus file."/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The grid file (read by pysgpp.Grid.unserialize).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="SurplusFileName" command="SetSurplusFileName" number_of_elements="1">
+        <Documentation>The surplus file (DataVector.fromFile); empty: the grid file's name with the extension .alpha.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="sgpp" file_description="SG++ Grid File"/>
+      </Hints>
+    </WriterProxy>
+
+    <WriterProxy name="TasmanianWriter" class="vtkTasmanianWriter" label="Tasmanian Grid Writer"
+      supports_parallel="1">
+      <Documentation short_help="Writes a sparse grid image as a Tasmanian local polynomial grid."/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write (read by TasmanianSparseGrid::read).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Binary" command="SetBinary" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Tasmanian's binary format instead of ASCII.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <WriterFactory extensions="tsg" file_description="Tasmanian Grid File"/>
       </Hints>
     </WriterProxy>
   </ProxyGroup>

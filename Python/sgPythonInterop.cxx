@@ -32,6 +32,8 @@ void BindInterop(py::module_& m)
     },
     py::arg("grid_text"), py::arg("surpluses"), py::arg("name") = "value",
     "An SG++ grid from its serialization and surpluses (in its point order).");
+  m.def("sgpp_surplus_path", &DefaultSurplusPath, py::arg("grid_path"),
+    "The surplus file that goes with an SG++ grid file: its extension replaced by .alpha.");
   m.def("sgpp_grid_text", &SGppGridText, py::arg("grid"),
     py::call_guard<py::gil_scoped_release>(), "The grid as SG++'s Grid.serialize() text.");
   m.def(

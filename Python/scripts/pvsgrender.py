@@ -16,12 +16,16 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from sgrender import EVALUATIONS, LEVELS_OF_DETAIL, PassPlanner, parse, report, world_step  # noqa: E402  (one set of options for both entry points)
 
+# paraview.simple's name of the reader proxy for each reader class (from the proxies' labels).
+READERS = {"vtkSparseGridReader": "SparseGridReader", "vtkSGppReader": "SGppGridReader",
+           "vtkTasmanianReader": "TasmanianGridReader"}
 MODES = {"dvr": "Emission-Absorption", "xray": "X-Ray", "mip": "Maximum Intensity", "iso": "Iso-Surfaces"}
 
 
 def main(argv=None):
     import paraview.simple as pv
     import sparsegrid.SparseGridRepresentation  # noqa: F401  (typed access to the statistics)
+    import sparsegrid.interop
     from paraview import servermanager
     from sparsegrid import look
     from sparsegrid._outputs import atomic_output
@@ -29,7 +33,14 @@ def main(argv=None):
 
     args = parse(argv)
     if args.file:
-        source = pv.SparseGridReader(FileName=args.file)
+        try:
+            reader = sparsegrid.interop.reader_for(args.file, args.surplus_file)
+        except (OSError, ValueError) as error:
+            print(f"pvsgrender: {error}", file=sys.stderr)
+            return 1
+        source = getattr(pv, READERS[reader.GetClassName()])(FileName=args.file)
+        if args.surplus_file:
+            source.SurplusFileName = args.surplus_file
     else:
         source = pv.SparseGridSource(Scene=args.scene, Level=args.level)
     source.UpdatePipeline()

@@ -58,7 +58,9 @@ def parse(argv):
     source = parser.add_mutually_exclusive_group()
     source.add_argument("--scene", choices=sparsegrid.scene_names(), default=None,
                         help="built-in scene (default: marschner-lobb)")
-    source.add_argument("--file", help="a .sgrid file")
+    source.add_argument("--file", help="a .sgrid, SG++ (Grid.serialize()) or Tasmanian grid file")
+    parser.add_argument("--surplus-file", help="the surplus file of an SG++ --file (default: the grid "
+                        "file's name with the extension .alpha)")
     parser.add_argument("--level", type=int, default=8, help="level of a built-in scene (finest mesh 2^-n)")
     parser.add_argument("--size", type=int, nargs=2, default=(400, 300), metavar=("W", "H"))
     parser.add_argument("--mode", choices=RENDER_MODES, default="dvr")
@@ -179,8 +181,11 @@ def main(argv=None):
     rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
 
     if args.file:
-        source = sparsegrid.vtkSparseGridReader()
-        source.SetFileName(args.file)
+        try:
+            source = sparsegrid.interop.reader_for(args.file, args.surplus_file)
+        except (OSError, ValueError) as error:
+            print(f"sgrender: {error}", file=sys.stderr)
+            return 1
     else:
         source = sparsegrid.vtkSparseGridSource()
         source.SetSceneName(args.scene)

@@ -6,7 +6,9 @@ hats (level 0, counted as level 1), as SG++'s linear boundary grids.
 
 The numeric core is ``sparsegrid.SparseGrid``; the VTK classes (``vtkSparseGridSource`` ...) come
 from the SparseGrid::Filters module, built against ParaView's VTK; ``to_image``/``from_image``
-convert between the two without copying coefficients.
+convert between the two without copying coefficients. ``read_sgpp``/``read_tasmanian`` (and
+``write_*``, ``from_*``, ``to_*``) bring grids of SG++ and Tasmanian in and out
+(``sparsegrid.interop``).
 """
 from ._core import (  # noqa: F401
     DEFAULT_SELECTION,
@@ -28,16 +30,30 @@ from ._core import (  # noqa: F401
 )
 from .SparseGridFilters import (  # noqa: F401
     vtkImageDataToSparseGrid,
+    vtkSGppReader,
+    vtkSGppWriter,
     vtkSparseGridImage,
     vtkSparseGridProbe,
     vtkSparseGridReader,
     vtkSparseGridSource,
     vtkSparseGridWriter,
+    vtkTasmanianReader,
+    vtkTasmanianWriter,
 )
 from .SparseGridRendering import vtkSparseGridRayCastMapper  # noqa: F401
 from ._build import build_info  # noqa: F401
 from ._pixels import preview  # noqa: F401
 from ._vtk import from_image, to_image  # noqa: F401
+from .interop import (  # noqa: F401
+    from_sgpp,
+    from_tasmanian,
+    read_sgpp,
+    read_tasmanian,
+    to_sgpp,
+    to_tasmanian,
+    write_sgpp,
+    write_tasmanian,
+)
 
 __all__ = [
     "SparseGrid", "FormatError", "point_count", "scene", "scene_names", "MIN_LEVEL", "MAX_LEVEL",
@@ -45,4 +61,7 @@ __all__ = [
     "vtkSparseGridSource", "vtkSparseGridWriter", "vtkSparseGridRayCastMapper", "to_image", "from_image",
     "render", "RayDistribution", "pixel_order", "rank_pixels", "pixel_owners", "preview_sources", "ray_ends",
     "preview", "selection_names", "DEFAULT_SELECTION", "build_info",
+    "vtkSGppReader", "vtkSGppWriter", "vtkTasmanianReader", "vtkTasmanianWriter",
+    "read_sgpp", "write_sgpp", "read_tasmanian", "write_tasmanian",
+    "from_sgpp", "to_sgpp", "from_tasmanian", "to_tasmanian",
 ]
