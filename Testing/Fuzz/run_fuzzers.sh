@@ -10,7 +10,8 @@ SECONDS_PER_TARGET="${FUZZ_SECONDS:-60}"
 mkdir -p "$OUT"
 CORE=("$ROOT"/Filters/Core/sg*.cxx)
 status=0
-for target in read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid; do
+for target in read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid read_sgpp:FuzzReadSGpp \
+    read_tasmanian:FuzzReadTasmanian; do
   name="${target%%:*}"
   source="${target##*:}"
   binary="$OUT/$source"

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(test_name TestLayout TestHierarchize TestEvaluator TestHardCases TestFormat)
+foreach(test_name TestLayout TestHierarchize TestEvaluator TestHardCases TestFormat TestInterop)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::Core GTest::gtest_main)
   gtest_discover_tests(${test_name} TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
@@ -10,7 +10,8 @@ endforeach()
 
 # The fuzz targets' seed corpus and every crash they ever found, replayed by the normal build.
 set(fuzz_dir "${PROJECT_SOURCE_DIR}/Testing/Fuzz")
-foreach(target read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid)
+foreach(target read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid read_sgpp:FuzzReadSGpp
+    read_tasmanian:FuzzReadTasmanian)
   string(REPLACE ":" ";" parts "${target}")
   list(GET parts 0 name)
   list(GET parts 1 source)
