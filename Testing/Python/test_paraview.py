@@ -462,3 +462,81 @@ def test_gui_refines_continuously_in_client_server_mode(tmp_path):
     # After the drag the client-server GUI renders once more than there are passes (7 for 6 in every run
     # here, exactly 6 built in); the refinement itself stops, which the quiet second shows.
     assert outcome["passes"] <= len(renders_of(outcome, 2)) <= outcome["passes"] + 1, outcome["log"]
+
+
+SHOT = """
+def shot(source, path, value_range):
+    view = CreateView("RenderView")
+    view.ViewSize = [160, 120]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.1, 0.1, 0.12]
+    rep = Show(source, view)
+    rep.SetRepresentationType("Sparse Grid Volume")
+    rep.LookupTable = GetColorTransferFunction("sparsegrid")
+    rep.LookupTable.RescaleTransferFunction(*value_range)
+    rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
+    rep.ScalarOpacityFunction.RescaleTransferFunction(*value_range)
+    rep.ScalarOpacityUnitDistance = 0.5
+    rep.SparseGridRaysPerPass = rep.SparseGridRaysLimit = 160 * 120  # the whole image in one pass
+    view.ResetCamera()
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=[160, 120])
+"""
+
+
+def test_sgpp_and_tasmanian_files_open_in_pvpython_and_render_as_in_pvbatch(tmp_path):
+    """Files written by SG++ and Tasmanian themselves open with OpenDataFile (the readers are
+    chosen by content) and render as the same grids read from .sgrid files in pvbatch."""
+    import numpy as np
+    import pysgpp
+    import Tasmanian
+    from conftest import wavy
+    from interop_helpers import BOXES, from_unit, to_unit
+    from test_rendering import read_png
+
+    tasmanian = Tasmanian.makeLocalPolynomialGrid(3, 1, 5, 1, "localp")
+    tasmanian.setDomainTransform(np.array(BOXES[1]))
+    tasmanian.loadNeededPoints(wavy(to_unit(tasmanian.getNeededPoints(), BOXES[1])).reshape(-1, 1))
+    tasmanian.write(str(tmp_path / "t.grid"), bUseBinaryFormat=False)
+    sgpp = pysgpp.Grid.createLinearGrid(3)
+    sgpp.getGenerator().regular(6)
+    storage = sgpp.getStorage()
+    unit = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)] for i in range(sgpp.getSize())])
+    alpha = pysgpp.DataVector(wavy(unit))
+    pysgpp.createOperationHierarchisation(sgpp).doHierarchisation(alpha)
+    (tmp_path / "s.grid").write_text(sgpp.serialize())
+    alpha.toFile(str(tmp_path / "s.alpha"))
+    ranges = {}
+    for name, grid in (("t", sparsegrid.read_tasmanian(tmp_path / "t.grid")),
+                       ("s", sparsegrid.read_sgpp(tmp_path / "s.grid"))):
+        grid.save(str(tmp_path / f"{name}.sgrid"))
+        values = grid.nodal_values()
+        ranges[name] = (float(values.min()), float(values.max()))
+    result = run_paraview(tmp_path, SHOT + "".join(f"""
+reader = OpenDataFile(r"{tmp_path / name}.grid")
+print("READER", reader.GetXMLName())
+shot(reader, r"{tmp_path / name}_pvpython.png", {ranges[name]})
+""" for name in "ts"))
+    assert result.stdout.split("READER")[1:] == [" TasmanianReader\n", " SGppReader\n"]
+    run_paraview(tmp_path, SHOT + "".join(f"""
+shot(SparseGridReader(FileName=r"{tmp_path / name}.sgrid"), r"{tmp_path / name}_pvbatch.png", {ranges[name]})
+""" for name in "ts"), program="pvbatch")
+    for name in "ts":
+        ours, reference = read_png(tmp_path / f"{name}_pvpython.png"), read_png(tmp_path / f"{name}_pvbatch.png")
+        assert reference.std() > 5
+        assert np.array_equal(ours, reference), f"{name}: {int((ours != reference).any(axis=-1).sum())} pixels differ"
+
+
+def test_bad_sgpp_and_tasmanian_files_give_errors_not_crashes(tmp_path):
+    (tmp_path / "bad.tsg").write_text("TASMANIAN SG 8.3\nWARNING: do not edit this manually\nglobal\n")
+    (tmp_path / "bad.sgpp").write_text("linear\n9 3 1\n0\n0 1 0 0 0 1 0 0 0 1 0 0\n3\n1 1 1 1 1 1\n0\n")
+    result = run_paraview(tmp_path, f"""
+for path in (r"{tmp_path / 'bad.tsg'}", r"{tmp_path / 'bad.sgpp'}"):
+    reader = OpenDataFile(path)
+    reader.UpdatePipeline()
+    print("POINTS", reader.GetXMLName(), reader.GetDataInformation().GetNumberOfPoints())
+""")
+    assert "a Tasmanian 'global' grid: only local polynomial grids can be read" in result.stderr
+    assert f"cannot open '{tmp_path / 'bad.alpha'}'" in result.stderr
+    assert "POINTS TasmanianReader 0" in result.stdout and "POINTS SGppReader 0" in result.stdout
