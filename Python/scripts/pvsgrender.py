@@ -36,7 +36,7 @@ def main(argv=None):
         try:
             reader = sparsegrid.interop.reader_for(args.file, args.surplus_file)
         except (OSError, ValueError) as error:
-            print(f"pvsgrender: {error}", file=sys.stderr)
+            print(f"pvsgrender: cannot load the sparse grid ({args.file}): {error}", file=sys.stderr)
             return 1
         source = getattr(pv, READERS[reader.GetClassName()])(FileName=args.file)
         if args.surplus_file:

@@ -184,7 +184,7 @@ def main(argv=None):
         try:
             source = sparsegrid.interop.reader_for(args.file, args.surplus_file)
         except (OSError, ValueError) as error:
-            print(f"sgrender: {error}", file=sys.stderr)
+            print(f"sgrender: cannot load the sparse grid ({args.file}): {error}", file=sys.stderr)
             return 1
     else:
         source = sparsegrid.vtkSparseGridSource()

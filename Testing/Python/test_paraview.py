@@ -540,3 +540,31 @@ for path in (r"{tmp_path / 'bad.tsg'}", r"{tmp_path / 'bad.sgpp'}"):
     assert "a Tasmanian 'global' grid: only local polynomial grids can be read" in result.stderr
     assert f"cannot open '{tmp_path / 'bad.alpha'}'" in result.stderr
     assert "POINTS TasmanianReader 0" in result.stdout and "POINTS SGppReader 0" in result.stdout
+
+
+def test_pvsgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
+    import numpy as np
+    from test_rendering import read_png
+
+    grid = sparsegrid.scene("orbital", 6)
+    grid.save(str(tmp_path / "g.sgrid"))
+    sparsegrid.write_sgpp(grid, tmp_path / "g.grid")
+    sparsegrid.write_tasmanian(grid, tmp_path / "g.tsg")
+    images = {}
+    for name in ("g.sgrid", "g.grid", "g.tsg"):
+        command = ["pvbatch", PVSGRENDER, "--file", str(tmp_path / name), "--size", "90", "61",
+                   "--out", str(tmp_path / name)]
+        result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=MPI_ENV)
+        assert result.returncode == 0, result.stdout + result.stderr
+        images[name] = read_png(tmp_path / f"{name}_final.png")
+    assert images["g.sgrid"].std() > 5
+    assert np.array_equal(images["g.grid"], images["g.sgrid"]) and np.array_equal(images["g.tsg"], images["g.sgrid"])
+    # pvbatch's OpenDataFile chooses the reader by the file's content, whatever the extension.
+    result = run_paraview(tmp_path, f"""
+for path in (r"{tmp_path / 'g.grid'}", r"{tmp_path / 'g.tsg'}"):
+    reader = OpenDataFile(path)
+    reader.UpdatePipeline()
+    print("READER", reader.GetXMLName(), reader.GetDataInformation().GetBounds())
+""", program="pvbatch")
+    assert result.stdout.count("(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)") == 2
+    assert "READER SGppReader" in result.stdout and "READER TasmanianReader" in result.stdout

@@ -378,6 +378,26 @@ def test_sgrender_rejects_bad_arguments(tmp_path):
     assert not list(tmp_path.glob("x*"))
 
 
+def test_sgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
+    grid = sparsegrid.scene("galaxy", 6)
+    grid.save(str(tmp_path / "g.sgrid"))
+    sparsegrid.write_sgpp(grid, tmp_path / "g.grid", tmp_path / "surpluses.txt")
+    sparsegrid.write_tasmanian(grid, tmp_path / "g.tsg", binary=True)
+    script = os.path.join(ROOT, "Python", "scripts", "sgrender.py")
+    images = {}
+    for name, source in (("sgrid", ["g.sgrid"]), ("sgpp", ["g.grid", "--surplus-file", "surpluses.txt"]),
+                         ("tasmanian", ["g.tsg"])):
+        result = subprocess.run([sys.executable, script, "--size", "90", "61", "--out", name, "--file", *source],
+                                capture_output=True, text=True, timeout=120, cwd=tmp_path)
+        assert result.returncode == 0, result.stdout + result.stderr
+        images[name] = read_png(tmp_path / f"{name}_final.png")
+    assert images["sgrid"].std() > 5
+    assert np.array_equal(images["sgpp"], images["sgrid"]) and np.array_equal(images["tasmanian"], images["sgrid"])
+    missing = subprocess.run([sys.executable, script, "--file", "g.grid", "--out", "x"], capture_output=True,
+                             text=True, timeout=120, cwd=tmp_path)
+    assert missing.returncode == 1 and "cannot open 'g.alpha'" in missing.stderr  # the default surplus file
+
+
 def test_interrupt_stops_refinement_until_a_restart():
     source = scene_source("galaxy", 5)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), (64, 48), "dvr")
