@@ -44,6 +44,24 @@ def assert_relative(ours, theirs, tolerance):
     assert error <= tolerance, f"relative error {error:.3g} exceeds {tolerance:g}"
 
 
+def converted_volume(level=5):
+    """A small uniform volume (a smooth field on an anisotropic box away from the origin) converted
+    by vtkImageDataToSparseGrid: the VTK algorithm whose output the writers export."""
+    from vtkmodules.util import numpy_support
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    volume = vtkImageData()
+    volume.SetDimensions(9, 7, 5)
+    volume.SetOrigin(-2.0, 1.0, 0.5)
+    volume.SetSpacing(0.25, 0.5, 0.125)
+    x = np.array([volume.GetPoint(k) for k in range(volume.GetNumberOfPoints())])
+    volume.GetPointData().SetScalars(numpy_support.numpy_to_vtk(np.sin(x[:, 0]) + x[:, 1] * x[:, 2], deep=True))
+    convert = sparsegrid.vtkImageDataToSparseGrid()
+    convert.SetInputData(volume)
+    convert.SetLevel(level)
+    convert.Update()
+    return convert
+
+
 def camera_matrix(bounds, width, height):
     """A perspective view-projection matrix looking at the box from an oblique direction."""
     from vtkmodules.vtkRenderingCore import vtkCamera

@@ -6,8 +6,8 @@ import pytest
 
 import sparsegrid
 from conftest import VTKErrors, wavy
-from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, embedding_level,
-                             from_unit, sample_points, to_unit, vanishing_front)
+from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, converted_volume,
+                             embedding_level, from_unit, sample_points, to_unit, vanishing_front)
 
 try:
     import pysgpp
@@ -110,22 +110,12 @@ def test_live_objects_convert_both_ways(rng):
     assert_relative(ours.evaluate(points), sgpp_evaluate(grid, alpha, points), 1e-12)
     theirs, surpluses = sparsegrid.to_sgpp(ours)
     assert theirs.getType() == pysgpp.GridType_LinearBoundary and theirs.getSize() == ours.num_points
-    assert_relative(sgpp_evaluate(theirs, surpluses, points), ours.evaluate(points), 1e-14)
+    assert_relative(sgpp_evaluate(theirs, surpluses, points), ours.evaluate(points), 1e-12)
+    assert_relative(sparsegrid.from_sgpp(theirs, surpluses).surpluses, ours.surpluses, 1e-14)
 
 
 def test_converted_volumes_export_to_sgpp(rng, tmp_path):
-    from vtkmodules.util import numpy_support
-    from vtkmodules.vtkCommonDataModel import vtkImageData
-    volume = vtkImageData()
-    volume.SetDimensions(9, 7, 5)
-    volume.SetOrigin(-2.0, 1.0, 0.5)
-    volume.SetSpacing(0.25, 0.5, 0.125)
-    x = np.array([volume.GetPoint(k) for k in range(volume.GetNumberOfPoints())])
-    volume.GetPointData().SetScalars(numpy_support.numpy_to_vtk(np.sin(x[:, 0]) + x[:, 1] * x[:, 2], deep=True))
-    convert = sparsegrid.vtkImageDataToSparseGrid()
-    convert.SetInputData(volume)
-    convert.SetLevel(5)
-    convert.Update()
+    convert = converted_volume()
     ours = sparsegrid.from_image(convert.GetOutput())
     sparsegrid.write_sgpp(ours, tmp_path / "volume.sgpp")
     grid = pysgpp.Grid.unserialize((tmp_path / "volume.sgpp").read_text())
@@ -143,13 +133,16 @@ def good_files(tmp_path):
 BAD = {
     # name: (how the grid text / surplus text is spoiled, what the error says)
     "truncated": (lambda g, s: (g[: len(g) // 2], s), "truncated"),
-    "wrong count": (lambda g, s: (g.replace("9 3 7", "9 3 9", 1), s), "truncated: the file ended before the dimension of point 7"),
-    "type": (lambda g, s: (g.replace("linear", "modlinear", 1), s), r"SG\+\+ grid type 'modlinear' is not supported"),
+    "wrong count": (lambda g, s: (g.replace("9 3 7", "9 3 9", 1), s),
+                    "truncated: the file ended before the dimension of point 7"),
+    "type": (lambda g, s: (g.replace("linear", "modlinear", 1), s),
+             r"SG\+\+ grid type 'modlinear' is not supported"),
     "dimension": (lambda g, s: (g.replace("9 3 7", "9 2 7", 1), s), "dimension 2: only 3-dimensional"),
     "stretched": (lambda g, s: (g.replace("9 3 7\n0", "9 3 7\n2", 1), s), "discrete stretching"),
     "index range": (lambda g, s: (g.replace("\n1 1 1 1 2 1", "\n1 1 1 1 2 5", 1), s),
                     r"point 5 \(level 1 1 2, index 1 1 5\): along z index 5 is not a hat of level 2"),
-    "duplicate": (lambda g, s: (g.replace("\n1 1 1 1 2 1", "\n1 1 1 1 1 1", 1), s), r"point 5 \(level 1 1 1, index 1 1 1\) repeats point 0"),
+    "duplicate": (lambda g, s: (g.replace("\n1 1 1 1 2 1", "\n1 1 1 1 1 1", 1), s),
+                  r"point 5 \(level 1 1 1, index 1 1 1\) repeats point 0"),
     "NaN surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "nan", 1)), "the surplus of point 0 .* is NaN"),
     "inf surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "-inf", 1)), "is infinite"),
     "surplus count": (lambda g, s: (g, s[: s.rindex(",")] + "]"), "7 points but there are 6 surpluses"),

@@ -6,8 +6,8 @@ import pytest
 
 import sparsegrid
 from conftest import VTKErrors, wavy
-from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, sample_points,
-                             to_unit, vanishing_front)
+from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, converted_volume,
+                             sample_points, to_unit, vanishing_front)
 
 try:
     import Tasmanian
@@ -107,18 +107,7 @@ def test_live_objects_convert_both_ways(rng):
 
 
 def test_converted_volumes_export_to_tasmanian(rng, tmp_path):
-    from vtkmodules.util import numpy_support
-    from vtkmodules.vtkCommonDataModel import vtkImageData
-    volume = vtkImageData()
-    volume.SetDimensions(9, 7, 5)
-    volume.SetOrigin(-2.0, 1.0, 0.5)
-    volume.SetSpacing(0.25, 0.5, 0.125)
-    x = np.array([volume.GetPoint(k) for k in range(volume.GetNumberOfPoints())])
-    volume.GetPointData().SetScalars(numpy_support.numpy_to_vtk(np.sin(x[:, 0]) + x[:, 1] * x[:, 2], deep=True))
-    convert = sparsegrid.vtkImageDataToSparseGrid()
-    convert.SetInputData(volume)
-    convert.SetLevel(5)
-    convert.Update()
+    convert = converted_volume()
     writer = sparsegrid.vtkTasmanianWriter()
     writer.SetInputConnection(convert.GetOutputPort())
     writer.SetFileName(str(tmp_path / "volume.tsg"))
