@@ -31,6 +31,7 @@ void vtkSparseGridReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "InformationNeedsGrid: " << (this->InformationNeedsGrid ? "yes" : "no") << "\n";
 }
 
 //------------------------------------------------------------------------------

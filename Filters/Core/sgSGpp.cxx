@@ -1,6 +1,7 @@
 #include "sgSGpp.h"
 
 #include "sgFiles.h"
+#include "sgMemory.h"
 
 #include <cstdio>
 #include <limits>
@@ -248,6 +249,9 @@ std::string DefaultSurplusPath(const std::string& gridPath)
 //------------------------------------------------------------------------------
 void WriteSGpp(const SparseGrid& grid, const std::string& gridPath, const std::string& surplusPath)
 {
+  // Both texts are built in memory: about 60 bytes a point.
+  RequireMemory(60.0 * static_cast<double>(grid.GetNumberOfPoints()),
+    "the SG++ files of " + std::to_string(grid.GetNumberOfPoints()) + " points");
   AtomicFile gridFile(gridPath);
   gridFile.Write(SGppGridText(grid));
   AtomicFile surplusFile(surplusPath);

@@ -1,6 +1,7 @@
 #include "sgTasmanian.h"
 
 #include "sgFiles.h"
+#include "sgMemory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -750,6 +751,9 @@ std::string TasmanianBytes(const SparseGrid& grid, bool binary)
     throw std::invalid_argument("a grid of " + std::to_string(grid.GetNumberOfPoints()) +
       " points is too large for Tasmanian's 32-bit point numbers");
   }
+  // Tuples, orders, tree, surpluses, values and their text: about 150 (binary) or 250 bytes a point.
+  RequireMemory((binary ? 150.0 : 250.0) * static_cast<double>(grid.GetNumberOfPoints()),
+    "a Tasmanian file of " + std::to_string(grid.GetNumberOfPoints()) + " points");
   const TasmanianFile file = Prepare(grid);
   return binary ? BinaryBytes(file, grid.GetBounds()) : AsciiText(file, grid.GetBounds());
 }
