@@ -8,6 +8,7 @@ allocated. Unsupported grids (other SG++ types or Tasmanian rules, orders, sever
 stretching, conformal maps) and malformed files raise ``sparsegrid.FormatError`` (a ValueError)
 naming the problem.
 """
+import errno
 import os
 import tempfile
 
@@ -20,7 +21,10 @@ from .SparseGridFilters import vtkSGppReader, vtkSparseGridReader, vtkTasmanianR
 def read_sgpp(grid_path, surplus_path=None, name="value"):
     """An SG++ grid file (``Grid.serialize()``) and its surpluses (``DataVector.toFile``, or one
     number per line); without `surplus_path`, the grid file's name with the extension ``.alpha``."""
-    return _core.read_sgpp(os.fspath(grid_path), _surplus_path(grid_path, surplus_path), name)
+    surplus_path = _surplus_path(grid_path, surplus_path)
+    _require_file(grid_path, "SG++ grid file")
+    _require_file(surplus_path, "SG++ surplus file")
+    return _core.read_sgpp(os.fspath(grid_path), surplus_path, name)
 
 
 def write_sgpp(grid, grid_path, surplus_path=None):
@@ -32,6 +36,7 @@ def write_sgpp(grid, grid_path, surplus_path=None):
 def read_tasmanian(path, name="value"):
     """A file of ``TasmanianSparseGrid.write`` (ASCII or binary): a 3D local polynomial grid of
     order 1, one output, rule localp, localp-zero or localp-boundary."""
+    _require_file(path, "Tasmanian grid file")
     return _core.read_tasmanian(os.fspath(path), name)
 
 
@@ -77,8 +82,7 @@ def to_tasmanian(grid):
 def reader_for(path, surplus_path=None):
     """A VTK reader for a .sgrid, SG++ or Tasmanian file, chosen by the file's first bytes."""
     path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise FileNotFoundError(f"'{path}' is not a file")
+    _require_file(path, "grid file")
     if vtkSparseGridReader.CanReadFile(path):
         reader = vtkSparseGridReader()
     elif vtkTasmanianReader.CanReadFile(path):
@@ -90,6 +94,11 @@ def reader_for(path, surplus_path=None):
         raise _core.FormatError(f"'{path}' is neither a .sgrid, an SG++ nor a Tasmanian grid file")
     reader.SetFileName(path)
     return reader
+
+
+def _require_file(path, what):
+    if not os.path.isfile(path):
+        raise FileNotFoundError(errno.ENOENT, f"{what} not found", os.fspath(path))
 
 
 def _surplus_path(grid_path, surplus_path):
