@@ -29,26 +29,26 @@ std::int64_t HatOfIndex(int level, std::int64_t index)
 //------------------------------------------------------------------------------
 std::string InvalidPointReason(const HierarchicalPoint& point, bool boundary)
 {
-  const char* axes = "xyz";
+  const int lowest = boundary ? 0 : MinLevel;
   for (int d = 0; d < 3; ++d)
   {
     const int l = point.Level[d];
     const std::int64_t i = point.Index[d];
-    std::ostringstream why;
-    why << "along " << axes[d] << ' ';
-    if (l < (boundary ? 0 : MinLevel) || l > MaxLevel)
+    const bool levelValid = l >= lowest && l <= MaxLevel;
+    if (levelValid &&
+      (l == 0 ? (i == 0 || i == 1) : (i > 0 && i < (std::int64_t(1) << l) && i % 2 == 1)))
     {
-      why << "level " << l << " is outside [" << (boundary ? 0 : MinLevel) << ", " << MaxLevel
-          << "]" << (l == 0 ? " (level 0 is the boundary, which this grid has not)" : "");
-      return why.str();
+      continue;
     }
-    const bool valid = l == 0 ? (i == 0 || i == 1) : (i > 0 && i < (std::int64_t(1) << l) && i % 2 == 1);
-    if (!valid)
-    {
+    std::ostringstream why;
+    why << "along " << "xyz"[d] << ' ';
+    if (!levelValid)
+      why << "level " << l << " is outside [" << lowest << ", " << MaxLevel << "]"
+          << (l == 0 ? " (level 0 is the boundary, which this grid has not)" : "");
+    else
       why << "index " << i << " is not a hat of level " << l
           << (l == 0 ? " (0 or 1)" : " (an odd index in 1 .. 2^level - 1)");
-      return why.str();
-    }
+    return why.str();
   }
   return {};
 }

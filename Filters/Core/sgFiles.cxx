@@ -197,6 +197,12 @@ bool TokenReader::AtEnd()
 //------------------------------------------------------------------------------
 std::string TokenReader::Next(const std::string& what)
 {
+  return std::string(this->NextView(what));
+}
+
+//------------------------------------------------------------------------------
+std::string_view TokenReader::NextView(const std::string& what)
+{
   if (this->AtEnd())
   {
     throw FormatError(this->Location + "truncated: the file ended before " + what);
@@ -207,12 +213,12 @@ std::string TokenReader::Next(const std::string& what)
   {
     ++this->Position;
   }
-  return this->Text.substr(begin, this->Position - begin);
+  return std::string_view(this->Text).substr(begin, this->Position - begin);
 }
 
 namespace
 {
-std::string Shown(const std::string& token)
+std::string Shown(std::string_view token)
 {
   std::string shown;
   for (char c : token.substr(0, 40))
@@ -224,7 +230,7 @@ std::string Shown(const std::string& token)
 //------------------------------------------------------------------------------
 std::int64_t TokenReader::NextInteger(const std::string& what, std::int64_t lo, std::int64_t hi)
 {
-  const std::string token = this->Next(what);
+  const std::string_view token = this->NextView(what);
   std::int64_t value = 0;
   const char* end = token.data() + token.size();
   const auto parsed = std::from_chars(token.data(), end, value);
@@ -243,7 +249,7 @@ std::int64_t TokenReader::NextInteger(const std::string& what, std::int64_t lo, 
 //------------------------------------------------------------------------------
 double TokenReader::NextReal(const std::string& what)
 {
-  const std::string token = this->Next(what);
+  const std::string_view token = this->NextView(what);
   // from_chars: the C locale's syntax whatever the process locale (Qt may set one).
   double value = 0.0;
   const char* begin = token.data() + (token.size() > 1 && token[0] == '+' ? 1 : 0);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace sparsegrid
 {
@@ -85,6 +86,8 @@ public:
   const std::string& Where() const { return this->Location; }
 
 private:
+  std::string_view NextView(const std::string& what);
+
   const std::string& Text;
   std::string Location;
   std::size_t Position = 0;

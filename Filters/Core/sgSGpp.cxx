@@ -50,23 +50,24 @@ Bounds ParseBoundingBox(TokenReader& in, int version)
   return bounds;
 }
 
-HierarchicalPoint ParsePoint(TokenReader& in, int version, std::int64_t k)
+HierarchicalPoint ParsePoint(TokenReader& in, int version)
 {
-  const std::string which = "point " + std::to_string(k);
-  in.NextInteger("the dimension of " + which, 3, 3);
+  static const std::string dimension = "the dimension", level = "a level", index = "an index",
+                           leaf = "the leaf flag", distribution = "the point distribution";
+  in.NextInteger(dimension, 3, 3);
   HierarchicalPoint point;
   for (int d = 0; d < 3; ++d)
   {
-    point.Level[d] = static_cast<int>(in.NextInteger("a level of " + which, 0, MaxIndex));
-    point.Index[d] = in.NextInteger("an index of " + which, 0, MaxIndex);
+    point.Level[d] = static_cast<int>(in.NextInteger(level, 0, MaxIndex));
+    point.Index[d] = in.NextInteger(index, 0, MaxIndex);
   }
   if (version >= 2 && version != 4)
   {
-    in.NextInteger("the leaf flag of " + which, 0, 1);
+    in.NextInteger(leaf, 0, 1);
   }
   if (version >= 6 && version <= 8)
   {
-    in.Next("the point distribution of " + which);
+    in.Next(distribution);
   }
   return point;
 }
@@ -117,7 +118,14 @@ SGppGrid ParseSGppGrid(const std::string& text, const std::string& where)
   grid.Points.reserve(static_cast<std::size_t>(count));
   for (std::int64_t k = 0; k < count; ++k)
   {
-    grid.Points.push_back(ParsePoint(in, version, k));
+    try
+    {
+      grid.Points.push_back(ParsePoint(in, version));
+    }
+    catch (const FormatError& error)
+    {
+      throw FormatError(error.what() + (" (point " + std::to_string(k) + ")"));
+    }
   }
   if (grid.Boundary)
   {
@@ -151,9 +159,17 @@ std::vector<double> ParseSGppSurpluses(const std::string& text, const std::strin
   }
   TokenReader in(plain, where);
   std::vector<double> surpluses;
+  const std::string surplus = "a surplus";
   while (!in.AtEnd())
   {
-    surpluses.push_back(in.NextReal("surplus " + std::to_string(surpluses.size())));
+    try
+    {
+      surpluses.push_back(in.NextReal(surplus));
+    }
+    catch (const FormatError& error)
+    {
+      throw FormatError(error.what() + (" (surplus " + std::to_string(surpluses.size()) + ")"));
+    }
   }
   if (surpluses.empty())
   {

@@ -174,10 +174,11 @@ std::vector<Tuple> ReadIndexSet(Fields& in, const std::string& what)
   in.Int("the dimension of the " + what, 3, 3);
   const std::int64_t count = Count(in, "the number of " + what, 3 * Fields::IntBytes);
   std::vector<Tuple> set(static_cast<std::size_t>(count));
+  const std::string number = "a point number of the " + what;
   for (std::int64_t k = 0; k < count; ++k)
   {
     for (int d = 0; d < 3; ++d)
-      set[k][d] = in.Int("a point number of the " + what, 0, MaxPointNumber);
+      set[k][d] = in.Int(number, 0, MaxPointNumber);
     if (k > 0 && !(set[k - 1] < set[k]))
     {
       throw FormatError(in.Where() + "the " + what + " " + std::to_string(k - 1) + " and " +
@@ -359,8 +360,9 @@ TasmanianGrid ReadBody(Fields& in)
       if (static_cast<std::uint64_t>(grid.Points.size()) * (Fields::Binary ? 8 : 2) > in.Remaining())
         throw FormatError(where + "truncated: the file ended before the surpluses");
       grid.Surpluses.resize(grid.Points.size());
+      const std::string surplus = "a surplus";
       for (std::size_t k = 0; k < grid.Points.size(); ++k)
-        grid.Surpluses[k] = in.Real("surplus " + std::to_string(k));
+        grid.Surpluses[k] = in.Real(surplus);
     }
   };
   auto readNeeded = [&] {
@@ -390,9 +392,10 @@ TasmanianGrid ReadBody(Fields& in)
   SkipTree(in, static_cast<std::int64_t>(grid.Points.size()));
   in.Int("the number of outputs of the values", 1, 1);
   const std::int64_t values = Count(in, "the number of values", 1);
+  const std::string value = "a value";
   if (in.Flag("the values flag"))
     for (std::int64_t k = 0; k < values; ++k)
-      in.Real("a value");
+      in.Real(value);
   grid.Domain = ReadDomain(in);
   ReadTrailer(in);
   return grid;
@@ -496,6 +499,8 @@ std::string Describe(const Tuple& t)
 void ToOurHats(const TasmanianGrid& grid, const std::string& where,
   std::vector<HierarchicalPoint>& points, std::vector<double>& surpluses)
 {
+  points.reserve(grid.Points.size());
+  surpluses.reserve(grid.Points.size());
   for (std::size_t k = 0; k < grid.Points.size(); ++k)
   {
     if (!std::isfinite(grid.Surpluses[k]))

@@ -134,7 +134,7 @@ BAD = {
     # name: (how the grid text / surplus text is spoiled, what the error says)
     "truncated": (lambda g, s: (g[: len(g) // 2], s), "truncated"),
     "wrong count": (lambda g, s: (g.replace("9 3 7", "9 3 9", 1), s),
-                    "truncated: the file ended before the dimension of point 7"),
+                    r"truncated: the file ended before the dimension \(point 7\)"),
     "type": (lambda g, s: (g.replace("linear", "modlinear", 1), s),
              r"SG\+\+ grid type 'modlinear' is not supported"),
     "dimension": (lambda g, s: (g.replace("9 3 7", "9 2 7", 1), s), "dimension 2: only 3-dimensional"),
@@ -146,7 +146,7 @@ BAD = {
     "NaN surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "nan", 1)), "the surplus of point 0 .* is NaN"),
     "inf surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "-inf", 1)), "is infinite"),
     "surplus count": (lambda g, s: (g, s[: s.rindex(",")] + "]"), "7 points but there are 6 surpluses"),
-    "surplus text": (lambda g, s: (g, s.replace(",", ", x,", 1)), "surplus 1 must be a number, got 'x'"),
+    "surplus text": (lambda g, s: (g, s.replace(",", ", x,", 1)), r"a surplus must be a number, got 'x' \(surplus 1\)"),
 }
 
 

@@ -179,7 +179,7 @@ TEST(SGpp, NamesWhatIsWrong)
   EXPECT_NE(error(replaced("-1.5 2 ", "-1.5 -2 ")).find("invalid bounding box"), std::string::npos);
   EXPECT_NE(error(good, std::vector<double>(6, 1.0)).find("7 points but there are 6 surpluses"), std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, 2.0", "s: "); }).find("s: truncated"), std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, abc]", "s: "); }).find("surplus 1 must be a number, got 'abc'"), std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, abc]", "s: "); }).find("a surplus must be a number, got 'abc' (surplus 1)"), std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("", "s: "); }).find("holds no surpluses"), std::string::npos);
 }
 
