@@ -22,6 +22,7 @@ SECTIONS = [
     "4. Parallel rendering",
     "5. Preview quality",
     "6. Sparse grid evaluation against Tasmanian",
+    "7. SG++ and Tasmanian grids",
 ]
 
 
@@ -446,6 +447,47 @@ def section_instruction_sets(r, data):
     r.add(*table(["n", "grid points", "x86-64-v3 points/s", "native points/s", "native / x86-64-v3"], rows))
 
 
+def section_interop(r, data):
+    r.add(f"## {SECTIONS[6]}", "")
+    if data is None:
+        r.add(NOT_MEASURED + " (`results/interop.json`, from `bench_interop.py`)", "")
+        return
+    c, threads = data["config"], [str(t) for t in data["threads"]]
+    r.add(source_line(data, "interop.json"), "",
+          "Each library wrote regular grids of rising level (SG++ linearBoundary, Tasmanian localp-boundary) "
+          f"until the next would take more than {sec(c['write_budget_s'])} to build and write; the largest "
+          "files are read by us and by the library, each read in a process of its own (peak RSS above the "
+          f"RSS before the read; times median of {c['repeat']}). Every grid loads as its embedding, the "
+          "smallest regular grid that holds all its points.", "")
+    rows = [[f"{e['library']} {e['format']}", e["level"], e["points_in_file"], size(e["file_bytes"]),
+             f"{sec(e['library_write_s'])} (build {sec(e['library_build_s'])})",
+             f"{e['embedding_level']} ({e['embedding_points']})", sec(e["read_s"]),
+             size(e["peak_rss_delta_bytes"]), sec(e["library_read"]["seconds"]),
+             size(e["library_read"]["peak_rss_delta_bytes"])] for e in data["reading"]["cases"]]
+    r.add(*table(["file", "level", "points in the file", "file size", "library's write (build)",
+                  "embedding level (points)",
+                  "our read", "our peak RSS", "library's read", "library's peak RSS"], rows))
+    r.add(f"Adaptive grids each library refined {c['refine_rounds']} rounds around a sharp front, evaluated at "
+          f"{data['evaluation']['points']} random points (Tasmanian with OMP_NUM_THREADS at each of our thread "
+          "counts, SG++'s single-threaded OperationMultipleEval against our one thread); a "
+          f"{c['image'][0]}x{c['image'][1]} emission-absorption frame of the embedding against the library "
+          "evaluating as many samples at its rate.", "")
+    renders = {e["library"]: e for e in data["rendering"]}
+    rows = []
+    for g in data["evaluation"]["grids"]:
+        f = renders[g["library"]]
+        for t in threads:
+            theirs = g["library_points_per_s"].get(t)
+            rows.append([g["library"], g["points_in_file"], f"{g['embedding_level']} ({g['embedding_points']})", t,
+                         f"{g['points_per_s'][t]:.3g}", f"{theirs:.3g} ({g['speedup'][t]:.1f}x)" if theirs else "",
+                         f"{g['max_relative_difference']:.2g}", sec(f["frame_s"][t]),
+                         f"{sec(f['library_samples_s'][t])} ({f['library_over_frame'][t]:.1f}x)" if theirs else ""])
+    r.add(*table(["grid", "points", "embedding level (points)", "threads", "our points/s",
+                  "library points/s (ours / library)", "max relative difference", "our frame",
+                  "library for as many samples (library / ours)"], rows))
+    r.image("interop.png", "SG++ and Tasmanian grids")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", default=bu.RESULTS)
@@ -474,6 +516,7 @@ def main(argv=None):
     section_parallel(r, load(args.results, "parallel.json"), pixel)
     section_preview(r, pixel)
     section_core(r, core)
+    section_interop(r, load(args.results, "interop.json"))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")

@@ -77,6 +77,47 @@ def test_core_benchmark_writes_its_results(tmp_path):
     assert (tmp_path / "core_throughput.png").stat().st_size > 1000
 
 
+def test_interop_benchmark_writes_its_results(tmp_path):
+    run("bench_interop.py", tmp_path, "--quick")
+    report = json.loads((tmp_path / "interop.json").read_text())
+    check_header(report, "SG++ and Tasmanian grids")
+    assert report["mode"] == "tiny" and finite_numbers(report)
+    threads = [str(t) for t in report["threads"]]
+    ladders, cases = report["reading"]["ladders"], report["reading"]["cases"]
+    assert [(c["library"], c["format"]) for c in cases] == [("sgpp", "ascii"), ("tasmanian", "ascii"),
+                                                             ("tasmanian", "binary")]
+    for library, ladder in ladders.items():
+        levels = [e["level"] for e in ladder]
+        assert levels == list(range(4, levels[-1] + 1))
+        assert all(a["points"] < b["points"] for a, b in zip(ladder, ladder[1:]))
+    for c in cases:
+        top = ladders[c["library"]][-1]
+        assert c["level"] == top["level"] and c["points_in_file"] == top["points"] > 0
+        # The library reads back as many points as it wrote; our embedding holds them all.
+        assert c["library_read"]["points"] == c["points_in_file"]
+        assert c["library_read"].get("surpluses", c["points_in_file"]) == c["points_in_file"]
+        assert c["embedding_level"] >= c["level"] and c["embedding_points"] >= c["points_in_file"]
+        assert c["file_bytes"] > 0 and c["library_write_s"] > 0 and c["read_s"] > 0
+        assert c["library_read"]["seconds"] > 0 and len(c["read_times_s"]) == report["config"]["repeat"]
+        assert c["peak_rss_delta_bytes"] >= 0 and c["library_read"]["peak_rss_delta_bytes"] >= 0
+    grids = report["evaluation"]["grids"]
+    assert [g["library"] for g in grids] == ["sgpp", "tasmanian"]
+    for g in grids:
+        assert 0 < g["points_in_file"] <= g["embedding_points"] and g["points"] == report["evaluation"]["points"]
+        assert sorted(g["points_per_s"]) == sorted(threads) and all(v > 0 for v in g["points_per_s"].values())
+        expected = ["1"] if g["library"] == "sgpp" else threads   # SG++ single-threaded, Tasmanian thread for thread
+        assert sorted(g["library_points_per_s"]) == sorted(expected) == sorted(g["speedup"])
+        assert all(v > 0 for v in g["library_points_per_s"].values())
+        assert g["max_relative_difference"] <= 1e-12
+    for f, g in zip(report["rendering"], grids):
+        assert f["library"] == g["library"] and 0 < f["rays"] <= f["samples"]
+        assert sorted(f["frame_s"]) == sorted(threads) and all(v > 0 for v in f["frame_s"].values())
+        assert sorted(f["library_samples_s"]) == sorted(g["library_points_per_s"])
+    assert (tmp_path / "interop.png").stat().st_size > 1000
+    text = report_text(tmp_path, tmp_path / "report.md")
+    assert "## 7. SG++ and Tasmanian grids" in text and "| tasmanian binary |" in text
+
+
 def test_build_info_describes_this_build():
     import sparsegrid
     info = sparsegrid.build_info()
