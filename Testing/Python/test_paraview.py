@@ -144,8 +144,12 @@ import math
 import sys
 from paraview.simple import *
 import sparsegrid.SparseGridRepresentation  # typed access to the client's own mapper
-if sys.argv[1] != "builtin":
-    Connect("localhost", int(sys.argv[1]))
+target = sys.argv[1]  # builtin, PORT, HOST:PORT, or rc:PORT (wait for the servers to connect)
+if target.startswith("rc:"):
+    ReverseConnect(target[3:])
+elif target != "builtin":
+    host, _, port = target.rpartition(":")
+    Connect(host or "localhost", int(port))
 out = sys.argv[2]
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 """ + show_galaxy_script(6, (120, 90)) + """
@@ -200,17 +204,18 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
 
 
 @contextlib.contextmanager
-def pvserver(ranks, env):
+def pvserver(ranks, env, launch=None):
     """`mpiexec -n ranks pvserver` on a random port for the duration of the block, yielded once it
     accepts connections (a fixed wait lost the race on a busy machine): yields the port and a
-    ServerLog whose text is the server's output so far, all of it once the block has ended."""
+    ServerLog whose text is the server's output so far, all of it once the block has ended.
+    `launch(port)`, when given, is the command that starts the servers instead."""
     import random
     import threading
     import time
 
     port = random.randint(20000, 40000)
-    server = subprocess.Popen(["mpiexec", "-n", str(ranks), "pvserver", f"--server-port={port}"],
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    command = launch(port) if launch else ["mpiexec", "-n", str(ranks), "pvserver", f"--server-port={port}"]
+    server = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     log = ServerLog()
     reader = threading.Thread(target=log.read, args=(server.stdout,), daemon=True)
     reader.start()
