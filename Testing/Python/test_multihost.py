@@ -133,3 +133,64 @@ def test_faults_across_hosts_end_every_process(fault, tmp_path):
         assert status != 0 and expected in output, output[-3000:]
         assert not (tmp_path / "g_final.png").exists()
         print(f"\n{fault}: mpiexec exited {status} after {elapsed:.1f} s")
+
+
+LOSING_CLIENT = """
+import os, sys
+from paraview.simple import *
+host, port = sys.argv[1].rsplit(":", 1)
+go = sys.argv[2]
+Connect(host, int(port))
+src = SparseGridSource(Scene="galaxy", Level=8)
+view = CreateView("RenderView")
+view.ViewSize = [160, 120]
+rep = Show(src, view)
+rep.SetRepresentationType("Sparse Grid Volume")
+rep.SparseGridRaysPerPass = 50  # a progressive sequence, three passes of it shown
+for k in range(3):
+    Render(view)
+print("PAUSED", flush=True)
+while not os.path.exists(go):  # the servers are lost meanwhile
+    time.sleep(0.1)
+src.Level = 7
+src.UpdatePipeline()  # reports that the server is gone
+Disconnect()
+Connect()  # usable: a session of its own renders
+view = CreateView("RenderView")
+view.ViewSize = [64, 48]
+Show(Sphere(), view)
+Render(view)
+SaveScreenshot(sys.argv[3], view)
+print("USABLE", flush=True)
+""".replace("import os, sys", "import os, sys, time")
+
+
+def test_client_reports_lost_servers_and_stays_usable(tmp_path):
+    """The link to h2 goes down between two passes of the client's progressive render: both
+    server ranks end, the client's next request reports the failure and it goes on with a builtin
+    session. (A server lost during a Render() call aborts ParaView 5.11's client in
+    vtkSynchronizedRenderers, which no plugin can intercept: see the README.)"""
+    (tmp_path / "client.py").write_text(LOSING_CLIENT)
+    go, log = tmp_path / "go", tmp_path / "client.log"
+    with TestHosts(["h1", "h2", "client"]) as hosts:
+        env = hosts.mpi_env(MPI_ENV)
+        servers = {"h1": 1, "h2": 1}
+        with pvserver(2, env, lambda port: hosts.mpiexec(servers, ["pvserver", f"--server-port={port}"])) as (port, _):
+            with open(log, "w") as sink:
+                client = subprocess.Popen(hosts.command("client", [
+                    "pvpython", str(tmp_path / "client.py"), f"{hosts.addresses['h1']}:{port}", str(go),
+                    str(tmp_path / "usable.png")]), stdout=sink, stderr=subprocess.STDOUT, env=env)
+            try:
+                wait_until(lambda: "PAUSED" in log.read_text() or client.poll() is not None, 120, "three passes")
+                assert client.poll() is None, log.read_text()[-3000:]
+                hosts.link_down("h2")
+                wait_until(lambda: not pids_in(hosts, "h1") and not pids_in(hosts, "h2"), ENDS_WITHIN,
+                           "every server process to end")
+                go.touch()
+                status = client.wait(timeout=ENDS_WITHIN)
+            finally:
+                client.kill()
+    output = log.read_text()
+    assert status == 0 and "USABLE" in output, output[-3000:]
+    assert "Server failed to gather information" in output  # the client's report of the loss
+    assert read_png(tmp_path / "usable.png").std() > 5
