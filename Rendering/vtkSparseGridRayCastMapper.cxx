@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -35,6 +36,11 @@ vtkCxxSetObjectMacro(vtkSparseGridRayCastMapper, Controller, vtkMultiProcessCont
 
 namespace
 {
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 constexpr int TableSize = 256;
 
 /// A distinct colour per rank for the colour-by-rank view.
@@ -107,6 +113,7 @@ struct vtkSparseGridRayCastMapper::Internals
   std::vector<unsigned long long> MergedFrame; // local mode: every rank's nearest geometry
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
+  double GatherSeconds = 0.0, DisplaySeconds = 0.0;
 };
 
 //------------------------------------------------------------------------------
@@ -226,6 +233,14 @@ vtkIdType vtkSparseGridRayCastMapper::GetSamples()
 double vtkSparseGridRayCastMapper::GetRenderSeconds()
 {
   return this->Internal->Stats.Seconds;
+}
+double vtkSparseGridRayCastMapper::GetGatherSeconds()
+{
+  return this->Internal->GatherSeconds;
+}
+double vtkSparseGridRayCastMapper::GetDisplaySeconds()
+{
+  return this->Internal->DisplaySeconds;
 }
 int vtkSparseGridRayCastMapper::GetNumberOfRanks()
 {
@@ -506,6 +521,7 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       in.DepthLimit = std::move(depthLimit);
       in.RayEnds = sparsegrid::RayEnds(camera, grid.GetBounds(), in.DepthLimit.data());
       in.Stats = sparsegrid::RayStatistics();
+      in.GatherSeconds = in.DisplaySeconds = 0.0;
       in.Image.assign(4 * static_cast<std::size_t>(width) * height, 0);
     }
   }
@@ -548,6 +564,7 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     packet[2 * k] = static_cast<int>(rays[static_cast<std::size_t>(k)]);
     std::memcpy(&packet[2 * k + 1], &color, 4);
   }
+  const auto gatherStart = std::chrono::steady_clock::now();
   std::vector<double> stats = { static_cast<double>(in.Stats.Rays),
     static_cast<double>(in.Stats.Samples), in.Stats.Seconds };
   in.RankStats.assign(3 * static_cast<std::size_t>(ranks), 0.0);
@@ -559,6 +576,7 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   if (local)
   {
     // Each rank keeps and draws its own pixels; a compositor (IceT) merges them by depth.
+    in.GatherSeconds += SecondsSince(gatherStart);
     for (std::int64_t k = 0; k < count; ++k)
     {
       std::memcpy(&in.Image[4 * static_cast<std::size_t>(rays[k])], &packet[2 * k + 1], 4);
@@ -584,11 +602,13 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     {
       received = std::move(packet);
     }
+    in.GatherSeconds += SecondsSince(gatherStart);
     if (rank != 0)
       return;
     for (std::size_t k = 0; 2 * k < received.size(); ++k)
       std::memcpy(&in.Image[4 * static_cast<std::size_t>(received[2 * k])], &received[2 * k + 1], 4);
   }
+  const auto displayStart = std::chrono::steady_clock::now();
 
   // Draw: rendered pixels, the rest from their preview source, blended over the geometry. In
   // local mode only the pixels whose source is one of this rank's rays, with their depth.
@@ -676,4 +696,5 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   window->SetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, frame.data(), 0, 0);
   if (local) // after the colour: drawing pixels may touch the depth buffer
     window->SetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
+  in.DisplaySeconds += SecondsSince(displayStart);
 }

@@ -218,6 +218,13 @@ public:
   double GetLoadBalance();
   ///@}
 
+  ///@{
+  /// This rank's seconds since the last restart spent gathering its pixels (and the ranks'
+  /// statistics and geometry) and drawing the frame; GetRenderSeconds is its ray casting.
+  double GetGatherSeconds();
+  double GetDisplaySeconds();
+  ///@}
+
   /// The straight RGBA8 image last shown on rank 0 (before blending over the background), bottom
   /// row first, into `rgba` (4 components, width * height tuples); `size` receives width, height.
   void GetLastImage(int size[2], vtkUnsignedCharArray* rgba);

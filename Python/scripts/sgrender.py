@@ -148,10 +148,10 @@ class PassPlanner:
             self.chunk = max(self.SMALLEST, int(self.chunk * scale))
 
 
-def report(program, mapper, args, ranks, total_seconds, first_image_seconds, written, hosts=None):
+def report(program, mapper, args, ranks, total_seconds, first_image_seconds, written, rank_facts=None):
     """Prints the summary line and writes --stats (atomically): the same for both entry points.
     `first_image_seconds`: from the first ray to the first image written (a preview, if any);
-    `hosts`: each rank's host name, when known."""
+    `rank_facts`: more per rank (host, seconds spent gathering and displaying), when known."""
     from sparsegrid._outputs import write_text
     stats = {
         "total_seconds": total_seconds,
@@ -163,8 +163,8 @@ def report(program, mapper, args, ranks, total_seconds, first_image_seconds, wri
         "images": written,
         "passes": mapper.GetNumberOfPassesDone(),
     }
-    for rank_stats, host in zip(stats["ranks"], hosts or []):
-        rank_stats["host"] = host
+    for rank_stats, facts in zip(stats["ranks"], rank_facts or []):
+        rank_stats.update(facts)
     if args.stats:
         write_text(args.stats, json.dumps(stats, indent=1))
     first = f"first preview after {first_image_seconds:.2f} s, " if len(written) > 1 else ""
@@ -234,9 +234,10 @@ def main(argv=None):
             written.append(name)
         first_image = first_image or time.perf_counter() - start
     total_seconds = time.perf_counter() - start
-    hosts = MPI.COMM_WORLD.gather(socket.gethostname(), root=0)
+    rank_facts = MPI.COMM_WORLD.gather({"host": socket.gethostname(), "gather_seconds": mapper.GetGatherSeconds(),
+                                        "display_seconds": mapper.GetDisplaySeconds()}, root=0)
     if rank == 0:
-        report("sgrender", mapper, args, ranks, total_seconds, first_image, written, hosts)
+        report("sgrender", mapper, args, ranks, total_seconds, first_image, written, rank_facts)
     MPI.COMM_WORLD.Barrier()
     return 0
 

@@ -58,7 +58,10 @@ def test_sgrender_across_hosts_equals_one_rank(tmp_path):
             run(hosts.mpiexec(slots, sgrender(out)), hosts.mpi_env(MPI_ENV))
             stats = json.loads((tmp_path / f"{out.name}.json").read_text())
             assert [r["host"] for r in stats["ranks"]] == [h for h, n in slots.items() for _ in range(n)]
-            assert all(r["rays"] > 0 for r in stats["ranks"])
+            assert all(r["rays"] > 0 and r["gather_seconds"] > 0 for r in stats["ranks"])
+            # Rank 0 alone draws the frame (the gather brings every pixel to it).
+            assert stats["ranks"][0]["display_seconds"] > 0
+            assert all(r["display_seconds"] == 0 for r in stats["ranks"][1:])
             assert np.array_equal(read_png(f"{out}_final.png"), reference), f"{slots}: differs from one rank"
     assert reference.std() > 5
 
