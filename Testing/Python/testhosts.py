@@ -39,6 +39,14 @@ def _alive(pid):
     return True
 
 
+def _kill_everything_in(namespace):
+    for pid in _ip("netns", "pids", namespace, check=False).stdout.split():
+        try:
+            os.kill(int(pid), signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
 def available():
     """None when network namespaces can be made here, else the reason they cannot."""
     if os.geteuid() != 0:
@@ -52,11 +60,13 @@ def available():
 
 
 def remove_stale():
-    """Deletes the namespaces and bridges of test processes that no longer exist."""
+    """Deletes the namespaces (and what runs in them) and links of test processes that no longer
+    exist."""
     for line in _ip("netns", "list").stdout.splitlines():
         name = line.split()[0] if line.split() else ""
         match = _NAME.match(name)
         if match and not _alive(int(match.group(1))):
+            _kill_everything_in(name)
             _ip("netns", "delete", name, check=False)
     for line in _ip("-o", "link", "show").stdout.splitlines():
         name = line.split(":")[1].strip().split("@")[0]
@@ -121,8 +131,9 @@ class TestHosts:
         os.chmod(self.agent, 0o755)
 
     def close(self):
-        """Removes the links, namespaces, bridge and agent."""
+        """Kills what still runs on the hosts, removes the links, namespaces, bridge and agent."""
         for name, ns in self.namespaces.items():
+            _kill_everything_in(ns)
             _ip("link", "delete", self.links[name], check=False)
             _ip("netns", "delete", ns, check=False)
         _ip("link", "delete", self.bridge, check=False)
