@@ -62,6 +62,18 @@ def converted_volume(level=5):
     return convert
 
 
+def assert_vtk_reader_fails_as(reader, path, message):
+    """`reader` (a VTK reader class) on `path` reports `message` and fails its update, never
+    crashes, and leaves no sparse grid behind."""
+    from conftest import VTKErrors
+    algorithm = reader()
+    algorithm.SetFileName(str(path))
+    errors = VTKErrors(algorithm)
+    assert algorithm.GetExecutive().Update() == 0
+    assert message in errors.text()
+    assert not sparsegrid.vtkSparseGridImage.IsSparseGridImage(algorithm.GetOutput())
+
+
 def camera_matrix(bounds, width, height):
     """A perspective view-projection matrix looking at the box from an oblique direction."""
     from vtkmodules.vtkRenderingCore import vtkCamera

@@ -178,7 +178,8 @@ def test_client_reports_lost_servers_and_stays_usable(tmp_path):
     with TestHosts(["h1", "h2", "client"]) as hosts:
         env = hosts.mpi_env(MPI_ENV)
         servers = {"h1": 1, "h2": 1}
-        with pvserver(2, env, lambda port: hosts.mpiexec(servers, ["pvserver", f"--server-port={port}"])) as (port, _):
+        launch = lambda port: hosts.mpiexec(servers, ["pvserver", f"--server-port={port}"])  # noqa: E731
+        with pvserver(2, env, launch) as (port, _):
             with open(log, "w") as sink:
                 client = subprocess.Popen(hosts.command("client", [
                     "pvpython", str(tmp_path / "client.py"), f"{hosts.addresses['h1']}:{port}", str(go),

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import VTKErrors, wavy
-from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, converted_volume,
-                             embedding_level, from_unit, sample_points, to_unit, vanishing_front)
+from conftest import wavy
+from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
+                             converted_volume, embedding_level, from_unit, sample_points, to_unit, vanishing_front)
 
 try:
     import pysgpp
@@ -146,7 +146,8 @@ BAD = {
     "NaN surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "nan", 1)), "the surplus of point 0 .* is NaN"),
     "inf surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "-inf", 1)), "is infinite"),
     "surplus count": (lambda g, s: (g, s[: s.rindex(",")] + "]"), "7 points but there are 6 surpluses"),
-    "surplus text": (lambda g, s: (g, s.replace(",", ", x,", 1)), r"a surplus must be a number, got 'x' \(surplus 1\)"),
+    "surplus text": (lambda g, s: (g, s.replace(",", ", x,", 1)),
+                     r"a surplus must be a number, got 'x' \(surplus 1\)"),
 }
 
 
@@ -160,13 +161,8 @@ def test_bad_files_raise_errors_naming_the_problem(name, tmp_path):
     with pytest.raises(sparsegrid.FormatError, match=f"'{grid_path}'|'{surplus_path}'") as raised:
         sparsegrid.read_sgpp(grid_path)
     raised.match(message)
-    # VTK: an error naming the same problem and a failed update, never a crash.
-    reader = sparsegrid.vtkSGppReader()
-    reader.SetFileName(str(grid_path))
-    errors = VTKErrors(reader)
-    assert reader.GetExecutive().Update() == 0
-    assert raised.value.args[0] in errors.text()
-    assert not sparsegrid.vtkSparseGridImage.IsSparseGridImage(reader.GetOutput())
+    # The same message in VTK, with a failed update.
+    assert_vtk_reader_fails_as(sparsegrid.vtkSGppReader, grid_path, raised.value.args[0])
 
 
 def test_missing_surplus_file_is_named(tmp_path):
@@ -174,8 +170,4 @@ def test_missing_surplus_file_is_named(tmp_path):
     surplus_path.unlink()
     with pytest.raises(FileNotFoundError, match=f"SG\\+\\+ surplus file not found: '{surplus_path}'"):
         sparsegrid.read_sgpp(grid_path)
-    reader = sparsegrid.vtkSGppReader()
-    reader.SetFileName(str(grid_path))
-    errors = VTKErrors(reader)
-    assert reader.GetExecutive().Update() == 0
-    assert f"cannot open '{surplus_path}'" in errors.text()
+    assert_vtk_reader_fails_as(sparsegrid.vtkSGppReader, grid_path, f"cannot open '{surplus_path}'")

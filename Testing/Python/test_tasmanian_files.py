@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import VTKErrors, wavy
-from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, converted_volume,
-                             sample_points, to_unit, vanishing_front)
+from conftest import wavy
+from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
+                             converted_volume, sample_points, to_unit, vanishing_front)
 
 try:
     import Tasmanian
@@ -182,13 +182,8 @@ def test_bad_files_raise_errors_naming_the_problem(name, tmp_path):
     with pytest.raises(sparsegrid.FormatError, match=f"'{path}'") as raised:
         sparsegrid.read_tasmanian(path)
     raised.match(message)
-    # VTK: an error naming the same problem and a failed update, never a crash.
-    reader = sparsegrid.vtkTasmanianReader()
-    reader.SetFileName(str(path))
-    errors = VTKErrors(reader)
-    assert reader.GetExecutive().Update() == 0
-    assert raised.value.args[0] in errors.text()
-    assert not sparsegrid.vtkSparseGridImage.IsSparseGridImage(reader.GetOutput())
+    # The same message in VTK, with a failed update.
+    assert_vtk_reader_fails_as(sparsegrid.vtkTasmanianReader, path, raised.value.args[0])
 
 
 def test_missing_file_is_named(tmp_path):
