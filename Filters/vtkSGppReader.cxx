@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <sstream>
 
 vtkStandardNewMacro(vtkSGppReader);
 
@@ -48,7 +49,12 @@ int vtkSGppReader::CanReadFile(const char* fileName)
   {
     return 0;
   }
-  std::ifstream in(fileName);
+  // The first bytes only: a large binary file must not be read as one huge token.
+  std::ifstream file(fileName, std::ios::binary);
+  std::string start(256, '\0');
+  file.read(&start[0], static_cast<std::streamsize>(start.size()));
+  start.resize(static_cast<std::size_t>(file.gcount()));
+  std::istringstream in(start);
   std::string type;
   int version = 0, dimension = 0;
   in >> type >> version >> dimension;
