@@ -23,6 +23,7 @@ SECTIONS = [
     "5. Preview quality",
     "6. Sparse grid evaluation against Tasmanian",
     "7. SG++ and Tasmanian grids",
+    "8. Across hosts",
 ]
 
 
@@ -488,6 +489,108 @@ def section_interop(r, data):
     r.image("interop.png", "SG++ and Tasmanian grids")
 
 
+def slots_text(slots):
+    return " + ".join(f"{n} on {host}" for host, n in slots.items())
+
+
+def phase_row(t):
+    p = t["per_pass_s"]
+    if t["program"] == "sgrender":
+        return ["sgrender", slots_text(t["slots"]), t["passes"], sec(p["cast"]), sec(p["gather"]),
+                sec(p["display"]), sec(p["other"]), sec(t["total_s"] / t["passes"])]
+    return ["pvserver (client wall)", slots_text(t["slots"]), f"{t['frames']} x {t['passes_per_frame']}",
+            sec(p["cast_estimate"]) + " (estimate)", sec(p["composite_transfer_display"]) + " (with display)", "",
+            "", sec(p["client_wall"])]
+
+
+def section_multihost(r, data):
+    r.add(f"## {SECTIONS[7]}", "")
+    if data is None:
+        r.add(NOT_MEASURED + " (`results/multihost.json`, from `bench_multihost.py`; needs root)", "")
+        return
+    r.add(source_line(data, "multihost.json"), "")
+    if "skipped" in data:
+        r.add(f"Skipped, no test hosts (network namespaces) here: {data['skipped']}.", "")
+        return
+    c = data["config"]
+    r.add(f"Test hosts on one machine: {data['network_here']}. Galaxy level {c['level']}, one thread per rank; "
+          f"the machine has {data['machine']['cores']} cores, which {c['ranks']} ranks (and the client) share, so "
+          "waits at the collectives are long. A link here is a memory copy between namespaces, not a wire: "
+          "1 against 2 hosts shows the cost of the path through the TCP stack and the bridge, not of a "
+          "network; the model below puts the bytes on real ones.", "")
+    section_multihost_phases(r, data)
+    section_multihost_bytes(r, data)
+    section_multihost_model(r, data["model"])
+    r.image("multihost.png", "rendering across hosts")
+
+
+def section_multihost_phases(r, data):
+    c = data["config"]
+    r.add("### Where a pass goes", "",
+          f"sgrender: the run of median total time of {c['repeat']}, its `--stats` divided by its passes: "
+          "casting is the slowest rank's, gather is rank 0's gather seconds less its wait for the slowest rank "
+          "(that wait is casting), display is rank 0 drawing the frame, other is the rest of the total "
+          "(the render window, Python between passes). pvserver: the median of the client's timed Render() "
+          f"calls, {c['passes']} passes a frame (the first of each frame, a restart, apart); the client cannot "
+          "see the servers' casting, so it is estimated from the sgrender run's casting seconds per ray of "
+          "its slowest rank times the rays per rank per pass, and the rest of the wall time is IceT "
+          "compositing, the transfer to the client and display.", "")
+    r.add(*table(["program", "ranks", "passes", "casting", "gather / compositing", "display", "other",
+                  "per pass"], [phase_row(t) for t in data["timing"]]))
+    restarts = [f"{slots_text(t['slots'])} {sec(t['restart_pass_s'])}" for t in data["timing"]
+                if t["program"] == "pvserver"]
+    if restarts:
+        r.add(f"pvserver's restart passes (the geometry AllReduce, a new ray caster): {', '.join(restarts)}.", "")
+
+
+def section_multihost_bytes(r, data):
+    r.add("### Bytes per frame", "",
+          "sgrender on 2 hosts, the bytes on the links (each host's veth) and on each host's loopback "
+          f"(ranks on one host), less those of the same command at {'x'.join(map(str, data['baseline_size']))} "
+          "beyond its own payload (start-up, MPI initialisation). The payload is the gather's: every rank but "
+          "rank 0 sends 8 bytes per pixel it rendered (between hosts: the pixels of h2's ranks).", "")
+    rows = [[f"{e['image'][0]}x{e['image'][1]}", slots_text(e["slots"]), size(e["per_frame"]["inter_host"]),
+             f"{e['per_pixel']['inter_host']:.2f} ({e['expected_per_pixel']['inter_host']:.2f})",
+             size(e["per_frame"]["intra_host"]),
+             f"{e['per_pixel']['intra_host']:.2f} ({e['expected_per_pixel']['intra_host']:.2f})"]
+            for e in data["bytes"]]
+    r.add(*table(["image", "ranks", "between hosts per frame", "bytes per pixel (payload)", "within hosts per frame",
+                  "bytes per pixel (payload)"], rows))
+    for t in data["timing"]:
+        if t["program"] == "pvserver":
+            b = t["per_pass_bytes_per_pixel"]
+            r.add(f"- pvserver {slots_text(t['slots'])}, per pass and image pixel: {b['inter_host']:.2f} bytes between "
+                  f"the server hosts, {b['intra_host']:.2f} within them, {b['to_client']:.2f} to the client; "
+                  f"{(b['inter_host'] + b['intra_host']) * t['passes_per_frame']:.1f} between ranks per frame of "
+                  f"{t['passes_per_frame']} passes (IceT composites the whole image every pass).")
+    r.add("")
+
+
+def section_multihost_model(r, m):
+    w, h = m["image"]
+    cal = m["networks"]["calibrated here"]
+    networks = ", ".join(f"{name}: {n['bytes_per_s'] / 1e9:.3g} GB/s, {n['latency_s'] * 1e6:.3g} us latency"
+                         for name, n in m["networks"].items() if name != "calibrated here")
+    b = m["bytes_per_pixel"]
+    r.add(f"### Compositing modelled to {', '.join(map(str, m['ranks']))} ranks at {w}x{h}", "",
+          f"Networks: {networks}; calibrated here: {cal['bytes_per_s'] / 1e6:.3g} MB/s, rank 0's gather seconds "
+          f"per frame over the bytes it received per frame ({cal['from']}); it includes {cal['includes']}. "
+          f"Gather: rank 0 "
+          f"receives {b['gather']} bytes per pixel from every other rank's share, p - 1 messages in a row. "
+          f"Binary swap: log2 p rounds exchanging RGBA8 + depth ({b['composite']} bytes per pixel, "
+          f"8 N (1 - 1/p) bytes a rank), then the {b['display']}-byte colour collected on one rank. Geometry "
+          f"AllReduce (MIN, {b['geometry']} bytes per pixel) at each restart: reduce-scatter + allgather.", "")
+    rows = [[scheme, network] + [sec(s[str(p)]) for p in m["ranks"]]
+            for scheme, by_network in m["seconds"].items() for network, s in by_network.items()]
+    r.add(*table(["scheme", "network"] + [f"{p} ranks" for p in m["ranks"]], rows))
+    check = m.get("check_against_pvserver")
+    if check:
+        r.add(f"Check: the calibrated binary swap at {check['setting']} predicts "
+              f"{sec(check['binary_swap_calibrated_s'])}; pvserver's measured compositing + transfer + display was "
+              f"{sec(check['measured_composite_transfer_display_s'])}.", "")
+    r.add("The model leaves out: " + "; ".join(m["leaves_out"]) + ".", "")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", default=bu.RESULTS)
@@ -517,6 +620,7 @@ def main(argv=None):
     section_preview(r, pixel)
     section_core(r, core)
     section_interop(r, load(args.results, "interop.json"))
+    section_multihost(r, load(args.results, "multihost.json"))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")

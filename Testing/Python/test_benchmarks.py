@@ -118,6 +118,34 @@ def test_interop_benchmark_writes_its_results(tmp_path):
     assert "## 7. SG++ and Tasmanian grids" in text and "| tasmanian binary |" in text
 
 
+def test_multihost_benchmark_writes_its_results(tmp_path):
+    run("bench_multihost.py", tmp_path, "--quick")
+    report = json.loads((tmp_path / "multihost.json").read_text())
+    check_header(report, "rendering across hosts")
+    assert report["mode"] == "tiny" and finite_numbers(report)
+    text = report_text(tmp_path, tmp_path / "report.md")
+    assert "## 8. Across hosts" in text
+    if "skipped" in report:   # no test hosts (not root): the report says why
+        assert f"Skipped, no test hosts (network namespaces) here: {report['skipped']}" in text
+        return
+    assert [(t["program"], t["hosts"]) for t in report["timing"]] == [("sgrender", 1), ("sgrender", 2)]
+    for t in report["timing"]:
+        phases = t["per_pass_s"]   # intervals on rank 0's clock: none negative, together its total
+        assert all(s >= 0 for s in phases.values()) and t["passes"] >= 1, phases
+        assert math.isclose(sum(phases.values()), t["total_s"] / t["passes"], rel_tol=1e-9)
+    for e in report["bytes"]:
+        # The counters include start-up and headers: at least the gather's payload crossed each way.
+        assert e["slots"]["h2"] >= 1 and e["measured"]["inter_host"] >= e["expected_payload"]["inter_host"] > 0
+        assert e["measured"]["intra_host"] >= e["expected_payload"]["intra_host"] >= 0
+        assert e["expected_per_pixel"]["inter_host"] == 8 * e["slots"]["h2"] / e["ranks"]
+    for scheme in report["model"]["seconds"].values():
+        for seconds in scheme.values():
+            modelled = [seconds[str(p)] for p in report["model"]["ranks"]]
+            assert all(0 < a < b for a, b in zip(modelled, modelled[1:])), modelled
+    assert "| sgrender | 1 on h1 + 1 on h2 |" in text
+    assert (tmp_path / "multihost.png").stat().st_size > 1000
+
+
 def test_build_info_describes_this_build():
     import sparsegrid
     info = sparsegrid.build_info()
