@@ -82,20 +82,22 @@ def test_pvserver_across_hosts_with_a_client_on_a_third(tmp_path):
             result = run(client, env, timeout=240)
         assert "CLIENT-RAYS 0 RANKS 2" in result.stdout
         # Reverse: the client listens on its host, the servers connect to it.
-        client = subprocess.Popen(hosts.command("client", ["pvpython", str(tmp_path / "client.py"), f"rc:{port}",
-                                                           str(tmp_path / "reverse")]),
-                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+        log = tmp_path / "reverse.log"
+        with open(log, "w") as sink:
+            client = subprocess.Popen(hosts.command("client", ["pvpython", str(tmp_path / "client.py"),
+                                                               f"rc:{port}", str(tmp_path / "reverse")]),
+                                      stdout=sink, stderr=subprocess.STDOUT, env=env)
         try:
-            wait_until(lambda: any("pvpython" in command_line(p) for p in pids_in(hosts, "client")), 30,
-                       "the listening client")
-            time.sleep(2)  # ReverseConnect listens once the client's session is up
+            wait_until(lambda: "Accepting connection" in log.read_text() or client.poll() is not None, 120,
+                       "the client to listen")
             server = run(hosts.mpiexec(servers, ["pvserver", "--reverse-connection",
                                                  f"--client-host={hosts.addresses['client']}",
                                                  f"--server-port={port}"]), env, timeout=240)
-            output, _ = client.communicate(timeout=60)
+            status = client.wait(timeout=60)
         finally:
             client.kill()
-        assert client.returncode == 0 and "CLIENT-RAYS 0 RANKS 2" in output, output[-3000:]
+        output = log.read_text()
+        assert status == 0 and "CLIENT-RAYS 0 RANKS 2" in output, output[-3000:]
         assert "Client connected." in server.stdout
     for name in ("forward", "reverse"):
         image = read_png(tmp_path / f"{name}_pass3.png")
