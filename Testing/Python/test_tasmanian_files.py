@@ -189,3 +189,16 @@ def test_bad_files_raise_errors_naming_the_problem(name, tmp_path):
 def test_missing_file_is_named(tmp_path):
     with pytest.raises(FileNotFoundError, match="Tasmanian grid file not found"):
         sparsegrid.read_tasmanian(tmp_path / "none.tsg")
+
+
+def test_an_embedding_that_does_not_fit_is_refused_before_allocating(tmp_path, monkeypatch):
+    grid = refined("localp-zero", rounds=11)
+    path = write(grid, tmp_path / "deep.tsg", binary=True)
+    level = sparsegrid.read_tasmanian(path).level
+    count = sparsegrid.point_count(level)
+    monkeypatch.setenv("SPARSEGRID_MEMORY_LIMIT", str(4 * count))  # half of what the coefficients need
+    message = (rf"the regular grid that holds its {grid.getNumPoints()} points \(level {level}, {count} "
+               rf"coefficients\) needs [\d.]+ MB \({8 * count} bytes\) but only")
+    with pytest.raises(MemoryError, match=message) as raised:
+        sparsegrid.read_tasmanian(path)
+    assert_vtk_reader_fails_as(sparsegrid.vtkTasmanianReader, path, raised.value.args[0])
