@@ -152,14 +152,18 @@ def test_errors_carry_the_core_message(tmp_path):
 def test_gil_is_released_during_evaluation(rng):
     g = sparsegrid.SparseGrid.from_function(12, smooth_bump)
     x = rng.random((1_500_000, 3))
-    ticks = 0
-    worker = threading.Thread(target=g.evaluate, args=(x,), kwargs={"threads": 1})
-    start = time.perf_counter()
+    ticks, seen = [0], {}
+
+    def evaluate():
+        seen["before"] = ticks[0]
+        g.evaluate(x, threads=1)
+        seen["after"] = ticks[0]
+
+    worker = threading.Thread(target=evaluate)
     worker.start()
     while worker.is_alive():
-        ticks += 1
+        ticks[0] += 1
         time.sleep(0.001)
-    elapsed = time.perf_counter() - start
-    # A held GIL would leave the main thread a tick or two; released, it ticks throughout.
-    assert elapsed > 0.2
-    assert ticks > 0.3 * elapsed / 0.0011
+    # A held GIL would stop this thread for the whole call: it could tick only at the switches
+    # around it. Released, it ticks throughout (about 1000 times here).
+    assert seen["after"] - seen["before"] > 10, seen

@@ -1,5 +1,6 @@
 """The SparseGridVis ParaView plugin through paraview.simple (pvpython, pvbatch)."""
 # ctest labels: paraview mpi
+import ast
 import contextlib
 import json
 import os
@@ -57,7 +58,8 @@ print("VOLUME", grid.GetDataInformation().GetBounds())
     assert lines["SOURCE"] == "(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0) 274625"
     assert lines["REPRESENTATION"] == "'Outline'"  # never expands the 2^n extent
     assert lines["READER"].startswith("SparseGridReader (-1.0, 1.0")
-    assert lines["VOLUME"] == "(0.0, 201.60000000000002, 0.0, 201.60000000000002, 0.0, 138.0)"
+    # 64 x 64 x 93 voxels of 3.2 x 3.2 x 1.5 (the bounds, not their floating-point spelling).
+    assert ast.literal_eval(lines["VOLUME"]) == pytest.approx((0.0, 63 * 3.2, 0.0, 63 * 3.2, 0.0, 92 * 1.5))
     # The probe through ParaView equals the core evaluation of the file it wrote.
     grid = sparsegrid.SparseGrid.load(str(out))
     import numpy as np
