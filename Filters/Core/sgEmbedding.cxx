@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace sparsegrid
@@ -116,8 +117,7 @@ SparseGrid EmbedPoints(const std::vector<HierarchicalPoint>& points,
 
   SparseGrid grid = allocate ? SparseGrid(level, bounds, boundary, valueName, allocate(count))
                              : SparseGrid(level, bounds, boundary, valueName);
-  double* alpha = grid.GetCoefficients();
-  std::fill(alpha, alpha + count, 0.0);
+  double* alpha = grid.GetCoefficients(); // zero: both kinds of storage start so
   std::vector<std::int64_t> position(points.size());
   for (std::size_t k = 0; k < points.size(); ++k)
   {
@@ -125,8 +125,7 @@ SparseGrid EmbedPoints(const std::vector<HierarchicalPoint>& points,
     alpha[position[k]] = surpluses[k];
   }
   std::vector<std::size_t> order(points.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    order[k] = k;
+  std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return position[a] < position[b] || (position[a] == position[b] && a < b);
   });

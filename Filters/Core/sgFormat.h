@@ -60,7 +60,7 @@ struct GridHeader
 /// @throws FormatError or std::runtime_error as ReadGrid does.
 GridHeader ReadGridHeader(const std::string& path);
 
-/// Provides the storage for `count` coefficients (so a reader can fill a VTK array in place).
+/// Provides zeroed storage for `count` coefficients (so a reader can fill a VTK array in place).
 using CoefficientAllocator = std::function<std::shared_ptr<double>(std::int64_t count)>;
 
 /// @throws FormatError for a malformed file, std::runtime_error when it cannot be read,
