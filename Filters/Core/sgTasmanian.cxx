@@ -44,6 +44,13 @@ using Tuple = std::array<std::int64_t, 3>;
 constexpr std::int64_t MaxPointNumber = std::int64_t(1) << 30;
 constexpr std::int64_t MaxInt = std::numeric_limits<std::int32_t>::max();
 
+/// One of a pair of alternatives: its ASCII word and its binary code.
+struct Marker
+{
+  const char* Word;
+  char Code;
+};
+
 /// What a file holds that matters for evaluation.
 struct TasmanianGrid
 {
@@ -69,6 +76,15 @@ public:
   double Real(const std::string& what) { return this->In.NextReal(what); }
   bool Flag(const std::string& what) { return this->In.NextInteger(what, 0, 1) == 1; }
   std::string Word(const std::string& what) { return this->In.Next(what); }
+  /// True for `yes`, false for `no`, an error naming both for anything else.
+  bool Choice(const std::string& what, Marker yes, Marker no)
+  {
+    const std::string word = this->Word(what);
+    if (word != yes.Word && word != no.Word)
+      throw FormatError(this->Where() + what + " must be '" + yes.Word + "' or '" + no.Word + "', got '" +
+        word.substr(0, 40) + "'");
+    return word == yes.Word;
+  }
   /// Fewest bytes one integer takes ("0 ").
   static constexpr std::size_t IntBytes = 2;
   std::size_t Remaining() const { return this->In.Remaining(); }
@@ -112,16 +128,18 @@ public:
     this->Take(&value, 1, what);
     return value;
   }
-  bool Flag(const std::string& what)
+  /// True for `yes`, false for `no`, an error naming both for anything else.
+  bool Choice(const std::string& what, Marker yes, Marker no)
   {
-    const char flag = this->Char(what);
-    if (flag != 'y' && flag != 'n')
+    const char code = this->Char(what);
+    if (code != yes.Code && code != no.Code)
     {
-      throw FormatError(this->Location + what + " must be 'y' or 'n', got byte " +
-        std::to_string(static_cast<unsigned char>(flag)));
+      throw FormatError(this->Location + what + " must be '" + yes.Code + "' or '" + no.Code +
+        "', got byte " + std::to_string(static_cast<unsigned char>(code)));
     }
-    return flag == 'y';
+    return code == yes.Code;
   }
+  bool Flag(const std::string& what) { return this->Choice(what, { "", 'y' }, { "", 'n' }); }
   static constexpr std::size_t IntBytes = 4;
   std::size_t Remaining() const { return this->Bytes.size() - this->Position; }
   bool AtEnd() const { return this->Position == this->Bytes.size(); }
@@ -257,17 +275,7 @@ template <class Fields>
 Bounds ReadDomain(Fields& in)
 {
   Bounds domain = { -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 };
-  bool custom;
-  if constexpr (Fields::Binary)
-    custom = in.Flag("the domain flag");
-  else
-  {
-    const std::string word = in.Word("the domain");
-    if (word != "custom" && word != "canonical")
-      throw FormatError(in.Where() + "the domain must be 'canonical' or 'custom', got '" +
-        word.substr(0, 40) + "'");
-    custom = word == "custom";
-  }
+  const bool custom = in.Choice("the domain", { "custom", 'y' }, { "canonical", 'n' });
   if (custom)
   {
     for (int k = 0; k < 6; ++k)
@@ -293,54 +301,15 @@ Bounds ReadDomain(Fields& in)
 template <class Fields>
 void ReadTrailer(Fields& in)
 {
-  const std::string& where = in.Where();
-  bool conformal, limited, constructing;
-  if constexpr (Fields::Binary)
-  {
-    const char map = in.Char("the conformal map");
-    if (map != 'a' && map != 'n')
-      throw FormatError(where + "unknown conformal map code " + std::to_string(map));
-    conformal = map == 'a';
-  }
-  else
-  {
-    const std::string map = in.Word("the conformal map");
-    if (map != "asinconformal" && map != "nonconformal")
-      throw FormatError(where + "unknown conformal map '" + map.substr(0, 40) + "'");
-    conformal = map == "asinconformal";
-  }
-  if (conformal)
-    throw FormatError(where + "the grid has an asin conformal map (setConformalTransformASIN), "
-                              "which is not supported");
-  if constexpr (Fields::Binary)
-    limited = in.Flag("the level limits flag");
-  else
-  {
-    const std::string limits = in.Word("the level limits");
-    if (limits != "limited" && limits != "unlimited")
-      throw FormatError(where + "unknown level limits '" + limits.substr(0, 40) + "'");
-    limited = limits == "limited";
-  }
-  if (limited) // they only restrict Tasmanian's own later refinement
-    for (int d = 0; d < 3; ++d)
+  if (in.Choice("the conformal map", { "asinconformal", 'a' }, { "nonconformal", 'n' }))
+    throw FormatError(in.Where() + "the grid has an asin conformal map (setConformalTransformASIN), "
+                                   "which is not supported");
+  if (in.Choice("the level limits", { "limited", 'y' }, { "unlimited", 'n' }))
+    for (int d = 0; d < 3; ++d) // they only restrict Tasmanian's own later refinement
       in.Int("a level limit", -1, MaxInt);
-  if constexpr (Fields::Binary)
-  {
-    const char state = in.Char("the construction state");
-    if (state != 's' && state != 'c')
-      throw FormatError(where + "unknown construction state code " + std::to_string(state));
-    constructing = state == 'c';
-  }
-  else
-  {
-    const std::string state = in.Word("the construction state");
-    if (state != "static" && state != "constructing")
-      throw FormatError(where + "unknown construction state '" + state.substr(0, 40) + "'");
-    constructing = state == "constructing";
-  }
-  if (constructing)
-    throw FormatError(where + "the grid is in dynamic construction (beginConstruction): call "
-                              "finishConstruction() before writing it");
+  if (in.Choice("the construction state", { "constructing", 'c' }, { "static", 's' }))
+    throw FormatError(in.Where() + "the grid is in dynamic construction (beginConstruction): call "
+                                   "finishConstruction() before writing it");
 }
 
 template <class Fields>
