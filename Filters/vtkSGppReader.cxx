@@ -1,5 +1,6 @@
 #include "vtkSGppReader.h"
 
+#include "sgFiles.h"
 #include "sgSGpp.h"
 #include "vtkSparseGridImage.h"
 
@@ -7,7 +8,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <sstream>
 
 vtkStandardNewMacro(vtkSGppReader);
@@ -50,11 +50,7 @@ int vtkSGppReader::CanReadFile(const char* fileName)
     return 0;
   }
   // The first bytes only: a large binary file must not be read as one huge token.
-  std::ifstream file(fileName, std::ios::binary);
-  std::string start(256, '\0');
-  file.read(&start[0], static_cast<std::streamsize>(start.size()));
-  start.resize(static_cast<std::size_t>(file.gcount()));
-  std::istringstream in(start);
+  std::istringstream in(sparsegrid::FileStart(fileName, 256));
   std::string type;
   int version = 0, dimension = 0;
   in >> type >> version >> dimension;

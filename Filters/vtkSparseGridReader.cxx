@@ -9,8 +9,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include <cstring>
-#include <fstream>
 
 vtkStandardNewMacro(vtkSparseGridReader);
 
@@ -41,10 +39,7 @@ int vtkSparseGridReader::CanReadFile(const char* fileName)
   {
     return 0;
   }
-  std::ifstream in(fileName, std::ios::binary);
-  char magic[8] = {};
-  in.read(magic, sizeof(magic));
-  return in && std::memcmp(magic, "SGVISGRD", 8) == 0 ? 1 : 0;
+  return sparsegrid::FileStart(fileName, 8) == "SGVISGRD" ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------

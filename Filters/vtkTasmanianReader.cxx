@@ -1,11 +1,11 @@
 #include "vtkTasmanianReader.h"
 
+#include "sgFiles.h"
 #include "sgTasmanian.h"
 #include "vtkSparseGridImage.h"
 
 #include "vtkObjectFactory.h"
 
-#include <fstream>
 
 vtkStandardNewMacro(vtkTasmanianReader);
 
@@ -28,11 +28,7 @@ int vtkTasmanianReader::CanReadFile(const char* fileName)
   {
     return 0;
   }
-  std::ifstream in(fileName, std::ios::binary);
-  std::string start(12, '\0');
-  in.read(&start[0], static_cast<std::streamsize>(start.size()));
-  start.resize(static_cast<std::size_t>(in.gcount()));
-  return sparsegrid::LooksLikeTasmanian(start) ? 1 : 0;
+  return sparsegrid::LooksLikeTasmanian(sparsegrid::FileStart(fileName, 12)) ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------

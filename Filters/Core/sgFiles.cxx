@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -164,6 +165,24 @@ void InputFile::Read(void* data, std::size_t bytes)
     cursor += got;
     bytes -= static_cast<std::size_t>(got);
   }
+}
+
+//------------------------------------------------------------------------------
+std::string ExactReal(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.17e", value);
+  return text;
+}
+
+//------------------------------------------------------------------------------
+std::string FileStart(const std::string& path, std::size_t bytes)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string start(bytes, '\0');
+  file.read(&start[0], static_cast<std::streamsize>(bytes));
+  start.resize(static_cast<std::size_t>(file.gcount()));
+  return start;
 }
 
 //------------------------------------------------------------------------------

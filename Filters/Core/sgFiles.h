@@ -93,6 +93,12 @@ private:
   std::size_t Position = 0;
 };
 
+/// `value` as %.17e writes it (as Tasmanian does): read back, the same double.
+std::string ExactReal(double value);
+
+/// Up to `bytes` first bytes of a file; empty when it cannot be read (for CanReadFile checks).
+std::string FileStart(const std::string& path, std::size_t bytes);
+
 /// The whole file, after checking that it fits in memory.
 /// @throws as InputFile, and OutOfMemory (sgMemory.h) for a file larger than the memory available.
 std::string ReadWholeFile(const std::string& path);

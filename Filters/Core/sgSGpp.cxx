@@ -3,7 +3,6 @@
 #include "sgFiles.h"
 #include "sgMemory.h"
 
-#include <cstdio>
 #include <limits>
 
 namespace sparsegrid
@@ -72,12 +71,6 @@ HierarchicalPoint ParsePoint(TokenReader& in, int version)
   return point;
 }
 
-std::string Real(double value)
-{
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.17g", value);
-  return text;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -209,7 +202,7 @@ std::string SGppGridText(const SparseGrid& grid)
   text += std::to_string(NewestVersion) + " 3 " + std::to_string(layout.GetNumberOfPoints()) + "\n0\n";
   for (int d = 0; d < 3; ++d)
   {
-    text += Real(grid.GetBounds()[2 * d]) + ' ' + Real(grid.GetBounds()[2 * d + 1]) + " 0 0 ";
+    text += ExactReal(grid.GetBounds()[2 * d]) + ' ' + ExactReal(grid.GetBounds()[2 * d + 1]) + " 0 0 ";
   }
   text += '\n';
   // A hat is a leaf when it has no child: a boundary hat always has one (the level-1 hat of the
@@ -240,11 +233,9 @@ std::string SGppSurplusText(const SparseGrid& grid)
   const double* alpha = grid.GetCoefficients();
   const std::int64_t count = grid.GetNumberOfPoints();
   std::string text = "[";
-  char number[40];
   for (std::int64_t k = 0; k < count; ++k)
   {
-    std::snprintf(number, sizeof(number), k ? ", %.17e" : "%.17e", alpha[k]);
-    text += number;
+    text += (k ? ", " : "") + ExactReal(alpha[k]);
   }
   return text + "]";
 }

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -643,13 +642,6 @@ void AppendLine(std::string& text, const std::vector<std::int64_t>& numbers)
   text += '\n';
 }
 
-std::string Real(double value)
-{
-  char number[40];
-  std::snprintf(number, sizeof(number), "%.17e", value);
-  return number;
-}
-
 std::string AsciiText(const TasmanianFile& file, const Bounds& domain)
 {
   std::string text = "TASMANIAN SG 8.0\nWARNING: do not edit this manually\nlocalpolynomial\n";
@@ -659,17 +651,17 @@ std::string AsciiText(const TasmanianFile& file, const Bounds& domain)
     text += ' ' + std::to_string(t[0]) + ' ' + std::to_string(t[1]) + ' ' + std::to_string(t[2]);
   text += "\n1";
   for (double s : file.Surpluses)
-    text += ' ' + Real(s);
+    text += ' ' + ExactReal(s);
   text += "\n0\n0\n" + std::to_string(file.Roots.size()) + ' ';
   AppendLine(text, file.Roots);
   AppendLine(text, file.ChildOffsets);
   AppendLine(text, file.Children);
   text += "1 " + std::to_string(file.Values.size()) + " 1";
   for (double v : file.Values)
-    text += ' ' + Real(v);
+    text += ' ' + ExactReal(v);
   text += "\ncustom\n";
   for (int d = 0; d < 3; ++d)
-    text += Real(domain[2 * d]) + ' ' + Real(domain[2 * d + 1]) + '\n';
+    text += ExactReal(domain[2 * d]) + ' ' + ExactReal(domain[2 * d + 1]) + '\n';
   return text + "nonconformal\nunlimited\nstatic\nTASMANIAN SG end\n";
 }
 

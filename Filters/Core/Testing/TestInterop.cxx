@@ -176,7 +176,7 @@ TEST(SGpp, NamesWhatIsWrong)
   EXPECT_NE(error(good + "x").find("unexpected text after the last point"), std::string::npos);
   EXPECT_NE(error(replaced("2 1 1 1 1 1", "2 5 1 1 1 1")).find("index 5 is not a hat of level 2"), std::string::npos);
   EXPECT_NE(error(replaced("2 1 1 1 1 1", "1 1 1 1 1 1")).find("repeats point 0"), std::string::npos);
-  EXPECT_NE(error(replaced("-1.5 2 ", "-1.5 -2 ")).find("invalid bounding box"), std::string::npos);
+  EXPECT_NE(error(replaced("-1.50000000000000000e+00 2.", "-1.50000000000000000e+00 -2.")).find("invalid bounding box"), std::string::npos);
   EXPECT_NE(error(good, std::vector<double>(6, 1.0)).find("7 points but there are 6 surpluses"), std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, 2.0", "s: "); }).find("s: truncated"), std::string::npos);
   EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, abc]", "s: "); }).find("a surplus must be a number, got 'abc' (surplus 1)"), std::string::npos);
