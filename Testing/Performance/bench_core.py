@@ -216,9 +216,7 @@ def main(argv=None):
         "instruction_sets": instruction_sets(args.variant_levels, args.points, args.variant_rounds, args.repeat),
         "other_processes_cpu_share": bu.other_cpu_share(start),
     })
-    with open(os.path.join(args.out, "core.json.part"), "w") as out:
-        json.dump(report, out, indent=2)
-    os.replace(os.path.join(args.out, "core.json.part"), os.path.join(args.out, "core.json"))
+    bu.write_results(report, args.out, "core.json")
     plot(results, os.path.join(args.out, "core_throughput.png"))
     return 0
 

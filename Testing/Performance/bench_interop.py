@@ -399,9 +399,7 @@ def main(argv=None):
         report["rendering"] = renders
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    with open(os.path.join(args.out, "interop.json.part"), "w") as f:
-        json.dump(report, f, indent=1)
-    os.replace(os.path.join(args.out, "interop.json.part"), os.path.join(args.out, "interop.json"))
+    bu.write_results(report, args.out, "interop.json")
     plot(report, os.path.join(args.out, "interop.png"))
     return 0
 

@@ -114,8 +114,7 @@ def main(argv=None):
     report["uniform_stops_fitting_at_level"] = too_big[0] if too_big else None
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    with open(os.path.join(args.out, "levels.json"), "w") as f:
-        json.dump(report, f, indent=1)
+    bu.write_results(report, args.out, "levels.json")
     plot(report, os.path.join(args.out, "levels.png"))
     return 0
 

@@ -541,13 +541,6 @@ def measure(config, workdir):
             "test_hosts_cpu_s": hosted.seconds()}
 
 
-def write(report, out):
-    path = os.path.join(out, "multihost.json")
-    with open(path + ".part", "w") as f:
-        json.dump(report, f, indent=1)
-    os.replace(path + ".part", path)
-
-
 def main(argv=None):
     args, mode = bu.parse_mode(__doc__.splitlines()[0], "5 repeats, bytes also at 1024x1024", argv)
     config = MODES[mode]
@@ -557,7 +550,7 @@ def main(argv=None):
     reason = available()
     if reason is not None:
         report["skipped"] = reason
-        write(report, args.out)
+        bu.write_results(report, args.out, "multihost.json")
         print(f"bench_multihost: skipped: {reason}", file=sys.stderr)
         return 0
     report["network_here"] = ("veth pairs on a Linux bridge between network namespaces of one machine, "
@@ -567,7 +560,7 @@ def main(argv=None):
         report.update(measure(config, workdir))
     report["other_processes_cpu_share"] = other_cpu_share(cpu_start, report["test_hosts_cpu_s"])
     report["seconds"] = time.perf_counter() - start
-    write(report, args.out)
+    bu.write_results(report, args.out, "multihost.json")
     plot(report, os.path.join(args.out, "multihost.png"))
     return 0
 

@@ -86,8 +86,7 @@ def main(argv=None):
     report["runs"] = runs
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    with open(os.path.join(args.out, "parallel.json"), "w") as f:
-        json.dump(report, f, indent=1)
+    bu.write_results(report, args.out, "parallel.json")
     plot(report, os.path.join(args.out, "parallel.png"))
     return 0
 

@@ -5,7 +5,6 @@ Writes results/pixel_order.json and results/pixel_*.png. --quick uses smaller im
 rank counts (for the test that keeps this script working).
 """
 import argparse
-import json
 import math
 import os
 import sys
@@ -382,8 +381,7 @@ def main(argv=None):
         p.close(fig)
         print(f"{name}: {time.perf_counter() - start:.1f} s", file=sys.stderr)
 
-    with open(os.path.join(args.out, "pixel_order.json"), "w") as f:
-        json.dump(report, f, indent=1)
+    bu.write_results(report, args.out, "pixel_order.json")
     if args.docs:
         write_report(report, args.docs, os.path.relpath(args.out, os.path.dirname(args.docs)))
     return 0

@@ -12,7 +12,6 @@ All times on one thread unless said; medians of --repeat runs.
 Usage: bench_speed.py [--quick | --full] [--repeat N] [--out DIR]
 """
 import argparse
-import json
 import os
 import statistics
 import sys
@@ -276,9 +275,7 @@ def main():
     if args.full:
         report["level16"] = level16((512, 512))
     report["other_processes_cpu_share"] = bu.other_cpu_share(start)
-    with open(os.path.join(args.out, "speed.json.part"), "w") as f:
-        json.dump(report, f, indent=1)
-    os.replace(os.path.join(args.out, "speed.json.part"), os.path.join(args.out, "speed.json"))
+    bu.write_results(report, args.out, "speed.json")
     plot(report, args.out)
 
 

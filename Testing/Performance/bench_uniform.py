@@ -384,8 +384,7 @@ def main(argv=None):
     plot_speed_error(os.path.join(args.out, "uniform_speed_error.png"), report["scenes"])
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    with open(os.path.join(args.out, "uniform.json"), "w") as f:
-        json.dump(report, f, indent=1)
+    bu.write_results(report, args.out, "uniform.json")
     log(f"done in {report['seconds']:.0f} s")
     return 0
 

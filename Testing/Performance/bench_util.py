@@ -28,6 +28,14 @@ def commit():
         return "unknown"
 
 
+def write_results(report, folder, name):
+    """Writes `report` as folder/name atomically: a reader sees the old file or the whole new one."""
+    path = os.path.join(folder, name)
+    with open(path + ".part", "w") as f:
+        json.dump(report, f, indent=1)
+    os.replace(path + ".part", path)
+
+
 def meminfo_bytes(field):
     """A /proc/meminfo field (MemTotal, MemAvailable) in bytes."""
     with open("/proc/meminfo") as f:
