@@ -1,8 +1,10 @@
 #include "vtkSparseGridRayCastMapper.h"
 
+#include "sgCompositing.h"
+#include "sgHash.h"
+#include "sgMemory.h"
 #include "sgPixelOrder.h"
 #include "sgPreview.h"
-#include "sgMemory.h"
 #include "sgRayCaster.h"
 #include "sgRayDistribution.h"
 #include "vtkSparseGridImage.h"
@@ -11,6 +13,8 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
+#include "vtkContourValues.h"
+#include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
@@ -30,6 +34,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkSparseGridRayCastMapper);
 vtkCxxSetObjectMacro(vtkSparseGridRayCastMapper, Controller, vtkMultiProcessController);
@@ -43,46 +48,37 @@ double SecondsSince(std::chrono::steady_clock::time_point start)
 
 constexpr int TableSize = 256;
 
-/// A distinct colour per rank for the colour-by-rank view.
-std::array<double, 3> RankColor(int rank)
+/// The colour and opacity functions sampled over the range both span.
+sparsegrid::TransferFunction TransferTable(
+  vtkColorTransferFunction* colors, vtkPiecewiseFunction* opacity, double unitDistance)
 {
-  const double hue = std::fmod(rank * 0.6180339887498949, 1.0) * 6.0;
-  const int sector = static_cast<int>(hue);
-  const double f = hue - sector;
-  const double v = 1.0, s = 0.75, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  switch (sector % 6)
+  double range[2] = { 0.0, 1.0 };
+  colors->GetRange(range);
+  double opacityRange[2];
+  opacity->GetRange(opacityRange);
+  if (opacity->GetSize() > 0)
   {
-    case 0:
-      return { v, t, p };
-    case 1:
-      return { q, v, p };
-    case 2:
-      return { p, v, t };
-    case 3:
-      return { p, q, v };
-    case 4:
-      return { t, p, v };
-    default:
-      return { v, p, q };
+    range[0] = std::min(range[0], opacityRange[0]);
+    range[1] = std::max(range[1], opacityRange[1]);
   }
+  if (!(range[1] > range[0]))
+    range[1] = range[0] + 1.0;
+  sparsegrid::TransferFunction table;
+  table.Min = range[0];
+  table.Max = range[1];
+  table.UnitDistance = unitDistance;
+  table.Table.resize(TableSize);
+  for (int k = 0; k < TableSize; ++k)
+  {
+    const double v = range[0] + (range[1] - range[0]) * k / (TableSize - 1);
+    double rgb[3];
+    colors->GetColor(v, rgb);
+    table.Table[k] = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+      static_cast<float>(rgb[2]), static_cast<float>(opacity->GetValue(v)) };
+  }
+  return table;
 }
 
-unsigned char Quantize(float v)
-{
-  return static_cast<unsigned char>(std::lround(std::min(1.0f, std::max(0.0f, v)) * 255.0f));
-}
-
-/// A pixel as (depth bits, RGBA8): the smallest value is the nearest fragment, and ties between
-/// ranks resolve the same way in any reduction order.
-unsigned long long PackFragment(float depth, const float* rgba)
-{
-  std::uint32_t bits;
-  std::memcpy(&bits, &depth, 4);
-  std::uint32_t color = 0;
-  for (int c = 0; c < 4; ++c)
-    color |= static_cast<std::uint32_t>(Quantize(rgba[c])) << (8 * c);
-  return (static_cast<unsigned long long>(bits) << 32) | color;
-}
 /// The slots a progressive sequence renders in all: every slot, or those a ray limit leaves.
 std::int64_t SlotsWanted(vtkIdType raysLimit, const sparsegrid::RayDistribution& distribution)
 {
@@ -109,11 +105,28 @@ struct vtkSparseGridRayCastMapper::Internals
   std::vector<unsigned char> RayEnds; ///< how each pixel's ray ends (sparsegrid::RayEnd), for previews
   std::vector<unsigned char> Image; // premultiplied RGBA8 of the rendered pixels (rank 0, or own)
   std::vector<unsigned char> Shown; // rank 0: what was last drawn (straight RGBA8)
-  std::uint64_t LocalFrameHash = 0;           // local mode: this rank's geometry last merged
-  std::vector<unsigned long long> MergedFrame; // local mode: every rank's nearest geometry
+  std::uint64_t LocalFrameHash = 0;       // local mode: this rank's geometry last merged
+  std::vector<std::uint64_t> MergedFrame; // local mode: every rank's nearest geometry
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
   double GatherSeconds = 0.0, DisplaySeconds = 0.0;
+};
+
+/// What one Render() works with: read from the renderer and the volume, merged over the ranks.
+struct vtkSparseGridRayCastMapper::Pass
+{
+  int Ranks = 1, Rank = 0;
+  vtkDataSet* Input = nullptr;
+  std::optional<sparsegrid::SparseGrid> Grid;
+  vtkRenderWindow* Window = nullptr;
+  int Width = 0, Height = 0, X0 = 0, Y0 = 0;
+  sparsegrid::RayCamera Camera;
+  sparsegrid::RenderSettings Settings;
+  std::vector<float> DepthLimit;    ///< where rays stop: the depth buffer (of all ranks when local)
+  std::vector<float> Frame;         ///< local: the frame so far (background and geometry)
+  std::vector<float> LocalDepth;    ///< local: this rank's own depth buffer
+  sparsegrid::PackedFrame Geometry; ///< local: this rank's geometry as fragments
+  std::vector<std::int32_t> Pixels; ///< this rank's new (pixel, RGBA8) pairs
 };
 
 //------------------------------------------------------------------------------
@@ -153,6 +166,38 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "CompositeMode: " << (this->CompositeMode == LOCAL_PIXELS ? "local" : "gather") << "\n";
   os << indent << "FractionDone: " << this->GetFractionDone() << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::SetRenderMode(int mode)
+{
+  mode = std::min(std::max(mode, static_cast<int>(EMISSION_ABSORPTION)), static_cast<int>(ISO_SURFACES));
+  const int blend[] = { COMPOSITE_BLEND, ADDITIVE_BLEND, MAXIMUM_INTENSITY_BLEND, ISOSURFACE_BLEND };
+  if (this->RenderMode == mode && this->BlendMode == blend[mode])
+    return;
+  this->RenderMode = mode;
+  this->BlendMode = blend[mode];
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::SetBlendMode(int mode)
+{
+  switch (mode)
+  {
+    case COMPOSITE_BLEND:
+      return this->SetRenderMode(EMISSION_ABSORPTION);
+    case ADDITIVE_BLEND:
+      return this->SetRenderMode(XRAY);
+    case MAXIMUM_INTENSITY_BLEND:
+      return this->SetRenderMode(MAXIMUM_INTENSITY);
+    case ISOSURFACE_BLEND:
+      return this->SetRenderMode(ISO_SURFACES);
+    default:
+      vtkWarningMacro("Blend mode " << mode << " is not supported by the sparse grid ray caster (it "
+                                            "has composite, maximum intensity, additive and iso-surface);"
+                                            " the render mode stays as it is.");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -302,111 +347,8 @@ std::vector<float> vtkSparseGridRayCastMapper::ReadFrame(
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::MergeGeometry(std::vector<float>& depth, const std::vector<float>& frame)
+sparsegrid::RenderSettings vtkSparseGridRayCastMapper::SettingsFor(vtkVolume* volume)
 {
-  // A compositor gives each rank only part of the geometry (ParaView draws an outline on rank 0
-  // only), but a ray must stop at and blend over the nearest geometry of all ranks, as on one rank.
-  Internals& in = *this->Internal;
-  const std::size_t count = depth.size();
-  std::vector<unsigned long long> packed(count);
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (std::size_t p = 0; p < count; ++p)
-  {
-    packed[p] = PackFragment(depth[p], &frame[4 * p]);
-    hash = (hash ^ packed[p]) * 0x100000001b3ULL;
-  }
-  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
-  if (ranks == 1)
-  {
-    in.MergedFrame = std::move(packed);
-  }
-  else
-  {
-    // Merge only when some rank's geometry changed: progressive passes keep the frame.
-    int changed = hash != in.LocalFrameHash || in.MergedFrame.size() != count ? 1 : 0;
-    int anyChanged = 0;
-    this->Controller->AllReduce(&changed, &anyChanged, 1, vtkCommunicator::MAX_OP);
-    if (anyChanged)
-    {
-      in.MergedFrame.assign(count, 0);
-      this->Controller->AllReduce(packed.data(), in.MergedFrame.data(),
-        static_cast<vtkIdType>(count), vtkCommunicator::MIN_OP);
-    }
-  }
-  in.LocalFrameHash = hash;
-  for (std::size_t p = 0; p < count; ++p)
-  {
-    const std::uint32_t bits = static_cast<std::uint32_t>(in.MergedFrame[p] >> 32);
-    std::memcpy(&depth[p], &bits, 4);
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
-{
-  Internals& in = *this->Internal;
-  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
-  {
-    producer->Update();
-  }
-  vtkDataSet* input = this->GetInput();
-  std::string error;
-  const std::optional<sparsegrid::SparseGrid> carried = vtkSparseGridImage::Extract(input, error);
-  const int ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
-  const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-  // Every rank must take the same way through the collectives below: a failure anywhere stops all.
-  auto everywhere = [&](bool ok) {
-    int mine = ok ? 1 : 0, all = mine;
-    if (ranks > 1)
-      this->Controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
-    return all == 1;
-  };
-  if (!everywhere(carried.has_value()))
-  {
-    if (carried)
-      vtkErrorMacro("Cannot render: another rank could not");
-    else
-      vtkErrorMacro("Cannot render: " << error);
-    return;
-  }
-  const sparsegrid::SparseGrid& grid = *carried;
-  error.clear();
-
-  int width, height, x0, y0;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
-  if (width < 1 || height < 1)
-    return;
-  // The per-pixel buffers (image, depths, frame, preview sources, the pixel order): about 64 bytes
-  // a pixel, refused up front rather than failing half-way; the local mode's merge of the ranks'
-  // frames (packed, merged, the local depth) adds about 24.
-  const double bytesPerPixel = this->CompositeMode == LOCAL_PIXELS ? 88.0 : 64.0;
-  try
-  {
-    sparsegrid::RequireMemory(bytesPerPixel * width * height,
-      "the ray caster's buffers for a " + std::to_string(width) + " x " + std::to_string(height) + " image");
-  }
-  catch (const std::exception& e)
-  {
-    error = e.what();
-  }
-  if (!everywhere(error.empty()))
-  {
-    vtkErrorMacro("Cannot render: " << (error.empty() ? "another rank could not" : error));
-    return;
-  }
-
-  // Camera: world -> clip of the renderer times the volume's model matrix.
-  vtkNew<vtkMatrix4x4> viewProjection;
-  vtkMatrix4x4::Multiply4x4(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-                              renderer->GetTiledAspectRatio(), -1, 1),
-    volume->GetMatrix(), viewProjection);
-  sparsegrid::RayCamera camera;
-  for (int k = 0; k < 16; ++k)
-    camera.ViewProjection[k] = viewProjection->GetElement(k / 4, k % 4);
-  camera.Width = width;
-  camera.Height = height;
-
-  // Settings from the mapper and the volume property.
   sparsegrid::RenderSettings settings;
   settings.Mode = static_cast<sparsegrid::RenderMode>(this->RenderMode);
   settings.StepSize = this->SampleDistance;
@@ -416,128 +358,207 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     this->LevelOfDetail == GLOBAL ? sparsegrid::Truncation::Global : sparsegrid::Truncation::Blockwise;
   settings.SkipEmptySpace = this->SkipEmptySpace;
   settings.XRayScale = this->XRayScale;
-  settings.Surfaces = in.Surfaces;
   vtkVolumeProperty* property = volume->GetProperty();
   vtkColorTransferFunction* colors = property->GetRGBTransferFunction(0);
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  double range[2] = { 0.0, 1.0 };
-  colors->GetRange(range);
-  double opacityRange[2];
-  opacity->GetRange(opacityRange);
-  if (opacity->GetSize() > 0)
+  settings.Transfer = TransferTable(colors, opacity, property->GetScalarOpacityUnitDistance(0));
+  settings.Surfaces = this->Internal->Surfaces;
+  if (settings.Surfaces.empty())
   {
-    range[0] = std::min(range[0], opacityRange[0]);
-    range[1] = std::max(range[1], opacityRange[1]);
-  }
-  if (!(range[1] > range[0]))
-    range[1] = range[0] + 1.0;
-  settings.Transfer.Min = range[0];
-  settings.Transfer.Max = range[1];
-  settings.Transfer.UnitDistance = property->GetScalarOpacityUnitDistance(0);
-  settings.Transfer.Table.resize(TableSize);
-  for (int k = 0; k < TableSize; ++k)
-  {
-    const double v = range[0] + (range[1] - range[0]) * k / (TableSize - 1);
-    double rgb[3];
-    colors->GetColor(v, rgb);
-    settings.Transfer.Table[k] = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
-      static_cast<float>(rgb[2]), static_cast<float>(opacity->GetValue(v)) };
+    // VTK's way: the property's iso values, coloured by its transfer functions.
+    vtkContourValues* values = property->GetIsoSurfaceValues();
+    for (int k = 0; k < values->GetNumberOfContours(); ++k)
+    {
+      const double value = values->GetValue(k);
+      double rgb[3];
+      colors->GetColor(value, rgb);
+      settings.Surfaces.push_back({ value, { rgb[0], rgb[1], rgb[2] }, opacity->GetValue(value) });
+    }
   }
   settings.Shade = property->GetShade(0) != 0;
   settings.Ambient = property->GetAmbient(0);
   settings.Diffuse = property->GetDiffuse(0);
   settings.Specular = property->GetSpecular(0);
   settings.SpecularPower = property->GetSpecularPower(0);
+  return settings;
+}
 
-  // Rays stop at the opaque geometry already drawn.
-  vtkRenderWindow* window = renderer->GetRenderWindow();
-  const std::size_t pixelCount = static_cast<std::size_t>(width) * height;
-  std::vector<float> depthLimit(pixelCount, 1.0f);
-  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, depthLimit.data());
-  const bool local = this->CompositeMode == LOCAL_PIXELS;
-  std::vector<float> frame; // the frame so far (background and geometry)
-  std::vector<float> localDepth;
-  if (local)
-  {
-    frame = this->ReadFrame(window, x0, y0, width, height);
-    localDepth = depthLimit;
-    this->MergeGeometry(depthLimit, frame);
-  }
-
-  // Anything that changes the image restarts the progressive sequence.
-  std::ostringstream key;
-  key.precision(17);
-  for (double v : camera.ViewProjection)
-    key << v << ' ';
-  key << width << ' ' << height << ' ' << this->RenderMode << ' ' << this->SampleDistance << ' '
-      << this->Epsilon << ' ' << this->Evaluation << ' ' << this->LevelOfDetail << ' '
-      << this->SkipEmptySpace << ' ' << this->XRayScale << ' ' << range[0] << ' ' << range[1] << ' '
-      << settings.Transfer.UnitDistance << ' ' << settings.Shade << ' ' << settings.Ambient << ' '
-      << settings.Diffuse << ' ' << settings.Specular << ' ' << settings.SpecularPower << ' '
-      << ranks << ' ' << (this->Selection ? this->Selection : "") << ' '
-      << grid.GetCoefficients() << ' ' << input->GetMTime() << ' ';
-  for (const auto& e : settings.Transfer.Table)
-    key << e[0] << ',' << e[1] << ',' << e[2] << ',' << e[3] << ' ';
-  for (const auto& s : in.Surfaces)
-    key << s.Value << ',' << s.Color[0] << ',' << s.Color[1] << ',' << s.Color[2] << ',' << s.Opacity << ' ';
-  std::uint64_t depthHash = 0xcbf29ce484222325ULL;
-  for (float z : depthLimit)
-  {
-    std::uint32_t bits;
-    std::memcpy(&bits, &z, 4);
-    depthHash = (depthHash ^ bits) * 0x100000001b3ULL;
-  }
-  key << depthHash;
-
+//------------------------------------------------------------------------------
+bool vtkSparseGridRayCastMapper::OnAllRanks(const std::function<void()>& step)
+{
+  std::string error;
   try
   {
-    if (key.str() != in.Key)
-    {
-      in.Key = key.str();
-      // The level-of-detail table depends on the data only: camera changes keep it.
-      std::ostringstream data;
-      data << grid.GetCoefficients() << ' ' << input->GetMTime();
-      std::shared_ptr<const sparsegrid::WalkTerms> walk;
-      if (in.Caster && in.DataKey == data.str())
-        walk = in.Caster->GetSharedWalkTerms();
-      in.DataKey = data.str();
-      in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, settings, walk);
-      // The assignment depends only on size, ranks and selection: camera changes keep it.
-      const sparsegrid::Selection selection =
-        sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default");
-      if (!in.Distribution || in.Width != width || in.Height != height ||
-        in.Distribution->GetNumberOfParts() != ranks || in.Choice != selection)
-      {
-        in.Order = sparsegrid::PixelOrder::Get(width, height);
-        in.Distribution = std::make_unique<sparsegrid::RayDistribution>(in.Order, ranks, selection);
-        in.Choice = selection;
-      }
-      in.SlotsDone = 0;
-      in.Passes = 0;
-      in.Interrupted = false;
-      in.Width = width;
-      in.Height = height;
-      in.Camera = camera;
-      in.DepthLimit = std::move(depthLimit);
-      in.RayEnds = sparsegrid::RayEnds(camera, grid.GetBounds(), in.DepthLimit.data());
-      in.Stats = sparsegrid::RayStatistics();
-      in.GatherSeconds = in.DisplaySeconds = 0.0;
-      in.Image.assign(4 * static_cast<std::size_t>(width) * height, 0);
-    }
+    step();
   }
   catch (const std::exception& e)
   {
-    error = e.what();
+    error = *e.what() ? e.what() : "unknown error";
   }
-  if (!everywhere(error.empty()))
+  catch (...)
   {
-    vtkErrorMacro("Cannot render: " << (error.empty() ? "another rank could not" : error));
-    in.Key.clear();
-    in.Caster.reset();
-    return;
+    error = "unknown error";
   }
+  int mine = error.empty() ? 1 : 0, all = mine;
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
+    this->Controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+  if (all == 1)
+    return true;
+  vtkErrorMacro("Cannot render: " << (error.empty() ? "another rank could not" : error));
+  // The next Render() starts afresh.
+  this->Internal->Key.clear();
+  this->Internal->Caster.reset();
+  return false;
+}
 
-  // One pass: this rank's rays in the next slots, found in time proportional to their number.
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::Prepare(vtkRenderer* renderer, vtkVolume* volume, Pass& pass)
+{
+  std::string error;
+  pass.Input = this->GetInput();
+  pass.Grid = vtkSparseGridImage::Extract(pass.Input, error);
+  if (!pass.Grid)
+    throw std::runtime_error(error);
+  renderer->GetTiledSizeAndOrigin(&pass.Width, &pass.Height, &pass.X0, &pass.Y0);
+  if (pass.Width < 1 || pass.Height < 1)
+    return;
+  // The per-pixel buffers (image, depths, frame, preview sources, the pixel order): about 64 bytes
+  // a pixel, refused up front rather than failing half-way; the local mode's merge of the ranks'
+  // frames (packed, merged, the local depth) adds about 24.
+  const bool local = this->CompositeMode == LOCAL_PIXELS;
+  sparsegrid::RequireMemory((local ? 88.0 : 64.0) * pass.Width * pass.Height,
+    "the ray caster's buffers for a " + std::to_string(pass.Width) + " x " + std::to_string(pass.Height) +
+      " image");
+
+  // Camera: world -> clip of the renderer times the volume's model matrix.
+  vtkNew<vtkMatrix4x4> viewProjection;
+  vtkMatrix4x4::Multiply4x4(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+                              renderer->GetTiledAspectRatio(), -1, 1),
+    volume->GetMatrix(), viewProjection);
+  for (int k = 0; k < 16; ++k)
+    pass.Camera.ViewProjection[k] = viewProjection->GetElement(k / 4, k % 4);
+  pass.Camera.Width = pass.Width;
+  pass.Camera.Height = pass.Height;
+  pass.Settings = this->SettingsFor(volume);
+
+  // Rays stop at the opaque geometry already drawn.
+  pass.Window = renderer->GetRenderWindow();
+  pass.DepthLimit.assign(static_cast<std::size_t>(pass.Width) * pass.Height, 1.0f);
+  pass.Window->GetZbufferData(pass.X0, pass.Y0, pass.X0 + pass.Width - 1, pass.Y0 + pass.Height - 1,
+    pass.DepthLimit.data());
+  if (local)
+  {
+    pass.Frame = this->ReadFrame(pass.Window, pass.X0, pass.Y0, pass.Width, pass.Height);
+    pass.LocalDepth = pass.DepthLimit;
+    pass.Geometry = sparsegrid::PackFrame(pass.DepthLimit, pass.Frame);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::MergeGeometry(Pass& pass)
+{
+  // A compositor gives each rank only part of the geometry (ParaView draws an outline on rank 0
+  // only), but a ray must stop at and blend over the nearest geometry of all ranks, as on one rank.
+  Internals& in = *this->Internal;
+  const std::size_t count = pass.DepthLimit.size();
+  if (pass.Ranks == 1)
+  {
+    in.MergedFrame = std::move(pass.Geometry.Fragments);
+  }
+  else
+  {
+    // Merge only when some rank's geometry changed: progressive passes keep the frame.
+    int changed = pass.Geometry.Hash != in.LocalFrameHash || in.MergedFrame.size() != count ? 1 : 0;
+    int anyChanged = 0;
+    this->Controller->AllReduce(&changed, &anyChanged, 1, vtkCommunicator::MAX_OP);
+    if (anyChanged)
+    {
+      in.MergedFrame.assign(count, 0);
+      this->Controller->AllReduce(pass.Geometry.Fragments.data(), in.MergedFrame.data(),
+        static_cast<vtkIdType>(count), vtkCommunicator::MIN_OP);
+    }
+  }
+  in.LocalFrameHash = pass.Geometry.Hash;
+  pass.DepthLimit = sparsegrid::FragmentDepths(in.MergedFrame);
+}
+
+//------------------------------------------------------------------------------
+std::string vtkSparseGridRayCastMapper::RestartKey(const Pass& pass)
+{
+  // Anything that changes the image restarts the progressive sequence.
+  const sparsegrid::RenderSettings& s = pass.Settings;
+  std::ostringstream key;
+  key.precision(17);
+  for (double v : pass.Camera.ViewProjection)
+    key << v << ' ';
+  key << pass.Width << ' ' << pass.Height << ' ' << this->RenderMode << ' ' << this->SampleDistance << ' '
+      << this->Epsilon << ' ' << this->Evaluation << ' ' << this->LevelOfDetail << ' '
+      << this->SkipEmptySpace << ' ' << this->XRayScale << ' ' << s.Transfer.Min << ' ' << s.Transfer.Max
+      << ' ' << s.Transfer.UnitDistance << ' ' << s.Shade << ' ' << s.Ambient << ' ' << s.Diffuse << ' '
+      << s.Specular << ' ' << s.SpecularPower << ' ' << pass.Ranks << ' '
+      << (this->Selection ? this->Selection : "") << ' ' << pass.Grid->GetCoefficients() << ' '
+      << pass.Input->GetMTime() << ' ';
+  for (const auto& e : s.Transfer.Table)
+    key << e[0] << ',' << e[1] << ',' << e[2] << ',' << e[3] << ' ';
+  for (const auto& iso : s.Surfaces)
+    key << iso.Value << ',' << iso.Color[0] << ',' << iso.Color[1] << ',' << iso.Color[2] << ','
+        << iso.Opacity << ' ';
+  std::uint64_t depthHash = sparsegrid::HashStart;
+  for (float z : pass.DepthLimit)
+  {
+    std::uint32_t bits;
+    std::memcpy(&bits, &z, 4);
+    depthHash = sparsegrid::HashWord(depthHash, bits);
+  }
+  key << depthHash;
+  return key.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
+{
+  Internals& in = *this->Internal;
+  std::string key = this->RestartKey(pass);
+  if (key == in.Key)
+    return;
+  const sparsegrid::SparseGrid& grid = *pass.Grid;
+  // The level-of-detail table depends on the data only: camera changes keep it.
+  std::ostringstream data;
+  data << grid.GetCoefficients() << ' ' << pass.Input->GetMTime();
+  std::shared_ptr<const sparsegrid::WalkTerms> walk;
+  if (in.Caster && in.DataKey == data.str())
+    walk = in.Caster->GetSharedWalkTerms();
+  in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, pass.Settings, walk);
+  in.DataKey = data.str();
+  // The assignment depends only on size, ranks and selection: camera changes keep it.
+  const sparsegrid::Selection selection =
+    sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default");
+  if (!in.Distribution || in.Width != pass.Width || in.Height != pass.Height ||
+    in.Distribution->GetNumberOfParts() != pass.Ranks || in.Choice != selection)
+  {
+    in.Order = sparsegrid::PixelOrder::Get(pass.Width, pass.Height);
+    in.Distribution = std::make_unique<sparsegrid::RayDistribution>(in.Order, pass.Ranks, selection);
+    in.Choice = selection;
+  }
+  in.RayEnds = sparsegrid::RayEnds(pass.Camera, grid.GetBounds(), pass.DepthLimit.data());
+  in.SlotsDone = 0;
+  in.Passes = 0;
+  in.Interrupted = false;
+  in.Width = pass.Width;
+  in.Height = pass.Height;
+  in.Camera = pass.Camera;
+  in.DepthLimit = std::move(pass.DepthLimit);
+  in.Stats = sparsegrid::RayStatistics();
+  in.GatherSeconds = in.DisplaySeconds = 0.0;
+  in.Image.assign(4 * static_cast<std::size_t>(pass.Width) * pass.Height, 0);
+  in.Key = std::move(key);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::CastPass(Pass& pass)
+{
+  // This rank's rays in the next slots, found in time proportional to their number.
+  Internals& in = *this->Internal;
   const std::int64_t wanted = SlotsWanted(this->RaysLimit, *in.Distribution);
   std::int64_t slots = 0;
   if (!in.Interrupted && in.SlotsDone < wanted)
@@ -545,75 +566,66 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, wanted - in.SlotsDone)
                                   : wanted - in.SlotsDone;
   }
-  const std::vector<std::int64_t> rays = in.Distribution->PixelsOf(rank, in.SlotsDone, in.SlotsDone + slots);
+  const std::vector<std::int64_t> rays = in.Distribution->PixelsOf(pass.Rank, in.SlotsDone, in.SlotsDone + slots);
   const std::int64_t count = static_cast<std::int64_t>(rays.size());
   std::vector<float> rgba(4 * static_cast<std::size_t>(count));
   std::vector<float> depth(static_cast<std::size_t>(count));
   in.Caster->Render(in.Camera, rays.data(), count, rgba.data(), depth.data(), in.DepthLimit.data(),
     this->NumberOfThreads, in.Stats);
+  pass.Pixels = sparsegrid::PackPixels(rays.data(), count, rgba.data());
   in.SlotsDone += slots;
   ++in.Passes;
+}
 
-  // The seed's stream: every rank sends (index, RGBA8) of its new pixels to rank 0.
-  std::vector<int> packet(2 * static_cast<std::size_t>(count));
-  for (std::int64_t k = 0; k < count; ++k)
-  {
-    std::uint32_t color = 0;
-    for (int c = 0; c < 4; ++c)
-      color |= static_cast<std::uint32_t>(Quantize(rgba[4 * k + c])) << (8 * c);
-    packet[2 * k] = static_cast<int>(rays[static_cast<std::size_t>(k)]);
-    std::memcpy(&packet[2 * k + 1], &color, 4);
-  }
-  const auto gatherStart = std::chrono::steady_clock::now();
+//------------------------------------------------------------------------------
+bool vtkSparseGridRayCastMapper::GatherPixels(Pass& pass)
+{
+  // Rank 0 gathers every rank's statistics; in gathered compositing also their new pixels.
+  Internals& in = *this->Internal;
+  const auto start = std::chrono::steady_clock::now();
   std::vector<double> stats = { static_cast<double>(in.Stats.Rays),
     static_cast<double>(in.Stats.Samples), in.Stats.Seconds };
-  in.RankStats.assign(3 * static_cast<std::size_t>(ranks), 0.0);
-  if (ranks > 1)
+  in.RankStats.assign(3 * static_cast<std::size_t>(pass.Ranks), 0.0);
+  if (pass.Ranks > 1)
     this->Controller->Gather(stats.data(), in.RankStats.data(), 3, 0);
   else
     in.RankStats = stats;
 
-  if (local)
+  std::vector<std::int32_t> received;
+  if (this->CompositeMode == LOCAL_PIXELS || pass.Ranks == 1)
   {
-    // Each rank keeps and draws its own pixels; a compositor (IceT) merges them by depth.
-    in.GatherSeconds += SecondsSince(gatherStart);
-    for (std::int64_t k = 0; k < count; ++k)
-    {
-      std::memcpy(&in.Image[4 * static_cast<std::size_t>(rays[k])], &packet[2 * k + 1], 4);
-    }
+    received = std::move(pass.Pixels);
   }
   else
   {
-    std::vector<int> received;
-    if (ranks > 1)
+    vtkIdType length = static_cast<vtkIdType>(pass.Pixels.size());
+    std::vector<vtkIdType> lengths(pass.Ranks, 0), offsets(pass.Ranks, 0);
+    this->Controller->Gather(&length, lengths.data(), 1, 0);
+    if (pass.Rank == 0)
     {
-      vtkIdType length = static_cast<vtkIdType>(packet.size());
-      std::vector<vtkIdType> lengths(ranks, 0), offsets(ranks, 0);
-      this->Controller->Gather(&length, lengths.data(), 1, 0);
-      if (rank == 0)
-      {
-        for (int r = 1; r < ranks; ++r)
-          offsets[r] = offsets[r - 1] + lengths[r - 1];
-        received.resize(static_cast<std::size_t>(offsets[ranks - 1] + lengths[ranks - 1]));
-      }
-      this->Controller->GatherV(packet.data(), received.data(), length, lengths.data(), offsets.data(), 0);
+      for (int r = 1; r < pass.Ranks; ++r)
+        offsets[r] = offsets[r - 1] + lengths[r - 1];
+      received.resize(static_cast<std::size_t>(offsets[pass.Ranks - 1] + lengths[pass.Ranks - 1]));
     }
-    else
-    {
-      received = std::move(packet);
-    }
-    in.GatherSeconds += SecondsSince(gatherStart);
-    if (rank != 0)
-      return;
-    for (std::size_t k = 0; 2 * k < received.size(); ++k)
-      std::memcpy(&in.Image[4 * static_cast<std::size_t>(received[2 * k])], &received[2 * k + 1], 4);
+    this->Controller->GatherV(
+      pass.Pixels.data(), received.data(), length, lengths.data(), offsets.data(), 0);
   }
-  const auto displayStart = std::chrono::steady_clock::now();
+  in.GatherSeconds += SecondsSince(start);
+  const bool displays = this->CompositeMode == LOCAL_PIXELS || pass.Rank == 0;
+  if (displays)
+    sparsegrid::UnpackPixels(received.data(), received.size() / 2, in.Image);
+  return displays;
+}
 
-  // Draw: rendered pixels, the rest from their preview source, blended over the geometry. In
-  // local mode only the pixels whose source is one of this rank's rays, with their depth.
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::Display(Pass& pass)
+{
+  // Rendered pixels, the rest from their preview source, composited over the frame here rather
+  // than by GL blending, so that colour and alpha both come out right for a later compositor.
+  Internals& in = *this->Internal;
+  const auto start = std::chrono::steady_clock::now();
   const std::int64_t pixels = in.Order->GetNumberOfPixels();
-  const std::int64_t rendered = std::min(pixels, in.SlotsDone * ranks);
+  const std::int64_t rendered = std::min(pixels, in.SlotsDone * pass.Ranks);
   std::vector<std::int64_t> sources;
   if (this->ShowPreview || rendered == pixels)
   {
@@ -629,72 +641,56 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       sources[static_cast<std::size_t>(pixel)] = pixel;
     }
   }
-  // The volume is composited over the frame here rather than by GL blending, so colour and alpha
-  // both come out right for a later compositor.
-  if (!local)
-    frame = this->ReadFrame(window, x0, y0, width, height);
-  in.Shown.assign(4 * static_cast<std::size_t>(pixels), 0);
-  const std::vector<std::int64_t>* positions = (local || this->ColorByRank) ? &in.Order->GetPositions() : nullptr;
-  // Local mode: this rank's own geometry and depth stay as drawn except at its volume pixels,
-  // which already hold every rank's geometry and so must win the depth composite.
-  std::vector<float> zbuffer = std::move(localDepth);
-  float background[3];
-  for (int k = 0; k < 3; ++k) // as a frame buffer holds it, the same on every rank
-    background[k] = Quantize(static_cast<float>(this->CompositeBackground[k])) / 255.0f;
-  for (std::int64_t p = 0; p < pixels; ++p)
+  sparsegrid::CompositeInput input;
+  input.Sources = &sources;
+  input.Image = &in.Image;
+  input.ColorByRank = this->ColorByRank;
+  input.OwnerOf = [&in](std::int64_t pixel) {
+    return in.Distribution->OwnerOf(in.Order->GetPositions()[static_cast<std::size_t>(pixel)]);
+  };
+  const int x1 = pass.X0 + pass.Width - 1, y1 = pass.Y0 + pass.Height - 1;
+  if (this->CompositeMode == LOCAL_PIXELS)
   {
-    const std::int64_t source = sources[static_cast<std::size_t>(p)];
-    if (source < 0)
-      continue;
-    const int owner = positions
-      ? in.Distribution->OwnerOf((*positions)[static_cast<std::size_t>(source)])
-      : 0;
-    if (local && owner != rank)
-      continue;
-    const unsigned char* c = &in.Image[4 * static_cast<std::size_t>(source)];
-    float out[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-    const float a = c[3] / 255.0f;
-    if (this->ColorByRank)
-    {
-      const auto rc = RankColor(owner);
-      const float shade = 0.35f + 0.65f * a;
-      out[0] = static_cast<float>(rc[0]) * shade;
-      out[1] = static_cast<float>(rc[1]) * shade;
-      out[2] = static_cast<float>(rc[2]) * shade;
-      out[3] = 1.0f;
-    }
-    else if (a > 0.0f)
-    {
-      for (int k = 0; k < 3; ++k)
-        out[k] = std::min(1.0f, c[k] / 255.0f / a);
-      out[3] = a;
-    }
-    for (int k = 0; k < 4; ++k)
-      in.Shown[4 * static_cast<std::size_t>(p) + k] = Quantize(out[k]);
-    float* f = &frame[4 * static_cast<std::size_t>(p)];
-    if (local)
-    {
-      if (out[3] <= 0.0f)
-        continue; // identical on every rank: left to the compositor
-      // Over the nearest geometry of all ranks, or the compositor's background behind it.
-      const unsigned long long merged = in.MergedFrame[static_cast<std::size_t>(p)];
-      float under[3];
-      for (int k = 0; k < 3; ++k)
-        under[k] = in.DepthLimit[static_cast<std::size_t>(p)] < 1.0f
-          ? static_cast<float>((merged >> (8 * k)) & 0xff) / 255.0f
-          : background[k];
-      for (int k = 0; k < 3; ++k)
-        f[k] = out[3] * out[k] + (1.0f - out[3]) * under[k];
-      f[3] = 1.0f;
-      zbuffer[static_cast<std::size_t>(p)] = 0.0f;
-      continue;
-    }
-    for (int k = 0; k < 3; ++k)
-      f[k] = out[3] * out[k] + (1.0f - out[3]) * f[k];
-    f[3] = out[3] + (1.0f - out[3]) * f[3];
+    // This rank's own geometry and depth stay as drawn except at its volume pixels, which already
+    // hold every rank's geometry and so must win the depth composite.
+    const std::array<double, 3> background = { this->CompositeBackground[0],
+      this->CompositeBackground[1], this->CompositeBackground[2] };
+    in.Shown = sparsegrid::CompositeLocal(
+      input, pass.Rank, in.MergedFrame, in.DepthLimit, background, pass.Frame, pass.LocalDepth);
+    pass.Window->SetRGBAPixelData(pass.X0, pass.Y0, x1, y1, pass.Frame.data(), 0, 0);
+    // After the colour: drawing pixels may touch the depth buffer.
+    pass.Window->SetZbufferData(pass.X0, pass.Y0, x1, y1, pass.LocalDepth.data());
   }
-  window->SetRGBAPixelData(x0, y0, x0 + width - 1, y0 + height - 1, frame.data(), 0, 0);
-  if (local) // after the colour: drawing pixels may touch the depth buffer
-    window->SetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, zbuffer.data());
-  in.DisplaySeconds += SecondsSince(displayStart);
+  else
+  {
+    std::vector<float> frame = this->ReadFrame(pass.Window, pass.X0, pass.Y0, pass.Width, pass.Height);
+    in.Shown = sparsegrid::CompositeGathered(input, frame);
+    pass.Window->SetRGBAPixelData(pass.X0, pass.Y0, x1, y1, frame.data(), 0, 0);
+  }
+  in.DisplaySeconds += SecondsSince(start);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
+    producer->Update();
+  // Each step that can fail runs on every rank and is agreed on before the next collective: a
+  // failure anywhere stops all ranks at the same point, is reported, and the next Render()
+  // starts afresh.
+  Pass pass;
+  pass.Ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
+  pass.Rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
+  if (!this->OnAllRanks([&] { this->Prepare(renderer, volume, pass); }) || pass.Width < 1 || pass.Height < 1)
+    return;
+  if (this->CompositeMode == LOCAL_PIXELS)
+    this->MergeGeometry(pass);
+  if (!this->OnAllRanks([&] { this->RestartIfChanged(pass); }) ||
+    !this->OnAllRanks([&] { this->CastPass(pass); }))
+    return;
+  const bool displays = this->GatherPixels(pass);
+  this->OnAllRanks([&] {
+    if (displays)
+      this->Display(pass);
+  });
 }

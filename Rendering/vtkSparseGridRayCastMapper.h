@@ -30,10 +30,16 @@
 #include "SparseGridRenderingModule.h" // For export macro
 #include "vtkVolumeMapper.h"
 
-#include <memory> // For the PIMPL
+#include <functional> // For OnAllRanks
+#include <memory>     // For the PIMPL
+#include <string>     // For the restart key
 #include <vector> // For the frame helpers
 
 class vtkMultiProcessController;
+namespace sparsegrid
+{
+struct RenderSettings;
+}
 class vtkRenderWindow;
 class vtkUnsignedCharArray;
 
@@ -53,12 +59,19 @@ public:
   };
 
   ///@{
-  /// How rays combine samples. Default: EMISSION_ABSORPTION.
-  vtkSetClampMacro(RenderMode, int, EMISSION_ABSORPTION, ISO_SURFACES);
+  /// How rays combine samples. Default: EMISSION_ABSORPTION. The same setting as VTK's blend mode:
+  /// SetRenderMode sets the matching BlendMode and SetBlendMode the matching RenderMode.
+  void SetRenderMode(int mode);
   vtkGetMacro(RenderMode, int);
   /// By name: dvr, xray, mip, iso. Returns false (with an error) for another name.
   bool SetRenderModeByName(const char* name);
   ///@}
+
+  /// VTK's blend modes map onto the render modes: COMPOSITE_BLEND to EMISSION_ABSORPTION,
+  /// MAXIMUM_INTENSITY_BLEND to MAXIMUM_INTENSITY, ADDITIVE_BLEND to XRAY (the line integral of the
+  /// value, shown as 1 - exp(-XRayScale * integral)) and ISOSURFACE_BLEND to ISO_SURFACES. The
+  /// others (minimum and average intensity, slice) are refused with a warning, the mode unchanged.
+  void SetBlendMode(int mode) override;
 
   ///@{
   /// Distance between samples in world units; 0 picks 1/256 of the smallest box side. Default: 0.
@@ -115,7 +128,10 @@ public:
   ///@}
 
   ///@{
-  /// Iso-surfaces for ISO_SURFACES: value, colour and opacity of each.
+  /// Iso-surfaces for ISO_SURFACES: value, colour and opacity of each (an extension of VTK's iso
+  /// values: a colour per surface). Without any, the volume property's iso values
+  /// (vtkVolumeProperty::GetIsoSurfaceValues) are drawn, coloured and made opaque by its colour
+  /// and scalar opacity functions at each value, as VTK's volume mappers do.
   void AddIsoSurface(double value, double r, double g, double b, double opacity);
   void RemoveAllIsoSurfaces();
   int GetNumberOfIsoSurfaces();
@@ -256,11 +272,29 @@ private:
   vtkSparseGridRayCastMapper(const vtkSparseGridRayCastMapper&) = delete;
   void operator=(const vtkSparseGridRayCastMapper&) = delete;
 
+  /// The steps of Render(), in order, on what one call works with.
+  struct Pass;
+  /// Runs `step`, catching what it throws, and agrees with every rank on whether all succeeded;
+  /// reports the error and resets the progressive state when one did not.
+  bool OnAllRanks(const std::function<void()>& step);
+  /// The grid, image size, camera, settings and depth buffer (local mode: also the frame).
+  void Prepare(vtkRenderer* renderer, vtkVolume* volume, Pass& pass);
+  /// Settings from the mapper and the volume property.
+  sparsegrid::RenderSettings SettingsFor(vtkVolume* volume);
+  /// Local mode: the nearest geometry of all ranks becomes the depth limit, its colours
+  /// MergedFrame (collective when there are several ranks).
+  void MergeGeometry(Pass& pass);
+  std::string RestartKey(const Pass& pass);
+  /// Restarts the progressive sequence when anything that changes the image changed.
+  void RestartIfChanged(Pass& pass);
+  /// Casts this rank's rays of the next pass.
+  void CastPass(Pass& pass);
+  /// Collects the new pixels where they are drawn (collective); true on the ranks that draw.
+  bool GatherPixels(Pass& pass);
+  /// Draws the rendered and preview pixels into the window.
+  void Display(Pass& pass);
   /// The window's RGBA over the renderer's area (zeros when it cannot be read).
   std::vector<float> ReadFrame(vtkRenderWindow* window, int x0, int y0, int width, int height);
-  /// Local mode: replaces `depth` by the nearest depth over all ranks and keeps the matching
-  /// colours in MergedFrame (collective when there are several ranks).
-  void MergeGeometry(std::vector<float>& depth, const std::vector<float>& frame);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -1,5 +1,6 @@
 #include "sgFormat.h"
 
+#include "sgHash.h"
 #include "sgMemory.h"
 
 #include <cmath>
@@ -13,7 +14,6 @@ namespace
 {
 constexpr char Magic[8] = { 'S', 'G', 'V', 'I', 'S', 'G', 'R', 'D' };
 constexpr std::size_t HeaderBytes = 80;
-constexpr std::uint64_t FnvPrime = 0x100000001b3ULL;
 constexpr std::int64_t ChunkWords = 1 << 16;
 
 std::size_t PaddedNameBytes(std::size_t length)
@@ -35,17 +35,6 @@ void PutField(unsigned char* header, std::size_t offset, T value)
   std::memcpy(header + offset, &value, sizeof(T));
 }
 } // namespace
-
-//------------------------------------------------------------------------------
-std::uint64_t ChecksumWords(const std::uint64_t* words, std::size_t count, std::uint64_t hash)
-{
-  for (std::size_t k = 0; k < count; ++k)
-  {
-    hash ^= words[k];
-    hash *= FnvPrime;
-  }
-  return hash;
-}
 
 //------------------------------------------------------------------------------
 void WriteGrid(const SparseGrid& grid, const std::string& path)
@@ -73,7 +62,7 @@ void WriteGrid(const SparseGrid& grid, const std::string& path)
 
   std::vector<std::uint64_t> words(head.size() / 8);
   std::memcpy(words.data(), head.data(), head.size());
-  std::uint64_t hash = ChecksumWords(words.data(), words.size());
+  std::uint64_t hash = HashWords(words.data(), words.size());
 
   AtomicFile file(path);
   file.Write(head.data(), head.size());
@@ -83,7 +72,7 @@ void WriteGrid(const SparseGrid& grid, const std::string& path)
     const std::int64_t n = std::min(ChunkWords, count - begin);
     words.resize(static_cast<std::size_t>(n));
     std::memcpy(words.data(), alpha + begin, 8 * n);
-    hash = ChecksumWords(words.data(), words.size(), hash);
+    hash = HashWords(words.data(), words.size(), hash);
     file.Write(alpha + begin, 8 * static_cast<std::size_t>(n));
   }
   file.Write(&hash, sizeof(hash));
@@ -190,7 +179,7 @@ SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocat
   const std::string where = "'" + path + "': ";
   std::vector<std::uint64_t> words;
   const GridHeader header = ReadHeader(file, path, words);
-  std::uint64_t hash = ChecksumWords(words.data(), words.size());
+  std::uint64_t hash = HashWords(words.data(), words.size());
   const std::int64_t count = header.NumberOfPoints;
 
   RequireMemory(8.0 * static_cast<double>(count), where + "its " + std::to_string(count) + " coefficients");
@@ -204,7 +193,7 @@ SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocat
     file.Read(alpha + begin, 8 * static_cast<std::size_t>(n));
     words.resize(static_cast<std::size_t>(n));
     std::memcpy(words.data(), alpha + begin, 8 * n);
-    hash = ChecksumWords(words.data(), words.size(), hash);
+    hash = HashWords(words.data(), words.size(), hash);
   }
   std::uint64_t stored = 0;
   file.Read(&stored, sizeof(stored));

@@ -15,7 +15,7 @@
  *       80     P  value name, zero-padded to P = L rounded up to a multiple of 8
  *   80 + P    8N  hierarchical surpluses in storage order (sgLayout.h), all finite
  *   ... + 8N   8  checksum: FNV-1a over the 64-bit little-endian words of every byte before it
- *                 (h = 0xcbf29ce484222325; per word w: h ^= w, h *= 0x100000001b3)
+ *                 (sgHash.h: h = 0xcbf29ce484222325; per word w: h ^= w, h *= 0x100000001b3)
  *
  * The file length must be exactly 88 + P + 8N.
  */
@@ -36,10 +36,6 @@ namespace sparsegrid
 
 constexpr std::uint32_t FormatVersion = 1;
 constexpr std::uint32_t MaxValueNameLength = 4096;
-
-/// FNV-1a over `words` 64-bit words, continuing from `hash`.
-std::uint64_t ChecksumWords(const std::uint64_t* words, std::size_t count,
-  std::uint64_t hash = 0xcbf29ce484222325ULL);
 
 /// Writes to a temporary file beside `path`, flushes it to disk and renames it over `path`; on any
 /// failure the temporary file is removed and `path` is left as it was.

@@ -2,6 +2,7 @@
 # preview reconstruction and the ray caster. Namespace sparsegrid, static library sgrender.
 add_library(sgrender STATIC
   sgBlockTable.cxx
+  sgCompositing.cxx
   sgCubic.cxx
   sgPixelOrder.cxx
   sgPreview.cxx
@@ -17,7 +18,7 @@ target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgBlockTable.h sgCubic.h sgRayWalker.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h
+install(FILES sgBlockTable.h sgCompositing.h sgCubic.h sgRayWalker.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

@@ -33,7 +33,7 @@ void WriteBytes(const std::string& path, const std::vector<char>& bytes)
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-/// The checksum computed the way the format page states it, independently of ChecksumWords.
+/// The checksum computed the way the format page states it, independently of HashWords.
 void Reseal(std::vector<char>& bytes)
 {
   std::uint64_t h = 0xcbf29ce484222325ULL;
