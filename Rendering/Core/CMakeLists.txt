@@ -4,11 +4,13 @@ add_library(sgrender STATIC
   sgBlockTable.cxx
   sgCompositing.cxx
   sgCubic.cxx
+  sgMatrix.cxx
   sgPixelOrder.cxx
   sgPreview.cxx
   sgRayCaster.cxx
   sgRayDistribution.cxx
-  sgRayWalker.cxx)
+  sgRayWalker.cxx
+  sgTransferFunction.cxx)
 add_library(SparseGrid::RenderCore ALIAS sgrender)
 target_include_directories(sgrender PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -18,7 +20,8 @@ target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgBlockTable.h sgCompositing.h sgCubic.h sgRayWalker.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h
+install(FILES sgBlockTable.h sgCompositing.h sgCubic.h sgMatrix.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
+  sgTransferFunction.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

@@ -16,24 +16,6 @@ namespace
 {
 constexpr int Chunk = 64; // samples evaluated together along a ray
 
-using Vec3 = std::array<double, 3>;
-
-Vec3 Transform(const std::array<double, 16>& m, double x, double y, double z, double* wOut = nullptr)
-{
-  const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
-  if (wOut)
-  {
-    *wOut = w;
-  }
-  return { (m[0] * x + m[1] * y + m[2] * z + m[3]) / w, (m[4] * x + m[5] * y + m[6] * z + m[7]) / w,
-    (m[8] * x + m[9] * y + m[10] * z + m[11]) / w };
-}
-
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /// A pixel's ray: near + t d for t in [0, End], from the near plane to the far plane or to the
 /// opaque geometry at its depth limit.
 struct PixelRay
@@ -87,57 +69,6 @@ bool ClipToBox(const Bounds& b, const PixelRay& r, double& t0, double& t1)
   return t1 > t0;
 }
 
-/// Straight RGBA of the transfer function at `value` (linear between table entries).
-std::array<double, 4> Lookup(const TransferFunction& tf, double value)
-{
-  const std::size_t n = tf.Table.size();
-  double x = (value - tf.Min) / (tf.Max - tf.Min) * static_cast<double>(n - 1);
-  x = std::min(std::max(x, 0.0), static_cast<double>(n - 1));
-  const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
-  const double f = x - static_cast<double>(i);
-  std::array<double, 4> out;
-  for (int c = 0; c < 4; ++c)
-  {
-    out[c] = (1 - f) * tf.Table[i][c] + f * tf.Table[i + 1][c];
-  }
-  return out;
-}
-
-/// The transfer function with each entry's opacity turned into the opacity of one sample of a step
-/// of `correction` unit distances (then interpolated like the colours: no pow per sample).
-TransferFunction StepCorrected(const TransferFunction& tf, double correction)
-{
-  TransferFunction corrected = tf;
-  for (auto& entry : corrected.Table)
-    entry[3] = static_cast<float>(1.0 - std::pow(1.0 - std::min(static_cast<double>(entry[3]), 1.0), correction));
-  return corrected;
-}
-
-/// Clamped float RGBA of an accumulated premultiplied colour.
-void StoreColor(const double color[3], double alpha, float* rgba)
-{
-  for (int k = 0; k < 3; ++k)
-    rgba[k] = static_cast<float>(std::min(1.0, std::max(0.0, color[k])));
-  rgba[3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
-}
-
-/// True when the transfer function's opacity is zero for every value in [lo, hi].
-bool ZeroOpacity(const TransferFunction& tf, double lo, double hi)
-{
-  if (!(lo <= hi))
-    return false;
-  const double last = static_cast<double>(tf.Table.size() - 1);
-  auto index = [&](double v) {
-    return std::min(last, std::max(0.0, (v - tf.Min) / (tf.Max - tf.Min) * last));
-  };
-  const std::size_t first = static_cast<std::size_t>(std::floor(index(lo)));
-  const std::size_t end = static_cast<std::size_t>(std::ceil(index(hi)));
-  for (std::size_t i = first; i <= end; ++i)
-    if (tf.Table[i][3] > 0.0f)
-      return false;
-  return true;
-}
-
 /// Ambient + diffuse colour plus specular highlight with a headlight (light along the view).
 std::array<double, 3> Shade(const RenderSettings& s, const std::array<double, 3>& color,
   const Vec3& gradient, const Vec3& view)
@@ -181,42 +112,6 @@ RenderMode RenderModeFromName(const std::string& name)
   if (name == "iso")
     return RenderMode::IsoSurfaces;
   throw std::invalid_argument("unknown render mode '" + name + "'; choose dvr, xray, mip or iso");
-}
-
-//------------------------------------------------------------------------------
-std::array<double, 16> InvertMatrix(const std::array<double, 16>& m)
-{
-  // Gauss-Jordan with partial pivoting on [m | I].
-  double a[4][8];
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 8; ++c)
-      a[r][c] = c < 4 ? m[4 * r + c] : (c - 4 == r ? 1.0 : 0.0);
-  for (int c = 0; c < 4; ++c)
-  {
-    int pivot = c;
-    for (int r = c + 1; r < 4; ++r)
-      if (std::abs(a[r][c]) > std::abs(a[pivot][c]))
-        pivot = r;
-    if (!(std::abs(a[pivot][c]) > 1e-300))
-      throw std::invalid_argument("the camera's view-projection matrix is singular");
-    std::swap(a[c], a[pivot]);
-    const double inv = 1.0 / a[c][c];
-    for (double& v : a[c])
-      v *= inv;
-    for (int r = 0; r < 4; ++r)
-    {
-      if (r == c)
-        continue;
-      const double f = a[r][c];
-      for (int k = 0; k < 8; ++k)
-        a[r][k] -= f * a[c][k];
-    }
-  }
-  std::array<double, 16> out;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      out[4 * r + c] = a[r][c + 4];
-  return out;
 }
 
 //------------------------------------------------------------------------------
@@ -328,6 +223,69 @@ struct RayCaster::Ray
   }
 };
 
+/// What a ray accumulates front to back (premultiplied colour, opacity, the window depth of the
+/// first contribution), and the finishes of the modes that do not composite: one for the direct
+/// and the incremental path. Positions are ray parameters t.
+class RayCaster::Accumulator
+{
+public:
+  Accumulator(const Ray& ray, float* rgba, float* depth)
+    : R(ray)
+    , Rgba(rgba)
+    , Depth(depth)
+  {
+  }
+
+  /// Adds colour `c` with opacity `a` at `t`, behind what is there.
+  void Composite(const std::array<double, 3>& c, double a, double t)
+  {
+    const double weight = (1.0 - this->Alpha) * a;
+    for (int k = 0; k < 3; ++k)
+      this->Color[k] += weight * c[k];
+    this->Alpha += weight;
+    if (!this->DepthSet && a > 0.0)
+    {
+      *this->Depth = this->R.WindowDepth(t);
+      this->DepthSet = true;
+    }
+  }
+  double GetAlpha() const { return this->Alpha; }
+  /// Stores the composited colour.
+  void Finish() const { StoreColor(this->Color, this->Alpha, this->Rgba); }
+  /// Maximum intensity: the transfer function's colour of the maximum `value`, found at `t`.
+  void FinishMaximum(const TransferFunction& tf, double value, double t) const
+  {
+    const auto c = Lookup(tf, value);
+    const double a = std::min(1.0, c[3]);
+    const double premultiplied[3] = { a * c[0], a * c[1], a * c[2] };
+    *this->Depth = this->R.WindowDepth(t);
+    StoreColor(premultiplied, a, this->Rgba);
+  }
+  /// X-ray: grey 1 - exp(-scale * integral), at the depth where the ray enters the volume (`t`).
+  void FinishXRay(double scale, double integral, double t) const
+  {
+    const float intensity = static_cast<float>(1.0 - std::exp(-scale * std::max(0.0, integral)));
+    std::fill_n(this->Rgba, 4, intensity);
+    *this->Depth = this->R.WindowDepth(t);
+  }
+
+private:
+  /// Clamped float RGBA of a premultiplied colour.
+  static void StoreColor(const double color[3], double alpha, float* rgba)
+  {
+    for (int k = 0; k < 3; ++k)
+      rgba[k] = static_cast<float>(std::min(1.0, std::max(0.0, color[k])));
+    rgba[3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
+  }
+
+  const Ray& R;
+  float* Rgba;
+  float* Depth;
+  double Color[3] = { 0, 0, 0 };
+  double Alpha = 0.0;
+  bool DepthSet = false;
+};
+
 //------------------------------------------------------------------------------
 void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& inverse,
   std::int64_t pixel, const float* depthLimit, RayWalker* walker, float* rgba, float* depthOut,
@@ -369,9 +327,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
       p[a] = std::min(b[2 * a + 1], std::max(b[2 * a], p[a]));
     return p;
   };
-  auto windowDepth = [&](double t) { return ray.WindowDepth(t); };
-
-
+  Accumulator result(ray, rgba, depthOut);
   if (s.Mode == RenderMode::XRay)
   {
     // Exact for the piecewise cubic along the ray: 2-point Gauss-Legendre between the crossings of
@@ -421,33 +377,17 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
         integral += 0.5 * (cuts[j + 1] - cuts[j]) * (values[i] + values[i + 1]);
       }
     }
-    integral *= length;
-    const double intensity = 1.0 - std::exp(-s.XRayScale * std::max(0.0, integral));
-    rgba[0] = rgba[1] = rgba[2] = rgba[3] = static_cast<float>(intensity);
-    *depthOut = windowDepth(t0);
+    result.FinishXRay(s.XRayScale, integral * length, t0);
     return;
   }
 
   const double dt = this->Step / length;
   const std::int64_t count = static_cast<std::int64_t>(std::ceil((t1 - t0) / dt));
   const TransferFunction& stepTransfer = this->StepTransfer;
-  double color[3] = { 0, 0, 0 }, alpha = 0.0;
   double maxValue = -INFINITY, maxT = t0;
   double previousValue = 0.0, previousT = t0;
-  bool havePrevious = false, depthSet = false;
+  bool havePrevious = false;
   std::vector<double> xyz(3 * Chunk), values(Chunk), gradient(3);
-
-  auto composite = [&](const std::array<double, 3>& c, double a, double t) {
-    const double w = (1.0 - alpha) * a;
-    for (int k = 0; k < 3; ++k)
-      color[k] += w * c[k];
-    alpha += w;
-    if (!depthSet && a > 0.0)
-    {
-      *depthOut = windowDepth(t);
-      depthSet = true;
-    }
-  };
   auto gradientAt = [&](double t) {
     const Vec3 p = at(t);
     this->Eval.Gradient(p.data(), 1, gradient.data());
@@ -462,7 +402,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
     return v;
   };
 
-  for (std::int64_t first = 0; first < count && alpha < s.TerminationOpacity; first += Chunk)
+  for (std::int64_t first = 0; first < count && result.GetAlpha() < s.TerminationOpacity; first += Chunk)
   {
     const int n = static_cast<int>(std::min<std::int64_t>(Chunk, count - first));
     for (int k = 0; k < n; ++k)
@@ -472,7 +412,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
     }
     this->Eval.Evaluate(xyz.data(), n, values.data());
     samples += n;
-    for (int k = 0; k < n && alpha < s.TerminationOpacity; ++k)
+    for (int k = 0; k < n && result.GetAlpha() < s.TerminationOpacity; ++k)
     {
       const double t = std::min(t1, t0 + (static_cast<double>(first + k) + 0.5) * dt);
       const double v = values[k];
@@ -487,7 +427,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
           std::array<double, 3> rgb = { c[0], c[1], c[2] };
           if (s.Shade)
             rgb = Shade(s, rgb, gradientAt(t), view);
-          composite(rgb, a, t);
+          result.Composite(rgb, a, t);
           break;
         }
         case RenderMode::MaximumIntensity:
@@ -527,10 +467,10 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
               [](const auto& x, const auto& y) { return x.first < y.first; });
             for (const auto& hit : hits)
             {
-              if (alpha >= s.TerminationOpacity)
+              if (result.GetAlpha() >= s.TerminationOpacity)
                 break;
               const auto rgb = Shade(s, hit.second->Color, gradientAt(hit.first), view);
-              composite(rgb, hit.second->Opacity, hit.first);
+              result.Composite(rgb, hit.second->Opacity, hit.first);
             }
           }
           previousValue = v;
@@ -543,19 +483,10 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
       }
     }
   }
-  if (s.Mode == RenderMode::MaximumIntensity)
-  {
-    if (maxValue == -INFINITY)
-      return;
-    const auto c = Lookup(tf, maxValue);
-    const double a = std::min(1.0, c[3]);
-    color[0] = a * c[0];
-    color[1] = a * c[1];
-    color[2] = a * c[2];
-    alpha = a;
-    *depthOut = windowDepth(maxT);
-  }
-  StoreColor(color, alpha, rgba);
+  if (s.Mode != RenderMode::MaximumIntensity)
+    result.Finish();
+  else if (maxValue != -INFINITY)
+    result.FinishMaximum(tf, maxValue, maxT);
 }
 
 //------------------------------------------------------------------------------
@@ -568,7 +499,6 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
   const double origin[3] = { ray.Near[0], ray.Near[1], ray.Near[2] };
   const double direction[3] = { ray.D[0] / ray.Length, ray.D[1] / ray.Length, ray.D[2] / ray.Length };
   const double w0 = ray.T0 * ray.Length, w1 = ray.T1 * ray.Length;
-  auto depthAt = [&](double w) { return ray.WindowDepth(w / ray.Length); };
   auto gradientAt = [&](double w) {
     const double p[3] = { origin[0] + w * direction[0], origin[1] + w * direction[1],
       origin[2] + w * direction[2] };
@@ -578,19 +508,7 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
   };
   const bool skipping = s.SkipEmptySpace;
   auto never = [](const BlockTable::Block&) { return false; };
-  double color[3] = { 0, 0, 0 }, alpha = 0.0;
-  bool depthSet = false;
-  auto composite = [&](const std::array<double, 3>& c, double a, double w) {
-    const double weight = (1.0 - alpha) * a;
-    for (int k = 0; k < 3; ++k)
-      color[k] += weight * c[k];
-    alpha += weight;
-    if (!depthSet && a > 0.0)
-    {
-      *depthOut = depthAt(w);
-      depthSet = true;
-    }
-  };
+  Accumulator result(ray, rgba, depthOut);
 
   switch (s.Mode)
   {
@@ -601,9 +519,7 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
         integral += IntegrateCubic(c, h);
         return true;
       });
-      const double intensity = 1.0 - std::exp(-s.XRayScale * std::max(0.0, integral));
-      rgba[0] = rgba[1] = rgba[2] = rgba[3] = static_cast<float>(intensity);
-      *depthOut = depthAt(w0);
+      result.FinishXRay(s.XRayScale, integral, w0 / ray.Length);
       return;
     }
     case RenderMode::MaximumIntensity:
@@ -620,13 +536,8 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
         }
         return true;
       });
-      if (best == -INFINITY)
-        return;
-      const auto c = Lookup(tf, best);
-      const double a = std::min(1.0, c[3]);
-      const double premultiplied[3] = { a * c[0], a * c[1], a * c[2] };
-      *depthOut = depthAt(bestW);
-      StoreColor(premultiplied, a, rgba);
+      if (best != -INFINITY)
+        result.FinishMaximum(tf, best, bestW / ray.Length);
       return;
     }
     case RenderMode::IsoSurfaces:
@@ -655,8 +566,9 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
         std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
         for (const auto& hit : hits)
         {
-          composite(Shade(s, hit.second->Color, gradientAt(hit.first), ray.View), hit.second->Opacity, hit.first);
-          if (alpha >= s.TerminationOpacity)
+          result.Composite(Shade(s, hit.second->Color, gradientAt(hit.first), ray.View), hit.second->Opacity,
+            hit.first / ray.Length);
+          if (result.GetAlpha() >= s.TerminationOpacity)
             return false;
         }
         end = w + h;
@@ -694,8 +606,8 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
           std::array<double, 3> rgb = { rgbaAt[0], rgbaAt[1], rgbaAt[2] };
           if (s.Shade)
             rgb = Shade(s, rgb, gradientAt(at), ray.View);
-          composite(rgb, rgbaAt[3], at);
-          if (alpha >= s.TerminationOpacity)
+          result.Composite(rgb, rgbaAt[3], at / ray.Length);
+          if (result.GetAlpha() >= s.TerminationOpacity)
             return false;
         }
         return true;
@@ -703,7 +615,7 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
       break;
     }
   }
-  StoreColor(color, alpha, rgba);
+  result.Finish();
 }
 
 //------------------------------------------------------------------------------

@@ -17,7 +17,9 @@
 
 #include "sgBlockTable.h"
 #include "sgEvaluator.h"
+#include "sgMatrix.h"
 #include "sgRayWalker.h"
+#include "sgTransferFunction.h"
 
 #include <array>
 #include <cstdint>
@@ -48,18 +50,6 @@ enum class EvaluationMethod
 
 /// @throws std::invalid_argument listing the valid names: auto, direct, incremental.
 EvaluationMethod EvaluationMethodFromName(const std::string& name);
-
-/// A transfer function sampled on a regular table over [Min, Max]: straight (not premultiplied)
-/// RGB and opacity per UnitDistance of ray length. Values outside the range clamp. Emission-
-/// absorption corrects each entry's opacity to the step, 1 - (1 - a)^(step / UnitDistance), and
-/// interpolates the corrected entries.
-struct TransferFunction
-{
-  double Min = 0.0;
-  double Max = 1.0;
-  std::vector<std::array<float, 4>> Table = { { 0, 0, 0, 0 }, { 1, 1, 1, 1 } };
-  double UnitDistance = 1.0;
-};
 
 struct IsoSurface
 {
@@ -132,6 +122,7 @@ public:
 
 private:
   struct Ray;
+  class Accumulator;
   void CastRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
     const float* depthLimit, RayWalker* walker, float* rgba, float* depth,
     std::int64_t& samples) const;
@@ -146,9 +137,6 @@ private:
   std::shared_ptr<const WalkTerms> Walk;
   double PreparationSeconds = 0.0;
 };
-
-/// Row-major 4x4 inverse; @throws std::invalid_argument for a singular matrix.
-std::array<double, 16> InvertMatrix(const std::array<double, 16>& m);
 
 /// How each pixel's ray ends, for previews (a pixel may only stand in for pixels whose rays end the
 /// same way): it misses the volume (nothing to sample before the far plane or the opaque geometry
