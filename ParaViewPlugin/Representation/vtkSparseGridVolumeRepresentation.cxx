@@ -23,6 +23,30 @@
 
 vtkStandardNewMacro(vtkSparseGridVolumeRepresentation);
 
+namespace
+{
+/// A view's FXAA held off by the Sparse Grid Volumes shown in it, and whether it was on.
+struct FXAAHold
+{
+  vtkWeakPointer<vtkPVRenderView> View;
+  int Holders = 0;
+  bool WasOn = false;
+};
+
+/// The hold of `view`, made when there is none (holds of deleted views are dropped first).
+FXAAHold& HoldOf(vtkPVRenderView* view)
+{
+  static std::vector<FXAAHold> holds;
+  holds.erase(std::remove_if(holds.begin(), holds.end(), [](const FXAAHold& h) { return !h.View; }),
+    holds.end());
+  for (FXAAHold& hold : holds)
+    if (hold.View == view)
+      return hold;
+  holds.push_back({ view, 0, false });
+  return holds.back();
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 vtkSparseGridVolumeRepresentation::vtkSparseGridVolumeRepresentation()
   : Mapper(vtkSmartPointer<vtkSparseGridRayCastMapper>::New())
@@ -125,11 +149,8 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
       // FXAA runs before volumes on one rank but over the composite, volume included, on
       // several (and on the client): the image would depend on the rank count. Off while this
       // is shown, also on the client, which has no data but smooths the image it receives.
-      if (this->GetVisibility() && view->GetUseFXAA())
-      {
-        view->SetUseFXAA(false);
-        this->FXAAView = view;
-      }
+      if (this->GetVisibility())
+        this->HoldFXAAOff(view);
     }
     this->Volume->SetVisibility(show);
   }
@@ -169,13 +190,34 @@ void vtkSparseGridVolumeRepresentation::SetVisibility(bool visible)
 }
 
 //------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::HoldFXAAOff(vtkPVRenderView* view)
+{
+  if (this->FXAAView != view)
+  {
+    this->RestoreFXAA();
+    ++HoldOf(view).Holders;
+    this->FXAAView = view;
+  }
+  if (view->GetUseFXAA()) // also when a user turned it on while held
+  {
+    HoldOf(view).WasOn = true;
+    view->SetUseFXAA(false);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridVolumeRepresentation::RestoreFXAA()
 {
-  if (this->FXAAView)
+  if (!this->FXAAView)
+    return;
+  FXAAHold& hold = HoldOf(this->FXAAView);
+  if (--hold.Holders == 0)
   {
-    this->FXAAView->SetUseFXAA(true);
-    this->FXAAView = nullptr;
+    if (hold.WasOn)
+      this->FXAAView->SetUseFXAA(true);
+    hold.View = nullptr; // dropped with the next lookup
   }
+  this->FXAAView = nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -100,8 +100,10 @@ protected:
   vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
   vtkSmartPointer<vtkImageData> Cache;
   double DataBounds[6];
-  /// The view whose FXAA this turned off (restored when hidden or removed).
+  /// The view whose FXAA this holds off while shown. Every Sparse Grid Volume shown in a view
+  /// holds it; the last one hidden or removed turns it back on if it was on.
   vtkWeakPointer<vtkPVRenderView> FXAAView;
+  void HoldFXAAOff(vtkPVRenderView* view);
   void RestoreFXAA();
 
 private:
