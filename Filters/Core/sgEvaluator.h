@@ -16,6 +16,7 @@
  * - Results do not depend on the thread count or batch size: each point sums the same terms in the
  *   same order.
  * The Evaluator shares the grid's coefficients (the grid may go away); it sees later changes to them.
+ * See docs/METHOD.md (Sparse grids: evaluation, truncation).
  */
 #ifndef sgEvaluator_h
 #define sgEvaluator_h

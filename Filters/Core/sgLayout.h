@@ -2,13 +2,15 @@
  * @file sgLayout.h
  * @brief Which subspaces a regular 3D sparse grid of level n holds and where their coefficients live.
  *
- * Level convention (SPEC §2): a 1D hat of level l >= 1 and odd index i is phi(2^l x - i); a regular grid
- * of level n holds every subspace W_l with l1 + l2 + l3 <= n + 2, so its finest 1D mesh width is 2^-n
- * (SG++ regular(n), Tasmanian depth n-1). Grids "with boundary" add level 0 in each dimension: the two
- * hats 1-x and x (index 0 and 1). Level 0 counts as level 1 in the sum, as in SG++'s linear boundary
- * grids, so the boundary faces carry 2D sparse grids of the same level.
+ * Level convention: a 1D hat of level l >= 1 and odd index i is phi(2^l x - i); a regular grid of
+ * level n holds every subspace W_l with l1 + l2 + l3 <= n + 2, so its finest 1D mesh width is 2^-n
+ * (SG++ regular(n), Tasmanian depth n-1; Hopf and Ertl's "level 12" is n = 11). Grids "with
+ * boundary" add level 0 in each dimension: the two hats 1-x and x (index 0 and 1). Level 0 counts
+ * as level 1 in the sum, as in SG++'s linear boundary grids, so the boundary faces carry 2D sparse
+ * grids of the same level.
  *
  * Coefficients are stored subspace by subspace, each subspace contiguous with x running fastest.
+ * See docs/METHOD.md (Sparse grids).
  */
 #ifndef sgLayout_h
 #define sgLayout_h

@@ -10,6 +10,7 @@
  *   grid can wrap memory owned elsewhere (a VTK array, a numpy array) without copying.
  * - Bad arguments throw std::invalid_argument; a grid too large for the memory available throws
  *   OutOfMemory (sgMemory.h) before anything is allocated.
+ * See docs/METHOD.md (Sparse grids: hierarchical surpluses).
  */
 #ifndef sgSparseGrid_h
 #define sgSparseGrid_h

@@ -14,7 +14,7 @@ import sparsegrid
 
 
 def field(p):
-    """SPEC §5's smooth test function on the unit cube."""
+    """Smooth test function prod_k 4 x_k (1 - x_k) * exp(x1 x2 + x3), zero on the cube's faces."""
     return np.prod(4.0 * p * (1.0 - p), axis=1) * np.exp(p[:, 0] * p[:, 1] + p[:, 2])
 
 

@@ -17,6 +17,7 @@
  *   vanish there), so it lies between the smallest and largest corner value; each finer subspace adds
  *   a value between min(0, min alpha) and max(0, max alpha) of its hats meeting the block; dropped
  *   subspaces widen the range by their bound.
+ * See docs/METHOD.md (Level of detail and empty-space skipping).
  */
 #ifndef sgBlockTable_h
 #define sgBlockTable_h

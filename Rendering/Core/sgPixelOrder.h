@@ -1,6 +1,6 @@
 /**
  * @file sgPixelOrder.h
- * @brief The total, progressive pixel order of an image (SPEC §3).
+ * @brief The total, progressive pixel order of an image.
  *
  * For a 2^m x 2^m image every pixel has a quadtree path d_1 ... d_m (d_1 coarsest), each digit
  * taken from the 2x2 pattern
@@ -17,6 +17,7 @@
  * Pixels are identified by their flat index y * width + x. Single pixels and positions are computed
  * in O(m) without the list (so a rank finds its own rays in time proportional to their number);
  * the whole list is built in O(pixels) the first time it is asked for.
+ * See docs/METHOD.md (Pixel order).
  */
 #ifndef sgPixelOrder_h
 #define sgPixelOrder_h

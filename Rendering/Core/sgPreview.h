@@ -1,6 +1,6 @@
 /**
  * @file sgPreview.h
- * @brief Preview reconstruction from the first rays of the pixel order (SPEC §3).
+ * @brief Preview reconstruction from the first rays of the pixel order.
  *
  * After the first k rays of the order, every pixel shows the value of the rendered pixel whose
  * coarse block contains it: the corner (x, y with their low bits cleared) of the finest block
@@ -17,6 +17,7 @@
  * Given every pixel's ray end, a pixel therefore takes the finest rendered corner whose ray ended as
  * its own did, and none if there is no such corner yet (the frame behind shows). The ray ends
  * depend on the camera and the merged depth limits only, so every rank knows them without messages.
+ * See docs/METHOD.md (Previews from the first rays).
  */
 #ifndef sgPreview_h
 #define sgPreview_h

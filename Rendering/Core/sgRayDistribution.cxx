@@ -57,7 +57,7 @@ private:
 };
 } // namespace
 
-/// The seed's tile-counting heuristic (see the header), counted on two tile sizes at once: tiles
+/// The tile-counting heuristic (see the header), counted on two tile sizes at once: tiles
 /// of a bit more than n pixels balance the fine scale, tiles three times wider the coarse one.
 struct RayDistribution::TileState
 {

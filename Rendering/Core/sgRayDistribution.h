@@ -1,6 +1,6 @@
 /**
  * @file sgRayDistribution.h
- * @brief Implicit, communication-free assignment of an ordered ray sequence to n parts (SPEC §3).
+ * @brief Implicit, communication-free assignment of an ordered ray sequence to n parts.
  *
  * The sequence (the pixel order, or one rank's share of it for its threads) is cut into slots
  * S_t = [t n, (t + 1) n). Part r takes position x = t n + i(t, r), i(t, r) = (pi(t) + r) mod n, in
@@ -11,13 +11,15 @@
  * Selections:
  * - Constant: pi(t) = 0.
  * - Linear: pi(t) = t mod n.
- * - TileCounting: the seed's heuristic. The image is cut into square tiles of a bit more than
- *   n pixels (and, for the coarser scale, tiles three times wider); every part keeps the same
- *   table of how many rays each part got in each tile, and each slot takes the shift (among up to
- *   32 candidates) minimising the sum of squared counts it adds to, so every part reaches every
- *   tile. The default: the best load balance measured (docs/PIXEL_ORDER.md).
+ * - TileCounting: Hopf and Ertl's heuristic (TR-2001-08), in this code's form. The image is cut
+ *   into square tiles of a bit more than n pixels (and, for the coarser scale, tiles three times
+ *   wider); every part keeps the same table of how many rays each part got in each tile, and each
+ *   slot takes the shift (among up to 32 candidates) minimising the sum of squared counts it adds
+ *   to, so every part reaches every tile. The default: the best load balance measured
+ *   (docs/PIXEL_ORDER.md).
  * - GoldenRatio: pi(t) = floor(frac(t phi) n), a low-discrepancy sequence of shifts.
  * - Random: pi(t) = splitmix64(t) mod n.
+ * See docs/METHOD.md (Slots and selection).
  */
 #ifndef sgRayDistribution_h
 #define sgRayDistribution_h

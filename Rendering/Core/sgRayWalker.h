@@ -13,6 +13,7 @@
  *
  * Blocks of the BlockTable set which subspaces are summed (level of detail) and may be skipped
  * whole (empty space). Values are those of the BlockTable's f_eps.
+ * See docs/METHOD.md (Incremental evaluation along rays).
  */
 #ifndef sgRayWalker_h
 #define sgRayWalker_h

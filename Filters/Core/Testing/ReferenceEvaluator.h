@@ -54,7 +54,7 @@ inline std::vector<double> RandomPoints(std::int64_t count, unsigned seed)
   return xyz;
 }
 
-/// Smooth test function of SPEC §5, zero on the boundary of the unit cube.
+/// Smooth test function prod_k 4 x_k (1 - x_k) * exp(x y + z), zero on the unit cube's boundary.
 inline void SmoothBump(const double* xyz, std::int64_t count, double* values)
 {
   for (std::int64_t k = 0; k < count; ++k)
