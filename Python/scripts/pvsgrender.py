@@ -13,8 +13,7 @@ import os
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sgrender import EVALUATIONS, LEVELS_OF_DETAIL, PassPlanner, parse, report, world_step  # noqa: E402  (one set of options for both entry points)
+from sparsegrid.cli import EVALUATIONS, LEVELS_OF_DETAIL, PassPlanner, parse, report, world_step
 
 # paraview.simple's name of the reader proxy for each reader class (from the proxies' labels).
 READERS = {"vtkSparseGridReader": "SparseGridReader", "vtkSGppReader": "SGppGridReader",
