@@ -10,10 +10,9 @@ with OMP_NUM_THREADS=1 and is compared with our one thread.
 Instruction sets: BenchEvaluate-<variant> (BenchEvaluate.cxx, one executable per -march, each over its
 own compilation of the core) times single-thread evaluation; the variants alternate round by round so
 that a change in the machine's load reaches both alike.
-Usage: bench_core.py [--levels 6 8 10 12] [--points 1000000] [--repeat 3] [--variant-levels 6 12]
-                     [--variant-rounds 5] [--out DIR] [--quick]
+Usage: bench_core.py [--full | --tiny] [--levels 6 8 10 12] [--points 1000000] [--repeat 3]
+                     [--variant-levels 6 12] [--variant-rounds 5] [--out DIR]
 """
-import argparse
 import importlib.util
 import json
 import os
@@ -30,7 +29,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
-from conftest import smooth_bump as field  # noqa: E402  (the tests' function)
+from sgtesting.fields import smooth_bump as field  # noqa: E402  (the tests' function)
 
 VARIANTS = ("x86-64-v3", "native")
 
@@ -156,8 +155,7 @@ def plot(results, path):
     plt.close(fig)
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_options(parser):
     parser.add_argument("--levels", type=int, nargs="+", default=[6, 8, 10, 12])
     parser.add_argument("--points", type=int, default=1_000_000)
     parser.add_argument("--tasmanian-points", type=int, default=200_000,
@@ -167,13 +165,14 @@ def main(argv=None):
     parser.add_argument("--variant-rounds", type=int, default=5,
                         help="rounds of that comparison, each running every variant --repeat times")
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--out", default=bu.RESULTS)
-    parser.add_argument("--quick", action="store_true", help="tiny sizes, to check the machinery")
-    parser.add_argument("--case", help=argparse.SUPPRESS)
-    args = parser.parse_args(argv)
+
+
+def main(argv=None):
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "the standard sizes: this benchmark has no larger ones",
+                               argv, child_cases=True, options=add_options)
     if args.case:
         return library_case(json.loads(args.case))
-    if args.quick:
+    if mode == "tiny":
         args.levels, args.points, args.tasmanian_points, args.repeat = [4, 6], 20000, 2000, 1
         args.variant_levels, args.variant_rounds = [6], 1
     os.makedirs(args.out, exist_ok=True)
@@ -207,7 +206,7 @@ def main(argv=None):
             entry["speedup_1thread_vs_sgpp"] = rates["1"] / entry["sgpp"]["points_per_s"]["1"]
         results.append(entry)
         print(json.dumps(entry))
-    report = bu.header("core evaluation", "tiny" if args.quick else "quick")
+    report = bu.header("core evaluation", mode)
     report.update({
         "evaluation_points": args.points,
         "repeat": args.repeat,

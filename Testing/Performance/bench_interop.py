@@ -13,7 +13,7 @@
 3. Rendering. An emission-absorption frame of the embedding, against the time the library would need
    to evaluate as many samples at its measured rate.
 Writes results/interop.json and results/interop.png (medians of `repeat` runs; ratios within this run).
-Usage: bench_interop.py [--full | --tiny (or --quick)] [--out DIR]
+Usage: bench_interop.py [--full | --tiny] [--out DIR]
 """
 import importlib
 import json
@@ -37,8 +37,8 @@ TRANSFER_TABLE = [[0.1, 0.2, 0.9, 0.0], [0.9, 0.8, 0.2, 0.6], [1.0, 0.3, 0.1, 0.
 MODES = {
     "full": {"write_budget_s": 60.0, "max_level": 20, "refine_rounds": 10, "points": 100_000,
              "image": [256, 192], "steps_per_box": 300, "repeat": 3},
-    "quick": {"write_budget_s": 15.0, "max_level": 20, "refine_rounds": 10, "points": 100_000,
-              "image": [256, 192], "steps_per_box": 300, "repeat": 3},
+    "standard": {"write_budget_s": 15.0, "max_level": 20, "refine_rounds": 10, "points": 100_000,
+                 "image": [256, 192], "steps_per_box": 300, "repeat": 3},
     "tiny": {"write_budget_s": 0.5, "max_level": 5, "refine_rounds": 3, "points": 2000,
              "image": [32, 24], "steps_per_box": 60, "repeat": 1},
 }
@@ -64,7 +64,7 @@ def grid_paths(folder, library, name):
 def sgpp_regular(level):
     """SG++'s linearBoundary regular grid of `level` on the unit cube and its surpluses of the front."""
     import pysgpp
-    from interop_helpers import vanishing_front
+    from sgtesting.interop import vanishing_front
     grid = pysgpp.Grid.createLinearBoundaryGrid(3)
     grid.getGenerator().regular(level)
     nodes = pysgpp.DataMatrix(grid.getSize(), 3)
@@ -75,8 +75,8 @@ def sgpp_regular(level):
 
 
 def tasmanian_regular(level):
-    from interop_helpers import BOXES, vanishing_front
-    from test_tasmanian_files import make
+    from sgtesting.interop import BOXES, vanishing_front
+    from sgtesting.tasmanian_grids import make
     return make("localp-boundary", level, BOXES[0], vanishing_front)
 
 
@@ -103,7 +103,7 @@ def grid_size(library, grid):
 def write_ladder(case):
     """Regular grids of rising level, each built and written over the last one's files, until the next
     would take longer than the budget (a level has at least twice the points of the one below)."""
-    for module in ("interop_helpers", "pysgpp" if case["library"] == "sgpp" else "test_tasmanian_files"):
+    for module in ("sgtesting.interop", "pysgpp" if case["library"] == "sgpp" else "sgtesting.tasmanian_grids"):
         importlib.import_module(module)   # imported before anything is timed
     build = sgpp_regular if case["library"] == "sgpp" else tasmanian_regular
     paths = grid_paths(case["folder"], case["library"], "regular")
@@ -167,8 +167,8 @@ def read_case(case):
 
 def adaptive_case(case):
     """The library refines a linear grid with boundary around the front; its file for our reader."""
-    from test_sgpp_files import refined as sgpp_refined
-    from test_tasmanian_files import refined as tasmanian_refined
+    from sgtesting.sgpp_grids import refined as sgpp_refined
+    from sgtesting.tasmanian_grids import refined as tasmanian_refined
     paths = grid_paths(case["folder"], case["library"], "adaptive")
     start = time.perf_counter()
     if case["library"] == "sgpp":
@@ -266,7 +266,7 @@ def evaluation(library, folder, config, threads):
 def render_entry(grid, entry, config, threads):
     """Frame time of our render of the embedding; the library's time for as many samples at its rate."""
     import sparsegrid
-    from interop_helpers import camera_matrix
+    from sgtesting.interop import camera_matrix
     width, height = config["image"]
     values = grid.nodal_values()
     box = min(hi - lo for lo, hi in grid.bounds)

@@ -20,7 +20,7 @@ UNIFORM_BYTES_PER_VALUE = 4   # float32, the smallest type a user would render a
 
 MODES = {
     "full": {"scene": "galaxy", "levels": list(range(6, 19)), "image": [128, 96], "repeat": 3},
-    "quick": {"scene": "galaxy", "levels": list(range(6, 15)), "image": [64, 48], "repeat": 3},
+    "standard": {"scene": "galaxy", "levels": list(range(6, 15)), "image": [64, 48], "repeat": 3},
     "tiny": {"scene": "galaxy", "levels": [4, 5, 6], "image": [24, 18], "repeat": 1},
 }
 

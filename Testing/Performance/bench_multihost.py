@@ -19,7 +19,7 @@ h2 run the ranks over Open MPI's TCP transport, a third host runs the ParaView c
    the per-byte cost measured here.
 Needs X (run under Testing/with_xvfb.sh). Without root it writes a results file saying it was skipped.
 Writes results/multihost.json and results/multihost.png (medians of `repeat` runs; ratios within this run).
-Usage: bench_multihost.py [--full | --tiny (or --quick)] [--out DIR]
+Usage: bench_multihost.py [--full | --tiny] [--out DIR]
 """
 import json
 import math
@@ -35,7 +35,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
-from testhosts import TestHosts, available  # noqa: E402
+from sgtesting.testhosts import TestHosts, available  # noqa: E402
 
 SGRENDER = os.path.join(bu.ROOT, "Python", "scripts", "sgrender.py")
 PYTHON = "/usr/bin/python3"   # the interpreter the build's modules are made for, on every host
@@ -52,8 +52,8 @@ MODEL_IMAGE = [1920, 1080]
 MODES = {
     "full": {"level": 8, "image": [512, 512], "ranks": 4, "byte_sizes": [256, 512, 1024], "byte_ranks": [2, 4],
              "pvserver": True, "passes": 8, "repeat": 5},
-    "quick": {"level": 8, "image": [512, 512], "ranks": 4, "byte_sizes": [256, 512], "byte_ranks": [2, 4],
-              "pvserver": True, "passes": 8, "repeat": 3},
+    "standard": {"level": 8, "image": [512, 512], "ranks": 4, "byte_sizes": [256, 512], "byte_ranks": [2, 4],
+                 "pvserver": True, "passes": 8, "repeat": 3},
     "tiny": {"level": 5, "image": [64, 64], "ranks": 2, "byte_sizes": [32, 64], "byte_ranks": [2],
              "pvserver": False, "passes": 4, "repeat": 1},
 }
@@ -256,7 +256,7 @@ def wait_for(path, client, timeout=300):
 
 def pvserver_session(hosts, slots, config, workdir):
     """Client wall seconds of each timed Render() and the link bytes of those passes."""
-    from test_paraview import pvserver
+    from sgtesting.processes import pvserver
     folder = tempfile.mkdtemp(dir=workdir)
     script = os.path.join(folder, "client.py")
     with open(script, "w") as f:

@@ -24,7 +24,7 @@ CONFIGURATIONS = [(1, 1), (2, 1), (1, 2)]   # (ranks, threads per rank)
 MODES = {
     "full": {"scene": "galaxy", "level": 12, "image": [400, 300], "repeat": 5},
     # Five runs: the median then holds against another process taking a core for a moment.
-    "quick": {"scene": "galaxy", "level": 10, "image": [200, 150], "repeat": 5},
+    "standard": {"scene": "galaxy", "level": 10, "image": [200, 150], "repeat": 5},
     "tiny": {"scene": "galaxy", "level": 5, "image": [32, 24], "repeat": 1},
 }
 

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Pixel-order benchmark: the seed's figures, spatial spread, load balance and preview quality.
+"""Pixel-order benchmark: figures of the order, spatial spread, load balance and preview quality.
 
-Writes results/pixel_order.json and results/pixel_*.png. --quick uses smaller images and fewer
-rank counts (for the test that keeps this script working).
+Writes results/pixel_order.json, results/pixel_*.png and docs/PIXEL_ORDER.md. --tiny uses smaller
+images and fewer rank counts (for the test that keeps this script working) and writes no docs.
+Usage: bench_pixel_order.py [--full | --tiny] [--out DIR] [--docs FILE]
 """
-import argparse
 import math
 import os
 import sys
@@ -23,17 +23,10 @@ SLOT_SELECTIONS = ["constant", "linear", "tiles", "golden", "random"]
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as pyplot
-    return pyplot
-
-
 # ---------------------------------------------------------------------------------------------
-# Figures of the seed
+# Figures of the order: the first rays, the rays of one rank
 def figure_first_rays(out):
-    p = plt()
+    p = bu.pyplot()
     fig, axes = p.subplots(1, 3, figsize=(9, 3.2))
     order = sparsegrid.pixel_order(64, 64)
     for ax, count in zip(axes, (64, 128, 256)):
@@ -48,7 +41,7 @@ def figure_first_rays(out):
 
 
 def figure_distributions(out):
-    p = plt()
+    p = bu.pyplot()
     panels = [(64, 64, n, s) for n in (4, 5) for s in ("constant", "linear", "tiles")]
     panels.append((55, 55, 5, "tiles"))
     fig, axes = p.subplots(2, 4, figsize=(12, 6.4))
@@ -171,14 +164,14 @@ def preview_quality(final, fractions):
 
 
 # ---------------------------------------------------------------------------------------------
-def scenes(size, quick):
+def scenes(size, tiny):
     """(name, final image, cost map) of the proxy renderer on two scenes."""
-    level = 6 if quick else 8
+    level = 6 if tiny else 8
     galaxy = sparsegrid.scene("galaxy", level)
-    image, cost = render(galaxy, size, size, samples=48 if quick else 128, lo=0.05, hi=0.8)
+    image, cost = render(galaxy, size, size, samples=48 if tiny else 128, lo=0.05, hi=0.8)
     yield "galaxy", image, cost
     orbital = sparsegrid.scene("orbital", level)
-    image, cost = render(orbital, size, size, samples=48 if quick else 128, lo=0.05, hi=0.5,
+    image, cost = render(orbital, size, size, samples=48 if tiny else 128, lo=0.05, hi=0.5,
                          opacity_scale=0.15)
     yield "orbital", image, cost
     # The real CT head (../shared/data), as a level-n sparse grid, seen from the front.
@@ -190,13 +183,13 @@ def scenes(size, quick):
     convert.SetLevel(level)
     convert.Update()
     head = sparsegrid.from_image(convert.GetOutput())
-    image, cost = render(head, size, size, samples=64 if quick else 160, lo=600.0, hi=2500.0,
+    image, cost = render(head, size, size, samples=64 if tiny else 160, lo=600.0, hi=2500.0,
                          opacity_scale=0.2)
     yield "ct-head", image, cost
 
 
 def plot_lines(path, title, xlabel, ylabel, series, logx=False):
-    p = plt()
+    p = bu.pyplot()
     fig, ax = p.subplots(figsize=(6.5, 4.2))
     for label, (xs, ys) in series.items():
         ax.plot(xs, ys, "o-", ms=3, label=label)
@@ -327,33 +320,35 @@ def write_report(report, path, figures):
         f.write("\n".join(lines) + "\n")
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--out", default=os.path.join(HERE, "results"))
+def add_options(parser):
     parser.add_argument("--docs", default=None, help="write the markdown report here "
-                        "(default: docs/PIXEL_ORDER.md unless --quick)")
-    args = parser.parse_args(argv)
-    if args.docs is None and not args.quick:
+                        "(default: docs/PIXEL_ORDER.md unless --tiny)")
+
+
+def main(argv=None):
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "the standard sizes: this benchmark has no larger ones",
+                               argv, options=add_options)
+    tiny = mode == "tiny"
+    if args.docs is None and not tiny:
         args.docs = os.path.join(HERE, "..", "..", "docs", "PIXEL_ORDER.md")
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("pixel order", "tiny" if args.quick else "quick")
+    report = bu.header("pixel order", mode)
 
     figure_first_rays(args.out)
     figure_distributions(args.out)
 
-    sizes = [(64, 64), (100, 75)] if args.quick else [(64, 64), (100, 75), (512, 512), (1920, 1080)]
-    counts = [2, 3, 4, 5, 8, 16] if args.quick else [2, 3, 4, 5, 8, 16, 64, 96, 256, 1024]
+    sizes = [(64, 64), (100, 75)] if tiny else [(64, 64), (100, 75), (512, 512), (1920, 1080)]
+    counts = [2, 3, 4, 5, 8, 16] if tiny else [2, 3, 4, 5, 8, 16, 64, 96, 256, 1024]
     report["spread"] = spread_table(sizes, counts)
 
-    report["distribution_seconds"] = distribution_cost(*((256, 144, 64) if args.quick else (1920, 1080, 1024)),
-                                                       level=6 if args.quick else 12)
+    report["distribution_seconds"] = distribution_cost(*((256, 144, 64) if tiny else (1920, 1080, 1024)),
+                                                       level=6 if tiny else 12)
 
-    size = 128 if args.quick else 512
-    balance_counts = [2, 4, 8, 16] if args.quick else [2, 3, 4, 5, 8, 16, 32, 64, 96, 128, 256, 512, 1024]
+    size = 128 if tiny else 512
+    balance_counts = [2, 4, 8, 16] if tiny else [2, 3, 4, 5, 8, 16, 32, 64, 96, 128, 256, 512, 1024]
     fractions = [0.00625, 0.03125, 0.0625, 0.125, 0.25]
     report["load_balance"], report["preview"] = {}, {}
-    for name, image, cost in scenes(size, args.quick):
+    for name, image, cost in scenes(size, tiny):
         start = time.perf_counter()
         report["load_balance"][name] = {"image": [size, size], "total_cost": float(cost.sum()),
                                         "schemes": load_balance(cost, balance_counts)}
@@ -367,7 +362,7 @@ def main(argv=None):
                    f"Preview quality, {name} {size}x{size}", "fraction of rays", "PSNR (dB)",
                    {s: ([e["fraction"] for e in v], [e["psnr"] for e in v])
                     for s, v in report["preview"][name].items()}, logx=True)
-        p = plt()
+        p = bu.pyplot()
         fig, axes = p.subplots(1, 2, figsize=(8, 4))
         axes[0].imshow(np.clip(image, 0, 1), origin="lower")
         axes[0].set_title(f"{name}: proxy render")

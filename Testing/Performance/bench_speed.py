@@ -9,9 +9,8 @@ Writes results/speed.json and results/speed_*.png:
   lod          frame time and image error over an eps sweep, global vs blockwise truncation;
   level16      (--full) a level-16 scene at 512x512: time to the 6.25 % preview and the final frame.
 All times on one thread unless said; medians of --repeat runs.
-Usage: bench_speed.py [--quick | --full] [--repeat N] [--out DIR]
+Usage: bench_speed.py [--full | --tiny] [--repeat N] [--out DIR]
 """
-import argparse
 import os
 import statistics
 import sys
@@ -25,7 +24,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
-from test_rendering import camera_matrix  # noqa: E402  (the tests' camera: one view for both)
+from sgtesting.rendering import camera_matrix  # noqa: E402  (the tests' camera: one view for both)
 
 TABLE = np.array([[0, 0, 0, 0], [0.9, 0.5, 0.2, 0.0], [1.0, 0.8, 0.4, 0.6], [1, 1, 1, 1.0]])
 CELL_STEPS = [0.125, 0.25, 0.5, 1.0, 2.0, 4.0]
@@ -247,21 +246,13 @@ def plot(report, out):
     plt.close(fig)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    size = parser.add_mutually_exclusive_group()
-    size.add_argument("--quick", action="store_true", help="tiny sizes (for the tests)")
-    size.add_argument("--full", action="store_true", help="larger images, level 14 and the level-16 scene")
-    parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--out", default=os.path.join(HERE, "results"))
-    args = parser.parse_args()
+def main(argv=None):
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "larger images and the level-16 scene", argv,
+                               options=lambda parser: parser.add_argument("--repeat", type=int, default=3))
     os.makedirs(args.out, exist_ok=True)
-    if args.quick:
-        mode, levels, image, level, repeat = "tiny", [5, 6], (8, 6), 6, 1
-    elif args.full:
-        mode, levels, image, level, repeat = "full", [8, 10, 12, 14], (64, 48), 12, args.repeat
-    else:
-        mode, levels, image, level, repeat = "quick", [8, 10, 12, 14], (24, 18), 12, args.repeat
+    levels, image, level, repeat = {"tiny": ([5, 6], (8, 6), 6, 1),
+                                     "standard": ([8, 10, 12, 14], (24, 18), 12, args.repeat),
+                                     "full": ([8, 10, 12, 14], (64, 48), 12, args.repeat)}[mode]
     start = bu.cpu_snapshot()
     report = bu.header("speed against error", mode)
     report.update({
@@ -272,7 +263,7 @@ def main():
         "lod": lod_sweep(level, image, repeat),
         "footprint": footprint(level, image, repeat),
     })
-    if args.full:
+    if mode == "full":
         report["level16"] = level16((512, 512))
     report["other_processes_cpu_share"] = bu.other_cpu_share(start)
     bu.write_results(report, args.out, "speed.json")

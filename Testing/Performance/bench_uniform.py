@@ -37,8 +37,8 @@ BYTES_PER_VOXEL_NEEDED = 8 + 1 + 2 + 4 + 4
 MODES = {
     "full": {"scenes": ["galaxy", "orbital"], "level": 12, "sizes": [64, 128, 256, 512],
              "image": [400, 300], "repeat": 3, "ct_levels": [8, 10]},
-    "quick": {"scenes": ["galaxy", "orbital"], "level": 8, "sizes": [64, 128, 256, 512],
-              "image": [200, 150], "repeat": 3, "ct_levels": [8, 10]},
+    "standard": {"scenes": ["galaxy", "orbital"], "level": 8, "sizes": [64, 128, 256, 512],
+                 "image": [200, 150], "repeat": 3, "ct_levels": [8, 10]},
     "tiny": {"scenes": ["galaxy"], "level": 5, "sizes": [16, 24], "image": [48, 36], "repeat": 1,
              "ct_levels": [5]},
 }

@@ -21,6 +21,7 @@ CASE_MARK = "CASE-RESULT "
 
 
 def commit():
+    """The checked-out revision every results file and report names ("unknown" outside a git checkout)."""
     try:
         return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                               cwd=HERE).stdout.strip() or "unknown"
@@ -184,19 +185,21 @@ def pyplot():
     return plt
 
 
-def parse_mode(description, full_help, argv=None, child_cases=False):
-    """The benchmarks' shared command line: quick mode by default, --full for the larger sizes,
-    --tiny (or --quick, as the older benchmarks call it) to check the machinery; --out DIR.
-    With child_cases, a hidden --case JSON runs one measured case in a child process.
-    Returns (args, mode) with mode one of "quick", "full", "tiny"."""
+def parse_mode(description, full_help, argv=None, child_cases=False, options=None):
+    """The benchmarks' shared command line: the standard sizes by default, --full for the larger
+    sizes (`full_help` says which), --tiny for tiny sizes that only check the machinery (the tests);
+    --out DIR. `options(parser)` adds a benchmark's own options. With child_cases, a hidden
+    --case JSON runs one measured case in a child process.
+    Returns (args, mode) with mode one of "standard", "full", "tiny"."""
     import argparse
     parser = argparse.ArgumentParser(description=description)
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--full", action="store_true", help=full_help)
-    group.add_argument("--tiny", "--quick", dest="tiny", action="store_true",
-                       help="tiny sizes, to check the machinery (--quick as for the other benchmarks)")
-    parser.add_argument("--out", default=RESULTS)
+    group.add_argument("--tiny", action="store_true", help="tiny sizes, to check the machinery (not a measurement)")
+    parser.add_argument("--out", default=RESULTS, help="results folder (default: %(default)s)")
     if child_cases:
         parser.add_argument("--case", help=argparse.SUPPRESS)
+    if options:
+        options(parser)
     args = parser.parse_args(argv)
-    return args, "full" if args.full else "tiny" if args.tiny else "quick"
+    return args, "full" if args.full else "tiny" if args.tiny else "standard"

@@ -1,4 +1,4 @@
-"""The benchmark scripts keep working: quick runs on tiny sizes write complete, finite results.
+"""The benchmark scripts keep working: runs at their tiny sizes (--tiny) write complete, finite results.
 (Speeds are not asserted: they are measured by ./sgvis bench.)"""
 # ctest labels: benchmarks
 import json
@@ -29,7 +29,7 @@ def run(script, out, *args):
 
 def check_header(report, benchmark):
     """Every results file says what ran where: the CPU, its vector extensions and the build."""
-    assert report["benchmark"] == benchmark and report["mode"] in ("tiny", "quick", "full") and report["commit"]
+    assert report["benchmark"] == benchmark and report["mode"] == "tiny" and report["commit"]
     m = report["machine"]
     assert m["cpu"] and "model name" not in m["cpu"] and m["cores"] >= m["usable_cores"] >= 1
     for field in ("family", "model", "stepping"):
@@ -44,7 +44,7 @@ def check_header(report, benchmark):
 
 
 def test_core_benchmark_writes_its_results(tmp_path):
-    run("bench_core.py", tmp_path, "--quick")
+    run("bench_core.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "core.json").read_text())
     check_header(report, "core evaluation")
     assert [r["level"] for r in report["results"]] == [4, 6]
@@ -78,10 +78,10 @@ def test_core_benchmark_writes_its_results(tmp_path):
 
 
 def test_interop_benchmark_writes_its_results(tmp_path):
-    run("bench_interop.py", tmp_path, "--quick")
+    run("bench_interop.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "interop.json").read_text())
     check_header(report, "SG++ and Tasmanian grids")
-    assert report["mode"] == "tiny" and finite_numbers(report)
+    assert finite_numbers(report)
     threads = [str(t) for t in report["threads"]]
     ladders, cases = report["reading"]["ladders"], report["reading"]["cases"]
     assert [(c["library"], c["format"]) for c in cases] == [("sgpp", "ascii"), ("tasmanian", "ascii"),
@@ -118,10 +118,10 @@ def test_interop_benchmark_writes_its_results(tmp_path):
 
 
 def test_multihost_benchmark_writes_its_results(tmp_path):
-    run("bench_multihost.py", tmp_path, "--quick")
+    run("bench_multihost.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "multihost.json").read_text())
     check_header(report, "rendering across hosts")
-    assert report["mode"] == "tiny" and finite_numbers(report)
+    assert finite_numbers(report)
     text = report_text(tmp_path, tmp_path / "report.md")
     assert "## 8. Across hosts" in text
     if "skipped" in report:   # no test hosts (not root): the report says why
@@ -155,7 +155,7 @@ def test_build_info_describes_this_build():
 
 
 def test_pixel_order_benchmark_writes_its_results(tmp_path):
-    run("bench_pixel_order.py", tmp_path, "--quick")
+    run("bench_pixel_order.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "pixel_order.json").read_text())
     check_header(report, "pixel order")
     assert set(report["load_balance"]) == {"galaxy", "orbital", "ct-head"}
@@ -177,7 +177,7 @@ def test_uniform_benchmark_writes_its_results(tmp_path):
     run("bench_uniform.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "uniform.json").read_text())
     check_header(report, "sparse grid against uniform grids in VTK")
-    assert report["mode"] == "tiny" and report["machine"]["mem_total_bytes"] > 0
+    assert report["machine"]["mem_total_bytes"] > 0
     for entry in report["scenes"]:
         for name in ("reference", "reference_check", "sparse"):
             assert entry[name]["render"]["render_s"] > 0 and entry[name]["coefficient_bytes"] > 0
@@ -247,7 +247,7 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
     assert text.count("Not measured yet: run `./sgvis bench`") >= 6
     results = tmp_path / "results"
     run("bench_levels.py", results, "--tiny")
-    run("bench_core.py", results, "--quick")
+    run("bench_core.py", results, "--tiny")
     text = report_text(results, tmp_path / "report.md")
     assert all(h in text for h in SECTION_HEADINGS)
     assert "| 6 | 3713 |" in text and "levels.png" in text and "model name" not in text
@@ -257,10 +257,10 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
 
 
 def test_speed_benchmark_writes_its_results(tmp_path):
-    run("bench_speed.py", tmp_path, "--quick")
+    run("bench_speed.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "speed.json").read_text())
     check_header(report, "speed against error")
-    assert report["mode"] == "tiny" and finite_numbers(report)
+    assert finite_numbers(report)
     assert {(r["level"], r["step_cells"]) for r in report["per_ray"]} >= {(5, 0.5), (6, 4.0)}
     # Direct and incremental sample the same points: the images agree.
     assert all(r["max_difference_255"] <= 1.0 for r in report["per_ray"])
