@@ -188,13 +188,14 @@ def main(argv=None):
             grid.surpluses[:] = nodal
             grid.hierarchize()
 
-        hier = median_time(hierarchize, args.repeat)
+        hier, hier_times = bu.median_seconds(hierarchize, args.repeat)
         rates = {str(t): args.points / median_time(lambda: grid.evaluate(x, threads=t), args.repeat)
                  for t in threads}
         entry = {
             "level": level,
             "grid_points": grid.num_points,
             "hierarchize_s": hier,
+            "hierarchize_times_s": hier_times,
             "points_per_s": rates,
             "max_error": float(np.abs(grid.evaluate(x) - field(x)).max()),
             "tasmanian": library_entry("tasmanian", level, args.tasmanian_points, args.repeat, threads),

@@ -4,6 +4,7 @@
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 
@@ -58,7 +59,8 @@ def test_core_benchmark_writes_its_results(tmp_path):
         assert sorted(entry["speedup_vs_tasmanian"]) == sorted(threads)
         assert list(entry["sgpp"]["points_per_s"]) == ["1"] and entry["sgpp"]["points_per_s"]["1"] > 0
         assert entry["sgpp"]["max_error"] < 1 and entry["tasmanian"]["max_error"] < 1
-        assert entry["hierarchize_s"] >= 0
+        times = entry["hierarchize_times_s"]   # the reported time is the median of the timed runs
+        assert len(times) == report["repeat"] and min(times) > 0 and entry["hierarchize_s"] == statistics.median(times)
     sets = report["instruction_sets"]
     assert [e["level"] for e in sets["results"]] == [6]
     for entry in sets["results"]:
@@ -181,7 +183,8 @@ def test_uniform_benchmark_writes_its_results(tmp_path):
     for entry in report["scenes"]:
         for name in ("reference", "reference_check", "sparse"):
             assert entry[name]["render"]["render_s"] > 0 and entry[name]["coefficient_bytes"] > 0
-        assert entry["sparse"]["error"]["rms"] >= 0 and entry["reference_check"]["error"]["psnr_db"] > 0
+        # The reference has converged: its check (twice its step) is closer to it than the sparse render.
+        assert entry["reference_check"]["error"]["rms"] < entry["sparse"]["error"]["rms"]
         measured = [u for u in entry["uniform"] if "skipped" not in u]
         assert measured
         for u in measured:
@@ -194,7 +197,12 @@ def test_uniform_benchmark_writes_its_results(tmp_path):
             assert u["smart"]["render_mode"]
     ct = report["ct_head"]
     assert ct["voxels"]["array_bytes"] > 0 and ct["voxels"]["fixed_point"]["render_s"] > 0
-    assert ct["voxels"]["smart"]["error_vs_fixed_point"]["rms"] >= 0
+    # The three CT errors are distances between the same three images: the triangle inequality holds.
+    vtk_mappers = ct["voxels"]["smart"]["error_vs_fixed_point"]
+    for e in ct["sparse"]:
+        for measure in ("rms", "max_abs"):
+            to_fixed_point, to_smart = e["error_vs_fixed_point"][measure], e["error_vs_smart"][measure]
+            assert abs(to_fixed_point - to_smart) - 1e-9 <= vtk_mappers[measure] <= to_fixed_point + to_smart + 1e-9
     for e in ct["sparse"]:
         assert e["render"]["render_s"] > 0 and e["error_vs_fixed_point"]["rms"] > 0 and e["error_vs_smart"]
     assert finite_numbers(report)
