@@ -253,6 +253,8 @@ def write_report(report, path, figures):
         "",
         "## The order and the slots",
         "",
+        "How the order, the slots and the selection functions work: [METHOD.md](METHOD.md).",
+        "",
         f"![first rays]({figures}/pixel_first_rays.png)",
         "",
         "The first 64, 128 and 256 rays of a 64x64 image: after 4^k rays the coarse 2^k grid is complete.",
@@ -291,7 +293,7 @@ def write_report(report, path, figures):
               "Per-pixel ray costs come from a proxy ray caster (Testing/Performance/proxy_render.py: 1 per "
               "ray, 1 per shaded sample before early termination, 0.05 per empty sample). Each scheme assigns "
               "the pixels to P ranks; a rank's load is the sum of its rays' costs. Reported: slowest/mean "
-              "(max/mean) and, as the seed does, fastest/slowest.", ""]
+              "(max/mean) and fastest/slowest, the measure Hopf and Ertl report (docs/METHOD.md).", ""]
     for scene, data in report["load_balance"].items():
         schemes = data["schemes"]
         counts = [e["ranks"] for e in next(iter(schemes.values()))]
