@@ -1,24 +1,44 @@
 # The pytest suite runs as one ctest per file so failures are named, each under an X server of its
-# own (with_xvfb.sh). A file names the parts it tests in a "# ctest labels: ..." line (core, filters,
-# rendering, paraview, mpi, benchmarks, setup), and runs pick tests by label (./sgvis test --sanitize).
+# own (with_xvfb.sh). Test files sit beside the modules they test (<Module>/Testing/Python), the
+# cross-cutting ones (install, setup, benchmarks, hosts) here in Python/; their helpers are the
+# package Python/sgtesting. A file names the parts it tests in a "# ctest labels: ..." line (core,
+# filters, rendering, paraview, mpi, large, benchmarks, setup, install, multihost), and runs pick
+# tests by label (./sgvis test --sanitize).
 set(SPARSEGRID_TEST_PYTHON "${Python3_EXECUTABLE}" CACHE FILEPATH
   "Interpreter for the pytest suite (the venv that ./sgvis makes, with Tasmanian)")
-file(GLOB SPARSEGRID_PYTESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
-foreach(test_file ${SPARSEGRID_PYTESTS})
-  get_filename_component(test_name "${test_file}" NAME_WE)
-  file(STRINGS "${test_file}" label_line REGEX "^# ctest labels: " LIMIT_COUNT 1)
-  if(NOT label_line)
-    message(FATAL_ERROR "${test_file} has no '# ctest labels: ...' line")
-  endif()
-  string(REGEX REPLACE "^# ctest labels: *" "" labels "${label_line}")
-  string(REGEX REPLACE " +" ";" labels "${labels}")
-  add_test(NAME "python.${test_name}"
-    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh"
-      "${SPARSEGRID_TEST_PYTHON}" -m pytest -q -p no:cacheprovider "${test_file}")
-  set_tests_properties("python.${test_name}" PROPERTIES
-    LABELS "python;${labels}"
-    ENVIRONMENT "PYTHONPATH=${SPARSEGRID_PYTHON_DIR};PV_PLUGIN_PATH=${SPARSEGRID_PLUGIN_DIR};SPARSEGRID_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;LIBC_FATAL_STDERR_=1"
-    TIMEOUT 1800)
-endforeach()
+
+# Registers every test_*.py in the given folders as the ctest python.<file name>; names must be
+# unique over all folders.
+function(sparsegrid_add_pytests)
+  foreach(folder ${ARGN})
+    file(GLOB test_files CONFIGURE_DEPENDS "${folder}/test_*.py")
+    foreach(test_file ${test_files})
+      get_filename_component(test_name "${test_file}" NAME_WE)
+      if(TEST "python.${test_name}")
+        message(FATAL_ERROR "${test_file}: another folder has a ${test_name}.py (ctest names are python.<file name>)")
+      endif()
+      file(STRINGS "${test_file}" label_line REGEX "^# ctest labels: " LIMIT_COUNT 1)
+      if(NOT label_line)
+        message(FATAL_ERROR "${test_file} has no '# ctest labels: ...' line")
+      endif()
+      string(REGEX REPLACE "^# ctest labels: *" "" labels "${label_line}")
+      string(REGEX REPLACE " +" ";" labels "${labels}")
+      add_test(NAME "python.${test_name}"
+        COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh"
+          "${SPARSEGRID_TEST_PYTHON}" -m pytest -q -p no:cacheprovider "${test_file}")
+      # PYTHONPATH: the built package and the tests' helpers (sgtesting).
+      set_tests_properties("python.${test_name}" PROPERTIES
+        LABELS "python;${labels}"
+        ENVIRONMENT "PYTHONPATH=${SPARSEGRID_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/Python;PV_PLUGIN_PATH=${SPARSEGRID_PLUGIN_DIR};SPARSEGRID_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;LIBC_FATAL_STDERR_=1"
+        TIMEOUT 1800)
+    endforeach()
+  endforeach()
+endfunction()
+
+sparsegrid_add_pytests(
+  "${PROJECT_SOURCE_DIR}/Filters/Testing/Python"
+  "${PROJECT_SOURCE_DIR}/Rendering/Testing/Python"
+  "${PROJECT_SOURCE_DIR}/ParaViewPlugin/Testing/Python"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
 add_subdirectory(Performance)

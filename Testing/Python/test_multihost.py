@@ -1,5 +1,5 @@
 """sgrender.py and pvserver across hosts: test hosts made of network namespaces on one machine
-(testhosts.py), Open MPI over TCP between them, a ParaView client on a host of its own."""
+(sgtesting.testhosts), Open MPI over TCP between them, a ParaView client on a host of its own."""
 # ctest labels: mpi paraview multihost
 import json
 import os
@@ -10,16 +10,12 @@ import time
 import numpy as np
 import pytest
 
-from conftest import MPI_ENV
-from test_faults import LONG_RENDER, PREVIEW, wait_until
-from test_paraview import CLIENT, pvserver
-from test_rendering import read_png
-from testhosts import TestHosts, available
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-SGRENDER = os.path.join(HERE, "..", "..", "Python", "scripts", "sgrender.py")
-PYTHON = "/usr/bin/python3"
-ENDS_WITHIN = 60  # seconds a faulted job may take to end
+from sgtesting.images import read_png
+from sgtesting.long_render import ENDS_WITHIN, LONG_RENDER, PREVIEW
+from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
+from sgtesting.paths import PYTHON, SGRENDER
+from sgtesting.processes import MPI_ENV, pvserver, wait_until
+from sgtesting.testhosts import TestHosts, available
 
 if available() is not None:
     pytest.skip(f"no test hosts: {available()}", allow_module_level=True)
@@ -69,7 +65,7 @@ def test_sgrender_across_hosts_equals_one_rank(tmp_path):
 def test_pvserver_across_hosts_with_a_client_on_a_third(tmp_path):
     """pvserver ranks on h1 and h2, rank 0 listening on h1's test address, the pvpython client on
     its own host: forward and reverse connections both give pvbatch's image bit for bit."""
-    (tmp_path / "client.py").write_text(CLIENT)
+    (tmp_path / "client.py").write_text(PASSES_AND_RANKS_CLIENT)
     run(["pvbatch", str(tmp_path / "client.py"), "builtin", str(tmp_path / "batch")], MPI_ENV)
     reference = read_png(tmp_path / "batch_pass3.png")
     with TestHosts(["h1", "h2", "client"]) as hosts:

@@ -10,17 +10,17 @@ numpy from the final rays, the bare frame and the camera; sgrender.py, pvbatch a
 then show the same previews on 1, 2 and 3 ranks (sgrender's equal the checked ones)."""
 # ctest labels: rendering paraview mpi
 import math
-import os
 import subprocess
 
 import numpy as np
 
 import sparsegrid
-from conftest import MPI_ENV
+from sgtesting.images import read_png
+from sgtesting.paths import PVSGRENDER, PYTHON, SGRENDER
+from sgtesting.processes import MPI_ENV, pvserver
+from sgtesting.rendering import last_image, scene_ray_ends
 from sparsegrid.rendering import Scene
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPTS = os.path.join(HERE, "..", "..", "Python", "scripts")
 SIZE = (160, 120)
 PERCENTS = (3.125, 6.25)
 COMMON = ["--scene", "marschner-lobb", "--level", "6", "--size", *map(str, SIZE), "--mode", "dvr",
@@ -29,7 +29,6 @@ COMMON = ["--scene", "marschner-lobb", "--level", "6", "--size", *map(str, SIZE)
 
 def read_rgb(path):
     """A PNG as (H, W, 3) ints, bottom row first (as the pixel order and the mapper count rows)."""
-    from test_rendering import read_png
     return read_png(path).reshape(SIZE[1], SIZE[0], -1)[:, :, :3].astype(int)
 
 
@@ -52,7 +51,6 @@ def expected_preview(rays, frame, sources):
 def checked_vtk_previews():
     """The VTK mapper's displayed previews of the test scene, each checked pixel for pixel against
     the rule; (H, W, 3) arrays, bottom row first."""
-    from test_rendering import last_image, scene_ray_ends
     source = sparsegrid.vtkSparseGridSource()
     source.SetSceneName("marschner-lobb")
     source.SetLevel(6)
@@ -118,8 +116,7 @@ def assert_rank_independent(render, tmp_path):
 
 def test_sgrender_previews_are_the_checked_ones_on_any_rank_count(tmp_path):
     def render(ranks, prefix):
-        run(["mpiexec", "-n", str(ranks), "/usr/bin/python3", os.path.join(SCRIPTS, "sgrender.py"),
-             *COMMON, "--out", prefix])
+        run(["mpiexec", "-n", str(ranks), PYTHON, SGRENDER, *COMMON, "--out", prefix])
     one_rank = assert_rank_independent(render, tmp_path)
     # The same scene rendered in-process, its previews checked pixel for pixel.
     checked = checked_vtk_previews()
@@ -129,8 +126,7 @@ def test_sgrender_previews_are_the_checked_ones_on_any_rank_count(tmp_path):
 
 def test_pvbatch_previews_do_not_depend_on_the_rank_count(tmp_path):
     def render(ranks, prefix):
-        run(["mpiexec", "-n", str(ranks), "pvbatch", os.path.join(SCRIPTS, "pvsgrender.py"), *COMMON,
-             "--out", prefix])
+        run(["mpiexec", "-n", str(ranks), "pvbatch", PVSGRENDER, *COMMON, "--out", prefix])
     assert_rank_independent(render, tmp_path)
 
 
@@ -173,7 +169,6 @@ print("RANKS", ranks)
 
 
 def test_client_server_previews_do_not_depend_on_the_rank_count(tmp_path):
-    from test_paraview import pvserver
     client = tmp_path / "client.py"
     client.write_text(CLIENT)
 

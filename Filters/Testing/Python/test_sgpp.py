@@ -1,17 +1,13 @@
-"""Evaluation equals SG++ 3.3's linear grid without boundary (SPEC §2, §5): a second independent
-library, with the same level convention (SG++ regular(n) is our level n)."""
+"""Evaluation and hierarchization equal SG++ 3.3's regular linear grid without boundary on smooth
+and oscillating test functions: a second independent library, with the same level convention
+(SG++ regular(n) is our level n, README "Level convention")."""
 # ctest labels: core
 import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import ridge, smooth_bump
-
-try:
-    import pysgpp
-except ImportError as error:  # a missing reference must fail, not skip: ./sgvis setup installs it
-    raise ImportError("SG++ 3.3.1 (pysgpp) is needed for this test; run ./sgvis setup (it installs "
-                      "it into build/venv)") from error
+from sgtesting.fields import ridge, smooth_bump
+from sgtesting.sgpp_grids import pysgpp, sgpp_evaluate
 
 
 def sgpp_interpolant(level, f):
@@ -23,12 +19,6 @@ def sgpp_interpolant(level, f):
     alpha = pysgpp.DataVector(f(nodes))
     pysgpp.createOperationHierarchisation(grid).doHierarchisation(alpha)
     return grid, alpha
-
-
-def sgpp_evaluate(grid, alpha, x):
-    # Point by point: SG++'s batched evaluation fails on grids of level < 3.
-    evaluation = pysgpp.createOperationEval(grid)
-    return np.array([evaluation.eval(alpha, pysgpp.DataVector(p)) for p in x])
 
 
 @pytest.mark.parametrize("level", range(1, 9))

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from test_rendering import camera_matrix, rays_through_box
+from sgtesting.rendering import camera_matrix, last_image, rays_through_box, scene_source
 
 TABLE = np.array([[0, 0, 0, 0], [1, 0.5, 0.2, 0.0], [1, 1, 1, 1.0]])  # transparent below 0.5
 BOX = [-1, 1, -1, 1, -1, 1]
@@ -110,7 +110,6 @@ def test_bad_evaluation_options_are_errors():
 
 def test_mapper_evaluation_properties_render_the_same_image():
     from sparsegrid.rendering import Scene
-    from test_rendering import last_image, scene_source
     source = scene_source("galaxy", 7)
     images = {}
     for name, evaluation, lod, skip in (("direct", 1, 0, True), ("incremental", 2, 0, True),

@@ -5,30 +5,14 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import wavy
-from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
-                             converted_volume, sample_points, to_unit, vanishing_front)
+from sgtesting.fields import wavy
+from sgtesting.interop import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
+                               converted_volume, sample_points)
+from sgtesting.tasmanian_grids import CANONICAL, Tasmanian, make, refined
 
-try:
-    import Tasmanian
-except ImportError as error:  # a missing reference must fail, not skip: ./sgvis setup installs it
-    raise ImportError("Tasmanian 8.3 is needed for this test; run ./sgvis setup (it installs it "
-                      "into build/venv)") from error
-
-CANONICAL = ((-1.0, 1.0),) * 3
 # Tasmanian depth of our level n, per rule; localp-zero has our hats without boundary,
 # localp-boundary our hats with boundary, localp the same space in another basis.
 DEPTH = {"localp-zero": lambda n: n - 1, "localp-boundary": lambda n: n, "localp": lambda n: n}
-
-
-def make(rule, depth, bounds, f, order=1, outputs=1):
-    """A Tasmanian grid of f (f of unit-cube coordinates); `bounds` CANONICAL: no domain transform."""
-    grid = Tasmanian.makeLocalPolynomialGrid(3, outputs, depth, order, rule)
-    if bounds != CANONICAL:
-        grid.setDomainTransform(np.array(bounds))
-    values = f(to_unit(grid.getNeededPoints(), bounds))
-    grid.loadNeededPoints(np.repeat(values[:, None], outputs, axis=1))
-    return grid
 
 
 def write(grid, path, binary):
@@ -46,17 +30,6 @@ def test_regular_grids_read_equal_tasmanian(level, rule, rng, tmp_path):
     assert ours.bounds == [list(b) for b in bounds]
     points = sample_points(bounds, level, rng)
     assert_relative(ours.evaluate(points), grid.evaluateBatch(points)[:, 0], 1e-12)
-
-
-def refined(rule, rounds):
-    """A grid Tasmanian refines itself around a sharp front (classic surplus refinement)."""
-    grid = make(rule, 3, BOXES[0], vanishing_front)
-    for _ in range(rounds):
-        grid.setSurplusRefinement(1e-2, 0, "classic")
-        if grid.getNumNeeded() == 0:
-            break
-        grid.loadNeededPoints(vanishing_front(grid.getNeededPoints()).reshape(-1, 1))
-    return grid
 
 
 def dyadic_levels(unit_points):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import smooth_bump, wavy
+from sgtesting.fields import smooth_bump, wavy
 
 BOUNDS = ((-1.0, 2.0), (0.0, 0.5), (10.0, 11.0))
 

@@ -1,7 +1,9 @@
-"""Helpers shared by the SG++ and Tasmanian interoperability tests."""
+"""Helpers of the SG++ and Tasmanian interoperability tests (sgtesting.sgpp_grids and
+sgtesting.tasmanian_grids make the libraries' own grids)."""
 import numpy as np
 
 import sparsegrid
+from sgtesting.vtk_errors import VTKErrors
 
 BOXES = (((0.0, 1.0),) * 3, ((-1.5, 2.0), (0.25, 0.75), (3.0, 7.0)))
 
@@ -65,7 +67,6 @@ def converted_volume(level=5):
 def assert_vtk_reader_fails_as(reader, path, message):
     """`reader` (a VTK reader class) on `path` reports `message` and fails its update, never
     crashes, and leaves no sparse grid behind."""
-    from conftest import VTKErrors
     algorithm = reader()
     algorithm.SetFileName(str(path))
     errors = VTKErrors(algorithm)

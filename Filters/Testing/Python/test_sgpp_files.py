@@ -5,43 +5,10 @@ import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import wavy
-from interop_helpers import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
-                             converted_volume, embedding_level, from_unit, sample_points, to_unit, vanishing_front)
-
-try:
-    import pysgpp
-except ImportError as error:  # a missing reference must fail, not skip: ./sgvis setup installs it
-    raise ImportError("SG++ 3.3.1 (pysgpp) is needed for this test; run ./sgvis setup (it installs "
-                      "it into build/venv)") from error
-
-
-def new_grid(boundary, bounds):
-    grid = pysgpp.Grid.createLinearBoundaryGrid(3) if boundary else pysgpp.Grid.createLinearGrid(3)
-    box = grid.getBoundingBox()
-    for d, (lo, hi) in enumerate(bounds):
-        box.setBoundary(d, pysgpp.BoundingBox1D(lo, hi))
-    return grid
-
-
-def nodes(grid, bounds):
-    storage = grid.getStorage()
-    unit = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)]
-                     for i in range(storage.getSize())])
-    return from_unit(unit, bounds)
-
-
-def interpolate(grid, bounds, f):
-    """SG++'s surpluses of the interpolant of f (f of unit-cube coordinates) at the grid's nodes."""
-    alpha = pysgpp.DataVector(f(to_unit(nodes(grid, bounds), bounds)))
-    pysgpp.createOperationHierarchisation(grid).doHierarchisation(alpha)
-    return alpha
-
-
-def sgpp_evaluate(grid, alpha, points):
-    # Point by point: SG++'s batched evaluation fails on grids of level < 3.
-    evaluation = pysgpp.createOperationEval(grid)
-    return np.array([evaluation.eval(alpha, pysgpp.DataVector(p)) for p in points])
+from sgtesting.fields import wavy
+from sgtesting.interop import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
+                               converted_volume, embedding_level, sample_points)
+from sgtesting.sgpp_grids import interpolate, new_grid, pysgpp, refined, sgpp_evaluate
 
 
 def write(grid, alpha, folder, name="grid"):
@@ -64,17 +31,6 @@ def test_regular_grids_read_equal_sgpp(level, boundary, rng, tmp_path):
     assert ours.num_points == grid.getSize()  # a regular grid is its own embedding
     points = sample_points(bounds, level, rng)
     assert_relative(ours.evaluate(points), sgpp_evaluate(grid, alpha, points), 1e-12)
-
-
-def refined(boundary, steps):
-    """A grid SG++ refines itself around a sharp front: `steps` rounds of surplus refinement."""
-    grid = new_grid(boundary, BOXES[0])
-    grid.getGenerator().regular(2)
-    alpha = interpolate(grid, BOXES[0], vanishing_front)
-    for _ in range(steps):
-        grid.getGenerator().refine(pysgpp.SurplusRefinementFunctor(alpha, 6))
-        alpha = interpolate(grid, BOXES[0], vanishing_front)
-    return grid, alpha
 
 
 @pytest.mark.parametrize("boundary", [False, True], ids=["linear", "linearBoundary"])

@@ -2,31 +2,19 @@
 progressive passes, rank and thread independence."""
 # ctest labels: rendering mpi
 import math
-import os
 import subprocess
 import sys
 
 import numpy as np
 import pytest
-from vtkmodules.vtkRenderingCore import vtkCamera, vtkWindowToImageFilter
-from vtkmodules.vtkTestingRendering import vtkTesting
 
 import sparsegrid
-from conftest import MPI_ENV, VTKErrors, shared_data
+from sgtesting.images import read_png
+from sgtesting.paths import SGRENDER, shared_data
+from sgtesting.processes import MPI_ENV
+from sgtesting.rendering import camera_matrix, last_image, rays_through_box, scene_ray_ends, scene_source
+from sgtesting.vtk_errors import VTKErrors
 from sparsegrid.rendering import Scene
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-BASELINES = os.path.join(ROOT, "Data", "Baseline")
-
-
-def scene_source(name, level):
-    source = sparsegrid.vtkSparseGridSource()
-    source.SetSceneName(name)
-    source.SetLevel(level)
-    source.Update()
-    return source
-
 
 def ct_head_source(level):
     from vtkmodules.vtkIOXML import vtkXMLImageDataReader
@@ -39,91 +27,44 @@ def ct_head_source(level):
     return convert
 
 
-def regression(scene, name, tmp_path, threshold=10.0):
-    """VTK's image comparison against Data/Baseline/<name>.png (SPARSEGRID_UPDATE_BASELINES=1
-    writes a missing or changed baseline instead)."""
-    baseline = os.path.join(BASELINES, name + ".png")
-    if os.environ.get("SPARSEGRID_UPDATE_BASELINES") == "1":
-        from sparsegrid.rendering import write_png
-        write_png(scene.screenshot(), baseline)
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(scene.window)
-    grab.ReadFrontBufferOff()
-    grab.ShouldRerenderOff()
-    grab.Update()
-    compare_with_baseline(grab, name, tmp_path, threshold)
-
-
-def regression_png(path, name, tmp_path, threshold=10.0):
-    """The same comparison for an image file (SPARSEGRID_UPDATE_BASELINES=1 copies it)."""
-    import shutil
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    if os.environ.get("SPARSEGRID_UPDATE_BASELINES") == "1":
-        shutil.copyfile(path, os.path.join(BASELINES, name + ".png"))
-    reader = vtkPNGReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    compare_with_baseline(reader, name, tmp_path, threshold)
-
-
-def compare_with_baseline(image_source, name, tmp_path, threshold):
-    """VTK's regression test (it writes the difference image) and, because VTK 9.2's comparison
-    ignores per-channel differences up to 105, a strict one: at most 0.5 % of the pixels may differ
-    by more than 2 levels (rounding of another CPU's arithmetic), none by more than 64."""
-    from vtkmodules.util import numpy_support
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    baseline = os.path.join(BASELINES, name + ".png")
-    assert os.path.exists(baseline), f"missing baseline {baseline}"
-    testing = vtkTesting()
-    for argument in ("-V", baseline, "-T", str(tmp_path)):
-        testing.AddArgument(argument)
-    assert testing.RegressionTest(image_source, threshold) == vtkTesting.PASSED, f"{name} differs from its baseline"
-    reader = vtkPNGReader()
-    reader.SetFileName(baseline)
-    reader.Update()
-    image_source.Update()
-    arrays = []
-    for image in (image_source.GetOutput(), reader.GetOutput()):
-        values = numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).astype(int)
-        arrays.append(values.reshape(values.shape[0], -1)[:, :3])
-    assert arrays[0].shape == arrays[1].shape, f"{name}: size differs from its baseline"
-    difference = np.abs(arrays[0] - arrays[1]).max(axis=1)
-    assert (difference > 2).mean() <= 0.005 and difference.max() <= 64, \
-        f"{name}: {(difference > 2).mean():.2%} of the pixels differ by more than 2, the most by {difference.max()}"
-
-
 @pytest.mark.parametrize("scene_name,level,mode", [
     ("galaxy", 7, "dvr"), ("marschner-lobb", 7, "xray"), ("orbital", 7, "mip"), ("marschner-lobb", 7, "iso")])
-def test_render_modes_match_baselines(scene_name, level, mode, tmp_path):
+def test_render_modes_match_baselines(scene_name, level, mode, baselines):
     source = scene_source(scene_name, level)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), (160, 120), mode)
     scene.window.Render()
     assert scene.mapper.GetFractionDone() == 1.0
-    regression(scene, f"TestRayCast_{scene_name}_{mode}", tmp_path)
+    baselines.assert_window_matches(scene.window, f"{scene_name}_{mode}")
 
 
-def test_ct_head_matches_baseline(tmp_path):
+def test_ct_head_matches_baseline(baselines):
     source = ct_head_source(8)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), (150, 150), "dvr")
     scene.renderer.GetActiveCamera().Elevation(-80)
     scene.renderer.GetActiveCamera().OrthogonalizeViewUp()
     scene.renderer.ResetCameraClippingRange()
     scene.window.Render()
-    regression(scene, "TestRayCast_ct_head", tmp_path)
+    baselines.assert_window_matches(scene.window, "ct_head")
 
 
-def test_preview_odd_window_camera_inside_and_no_outline(tmp_path):
+def test_preview_after_6_25_percent_matches_baseline(baselines):
     source = scene_source("galaxy", 7)
     preview = Scene(source.GetOutputPort(), source.GetOutput(), (160, 120), "dvr")
     preview.mapper.SetRaysPerPass(math.ceil(0.0625 * 160 * 120))
     preview.window.Render()
     assert preview.mapper.GetFractionDone() == pytest.approx(0.0625, abs=1e-4)
-    regression(preview, "TestRayCast_preview_6_25", tmp_path)
+    baselines.assert_window_matches(preview.window, "preview_6_25")
 
+
+def test_odd_window_size_matches_baseline(baselines):
+    source = scene_source("galaxy", 7)
     odd = Scene(source.GetOutputPort(), source.GetOutput(), (301, 199), "mip")
     odd.window.Render()
-    regression(odd, "TestRayCast_301x199", tmp_path)
+    baselines.assert_window_matches(odd.window, "301x199")
 
+
+def test_camera_inside_the_volume_without_outline_matches_baseline(baselines):
+    source = scene_source("galaxy", 7)
     inside = Scene(source.GetOutputPort(), source.GetOutput(), (160, 120), "dvr", outline=False)
     camera = inside.renderer.GetActiveCamera()
     camera.SetPosition(0.1, -0.2, 0.05)
@@ -132,41 +73,7 @@ def test_preview_odd_window_camera_inside_and_no_outline(tmp_path):
     camera.SetViewAngle(70)
     camera.SetClippingRange(0.01, 10)
     inside.window.Render()
-    regression(inside, "TestRayCast_camera_inside", tmp_path)
-
-
-def camera_matrix(width, height, parallel=False):
-    camera = vtkCamera()
-    camera.SetPosition(0.3, -3.5, 1.2)
-    camera.SetFocalPoint(0.05, 0.0, 0.1)
-    camera.SetViewUp(0, 0, 1)
-    camera.SetClippingRange(1.0, 8.0)
-    if parallel:
-        camera.ParallelProjectionOn()
-        camera.SetParallelScale(1.3)
-    m = camera.GetCompositeProjectionTransformMatrix(width / height, -1, 1)
-    return np.array([[m.GetElement(i, j) for j in range(4)] for i in range(4)])
-
-
-def rays_through_box(matrix, width, height, pixels, bounds):
-    """Entry point, direction (unit) and length inside the box of each pixel's ray."""
-    inverse = np.linalg.inv(matrix)
-    result = []
-    for p in pixels:
-        x, y = p % width, p // width
-        ndc = [2 * (x + 0.5) / width - 1, 2 * (y + 0.5) / height - 1]
-        ends = []
-        for z in (-1.0, 1.0):
-            h = inverse @ np.array([ndc[0], ndc[1], z, 1.0])
-            ends.append(h[:3] / h[3])
-        o, d = ends[0], ends[1] - ends[0]
-        lo, hi = np.array(bounds[0::2]), np.array(bounds[1::2])
-        with np.errstate(divide="ignore"):
-            ta, tb = (lo - o) / d, (hi - o) / d
-        t0 = max(0.0, np.max(np.minimum(ta, tb)))
-        t1 = min(1.0, np.min(np.maximum(ta, tb)))
-        result.append((o + t0 * d, d / np.linalg.norm(d), max(0.0, (t1 - t0) * np.linalg.norm(d))))
-    return result
+    baselines.assert_window_matches(inside.window, "camera_inside")
 
 
 @pytest.mark.parametrize("evaluation", ["direct", "incremental"])
@@ -284,31 +191,6 @@ def test_progressive_passes_previews_and_restart():
     assert mapper.GetNumberOfPassesDone() == 1
 
 
-def scene_ray_ends(scene, image, width, height):
-    """sparsegrid.ray_ends of a Scene: its camera, its volume's box and the depth buffer of the
-    scene drawn without its volume (where the outline stops each ray)."""
-    from vtkmodules.vtkCommonCore import vtkFloatArray
-    scene.volume.VisibilityOff()
-    scene.window.Render()
-    depth = vtkFloatArray()
-    scene.window.GetZbufferData(0, 0, width - 1, height - 1, depth)
-    scene.volume.VisibilityOn()
-    camera = scene.renderer.GetActiveCamera()
-    matrix = camera.GetCompositeProjectionTransformMatrix(scene.renderer.GetTiledAspectRatio(), -1, 1)
-    view_projection = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
-    limit = np.array([depth.GetValue(k) for k in range(width * height)], dtype=np.float32)
-    return sparsegrid.ray_ends(view_projection, width, height, image.GetBounds(), limit).reshape(height, width)
-
-
-def last_image(mapper, width, height):
-    from vtkmodules.util import numpy_support
-    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
-    size, rgba = [0, 0], vtkUnsignedCharArray()
-    mapper.GetLastImage(size, rgba)
-    assert size == [width, height]
-    return numpy_support.vtk_to_numpy(rgba).reshape(height, width, 4).copy()
-
-
 def test_thread_count_does_not_change_the_image():
     grid = sparsegrid.scene("galaxy", 6)
     matrix = camera_matrix(64, 48)
@@ -334,21 +216,12 @@ def test_mapper_errors_are_reported_not_crashes():
 
 def run_sgrender(ranks, out, *extra):
     result = subprocess.run(
-        ["mpiexec", "-n", str(ranks), sys.executable, os.path.join(ROOT, "Python", "scripts", "sgrender.py"),
+        ["mpiexec", "-n", str(ranks), sys.executable, SGRENDER,
          "--scene", "galaxy", "--level", "6", "--size", "90", "61", "--out", str(out), "--threads", "1",
          "--stats", str(out) + ".json", *extra],
         capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     return result
-
-
-def read_png(path):
-    from vtkmodules.util import numpy_support
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    reader = vtkPNGReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    return numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).copy()
 
 
 def test_one_two_and_three_ranks_render_identical_images(tmp_path):
@@ -367,12 +240,11 @@ def test_one_two_and_three_ranks_render_identical_images(tmp_path):
 
 
 def test_sgrender_rejects_bad_arguments(tmp_path):
-    script = os.path.join(ROOT, "Python", "scripts", "sgrender.py")
     for bad in (["--size", "0", "10"], ["--previews", "150"], ["--mode", "phong"], ["--scene", "teapot"]):
-        result = subprocess.run([sys.executable, script, "--out", str(tmp_path / "x"), *bad],
+        result = subprocess.run([sys.executable, SGRENDER, "--out", str(tmp_path / "x"), *bad],
                                 capture_output=True, text=True, timeout=120)
         assert result.returncode != 0 and "error" in result.stderr, bad
-    missing = subprocess.run([sys.executable, script, "--file", str(tmp_path / "none.sgrid"),
+    missing = subprocess.run([sys.executable, SGRENDER, "--file", str(tmp_path / "none.sgrid"),
                               "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120)
     assert missing.returncode == 1 and "cannot load" in missing.stderr
     assert not list(tmp_path.glob("x*"))
@@ -383,17 +255,16 @@ def test_sgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
     grid.save(str(tmp_path / "g.sgrid"))
     sparsegrid.write_sgpp(grid, tmp_path / "g.grid", tmp_path / "surpluses.txt")
     sparsegrid.write_tasmanian(grid, tmp_path / "g.tsg", binary=True)
-    script = os.path.join(ROOT, "Python", "scripts", "sgrender.py")
     images = {}
     for name, source in (("sgrid", ["g.sgrid"]), ("sgpp", ["g.grid", "--surplus-file", "surpluses.txt"]),
                          ("tasmanian", ["g.tsg"])):
-        result = subprocess.run([sys.executable, script, "--size", "90", "61", "--out", name, "--file", *source],
+        result = subprocess.run([sys.executable, SGRENDER, "--size", "90", "61", "--out", name, "--file", *source],
                                 capture_output=True, text=True, timeout=120, cwd=tmp_path)
         assert result.returncode == 0, result.stdout + result.stderr
         images[name] = read_png(tmp_path / f"{name}_final.png")
     assert images["sgrid"].std() > 5
     assert np.array_equal(images["sgpp"], images["sgrid"]) and np.array_equal(images["tasmanian"], images["sgrid"])
-    missing = subprocess.run([sys.executable, script, "--file", "g.grid", "--out", "x"], capture_output=True,
+    missing = subprocess.run([sys.executable, SGRENDER, "--file", "g.grid", "--out", "x"], capture_output=True,
                              text=True, timeout=120, cwd=tmp_path)
     assert missing.returncode == 1 and "cannot open 'g.alpha'" in missing.stderr  # the default surplus file
 

@@ -1,16 +1,13 @@
-"""Evaluation equals Tasmanian 8.3's local polynomial grid (SPEC §2, §5): an independent library."""
+"""Evaluation equals Tasmanian 8.3's local polynomial grid of order 1 without boundary
+(localp-zero, depth n - 1 for our level n) on smooth and oscillating test functions: an
+independent library."""
 # ctest labels: core
 import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import ridge, smooth_bump
-
-try:
-    import Tasmanian
-except ImportError as error:  # a missing reference must fail, not skip: ./sgvis setup installs it
-    raise ImportError("Tasmanian 8.3 is needed for this test; run ./sgvis setup (it installs it "
-                      "into build/venv)") from error
+from sgtesting.fields import ridge, smooth_bump
+from sgtesting.tasmanian_grids import Tasmanian
 
 
 def tasmanian_grid(level, f):

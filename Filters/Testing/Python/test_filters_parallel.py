@@ -5,7 +5,7 @@ import subprocess
 import sys
 
 import sparsegrid
-from conftest import MPI_ENV
+from sgtesting.processes import MPI_ENV
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 

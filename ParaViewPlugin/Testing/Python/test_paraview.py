@@ -1,18 +1,18 @@
 """The SparseGridVis ParaView plugin through paraview.simple (pvpython, pvbatch)."""
 # ctest labels: paraview mpi
 import ast
-import contextlib
 import json
 import os
 import subprocess
 
+import numpy as np
 import pytest
 
 import sparsegrid
-from conftest import MPI_ENV, shared_data, show_galaxy_script
-
-PVSGRENDER = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                          "Python", "scripts", "pvsgrender.py")
+from sgtesting.images import read_png
+from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
+from sgtesting.paths import PVSGRENDER, shared_data
+from sgtesting.processes import MPI_ENV, pvserver
 
 # `source build/env.sh` (and ctest) put the plugin on PV_PLUGIN_PATH, which ParaView loads at start-up
 # in every process: pvpython, pvbatch ranks, pvserver ranks and the GUI.
@@ -62,7 +62,6 @@ print("VOLUME", grid.GetDataInformation().GetBounds())
     assert ast.literal_eval(lines["VOLUME"]) == pytest.approx((0.0, 63 * 3.2, 0.0, 63 * 3.2, 0.0, 92 * 1.5))
     # The probe through ParaView equals the core evaluation of the file it wrote.
     grid = sparsegrid.SparseGrid.load(str(out))
-    import numpy as np
     # vtkLineSource stores float32 points: evaluate where the probe did.
     points = (np.linspace(-1, 1, 21)[:, None] * np.ones((1, 3))).astype(np.float32).astype(np.float64)
     assert [float(v) for v in lines["PROBE"].split()] == list(grid.evaluate(points))
@@ -94,11 +93,6 @@ SaveData(r"{out}", proxy=src)
 
 
 def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
-    import json
-
-    import numpy as np
-    from test_rendering import read_png
-
     for ranks in (1, 2):
         out = tmp_path / f"r{ranks}"
         command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
@@ -117,11 +111,9 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
 
 
 @pytest.mark.parametrize("mode", ["dvr", "iso"])
-def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path):
+def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path, baselines):
     """1, 2 and 3 pvbatch ranks (IceT composites from 2 on; the outline exists on rank 0 only)
     give bit-identical previews and final images, which match the baseline."""
-    from test_rendering import read_png, regression_png
-
     images = {}
     for ranks in (1, 2, 3):
         out = tmp_path / f"r{ranks}"
@@ -137,49 +129,12 @@ def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path):
             differ = int((images[ranks][k] != images[1][k]).any(axis=-1).sum())
             assert differ == 0, f"{ranks} ranks: {differ} pixels differ from 1 rank ({['preview', 'final'][k]})"
     assert images[1][1].std() > 5
-    regression_png(tmp_path / "r1_final.png", f"TestPVBatch_galaxy_{mode}", tmp_path)
-
-
-# Run by the pvpython client (argv: port, output prefix) or, with "builtin", by pvbatch itself.
-CLIENT = """
-import math
-import sys
-from paraview.simple import *
-import sparsegrid.SparseGridRepresentation  # typed access to the client's own mapper
-target = sys.argv[1]  # builtin, PORT, HOST:PORT, or rc:PORT (wait for the servers to connect)
-if target.startswith("rc:"):
-    ReverseConnect(target[3:])
-elif target != "builtin":
-    host, _, port = target.rpartition(":")
-    Connect(host or "localhost", int(port))
-out = sys.argv[2]
-ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-""" + show_galaxy_script(6, (120, 90)) + """
-# ParaView's default comes from the data information, which counts the replicated cells once a rank.
-rep.ScalarOpacityUnitDistance = 0.05
-# Progressive: each Render() adds one pass; the limit keeps the screenshot's render from adding rays.
-done = 0
-for k, fraction in enumerate([0.02, 0.1, 0.4, 1.0]):
-    slots = math.ceil(fraction * 120 * 90 / ranks)
-    rep.SparseGridRaysLimit = slots
-    rep.SparseGridRaysPerPass = slots - done
-    done = slots
-    Render(view)
-    SaveScreenshot(f"{out}_pass{k}.png", view, ImageResolution=[120, 90])
-rep.SparseGridColorByRank = 1  # drawn from the finished rays: no restart
-Render(view)
-SaveScreenshot(f"{out}_ranks.png", view, ImageResolution=[120, 90])
-client_mapper = rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
-print("CLIENT-RAYS", client_mapper.GetRays(), "RANKS", ranks)
-"""
+    baselines.assert_png_matches(tmp_path / "r1_final.png", f"galaxy_{mode}")
 
 
 def test_client_server_renders_on_both_server_ranks(tmp_path):
-    import numpy as np
-    from test_rendering import read_png
-
     with pvserver(2, MPI_ENV) as (port, server):
-        (tmp_path / "client.py").write_text(CLIENT)
+        (tmp_path / "client.py").write_text(PASSES_AND_RANKS_CLIENT)
         out = tmp_path / "cs"
         result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
                                 capture_output=True, text=True, timeout=240, env=MPI_ENV)
@@ -203,49 +158,6 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     differ = int((passes[-1] != reference).any(axis=-1).sum())
     assert differ == 0, f"client-server and pvbatch differ at {differ} pixels"
     assert reference.std() > 5
-
-
-@contextlib.contextmanager
-def pvserver(ranks, env, launch=None):
-    """`mpiexec -n ranks pvserver` on a random port for the duration of the block, yielded once it
-    accepts connections (a fixed wait lost the race on a busy machine): yields the port and a
-    ServerLog whose text is the server's output so far, all of it once the block has ended.
-    `launch(port)`, when given, is the command that starts the servers instead."""
-    import random
-    import threading
-    import time
-
-    port = random.randint(20000, 40000)
-    command = launch(port) if launch else ["mpiexec", "-n", str(ranks), "pvserver", f"--server-port={port}"]
-    server = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-    log = ServerLog()
-    reader = threading.Thread(target=log.read, args=(server.stdout,), daemon=True)
-    reader.start()
-    try:
-        deadline = time.monotonic() + 120
-        while "Accepting connection" not in log.text and server.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.1)
-        assert "Accepting connection" in log.text, f"pvserver did not start listening:\n{log.text[-3000:]}"
-        yield port, log
-    finally:
-        server.terminate()
-        try:
-            server.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            server.kill()
-            server.wait()
-        reader.join(timeout=30)
-
-
-class ServerLog:
-    """A server's output, collected line by line while it runs."""
-
-    def __init__(self):
-        self.text = ""
-
-    def read(self, stream):
-        for line in stream:
-            self.text += line
 
 
 GUI_SCRIPT = """
@@ -283,8 +195,6 @@ def gui_env(tmp_path, env, **extra):
 
 
 def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
-    import numpy as np
-    from test_rendering import read_png
     script = tmp_path / "gui.py"
     script.write_text(GUI_SCRIPT)
     result = subprocess.run(["paraview", f"--script={script}"], capture_output=True, text=True, timeout=120,
@@ -495,12 +405,10 @@ def shot(source, path, value_range):
 def test_sgpp_and_tasmanian_files_open_in_pvpython_and_render_as_in_pvbatch(tmp_path):
     """Files written by SG++ and Tasmanian themselves open with OpenDataFile (the readers are
     chosen by content) and render as the same grids read from .sgrid files in pvbatch."""
-    import numpy as np
-    import pysgpp
-    import Tasmanian
-    from conftest import wavy
-    from interop_helpers import BOXES, from_unit, to_unit
-    from test_rendering import read_png
+    from sgtesting.fields import wavy
+    from sgtesting.interop import BOXES, to_unit
+    from sgtesting.sgpp_grids import pysgpp
+    from sgtesting.tasmanian_grids import Tasmanian
 
     tasmanian = Tasmanian.makeLocalPolynomialGrid(3, 1, 5, 1, "localp")
     tasmanian.setDomainTransform(np.array(BOXES[1]))
@@ -550,9 +458,6 @@ for path in (r"{tmp_path / 'bad.tsg'}", r"{tmp_path / 'bad.sgpp'}"):
 
 
 def test_pvsgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
-    import numpy as np
-    from test_rendering import read_png
-
     grid = sparsegrid.scene("orbital", 6)
     grid.save(str(tmp_path / "g.sgrid"))
     sparsegrid.write_sgpp(grid, tmp_path / "g.grid")

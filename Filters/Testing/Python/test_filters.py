@@ -10,8 +10,9 @@ from vtkmodules.vtkFiltersSources import vtkLineSource, vtkPlaneSource
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 
 import sparsegrid
-from conftest import VTKErrors, shared_data
-from scenes_reference import SCENES
+from sgtesting.paths import shared_data
+from sgtesting.reference_scenes import SCENES
+from sgtesting.vtk_errors import VTKErrors
 
 SCENE_BOUNDS = ((-1.0, 1.0),) * 3
 
