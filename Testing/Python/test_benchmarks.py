@@ -1,9 +1,10 @@
-"""The benchmark scripts keep working: quick runs on tiny sizes write complete, finite results.
+"""The benchmark scripts keep working: runs at their tiny sizes (--tiny) write complete, finite results.
 (Speeds are not asserted: they are measured by ./sgvis bench.)"""
 # ctest labels: benchmarks
 import json
 import math
 import os
+import statistics
 import subprocess
 import sys
 
@@ -29,7 +30,7 @@ def run(script, out, *args):
 
 def check_header(report, benchmark):
     """Every results file says what ran where: the CPU, its vector extensions and the build."""
-    assert report["benchmark"] == benchmark and report["mode"] in ("tiny", "quick", "full") and report["commit"]
+    assert report["benchmark"] == benchmark and report["mode"] == "tiny" and report["commit"]
     m = report["machine"]
     assert m["cpu"] and "model name" not in m["cpu"] and m["cores"] >= m["usable_cores"] >= 1
     for field in ("family", "model", "stepping"):
@@ -44,7 +45,7 @@ def check_header(report, benchmark):
 
 
 def test_core_benchmark_writes_its_results(tmp_path):
-    run("bench_core.py", tmp_path, "--quick")
+    run("bench_core.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "core.json").read_text())
     check_header(report, "core evaluation")
     assert [r["level"] for r in report["results"]] == [4, 6]
@@ -58,7 +59,8 @@ def test_core_benchmark_writes_its_results(tmp_path):
         assert sorted(entry["speedup_vs_tasmanian"]) == sorted(threads)
         assert list(entry["sgpp"]["points_per_s"]) == ["1"] and entry["sgpp"]["points_per_s"]["1"] > 0
         assert entry["sgpp"]["max_error"] < 1 and entry["tasmanian"]["max_error"] < 1
-        assert entry["hierarchize_s"] >= 0
+        times = entry["hierarchize_times_s"]   # the reported time is the median of the timed runs
+        assert len(times) == report["repeat"] and min(times) > 0 and entry["hierarchize_s"] == statistics.median(times)
     sets = report["instruction_sets"]
     assert [e["level"] for e in sets["results"]] == [6]
     for entry in sets["results"]:
@@ -78,10 +80,10 @@ def test_core_benchmark_writes_its_results(tmp_path):
 
 
 def test_interop_benchmark_writes_its_results(tmp_path):
-    run("bench_interop.py", tmp_path, "--quick")
+    run("bench_interop.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "interop.json").read_text())
     check_header(report, "SG++ and Tasmanian grids")
-    assert report["mode"] == "tiny" and finite_numbers(report)
+    assert finite_numbers(report)
     threads = [str(t) for t in report["threads"]]
     ladders, cases = report["reading"]["ladders"], report["reading"]["cases"]
     assert [(c["library"], c["format"]) for c in cases] == [("sgpp", "ascii"), ("tasmanian", "ascii"),
@@ -118,10 +120,10 @@ def test_interop_benchmark_writes_its_results(tmp_path):
 
 
 def test_multihost_benchmark_writes_its_results(tmp_path):
-    run("bench_multihost.py", tmp_path, "--quick")
+    run("bench_multihost.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "multihost.json").read_text())
     check_header(report, "rendering across hosts")
-    assert report["mode"] == "tiny" and finite_numbers(report)
+    assert finite_numbers(report)
     text = report_text(tmp_path, tmp_path / "report.md")
     assert "## 8. Across hosts" in text
     if "skipped" in report:   # no test hosts (not root): the report says why
@@ -155,7 +157,7 @@ def test_build_info_describes_this_build():
 
 
 def test_pixel_order_benchmark_writes_its_results(tmp_path):
-    run("bench_pixel_order.py", tmp_path, "--quick")
+    run("bench_pixel_order.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "pixel_order.json").read_text())
     check_header(report, "pixel order")
     assert set(report["load_balance"]) == {"galaxy", "orbital", "ct-head"}
@@ -177,11 +179,12 @@ def test_uniform_benchmark_writes_its_results(tmp_path):
     run("bench_uniform.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "uniform.json").read_text())
     check_header(report, "sparse grid against uniform grids in VTK")
-    assert report["mode"] == "tiny" and report["machine"]["mem_total_bytes"] > 0
+    assert report["machine"]["mem_total_bytes"] > 0
     for entry in report["scenes"]:
         for name in ("reference", "reference_check", "sparse"):
             assert entry[name]["render"]["render_s"] > 0 and entry[name]["coefficient_bytes"] > 0
-        assert entry["sparse"]["error"]["rms"] >= 0 and entry["reference_check"]["error"]["psnr_db"] > 0
+        # The reference has converged: its check (twice its step) is closer to it than the sparse render.
+        assert entry["reference_check"]["error"]["rms"] < entry["sparse"]["error"]["rms"]
         measured = [u for u in entry["uniform"] if "skipped" not in u]
         assert measured
         for u in measured:
@@ -194,7 +197,12 @@ def test_uniform_benchmark_writes_its_results(tmp_path):
             assert u["smart"]["render_mode"]
     ct = report["ct_head"]
     assert ct["voxels"]["array_bytes"] > 0 and ct["voxels"]["fixed_point"]["render_s"] > 0
-    assert ct["voxels"]["smart"]["error_vs_fixed_point"]["rms"] >= 0
+    # The three CT errors are distances between the same three images: the triangle inequality holds.
+    vtk_mappers = ct["voxels"]["smart"]["error_vs_fixed_point"]
+    for e in ct["sparse"]:
+        for measure in ("rms", "max_abs"):
+            to_fixed_point, to_smart = e["error_vs_fixed_point"][measure], e["error_vs_smart"][measure]
+            assert abs(to_fixed_point - to_smart) - 1e-9 <= vtk_mappers[measure] <= to_fixed_point + to_smart + 1e-9
     for e in ct["sparse"]:
         assert e["render"]["render_s"] > 0 and e["error_vs_fixed_point"]["rms"] > 0 and e["error_vs_smart"]
     assert finite_numbers(report)
@@ -247,7 +255,7 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
     assert text.count("Not measured yet: run `./sgvis bench`") >= 6
     results = tmp_path / "results"
     run("bench_levels.py", results, "--tiny")
-    run("bench_core.py", results, "--quick")
+    run("bench_core.py", results, "--tiny")
     text = report_text(results, tmp_path / "report.md")
     assert all(h in text for h in SECTION_HEADINGS)
     assert "| 6 | 3713 |" in text and "levels.png" in text and "model name" not in text
@@ -257,10 +265,10 @@ def test_report_has_every_section_with_or_without_results(tmp_path):
 
 
 def test_speed_benchmark_writes_its_results(tmp_path):
-    run("bench_speed.py", tmp_path, "--quick")
+    run("bench_speed.py", tmp_path, "--tiny")
     report = json.loads((tmp_path / "speed.json").read_text())
     check_header(report, "speed against error")
-    assert report["mode"] == "tiny" and finite_numbers(report)
+    assert finite_numbers(report)
     assert {(r["level"], r["step_cells"]) for r in report["per_ray"]} >= {(5, 0.5), (6, 4.0)}
     # Direct and incremental sample the same points: the images agree.
     assert all(r["max_difference_255"] <= 1.0 for r in report["per_ray"])
