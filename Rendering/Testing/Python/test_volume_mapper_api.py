@@ -10,7 +10,8 @@ import pytest
 from vtkmodules.vtkRenderingVolume import vtkVolumeMapper
 
 import sparsegrid
-from conftest import MPI_ENV, VTKErrors
+from sgtesting.processes import MPI_ENV
+from sgtesting.vtk_errors import VTKErrors
 from sparsegrid.rendering import Scene
 
 Mapper = sparsegrid.vtkSparseGridRayCastMapper

@@ -6,7 +6,7 @@ import subprocess
 
 import pytest
 
-from conftest import MPI_ENV
+from sgtesting.processes import MPI_ENV
 
 TWO_VOLUMES = """
 from paraview.simple import *
