@@ -46,6 +46,14 @@ if(SPARSEGRID_BUILD_PARAVIEW_PLUGIN)
   # files, libxml2, HDF5, NetCDF, Boost), which ParaView's config does not request itself.
   list(APPEND sparsegrid_vtk_components GUISupportQt libxml2 hdf5 netcdf xdmf3)
 endif()
+# The VTK modules' own regression tests (Filters/Testing, Rendering/Testing: their TEST_DEPENDS).
+if(BUILD_TESTING)
+  set(sparsegrid_vtk_tests ON)
+  list(APPEND sparsegrid_vtk_components FiltersModeling IOImage RenderingOpenGL2 TestingCore
+    TestingRendering)
+else()
+  set(sparsegrid_vtk_tests OFF)
+endif()
 find_package(VTK 9.2 REQUIRED
   COMPONENTS ${sparsegrid_vtk_components}
   HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
@@ -55,7 +63,7 @@ vtk_module_scan(
   MODULE_FILES ${sparsegrid_module_files}
   REQUEST_MODULES SparseGrid::Filters SparseGrid::Rendering
   PROVIDES_MODULES sparsegrid_modules
-  ENABLE_TESTS OFF)
+  ENABLE_TESTS ${sparsegrid_vtk_tests})
 vtk_module_build(
   MODULES ${sparsegrid_modules}
   INSTALL_EXPORT SparseGridVTK
