@@ -76,8 +76,8 @@ bool CheckGeometry(vtkSparseGridSource* source, bool boundary)
     }
   }
   // The closed form of the point count without boundary, and the count subspace by subspace.
-  const vtkIdType expected =
-    boundary ? CountPoints(Level, true) : (vtkIdType(1) << (Level - 1)) * (Level * Level - Level + 2) - 1;
+  const vtkIdType closedForm = (vtkIdType(1) << (Level - 1)) * (Level * Level - Level + 2) - 1;
+  const vtkIdType expected = boundary ? CountPoints(Level, true) : closedForm;
   if (!boundary && CountPoints(Level, false) != expected)
   {
     std::cerr << "The two point counts disagree: " << CountPoints(Level, false) << " and "

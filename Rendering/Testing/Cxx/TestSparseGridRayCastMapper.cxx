@@ -17,7 +17,8 @@ int TestSparseGridRayCastMapper(int argc, char* argv[])
   mapper->SetRaysPerPass(20000);
   auto window = SparseGridTest::MakeWindow(300, 300);
   const double viewport[4] = { 0.0, 0.0, 1.0, 1.0 };
-  SparseGridTest::AddScene(window, viewport, source, mapper, SparseGridTest::MakeProperty(0.0, 0.9));
+  SparseGridTest::AddScene(
+    window, viewport, source, mapper, SparseGridTest::MakeProperty(0.0, 0.9));
 
   window->Render();
   if (mapper->GetNumberOfPassesDone() != 1 || mapper->GetFractionDone() != 20000.0 / 90000.0 ||
