@@ -12,6 +12,7 @@
 #include "vtkNew.h"
 #include "vtkOutlineFilter.h"
 #include "vtkPNGReader.h"
+#include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
@@ -25,11 +26,13 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cstdlib>
 #include <initializer_list>
 #include <iostream>
+#include <string>
 
 namespace SparseGridTest
 {
@@ -121,7 +124,8 @@ inline int RenderToCompletion(
 /// vtkRegressionTestImage, then what VTK 9.2's comparison lacks, as it forgives differences of
 /// up to 105 levels per pixel: the image fails when more than 0.5 % of its pixels differ from
 /// the baseline by more than 2 levels (another CPU's rounding) or any pixel by more than 64.
-/// Returns vtkTesting::PASSED, FAILED or (no baseline given) NOT_RUN.
+/// A failed image is written to the test's temporary directory as VTK does (-T, named as the
+/// baseline). Returns vtkTesting::PASSED, FAILED or (no baseline given) NOT_RUN.
 inline int RegressionTestImage(int argc, char* argv[], vtkRenderWindow* window)
 {
   const int result = vtkRegressionTestImage(window);
@@ -162,8 +166,14 @@ inline int RegressionTestImage(int argc, char* argv[], vtkRenderWindow* window)
   }
   if (differing > 0.005 * actual->GetNumberOfTuples() || largest > 64.0)
   {
+    const std::string image = std::string(testing->GetTempDirectory()) + "/" +
+      vtksys::SystemTools::GetFilenameName(testing->GetValidImageFileName());
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(image.c_str());
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
     std::cerr << differing << " pixels differ from the baseline by more than 2 levels, the most by "
-              << largest << "\n";
+              << largest << "; the image is " << image << "\n";
     return vtkTesting::FAILED;
   }
   return vtkTesting::PASSED;
