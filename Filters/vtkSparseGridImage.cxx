@@ -271,6 +271,20 @@ std::string vtkSparseGridImage::GetValueName(vtkDataObject* data)
 }
 
 //------------------------------------------------------------------------------
+bool vtkSparseGridImage::GetValueRange(vtkDataObject* data, double range[2])
+{
+  const auto grid = Carried(data);
+  if (!grid)
+    return false;
+  const sparsegrid::SparseGrid nodal = grid->NodalGrid();
+  const double* values = nodal.GetCoefficients();
+  const auto [lo, hi] = std::minmax_element(values, values + nodal.GetNumberOfPoints());
+  range[0] = *lo;
+  range[1] = *hi;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkSparseGridImage::Create(vtkImageData* image, int level, bool boundary,
   const double bounds[6], const char* valueName, vtkDoubleArray* coefficients)
 {

@@ -66,6 +66,11 @@ public:
   static std::string GetValueName(vtkDataObject* data);
   ///@}
 
+  /// The range of the values at the sparse grid's nodes, from its coefficients (one
+  /// dehierarchized copy: O(N) time and memory, nothing expanded). The interpolant may reach a
+  /// little beyond it between nodes. False when `data` carries no sparse grid.
+  static bool GetValueRange(vtkDataObject* data, double range[2]);
+
   /// Makes `image` the sparse grid image of a level-n grid whose surpluses are `coefficients`
   /// (shared, not copied). Returns false, with an error, when the count or bounds do not fit.
   static bool Create(vtkImageData* image, int level, bool boundary, const double bounds[6],

@@ -1,5 +1,5 @@
 # pybind11 module over the numeric core, installed as sparsegrid._core.
-pybind11_add_module(_core MODULE sgPythonModule.cxx sgPythonInterop.cxx sgPythonRendering.cxx)
+pybind11_add_module(_core MODULE sgPythonModule.cxx sgPythonInterop.cxx sgPythonLook.cxx sgPythonRendering.cxx)
 target_link_libraries(_core PRIVATE SparseGrid::Core SparseGrid::RenderCore)
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${SPARSEGRID_PYTHON_DIR}/sparsegrid")

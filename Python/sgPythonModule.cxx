@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <sstream>
 
 namespace py = pybind11;
@@ -126,6 +127,7 @@ SparseGrid FromNodalValues(int level, const py::array_t<double, py::array::c_sty
 
 void BindRendering(py::module_& m);
 void BindInterop(py::module_& m);
+void BindLook(py::module_& m);
 
 PYBIND11_MODULE(_core, m)
 {
@@ -256,12 +258,12 @@ PYBIND11_MODULE(_core, m)
     .def(
       "nodal_values",
       [](const SparseGrid& g, int threads) {
-        SparseGrid copy(g.GetLevel(), g.GetBounds(), g.HasBoundary(), g.GetValueName());
-        std::copy(g.GetCoefficients(), g.GetCoefficients() + g.GetNumberOfPoints(), copy.GetCoefficients());
+        std::optional<SparseGrid> nodal;
         {
           py::gil_scoped_release release;
-          copy.Dehierarchize(threads);
+          nodal = g.NodalGrid(threads);
         }
+        SparseGrid& copy = *nodal;
         return View(copy.GetCoefficientBuffer(), copy.GetCoefficients(),
           { static_cast<py::ssize_t>(copy.GetNumberOfPoints()) });
       },
@@ -293,4 +295,5 @@ PYBIND11_MODULE(_core, m)
       return text.str();
     });
   BindInterop(m); // after SparseGrid, so its signatures name the Python class
+  BindLook(m);
 }

@@ -3,6 +3,7 @@
 #include "sgMemory.h"
 #include "sgParallel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -217,6 +218,15 @@ void SparseGrid::Hierarchize(int threads)
 void SparseGrid::Dehierarchize(int threads)
 {
   TransformPoles(*this->GridLayout, this->GetCoefficients(), true, threads);
+}
+
+//------------------------------------------------------------------------------
+SparseGrid SparseGrid::NodalGrid(int threads) const
+{
+  SparseGrid nodal(this->GetLevel(), this->WorldBounds, this->HasBoundary(), this->ValueName);
+  std::copy_n(this->GetCoefficients(), this->GetNumberOfPoints(), nodal.GetCoefficients());
+  nodal.Dehierarchize(threads);
+  return nodal;
 }
 
 //------------------------------------------------------------------------------

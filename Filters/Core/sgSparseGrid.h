@@ -83,6 +83,8 @@ public:
   void Hierarchize(int threads = 0);
   /// Hierarchical surpluses -> nodal values, in place; the inverse of Hierarchize.
   void Dehierarchize(int threads = 0);
+  /// A copy of this grid whose coefficients are the values at its nodes (Dehierarchize).
+  SparseGrid NodalGrid(int threads = 0) const;
 
   /// max_i |alpha_(l,i)| for every subspace, in Layout order.
   std::vector<double> SubspaceMaxAbs(int threads = 0) const;

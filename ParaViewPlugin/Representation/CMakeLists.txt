@@ -2,3 +2,4 @@ set(classes
   vtkSparseGridVolumeRepresentation)
 
 vtk_module_add_module(SparseGrid::Representation CLASSES ${classes})
+vtk_module_link(SparseGrid::Representation PRIVATE SparseGrid::RenderCore)

@@ -15,7 +15,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
-#include "sgEvaluator.h"
+#include "sgLook.h"
 
 #include <algorithm>
 #include <optional>
@@ -227,30 +227,14 @@ void vtkSparseGridVolumeRepresentation::UpdateDefaultTransferFunction()
   const std::optional<sparsegrid::SparseGrid> grid = vtkSparseGridImage::Extract(this->Cache, error);
   if (!grid)
     return;
-  // The range at a 17^3 lattice of points: cheap, and enough for a first colour map.
-  constexpr int n = 17;
-  const sparsegrid::Bounds& b = grid->GetBounds();
-  std::vector<double> xyz;
-  xyz.reserve(3 * n * n * n);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        for (int d = 0, c[3] = { i, j, k }; d < 3; ++d)
-          xyz.push_back(b[2 * d] + (b[2 * d + 1] - b[2 * d]) * c[d] / (n - 1));
-  std::vector<double> values(n * n * n);
-  sparsegrid::Evaluator(*grid).Evaluate(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
-  double lo = *std::min_element(values.begin(), values.end());
-  double hi = *std::max_element(values.begin(), values.end());
-  if (!(hi > lo))
-    hi = lo + 1.0;
+  // The look the VTK scripts give the grid (sgLook.h), from its nodal values.
+  const sparsegrid::ValueLevels levels = sparsegrid::LevelsOfGrid(*grid);
   this->DefaultColors->RemoveAllPoints();
-  this->DefaultColors->AddRGBPoint(lo, 0.23, 0.30, 0.75);
-  this->DefaultColors->AddRGBPoint(0.5 * (lo + hi), 0.87, 0.87, 0.87);
-  this->DefaultColors->AddRGBPoint(hi, 0.71, 0.02, 0.15);
+  for (const auto& point : sparsegrid::ColorPoints(levels.Start, levels.Hi, sparsegrid::ColorMaps().front().first))
+    this->DefaultColors->AddRGBPoint(point[0], point[1], point[2], point[3]);
   this->DefaultOpacity->RemoveAllPoints();
-  this->DefaultOpacity->AddPoint(lo, 0.0);
-  this->DefaultOpacity->AddPoint(lo + 0.15 * (hi - lo), 0.0);
-  this->DefaultOpacity->AddPoint(hi, 0.8);
+  for (const auto& point : sparsegrid::OpacityPoints(levels))
+    this->DefaultOpacity->AddPoint(point[0], point[1]);
 }
 
 //------------------------------------------------------------------------------

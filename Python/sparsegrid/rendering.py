@@ -43,7 +43,7 @@ def default_property(lo, hi, box_size, start=None, colormap="cool-to-warm"):
 
 def image_levels(image):
     """(lo, hi, start) of a sparse grid image's nodal values (see sparsegrid.look.value_levels)."""
-    return look.value_levels(from_image(image).nodal_values())
+    return look.grid_levels(from_image(image))
 
 
 class Scene:

@@ -4,6 +4,7 @@ add_library(sgrender STATIC
   sgBlockTable.cxx
   sgCompositing.cxx
   sgCubic.cxx
+  sgLook.cxx
   sgMatrix.cxx
   sgPixelOrder.cxx
   sgPreview.cxx
@@ -20,7 +21,7 @@ target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgBlockTable.h sgCompositing.h sgCubic.h sgMatrix.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
+install(FILES sgBlockTable.h sgCompositing.h sgCubic.h sgLook.h sgMatrix.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
   sgTransferFunction.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
