@@ -324,3 +324,18 @@ def test_sparse_grid_survives_shallow_copy_and_delivery_serialization():
     reader.SetBinaryInputString(writer.GetOutputStdString(), len(writer.GetOutputStdString()))
     reader.Update()
     assert surpluses(reader.GetOutput()).tobytes() == reference
+
+
+@pytest.mark.parametrize("scene, boundary", [("galaxy", False), ("marschner-lobb", True)])
+def test_value_range_is_the_range_at_the_nodes(scene, boundary):
+    grid = sparsegrid.scene(scene, 6, boundary=boundary)
+    image = vtkImageData()
+    sparsegrid.to_image(grid, image)
+    values = grid.nodal_values()
+    value_range = [0.0, 0.0]
+    assert sparsegrid.vtkSparseGridImage.GetValueRange(image, value_range)
+    assert value_range == [values.min(), values.max()]
+    # The nodes' values straight from the scene's formula: the range really is theirs.
+    formula = SCENES[scene](grid.points())
+    assert value_range == pytest.approx([formula.min(), formula.max()], abs=1e-12)
+    assert not sparsegrid.vtkSparseGridImage.GetValueRange(vtkImageData(), value_range)
