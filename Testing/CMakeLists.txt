@@ -41,4 +41,8 @@ sparsegrid_add_pytests(
   "${PROJECT_SOURCE_DIR}/ParaViewPlugin/Testing/Python"
   "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
+# The code must be formatted as .clang-format and ruff.toml say (./sgvis format applies both).
+add_test(NAME lint COMMAND "${SPARSEGRID_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/lint.py")
+set_tests_properties(lint PROPERTIES LABELS lint)
+
 add_subdirectory(Performance)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Makes (or repairs) the test venv: Tasmanian 8.3 and SG++ 3.3.1, the independent references of the
-tests and benchmarks, over the system's Python packages (ParaView, numpy, matplotlib, mpi4py).
+tests and benchmarks, and ruff, the Python formatter and linter of the lint test, over the system's
+Python packages (ParaView, numpy, matplotlib, mpi4py).
 
     /usr/bin/python3 Testing/make_test_venv.py VENV
 
@@ -22,7 +23,7 @@ import subprocess
 import sys
 import venv
 
-PACKAGES = ["numpy<2", "tasmanian==8.3", "pysgpp==3.3.1"]
+PACKAGES = ["numpy<2", "tasmanian==8.3", "pysgpp==3.3.1", "ruff==0.17.5"]
 
 # Both libraries must really compute, not only import: a broken library path only fails on use.
 CHECK = """
@@ -34,6 +35,8 @@ sg = pysgpp.Grid.createLinearGrid(3)
 sg.getGenerator().regular(2)
 alpha = pysgpp.DataVector(sg.getSize(), 1.0)
 assert sg.getSize() == 7 and pysgpp.createOperationEval(sg).eval(alpha, pysgpp.DataVector([0.5] * 3)) == 1.0
+import os, subprocess, sys
+subprocess.run([os.path.join(os.path.dirname(sys.executable), "ruff"), "--version"], check=True, capture_output=True)
 """
 
 
@@ -91,8 +94,8 @@ def main(argv):
     repair_tasmanian(python)
     reason = check(python)
     if reason:
-        raise SystemExit(f"make_test_venv: Tasmanian or SG++ does not evaluate in {root}: {reason}")
-    log("Tasmanian and SG++ evaluate")
+        raise SystemExit(f"make_test_venv: Tasmanian, SG++ or ruff does not work in {root}: {reason}")
+    log("Tasmanian and SG++ evaluate, ruff runs")
     return 0
 
 
