@@ -11,6 +11,7 @@ from vtkmodules.vtkRenderingVolume import vtkVolumeMapper
 
 import sparsegrid
 from sgtesting.processes import MPI_ENV
+from sgtesting.rendering import scene_source
 from sgtesting.vtk_errors import VTKErrors
 from sparsegrid.rendering import Scene
 
@@ -19,10 +20,7 @@ SIZE = (64, 48)
 
 
 def galaxy_scene(mode="dvr"):
-    source = sparsegrid.vtkSparseGridSource()
-    source.SetSceneName("galaxy")
-    source.SetLevel(5)
-    source.Update()
+    source = scene_source("galaxy", 5)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), SIZE, mode, outline=False)
     scene.source = source  # keeps the pipeline alive
     return scene
