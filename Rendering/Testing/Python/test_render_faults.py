@@ -7,7 +7,6 @@ Every fault is injected at a point the test has observed (a preview on disk, a t
 growing), never after a fixed sleep; every wait is bounded. Timings are printed (pytest -s shows
 them)."""
 # ctest labels: rendering mpi large
-import importlib.util
 import json
 import os
 import signal
@@ -18,6 +17,7 @@ import numpy as np
 import pytest
 
 import sparsegrid
+from sparsegrid import cli
 from sgtesting.images import png_is_complete, read_png
 from sgtesting.long_render import (ENDS_WITHIN, assert_a_signal_mid_render_leaves_no_partial_output,
                                    assert_only_the_complete_preview, signal_cases, start_long_render)
@@ -134,7 +134,7 @@ def test_signal_mid_render_leaves_no_partial_output(tmp_path, jobs, program, ran
 
 
 def test_pass_planner_aims_at_one_second_passes():
-    planner = load_sgrender().PassPlanner()
+    planner = cli.PassPlanner()
     assert planner.next(10 ** 6) == 4096 and planner.next(100) == 100
     planner.measured(4096, 0.1)    # fast: at most doubles
     assert planner.chunk == 8192
@@ -169,13 +169,6 @@ def test_short_passes_do_not_change_the_image(tmp_path):
 # ---------------------------------------------------------------------------------------------
 # Limits: what sgrender.py, the pixel order and the mapper refuse, before allocating
 
-def load_sgrender():
-    spec = importlib.util.spec_from_file_location("sgrender", SGRENDER)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 BAD_ARGUMENTS = [
     (["--level", "0"], "--level must be within 1..30, got 0"),
     (["--level", "31"], "--level must be within 1..30, got 31"),
@@ -207,9 +200,8 @@ BAD_ARGUMENTS = [
 
 @pytest.mark.parametrize("arguments,message", BAD_ARGUMENTS, ids=[" ".join(a)[:40] for a, _ in BAD_ARGUMENTS])
 def test_sgrender_refuses_bad_parameters_naming_them(arguments, message, capsys):
-    sgrender = load_sgrender()
     with pytest.raises(SystemExit) as refused:
-        sgrender.parse(arguments)
+        cli.parse(arguments)
     assert refused.value.code == 2
     assert message in capsys.readouterr().err
 
@@ -233,7 +225,7 @@ EDGE_VALUES = [
 
 @pytest.mark.parametrize("arguments,parsed", EDGE_VALUES, ids=[" ".join(a)[:40] for a, _ in EDGE_VALUES])
 def test_sgrender_accepts_the_edge_values(arguments, parsed, tmp_path):
-    args = load_sgrender().parse(arguments + ["--out", str(tmp_path / "x")])
+    args = cli.parse(arguments + ["--out", str(tmp_path / "x")])
     assert {name: getattr(args, name) for name in parsed} == parsed
 
 
@@ -291,6 +283,7 @@ MAPPER_ON_RANKS = r"""
 from mpi4py import MPI
 from vtkmodules.vtkParallelMPI import vtkMPIController
 import sparsegrid
+from sparsegrid import cli
 from sparsegrid.rendering import Scene
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
