@@ -18,7 +18,7 @@ import sparsegrid
 from sgtesting.images import read_png
 from sgtesting.paths import PVSGRENDER, PYTHON, SGRENDER
 from sgtesting.processes import MPI_ENV, pvserver
-from sgtesting.rendering import last_image, scene_ray_ends
+from sgtesting.rendering import last_image, scene_ray_ends, scene_source
 from sparsegrid.rendering import Scene
 
 SIZE = (160, 120)
@@ -51,10 +51,7 @@ def expected_preview(rays, frame, sources):
 def checked_vtk_previews():
     """The VTK mapper's displayed previews of the test scene, each checked pixel for pixel against
     the rule; (H, W, 3) arrays, bottom row first."""
-    source = sparsegrid.vtkSparseGridSource()
-    source.SetSceneName("marschner-lobb")
-    source.SetLevel(6)
-    source.Update()
+    source = scene_source("marschner-lobb", 6)
     width, height = SIZE
     scene = Scene(source.GetOutputPort(), source.GetOutput(), SIZE, "dvr")
     scene.mapper.SetNumberOfThreads(1)
