@@ -8,7 +8,8 @@ regression tests, named after them.)
 
 With SPARSEGRID_UPDATE_BASELINES=1 a comparison writes the baseline from the image instead and
 fails the test, naming the file: a baseline compared with itself proves nothing, and a skip would
-still let ctest count the file as passed. The failure ends the test, so a test compares one image.
+still let ctest count the file as passed. The failure ends the test, so each test compares one
+image (a second one would never be written).
 """
 import os
 import pathlib
