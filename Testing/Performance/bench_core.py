@@ -53,14 +53,14 @@ def library_case(case):
     x = random_points(case["points"])
     if case["library"] == "tasmanian":
         import Tasmanian
-        from test_tasmanian import tasmanian_grid
+        from sgtesting.tasmanian_grids import tasmanian_grid
         grid = tasmanian_grid(case["level"], field)
         values = []
         seconds = median_time(lambda: values.append(grid.evaluateBatch(x)[:, 0]), case["repeat"])
         version = Tasmanian.__version__
     else:   # SG++ 3.3's linear grid regular(level) (our level convention), batched evaluation
         import pysgpp
-        from test_sgpp import sgpp_interpolant
+        from sgtesting.sgpp_grids import sgpp_interpolant
         grid, alpha = sgpp_interpolant(case["level"], field)
         points = pysgpp.DataMatrix(x)   # the operation keeps a reference, not a copy: keep it alive
         evaluation = pysgpp.createOperationMultipleEval(grid, points)

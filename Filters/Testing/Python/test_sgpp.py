@@ -7,18 +7,7 @@ import pytest
 
 import sparsegrid
 from sgtesting.fields import ridge, smooth_bump
-from sgtesting.sgpp_grids import pysgpp, sgpp_evaluate
-
-
-def sgpp_interpolant(level, f):
-    grid = pysgpp.Grid.createLinearGrid(3)
-    grid.getGenerator().regular(level)
-    storage = grid.getStorage()
-    nodes = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)]
-                      for i in range(storage.getSize())])
-    alpha = pysgpp.DataVector(f(nodes))
-    pysgpp.createOperationHierarchisation(grid).doHierarchisation(alpha)
-    return grid, alpha
+from sgtesting.sgpp_grids import sgpp_evaluate, sgpp_interpolant
 
 
 @pytest.mark.parametrize("level", range(1, 9))

@@ -7,14 +7,7 @@ import pytest
 
 import sparsegrid
 from sgtesting.fields import ridge, smooth_bump
-from sgtesting.tasmanian_grids import Tasmanian
-
-
-def tasmanian_grid(level, f):
-    grid = Tasmanian.makeLocalPolynomialGrid(3, 1, level - 1, 1, "localp-zero")
-    grid.setDomainTransform(np.array([[0.0, 1.0]] * 3))
-    grid.loadNeededPoints(f(grid.getNeededPoints()).reshape(-1, 1))
-    return grid
+from sgtesting.tasmanian_grids import Tasmanian, tasmanian_grid
 
 
 @pytest.mark.parametrize("level", range(2, 11))

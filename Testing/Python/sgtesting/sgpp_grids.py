@@ -33,6 +33,14 @@ def interpolate(grid, bounds, f):
     return alpha
 
 
+def sgpp_interpolant(level, f):
+    """SG++'s regular(level) linear grid without boundary on the unit cube (our level `level`) and
+    its surpluses of f."""
+    grid = pysgpp.Grid.createLinearGrid(3)
+    grid.getGenerator().regular(level)
+    return grid, interpolate(grid, BOXES[0], f)
+
+
 def sgpp_evaluate(grid, alpha, points):
     # Point by point: SG++'s batched evaluation fails on grids of level < 3.
     evaluation = pysgpp.createOperationEval(grid)

@@ -23,6 +23,15 @@ def make(rule, depth, bounds, f, order=1, outputs=1):
     return grid
 
 
+def tasmanian_grid(level, f):
+    """Tasmanian's local polynomial grid of our level `level` without boundary (localp-zero, depth
+    level - 1) on the unit cube, loaded with f."""
+    grid = Tasmanian.makeLocalPolynomialGrid(3, 1, level - 1, 1, "localp-zero")
+    grid.setDomainTransform(np.array([[0.0, 1.0]] * 3))
+    grid.loadNeededPoints(f(grid.getNeededPoints()).reshape(-1, 1))
+    return grid
+
+
 def refined(rule, rounds):
     """A grid Tasmanian refines itself around a sharp front (classic surplus refinement)."""
     grid = make(rule, 3, BOXES[0], vanishing_front)
