@@ -32,7 +32,7 @@ import bench_util as bu  # noqa: E402
 SCRIPT = os.path.abspath(__file__)
 LIBRARIES = {"sgpp": "SG++ 3.3.1", "tasmanian": "Tasmanian 8.3"}
 FORMATS = {"sgpp": ["ascii"], "tasmanian": ["ascii", "binary"]}
-TRANSFER_TABLE = [[0.1, 0.2, 0.9, 0.0], [0.9, 0.8, 0.2, 0.6], [1.0, 0.3, 0.1, 0.9]]   # interop_helpers.render's
+TRANSFER_TABLE = [[0.1, 0.2, 0.9, 0.0], [0.9, 0.8, 0.2, 0.6], [1.0, 0.3, 0.1, 0.9]]   # sgtesting.interop.render's
 
 MODES = {
     "full": {"write_budget_s": 60.0, "max_level": 20, "refine_rounds": 10, "points": 100_000,

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Rendering across hosts: where a pass's time goes, the bytes a frame sends, and a model to many ranks.
 
-The hosts are Linux network namespaces on a bridge (Testing/Python/testhosts.py, needs root): h1 and
+The hosts are Linux network namespaces on a bridge (Testing/Python/sgtesting/testhosts.py, needs root): h1 and
 h2 run the ranks over Open MPI's TCP transport, a third host runs the ParaView client.
 1. Time per pass, 4 ranks at the mode's image size, on 1 host (4 on h1) and on 2 hosts (2 + 2):
    sgrender.py --stats splits it into ray casting (the slowest rank), gathering the pixels to rank 0

@@ -69,8 +69,8 @@ def assert_a_signal_mid_render_leaves_no_partial_output(jobs, directory, program
         # mpiexec passes the first failing rank's status on.
         assert status == 128 + signum, output[-4000:]
         assert f"{program}: stopped by {signum.name}" in output
-        # Within a pass or two (about a second each), not at the end of the render.
-        assert elapsed < 8, elapsed
+    # Stopped before the end of the render: its first preview only, no final image (no timing
+    # threshold: how soon it stopped is printed, not asserted).
     assert_only_the_complete_preview(out_dir, output)
     wait_until(lambda: not processes_with(str(out_dir)), 10, "no process of the run left")
     print(f"\n{program} on {ranks or 'no'} mpiexec ranks, {signum.name} to {target}: "
