@@ -146,9 +146,9 @@ int vtkImageDataToSparseGrid::RequestData(
     sparsegrid::FieldFunction sampler;
     switch (array->GetDataType())
     {
-      vtkTemplateMacro(sampler = sparsegrid::TrilinearSampler(
-                         static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-                         array->GetNumberOfComponents(), this->Component, volume));
+      vtkTemplateMacro(
+        sampler = sparsegrid::TrilinearSampler(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+          array->GetNumberOfComponents(), this->Component, volume));
       default:
         vtkErrorMacro("Unsupported array type " << array->GetDataTypeAsString() << ".");
         return 0;

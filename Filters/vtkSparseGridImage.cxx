@@ -76,8 +76,9 @@ sparsegrid::SparseGrid vtkSparseGridImage::NewGrid(
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridImage::Interpolate(vtkImageData* image, int level, const sparsegrid::Bounds& bounds,
-  bool boundary, const std::string& valueName, const sparsegrid::FieldFunction& field, int threads)
+void vtkSparseGridImage::Interpolate(vtkImageData* image, int level,
+  const sparsegrid::Bounds& bounds, bool boundary, const std::string& valueName,
+  const sparsegrid::FieldFunction& field, int threads)
 {
   sparsegrid::SparseGrid grid = NewGrid(level, bounds, boundary, valueName);
   grid.Interpolate(field, threads);
@@ -148,7 +149,8 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
 }
 
 //------------------------------------------------------------------------------
-std::optional<sparsegrid::SparseGrid> vtkSparseGridImage::Extract(vtkDataObject* data, std::string& error)
+std::optional<sparsegrid::SparseGrid> vtkSparseGridImage::Extract(
+  vtkDataObject* data, std::string& error)
 {
   vtkImageData* image = vtkImageData::SafeDownCast(data);
   if (!image)
@@ -158,13 +160,14 @@ std::optional<sparsegrid::SparseGrid> vtkSparseGridImage::Extract(vtkDataObject*
     return std::nullopt;
   }
   vtkFieldData* fields = image->GetFieldData();
-  auto* header = vtkDoubleArray::SafeDownCast(fields ? fields->GetAbstractArray(HeaderName) : nullptr);
+  auto* header =
+    vtkDoubleArray::SafeDownCast(fields ? fields->GetAbstractArray(HeaderName) : nullptr);
   auto* coefficients =
     vtkDoubleArray::SafeDownCast(fields ? fields->GetAbstractArray(CoefficientsName) : nullptr);
   if (!header || !coefficients)
   {
-    error = "the image carries no sparse grid (field data '" + std::string(HeaderName) +
-      "' and '" + CoefficientsName + "' as float64 arrays)";
+    error = "the image carries no sparse grid (field data '" + std::string(HeaderName) + "' and '" +
+      CoefficientsName + "' as float64 arrays)";
     return std::nullopt;
   }
   if (header->GetNumberOfValues() != 9 || header->GetValue(0) != LayoutVersion)
@@ -174,8 +177,8 @@ std::optional<sparsegrid::SparseGrid> vtkSparseGridImage::Extract(vtkDataObject*
   }
   const double level = header->GetValue(1);
   const double boundary = header->GetValue(2);
-  if (!(level >= sparsegrid::MinLevel && level <= sparsegrid::MaxLevel) || level != std::floor(level) ||
-    (boundary != 0.0 && boundary != 1.0))
+  if (!(level >= sparsegrid::MinLevel && level <= sparsegrid::MaxLevel) ||
+    level != std::floor(level) || (boundary != 0.0 && boundary != 1.0))
   {
     error = "the image's sparse grid header names an invalid level or boundary flag";
     return std::nullopt;
@@ -303,8 +306,8 @@ bool vtkSparseGridImage::Create(vtkImageData* image, int level, bool boundary,
     }
     sparsegrid::Bounds box;
     std::copy(bounds, bounds + 6, box.begin());
-    Store(sparsegrid::SparseGrid(level, box, boundary, valueName ? valueName : "value",
-            Share(coefficients)),
+    Store(sparsegrid::SparseGrid(
+            level, box, boundary, valueName ? valueName : "value", Share(coefficients)),
       image);
   }
   catch (const std::exception& error)

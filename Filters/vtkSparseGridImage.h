@@ -79,10 +79,11 @@ public:
 #ifndef __VTK_WRAP__
   /// A zero grid whose coefficients live in a new vtkDoubleArray, so that Store() hands them to
   /// an image without copying.
-  static sparsegrid::SparseGrid NewGrid(int level, const sparsegrid::Bounds& bounds, bool boundary,
-    const std::string& valueName);
+  static sparsegrid::SparseGrid NewGrid(
+    int level, const sparsegrid::Bounds& bounds, bool boundary, const std::string& valueName);
 
-  /// Storage for `count` coefficients inside a new vtkDoubleArray (a sparsegrid::ReadGrid allocator).
+  /// Storage for `count` coefficients inside a new vtkDoubleArray (a sparsegrid::ReadGrid
+  /// allocator).
   static std::shared_ptr<double> NewCoefficients(std::int64_t count);
 
   /// Makes `image` the sparse grid image of `grid`: geometry and field data; point data cleared.
@@ -93,7 +94,8 @@ public:
   /// Makes `image` the sparse grid image of the level-n interpolant of `field` (coefficients in a
   /// new vtkDoubleArray, no copies). @throws what sparsegrid::SparseGrid::Interpolate throws.
   static void Interpolate(vtkImageData* image, int level, const sparsegrid::Bounds& bounds,
-    bool boundary, const std::string& valueName, const sparsegrid::FieldFunction& field, int threads);
+    bool boundary, const std::string& valueName, const sparsegrid::FieldFunction& field,
+    int threads);
 
   /// Writes the geometry of the equivalent full grid of a level-n grid into pipeline information
   /// (WHOLE_EXTENT, ORIGIN, SPACING), for RequestInformation.

@@ -9,7 +9,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-
 vtkStandardNewMacro(vtkSparseGridReader);
 
 //------------------------------------------------------------------------------

@@ -89,7 +89,8 @@ int vtkSparseGridSource::RequestData(
     parameters.Decades = this->Decades;
     const auto scene = static_cast<sparsegrid::Scene>(this->Scene);
     vtkSparseGridImage::Interpolate(output, this->Level, sparsegrid::SceneBounds, this->Boundary,
-      sparsegrid::SceneName(scene), sparsegrid::SceneFunction(scene, parameters), this->NumberOfThreads);
+      sparsegrid::SceneName(scene), sparsegrid::SceneFunction(scene, parameters),
+      this->NumberOfThreads);
   }
   catch (const std::exception& error)
   {

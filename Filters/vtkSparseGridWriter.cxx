@@ -57,7 +57,8 @@ void vtkSparseGridWriter::WriteData()
     return;
   }
   std::string error;
-  const std::optional<sparsegrid::SparseGrid> carried = vtkSparseGridImage::Extract(this->GetInput(), error);
+  const std::optional<sparsegrid::SparseGrid> carried =
+    vtkSparseGridImage::Extract(this->GetInput(), error);
   if (!carried)
   {
     vtkErrorMacro("Cannot write " << this->FileName << ": " << error);

@@ -6,7 +6,6 @@
 
 #include "vtkObjectFactory.h"
 
-
 vtkStandardNewMacro(vtkTasmanianReader);
 
 //------------------------------------------------------------------------------

@@ -46,7 +46,8 @@ std::int64_t CheckPoints(const Points& points)
 }
 
 /// A numpy view of `count` doubles that keeps `owner` alive.
-py::array_t<double> View(std::shared_ptr<double> owner, double* data, std::vector<py::ssize_t> shape)
+py::array_t<double> View(
+  std::shared_ptr<double> owner, double* data, std::vector<py::ssize_t> shape)
 {
   auto* keep = new std::shared_ptr<double>(std::move(owner));
   py::capsule base(keep, [](void* p) { delete static_cast<std::shared_ptr<double>*>(p); });
@@ -95,7 +96,8 @@ py::array_t<double> WorldPoints(const SparseGrid& grid)
 SparseGrid FromFunction(int level, py::function f, const BoundsPairs& bounds, bool boundary,
   const std::string& name, int threads, std::int64_t chunk)
 {
-  auto call = [&f](const double* xyz, std::int64_t count, double* values) {
+  auto call = [&f](const double* xyz, std::int64_t count, double* values)
+  {
     py::gil_scoped_acquire acquire;
     py::array_t<double> points({ static_cast<py::ssize_t>(count), py::ssize_t(3) });
     std::copy(xyz, xyz + 3 * count, points.mutable_data());
@@ -103,8 +105,9 @@ SparseGrid FromFunction(int level, py::function f, const BoundsPairs& bounds, bo
     auto array = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(result);
     if (!array || array.ndim() != 1 || array.shape(0) != count)
     {
-      throw py::value_error("f must map an (N, 3) array to N values; for N = " +
-        std::to_string(count) + " it returned " + std::string(py::str(result.attr("__repr__")())).substr(0, 80));
+      throw py::value_error(
+        "f must map an (N, 3) array to N values; for N = " + std::to_string(count) +
+        " it returned " + std::string(py::str(result.attr("__repr__")())).substr(0, 80));
     }
     std::copy(array.data(), array.data() + count, values);
   };
@@ -112,7 +115,8 @@ SparseGrid FromFunction(int level, py::function f, const BoundsPairs& bounds, bo
   return SparseGrid::FromFunction(level, call, ToBounds(bounds), boundary, name, threads, chunk);
 }
 
-SparseGrid FromNodalValues(int level, const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
+SparseGrid FromNodalValues(int level,
+  const py::array_t<double, py::array::c_style | py::array::forcecast>& values,
   const BoundsPairs& bounds, bool boundary, const std::string& name, int threads)
 {
   if (values.ndim() != 1)
@@ -135,33 +139,37 @@ PYBIND11_MODULE(_core, m)
   m.doc() = "Regular 3D sparse grids of piecewise linear hats: construction, hierarchization, "
             "evaluation, file I/O.";
   static py::exception<FormatError> formatError(m, "FormatError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
-    try
+  py::register_exception_translator(
+    [](std::exception_ptr p)
     {
-      if (p)
-        std::rethrow_exception(p);
-    }
-    catch (const FormatError& e)
-    {
-      formatError(e.what());
-    }
-    catch (const OutOfMemory& e)
-    {
-      PyErr_SetString(PyExc_MemoryError, e.what());
-    }
-  });
+      try
+      {
+        if (p)
+          std::rethrow_exception(p);
+      }
+      catch (const FormatError& e)
+      {
+        formatError(e.what());
+      }
+      catch (const OutOfMemory& e)
+      {
+        PyErr_SetString(PyExc_MemoryError, e.what());
+      }
+    });
 
   m.attr("MIN_LEVEL") = MinLevel;
   m.attr("MAX_LEVEL") = MaxLevel;
   m.def("point_count", &Layout::CountPoints, py::arg("level"), py::arg("boundary") = false,
-    "Number of nodes of a level-n grid (SG++ regular(n), Tasmanian depth n-1), without building it.");
+    "Number of nodes of a level-n grid (SG++ regular(n), Tasmanian depth n-1), without building "
+    "it.");
 
   const SceneParameters defaults;
   m.def("scene_names", &SceneNames, "Names of the built-in scenes.");
   m.def(
     "scene",
     [](const std::string& name, int level, bool boundary, int threads, double frequency,
-      double alpha, unsigned seed, int blobs, double scale, double radius, double decades) {
+      double alpha, unsigned seed, int blobs, double scale, double radius, double decades)
+    {
       SceneParameters p;
       p.Frequency = frequency;
       p.Alpha = alpha;
@@ -184,9 +192,8 @@ PYBIND11_MODULE(_core, m)
 
   const BoundsPairs unit = { { { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } } };
   py::class_<SparseGrid>(m, "SparseGrid", "A regular 3D sparse grid; copies share coefficients.")
-    .def(py::init([](int level, const BoundsPairs& bounds, bool boundary, const std::string& name) {
-      return SparseGrid(level, ToBounds(bounds), boundary, name);
-    }),
+    .def(py::init([](int level, const BoundsPairs& bounds, bool boundary, const std::string& name)
+           { return SparseGrid(level, ToBounds(bounds), boundary, name); }),
       py::arg("level"), py::arg("bounds") = unit, py::arg("boundary") = false,
       py::arg("name") = "value", "A grid with all surpluses zero.")
     .def_static("from_function", &FromFunction, py::arg("level"), py::arg("f"),
@@ -200,7 +207,8 @@ PYBIND11_MODULE(_core, m)
     .def_static(
       "from_surpluses",
       [](int level, py::array_t<double, py::array::c_style | py::array::forcecast> surpluses,
-        const BoundsPairs& bounds, bool boundary, const std::string& name) {
+        const BoundsPairs& bounds, bool boundary, const std::string& name)
+      {
         if (surpluses.ndim() != 1)
           throw py::value_error("surpluses must be a 1D float64 array");
         const std::int64_t expected = Layout::CountPoints(level, boundary);
@@ -209,25 +217,29 @@ PYBIND11_MODULE(_core, m)
             std::to_string(expected) + " surpluses, got " + std::to_string(surpluses.shape(0)));
         // Share the array's memory; the deleter keeps the array alive and may run on any thread.
         auto* owner = new py::object(surpluses);
-        std::shared_ptr<double> buffer(surpluses.mutable_data(), [owner](double*) {
-          py::gil_scoped_acquire acquire;
-          delete owner;
-        });
+        std::shared_ptr<double> buffer(surpluses.mutable_data(),
+          [owner](double*)
+          {
+            py::gil_scoped_acquire acquire;
+            delete owner;
+          });
         return SparseGrid(level, ToBounds(bounds), boundary, name, std::move(buffer));
       },
-      py::arg("level"), py::arg("surpluses"), py::arg("bounds") = unit,
-      py::arg("boundary") = false, py::arg("name") = "value",
+      py::arg("level"), py::arg("surpluses"), py::arg("bounds") = unit, py::arg("boundary") = false,
+      py::arg("name") = "value",
       "A grid over existing surpluses (shared with the array when it is contiguous float64).")
     .def_static(
       "load",
-      [](const std::string& path) {
+      [](const std::string& path)
+      {
         py::gil_scoped_release release;
         return ReadGrid(path);
       },
       py::arg("path"), "Reads a .sgrid file; raises FormatError naming any defect.")
     .def(
       "save",
-      [](const SparseGrid& grid, const std::string& path) {
+      [](const SparseGrid& grid, const std::string& path)
+      {
         py::gil_scoped_release release;
         WriteGrid(grid, path);
       },
@@ -239,7 +251,8 @@ PYBIND11_MODULE(_core, m)
     .def_property("name", &SparseGrid::GetValueName, &SparseGrid::SetValueName)
     .def_property_readonly(
       "surpluses",
-      [](SparseGrid& g) {
+      [](SparseGrid& g)
+      {
         return View(g.GetCoefficientBuffer(), g.GetCoefficients(),
           { static_cast<py::ssize_t>(g.GetNumberOfPoints()) });
       },
@@ -257,7 +270,8 @@ PYBIND11_MODULE(_core, m)
       py::call_guard<py::gil_scoped_release>(), "In place: surpluses back to nodal values.")
     .def(
       "nodal_values",
-      [](const SparseGrid& g, int threads) {
+      [](const SparseGrid& g, int threads)
+      {
         std::optional<SparseGrid> nodal;
         {
           py::gil_scoped_release release;
@@ -270,7 +284,8 @@ PYBIND11_MODULE(_core, m)
       py::arg("threads") = 0, "The interpolant's values at the nodes (dehierarchized copy).")
     .def(
       "subspace_levels",
-      [](const SparseGrid& g) {
+      [](const SparseGrid& g)
+      {
         const auto& subspaces = g.GetLayout().GetSubspaces();
         py::array_t<int> levels({ static_cast<py::ssize_t>(subspaces.size()), py::ssize_t(3) });
         for (std::size_t s = 0; s < subspaces.size(); ++s)
@@ -280,20 +295,25 @@ PYBIND11_MODULE(_core, m)
       },
       "Level triple of every subspace, (S, 3), in storage order.")
     .def("subspace_max_abs", &SparseGrid::SubspaceMaxAbs, py::arg("threads") = 0,
-      py::call_guard<py::gil_scoped_release>(), "max |surplus| of every subspace, in storage order.")
+      py::call_guard<py::gil_scoped_release>(),
+      "max |surplus| of every subspace, in storage order.")
     .def(
       "truncation",
-      [](const SparseGrid& g, double eps) {
+      [](const SparseGrid& g, double eps)
+      {
         const Evaluator e(g, eps);
         return py::make_tuple(e.GetDroppedBound(), e.GetNumberOfKeptSubspaces());
       },
       py::arg("eps"), "(guaranteed error bound, kept subspaces) of evaluate(..., eps).")
-    .def("__repr__", [](const SparseGrid& g) {
-      std::ostringstream text;
-      text << "<sparsegrid.SparseGrid level=" << g.GetLevel() << (g.HasBoundary() ? " boundary" : "")
-           << " points=" << g.GetNumberOfPoints() << " name='" << g.GetValueName() << "'>";
-      return text.str();
-    });
+    .def("__repr__",
+      [](const SparseGrid& g)
+      {
+        std::ostringstream text;
+        text << "<sparsegrid.SparseGrid level=" << g.GetLevel()
+             << (g.HasBoundary() ? " boundary" : "") << " points=" << g.GetNumberOfPoints()
+             << " name='" << g.GetValueName() << "'>";
+        return text.str();
+      });
   BindInterop(m); // after SparseGrid, so its signatures name the Python class
   BindLook(m);
 }

@@ -36,12 +36,14 @@ void BindRendering(py::module_& m)
 {
   m.def(
     "render",
-    [](const SparseGrid& grid, py::array_t<double, py::array::c_style | py::array::forcecast> matrix,
-      int width, int height, const std::string& mode, double step, double eps,
-      std::pair<double, double> tfRange, py::array_t<double, py::array::c_style | py::array::forcecast> tfTable,
-      double unitDistance, double xrayScale, std::vector<std::tuple<double, std::array<double, 3>, double>> iso,
-      bool shade, int threads, py::object pixels, py::object depthLimit, const std::string& evaluation,
-      const std::string& lod, bool skipEmpty, int blockLevel) {
+    [](const SparseGrid& grid,
+      py::array_t<double, py::array::c_style | py::array::forcecast> matrix, int width, int height,
+      const std::string& mode, double step, double eps, std::pair<double, double> tfRange,
+      py::array_t<double, py::array::c_style | py::array::forcecast> tfTable, double unitDistance,
+      double xrayScale, std::vector<std::tuple<double, std::array<double, 3>, double>> iso,
+      bool shade, int threads, py::object pixels, py::object depthLimit,
+      const std::string& evaluation, const std::string& lod, bool skipEmpty, int blockLevel)
+    {
       if (matrix.size() != 16)
         throw py::value_error("view_projection must be a 4x4 matrix");
       if (tfTable.ndim() != 2 || tfTable.shape(1) != 4)
@@ -55,8 +57,9 @@ void BindRendering(py::module_& m)
       settings.Transfer.UnitDistance = unitDistance;
       settings.Transfer.Table.clear();
       for (py::ssize_t k = 0; k < tfTable.shape(0); ++k)
-        settings.Transfer.Table.push_back({ static_cast<float>(tfTable.at(k, 0)), static_cast<float>(tfTable.at(k, 1)),
-          static_cast<float>(tfTable.at(k, 2)), static_cast<float>(tfTable.at(k, 3)) });
+        settings.Transfer.Table.push_back(
+          { static_cast<float>(tfTable.at(k, 0)), static_cast<float>(tfTable.at(k, 1)),
+            static_cast<float>(tfTable.at(k, 2)), static_cast<float>(tfTable.at(k, 3)) });
       settings.XRayScale = xrayScale;
       for (const auto& [value, color, opacity] : iso)
         settings.Surfaces.push_back({ value, color, opacity });
@@ -85,8 +88,10 @@ void BindRendering(py::module_& m)
       }
       const std::vector<float> limit = DepthLimits(depthLimit, width, height);
       const RayCaster caster(grid, settings);
-      py::array_t<float> rgba({ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width), py::ssize_t(4) });
-      py::array_t<float> depth({ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width) });
+      py::array_t<float> rgba(
+        { static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width), py::ssize_t(4) });
+      py::array_t<float> depth(
+        { static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width) });
       std::fill(rgba.mutable_data(), rgba.mutable_data() + rgba.size(), 0.0f);
       std::fill(depth.mutable_data(), depth.mutable_data() + depth.size(), 1.0f);
       std::vector<float> listRgba(4 * list.size()), listDepth(list.size());
@@ -121,13 +126,13 @@ void BindRendering(py::module_& m)
     py::arg("grid"), py::arg("view_projection"), py::arg("width"), py::arg("height"),
     py::arg("mode") = "dvr", py::arg("step") = 0.0, py::arg("eps") = 0.0,
     py::arg("tf_range") = std::make_pair(0.0, 1.0),
-    py::arg("tf_table") = py::array_t<double>(std::vector<py::ssize_t>{ 2, 4 },
-      std::vector<double>{ 0, 0, 0, 0, 1, 1, 1, 1 }.data()),
+    py::arg("tf_table") = py::array_t<double>(
+      std::vector<py::ssize_t>{ 2, 4 }, std::vector<double>{ 0, 0, 0, 0, 1, 1, 1, 1 }.data()),
     py::arg("unit_distance") = 1.0, py::arg("xray_scale") = 1.0,
     py::arg("iso") = std::vector<std::tuple<double, std::array<double, 3>, double>>{},
     py::arg("shade") = false, py::arg("threads") = 0, py::arg("pixels") = py::none(),
-    py::arg("depth_limit") = py::none(), py::arg("evaluation") = "auto", py::arg("lod") = "blockwise",
-    py::arg("skip_empty") = true, py::arg("block_level") = -1,
+    py::arg("depth_limit") = py::none(), py::arg("evaluation") = "auto",
+    py::arg("lod") = "blockwise", py::arg("skip_empty") = true, py::arg("block_level") = -1,
     "Ray-cast `grid` for a camera given by its row-major world->clip matrix. Returns (rgba, depth, "
     "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom. "
     "evaluation: auto, direct or incremental; lod: how eps drops subspaces on the incremental path "
@@ -135,7 +140,8 @@ void BindRendering(py::module_& m)
 
   m.def(
     "pixel_order",
-    [](int width, int height) {
+    [](int width, int height)
+    {
       auto order = PixelOrder::Get(width, height);
       return ToArray(std::vector<std::int64_t>(order->GetOrder()));
     },
@@ -145,7 +151,8 @@ void BindRendering(py::module_& m)
   m.def(
     "rank_pixels",
     [](int width, int height, int nranks, int rank, const std::string& selection,
-      std::int64_t firstSlot, std::int64_t lastSlot) {
+      std::int64_t firstSlot, std::int64_t lastSlot)
+    {
       const Selection s = SelectionFromName(selection);
       std::vector<std::int64_t> pixels;
       {
@@ -156,18 +163,23 @@ void BindRendering(py::module_& m)
     },
     py::arg("width"), py::arg("height"), py::arg("nranks"), py::arg("rank"),
     py::arg("selection") = "default", py::arg("first_slot") = 0, py::arg("last_slot") = -1,
-    "The pixels rank `rank` of `nranks` renders, in its render order (one per slot of nranks rays), "
+    "The pixels rank `rank` of `nranks` renders, in its render order (one per slot of nranks "
+    "rays), "
     "optionally only those of slots [first_slot, last_slot).");
   py::class_<RayDistribution>(m, "RayDistribution",
     "The implicit assignment of an image's pixel order to ranks; shifts are computed on demand "
     "and kept, as the mapper keeps them across camera changes.")
-    .def(py::init([](int width, int height, int nranks, const std::string& selection) {
-      return std::make_unique<RayDistribution>(PixelOrder::Get(width, height), nranks, SelectionFromName(selection));
-    }),
+    .def(py::init(
+           [](int width, int height, int nranks, const std::string& selection)
+           {
+             return std::make_unique<RayDistribution>(
+               PixelOrder::Get(width, height), nranks, SelectionFromName(selection));
+           }),
       py::arg("width"), py::arg("height"), py::arg("nranks"), py::arg("selection") = "default")
     .def(
       "pixels",
-      [](const RayDistribution& d, int rank, std::int64_t firstSlot, std::int64_t lastSlot) {
+      [](const RayDistribution& d, int rank, std::int64_t firstSlot, std::int64_t lastSlot)
+      {
         std::vector<std::int64_t> pixels;
         {
           py::gil_scoped_release release;
@@ -180,7 +192,8 @@ void BindRendering(py::module_& m)
     .def_property_readonly("slots", &RayDistribution::GetNumberOfSlots);
   m.def(
     "pixel_owners",
-    [](int width, int height, int nranks, const std::string& selection) {
+    [](int width, int height, int nranks, const std::string& selection)
+    {
       const Selection s = SelectionFromName(selection);
       std::vector<std::int64_t> owners;
       {
@@ -189,7 +202,8 @@ void BindRendering(py::module_& m)
         const RayDistribution distribution(order, nranks, s);
         owners.resize(static_cast<std::size_t>(order->GetNumberOfPixels()));
         for (std::size_t x = 0; x < owners.size(); ++x)
-          owners[static_cast<std::size_t>(order->GetOrder()[x])] = distribution.OwnerOf(static_cast<std::int64_t>(x));
+          owners[static_cast<std::size_t>(order->GetOrder()[x])] =
+            distribution.OwnerOf(static_cast<std::int64_t>(x));
       }
       return ToArray(std::move(owners));
     },
@@ -198,7 +212,8 @@ void BindRendering(py::module_& m)
   m.def(
     "ray_ends",
     [](py::array_t<double, py::array::c_style | py::array::forcecast> matrix, int width, int height,
-      const Bounds& bounds, py::object depthLimit) {
+      const Bounds& bounds, py::object depthLimit)
+    {
       if (matrix.size() != 16)
         throw py::value_error("view_projection must be a 4x4 matrix");
       if (width < 1 || height < 1)
@@ -223,12 +238,14 @@ void BindRendering(py::module_& m)
     "zmax): 0 crosses it, 1 is stopped by the geometry at `depth_limit` inside it, 2 misses it.");
   m.def(
     "preview_sources",
-    [](int width, int height, std::int64_t rendered, py::object rayEnds) {
+    [](int width, int height, std::int64_t rendered, py::object rayEnds)
+    {
       auto order = PixelOrder::Get(width, height);
       std::vector<unsigned char> ends;
       if (!rayEnds.is_none())
       {
-        auto array = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(rayEnds);
+        auto array =
+          py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(rayEnds);
         if (!array)
           throw py::value_error("ray_ends must be an array of ray ends (0, 1, 2)");
         ends.assign(array.data(), array.data() + array.size());
@@ -236,7 +253,8 @@ void BindRendering(py::module_& m)
       std::vector<std::int64_t> sources;
       {
         py::gil_scoped_release release;
-        sources = rayEnds.is_none() ? PreviewSources(*order, rendered) : PreviewSources(*order, rendered, ends);
+        sources = rayEnds.is_none() ? PreviewSources(*order, rendered)
+                                    : PreviewSources(*order, rendered, ends);
       }
       return ToArray(std::move(sources));
     },
@@ -244,8 +262,11 @@ void BindRendering(py::module_& m)
     "For each flat pixel, the flat pixel whose value it shows after the first `rendered` rays "
     "(-1 while none is rendered). With `ray_ends` (ray_ends()), a pixel only shows a ray that "
     "ended as its own (-1 where none is rendered yet).");
-  m.def("selection_names", [] {
-    return std::vector<std::string>{ "default", "constant", "linear", "tiles", "golden", "random" };
-  });
+  m.def("selection_names",
+    []
+    {
+      return std::vector<std::string>{ "default", "constant", "linear", "tiles", "golden",
+        "random" };
+    });
   m.attr("DEFAULT_SELECTION") = SelectionName(DefaultSelection);
 }

@@ -102,10 +102,11 @@ struct vtkSparseGridRayCastMapper::Internals
   int Width = 0, Height = 0;
   sparsegrid::RayCamera Camera;
   std::vector<float> DepthLimit;
-  std::vector<unsigned char> RayEnds; ///< how each pixel's ray ends (sparsegrid::RayEnd), for previews
+  std::vector<unsigned char>
+    RayEnds; ///< how each pixel's ray ends (sparsegrid::RayEnd), for previews
   std::vector<unsigned char> Image; // premultiplied RGBA8 of the rendered pixels (rank 0, or own)
   std::vector<unsigned char> Shown; // rank 0: what was last drawn (straight RGBA8)
-  std::uint64_t LocalFrameHash = 0;       // local mode: this rank's geometry last merged
+  std::uint64_t LocalFrameHash = 0; // local mode: this rank's geometry last merged
   std::vector<std::uint64_t> MergedFrame; // local mode: every rank's nearest geometry
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
@@ -164,15 +165,18 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Selection: " << (this->Selection ? this->Selection : "(none)") << "\n";
   os << indent << "Controller: " << this->Controller << "\n";
-  os << indent << "CompositeMode: " << (this->CompositeMode == LOCAL_PIXELS ? "local" : "gather") << "\n";
+  os << indent << "CompositeMode: " << (this->CompositeMode == LOCAL_PIXELS ? "local" : "gather")
+     << "\n";
   os << indent << "FractionDone: " << this->GetFractionDone() << "\n";
 }
 
 //------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::SetRenderMode(int mode)
 {
-  mode = std::min(std::max(mode, static_cast<int>(EMISSION_ABSORPTION)), static_cast<int>(ISO_SURFACES));
-  const int blend[] = { COMPOSITE_BLEND, ADDITIVE_BLEND, MAXIMUM_INTENSITY_BLEND, ISOSURFACE_BLEND };
+  mode =
+    std::min(std::max(mode, static_cast<int>(EMISSION_ABSORPTION)), static_cast<int>(ISO_SURFACES));
+  const int blend[] = { COMPOSITE_BLEND, ADDITIVE_BLEND, MAXIMUM_INTENSITY_BLEND,
+    ISOSURFACE_BLEND };
   if (this->RenderMode == mode && this->BlendMode == blend[mode])
     return;
   this->RenderMode = mode;
@@ -194,9 +198,11 @@ void vtkSparseGridRayCastMapper::SetBlendMode(int mode)
     case ISOSURFACE_BLEND:
       return this->SetRenderMode(ISO_SURFACES);
     default:
-      vtkWarningMacro("Blend mode " << mode << " is not supported by the sparse grid ray caster (it "
-                                            "has composite, maximum intensity, additive and iso-surface);"
-                                            " the render mode stays as it is.");
+      vtkWarningMacro("Blend mode "
+        << mode
+        << " is not supported by the sparse grid ray caster (it "
+           "has composite, maximum intensity, additive and iso-surface);"
+           " the render mode stays as it is.");
   }
 }
 
@@ -216,7 +222,8 @@ bool vtkSparseGridRayCastMapper::SetRenderModeByName(const char* name)
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::AddIsoSurface(double value, double r, double g, double b, double opacity)
+void vtkSparseGridRayCastMapper::AddIsoSurface(
+  double value, double r, double g, double b, double opacity)
 {
   this->Internal->Surfaces.push_back({ value, { r, g, b }, opacity });
   this->Modified();
@@ -305,7 +312,8 @@ vtkIdType vtkSparseGridRayCastMapper::GetRankSamples(int rank)
 }
 double vtkSparseGridRayCastMapper::GetRankSeconds(int rank)
 {
-  return rank >= 0 && rank < this->GetNumberOfRanks() ? this->Internal->RankStats[3 * rank + 2] : -1.0;
+  return rank >= 0 && rank < this->GetNumberOfRanks() ? this->Internal->RankStats[3 * rank + 2]
+                                                      : -1.0;
 }
 
 //------------------------------------------------------------------------------
@@ -354,8 +362,8 @@ sparsegrid::RenderSettings vtkSparseGridRayCastMapper::SettingsFor(vtkVolume* vo
   settings.StepSize = this->SampleDistance;
   settings.Epsilon = this->Epsilon;
   settings.Evaluation = static_cast<sparsegrid::EvaluationMethod>(this->Evaluation);
-  settings.LevelOfDetail =
-    this->LevelOfDetail == GLOBAL ? sparsegrid::Truncation::Global : sparsegrid::Truncation::Blockwise;
+  settings.LevelOfDetail = this->LevelOfDetail == GLOBAL ? sparsegrid::Truncation::Global
+                                                         : sparsegrid::Truncation::Blockwise;
   settings.SkipEmptySpace = this->SkipEmptySpace;
   settings.XRayScale = this->XRayScale;
   vtkVolumeProperty* property = volume->GetProperty();
@@ -427,8 +435,8 @@ void vtkSparseGridRayCastMapper::Prepare(vtkRenderer* renderer, vtkVolume* volum
   // frames (packed, merged, the local depth) adds about 24.
   const bool local = this->CompositeMode == LOCAL_PIXELS;
   sparsegrid::RequireMemory((local ? 88.0 : 64.0) * pass.Width * pass.Height,
-    "the ray caster's buffers for a " + std::to_string(pass.Width) + " x " + std::to_string(pass.Height) +
-      " image");
+    "the ray caster's buffers for a " + std::to_string(pass.Width) + " x " +
+      std::to_string(pass.Height) + " image");
 
   // Camera: world -> clip of the renderer times the volume's model matrix.
   vtkNew<vtkMatrix4x4> viewProjection;
@@ -444,8 +452,8 @@ void vtkSparseGridRayCastMapper::Prepare(vtkRenderer* renderer, vtkVolume* volum
   // Rays stop at the opaque geometry already drawn.
   pass.Window = renderer->GetRenderWindow();
   pass.DepthLimit.assign(static_cast<std::size_t>(pass.Width) * pass.Height, 1.0f);
-  pass.Window->GetZbufferData(pass.X0, pass.Y0, pass.X0 + pass.Width - 1, pass.Y0 + pass.Height - 1,
-    pass.DepthLimit.data());
+  pass.Window->GetZbufferData(
+    pass.X0, pass.Y0, pass.X0 + pass.Width - 1, pass.Y0 + pass.Height - 1, pass.DepthLimit.data());
   if (local)
   {
     pass.Frame = this->ReadFrame(pass.Window, pass.X0, pass.Y0, pass.Width, pass.Height);
@@ -491,11 +499,11 @@ std::string vtkSparseGridRayCastMapper::RestartKey(const Pass& pass)
   key.precision(17);
   for (double v : pass.Camera.ViewProjection)
     key << v << ' ';
-  key << pass.Width << ' ' << pass.Height << ' ' << this->RenderMode << ' ' << this->SampleDistance << ' '
-      << this->Epsilon << ' ' << this->Evaluation << ' ' << this->LevelOfDetail << ' '
-      << this->SkipEmptySpace << ' ' << this->XRayScale << ' ' << s.Transfer.Min << ' ' << s.Transfer.Max
-      << ' ' << s.Transfer.UnitDistance << ' ' << s.Shade << ' ' << s.Ambient << ' ' << s.Diffuse << ' '
-      << s.Specular << ' ' << s.SpecularPower << ' ' << pass.Ranks << ' '
+  key << pass.Width << ' ' << pass.Height << ' ' << this->RenderMode << ' ' << this->SampleDistance
+      << ' ' << this->Epsilon << ' ' << this->Evaluation << ' ' << this->LevelOfDetail << ' '
+      << this->SkipEmptySpace << ' ' << this->XRayScale << ' ' << s.Transfer.Min << ' '
+      << s.Transfer.Max << ' ' << s.Transfer.UnitDistance << ' ' << s.Shade << ' ' << s.Ambient
+      << ' ' << s.Diffuse << ' ' << s.Specular << ' ' << s.SpecularPower << ' ' << pass.Ranks << ' '
       << (this->Selection ? this->Selection : "") << ' ' << pass.Grid->GetCoefficients() << ' '
       << pass.Input->GetMTime() << ' ';
   for (const auto& e : s.Transfer.Table)
@@ -537,7 +545,8 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
     in.Distribution->GetNumberOfParts() != pass.Ranks || in.Choice != selection)
   {
     in.Order = sparsegrid::PixelOrder::Get(pass.Width, pass.Height);
-    in.Distribution = std::make_unique<sparsegrid::RayDistribution>(in.Order, pass.Ranks, selection);
+    in.Distribution =
+      std::make_unique<sparsegrid::RayDistribution>(in.Order, pass.Ranks, selection);
     in.Choice = selection;
   }
   in.RayEnds = sparsegrid::RayEnds(pass.Camera, grid.GetBounds(), pass.DepthLimit.data());
@@ -566,7 +575,8 @@ void vtkSparseGridRayCastMapper::CastPass(Pass& pass)
     slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, wanted - in.SlotsDone)
                                   : wanted - in.SlotsDone;
   }
-  const std::vector<std::int64_t> rays = in.Distribution->PixelsOf(pass.Rank, in.SlotsDone, in.SlotsDone + slots);
+  const std::vector<std::int64_t> rays =
+    in.Distribution->PixelsOf(pass.Rank, in.SlotsDone, in.SlotsDone + slots);
   const std::int64_t count = static_cast<std::int64_t>(rays.size());
   std::vector<float> rgba(4 * static_cast<std::size_t>(count));
   std::vector<float> depth(static_cast<std::size_t>(count));
@@ -645,9 +655,8 @@ void vtkSparseGridRayCastMapper::Display(Pass& pass)
   input.Sources = &sources;
   input.Image = &in.Image;
   input.ColorByRank = this->ColorByRank;
-  input.OwnerOf = [&in](std::int64_t pixel) {
-    return in.Distribution->OwnerOf(in.Order->GetPositions()[static_cast<std::size_t>(pixel)]);
-  };
+  input.OwnerOf = [&in](std::int64_t pixel)
+  { return in.Distribution->OwnerOf(in.Order->GetPositions()[static_cast<std::size_t>(pixel)]); };
   const int x1 = pass.X0 + pass.Width - 1, y1 = pass.Y0 + pass.Height - 1;
   if (this->CompositeMode == LOCAL_PIXELS)
   {
@@ -663,7 +672,8 @@ void vtkSparseGridRayCastMapper::Display(Pass& pass)
   }
   else
   {
-    std::vector<float> frame = this->ReadFrame(pass.Window, pass.X0, pass.Y0, pass.Width, pass.Height);
+    std::vector<float> frame =
+      this->ReadFrame(pass.Window, pass.X0, pass.Y0, pass.Width, pass.Height);
     in.Shown = sparsegrid::CompositeGathered(input, frame);
     pass.Window->SetRGBAPixelData(pass.X0, pass.Y0, x1, y1, frame.data(), 0, 0);
   }
@@ -681,7 +691,8 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
   Pass pass;
   pass.Ranks = this->Controller ? this->Controller->GetNumberOfProcesses() : 1;
   pass.Rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
-  if (!this->OnAllRanks([&] { this->Prepare(renderer, volume, pass); }) || pass.Width < 1 || pass.Height < 1)
+  if (!this->OnAllRanks([&] { this->Prepare(renderer, volume, pass); }) || pass.Width < 1 ||
+    pass.Height < 1)
     return;
   if (this->CompositeMode == LOCAL_PIXELS)
     this->MergeGeometry(pass);
@@ -689,8 +700,10 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     !this->OnAllRanks([&] { this->CastPass(pass); }))
     return;
   const bool displays = this->GatherPixels(pass);
-  this->OnAllRanks([&] {
-    if (displays)
-      this->Display(pass);
-  });
+  this->OnAllRanks(
+    [&]
+    {
+      if (displays)
+        this->Display(pass);
+    });
 }

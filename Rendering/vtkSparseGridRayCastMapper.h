@@ -1,6 +1,7 @@
 /**
  * @class   vtkSparseGridRayCastMapper
- * @brief   ray casts a sparse grid image straight from its coefficients, progressively and in parallel
+ * @brief   ray casts a sparse grid image straight from its coefficients, progressively and in
+ * parallel
  *
  * The input is a sparse grid image (vtkSparseGridImage); nothing is resampled to a uniform grid.
  * Colours and opacities come from the vtkVolumeProperty of the vtkVolume (component 0: colour
@@ -33,7 +34,7 @@
 #include <functional> // For OnAllRanks
 #include <memory>     // For the PIMPL
 #include <string>     // For the restart key
-#include <vector> // For the frame helpers
+#include <vector>     // For the frame helpers
 
 class vtkMultiProcessController;
 namespace sparsegrid
@@ -108,7 +109,8 @@ public:
     GLOBAL     ///< one choice of dropped subspaces for the whole grid
   };
   ///@{
-  /// How Epsilon drops subspaces on the incremental path (direct: always GLOBAL). Default: BLOCKWISE.
+  /// How Epsilon drops subspaces on the incremental path (direct: always GLOBAL). Default:
+  /// BLOCKWISE.
   vtkSetClampMacro(LevelOfDetail, int, BLOCKWISE, GLOBAL);
   vtkGetMacro(LevelOfDetail, int);
   ///@}

@@ -7,6 +7,7 @@ Python code as ruff.toml says (ruff format), and ruff's checks must find nothing
 
 ruff is the one in the interpreter's venv (./sgvis makes it, Testing/make_test_venv.py).
 """
+
 import os
 import shutil
 import subprocess
@@ -54,8 +55,10 @@ def main(argv):
         if result.returncode:
             print(f"{' '.join(command[1:-1])}:\n{result.stdout}{result.stderr}")
             failures += 1
-    print(f"lint: {len(files)} C++ files, Python under {ROOT}: "
-          + ("not formatted or with findings (see above)" if failures else "clean"))
+    print(
+        f"lint: {len(files)} C++ files, Python under {ROOT}: "
+        + ("not formatted or with findings (see above)" if failures else "clean")
+    )
     return 1 if failures else 0
 
 

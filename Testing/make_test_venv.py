@@ -16,6 +16,7 @@ builds a wheel, and a wheel cannot hold symlinks, so only libtasmaniansparsegrid
 So the build always goes through a wheel (--use-pep517, the same on every machine and the only
 way newer pips know) and the missing names are linked to the versioned files afterwards.
 """
+
 import glob
 import os
 import re
@@ -54,8 +55,9 @@ def check(python):
 
 def tasmanian_libraries(python):
     """The library paths TasmanianConfig.py names, or [] where Tasmanian is not installed."""
-    out = subprocess.run([python, "-c", "import TasmanianConfig; print(TasmanianConfig.__file__)"],
-                         capture_output=True, text=True)
+    out = subprocess.run(
+        [python, "-c", "import TasmanianConfig; print(TasmanianConfig.__file__)"], capture_output=True, text=True
+    )
     if out.returncode != 0:
         return []
     with open(out.stdout.strip()) as f:
@@ -89,8 +91,7 @@ def main(argv):
     log("installing " + ", ".join(PACKAGES) + " (Tasmanian builds from source, about 2 minutes)")
     # numpy<2 keeps ParaView's compiled Python modules importable inside the venv. No wheel cache:
     # a Tasmanian wheel names the library path of the venv it was built for.
-    subprocess.run([python, "-m", "pip", "install", "-q", "--no-cache-dir", "--use-pep517", *PACKAGES],
-                   check=True)
+    subprocess.run([python, "-m", "pip", "install", "-q", "--no-cache-dir", "--use-pep517", *PACKAGES], check=True)
     repair_tasmanian(python)
     reason = check(python)
     if reason:

@@ -42,7 +42,8 @@ std::string InvalidPointReason(const HierarchicalPoint& point, bool boundary)
       continue;
     }
     std::ostringstream why;
-    why << "along " << "xyz"[d] << ' ';
+    why << "along "
+        << "xyz"[d] << ' ';
     if (!levelValid)
       why << "level " << l << " is outside [" << lowest << ", " << MaxLevel << "]"
           << (l == 0 ? " (level 0 is the boundary, which this grid has not)" : "");
@@ -57,8 +58,8 @@ std::string InvalidPointReason(const HierarchicalPoint& point, bool boundary)
 //------------------------------------------------------------------------------
 int EmbeddingLevel(const HierarchicalPoint& point)
 {
-  const int sum =
-    SelectionLevel(point.Level[0]) + SelectionLevel(point.Level[1]) + SelectionLevel(point.Level[2]);
+  const int sum = SelectionLevel(point.Level[0]) + SelectionLevel(point.Level[1]) +
+    SelectionLevel(point.Level[2]);
   return std::max(MinLevel, sum - 2);
 }
 
@@ -95,7 +96,8 @@ SparseGrid EmbedPoints(const std::vector<HierarchicalPoint>& points,
     const std::string reason = InvalidPointReason(points[k], boundary);
     if (!reason.empty())
     {
-      throw FormatError(where + "point " + std::to_string(k) + ' ' + Describe(points[k]) + ": " + reason);
+      throw FormatError(
+        where + "point " + std::to_string(k) + ' ' + Describe(points[k]) + ": " + reason);
     }
     if (!std::isfinite(surpluses[k]))
     {
@@ -126,9 +128,9 @@ SparseGrid EmbedPoints(const std::vector<HierarchicalPoint>& points,
   }
   std::vector<std::size_t> order(points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return position[a] < position[b] || (position[a] == position[b] && a < b);
-  });
+  std::sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b)
+    { return position[a] < position[b] || (position[a] == position[b] && a < b); });
   for (std::size_t k = 1; k < order.size(); ++k)
   {
     if (position[order[k]] == position[order[k - 1]])

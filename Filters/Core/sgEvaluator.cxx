@@ -61,7 +61,8 @@ Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
 {
   if (!(eps >= 0.0))
   {
-    throw std::invalid_argument("truncation tolerance eps must be >= 0, got " + std::to_string(eps));
+    throw std::invalid_argument(
+      "truncation tolerance eps must be >= 0, got " + std::to_string(eps));
   }
   const auto& subspaces = grid.GetLayout().GetSubspaces();
   const std::vector<bool> kept = eps > 0.0
@@ -236,28 +237,32 @@ void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
 void Evaluator::Evaluate(const double* xyz, std::int64_t count, double* values) const
 {
   const std::int64_t batches = (count + Batch - 1) / Batch;
-  ParallelFor(batches, this->Threads, 256, [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t b = first; b < last; ++b)
+  ParallelFor(batches, this->Threads, 256,
+    [&](std::int64_t first, std::int64_t last)
     {
-      const std::int64_t begin = b * Batch;
-      const int n = static_cast<int>(std::min<std::int64_t>(Batch, count - begin));
-      this->EvaluateBatch<false>(xyz + 3 * begin, n, values + begin);
-    }
-  });
+      for (std::int64_t b = first; b < last; ++b)
+      {
+        const std::int64_t begin = b * Batch;
+        const int n = static_cast<int>(std::min<std::int64_t>(Batch, count - begin));
+        this->EvaluateBatch<false>(xyz + 3 * begin, n, values + begin);
+      }
+    });
 }
 
 //------------------------------------------------------------------------------
 void Evaluator::Gradient(const double* xyz, std::int64_t count, double* gradients) const
 {
   const std::int64_t batches = (count + Batch - 1) / Batch;
-  ParallelFor(batches, this->Threads, 128, [&](std::int64_t first, std::int64_t last) {
-    for (std::int64_t b = first; b < last; ++b)
+  ParallelFor(batches, this->Threads, 128,
+    [&](std::int64_t first, std::int64_t last)
     {
-      const std::int64_t begin = b * Batch;
-      const int n = static_cast<int>(std::min<std::int64_t>(Batch, count - begin));
-      this->EvaluateBatch<true>(xyz + 3 * begin, n, gradients + 3 * begin);
-    }
-  });
+      for (std::int64_t b = first; b < last; ++b)
+      {
+        const std::int64_t begin = b * Batch;
+        const int n = static_cast<int>(std::min<std::int64_t>(Batch, count - begin));
+        this->EvaluateBatch<true>(xyz + 3 * begin, n, gradients + 3 * begin);
+      }
+    });
 }
 
 //------------------------------------------------------------------------------

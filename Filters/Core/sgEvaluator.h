@@ -3,20 +3,20 @@
  * @brief Batched, multithreaded evaluation of a sparse grid interpolant and its gradient.
  *
  * Conventions:
- * - Points are world coordinates, three doubles per point. A point inside the closed bounds gets the
- *   interpolant; a finite point outside gets 0 (and a zero gradient); a point with a NaN or infinite
- *   coordinate gets NaN (NaN gradient).
+ * - Points are world coordinates, three doubles per point. A point inside the closed bounds gets
+ * the interpolant; a finite point outside gets 0 (and a zero gradient); a point with a NaN or
+ * infinite coordinate gets NaN (NaN gradient).
  * - The interpolant is piecewise trilinear, so its gradient jumps across the planes x_k = m 2^-n.
  *   On such a plane the gradient is one-sided from above: each partial derivative is that of the
- *   piece on [x_k, x_k + h) for small h > 0, except on the upper bound, where it is the piece below.
- *   Gradients are in world units (per unit of world coordinate).
+ *   piece on [x_k, x_k + h) for small h > 0, except on the upper bound, where it is the piece
+ * below. Gradients are in world units (per unit of world coordinate).
  * - Truncation: an Evaluator built with eps > 0 drops the subspaces of smallest max |alpha| while
  *   their sum stays <= eps; since at most one hat per subspace (a pair summing to 1 on boundary
  *   levels) is non-zero at any point, |f - f_eps| <= GetDroppedBound() <= eps everywhere.
  * - Results do not depend on the thread count or batch size: each point sums the same terms in the
  *   same order.
- * The Evaluator shares the grid's coefficients (the grid may go away); it sees later changes to them.
- * See docs/METHOD.md (Sparse grids: evaluation, truncation).
+ * The Evaluator shares the grid's coefficients (the grid may go away); it sees later changes to
+ * them. See docs/METHOD.md (Sparse grids: evaluation, truncation).
  */
 #ifndef sgEvaluator_h
 #define sgEvaluator_h

@@ -33,7 +33,8 @@ void RemoveDeadWritersTemporaries(const std::string& target)
   const std::filesystem::path path(target);
   const std::string prefix = path.filename().string() + ".tmp.";
   std::error_code error;
-  const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path folder =
+    path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   for (const auto& entry : std::filesystem::directory_iterator(folder, error))
   {
     const std::string name = entry.path().filename().string();

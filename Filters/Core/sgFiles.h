@@ -1,6 +1,7 @@
 /**
  * @file sgFiles.h
- * @brief Files as every reader and writer of the project handles them: atomic writes, checked reads.
+ * @brief Files as every reader and writer of the project handles them: atomic writes, checked
+ * reads.
  */
 #ifndef sgFiles_h
 #define sgFiles_h
@@ -50,7 +51,8 @@ private:
 class InputFile
 {
 public:
-  /// @throws std::runtime_error when it cannot be opened, FormatError when it is not a regular file.
+  /// @throws std::runtime_error when it cannot be opened, FormatError when it is not a regular
+  /// file.
   explicit InputFile(const std::string& path);
   ~InputFile();
   InputFile(const InputFile&) = delete;

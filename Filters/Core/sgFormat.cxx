@@ -43,8 +43,8 @@ void WriteGrid(const SparseGrid& grid, const std::string& path)
   const std::string& name = grid.GetValueName();
   if (name.size() > MaxValueNameLength)
   {
-    throw std::invalid_argument("value name is longer than " + std::to_string(MaxValueNameLength) +
-      " bytes");
+    throw std::invalid_argument(
+      "value name is longer than " + std::to_string(MaxValueNameLength) + " bytes");
   }
   std::vector<unsigned char> head(HeaderBytes + PaddedNameBytes(name.size()), 0);
   std::memcpy(head.data(), Magic, sizeof(Magic));
@@ -88,7 +88,8 @@ GridHeader ReadHeader(InputFile& file, const std::string& path, std::vector<std:
   if (file.GetSize() < HeaderBytes + 8)
   {
     throw FormatError(where + "truncated: " + std::to_string(file.GetSize()) +
-      " bytes is shorter than the " + std::to_string(HeaderBytes + 8) + "-byte header and checksum");
+      " bytes is shorter than the " + std::to_string(HeaderBytes + 8) +
+      "-byte header and checksum");
   }
   unsigned char head[HeaderBytes];
   file.Read(head, HeaderBytes);
@@ -134,7 +135,8 @@ GridHeader ReadHeader(InputFile& file, const std::string& path, std::vector<std:
     throw FormatError(where + "invalid bounds: " + error.what());
   }
   const auto count = Field<std::uint64_t>(head, 72);
-  const auto expected = static_cast<std::uint64_t>(Layout::CountPoints(static_cast<int>(level), boundary));
+  const auto expected =
+    static_cast<std::uint64_t>(Layout::CountPoints(static_cast<int>(level), boundary));
   if (count != expected)
   {
     throw FormatError(where + "coefficient count mismatch: the header says " +
@@ -182,9 +184,11 @@ SparseGrid ReadGrid(const std::string& path, const CoefficientAllocator& allocat
   std::uint64_t hash = HashWords(words.data(), words.size());
   const std::int64_t count = header.NumberOfPoints;
 
-  RequireMemory(8.0 * static_cast<double>(count), where + "its " + std::to_string(count) + " coefficients");
+  RequireMemory(
+    8.0 * static_cast<double>(count), where + "its " + std::to_string(count) + " coefficients");
   SparseGrid grid = allocate
-    ? SparseGrid(header.Level, header.WorldBounds, header.Boundary, header.ValueName, allocate(count))
+    ? SparseGrid(
+        header.Level, header.WorldBounds, header.Boundary, header.ValueName, allocate(count))
     : SparseGrid(header.Level, header.WorldBounds, header.Boundary, header.ValueName);
   double* alpha = grid.GetCoefficients();
   for (std::int64_t begin = 0; begin < count; begin += ChunkWords)

@@ -23,7 +23,8 @@ constexpr std::uint64_t HashWord(std::uint64_t hash, std::uint64_t word)
 }
 
 /// `hash` continued by `count` words.
-inline std::uint64_t HashWords(const std::uint64_t* words, std::size_t count, std::uint64_t hash = HashStart)
+inline std::uint64_t HashWords(
+  const std::uint64_t* words, std::size_t count, std::uint64_t hash = HashStart)
 {
   for (std::size_t k = 0; k < count; ++k)
     hash = HashWord(hash, words[k]);

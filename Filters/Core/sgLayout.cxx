@@ -49,9 +49,9 @@ std::int64_t Layout::CountPoints(int level, bool boundary)
 {
   CheckLevel(level);
   std::int64_t count = 0;
-  ForEachSubspace(level, boundary, [&](int l1, int l2, int l3) {
-    count += FunctionsOfLevel(l1) * FunctionsOfLevel(l2) * FunctionsOfLevel(l3);
-  });
+  ForEachSubspace(level, boundary,
+    [&](int l1, int l2, int l3)
+    { count += FunctionsOfLevel(l1) * FunctionsOfLevel(l2) * FunctionsOfLevel(l3); });
   return count;
 }
 
@@ -63,17 +63,19 @@ Layout::Layout(int level, bool boundary)
   CheckLevel(level);
   const int side = level + 1;
   this->Lookup.assign(static_cast<std::size_t>(side) * side * side, -1);
-  ForEachSubspace(level, boundary, [&](int l1, int l2, int l3) {
-    Subspace s;
-    s.Level = { l1, l2, l3 };
-    s.Extent = { FunctionsOfLevel(l1), FunctionsOfLevel(l2), FunctionsOfLevel(l3) };
-    s.Offset = this->NumberOfPoints;
-    s.Size = s.Extent[0] * s.Extent[1] * s.Extent[2];
-    this->NumberOfPoints += s.Size;
-    this->Lookup[(static_cast<std::size_t>(l3) * side + l2) * side + l1] =
-      static_cast<int>(this->Subspaces.size());
-    this->Subspaces.push_back(s);
-  });
+  ForEachSubspace(level, boundary,
+    [&](int l1, int l2, int l3)
+    {
+      Subspace s;
+      s.Level = { l1, l2, l3 };
+      s.Extent = { FunctionsOfLevel(l1), FunctionsOfLevel(l2), FunctionsOfLevel(l3) };
+      s.Offset = this->NumberOfPoints;
+      s.Size = s.Extent[0] * s.Extent[1] * s.Extent[2];
+      this->NumberOfPoints += s.Size;
+      this->Lookup[(static_cast<std::size_t>(l3) * side + l2) * side + l1] =
+        static_cast<int>(this->Subspaces.size());
+      this->Subspaces.push_back(s);
+    });
 }
 
 //------------------------------------------------------------------------------

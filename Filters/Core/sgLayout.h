@@ -1,6 +1,7 @@
 /**
  * @file sgLayout.h
- * @brief Which subspaces a regular 3D sparse grid of level n holds and where their coefficients live.
+ * @brief Which subspaces a regular 3D sparse grid of level n holds and where their coefficients
+ * live.
  *
  * Level convention: a 1D hat of level l >= 1 and odd index i is phi(2^l x - i); a regular grid of
  * level n holds every subspace W_l with l1 + l2 + l3 <= n + 2, so its finest 1D mesh width is 2^-n

@@ -57,16 +57,18 @@ void ParallelFor(std::int64_t count, int threads, std::int64_t grain, Work&& wor
   {
     const std::int64_t begin = count * t / used;
     const std::int64_t end = count * (t + 1) / used;
-    pool.emplace_back([&, t, begin, end] {
-      try
+    pool.emplace_back(
+      [&, t, begin, end]
       {
-        work(begin, end);
-      }
-      catch (...)
-      {
-        errors[t] = std::current_exception();
-      }
-    });
+        try
+        {
+          work(begin, end);
+        }
+        catch (...)
+        {
+          errors[t] = std::current_exception();
+        }
+      });
   }
   for (auto& thread : pool)
   {

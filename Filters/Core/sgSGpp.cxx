@@ -181,7 +181,8 @@ SparseGrid FromSGpp(const std::string& gridText, const std::vector<double>& surp
     throw FormatError(where + "the grid has " + std::to_string(grid.Points.size()) +
       " points but there are " + std::to_string(surpluses.size()) + " surpluses");
   }
-  return EmbedPoints(grid.Points, surpluses, grid.WorldBounds, grid.Boundary, valueName, where, allocate);
+  return EmbedPoints(
+    grid.Points, surpluses, grid.WorldBounds, grid.Boundary, valueName, where, allocate);
 }
 
 //------------------------------------------------------------------------------
@@ -199,27 +200,31 @@ std::string SGppGridText(const SparseGrid& grid)
 {
   const Layout& layout = grid.GetLayout();
   std::string text = grid.HasBoundary() ? "linearBoundary\n" : "linear\n";
-  text += std::to_string(NewestVersion) + " 3 " + std::to_string(layout.GetNumberOfPoints()) + "\n0\n";
+  text +=
+    std::to_string(NewestVersion) + " 3 " + std::to_string(layout.GetNumberOfPoints()) + "\n0\n";
   for (int d = 0; d < 3; ++d)
   {
-    text += ExactReal(grid.GetBounds()[2 * d]) + ' ' + ExactReal(grid.GetBounds()[2 * d + 1]) + " 0 0 ";
+    text +=
+      ExactReal(grid.GetBounds()[2 * d]) + ' ' + ExactReal(grid.GetBounds()[2 * d + 1]) + " 0 0 ";
   }
   text += '\n';
   // A hat is a leaf when it has no child: a boundary hat always has one (the level-1 hat of the
   // same selection level), other hats have none on the finest selection level.
   const int finest = layout.GetLevel() + 2;
-  ForEachPoint(layout, [&](std::int64_t, const HierarchicalPoint& p) {
-    int sum = 0;
-    bool onBoundary = false;
-    text += "3\n";
-    for (int d = 0; d < 3; ++d)
+  ForEachPoint(layout,
+    [&](std::int64_t, const HierarchicalPoint& p)
     {
-      text += std::to_string(p.Level[d]) + ' ' + std::to_string(p.Index[d]) + ' ';
-      sum += SelectionLevel(p.Level[d]);
-      onBoundary = onBoundary || p.Level[d] == 0;
-    }
-    text += (!onBoundary && sum == finest) ? "\n1\n" : "\n0\n";
-  });
+      int sum = 0;
+      bool onBoundary = false;
+      text += "3\n";
+      for (int d = 0; d < 3; ++d)
+      {
+        text += std::to_string(p.Level[d]) + ' ' + std::to_string(p.Index[d]) + ' ';
+        sum += SelectionLevel(p.Level[d]);
+        onBoundary = onBoundary || p.Level[d] == 0;
+      }
+      text += (!onBoundary && sum == finest) ? "\n1\n" : "\n0\n";
+    });
   if (grid.HasBoundary())
   {
     text += "1\n";

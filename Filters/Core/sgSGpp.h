@@ -46,7 +46,8 @@ std::vector<double> ParseSGppSurpluses(const std::string& text, const std::strin
 
 /// The embedding of an SG++ grid with these surpluses (in the grid's point order).
 SparseGrid FromSGpp(const std::string& gridText, const std::vector<double>& surpluses,
-  const std::string& valueName, const std::string& where, const CoefficientAllocator& allocate = nullptr);
+  const std::string& valueName, const std::string& where,
+  const CoefficientAllocator& allocate = nullptr);
 
 /// Reads a grid file and its surplus file. @throws FormatError, std::runtime_error (unreadable
 /// file, naming it), OutOfMemory.

@@ -55,7 +55,8 @@ std::vector<Blob> DrawGalaxy(unsigned seed, int blobs)
     const double widths[3] = { random.Uniform(0.02, 0.25), random.Uniform(0.02, 0.12),
       random.Uniform(0.01, 0.06) };
     // A rotation from three Euler angles.
-    const double a = random.Uniform(0, 2 * Pi), b = random.Uniform(0, Pi), c = random.Uniform(0, 2 * Pi);
+    const double a = random.Uniform(0, 2 * Pi), b = random.Uniform(0, Pi),
+                 c = random.Uniform(0, 2 * Pi);
     const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
     const double cc = std::cos(c), sc = std::sin(c);
     const double r[3][3] = { { ca * cc - sa * cb * sc, -ca * sc - sa * cb * cc, sa * sb },
@@ -117,7 +118,8 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& p)
     case Scene::MarschnerLobb:
       Require(std::isfinite(p.Frequency) && std::isfinite(p.Alpha) && p.Alpha >= 0,
         "marschner-lobb needs a finite frequency and alpha >= 0");
-      return [fm = p.Frequency, alpha = p.Alpha](const double* xyz, std::int64_t n, double* out) {
+      return [fm = p.Frequency, alpha = p.Alpha](const double* xyz, std::int64_t n, double* out)
+      {
         for (std::int64_t k = 0; k < n; ++k)
         {
           const double x = xyz[3 * k], y = xyz[3 * k + 1], z = xyz[3 * k + 2];
@@ -130,7 +132,8 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& p)
     {
       Require(p.Blobs >= 1 && p.Blobs <= 100000, "galaxy needs 1..100000 blobs");
       auto galaxy = DrawGalaxy(p.Seed, p.Blobs);
-      return [galaxy](const double* xyz, std::int64_t n, double* out) {
+      return [galaxy](const double* xyz, std::int64_t n, double* out)
+      {
         for (std::int64_t k = 0; k < n; ++k)
         {
           double sum = 0.0;
@@ -151,12 +154,14 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& p)
     }
     case Scene::Orbital:
       Require(std::isfinite(p.Scale) && p.Scale > 0, "orbital needs a scale > 0");
-      return [scale = p.Scale](const double* xyz, std::int64_t n, double* out) {
+      return [scale = p.Scale](const double* xyz, std::int64_t n, double* out)
+      {
         // Maximum of r^4 e^(-2r/3) (3cos^2 - 1)^2 is at r = 6 on the axis: 6^4 e^-4 * 4.
         const double peak = 1296.0 * std::exp(-4.0) * 4.0;
         for (std::int64_t k = 0; k < n; ++k)
         {
-          const double x = scale * xyz[3 * k], y = scale * xyz[3 * k + 1], z = scale * xyz[3 * k + 2];
+          const double x = scale * xyz[3 * k], y = scale * xyz[3 * k + 1],
+                       z = scale * xyz[3 * k + 2];
           const double r2 = x * x + y * y + z * z;
           const double angular = 3 * z * z - r2; // r^2 (3 cos^2 - 1)
           out[k] = angular * angular * std::exp(-2.0 * std::sqrt(r2) / 3.0) / peak;
@@ -164,7 +169,8 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& p)
       };
     case Scene::StepSphere:
       Require(std::isfinite(p.Radius) && p.Radius > 0, "step-sphere needs a radius > 0");
-      return [radius = p.Radius](const double* xyz, std::int64_t n, double* out) {
+      return [radius = p.Radius](const double* xyz, std::int64_t n, double* out)
+      {
         for (std::int64_t k = 0; k < n; ++k)
         {
           const double x = xyz[3 * k], y = xyz[3 * k + 1], z = xyz[3 * k + 2];
@@ -172,9 +178,10 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& p)
         }
       };
     case Scene::HighDynamicRange:
-      Require(std::isfinite(p.Decades) && p.Decades >= 0 && p.Decades <= 300,
-        "hdr needs 0..300 decades");
-      return [decades = p.Decades](const double* xyz, std::int64_t n, double* out) {
+      Require(
+        std::isfinite(p.Decades) && p.Decades >= 0 && p.Decades <= 300, "hdr needs 0..300 decades");
+      return [decades = p.Decades](const double* xyz, std::int64_t n, double* out)
+      {
         for (std::int64_t k = 0; k < n; ++k)
         {
           const double x = xyz[3 * k], y = xyz[3 * k + 1], z = xyz[3 * k + 2];
@@ -187,7 +194,8 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& p)
 }
 
 //------------------------------------------------------------------------------
-SparseGrid MakeScene(Scene scene, int level, const SceneParameters& parameters, bool boundary, int threads)
+SparseGrid MakeScene(
+  Scene scene, int level, const SceneParameters& parameters, bool boundary, int threads)
 {
   return SparseGrid::FromFunction(
     level, SceneFunction(scene, parameters), SceneBounds, boundary, SceneName(scene), threads);

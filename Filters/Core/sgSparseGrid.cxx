@@ -91,7 +91,8 @@ void SparseGrid::WorldPoints(std::int64_t begin, std::int64_t end, double* xyz) 
     const Subspace& sub = subspaces[s];
     for (int d = 0; d < 3; ++d)
     {
-      const double unit = std::ldexp(static_cast<double>(NodeIndex(sub.Level[d], j[d])), -sub.Level[d]);
+      const double unit =
+        std::ldexp(static_cast<double>(NodeIndex(sub.Level[d], j[d])), -sub.Level[d]);
       const double lo = this->WorldBounds[2 * d];
       const double hi = this->WorldBounds[2 * d + 1];
       xyz[3 * (k - begin) + d] = unit == 1.0 ? hi : lo + unit * (hi - lo);
@@ -155,7 +156,8 @@ void TransformPoles(const Layout& layout, double* alpha, bool inverse, int threa
         const std::int64_t poles = extentA * FunctionsOfLevel(lb);
         const std::int64_t width = std::int64_t(1) << m;
         ParallelFor(poles, threads, std::max<std::int64_t>(1, 8192 / width),
-          [&](std::int64_t first, std::int64_t last) {
+          [&](std::int64_t first, std::int64_t last)
+          {
             std::vector<double> u(width + 1, 0.0);
             for (std::int64_t pole = first; pole < last; ++pole)
             {
@@ -236,7 +238,8 @@ std::vector<double> SparseGrid::SubspaceMaxAbs(int threads) const
   std::vector<double> result(subspaces.size(), 0.0);
   const double* alpha = this->GetCoefficients();
   ParallelFor(static_cast<std::int64_t>(subspaces.size()), threads, 1,
-    [&](std::int64_t first, std::int64_t last) {
+    [&](std::int64_t first, std::int64_t last)
+    {
       for (std::int64_t s = first; s < last; ++s)
       {
         double largest = 0.0;
@@ -303,7 +306,8 @@ SparseGrid SparseGrid::FromNodalValues(int level, const std::vector<double>& val
   }
   return FromFunction(
     level,
-    [&values, next = std::int64_t(0)](const double*, std::int64_t count, double* out) mutable {
+    [&values, next = std::int64_t(0)](const double*, std::int64_t count, double* out) mutable
+    {
       std::copy(values.begin() + next, values.begin() + next + count, out);
       next += count;
     },

@@ -3,8 +3,8 @@
  * @brief A regular 3D sparse grid: layout, world bounds, value name and hierarchical coefficients.
  *
  * Conventions, stated once:
- * - Levels follow sgLayout.h. World bounds are {xmin, xmax, ymin, ymax, zmin, zmax}; the unit cube is
- *   mapped affinely onto them.
+ * - Levels follow sgLayout.h. World bounds are {xmin, xmax, ymin, ymax, zmin, zmax}; the unit cube
+ * is mapped affinely onto them.
  * - Coefficients are the hierarchical surpluses, double precision, in Layout order. They live in a
  *   shared buffer: copies of a SparseGrid share (and see changes to) the same coefficients, and a
  *   grid can wrap memory owned elsewhere (a VTK array, a numpy array) without copying.
@@ -52,9 +52,9 @@ public:
 
   /// Interpolant of f: f is called on chunks of at most `chunk` nodes, in coefficient order, from
   /// the calling thread; hierarchization then uses `threads` threads (0: all).
-  static SparseGrid FromFunction(int level, const FieldFunction& f, const Bounds& bounds = UnitBounds,
-    bool boundary = false, std::string valueName = "value", int threads = 0,
-    std::int64_t chunk = 1 << 16);
+  static SparseGrid FromFunction(int level, const FieldFunction& f,
+    const Bounds& bounds = UnitBounds, bool boundary = false, std::string valueName = "value",
+    int threads = 0, std::int64_t chunk = 1 << 16);
 
   /// Makes this grid the interpolant of f, in place, as FromFunction does.
   void Interpolate(const FieldFunction& f, int threads = 0, std::int64_t chunk = 1 << 16);

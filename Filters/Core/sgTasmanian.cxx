@@ -80,8 +80,8 @@ public:
   {
     const std::string word = this->Word(what);
     if (word != yes.Word && word != no.Word)
-      throw FormatError(this->Where() + what + " must be '" + yes.Word + "' or '" + no.Word + "', got '" +
-        word.substr(0, 40) + "'");
+      throw FormatError(this->Where() + what + " must be '" + yes.Word + "' or '" + no.Word +
+        "', got '" + word.substr(0, 40) + "'");
     return word == yes.Word;
   }
   /// Fewest bytes one integer takes ("0 ").
@@ -216,8 +216,8 @@ Rule ReadRule(Fields& in)
       if (id == static_cast<int>(rule))
         name = RuleName(rule);
     if (name.empty())
-      throw FormatError(in.Where() + "rule number " + std::to_string(id) +
-        " is not a local polynomial rule");
+      throw FormatError(
+        in.Where() + "rule number " + std::to_string(id) + " is not a local polynomial rule");
   }
   else
   {
@@ -233,7 +233,8 @@ Rule ReadRule(Fields& in)
 std::string OrderName(std::int64_t order)
 {
   return order == 0 ? "0 (piecewise constant)"
-                    : order == -1 ? "-1 (the highest the hierarchy allows)" : std::to_string(order);
+    : order == -1   ? "-1 (the highest the hierarchy allows)"
+                    : std::to_string(order);
 }
 
 /// d, outputs, order, top level and rule, checked.
@@ -301,14 +302,16 @@ template <class Fields>
 void ReadTrailer(Fields& in)
 {
   if (in.Choice("the conformal map", { "asinconformal", 'a' }, { "nonconformal", 'n' }))
-    throw FormatError(in.Where() + "the grid has an asin conformal map (setConformalTransformASIN), "
-                                   "which is not supported");
+    throw FormatError(in.Where() +
+      "the grid has an asin conformal map (setConformalTransformASIN), "
+      "which is not supported");
   if (in.Choice("the level limits", { "limited", 'y' }, { "unlimited", 'n' }))
     for (int d = 0; d < 3; ++d) // they only restrict Tasmanian's own later refinement
       in.Int("a level limit", -1, MaxInt);
   if (in.Choice("the construction state", { "constructing", 'c' }, { "static", 's' }))
-    throw FormatError(in.Where() + "the grid is in dynamic construction (beginConstruction): call "
-                                   "finishConstruction() before writing it");
+    throw FormatError(in.Where() +
+      "the grid is in dynamic construction (beginConstruction): call "
+      "finishConstruction() before writing it");
 }
 
 template <class Fields>
@@ -321,11 +324,13 @@ TasmanianGrid ReadBody(Fields& in)
     grid.Points = ReadIndexSet(in, "points");
   std::vector<Tuple> needed;
   bool hasSurpluses = false;
-  auto readSurpluses = [&] {
+  auto readSurpluses = [&]
+  {
     hasSurpluses = in.Flag("the surpluses flag");
     if (hasSurpluses)
     {
-      if (static_cast<std::uint64_t>(grid.Points.size()) * (Fields::Binary ? 8 : 2) > in.Remaining())
+      if (static_cast<std::uint64_t>(grid.Points.size()) * (Fields::Binary ? 8 : 2) >
+        in.Remaining())
         throw FormatError(where + "truncated: the file ended before the surpluses");
       grid.Surpluses.resize(grid.Points.size());
       const std::string surplus = "a surplus";
@@ -333,7 +338,8 @@ TasmanianGrid ReadBody(Fields& in)
         grid.Surpluses[k] = in.Real(surplus);
     }
   };
-  auto readNeeded = [&] {
+  auto readNeeded = [&]
+  {
     if (in.Flag("the needed points flag"))
       needed = ReadIndexSet(in, "needed points");
   };
@@ -348,8 +354,9 @@ TasmanianGrid ReadBody(Fields& in)
     readNeeded();
   }
   if (grid.Points.empty())
-    throw FormatError(where + "no values are loaded (only the points Tasmanian needs): call "
-                              "loadNeededPoints() before writing the grid");
+    throw FormatError(where +
+      "no values are loaded (only the points Tasmanian needs): call "
+      "loadNeededPoints() before writing the grid");
   if (!hasSurpluses)
     throw FormatError(where + "the grid has points but no surpluses");
   if (in.Flag("the parents flag"))
@@ -379,7 +386,8 @@ TasmanianGrid ReadAscii(const std::string& bytes, const std::string& where)
   in.Word("the version");
   for (const char* word : { "WARNING:", "do", "not", "edit", "this", "manually" })
     if (in.Word("the header") != word)
-      throw FormatError(where + "the header lacks Tasmanian's 'WARNING: do not edit this manually'");
+      throw FormatError(
+        where + "the header lacks Tasmanian's 'WARNING: do not edit this manually'");
   const std::string type = in.Word("the grid type");
   if (type != "localpolynomial")
     throw FormatError(where + "a Tasmanian '" + type.substr(0, 40) +
@@ -460,7 +468,8 @@ int OurHats(Rule rule, std::int64_t j, int levels[2], std::int64_t indices[2], d
 
 std::string Describe(const Tuple& t)
 {
-  return "(" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) + ")";
+  return "(" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]) +
+    ")";
 }
 
 /// The grid's surpluses on our hats, summed where several of Tasmanian's functions share one.
@@ -495,7 +504,8 @@ void ToOurHats(const TasmanianGrid& grid, const std::string& where,
   auto key = [&](std::size_t k) { return std::make_pair(points[k].Level, points[k].Index); };
   std::vector<std::size_t> order(points.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  std::stable_sort(
+    order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
   std::vector<HierarchicalPoint> merged;
   std::vector<double> sums;
   for (std::size_t n = 0; n < order.size(); ++n)
@@ -532,8 +542,8 @@ SparseGrid FromTasmanian(const std::string& bytes, const std::string& valueName,
 }
 
 //------------------------------------------------------------------------------
-SparseGrid ReadTasmanian(const std::string& path, const std::string& valueName,
-  const CoefficientAllocator& allocate)
+SparseGrid ReadTasmanian(
+  const std::string& path, const std::string& valueName, const CoefficientAllocator& allocate)
 {
   return FromTasmanian(ReadWholeFile(path), valueName, "'" + path + "': ", allocate);
 }
@@ -591,18 +601,21 @@ TasmanianFile Prepare(const SparseGrid& grid)
   TasmanianFile file;
   file.GridRule = boundary ? Rule::LocalPBoundary : Rule::LocalPZero;
   std::vector<Tuple> numbers(static_cast<std::size_t>(count));
-  ForEachPoint(layout, [&](std::int64_t k, const HierarchicalPoint& p) {
-    int level = 0;
-    for (int d = 0; d < 3; ++d)
+  ForEachPoint(layout,
+    [&](std::int64_t k, const HierarchicalPoint& p)
     {
-      numbers[k][d] = TasmanianNumber(boundary, p.Level[d], p.Index[d]);
-      level += boundary ? p.Level[d] : p.Level[d] - 1;
-    }
-    file.TopLevel = std::max(file.TopLevel, level);
-  });
+      int level = 0;
+      for (int d = 0; d < 3; ++d)
+      {
+        numbers[k][d] = TasmanianNumber(boundary, p.Level[d], p.Index[d]);
+        level += boundary ? p.Level[d] : p.Level[d] - 1;
+      }
+      file.TopLevel = std::max(file.TopLevel, level);
+    });
   std::vector<std::int64_t> order(static_cast<std::size_t>(count)), position(order.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) { return numbers[a] < numbers[b]; });
+  std::sort(order.begin(), order.end(),
+    [&](std::int64_t a, std::int64_t b) { return numbers[a] < numbers[b]; });
   for (std::int64_t n = 0; n < count; ++n)
     position[order[n]] = n;
 
@@ -610,14 +623,16 @@ TasmanianFile Prepare(const SparseGrid& grid)
   std::copy(grid.GetCoefficients(), grid.GetCoefficients() + count, nodal.GetCoefficients());
   nodal.Dehierarchize();
   std::vector<std::int64_t> parent(order.size(), -1), children(order.size() + 1, 0);
-  ForEachPoint(layout, [&](std::int64_t k, const HierarchicalPoint& p) {
-    HierarchicalPoint up = p;
-    if (TreeParent(boundary, up))
+  ForEachPoint(layout,
+    [&](std::int64_t k, const HierarchicalPoint& p)
     {
-      parent[position[k]] = position[CoefficientIndex(layout, up)];
-      ++children[parent[position[k]] + 1];
-    }
-  });
+      HierarchicalPoint up = p;
+      if (TreeParent(boundary, up))
+      {
+        parent[position[k]] = position[CoefficientIndex(layout, up)];
+        ++children[parent[position[k]] + 1];
+      }
+    });
   for (std::int64_t n = 0; n < count; ++n)
   {
     file.Points.push_back(numbers[order[n]]);
@@ -717,7 +732,8 @@ std::string TasmanianBytes(const SparseGrid& grid, bool binary)
     throw std::invalid_argument("a grid of " + std::to_string(grid.GetNumberOfPoints()) +
       " points is too large for Tasmanian's 32-bit point numbers");
   }
-  // Tuples, orders, tree, surpluses, values and their text: about 150 (binary) or 250 bytes a point.
+  // Tuples, orders, tree, surpluses, values and their text: about 150 (binary) or 250 bytes a
+  // point.
   RequireMemory((binary ? 150.0 : 250.0) * static_cast<double>(grid.GetNumberOfPoints()),
     "a Tasmanian file of " + std::to_string(grid.GetNumberOfPoints()) + " points");
   const TasmanianFile file = Prepare(grid);

@@ -28,7 +28,8 @@
 namespace sparsegrid
 {
 
-/// The embedding of the grid in a Tasmanian file's bytes (ASCII or binary, told by the first bytes).
+/// The embedding of the grid in a Tasmanian file's bytes (ASCII or binary, told by the first
+/// bytes).
 /// @throws FormatError naming the defect or what is unsupported; OutOfMemory before allocating.
 SparseGrid FromTasmanian(const std::string& bytes, const std::string& valueName,
   const std::string& where, const CoefficientAllocator& allocate = nullptr);

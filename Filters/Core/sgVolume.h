@@ -17,7 +17,8 @@
 namespace sparsegrid
 {
 
-/// A uniform volume of Dims points, x fastest; point (i, j, k) sits at Origin + (i, j, k) * Spacing.
+/// A uniform volume of Dims points, x fastest; point (i, j, k) sits at Origin + (i, j, k) *
+/// Spacing.
 struct UniformVolume
 {
   std::array<std::int64_t, 3> Dims;
@@ -30,7 +31,8 @@ struct UniformVolume
     Bounds b;
     for (int d = 0; d < 3; ++d)
     {
-      const double end = this->Origin[d] + static_cast<double>(this->Dims[d] - 1) * this->Spacing[d];
+      const double end =
+        this->Origin[d] + static_cast<double>(this->Dims[d] - 1) * this->Spacing[d];
       b[2 * d] = std::min(this->Origin[d], end);
       b[2 * d + 1] = std::max(this->Origin[d], end);
     }
@@ -60,10 +62,12 @@ inline void CheckVolume(const UniformVolume& volume)
 /// trilinearly; points outside the volume are clamped onto it. `data` must outlive the function.
 /// @throws std::invalid_argument (when called) for a NaN or infinite sample it touches.
 template <typename T>
-FieldFunction TrilinearSampler(const T* data, int components, int component, const UniformVolume& volume)
+FieldFunction TrilinearSampler(
+  const T* data, int components, int component, const UniformVolume& volume)
 {
   CheckVolume(volume);
-  return [=](const double* xyz, std::int64_t count, double* values) {
+  return [=](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
     {
       std::int64_t base[3];
@@ -71,7 +75,8 @@ FieldFunction TrilinearSampler(const T* data, int components, int component, con
       for (int d = 0; d < 3; ++d)
       {
         const double index = (xyz[3 * k + d] - volume.Origin[d]) / volume.Spacing[d];
-        const double clamped = std::min(std::max(index, 0.0), static_cast<double>(volume.Dims[d] - 1));
+        const double clamped =
+          std::min(std::max(index, 0.0), static_cast<double>(volume.Dims[d] - 1));
         base[d] = std::min(static_cast<std::int64_t>(clamped), volume.Dims[d] - 2);
         t[d] = clamped - static_cast<double>(base[d]);
       }

@@ -79,12 +79,14 @@ void pqSparseGridRefinement::onEndInteraction()
 void pqSparseGridRefinement::refineLater(pqView* view, int milliseconds)
 {
   QPointer<pqView> guarded(view);
-  QTimer::singleShot(milliseconds, this, [this, guarded]() {
-    if (guarded)
+  QTimer::singleShot(milliseconds, this,
+    [this, guarded]()
     {
-      this->refine(guarded);
-    }
-  });
+      if (guarded)
+      {
+        this->refine(guarded);
+      }
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -103,7 +105,8 @@ void pqSparseGridRefinement::refine(pqView* view)
   }
   for (pqRepresentation* representation : view->getRepresentations())
   {
-    if (representation->isVisible() && pqSparseGridRefinement::IsRefining(representation->getProxy()))
+    if (representation->isVisible() &&
+      pqSparseGridRefinement::IsRefining(representation->getProxy()))
     {
       view->render(); // deferred and collapsed by pqView; its endRender brings us back
       return;
@@ -115,7 +118,8 @@ void pqSparseGridRefinement::refine(pqView* view)
 bool pqSparseGridRefinement::IsRefining(vtkSMProxy* representation)
 {
   // The Sparse Grid Volume subproxy is the parent of the properties the representation exposes.
-  vtkSMProperty* exposed = representation ? representation->GetProperty("SparseGridRaysPerPass") : nullptr;
+  vtkSMProperty* exposed =
+    representation ? representation->GetProperty("SparseGridRaysPerPass") : nullptr;
   if (!exposed)
   {
     return false;

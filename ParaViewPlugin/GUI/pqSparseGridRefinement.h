@@ -51,7 +51,7 @@ private:
   static bool IsRefining(vtkSMProxy* representation);
 
   vtkNew<vtkEventQtSlotConnect> InteractorConnections; ///< its observers go with this object
-  bool Interacting = false; ///< a view is being dragged now
+  bool Interacting = false;                            ///< a view is being dragged now
   Q_DISABLE_COPY(pqSparseGridRefinement)
 };
 

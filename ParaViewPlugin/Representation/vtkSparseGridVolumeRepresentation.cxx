@@ -138,7 +138,8 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
     {
       // A rank without a display renders nothing, and the others would wait for it forever in
       // the mapper's collectives.
-      vtkErrorMacro("Sparse Grid Volume: a render-server rank cannot render (no display); not drawn.");
+      vtkErrorMacro(
+        "Sparse Grid Volume: a render-server rank cannot render (no display); not drawn.");
       show = false;
     }
     if (view)
@@ -224,13 +225,15 @@ void vtkSparseGridVolumeRepresentation::RestoreFXAA()
 void vtkSparseGridVolumeRepresentation::UpdateDefaultTransferFunction()
 {
   std::string error;
-  const std::optional<sparsegrid::SparseGrid> grid = vtkSparseGridImage::Extract(this->Cache, error);
+  const std::optional<sparsegrid::SparseGrid> grid =
+    vtkSparseGridImage::Extract(this->Cache, error);
   if (!grid)
     return;
   // The look the VTK scripts give the grid (sgLook.h), from its nodal values.
   const sparsegrid::ValueLevels levels = sparsegrid::LevelsOfGrid(*grid);
   this->DefaultColors->RemoveAllPoints();
-  for (const auto& point : sparsegrid::ColorPoints(levels.Start, levels.Hi, sparsegrid::ColorMaps().front().first))
+  for (const auto& point :
+    sparsegrid::ColorPoints(levels.Start, levels.Hi, sparsegrid::ColorMaps().front().first))
     this->DefaultColors->AddRGBPoint(point[0], point[1], point[2], point[3]);
   this->DefaultOpacity->RemoveAllPoints();
   for (const auto& point : sparsegrid::OpacityPoints(levels))

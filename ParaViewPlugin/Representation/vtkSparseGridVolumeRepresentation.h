@@ -31,15 +31,16 @@ class vtkVolumeProperty;
 class vtkColorTransferFunction;
 class vtkPiecewiseFunction;
 
-class SPARSEGRIDREPRESENTATION_EXPORT vtkSparseGridVolumeRepresentation : public vtkPVDataRepresentation
+class SPARSEGRIDREPRESENTATION_EXPORT vtkSparseGridVolumeRepresentation
+  : public vtkPVDataRepresentation
 {
 public:
   static vtkSparseGridVolumeRepresentation* New();
   vtkTypeMacro(vtkSparseGridVolumeRepresentation, vtkPVDataRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
-    vtkInformation* outInfo) override;
+  int ProcessViewRequest(
+    vtkInformationRequestKey* request, vtkInformation* inInfo, vtkInformation* outInfo) override;
   void SetVisibility(bool visible) override;
 
   ///@{

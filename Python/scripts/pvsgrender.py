@@ -8,6 +8,7 @@ Same options, exit statuses and output guarantees as sgrender.py (atomic outputs
 ends the run with 128 + signal and no partial file). The SparseGridVis plugin must be on
 PV_PLUGIN_PATH (source build/env.sh). Every pvbatch rank renders its own rays; IceT composites them.
 """
+
 import math
 import os
 import sys
@@ -16,8 +17,11 @@ import time
 from sparsegrid.cli import EVALUATIONS, LEVELS_OF_DETAIL, PassPlanner, parse, report, world_step
 
 # paraview.simple's name of the reader proxy for each reader class (from the proxies' labels).
-READERS = {"vtkSparseGridReader": "SparseGridReader", "vtkSGppReader": "SGppGridReader",
-           "vtkTasmanianReader": "TasmanianGridReader"}
+READERS = {
+    "vtkSparseGridReader": "SparseGridReader",
+    "vtkSGppReader": "SGppGridReader",
+    "vtkTasmanianReader": "TasmanianGridReader",
+}
 MODES = {"dvr": "Emission-Absorption", "xray": "X-Ray", "mip": "Maximum Intensity", "iso": "Iso-Surfaces"}
 
 
@@ -77,8 +81,9 @@ def main(argv=None):
     volume.SparseGridSkipEmptySpace = int(not args.no_skip)
     volume.SparseGridColorByRank = int(args.color_by_rank)
     if args.mode == "iso":
-        volume.SparseGridIsoSurfaces = [v for surface in look.iso_surfaces(lo, hi, start, args.colormap, args.iso)
-                                        for v in surface]
+        volume.SparseGridIsoSurfaces = [
+            v for surface in look.iso_surfaces(lo, hi, start, args.colormap, args.iso) for v in surface
+        ]
     if args.mode == "xray":
         volume.SparseGridXRayScale = 2.0 / (max(abs(lo), abs(hi)) * box)
     view.ResetCamera(bounds)
@@ -127,6 +132,7 @@ def main(argv=None):
 if __name__ == "__main__":
     # pvbatch tears down its render windows badly on SystemExit: exit explicitly only on failure.
     from sparsegrid._outputs import run_main
+
     status = run_main("pvsgrender", main)
     if status:
         sys.exit(status)

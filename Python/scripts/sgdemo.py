@@ -3,6 +3,7 @@
 
 Usage: sgdemo.py [--level N] [--points M] [--threads T]
 """
+
 import argparse
 import os
 import sys
@@ -28,12 +29,12 @@ def main(argv=None):
         parser.error("--points must be positive")
 
     grid = sparsegrid.SparseGrid(args.level)
-    full = (2 ** args.level - 1) ** 3
-    print(f"level {args.level} sparse grid (finest mesh 2^-{args.level}; the full grid would have "
-          f"{full:.3e} points)")
+    full = (2**args.level - 1) ** 3
+    print(f"level {args.level} sparse grid (finest mesh 2^-{args.level}; the full grid would have {full:.3e} points)")
     print(f"  points        {grid.num_points}")
-    print(f"  memory        {grid.num_points * 8 / 1e6:.2f} MB of float64 surpluses "
-          f"(full grid: {full * 8 / 1e9:.3g} GB)")
+    print(
+        f"  memory        {grid.num_points * 8 / 1e6:.2f} MB of float64 surpluses (full grid: {full * 8 / 1e9:.3g} GB)"
+    )
     grid.surpluses[:] = field(grid.points())
     start = time.perf_counter()
     grid.hierarchize(args.threads)
@@ -47,8 +48,7 @@ def main(argv=None):
         rate = args.points / (time.perf_counter() - start)
         print(f"  evaluate      {rate:.3e} points/s with {threads} thread(s)")
     error = np.abs(values - field(x))
-    print(f"  error         max {error.max():.3e}, rms {np.sqrt(np.mean(error ** 2)):.3e} "
-          f"at {args.points} random points")
+    print(f"  error         max {error.max():.3e}, rms {np.sqrt(np.mean(error**2)):.3e} at {args.points} random points")
     return 0
 
 

@@ -10,6 +10,7 @@ bad input. Every output is written atomically (complete or absent); SIGINT or SI
 with status 128 + signal, keeping the images already complete and writing no others (the final
 image and --stats only exist after a finished run).
 """
+
 import math
 import os
 import socket
@@ -46,8 +47,16 @@ def main(argv=None):
     if not sparsegrid.vtkSparseGridImage.IsSparseGridImage(image):
         print(f"sgrender: cannot load the sparse grid ({args.file or args.scene})", file=sys.stderr)
         return 1
-    scene = Scene(source.GetOutputPort(), image, tuple(args.size), args.mode, controller=controller,
-                  colormap=args.colormap, iso=args.iso, view=(args.azimuth, args.elevation))
+    scene = Scene(
+        source.GetOutputPort(),
+        image,
+        tuple(args.size),
+        args.mode,
+        controller=controller,
+        colormap=args.colormap,
+        iso=args.iso,
+        view=(args.azimuth, args.elevation),
+    )
     mapper = scene.mapper
     mapper.SetSampleDistance(world_step(args.step, image))
     mapper.SetEpsilon(args.epsilon)
@@ -81,8 +90,14 @@ def main(argv=None):
             written.append(name)
         first_image = first_image or time.perf_counter() - start
     total_seconds = time.perf_counter() - start
-    rank_facts = MPI.COMM_WORLD.gather({"host": socket.gethostname(), "gather_seconds": mapper.GetGatherSeconds(),
-                                        "display_seconds": mapper.GetDisplaySeconds()}, root=0)
+    rank_facts = MPI.COMM_WORLD.gather(
+        {
+            "host": socket.gethostname(),
+            "gather_seconds": mapper.GetGatherSeconds(),
+            "display_seconds": mapper.GetDisplaySeconds(),
+        },
+        root=0,
+    )
     if rank == 0:
         report("sgrender", mapper, args, ranks, total_seconds, first_image, written, rank_facts)
     MPI.COMM_WORLD.Barrier()
@@ -91,4 +106,5 @@ def main(argv=None):
 
 if __name__ == "__main__":
     from sparsegrid._outputs import run_main
+
     sys.exit(run_main("sgrender", main))

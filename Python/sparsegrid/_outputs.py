@@ -7,13 +7,14 @@ A stopping signal during a write abandons that write and removes its temporary f
 write it exits at once. Files completed before the signal stay: each is whole.
 A SIGKILL cannot be handled: it can leave a ``*.part-<pid>*`` file, never a partial target.
 """
+
 import os
 import signal
 import sys
 from contextlib import contextmanager
 
-_writes = 0        # atomic writes in progress (nested writes are allowed)
-_program = None    # set by install_signal_handlers
+_writes = 0  # atomic writes in progress (nested writes are allowed)
+_program = None  # set by install_signal_handlers
 
 
 class Stopped(BaseException):
@@ -66,8 +67,11 @@ def exit_stopped(signum):
     would wait for ranks still rendering; mpiexec ends them when it sees this rank gone) and no
     ParaView teardown."""
     name = signal.Signals(signum).name
-    print(f"{_program or 'sparsegrid'}: stopped by {name}; outputs not yet complete were not written",
-          file=sys.stderr, flush=True)
+    print(
+        f"{_program or 'sparsegrid'}: stopped by {name}; outputs not yet complete were not written",
+        file=sys.stderr,
+        flush=True,
+    )
     sys.stdout.flush()
     os._exit(128 + signum)
 

@@ -1,4 +1,5 @@
 """Progressive previews from partially rendered images."""
+
 import numpy as np
 
 from ._core import pixel_owners, preview_sources

@@ -1,4 +1,5 @@
 """Conversions between sparsegrid.SparseGrid and sparse grid images (vtkImageData)."""
+
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
@@ -24,7 +25,9 @@ def from_image(image):
     bounds = [0.0] * 6
     vtkSparseGridImage.GetBounds(image, bounds)
     return SparseGrid.from_surpluses(
-        vtkSparseGridImage.GetLevel(image), numpy_support.vtk_to_numpy(coefficients),
+        vtkSparseGridImage.GetLevel(image),
+        numpy_support.vtk_to_numpy(coefficients),
         bounds=((bounds[0], bounds[1]), (bounds[2], bounds[3]), (bounds[4], bounds[5])),
-        boundary=vtkSparseGridImage.GetBoundary(image) == 1, name=vtkSparseGridImage.GetValueName(image))
-
+        boundary=vtkSparseGridImage.GetBoundary(image) == 1,
+        name=vtkSparseGridImage.GetValueName(image),
+    )

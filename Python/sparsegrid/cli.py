@@ -3,6 +3,7 @@ checks, the pass planner and the summary report, so that both entry points behav
 
 parse() exits with status 2 and a message naming the option for bad arguments (argparse's way).
 """
+
 import argparse
 import json
 import math
@@ -15,9 +16,9 @@ from ._outputs import write_text
 DESCRIPTION = "Render a sparse grid with the parallel progressive ray caster, on any number of MPI ranks."
 
 RENDER_MODES = ("dvr", "xray", "mip", "iso")
-MAX_SIZE = 16384     # pixels per side
-MAX_THREADS = 1024   # the mapper's own bound (it would clamp silently)
-MAX_PREVIEWS = 100   # each preview is one pass and one image
+MAX_SIZE = 16384  # pixels per side
+MAX_THREADS = 1024  # the mapper's own bound (it would clamp silently)
+MAX_PREVIEWS = 100  # each preview is one pass and one image
 EVALUATIONS = ("auto", "direct", "incremental")
 LEVELS_OF_DETAIL = ("blockwise", "global")
 
@@ -50,34 +51,57 @@ def parse_iso(text):
 def parse(argv):
     parser = argparse.ArgumentParser(description=DESCRIPTION)
     source = parser.add_mutually_exclusive_group()
-    source.add_argument("--scene", choices=scene_names(), default=None,
-                        help="built-in scene (default: marschner-lobb)")
+    source.add_argument("--scene", choices=scene_names(), default=None, help="built-in scene (default: marschner-lobb)")
     source.add_argument("--file", help="a .sgrid, SG++ (Grid.serialize()) or Tasmanian grid file")
-    parser.add_argument("--surplus-file", help="the surplus file of an SG++ --file (default: the grid "
-                        "file's name with the extension .alpha)")
+    parser.add_argument(
+        "--surplus-file",
+        help="the surplus file of an SG++ --file (default: the grid file's name with the extension .alpha)",
+    )
     parser.add_argument("--level", type=int, default=8, help="level of a built-in scene (finest mesh 2^-n)")
     parser.add_argument("--size", type=int, nargs=2, default=(400, 300), metavar=("W", "H"))
     parser.add_argument("--mode", choices=RENDER_MODES, default="dvr")
-    parser.add_argument("--colormap", choices=tuple(look.COLORMAPS), default="cool-to-warm",
-                        help="colour map (over the values above the median, where opacity starts)")
-    parser.add_argument("--iso", default="", metavar="VALUE:OPACITY,...",
-                        help="iso-surfaces for --mode iso, e.g. 0.5:1,0.25:0.3 (default: at 30 %% and "
-                             "60 %% of the value range)")
+    parser.add_argument(
+        "--colormap",
+        choices=tuple(look.COLORMAPS),
+        default="cool-to-warm",
+        help="colour map (over the values above the median, where opacity starts)",
+    )
+    parser.add_argument(
+        "--iso",
+        default="",
+        metavar="VALUE:OPACITY,...",
+        help="iso-surfaces for --mode iso, e.g. 0.5:1,0.25:0.3 (default: at 30 %% and 60 %% of the value range)",
+    )
     parser.add_argument("--azimuth", type=float, default=30.0, help="camera azimuth in degrees")
-    parser.add_argument("--elevation", type=float, default=20.0,
-                        help="camera elevation in degrees (from the default view down the z axis)")
+    parser.add_argument(
+        "--elevation",
+        type=float,
+        default=20.0,
+        help="camera elevation in degrees (from the default view down the z axis)",
+    )
     parser.add_argument("--out", default="sgrender", help="output prefix")
     parser.add_argument("--previews", default="", help="comma-separated percentages, e.g. 0.625,3.125,6.25")
     parser.add_argument("--stats", help="write statistics JSON here (rank 0)")
-    parser.add_argument("--step", type=float, default=0.0,
-                        help="sample distance in finest mesh widths 2^-n of the smallest box side "
-                             "(0: automatic, 1/256 of that side)")
+    parser.add_argument(
+        "--step",
+        type=float,
+        default=0.0,
+        help="sample distance in finest mesh widths 2^-n of the smallest box side (0: automatic, 1/256 of that side)",
+    )
     parser.add_argument("--epsilon", type=float, default=0.0, help="level-of-detail tolerance (data units)")
-    parser.add_argument("--evaluation", choices=EVALUATIONS, default="auto",
-                        help="direct: every sample evaluates the grid; incremental: exact cubic pieces "
-                             "between the grid's planes; auto: incremental unless dvr steps over 2 cells")
-    parser.add_argument("--lod", choices=LEVELS_OF_DETAIL, default="blockwise",
-                        help="how --epsilon drops subspaces on the incremental path")
+    parser.add_argument(
+        "--evaluation",
+        choices=EVALUATIONS,
+        default="auto",
+        help="direct: every sample evaluates the grid; incremental: exact cubic pieces "
+        "between the grid's planes; auto: incremental unless dvr steps over 2 cells",
+    )
+    parser.add_argument(
+        "--lod",
+        choices=LEVELS_OF_DETAIL,
+        default="blockwise",
+        help="how --epsilon drops subspaces on the incremental path",
+    )
     parser.add_argument("--no-skip", action="store_true", help="do not skip empty blocks (incremental path)")
     parser.add_argument("--threads", type=int, default=0, help="threads per rank (0: cores / ranks)")
     parser.add_argument("--selection", default="default", choices=selection_names())
@@ -125,6 +149,7 @@ class PassPlanner:
     within about a second, long enough that the work each pass does on the whole frame (about
     0.07 s at 800 x 600 on this machine) stays a small share. Passes never change a pixel of the
     final image. Under MPI every rank must render the same passes: rank 0's plan is broadcast."""
+
     TARGET = 1.0
     FIRST, SMALLEST = 4096, 1024
 
@@ -149,9 +174,13 @@ def report(program, mapper, args, ranks, total_seconds, first_image_seconds, wri
         "total_seconds": total_seconds,
         "first_image_seconds": first_image_seconds,
         "load_balance": mapper.GetLoadBalance(),
-        "width": args.size[0], "height": args.size[1], "mode": args.mode,
-        "ranks": [{"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r),
-                   "seconds": mapper.GetRankSeconds(r)} for r in range(mapper.GetNumberOfRanks())],
+        "width": args.size[0],
+        "height": args.size[1],
+        "mode": args.mode,
+        "ranks": [
+            {"rays": mapper.GetRankRays(r), "samples": mapper.GetRankSamples(r), "seconds": mapper.GetRankSeconds(r)}
+            for r in range(mapper.GetNumberOfRanks())
+        ],
         "images": written,
         "passes": mapper.GetNumberOfPassesDone(),
     }
@@ -160,5 +189,7 @@ def report(program, mapper, args, ranks, total_seconds, first_image_seconds, wri
     if args.stats:
         write_text(args.stats, json.dumps(stats, indent=1))
     first = f"first preview after {first_image_seconds:.2f} s, " if len(written) > 1 else ""
-    print(f"{program}: {args.size[0] * args.size[1]} rays on {ranks} rank(s) in {total_seconds:.2f} s "
-          f"({first}load balance (fastest/slowest) {stats['load_balance']:.3f}); wrote {', '.join(written)}")
+    print(
+        f"{program}: {args.size[0] * args.size[1]} rays on {ranks} rank(s) in {total_seconds:.2f} s "
+        f"({first}load balance (fastest/slowest) {stats['load_balance']:.3f}); wrote {', '.join(written)}"
+    )

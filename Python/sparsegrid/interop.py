@@ -8,6 +8,7 @@ allocated. Unsupported grids (other SG++ types or Tasmanian rules, orders, sever
 stretching, conformal maps) and malformed files raise ``sparsegrid.FormatError`` (a ValueError)
 naming the problem.
 """
+
 import errno
 import os
 import tempfile
@@ -56,8 +57,11 @@ def from_sgpp(grid, alpha, name="value"):
 def to_sgpp(grid):
     """``(pysgpp.Grid, pysgpp.DataVector)`` holding `grid`'s points and surpluses."""
     import pysgpp
-    return (pysgpp.Grid.unserialize(_core.sgpp_grid_text(grid)),
-            pysgpp.DataVector(np.ascontiguousarray(grid.surpluses)))
+
+    return (
+        pysgpp.Grid.unserialize(_core.sgpp_grid_text(grid)),
+        pysgpp.DataVector(np.ascontiguousarray(grid.surpluses)),
+    )
 
 
 def from_tasmanian(tasmanian_grid, name="value"):
@@ -71,6 +75,7 @@ def from_tasmanian(tasmanian_grid, name="value"):
 def to_tasmanian(grid):
     """A ``Tasmanian.TasmanianSparseGrid`` with `grid`'s interpolant."""
     import Tasmanian
+
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "grid.tsg")
         write_tasmanian(grid, path, binary=True)

@@ -8,6 +8,7 @@ linearly to MAX_OPACITY at the maximum. A field that is small almost everywhere 
 shows its faint outskirts as well as its cores; one that fills the box (Marschner-Lobb) shows its
 upper half.
 """
+
 import numpy as np
 
 from . import _core

@@ -1,5 +1,6 @@
 """A ready VTK rendering pipeline for a sparse grid image: default transfer function and camera
 that show a scene well, used by sgrender.py, the tests and ParaView-free scripts."""
+
 import numpy as np
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkFiltersModeling import vtkOutlineFilter
@@ -49,8 +50,18 @@ def image_levels(image):
 class Scene:
     """Renderer, window, volume and outline around one sparse grid image."""
 
-    def __init__(self, port, image, size=(400, 300), mode="dvr", outline=True, controller=None,
-                 colormap="cool-to-warm", iso=None, view=(30.0, 20.0)):
+    def __init__(
+        self,
+        port,
+        image,
+        size=(400, 300),
+        mode="dvr",
+        outline=True,
+        controller=None,
+        colormap="cool-to-warm",
+        iso=None,
+        view=(30.0, 20.0),
+    ):
         """`iso`: [(value, opacity)] surfaces for mode "iso" (default: sparsegrid.look's); `view`:
         the camera's (azimuth, elevation) in degrees from the default view down the z axis."""
         if mode not in MODES:
@@ -101,6 +112,7 @@ class Scene:
     def screenshot(self):
         """The window's pixels as an (H, W, 3) uint8 array, top row first."""
         from vtkmodules.util import numpy_support
+
         grab = vtkWindowToImageFilter()
         grab.SetInput(self.window)
         grab.ReadFrontBufferOff()
@@ -118,6 +130,7 @@ def write_png(pixels, path):
     from vtkmodules.util import numpy_support
     from vtkmodules.vtkCommonDataModel import vtkImageData
     from vtkmodules.vtkIOImage import vtkPNGWriter
+
     h, w, c = pixels.shape
     image = vtkImageData()
     image.SetDimensions(w, h, 1)

@@ -76,7 +76,8 @@ void ReduceAxis(const BlockRanges& in, int axis, int level, int B, BlockRanges& 
 
 /// The ranges of a subspace on all blocks of level B (x fastest): finest axis first, so the work
 /// is about the subspace's size plus the number of blocks.
-void SubspaceRanges(const double* alpha, const Subspace& sub, int B, BlockRanges& result, BlockRanges& scratch)
+void SubspaceRanges(
+  const double* alpha, const Subspace& sub, int B, BlockRanges& result, BlockRanges& scratch)
 {
   result.Dims = sub.Extent;
   result.Lo.assign(alpha + sub.Offset, alpha + sub.Offset + sub.Size);
@@ -113,8 +114,8 @@ BlockTable::BlockTable(
   if (!(eps >= 0.0) || !std::isfinite(eps))
     throw std::invalid_argument("the level-of-detail tolerance must be finite and >= 0");
   if (blockLevel < 0 || blockLevel > MaxBlockLevel)
-    throw std::invalid_argument("the block level must be within 0.." + std::to_string(MaxBlockLevel) +
-      ", got " + std::to_string(blockLevel));
+    throw std::invalid_argument("the block level must be within 0.." +
+      std::to_string(MaxBlockLevel) + ", got " + std::to_string(blockLevel));
   const auto& subspaces = grid.GetLayout().GetSubspaces();
   const std::size_t S = subspaces.size();
   const double* alpha = grid.GetCoefficients();
@@ -122,34 +123,41 @@ BlockTable::BlockTable(
   // The choice of subspaces, on blocks of at most 16^3 (each a cube of 2^(B - D) blocks).
   const int D = std::min(blockLevel, MaxDetailLevel);
   const std::int64_t detailPerAxis = std::int64_t(1) << D;
-  const std::size_t detailBlocks = static_cast<std::size_t>(detailPerAxis * detailPerAxis * detailPerAxis);
+  const std::size_t detailBlocks =
+    static_cast<std::size_t>(detailPerAxis * detailPerAxis * detailPerAxis);
   std::vector<std::vector<bool>> detailKept(truncation == Truncation::Blockwise ? detailBlocks : 1);
   std::vector<double> detailDropped(detailKept.size(), 0.0);
   if (truncation == Truncation::Global)
-    detailKept[0] = eps > 0.0 ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, detailDropped[0])
-                              : std::vector<bool>(S, true);
+    detailKept[0] = eps > 0.0
+      ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, detailDropped[0])
+      : std::vector<bool>(S, true);
   else
   {
     std::vector<double> maxAbs(detailBlocks * S); // [block][subspace]
-    ParallelFor(static_cast<std::int64_t>(S), threads, 1, [&](std::int64_t first, std::int64_t last) {
-      BlockRanges ranges, scratch;
-      for (std::int64_t s = first; s < last; ++s)
+    ParallelFor(static_cast<std::int64_t>(S), threads, 1,
+      [&](std::int64_t first, std::int64_t last)
       {
-        SubspaceRanges(alpha, subspaces[static_cast<std::size_t>(s)], D, ranges, scratch);
-        for (std::size_t b = 0; b < detailBlocks; ++b)
-          maxAbs[b * S + static_cast<std::size_t>(s)] = std::max(std::abs(ranges.Lo[b]), std::abs(ranges.Hi[b]));
-      }
-    });
-    ParallelFor(static_cast<std::int64_t>(detailBlocks), threads, 16, [&](std::int64_t first, std::int64_t last) {
-      for (std::int64_t b = first; b < last; ++b)
+        BlockRanges ranges, scratch;
+        for (std::int64_t s = first; s < last; ++s)
+        {
+          SubspaceRanges(alpha, subspaces[static_cast<std::size_t>(s)], D, ranges, scratch);
+          for (std::size_t b = 0; b < detailBlocks; ++b)
+            maxAbs[b * S + static_cast<std::size_t>(s)] =
+              std::max(std::abs(ranges.Lo[b]), std::abs(ranges.Hi[b]));
+        }
+      });
+    ParallelFor(static_cast<std::int64_t>(detailBlocks), threads, 16,
+      [&](std::int64_t first, std::int64_t last)
       {
-        const std::vector<double> block(maxAbs.begin() + b * static_cast<std::int64_t>(S),
-          maxAbs.begin() + (b + 1) * static_cast<std::int64_t>(S));
-        detailKept[static_cast<std::size_t>(b)] = eps > 0.0
-          ? TruncateSubspaces(block, eps, detailDropped[static_cast<std::size_t>(b)])
-          : std::vector<bool>(S, true);
-      }
-    });
+        for (std::int64_t b = first; b < last; ++b)
+        {
+          const std::vector<double> block(maxAbs.begin() + b * static_cast<std::int64_t>(S),
+            maxAbs.begin() + (b + 1) * static_cast<std::int64_t>(S));
+          detailKept[static_cast<std::size_t>(b)] = eps > 0.0
+            ? TruncateSubspaces(block, eps, detailDropped[static_cast<std::size_t>(b)])
+            : std::vector<bool>(S, true);
+        }
+      });
   }
   // Kept lists; detail blocks with the same subspaces share one range, so the walker goes on
   // across them.
@@ -166,7 +174,8 @@ BlockTable::BlockTable(
         if (detailKept[b][s])
           this->Kept.push_back(static_cast<int>(s));
       this->KeptSets.emplace_back(begin, static_cast<std::int64_t>(this->Kept.size()));
-      found = sets.emplace(detailKept[b], static_cast<std::int32_t>(this->KeptSets.size() - 1)).first;
+      found =
+        sets.emplace(detailKept[b], static_cast<std::int32_t>(this->KeptSets.size() - 1)).first;
     }
     detailSet[b] = found->second;
     for (std::size_t s = 0; s < S; ++s)
@@ -198,7 +207,8 @@ BlockTable::BlockTable(
     .Evaluate(cornerXYZ.data(), static_cast<std::int64_t>(cornerValue.size()), cornerValue.data());
   std::vector<bool> coarse(S);
   for (std::size_t s = 0; s < S; ++s)
-    coarse[s] = std::max({ subspaces[s].Level[0], subspaces[s].Level[1], subspaces[s].Level[2] }) <= B;
+    coarse[s] =
+      std::max({ subspaces[s].Level[0], subspaces[s].Level[1], subspaces[s].Level[2] }) <= B;
 
   std::vector<std::uint32_t> parentOf(blocks, 0); // the detail block holding each block
   if (truncation == Truncation::Blockwise)
@@ -206,46 +216,49 @@ BlockTable::BlockTable(
     {
       const auto block = BlockCoordinates(static_cast<std::int64_t>(b), perAxis);
       parentOf[b] = static_cast<std::uint32_t>(
-        ((block[2] >> (B - D)) * detailPerAxis + (block[1] >> (B - D))) * detailPerAxis + (block[0] >> (B - D)));
+        ((block[2] >> (B - D)) * detailPerAxis + (block[1] >> (B - D))) * detailPerAxis +
+        (block[0] >> (B - D)));
     }
   // Kept fine subspaces add their range; dropped coarse ones (inside the corner values) are taken
   // out again. Summed per thread over its subspaces, then merged.
   std::vector<double> low(blocks, 0.0), high(blocks, 0.0);
   std::mutex merge;
-  ParallelFor(static_cast<std::int64_t>(S), threads, 1, [&](std::int64_t first, std::int64_t last) {
-    std::vector<double> myLow(blocks, 0.0), myHigh(blocks, 0.0);
-    BlockRanges ranges, scratch;
-    for (std::int64_t s = first; s < last; ++s)
+  ParallelFor(static_cast<std::int64_t>(S), threads, 1,
+    [&](std::int64_t first, std::int64_t last)
     {
-      const std::size_t si = static_cast<std::size_t>(s);
-      bool matters = false;
-      for (const std::vector<bool>& kept : detailKept)
-        matters = matters || kept[si] != coarse[si];
-      if (!matters)
-        continue;
-      SubspaceRanges(alpha, subspaces[si], B, ranges, scratch);
-      for (std::size_t b = 0; b < blocks; ++b)
+      std::vector<double> myLow(blocks, 0.0), myHigh(blocks, 0.0);
+      BlockRanges ranges, scratch;
+      for (std::int64_t s = first; s < last; ++s)
       {
-        const bool kept = detailKept[parentOf[b]][si];
-        if (kept && !coarse[si])
+        const std::size_t si = static_cast<std::size_t>(s);
+        bool matters = false;
+        for (const std::vector<bool>& kept : detailKept)
+          matters = matters || kept[si] != coarse[si];
+        if (!matters)
+          continue;
+        SubspaceRanges(alpha, subspaces[si], B, ranges, scratch);
+        for (std::size_t b = 0; b < blocks; ++b)
         {
-          myLow[b] += std::min(0.0, ranges.Lo[b]);
-          myHigh[b] += std::max(0.0, ranges.Hi[b]);
-        }
-        else if (!kept && coarse[si])
-        {
-          myLow[b] -= std::max(0.0, ranges.Hi[b]);
-          myHigh[b] -= std::min(0.0, ranges.Lo[b]);
+          const bool kept = detailKept[parentOf[b]][si];
+          if (kept && !coarse[si])
+          {
+            myLow[b] += std::min(0.0, ranges.Lo[b]);
+            myHigh[b] += std::max(0.0, ranges.Hi[b]);
+          }
+          else if (!kept && coarse[si])
+          {
+            myLow[b] -= std::max(0.0, ranges.Hi[b]);
+            myHigh[b] -= std::min(0.0, ranges.Lo[b]);
+          }
         }
       }
-    }
-    const std::lock_guard<std::mutex> lock(merge);
-    for (std::size_t b = 0; b < blocks; ++b)
-    {
-      low[b] += myLow[b];
-      high[b] += myHigh[b];
-    }
-  });
+      const std::lock_guard<std::mutex> lock(merge);
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        low[b] += myLow[b];
+        high[b] += myHigh[b];
+      }
+    });
 
   this->Blocks.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
@@ -260,8 +273,9 @@ BlockTable::BlockTable(
     info.Max = -info.Min;
     for (int c = 0; c < 8; ++c)
     {
-      const std::int64_t at = ((block[2] + (c >> 2 & 1)) * corners + block[1] + (c >> 1 & 1)) * corners +
-        block[0] + (c & 1);
+      const std::int64_t at =
+        ((block[2] + (c >> 2 & 1)) * corners + block[1] + (c >> 1 & 1)) * corners + block[0] +
+        (c & 1);
       info.Min = std::min(info.Min, cornerValue[static_cast<std::size_t>(at)]);
       info.Max = std::max(info.Max, cornerValue[static_cast<std::size_t>(at)]);
     }

@@ -13,11 +13,11 @@
  *   |f - f_eps| <= eps at every point of the block, since at most one hat per subspace is non-zero
  *   there (boundary pairs sum to 1);
  * - conservative bounds [Min, Max] of f_eps over the block: the subspaces of levels <= B in every
- *   axis form a trilinear function inside a block, equal to f at the block's corners (all finer hats
- *   vanish there), so it lies between the smallest and largest corner value; each finer subspace adds
- *   a value between min(0, min alpha) and max(0, max alpha) of its hats meeting the block; dropped
- *   subspaces widen the range by their bound.
- * See docs/METHOD.md (Level of detail and empty-space skipping).
+ *   axis form a trilinear function inside a block, equal to f at the block's corners (all finer
+ * hats vanish there), so it lies between the smallest and largest corner value; each finer subspace
+ * adds a value between min(0, min alpha) and max(0, max alpha) of its hats meeting the block;
+ * dropped subspaces widen the range by their bound. See docs/METHOD.md (Level of detail and
+ * empty-space skipping).
  */
 #ifndef sgBlockTable_h
 #define sgBlockTable_h
@@ -43,15 +43,16 @@ class BlockTable
 public:
   struct Block
   {
-    double Min, Max;               ///< bounds of f_eps over the block
-    double DroppedBound;           ///< sum of max |alpha| of the subspaces dropped here (<= eps)
-    std::int32_t KeptSet;            ///< its kept subspaces: GetKeptSets()[KeptSet] of GetKept()
-    std::array<int, 3> FinestLevel;  ///< finest kept 1D level per axis (0: boundary hats only)
+    double Min, Max;                ///< bounds of f_eps over the block
+    double DroppedBound;            ///< sum of max |alpha| of the subspaces dropped here (<= eps)
+    std::int32_t KeptSet;           ///< its kept subspaces: GetKeptSets()[KeptSet] of GetKept()
+    std::array<int, 3> FinestLevel; ///< finest kept 1D level per axis (0: boundary hats only)
   };
 
   /// @param blockLevel blocks per axis 2^blockLevel, 0 <= blockLevel <= min(grid level, 6).
   /// @throws std::invalid_argument for a negative or NaN eps or a bad block level.
-  BlockTable(const SparseGrid& grid, double eps, Truncation truncation, int blockLevel, int threads = 0);
+  BlockTable(
+    const SparseGrid& grid, double eps, Truncation truncation, int blockLevel, int threads = 0);
 
   /// The block level used when none is asked for: 64^3 blocks from grid level 10, fewer below.
   static int DefaultBlockLevel(int gridLevel);
@@ -60,12 +61,16 @@ public:
   std::int64_t GetBlocksPerAxis() const { return std::int64_t(1) << this->Level; }
   const Block& GetBlock(std::int64_t bx, std::int64_t by, std::int64_t bz) const
   {
-    return this->Blocks[static_cast<std::size_t>((bz * this->GetBlocksPerAxis() + by) * this->GetBlocksPerAxis() + bx)];
+    return this->Blocks[static_cast<std::size_t>(
+      (bz * this->GetBlocksPerAxis() + by) * this->GetBlocksPerAxis() + bx)];
   }
   const std::vector<Block>& GetBlocks() const { return this->Blocks; }
   const std::vector<int>& GetKept() const { return this->Kept; }
   /// The distinct kept ranges [begin, end) of GetKept(); blocks with the same subspaces share one.
-  const std::vector<std::pair<std::int64_t, std::int64_t>>& GetKeptSets() const { return this->KeptSets; }
+  const std::vector<std::pair<std::int64_t, std::int64_t>>& GetKeptSets() const
+  {
+    return this->KeptSets;
+  }
   double GetEpsilon() const { return this->Epsilon; }
   Truncation GetTruncation() const { return this->Mode; }
   /// Largest DroppedBound over the blocks: the guaranteed bound on |f - f_eps|.

@@ -60,7 +60,8 @@ std::uint64_t PackFragment(float depth, const float* rgba)
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::int32_t> PackPixels(const std::int64_t* pixels, std::int64_t count, const float* rgba)
+std::vector<std::int32_t> PackPixels(
+  const std::int64_t* pixels, std::int64_t count, const float* rgba)
 {
   std::vector<std::int32_t> pairs(2 * static_cast<std::size_t>(count));
   for (std::int64_t k = 0; k < count; ++k)
@@ -73,7 +74,8 @@ std::vector<std::int32_t> PackPixels(const std::int64_t* pixels, std::int64_t co
 }
 
 //------------------------------------------------------------------------------
-void UnpackPixels(const std::int32_t* pairs, std::size_t pairCount, std::vector<unsigned char>& image)
+void UnpackPixels(
+  const std::int32_t* pairs, std::size_t pairCount, std::vector<unsigned char>& image)
 {
   for (std::size_t k = 0; k < pairCount; ++k)
     std::memcpy(&image[4 * static_cast<std::size_t>(pairs[2 * k])], &pairs[2 * k + 1], 4);
@@ -167,7 +169,8 @@ std::vector<unsigned char> CompositeLocal(const CompositeInput& input, int rank,
       continue; // identical on every rank: left to the compositor
     float under[3];
     for (int k = 0; k < 3; ++k)
-      under[k] = depthLimit[p] < 1.0f ? static_cast<float>((merged[p] >> (8 * k)) & 0xff) / 255.0f : behind[k];
+      under[k] = depthLimit[p] < 1.0f ? static_cast<float>((merged[p] >> (8 * k)) & 0xff) / 255.0f
+                                      : behind[k];
     float* f = &frame[4 * p];
     for (int k = 0; k < 3; ++k)
       f[k] = out[3] * out[k] + (1.0f - out[3]) * under[k];

@@ -35,10 +35,12 @@ std::uint32_t PackRGBA8(const float* rgba);
 std::uint64_t PackFragment(float depth, const float* rgba);
 
 /// The new pixels of a pass as (flat pixel, RGBA8 bits) pairs: `rgba` holds 4 floats per pixel.
-std::vector<std::int32_t> PackPixels(const std::int64_t* pixels, std::int64_t count, const float* rgba);
+std::vector<std::int32_t> PackPixels(
+  const std::int64_t* pixels, std::int64_t count, const float* rgba);
 
 /// Writes the RGBA8 of each pair into `image` (4 bytes per flat pixel).
-void UnpackPixels(const std::int32_t* pairs, std::size_t pairCount, std::vector<unsigned char>& image);
+void UnpackPixels(
+  const std::int32_t* pairs, std::size_t pairCount, std::vector<unsigned char>& image);
 
 /// A distinct colour per rank for the colour-by-rank view.
 std::array<double, 3> RankColor(int rank);
@@ -67,7 +69,8 @@ struct CompositeInput
 
 /// Gathered compositing: blends the displayed pixels over `frame` (RGBA floats per pixel) and
 /// returns the straight RGBA8 shown at each pixel (0 where nothing is shown).
-std::vector<unsigned char> CompositeGathered(const CompositeInput& input, std::vector<float>& frame);
+std::vector<unsigned char> CompositeGathered(
+  const CompositeInput& input, std::vector<float>& frame);
 
 /// Local compositing for `rank`: its displayed pixels over the merged geometry (`merged`, drawn
 /// where `depthLimit` < 1) or over `background` (RGB), opaque in `frame`, at depth 0 in `zbuffer`.

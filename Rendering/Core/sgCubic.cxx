@@ -66,8 +66,9 @@ int CubicRoots(const Cubic& c, double value, double h, double before, double roo
   double edges[4] = { 0.0, 0.0, 0.0, h };
   const int criticals = CubicCriticalPoints(c, h, edges + 1);
   edges[criticals + 1] = h;
-  const double tolerance =
-    1e-12 * (std::abs(c[0]) + std::abs(c[1]) * h + std::abs(c[2]) * h * h + std::abs(c[3]) * h * h * h + std::abs(value));
+  const double tolerance = 1e-12 *
+    (std::abs(c[0]) + std::abs(c[1]) * h + std::abs(c[2]) * h * h + std::abs(c[3]) * h * h * h +
+      std::abs(value));
   auto f = [&](double t) { return EvaluateCubic(c, t) - value; };
   int n = 0;
   // A crossing at t = 0 itself: the previous piece ended on the other side.

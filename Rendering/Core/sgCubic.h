@@ -31,10 +31,10 @@ int CubicCriticalPoints(const Cubic& c, double h, double points[2]);
 double CubicMaximum(const Cubic& c, double h, double& where);
 
 /// The t in (0, h] where c(t) crosses `value`, ascending; returns how many (0..4). The sign of
-/// c - value just before 0 is that of `before` (the previous piece's end, so that a crossing exactly
-/// at a piece boundary is found once); a touch without a sign change counts when c - value comes
-/// within a relative 1e-12 of zero at a critical point. Each root is bracketed and bisected to
-/// full double precision.
+/// c - value just before 0 is that of `before` (the previous piece's end, so that a crossing
+/// exactly at a piece boundary is found once); a touch without a sign change counts when c - value
+/// comes within a relative 1e-12 of zero at a critical point. Each root is bracketed and bisected
+/// to full double precision.
 int CubicRoots(const Cubic& c, double value, double h, double before, double roots[4]);
 
 } // namespace sparsegrid

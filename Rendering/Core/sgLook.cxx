@@ -11,8 +11,9 @@ const std::vector<std::pair<std::string, std::vector<ColorMapPoint>>>& ColorMaps
 {
   static const std::vector<std::pair<std::string, std::vector<ColorMapPoint>>> maps = {
     { "cool-to-warm",
-      { { 0.0, { 0.23, 0.30, 0.75 } }, { 0.35, { 0.40, 0.60, 0.98 } }, { 0.5, { 0.87, 0.87, 0.87 } },
-        { 0.75, { 0.96, 0.60, 0.48 } }, { 1.0, { 0.71, 0.02, 0.15 } } } },
+      { { 0.0, { 0.23, 0.30, 0.75 } }, { 0.35, { 0.40, 0.60, 0.98 } },
+        { 0.5, { 0.87, 0.87, 0.87 } }, { 0.75, { 0.96, 0.60, 0.48 } },
+        { 1.0, { 0.71, 0.02, 0.15 } } } },
     { "inferno",
       { { 0.0, { 0.0, 0.0, 0.02 } }, { 0.1, { 0.34, 0.06, 0.43 } }, { 0.25, { 0.73, 0.21, 0.33 } },
         { 0.5, { 0.98, 0.55, 0.04 } }, { 1.0, { 0.99, 1.0, 0.64 } } } },
@@ -79,7 +80,9 @@ std::vector<std::array<double, 2>> OpacityPoints(const ValueLevels& levels)
 //------------------------------------------------------------------------------
 std::array<double, 3> ColorAt(double value, const std::vector<std::array<double, 4>>& points)
 {
-  auto rgb = [](const std::array<double, 4>& p) { return std::array<double, 3>{ p[1], p[2], p[3] }; };
+  auto rgb = [](const std::array<double, 4>& p) {
+    return std::array<double, 3>{ p[1], p[2], p[3] };
+  };
   if (value <= points.front()[0])
     return rgb(points.front());
   for (std::size_t k = 1; k < points.size(); ++k)
@@ -90,15 +93,16 @@ std::array<double, 3> ColorAt(double value, const std::vector<std::array<double,
       const std::array<double, 4>& a = points[k - 1];
       const std::array<double, 4>& b = points[k];
       const double slope = (value - a[0]) / (b[0] - a[0]);
-      return { a[1] + slope * (b[1] - a[1]), a[2] + slope * (b[2] - a[2]), a[3] + slope * (b[3] - a[3]) };
+      return { a[1] + slope * (b[1] - a[1]), a[2] + slope * (b[2] - a[2]),
+        a[3] + slope * (b[3] - a[3]) };
     }
   }
   return rgb(points.back());
 }
 
 //------------------------------------------------------------------------------
-std::vector<IsoSurface> IsoSurfaces(
-  const ValueLevels& levels, const std::string& colormap, std::vector<std::array<double, 2>> surfaces)
+std::vector<IsoSurface> IsoSurfaces(const ValueLevels& levels, const std::string& colormap,
+  std::vector<std::array<double, 2>> surfaces)
 {
   const double lo = levels.Lo, hi = levels.Hi;
   if (surfaces.empty())

@@ -54,7 +54,8 @@ ValueLevels LevelsOfValues(std::vector<double> values);
 ValueLevels LevelsOfGrid(const SparseGrid& grid, int threads = 0);
 
 /// [(value, r, g, b)]: `colormap` spread over [start, hi].
-std::vector<std::array<double, 4>> ColorPoints(double start, double hi, const std::string& colormap);
+std::vector<std::array<double, 4>> ColorPoints(
+  double start, double hi, const std::string& colormap);
 
 /// [(value, opacity)]: transparent up to `start`, then linear to MaxOpacity at `hi`.
 std::vector<std::array<double, 2>> OpacityPoints(const ValueLevels& levels);

@@ -82,7 +82,8 @@ PixelOrder::PixelOrder(int width, int height)
         {
           unsigned bu, bv;
           Bits(digit, bu, bv);
-          sum += this->Completions[b + 1][bu < wb ? 0 : (bu > wb ? 2 : cu)][bv < hb ? 0 : (bv > hb ? 2 : cv)];
+          sum += this->Completions[b + 1][bu < wb ? 0 : (bu > wb ? 2 : cu)]
+                                  [bv < hb ? 0 : (bv > hb ? 2 : cv)];
         }
         this->Completions[b][cu][cv] = sum;
       }
@@ -108,7 +109,8 @@ std::int64_t PixelOrder::PixelAt(std::int64_t position) const
 {
   if (position < 0 || position >= this->GetNumberOfPixels())
   {
-    throw std::out_of_range("render position " + std::to_string(position) + " is outside the image");
+    throw std::out_of_range(
+      "render position " + std::to_string(position) + " is outside the image");
   }
   // Descend the digits from the most significant, skipping whole blocks of completions.
   std::uint32_t u = 0, v = 0;
@@ -153,7 +155,8 @@ void PixelOrder::PixelsAt(std::int64_t first, std::int64_t count, std::int64_t* 
   // An odometer over the digits: digit[b] and the comparison states before each bit.
   std::vector<int> digit(static_cast<std::size_t>(m)), cu(static_cast<std::size_t>(m) + 1, 1),
     cv(static_cast<std::size_t>(m) + 1, 1);
-  auto step = [&](int b, int d, int& nu, int& nv) {
+  auto step = [&](int b, int d, int& nu, int& nv)
+  {
     unsigned bu, bv;
     Bits(static_cast<std::uint64_t>(d), bu, bv);
     const unsigned wb = (static_cast<unsigned>(this->Width) >> b) & 1u;
@@ -180,7 +183,8 @@ void PixelOrder::PixelsAt(std::int64_t first, std::int64_t count, std::int64_t* 
       rest -= block;
     }
   }
-  auto emit = [&]() {
+  auto emit = [&]()
+  {
     std::uint32_t u = 0, v = 0;
     for (int b = 0; b < m; ++b)
     {
@@ -297,7 +301,8 @@ std::int64_t PixelOrder::PositionOf(int x, int y) const
   {
     const unsigned wb = (static_cast<unsigned>(this->Width) >> b) & 1u;
     const unsigned hb = (static_cast<unsigned>(this->Height) >> b) & 1u;
-    const std::uint64_t target = Digit((static_cast<unsigned>(x) >> b) & 1u, (static_cast<unsigned>(y) >> b) & 1u);
+    const std::uint64_t target =
+      Digit((static_cast<unsigned>(x) >> b) & 1u, (static_cast<unsigned>(y) >> b) & 1u);
     for (std::uint64_t digit = 0; digit <= target; ++digit)
     {
       unsigned bu, bv;

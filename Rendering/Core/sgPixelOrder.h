@@ -43,7 +43,10 @@ public:
 
   int GetWidth() const { return this->Width; }
   int GetHeight() const { return this->Height; }
-  std::int64_t GetNumberOfPixels() const { return static_cast<std::int64_t>(this->Width) * this->Height; }
+  std::int64_t GetNumberOfPixels() const
+  {
+    return static_cast<std::int64_t>(this->Width) * this->Height;
+  }
   /// m: the enclosing square is 2^m x 2^m.
   int GetExponent() const { return this->Exponent; }
 

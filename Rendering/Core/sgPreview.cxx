@@ -25,8 +25,8 @@ std::vector<std::int64_t> Sources(const PixelOrder& order, std::int64_t rendered
     return sources;
   }
   // In-image pixels of square index below `limit` are exactly the rendered ones.
-  const std::uint64_t limit = rendered == pixels ? std::numeric_limits<std::uint64_t>::max()
-                                                 : order.SquareIndexAt(rendered);
+  const std::uint64_t limit =
+    rendered == pixels ? std::numeric_limits<std::uint64_t>::max() : order.SquareIndexAt(rendered);
   const int m = order.GetExponent();
   const int width = order.GetWidth();
   for (std::int64_t p = 0; p < pixels; ++p)
@@ -70,9 +70,10 @@ std::vector<std::int64_t> PreviewSources(
     throw std::invalid_argument("ray ends for " + std::to_string(rayEnds.size()) +
       " pixels, the image has " + std::to_string(order.GetNumberOfPixels()));
   }
-  return Sources(order, rendered, [&rayEnds](std::int64_t pixel, std::int64_t corner) {
-    return rayEnds[static_cast<std::size_t>(pixel)] == rayEnds[static_cast<std::size_t>(corner)];
-  });
+  return Sources(order, rendered,
+    [&rayEnds](std::int64_t pixel, std::int64_t corner) {
+      return rayEnds[static_cast<std::size_t>(pixel)] == rayEnds[static_cast<std::size_t>(corner)];
+    });
 }
 
 } // namespace sparsegrid

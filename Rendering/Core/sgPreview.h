@@ -14,8 +14,8 @@
  * background it shows as a dark hole, and a whole ray copied over a front edge hides the edge; a
  * preview block that reaches past the volume's silhouette would smear the volume outwards (and
  * under IceT be cut off at each rank's projected bounds, so previews depended on the rank count).
- * Given every pixel's ray end, a pixel therefore takes the finest rendered corner whose ray ended as
- * its own did, and none if there is no such corner yet (the frame behind shows). The ray ends
+ * Given every pixel's ray end, a pixel therefore takes the finest rendered corner whose ray ended
+ * as its own did, and none if there is no such corner yet (the frame behind shows). The ray ends
  * depend on the camera and the merged depth limits only, so every rank knows them without messages.
  * See docs/METHOD.md (Previews from the first rays).
  */

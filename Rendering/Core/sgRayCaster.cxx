@@ -25,8 +25,8 @@ struct PixelRay
 };
 
 /// False for a degenerate camera (no finite ray through the pixel centre).
-bool MakePixelRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
-  const float* depthLimit, PixelRay& r)
+bool MakePixelRay(const RayCamera& camera, const std::array<double, 16>& inverse,
+  std::int64_t pixel, const float* depthLimit, PixelRay& r)
 {
   const int px = static_cast<int>(pixel % camera.Width);
   const int py = static_cast<int>(pixel / camera.Width);
@@ -97,7 +97,8 @@ EvaluationMethod EvaluationMethodFromName(const std::string& name)
     return EvaluationMethod::Direct;
   if (name == "incremental")
     return EvaluationMethod::Incremental;
-  throw std::invalid_argument("unknown evaluation '" + name + "'; choose auto, direct or incremental");
+  throw std::invalid_argument(
+    "unknown evaluation '" + name + "'; choose auto, direct or incremental");
 }
 
 //------------------------------------------------------------------------------
@@ -127,12 +128,14 @@ RayCaster::RayCaster(
   if (!(settings.StepSize >= 0.0) || !std::isfinite(settings.StepSize))
     throw std::invalid_argument("the step size must be a finite value >= 0 (0: automatic)");
   if (this->Step < smallest * 1e-6)
-    throw std::invalid_argument("the step size is below a millionth of the volume: too many samples");
+    throw std::invalid_argument(
+      "the step size is below a millionth of the volume: too many samples");
   const TransferFunction& tf = settings.Transfer;
-  if (tf.Table.size() < 2 || !(tf.Max > tf.Min) || !std::isfinite(tf.Min) || !std::isfinite(tf.Max) ||
-    !(tf.UnitDistance > 0.0))
-    throw std::invalid_argument("the transfer function needs 2+ entries, a range with max > min and "
-                                "a positive unit distance");
+  if (tf.Table.size() < 2 || !(tf.Max > tf.Min) || !std::isfinite(tf.Min) ||
+    !std::isfinite(tf.Max) || !(tf.UnitDistance > 0.0))
+    throw std::invalid_argument(
+      "the transfer function needs 2+ entries, a range with max > min and "
+      "a positive unit distance");
   if (settings.Mode == RenderMode::IsoSurfaces && settings.Surfaces.empty())
     throw std::invalid_argument("iso-surface mode needs at least one iso value");
   for (const IsoSurface& s : settings.Surfaces)
@@ -148,21 +151,24 @@ RayCaster::RayCaster(
   const double finestCell = std::ldexp(smallest, -grid.GetLevel());
   const bool incremental = settings.Evaluation == EvaluationMethod::Incremental ||
     (settings.Evaluation == EvaluationMethod::Automatic &&
-      (settings.Mode != RenderMode::EmissionAbsorption || this->Step <= IncrementalStepLimit * finestCell));
+      (settings.Mode != RenderMode::EmissionAbsorption ||
+        this->Step <= IncrementalStepLimit * finestCell));
   if (incremental)
   {
-    const int blockLevel =
-      settings.BlockLevel < 0 ? BlockTable::DefaultBlockLevel(grid.GetLevel()) : settings.BlockLevel;
+    const int blockLevel = settings.BlockLevel < 0 ? BlockTable::DefaultBlockLevel(grid.GetLevel())
+                                                   : settings.BlockLevel;
     const BlockTable* table = walk ? &walk->GetTable() : nullptr;
-    if (table && table->GetEpsilon() == settings.Epsilon && table->GetTruncation() == settings.LevelOfDetail &&
-      table->GetBlockLevel() == blockLevel)
+    if (table && table->GetEpsilon() == settings.Epsilon &&
+      table->GetTruncation() == settings.LevelOfDetail && table->GetBlockLevel() == blockLevel)
       this->Walk = std::move(walk);
     else
     {
       const auto start = std::chrono::steady_clock::now();
       this->Walk = std::make_shared<const WalkTerms>(grid,
-        std::make_shared<const BlockTable>(grid, settings.Epsilon, settings.LevelOfDetail, blockLevel));
-      this->PreparationSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::make_shared<const BlockTable>(
+          grid, settings.Epsilon, settings.LevelOfDetail, blockLevel));
+      this->PreparationSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
   }
 }
@@ -175,44 +181,48 @@ void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std:
     throw std::invalid_argument("the image must be at least 1 x 1");
   const std::array<double, 16> inverse = InvertMatrix(camera.ViewProjection);
   const auto start = std::chrono::steady_clock::now();
-  const int used = static_cast<int>(std::min<std::int64_t>(ResolveThreads(threads), std::max<std::int64_t>(count, 1)));
+  const int used = static_cast<int>(
+    std::min<std::int64_t>(ResolveThreads(threads), std::max<std::int64_t>(count, 1)));
   std::vector<std::int64_t> samples(static_cast<std::size_t>(used), 0);
   if (count > 0)
   {
     // Threads share the list with the same implicit slot scheme as ranks.
-    const RayDistribution split(count, [pixels](std::int64_t k) { return pixels[k]; }, camera.Width,
-      camera.Height, used);
+    const RayDistribution split(
+      count, [pixels](std::int64_t k) { return pixels[k]; }, camera.Width, camera.Height, used);
     std::vector<std::vector<std::int64_t>> shares(static_cast<std::size_t>(used));
     for (int t = 0; t < used; ++t)
       shares[static_cast<std::size_t>(t)] = split.PositionsOf(t);
-    ParallelFor(used, used, 1, [&](std::int64_t first, std::int64_t last) {
-      for (std::int64_t t = first; t < last; ++t)
+    ParallelFor(used, used, 1,
+      [&](std::int64_t first, std::int64_t last)
       {
-        std::unique_ptr<RayWalker> walker;
-        if (this->Walk)
-          walker = std::make_unique<RayWalker>(this->Grid, *this->Walk);
-        for (std::int64_t k : shares[static_cast<std::size_t>(t)])
+        for (std::int64_t t = first; t < last; ++t)
         {
-          this->CastRay(camera, inverse, pixels[k], depthLimit, walker.get(), rgba + 4 * k,
-            depth + k, samples[static_cast<std::size_t>(t)]);
+          std::unique_ptr<RayWalker> walker;
+          if (this->Walk)
+            walker = std::make_unique<RayWalker>(this->Grid, *this->Walk);
+          for (std::int64_t k : shares[static_cast<std::size_t>(t)])
+          {
+            this->CastRay(camera, inverse, pixels[k], depthLimit, walker.get(), rgba + 4 * k,
+              depth + k, samples[static_cast<std::size_t>(t)]);
+          }
         }
-      }
-    });
+      });
   }
   statistics.Rays += count;
   for (std::int64_t s : samples)
     statistics.Samples += s;
-  statistics.Seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  statistics.Seconds +=
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 //------------------------------------------------------------------------------
 struct RayCaster::Ray
 {
   const RayCamera& Camera;
-  Vec3 Near, D;     ///< p(t) = Near + t D, t in [0, 1] from the near to the far plane
-  double Length;    ///< |D|
-  double T0, T1;    ///< the part inside the box and before opaque geometry
-  Vec3 View;        ///< unit vector towards the viewer
+  Vec3 Near, D;  ///< p(t) = Near + t D, t in [0, 1] from the near to the far plane
+  double Length; ///< |D|
+  double T0, T1; ///< the part inside the box and before opaque geometry
+  Vec3 View;     ///< unit vector towards the viewer
 
   Vec3 At(double t) const { return { Near[0] + t * D[0], Near[1] + t * D[1], Near[2] + t * D[2] }; }
   float WindowDepth(double t) const
@@ -321,7 +331,8 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
   const RenderSettings& s = this->Settings;
   const TransferFunction& tf = s.Transfer;
   // Samples on the box faces must not round to outside (where the grid is 0).
-  auto at = [&](double t) {
+  auto at = [&](double t)
+  {
     Vec3 p = ray.At(t);
     for (int a = 0; a < 3; ++a)
       p[a] = std::min(b[2 * a + 1], std::max(b[2 * a], p[a]));
@@ -388,13 +399,15 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
   double previousValue = 0.0, previousT = t0;
   bool havePrevious = false;
   std::vector<double> xyz(3 * Chunk), values(Chunk), gradient(3);
-  auto gradientAt = [&](double t) {
+  auto gradientAt = [&](double t)
+  {
     const Vec3 p = at(t);
     this->Eval.Gradient(p.data(), 1, gradient.data());
     ++samples;
     return Vec3{ gradient[0], gradient[1], gradient[2] };
   };
-  auto valueAt = [&](double t) {
+  auto valueAt = [&](double t)
+  {
     const Vec3 p = at(t);
     double v;
     this->Eval.Evaluate(p.data(), 1, &v);
@@ -402,7 +415,8 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
     return v;
   };
 
-  for (std::int64_t first = 0; first < count && result.GetAlpha() < s.TerminationOpacity; first += Chunk)
+  for (std::int64_t first = 0; first < count && result.GetAlpha() < s.TerminationOpacity;
+       first += Chunk)
   {
     const int n = static_cast<int>(std::min<std::int64_t>(Chunk, count - first));
     for (int k = 0; k < n; ++k)
@@ -490,16 +504,18 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
 }
 
 //------------------------------------------------------------------------------
-void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* depthOut,
-  std::int64_t& samples) const
+void RayCaster::WalkRay(
+  const Ray& ray, RayWalker& walker, float* rgba, float* depthOut, std::int64_t& samples) const
 {
   const RenderSettings& s = this->Settings;
   const TransferFunction& tf = s.Transfer;
   // World distance w along the unit direction; ray parameter t = w / Length.
   const double origin[3] = { ray.Near[0], ray.Near[1], ray.Near[2] };
-  const double direction[3] = { ray.D[0] / ray.Length, ray.D[1] / ray.Length, ray.D[2] / ray.Length };
+  const double direction[3] = { ray.D[0] / ray.Length, ray.D[1] / ray.Length,
+    ray.D[2] / ray.Length };
   const double w0 = ray.T0 * ray.Length, w1 = ray.T1 * ray.Length;
-  auto gradientAt = [&](double w) {
+  auto gradientAt = [&](double w)
+  {
     const double p[3] = { origin[0] + w * direction[0], origin[1] + w * direction[1],
       origin[2] + w * direction[2] };
     Vec3 g;
@@ -515,10 +531,12 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
     case RenderMode::XRay:
     {
       double integral = 0.0;
-      samples += walker.Walk(origin, direction, w0, w1, never, [&](double, double h, const Cubic& c) {
-        integral += IntegrateCubic(c, h);
-        return true;
-      });
+      samples += walker.Walk(origin, direction, w0, w1, never,
+        [&](double, double h, const Cubic& c)
+        {
+          integral += IntegrateCubic(c, h);
+          return true;
+        });
       result.FinishXRay(s.XRayScale, integral, w0 / ray.Length);
       return;
     }
@@ -526,23 +544,26 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
     {
       double best = -INFINITY, bestW = w0;
       auto below = [&](const BlockTable::Block& block) { return skipping && block.Max <= best; };
-      samples += walker.Walk(origin, direction, w0, w1, below, [&](double w, double h, const Cubic& c) {
-        double where;
-        const double m = CubicMaximum(c, h, where);
-        if (m > best)
+      samples += walker.Walk(origin, direction, w0, w1, below,
+        [&](double w, double h, const Cubic& c)
         {
-          best = m;
-          bestW = w + where;
-        }
-        return true;
-      });
+          double where;
+          const double m = CubicMaximum(c, h, where);
+          if (m > best)
+          {
+            best = m;
+            bestW = w + where;
+          }
+          return true;
+        });
       if (best != -INFINITY)
         result.FinishMaximum(tf, best, bestW / ray.Length);
       return;
     }
     case RenderMode::IsoSurfaces:
     {
-      auto missed = [&](const BlockTable::Block& block) {
+      auto missed = [&](const BlockTable::Block& block)
+      {
         if (!skipping)
           return false;
         for (const IsoSurface& iso : s.Surfaces)
@@ -552,29 +573,32 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
       };
       double end = -INFINITY, endValue = 0.0;
       std::vector<std::pair<double, const IsoSurface*>> hits;
-      samples += walker.Walk(origin, direction, w0, w1, missed, [&](double w, double h, const Cubic& c) {
-        // A piece after a gap (or the first) starts on the side it is on.
-        const double before = w == end ? endValue : c[0];
-        hits.clear();
-        for (const IsoSurface& iso : s.Surfaces)
+      samples += walker.Walk(origin, direction, w0, w1, missed,
+        [&](double w, double h, const Cubic& c)
         {
-          double roots[4];
-          const int n = CubicRoots(c, iso.Value, h, before - iso.Value, roots);
-          for (int k = 0; k < n; ++k)
-            hits.emplace_back(w + roots[k], &iso);
-        }
-        std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-        for (const auto& hit : hits)
-        {
-          result.Composite(Shade(s, hit.second->Color, gradientAt(hit.first), ray.View), hit.second->Opacity,
-            hit.first / ray.Length);
-          if (result.GetAlpha() >= s.TerminationOpacity)
-            return false;
-        }
-        end = w + h;
-        endValue = EvaluateCubic(c, h);
-        return true;
-      });
+          // A piece after a gap (or the first) starts on the side it is on.
+          const double before = w == end ? endValue : c[0];
+          hits.clear();
+          for (const IsoSurface& iso : s.Surfaces)
+          {
+            double roots[4];
+            const int n = CubicRoots(c, iso.Value, h, before - iso.Value, roots);
+            for (int k = 0; k < n; ++k)
+              hits.emplace_back(w + roots[k], &iso);
+          }
+          std::sort(hits.begin(), hits.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+          for (const auto& hit : hits)
+          {
+            result.Composite(Shade(s, hit.second->Color, gradientAt(hit.first), ray.View),
+              hit.second->Opacity, hit.first / ray.Length);
+            if (result.GetAlpha() >= s.TerminationOpacity)
+              return false;
+          }
+          end = w + h;
+          endValue = EvaluateCubic(c, h);
+          return true;
+        });
       break;
     }
     case RenderMode::EmissionAbsorption:
@@ -583,35 +607,35 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
       const double step = this->Step;
       const std::int64_t count = static_cast<std::int64_t>(std::ceil((w1 - w0) / step));
       const TransferFunction& stepTransfer = this->StepTransfer;
-      auto position = [&](std::int64_t k) {
-        return std::min(w1, w0 + (static_cast<double>(k) + 0.5) * step);
-      };
+      auto position = [&](std::int64_t k)
+      { return std::min(w1, w0 + (static_cast<double>(k) + 0.5) * step); };
       std::int64_t k = 0;
-      auto transparent = [&](const BlockTable::Block& block) {
-        return skipping && ZeroOpacity(tf, block.Min, block.Max);
-      };
-      samples += walker.Walk(origin, direction, w0, w1, transparent, [&](double w, double h, const Cubic& c) {
-        // Samples in skipped blocks before this piece contribute nothing.
-        k = std::max(k, static_cast<std::int64_t>(std::floor((w - w0) / step - 0.5)) - 1);
-        while (k < count && position(k) < w)
-          ++k;
-        const double end = w + h;
-        const bool last = end >= w1;
-        for (; k < count && (position(k) < end || last); ++k)
+      auto transparent = [&](const BlockTable::Block& block)
+      { return skipping && ZeroOpacity(tf, block.Min, block.Max); };
+      samples += walker.Walk(origin, direction, w0, w1, transparent,
+        [&](double w, double h, const Cubic& c)
         {
-          const double at = position(k);
-          const auto rgbaAt = Lookup(stepTransfer, EvaluateCubic(c, at - w));
-          if (rgbaAt[3] <= 0.0)
-            continue;
-          std::array<double, 3> rgb = { rgbaAt[0], rgbaAt[1], rgbaAt[2] };
-          if (s.Shade)
-            rgb = Shade(s, rgb, gradientAt(at), ray.View);
-          result.Composite(rgb, rgbaAt[3], at / ray.Length);
-          if (result.GetAlpha() >= s.TerminationOpacity)
-            return false;
-        }
-        return true;
-      });
+          // Samples in skipped blocks before this piece contribute nothing.
+          k = std::max(k, static_cast<std::int64_t>(std::floor((w - w0) / step - 0.5)) - 1);
+          while (k < count && position(k) < w)
+            ++k;
+          const double end = w + h;
+          const bool last = end >= w1;
+          for (; k < count && (position(k) < end || last); ++k)
+          {
+            const double at = position(k);
+            const auto rgbaAt = Lookup(stepTransfer, EvaluateCubic(c, at - w));
+            if (rgbaAt[3] <= 0.0)
+              continue;
+            std::array<double, 3> rgb = { rgbaAt[0], rgbaAt[1], rgbaAt[2] };
+            if (s.Shade)
+              rgb = Shade(s, rgb, gradientAt(at), ray.View);
+            result.Composite(rgb, rgbaAt[3], at / ray.Length);
+            if (result.GetAlpha() >= s.TerminationOpacity)
+              return false;
+          }
+          return true;
+        });
       break;
     }
   }
@@ -619,7 +643,8 @@ void RayCaster::WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* d
 }
 
 //------------------------------------------------------------------------------
-std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box, const float* depthLimit)
+std::vector<unsigned char> RayEnds(
+  const RayCamera& camera, const Bounds& box, const float* depthLimit)
 {
   const std::int64_t pixels = static_cast<std::int64_t>(camera.Width) * camera.Height;
   std::vector<unsigned char> ends(static_cast<std::size_t>(pixels), RayMissesVolume);
@@ -628,7 +653,8 @@ std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box, c
   {
     PixelRay r;
     double t0 = 0.0, t1 = 1.0;
-    if (!MakePixelRay(camera, inverse, p, depthLimit, r) || !ClipToBox(box, r, t0, t1) || !(r.End > t0))
+    if (!MakePixelRay(camera, inverse, p, depthLimit, r) || !ClipToBox(box, r, t0, t1) ||
+      !(r.End > t0))
       continue;
     ends[static_cast<std::size_t>(p)] = r.End < t1 ? RayStoppedInVolume : RayCrossesVolume;
   }

@@ -127,7 +127,8 @@ private:
     const float* depthLimit, RayWalker* walker, float* rgba, float* depth,
     std::int64_t& samples) const;
   void Sample(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
-  void WalkRay(const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
+  void WalkRay(
+    const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
 
   SparseGrid Grid;
   RenderSettings Settings;
@@ -151,7 +152,8 @@ enum RayEnd : unsigned char
 /// The RayEnd of every flat pixel of `camera`'s image for a volume filling `box`; `depthLimit`
 /// (window depth per flat pixel, or null) is where opaque geometry stops the rays.
 /// @throws std::invalid_argument for a singular view-projection matrix.
-std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box, const float* depthLimit);
+std::vector<unsigned char> RayEnds(
+  const RayCamera& camera, const Bounds& box, const float* depthLimit);
 
 } // namespace sparsegrid
 

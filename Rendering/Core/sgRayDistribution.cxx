@@ -46,10 +46,14 @@ public:
   /// Index of the first count of the tile holding `pixel`.
   std::int64_t Row(std::int64_t pixel) const
   {
-    return ((pixel / this->Width / this->Side) * this->TilesX + (pixel % this->Width) / this->Side) *
+    return ((pixel / this->Width / this->Side) * this->TilesX +
+             (pixel % this->Width) / this->Side) *
       static_cast<std::int64_t>(this->Parts);
   }
-  std::int32_t& At(std::int64_t row, int part) { return this->Counts[static_cast<std::size_t>(row + part)]; }
+  std::int32_t& At(std::int64_t row, int part)
+  {
+    return this->Counts[static_cast<std::size_t>(row + part)];
+  }
 
 private:
   int Width, Side, TilesX, Parts;
@@ -86,8 +90,8 @@ Selection SelectionFromName(const std::string& name)
     if (name == SelectionName(s))
       return s;
   }
-  throw std::invalid_argument(
-    "unknown selection '" + name + "'; choose one of default, constant, linear, tiles, golden, random");
+  throw std::invalid_argument("unknown selection '" + name +
+    "'; choose one of default, constant, linear, tiles, golden, random");
 }
 
 //------------------------------------------------------------------------------
@@ -110,8 +114,8 @@ const char* SelectionName(Selection selection)
 }
 
 //------------------------------------------------------------------------------
-RayDistribution::RayDistribution(std::int64_t length, PixelOf pixelOf, int width, int height,
-  int parts, Selection selection)
+RayDistribution::RayDistribution(
+  std::int64_t length, PixelOf pixelOf, int width, int height, int parts, Selection selection)
   : Length(length)
   , Pixel(std::move(pixelOf))
   , Width(width)
@@ -133,18 +137,20 @@ RayDistribution::RayDistribution(std::int64_t length, PixelOf pixelOf, int width
 //------------------------------------------------------------------------------
 RayDistribution::RayDistribution(
   const std::vector<std::int64_t>& sequence, int width, int height, int parts, Selection selection)
-  : RayDistribution(static_cast<std::int64_t>(sequence.size()),
-      [copy = std::make_shared<const std::vector<std::int64_t>>(sequence)](
-        std::int64_t x) { return (*copy)[static_cast<std::size_t>(x)]; },
+  : RayDistribution(
+      static_cast<std::int64_t>(sequence.size()),
+      [copy = std::make_shared<const std::vector<std::int64_t>>(sequence)](std::int64_t x)
+      { return (*copy)[static_cast<std::size_t>(x)]; },
       width, height, parts, selection)
 {
 }
 
 //------------------------------------------------------------------------------
-RayDistribution::RayDistribution(std::shared_ptr<const PixelOrder> order, int parts, Selection selection)
-  : RayDistribution(order->GetNumberOfPixels(),
-      [order](std::int64_t x) { return order->PixelAt(x); }, order->GetWidth(), order->GetHeight(),
-      parts, selection)
+RayDistribution::RayDistribution(
+  std::shared_ptr<const PixelOrder> order, int parts, Selection selection)
+  : RayDistribution(
+      order->GetNumberOfPixels(), [order](std::int64_t x) { return order->PixelAt(x); },
+      order->GetWidth(), order->GetHeight(), parts, selection)
 {
   this->Order = std::move(order);
 }
@@ -188,7 +194,8 @@ void RayDistribution::Extend(std::int64_t slots) const
     int best = base;
     for (int c = 0; c < candidates; ++c)
     {
-      const int shift = static_cast<int>((base + static_cast<std::int64_t>(c) * parts / candidates) % parts);
+      const int shift =
+        static_cast<int>((base + static_cast<std::int64_t>(c) * parts / candidates) % parts);
       std::int64_t cost = 0;
       for (int i = 0; i < size; i += stride)
       {
@@ -231,7 +238,8 @@ int RayDistribution::ShiftOf(std::int64_t t) const
     case Selection::GoldenRatio:
       return GoldenShift(t, this->Parts);
     case Selection::Random:
-      return static_cast<int>(SplitMix64(static_cast<std::uint64_t>(t)) % static_cast<std::uint64_t>(this->Parts));
+      return static_cast<int>(
+        SplitMix64(static_cast<std::uint64_t>(t)) % static_cast<std::uint64_t>(this->Parts));
     case Selection::TileCounting:
       break;
   }
@@ -255,11 +263,13 @@ int RayDistribution::OwnerOf(std::int64_t x) const
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::int64_t> RayDistribution::PositionsOf(int part, std::int64_t firstSlot, std::int64_t lastSlot) const
+std::vector<std::int64_t> RayDistribution::PositionsOf(
+  int part, std::int64_t firstSlot, std::int64_t lastSlot) const
 {
   if (part < 0 || part >= this->Parts)
   {
-    throw std::out_of_range("part " + std::to_string(part) + " outside 0.." + std::to_string(this->Parts - 1));
+    throw std::out_of_range(
+      "part " + std::to_string(part) + " outside 0.." + std::to_string(this->Parts - 1));
   }
   const std::int64_t slots = this->GetNumberOfSlots();
   lastSlot = lastSlot < 0 ? slots : std::min(lastSlot, slots);
@@ -278,7 +288,8 @@ std::vector<std::int64_t> RayDistribution::PositionsOf(int part, std::int64_t fi
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::int64_t> RayDistribution::PixelsOf(int part, std::int64_t firstSlot, std::int64_t lastSlot) const
+std::vector<std::int64_t> RayDistribution::PixelsOf(
+  int part, std::int64_t firstSlot, std::int64_t lastSlot) const
 {
   std::vector<std::int64_t> pixels = this->PositionsOf(part, firstSlot, lastSlot);
   for (auto& p : pixels)
@@ -289,8 +300,8 @@ std::vector<std::int64_t> RayDistribution::PixelsOf(int part, std::int64_t first
 }
 
 //------------------------------------------------------------------------------
-std::vector<std::int64_t> RankPixels(int width, int height, int ranks, int rank, Selection selection,
-  std::int64_t firstSlot, std::int64_t lastSlot)
+std::vector<std::int64_t> RankPixels(int width, int height, int ranks, int rank,
+  Selection selection, std::int64_t firstSlot, std::int64_t lastSlot)
 {
   const auto order = PixelOrder::Get(width, height);
   const RayDistribution distribution(order, ranks, selection);

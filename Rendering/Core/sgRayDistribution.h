@@ -69,7 +69,8 @@ public:
   RayDistribution(const std::vector<std::int64_t>& sequence, int width, int height, int parts,
     Selection selection = DefaultSelection);
   /// Over the progressive order of an image.
-  RayDistribution(std::shared_ptr<const PixelOrder> order, int parts, Selection selection = DefaultSelection);
+  RayDistribution(
+    std::shared_ptr<const PixelOrder> order, int parts, Selection selection = DefaultSelection);
   ~RayDistribution();
 
   int GetNumberOfParts() const { return this->Parts; }
@@ -84,10 +85,12 @@ public:
 
   /// Sequence positions that `part` renders in slots [firstSlot, lastSlot) (lastSlot < 0: to the
   /// end), in its render order (increasing t).
-  std::vector<std::int64_t> PositionsOf(int part, std::int64_t firstSlot = 0, std::int64_t lastSlot = -1) const;
+  std::vector<std::int64_t> PositionsOf(
+    int part, std::int64_t firstSlot = 0, std::int64_t lastSlot = -1) const;
 
   /// The pixels (pixelOf of the positions) that `part` renders in slots [firstSlot, lastSlot).
-  std::vector<std::int64_t> PixelsOf(int part, std::int64_t firstSlot = 0, std::int64_t lastSlot = -1) const;
+  std::vector<std::int64_t> PixelsOf(
+    int part, std::int64_t firstSlot = 0, std::int64_t lastSlot = -1) const;
 
 private:
   struct TileState;

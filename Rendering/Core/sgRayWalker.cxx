@@ -86,7 +86,8 @@ WalkTerms::WalkTerms(const SparseGrid& grid, std::shared_ptr<const BlockTable> t
       std::vector<std::int32_t>& terms = set.Terms[d];
       for (std::int64_t k = range.first; k < range.second; ++k)
       {
-        const auto [first, count] = termsOf[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])];
+        const auto [first, count] =
+          termsOf[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])];
         for (std::int32_t t = first; t < first + count; ++t)
           terms.push_back(t);
       }
@@ -124,7 +125,8 @@ void RayWalker::SetCells(const std::array<std::int64_t, 3>& cells)
     this->J[d][1] = 1;
     const int L = this->Finest[d];
     for (int l = 1; l <= L; ++l)
-      PieceOfCell(l, cells[d] >> (L - l), this->K0[d][l + 1], this->K1[d][l + 1], this->J[d][l + 1]);
+      PieceOfCell(
+        l, cells[d] >> (L - l), this->K0[d][l + 1], this->K1[d][l + 1], this->J[d][l + 1]);
   }
 }
 
@@ -141,7 +143,8 @@ Cubic RayWalker::Seed(const double u[3]) const
     }
   const WalkTerms::Arrays& a = this->Terms.GetArrays(0);
   const std::vector<std::int32_t>& terms = this->Current->Terms[0];
-  const std::int64_t *offset = a.Offset.data(), *sx = a.StrideD.data(), *sy = a.Stride1.data(), *sz = a.Stride2.data();
+  const std::int64_t *offset = a.Offset.data(), *sx = a.StrideD.data(), *sy = a.Stride1.data(),
+                     *sz = a.Stride2.data();
   const std::int32_t *slotX = a.SlotD.data(), *slotY = a.Slot1.data(), *slotZ = a.Slot2.data();
   const std::int64_t *jx = this->J[0].data(), *jy = this->J[1].data(), *jz = this->J[2].data();
   const double* alpha = this->Alpha;
@@ -154,7 +157,8 @@ Cubic RayWalker::Seed(const double u[3]) const
     const std::int32_t t = index[k];
     const int x = slotX[t], y = slotY[t], z = slotZ[t];
     const double c = alpha[offset[t] + sx[t] * jx[x] + sy[t] * jy[y] + sz[t] * jz[z]];
-    const double p0 = v[1][y] * v[2][z], p1 = v[1][y] * g[2][z] + g[1][y] * v[2][z], p2 = g[1][y] * g[2][z];
+    const double p0 = v[1][y] * v[2][z], p1 = v[1][y] * g[2][z] + g[1][y] * v[2][z],
+                 p2 = g[1][y] * g[2][z];
     c0 += c * (v[0][x] * p0);
     c1 += c * (v[0][x] * p1 + g[0][x] * p0);
     c2 += c * (v[0][x] * p2 + g[0][x] * p1);
@@ -211,9 +215,12 @@ void RayWalker::Cross(int d, double s, Cubic& c)
   const std::int32_t* index = this->Current->Terms[d].data();
   const int changed = this->Current->Changed[d][static_cast<std::size_t>(planeLevel)];
   const std::int64_t* offset = terms.Offset.data();
-  const std::int64_t *strideD = terms.StrideD.data(), *stride1 = terms.Stride1.data(), *stride2 = terms.Stride2.data();
-  const std::int32_t *slotD = terms.SlotD.data(), *slot1 = terms.Slot1.data(), *slot2 = terms.Slot2.data();
-  const std::int64_t *jBefore = this->J[d].data(), *j1 = this->J[e1].data(), *j2 = this->J[e2].data();
+  const std::int64_t *strideD = terms.StrideD.data(), *stride1 = terms.Stride1.data(),
+                     *stride2 = terms.Stride2.data();
+  const std::int32_t *slotD = terms.SlotD.data(), *slot1 = terms.Slot1.data(),
+                     *slot2 = terms.Slot2.data();
+  const std::int64_t *jBefore = this->J[d].data(), *j1 = this->J[e1].data(),
+                     *j2 = this->J[e2].data();
   const double* kBefore = this->K1[d].data();
   const double* alpha = this->Alpha;
   double c1 = 0.0, c2 = 0.0, c3 = 0.0;

@@ -8,8 +8,9 @@
  * levels >= L of that axis change (a hat's peak at level L, hat indices above), so it updates the
  * cubic by the difference of the changed terms only. The cubic is kept in coordinates local to the
  * current piece (a Taylor shift per crossing keeps the numbers small) and recomputed from scratch
- * on entering a block with other terms than the last and after every `ReseedInterval` crossings, so rounding cannot accumulate
- * beyond that many updates: the result equals direct evaluation to rounding at any ray length.
+ * on entering a block with other terms than the last and after every `ReseedInterval` crossings, so
+ * rounding cannot accumulate beyond that many updates: the result equals direct evaluation to
+ * rounding at any ray length.
  *
  * Blocks of the BlockTable set which subspaces are summed (level of detail) and may be skipped
  * whole (empty space). Values are those of the BlockTable's f_eps.
@@ -49,8 +50,8 @@ public:
   };
   struct Set
   {
-    std::array<std::vector<std::int32_t>, 3> Terms;          ///< per axis, finest level first
-    std::array<std::array<int, MaxSlots + 1>, 3> Changed;    ///< [d][L]: terms of axis level >= L
+    std::array<std::vector<std::int32_t>, 3> Terms;       ///< per axis, finest level first
+    std::array<std::array<int, MaxSlots + 1>, 3> Changed; ///< [d][L]: terms of axis level >= L
   };
 
   WalkTerms(const SparseGrid& grid, std::shared_ptr<const BlockTable> table);
@@ -122,10 +123,10 @@ std::int64_t RayWalker::Walk(const double origin[3], const double direction[3], 
   const std::int64_t perAxis = this->Table.GetBlocksPerAxis();
   // The block DDA: block cell per axis, entered at s0.
   std::array<std::int64_t, 3> block;
-  auto planeAt = [this](int d, std::int64_t m, int L) {
-    return (std::ldexp(static_cast<double>(m), -L) - this->A[d]) / this->B[d];
-  };
-  auto cellAt = [&](int d, double s, int L, std::int64_t lo, std::int64_t hi) {
+  auto planeAt = [this](int d, std::int64_t m, int L)
+  { return (std::ldexp(static_cast<double>(m), -L) - this->A[d]) / this->B[d]; };
+  auto cellAt = [&](int d, double s, int L, std::int64_t lo, std::int64_t hi)
+  {
     const double u = this->A[d] + s * this->B[d];
     std::int64_t c = static_cast<std::int64_t>(std::floor(std::ldexp(u, L)));
     // Agree with planeAt, so that a ray starting on a plane is in the cell it enters.
@@ -152,10 +153,10 @@ std::int64_t RayWalker::Walk(const double origin[3], const double direction[3], 
     std::array<double, 3> next;
     for (int d = 0; d < 3; ++d)
     {
-      next[d] = done[d]        ? s1
-        : this->B[d] > 0.0     ? planeAt(d, block[d] + 1, level)
-        : this->B[d] < 0.0     ? planeAt(d, block[d], level)
-                               : s1;
+      next[d] = done[d]    ? s1
+        : this->B[d] > 0.0 ? planeAt(d, block[d] + 1, level)
+        : this->B[d] < 0.0 ? planeAt(d, block[d], level)
+                           : s1;
       exit = std::min(exit, next[d]);
     }
     exit = std::max(exit, s);
@@ -163,7 +164,8 @@ std::int64_t RayWalker::Walk(const double origin[3], const double direction[3], 
     if (exit > s && !skip(info))
     {
       // A neighbour with the same terms continues the walk; any other block starts afresh.
-      const bool continues = live && info.KeptSet == this->CurrentSet && info.FinestLevel == this->Finest;
+      const bool continues =
+        live && info.KeptSet == this->CurrentSet && info.FinestLevel == this->Finest;
       this->CurrentSet = info.KeptSet;
       this->Current = &this->Terms.GetSet(info.KeptSet);
       this->Finest = info.FinestLevel;

@@ -12,8 +12,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   setenv("SPARSEGRID_MEMORY_LIMIT", "268435456", 1);
   try
   {
-    const sparsegrid::SparseGrid result = sparsegrid::FromTasmanian(
-      std::string(reinterpret_cast<const char*>(data), size), "v", "");
+    const sparsegrid::SparseGrid result =
+      sparsegrid::FromTasmanian(std::string(reinterpret_cast<const char*>(data), size), "v", "");
     (void)result.GetNumberOfPoints();
   }
   catch (const std::exception&)

@@ -21,15 +21,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   const int level = data[7] % 8; // 0..7: 0 must be refused
   const bool boundary = (data[7] & 0x80) != 0;
-  const std::size_t count = static_cast<std::size_t>(volume.Dims[0] * volume.Dims[1] * volume.Dims[2]);
+  const std::size_t count =
+    static_cast<std::size_t>(volume.Dims[0] * volume.Dims[1] * volume.Dims[2]);
   std::vector<double> values(count, 0.0);
   for (std::size_t k = 0; k < count && 8 + 8 * (k + 1) <= size; ++k)
     std::memcpy(&values[k], data + 8 + 8 * k, 8);
   try
   {
-    const sparsegrid::FieldFunction sampler = sparsegrid::TrilinearSampler(values.data(), 1, 0, volume);
-    const sparsegrid::SparseGrid grid = sparsegrid::SparseGrid::FromFunction(
-      level, sampler, volume.GetBounds(), boundary, "fuzz", 1);
+    const sparsegrid::FieldFunction sampler =
+      sparsegrid::TrilinearSampler(values.data(), 1, 0, volume);
+    const sparsegrid::SparseGrid grid =
+      sparsegrid::SparseGrid::FromFunction(level, sampler, volume.GetBounds(), boundary, "fuzz", 1);
     const sparsegrid::Bounds& b = grid.GetBounds();
     const double points[6] = { b[0], b[2], b[4], 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[5] };
     double out[2];

@@ -13,6 +13,7 @@ that a change in the machine's load reaches both alike.
 Usage: bench_core.py [--full | --tiny] [--levels 6 8 10 12] [--points 1000000] [--repeat 3]
                      [--variant-levels 6 12] [--variant-rounds 5] [--out DIR]
 """
+
 import importlib.util
 import json
 import os
@@ -54,22 +55,30 @@ def library_case(case):
     if case["library"] == "tasmanian":
         import Tasmanian
         from sgtesting.tasmanian_grids import tasmanian_grid
+
         grid = tasmanian_grid(case["level"], field)
         values = []
         seconds = median_time(lambda: values.append(grid.evaluateBatch(x)[:, 0]), case["repeat"])
         version = Tasmanian.__version__
-    else:   # SG++ 3.3's linear grid regular(level) (our level convention), batched evaluation
+    else:  # SG++ 3.3's linear grid regular(level) (our level convention), batched evaluation
         import pysgpp
         from sgtesting.sgpp_grids import sgpp_interpolant
+
         grid, alpha = sgpp_interpolant(case["level"], field)
-        points = pysgpp.DataMatrix(x)   # the operation keeps a reference, not a copy: keep it alive
+        points = pysgpp.DataMatrix(x)  # the operation keeps a reference, not a copy: keep it alive
         evaluation = pysgpp.createOperationMultipleEval(grid, points)
         result = pysgpp.DataVector(len(x))
         seconds = median_time(lambda: evaluation.eval(alpha, result), case["repeat"])
         values = [result.array()]
         version = "3.3.1"
-    bu.emit_case({"version": version, "points": len(x), "points_per_s": len(x) / seconds,
-                  "max_error": float(np.abs(values[-1] - field(x)).max())})
+    bu.emit_case(
+        {
+            "version": version,
+            "points": len(x),
+            "points_per_s": len(x) / seconds,
+            "max_error": float(np.abs(values[-1] - field(x)).max()),
+        }
+    )
 
 
 def library_entry(library, level, points, repeat, threads):
@@ -95,16 +104,25 @@ def instruction_sets(levels, points, rounds, repeat):
     """Single-thread points/s of each built variant of the evaluator, rounds alternating the variants.
     A variant that fails (built for another CPU than this one) is recorded with its error."""
     built = [v for v in VARIANTS if os.access(bench_executable(v), os.X_OK)]
-    report = {"points": points, "rounds": rounds, "repeat_per_round": repeat,
-              "not_built": [v for v in VARIANTS if v not in built], "results": []}
+    report = {
+        "points": points,
+        "rounds": rounds,
+        "repeat_per_round": repeat,
+        "not_built": [v for v in VARIANTS if v not in built],
+        "results": [],
+    }
     for level in levels:
         runs, errors = {v: [] for v in built}, {}
         for _ in range(rounds):
             for variant in [v for v in built if v not in errors]:
-                result = subprocess.run([bench_executable(variant), str(level), str(points), str(repeat)],
-                                        capture_output=True, text=True, timeout=1800)
+                result = subprocess.run(
+                    [bench_executable(variant), str(level), str(points), str(repeat)],
+                    capture_output=True,
+                    text=True,
+                    timeout=1800,
+                )
                 code = result.returncode
-                if code != 0:   # SIGILL: built for instructions this CPU lacks
+                if code != 0:  # SIGILL: built for instructions this CPU lacks
                     how = f"signal {signal.Signals(-code).name}" if code < 0 else f"exit {code}"
                     errors[variant] = f"{how} {result.stderr.strip()[-300:]}".strip()
                 else:
@@ -116,10 +134,12 @@ def instruction_sets(levels, points, rounds, repeat):
             seconds = [s for r in done for s in r["seconds"]]
             entry["grid_points"] = done[0]["grid_points"]
             entry["variants"][variant] = {
-                "extensions": done[0]["extensions"], "checksum": done[0]["checksum"],
+                "extensions": done[0]["extensions"],
+                "checksum": done[0]["checksum"],
                 "points_per_s": points / statistics.median(seconds),
                 "points_per_s_range": [points / max(seconds), points / min(seconds)],
-                "round_medians_s": [statistics.median(r["seconds"]) for r in done]}
+                "round_medians_s": [statistics.median(r["seconds"]) for r in done],
+            }
         if all(v in entry["variants"] and "error" not in entry["variants"][v] for v in VARIANTS):
             v3, native = (entry["variants"][v] for v in VARIANTS)
             entry["native_over_x86_64_v3"] = native["points_per_s"] / v3["points_per_s"]
@@ -127,7 +147,8 @@ def instruction_sets(levels, points, rounds, repeat):
             entry["native_over_x86_64_v3_best"] = native["points_per_s_range"][1] / v3["points_per_s_range"][1]
             # Each round ran both back to back: the spread of these is the run's noise.
             entry["native_over_x86_64_v3_per_round"] = [
-                a / b for a, b in zip(v3["round_medians_s"], native["round_medians_s"])]
+                a / b for a, b in zip(v3["round_medians_s"], native["round_medians_s"])
+            ]
             entry["checksums_agree"] = abs(v3["checksum"] - native["checksum"]) <= 1e-9 * abs(v3["checksum"])
         report["results"].append(entry)
         print(json.dumps(entry))
@@ -158,18 +179,36 @@ def plot(results, path):
 def add_options(parser):
     parser.add_argument("--levels", type=int, nargs="+", default=[6, 8, 10, 12])
     parser.add_argument("--points", type=int, default=1_000_000)
-    parser.add_argument("--tasmanian-points", type=int, default=200_000,
-                        help="points for the (slower) Tasmanian timing; SG++ gets a tenth")
-    parser.add_argument("--variant-levels", type=int, nargs="+", default=[6, 12],
-                        help="levels of the x86-64-v3 against native comparison")
-    parser.add_argument("--variant-rounds", type=int, default=5,
-                        help="rounds of that comparison, each running every variant --repeat times")
+    parser.add_argument(
+        "--tasmanian-points",
+        type=int,
+        default=200_000,
+        help="points for the (slower) Tasmanian timing; SG++ gets a tenth",
+    )
+    parser.add_argument(
+        "--variant-levels",
+        type=int,
+        nargs="+",
+        default=[6, 12],
+        help="levels of the x86-64-v3 against native comparison",
+    )
+    parser.add_argument(
+        "--variant-rounds",
+        type=int,
+        default=5,
+        help="rounds of that comparison, each running every variant --repeat times",
+    )
     parser.add_argument("--repeat", type=int, default=3)
 
 
 def main(argv=None):
-    args, mode = bu.parse_mode(__doc__.splitlines()[0], "the standard sizes: this benchmark has no larger ones",
-                               argv, child_cases=True, options=add_options)
+    args, mode = bu.parse_mode(
+        __doc__.splitlines()[0],
+        "the standard sizes: this benchmark has no larger ones",
+        argv,
+        child_cases=True,
+        options=add_options,
+    )
     if args.case:
         return library_case(json.loads(args.case))
     if mode == "tiny":
@@ -189,8 +228,7 @@ def main(argv=None):
             grid.hierarchize()
 
         hier, hier_times = bu.median_seconds(hierarchize, args.repeat)
-        rates = {str(t): args.points / median_time(lambda: grid.evaluate(x, threads=t), args.repeat)
-                 for t in threads}
+        rates = {str(t): args.points / median_time(lambda: grid.evaluate(x, threads=t), args.repeat) for t in threads}
         entry = {
             "level": level,
             "grid_points": grid.num_points,
@@ -208,14 +246,16 @@ def main(argv=None):
         results.append(entry)
         print(json.dumps(entry))
     report = bu.header("core evaluation", mode)
-    report.update({
-        "evaluation_points": args.points,
-        "repeat": args.repeat,
-        "threads": threads,
-        "results": results,
-        "instruction_sets": instruction_sets(args.variant_levels, args.points, args.variant_rounds, args.repeat),
-        "other_processes_cpu_share": bu.other_cpu_share(start),
-    })
+    report.update(
+        {
+            "evaluation_points": args.points,
+            "repeat": args.repeat,
+            "threads": threads,
+            "results": results,
+            "instruction_sets": instruction_sets(args.variant_levels, args.points, args.variant_rounds, args.repeat),
+            "other_processes_cpu_share": bu.other_cpu_share(start),
+        }
+    )
     bu.write_results(report, args.out, "core.json")
     plot(results, os.path.join(args.out, "core_throughput.png"))
     return 0

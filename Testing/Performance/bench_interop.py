@@ -15,6 +15,7 @@
 Writes results/interop.json and results/interop.png (medians of `repeat` runs; ratios within this run).
 Usage: bench_interop.py [--full | --tiny] [--out DIR]
 """
+
 import importlib
 import json
 import os
@@ -32,15 +33,36 @@ import bench_util as bu  # noqa: E402
 SCRIPT = os.path.abspath(__file__)
 LIBRARIES = {"sgpp": "SG++ 3.3.1", "tasmanian": "Tasmanian 8.3"}
 FORMATS = {"sgpp": ["ascii"], "tasmanian": ["ascii", "binary"]}
-TRANSFER_TABLE = [[0.1, 0.2, 0.9, 0.0], [0.9, 0.8, 0.2, 0.6], [1.0, 0.3, 0.1, 0.9]]   # sgtesting.interop.render's
+TRANSFER_TABLE = [[0.1, 0.2, 0.9, 0.0], [0.9, 0.8, 0.2, 0.6], [1.0, 0.3, 0.1, 0.9]]  # sgtesting.interop.render's
 
 MODES = {
-    "full": {"write_budget_s": 60.0, "max_level": 20, "refine_rounds": 10, "points": 100_000,
-             "image": [256, 192], "steps_per_box": 300, "repeat": 3},
-    "standard": {"write_budget_s": 15.0, "max_level": 20, "refine_rounds": 10, "points": 100_000,
-                 "image": [256, 192], "steps_per_box": 300, "repeat": 3},
-    "tiny": {"write_budget_s": 0.5, "max_level": 5, "refine_rounds": 3, "points": 2000,
-             "image": [32, 24], "steps_per_box": 60, "repeat": 1},
+    "full": {
+        "write_budget_s": 60.0,
+        "max_level": 20,
+        "refine_rounds": 10,
+        "points": 100_000,
+        "image": [256, 192],
+        "steps_per_box": 300,
+        "repeat": 3,
+    },
+    "standard": {
+        "write_budget_s": 15.0,
+        "max_level": 20,
+        "refine_rounds": 10,
+        "points": 100_000,
+        "image": [256, 192],
+        "steps_per_box": 300,
+        "repeat": 3,
+    },
+    "tiny": {
+        "write_budget_s": 0.5,
+        "max_level": 5,
+        "refine_rounds": 3,
+        "points": 2000,
+        "image": [32, 24],
+        "steps_per_box": 60,
+        "repeat": 1,
+    },
 }
 
 
@@ -65,6 +87,7 @@ def sgpp_regular(level):
     """SG++'s linearBoundary regular grid of `level` on the unit cube and its surpluses of the front."""
     import pysgpp
     from sgtesting.interop import vanishing_front
+
     grid = pysgpp.Grid.createLinearBoundaryGrid(3)
     grid.getGenerator().regular(level)
     nodes = pysgpp.DataMatrix(grid.getSize(), 3)
@@ -77,6 +100,7 @@ def sgpp_regular(level):
 def tasmanian_regular(level):
     from sgtesting.interop import BOXES, vanishing_front
     from sgtesting.tasmanian_grids import make
+
     return make("localp-boundary", level, BOXES[0], vanishing_front)
 
 
@@ -104,7 +128,7 @@ def write_ladder(case):
     """Regular grids of rising level, each built and written over the last one's files, until the next
     would take longer than the budget (a level has at least twice the points of the one below)."""
     for module in ("sgtesting.interop", "pysgpp" if case["library"] == "sgpp" else "sgtesting.tasmanian_grids"):
-        importlib.import_module(module)   # imported before anything is timed
+        importlib.import_module(module)  # imported before anything is timed
     build = sgpp_regular if case["library"] == "sgpp" else tasmanian_regular
     paths = grid_paths(case["folder"], case["library"], "regular")
     ladder = []
@@ -114,10 +138,17 @@ def write_ladder(case):
         build_s = time.perf_counter() - start
         write_s = write_files(case["library"], grid, paths)
         total = build_s + sum(write_s.values())
-        ladder.append({"level": level, "points": grid_size(case["library"], grid), "build_s": build_s,
-                       "write_s": write_s, "total_s": total,
-                       "file_bytes": {k: os.path.getsize(p) for k, p in paths.items()}})
-        grid = None   # freed before the next level is built
+        ladder.append(
+            {
+                "level": level,
+                "points": grid_size(case["library"], grid),
+                "build_s": build_s,
+                "write_s": write_s,
+                "total_s": total,
+                "file_bytes": {k: os.path.getsize(p) for k, p in paths.items()},
+            }
+        )
+        grid = None  # freed before the next level is built
         growth = max(2.0, total / ladder[-2]["total_s"]) if len(ladder) > 1 else 2.0
         if total * growth > case["budget_s"]:
             break
@@ -128,10 +159,12 @@ def library_read(library, paths):
     """The library's own reading of its files; returns the grid (SG++: (grid, alpha))."""
     if library == "sgpp":
         import pysgpp
+
         with open(paths["grid"]) as f:
             grid = pysgpp.Grid.unserialize(f.read())
         return grid, pysgpp.DataVector.fromFile(paths["surpluses"])
     import Tasmanian
+
     grid = Tasmanian.TasmanianSparseGrid()
     grid.read(paths["path"])
     return grid
@@ -139,6 +172,7 @@ def library_read(library, paths):
 
 def our_read(library, paths):
     import sparsegrid
+
     if library == "sgpp":
         return sparsegrid.read_sgpp(paths["grid"], paths["surpluses"])
     return sparsegrid.read_tasmanian(paths["path"])
@@ -169,6 +203,7 @@ def adaptive_case(case):
     """The library refines a linear grid with boundary around the front; its file for our reader."""
     from sgtesting.sgpp_grids import refined as sgpp_refined
     from sgtesting.tasmanian_grids import refined as tasmanian_refined
+
     paths = grid_paths(case["folder"], case["library"], "adaptive")
     start = time.perf_counter()
     if case["library"] == "sgpp":
@@ -187,8 +222,9 @@ def evaluate_case(case):
     grid = library_read(case["library"], case["paths"])
     if case["library"] == "sgpp":
         import pysgpp
+
         grid, alpha = grid
-        points = pysgpp.DataMatrix(x)   # the operation keeps a reference, not a copy: keep it alive
+        points = pysgpp.DataMatrix(x)  # the operation keeps a reference, not a copy: keep it alive
         evaluation = pysgpp.createOperationMultipleEval(grid, points)
         result = pysgpp.DataVector(len(x))
         seconds = bu.median_seconds(lambda: evaluation.eval(alpha, result), case["repeat"])[0]
@@ -215,8 +251,16 @@ def read_paths(library, paths, fmt):
 
 def reading(library, folder, config):
     """The write ladder of `library` and, per format, our read and its read of the largest files."""
-    written = child({"kind": "write", "library": library, "folder": folder, "start_level": 4,
-                     "max_level": config["max_level"], "budget_s": config["write_budget_s"]})
+    written = child(
+        {
+            "kind": "write",
+            "library": library,
+            "folder": folder,
+            "start_level": 4,
+            "max_level": config["max_level"],
+            "budget_s": config["write_budget_s"],
+        }
+    )
     top = written["ladder"][-1]
     cases = []
     for fmt in FORMATS[library]:
@@ -224,15 +268,30 @@ def reading(library, folder, config):
         base = {"kind": "read", "library": library, "paths": paths, "repeat": config["repeat"]}
         ours, theirs = child(dict(base, reader="ours")), child(dict(base, reader="library"))
         file_bytes = sum(top["file_bytes"].values()) if library == "sgpp" else top["file_bytes"][fmt]
-        cases.append({"library": library, "format": fmt, "level": top["level"], "points_in_file": top["points"],
-                      "file_bytes": file_bytes, "library_build_s": top["build_s"],
-                      "library_write_s": top["write_s"][fmt], "read_s": ours["seconds"],
-                      "read_times_s": ours["times_s"],
-                      "peak_rss_delta_bytes": ours["peak_rss_delta_bytes"], "embedding_level": ours["embedding_level"],
-                      "embedding_points": ours["embedding_points"], "library_read": theirs,
-                      "library_read_over_ours": theirs["seconds"] / ours["seconds"]})
-        print(f"bench_interop: read {library} {fmt} level {top['level']} ({top['points']} points): "
-              f"{ours['seconds']:.3f} s, library {theirs['seconds']:.3f} s", file=sys.stderr, flush=True)
+        cases.append(
+            {
+                "library": library,
+                "format": fmt,
+                "level": top["level"],
+                "points_in_file": top["points"],
+                "file_bytes": file_bytes,
+                "library_build_s": top["build_s"],
+                "library_write_s": top["write_s"][fmt],
+                "read_s": ours["seconds"],
+                "read_times_s": ours["times_s"],
+                "peak_rss_delta_bytes": ours["peak_rss_delta_bytes"],
+                "embedding_level": ours["embedding_level"],
+                "embedding_points": ours["embedding_points"],
+                "library_read": theirs,
+                "library_read_over_ours": theirs["seconds"] / ours["seconds"],
+            }
+        )
+        print(
+            f"bench_interop: read {library} {fmt} level {top['level']} ({top['points']} points): "
+            f"{ours['seconds']:.3f} s, library {theirs['seconds']:.3f} s",
+            file=sys.stderr,
+            flush=True,
+        )
     return written["ladder"], cases
 
 
@@ -242,24 +301,49 @@ def evaluation(library, folder, config, threads):
     paths = read_paths(library, made["paths"], "binary")
     grid = our_read(library, paths)
     x = random_points(config["points"])
-    ours = {str(t): len(x) / bu.median_seconds(lambda: grid.evaluate(x, threads=t), config["repeat"])[0]
-            for t in threads}
+    ours = {
+        str(t): len(x) / bu.median_seconds(lambda: grid.evaluate(x, threads=t), config["repeat"])[0] for t in threads
+    }
     library_threads = threads if library == "tasmanian" else [1]
     values_path = os.path.join(folder, f"{library}_values.npy")
-    theirs = {str(t): child({"kind": "evaluate", "library": library, "paths": paths,
-                             "points": len(x), "repeat": config["repeat"], "values_path": values_path},
-                            threads=t)["points_per_s"] for t in library_threads}
+    theirs = {
+        str(t): child(
+            {
+                "kind": "evaluate",
+                "library": library,
+                "paths": paths,
+                "points": len(x),
+                "repeat": config["repeat"],
+                "values_path": values_path,
+            },
+            threads=t,
+        )["points_per_s"]
+        for t in library_threads
+    }
     values, reference = grid.evaluate(x), np.load(values_path)
     difference = float(np.abs(values - reference).max())
-    entry = {"library": library, "rounds": config["refine_rounds"], "points_in_file": made["points"],
-             "refine_s": made["refine_s"], "embedding_level": grid.level, "embedding_points": grid.num_points,
-             "bounds": grid.bounds, "points": len(x), "points_per_s": ours,
-             "library_method": "OperationMultipleEval" if library == "sgpp" else "evaluateBatch",
-             "library_points_per_s": theirs, "speedup": {t: ours[t] / rate for t, rate in theirs.items()},
-             "max_abs_difference": difference,
-             "max_relative_difference": difference / max(float(np.abs(reference).max()), 1e-300)}
-    print(f"bench_interop: evaluate {library} adaptive ({made['points']} points, embedding level {grid.level}): "
-          f"ours {ours}, library {theirs} points/s", file=sys.stderr, flush=True)
+    entry = {
+        "library": library,
+        "rounds": config["refine_rounds"],
+        "points_in_file": made["points"],
+        "refine_s": made["refine_s"],
+        "embedding_level": grid.level,
+        "embedding_points": grid.num_points,
+        "bounds": grid.bounds,
+        "points": len(x),
+        "points_per_s": ours,
+        "library_method": "OperationMultipleEval" if library == "sgpp" else "evaluateBatch",
+        "library_points_per_s": theirs,
+        "speedup": {t: ours[t] / rate for t, rate in theirs.items()},
+        "max_abs_difference": difference,
+        "max_relative_difference": difference / max(float(np.abs(reference).max()), 1e-300),
+    }
+    print(
+        f"bench_interop: evaluate {library} adaptive ({made['points']} points, embedding level {grid.level}): "
+        f"ours {ours}, library {theirs} points/s",
+        file=sys.stderr,
+        flush=True,
+    )
     return entry, grid
 
 
@@ -267,22 +351,35 @@ def render_entry(grid, entry, config, threads):
     """Frame time of our render of the embedding; the library's time for as many samples at its rate."""
     import sparsegrid
     from sgtesting.interop import camera_matrix
+
     width, height = config["image"]
     values = grid.nodal_values()
     box = min(hi - lo for lo, hi in grid.bounds)
-    options = dict(tf_range=(float(values.min()), float(values.max())), tf_table=np.array(TRANSFER_TABLE),
-                   unit_distance=box / 8, step=box / config["steps_per_box"])
+    options = dict(
+        tf_range=(float(values.min()), float(values.max())),
+        tf_table=np.array(TRANSFER_TABLE),
+        unit_distance=box / 8,
+        step=box / config["steps_per_box"],
+    )
     view = camera_matrix(grid.bounds, width, height)
     frame_s, stats = {}, {}
     for t in threads:
         frame_s[str(t)] = bu.median_seconds(
             lambda: stats.update(sparsegrid.render(grid, view, width, height, threads=t, **options)[2]),
-            config["repeat"])[0]
+            config["repeat"],
+        )[0]
     library_s = {t: stats["samples"] / rate for t, rate in entry["library_points_per_s"].items()}
-    return {"library": entry["library"], "image": config["image"], "step": options["step"],
-            "evaluation": stats["evaluation"], "rays": stats["rays"], "samples": stats["samples"],
-            "frame_s": frame_s, "library_samples_s": library_s,
-            "library_over_frame": {t: s / frame_s[t] for t, s in library_s.items()}}
+    return {
+        "library": entry["library"],
+        "image": config["image"],
+        "step": options["step"],
+        "evaluation": stats["evaluation"],
+        "rays": stats["rays"],
+        "samples": stats["samples"],
+        "frame_s": frame_s,
+        "library_samples_s": library_s,
+        "library_over_frame": {t: s / frame_s[t] for t, s in library_s.items()},
+    }
 
 
 def label(library):
@@ -307,7 +404,7 @@ def grouped_bars(ax, groups, bars, log=True):
     if log:
         ax.set_yscale("log")
         low, high = ax.get_ylim()
-        ax.set_ylim(low, high * (high / low) ** 0.35)   # room for the legend above the bars
+        ax.set_ylim(low, high * (high / low) ** 0.35)  # room for the legend above the bars
     else:
         ax.set_ylim(top=ax.get_ylim()[1] * 1.3)
     ax.legend(fontsize=8, ncol=2, loc="upper left")
@@ -315,18 +412,32 @@ def grouped_bars(ax, groups, bars, log=True):
 
 
 def plot_reading(time_ax, memory_ax, cases):
-    names = [f"{label(c['library'])} {c['format']}, level {c['level']}\n{millions(c['points_in_file'])} points "
-             f"in the file,\nembedding {millions(c['embedding_points'])}" for c in cases]
-    grouped_bars(time_ax, cases, [("SparseGridVis read_sgpp / read_tasmanian", lambda c: c["read_s"]),
-                                  ("the library's own read", lambda c: c["library_read"]["seconds"])])
+    names = [
+        f"{label(c['library'])} {c['format']}, level {c['level']}\n{millions(c['points_in_file'])} points "
+        f"in the file,\nembedding {millions(c['embedding_points'])}"
+        for c in cases
+    ]
+    grouped_bars(
+        time_ax,
+        cases,
+        [
+            ("SparseGridVis read_sgpp / read_tasmanian", lambda c: c["read_s"]),
+            ("the library's own read", lambda c: c["library_read"]["seconds"]),
+        ],
+    )
     time_ax.set_ylabel("read time, seconds (median)")
     time_ax.set_title("Reading the largest files each library wrote", fontsize=10)
-    mib = 2.0 ** 20
-    grouped_bars(memory_ax, cases, [("SparseGridVis read", lambda c: c["peak_rss_delta_bytes"] / mib),
-                                    ("the library's own read",
-                                     lambda c: c["library_read"]["peak_rss_delta_bytes"] / mib),
-                                    ("file size", lambda c: c["file_bytes"] / mib)],
-                 log=False)
+    mib = 2.0**20
+    grouped_bars(
+        memory_ax,
+        cases,
+        [
+            ("SparseGridVis read", lambda c: c["peak_rss_delta_bytes"] / mib),
+            ("the library's own read", lambda c: c["library_read"]["peak_rss_delta_bytes"] / mib),
+            ("file size", lambda c: c["file_bytes"] / mib),
+        ],
+        log=False,
+    )
     memory_ax.set_ylabel("MiB")
     memory_ax.set_title("Peak RSS of one read, above the RSS before it", fontsize=10)
     for ax in (time_ax, memory_ax):
@@ -336,23 +447,36 @@ def plot_reading(time_ax, memory_ax, cases):
 def plot_evaluation(ax, report):
     grids, threads = report["evaluation"]["grids"], [str(t) for t in report["threads"]]
     bars = [(f"SparseGridVis, {threads_text(t)}", lambda g, t=t: g["points_per_s"][t]) for t in threads]
-    bars += [(f"the library, {threads_text(t)}", lambda g, t=t: g["library_points_per_s"].get(t, np.nan))
-             for t in threads]
+    bars += [
+        (f"the library, {threads_text(t)}", lambda g, t=t: g["library_points_per_s"].get(t, np.nan)) for t in threads
+    ]
     grouped_bars(ax, grids, bars)
-    ax.set_xticklabels([f"{label(g['library'])} adaptive grid, {g['points_in_file']} points\n(embedding level "
-                        f"{g['embedding_level']}, {g['embedding_points']} points)" for g in grids], fontsize=8)
+    ax.set_xticklabels(
+        [
+            f"{label(g['library'])} adaptive grid, {g['points_in_file']} points\n(embedding level "
+            f"{g['embedding_level']}, {g['embedding_points']} points)"
+            for g in grids
+        ],
+        fontsize=8,
+    )
     ax.set_ylabel("points / s")
-    ax.set_title(f"Evaluation at {report['evaluation']['points']} random points (SG++ is single-threaded)",
-                 fontsize=10)
+    ax.set_title(f"Evaluation at {report['evaluation']['points']} random points (SG++ is single-threaded)", fontsize=10)
 
 
 def plot_rendering(ax, renders):
     rows = [(r, t) for r in renders for t in r["frame_s"]]
-    grouped_bars(ax, rows, [("SparseGridVis frame", lambda row: row[0]["frame_s"][row[1]]),
-                            ("the library evaluating as many samples",
-                             lambda row: row[0]["library_samples_s"].get(row[1], np.nan))])
-    ax.set_xticklabels([f"{label(r['library'])} grid\n{threads_text(t)}\n{millions(r['samples'])} samples"
-                        for r, t in rows], fontsize=8)
+    grouped_bars(
+        ax,
+        rows,
+        [
+            ("SparseGridVis frame", lambda row: row[0]["frame_s"][row[1]]),
+            ("the library evaluating as many samples", lambda row: row[0]["library_samples_s"].get(row[1], np.nan)),
+        ],
+    )
+    ax.set_xticklabels(
+        [f"{label(r['library'])} grid\n{threads_text(t)}\n{millions(r['samples'])} samples" for r, t in rows],
+        fontsize=8,
+    )
     ax.set_ylabel("seconds per frame (median)")
     w, h = renders[0]["image"]
     ax.set_title(f"Emission-absorption frame {w}x{h} (SG++: 1 thread only)", fontsize=10)
@@ -365,8 +489,11 @@ def plot(report, path):
     plot_evaluation(eval_ax, report)
     plot_rendering(render_ax, report["rendering"])
     m = report["machine"]
-    fig.suptitle(f"SG++ 3.3.1 and Tasmanian 8.3 grids in SparseGridVis ({report['mode']} mode) on {m['cpu']}, "
-                 f"{m['usable_cores']} cores", fontsize=11)
+    fig.suptitle(
+        f"SG++ 3.3.1 and Tasmanian 8.3 grids in SparseGridVis ({report['mode']} mode) on {m['cpu']}, "
+        f"{m['usable_cores']} cores",
+        fontsize=11,
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)

@@ -7,6 +7,7 @@ MemTotal to mark where it stops fitting. Needs X (run under Testing/with_xvfb.sh
 Writes results/levels.json and results/levels.png.
 Usage: bench_levels.py [--full | --tiny] [--out DIR]
 """
+
 import json
 import os
 import sys
@@ -16,7 +17,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_util as bu  # noqa: E402
 
 SCRIPT = os.path.abspath(__file__)
-UNIFORM_BYTES_PER_VALUE = 4   # float32, the smallest type a user would render a smooth field in
+UNIFORM_BYTES_PER_VALUE = 4  # float32, the smallest type a user would render a smooth field in
 
 MODES = {
     "full": {"scene": "galaxy", "levels": list(range(6, 19)), "image": [128, 96], "repeat": 3},
@@ -28,6 +29,7 @@ MODES = {
 def run_child(case):
     import sparsegrid
     from sparsegrid.rendering import Scene
+
     source = sparsegrid.vtkSparseGridSource()
     source.SetSceneName(case["scene"])
     source.SetLevel(case["level"])
@@ -37,16 +39,22 @@ def run_child(case):
     build_s = time.perf_counter() - start
     image = source.GetOutput()
     grid = sparsegrid.from_image(image)
-    result = {"build_s": build_s, "points": grid.num_points, "coefficient_bytes": int(grid.surpluses.nbytes),
-              "rss_before_build_bytes": rss_before, "peak_rss_build_bytes": bu.status_bytes("VmHWM")}
+    result = {
+        "build_s": build_s,
+        "points": grid.num_points,
+        "coefficient_bytes": int(grid.surpluses.nbytes),
+        "rss_before_build_bytes": rss_before,
+        "peak_rss_build_bytes": bu.status_bytes("VmHWM"),
+    }
     scene = Scene(source.GetOutputPort(), image, tuple(case["image"]), "dvr", outline=False)
     start = time.perf_counter()
     scene.window.Render()
     result["first_frame_s"] = time.perf_counter() - start
 
     def frame():
-        image.Modified()   # the mapper keeps a finished image until its input or view changes
+        image.Modified()  # the mapper keeps a finished image until its input or view changes
         scene.window.Render()
+
     result["frame_s"], result["frame_times_s"] = bu.median_seconds(frame, case["repeat"])
     result["samples_per_frame"] = scene.mapper.GetSamples()
     result["peak_rss_bytes"] = bu.status_bytes("VmHWM")
@@ -62,18 +70,24 @@ def plot(report, path):
     left.semilogy(levels, [r["peak_rss_bytes"] for r in rows], "s-", label="peak RSS of the run (sparse)")
     left.semilogy(levels, [r["uniform_bytes"] for r in rows], "^--", label="uniform (2^n+1)^3 float32")
     left.axhline(report["mem_total_bytes"], color="k", lw=0.8)
-    left.annotate("MemTotal", (levels[0], report["mem_total_bytes"]), fontsize=8, xytext=(0, 3),
-                  textcoords="offset points")
+    left.annotate(
+        "MemTotal", (levels[0], report["mem_total_bytes"]), fontsize=8, xytext=(0, 3), textcoords="offset points"
+    )
     if report["uniform_stops_fitting_at_level"] in levels:
-        left.axvline(report["uniform_stops_fitting_at_level"] - 0.5, color="r", ls=":",
-                     label="uniform grid stops fitting")
+        left.axvline(
+            report["uniform_stops_fitting_at_level"] - 0.5, color="r", ls=":", label="uniform grid stops fitting"
+        )
     left.set_xlabel("level n")
     left.set_ylabel("bytes")
     left.legend(fontsize=8)
     left.grid(True, which="both", alpha=0.3)
     right.semilogy(levels, [r["build_s"] for r in rows], "o-", label="build (scene construction)")
-    right.semilogy(levels, [r["frame_s"] for r in rows], "s-",
-                   label=f"frame {report['config']['image'][0]}x{report['config']['image'][1]} (median)")
+    right.semilogy(
+        levels,
+        [r["frame_s"] for r in rows],
+        "s-",
+        label=f"frame {report['config']['image'][0]}x{report['config']['image'][1]} (median)",
+    )
     right.set_xlabel("level n")
     right.set_ylabel("seconds")
     right.legend(fontsize=8)
@@ -100,17 +114,22 @@ def main(argv=None):
     cpu_start = bu.cpu_snapshot()
     rows = []
     for level in config["levels"]:
-        row = bu.run_case(SCRIPT, {"scene": config["scene"], "level": level, "image": config["image"],
-                                   "repeat": config["repeat"]})
+        row = bu.run_case(
+            SCRIPT, {"scene": config["scene"], "level": level, "image": config["image"], "repeat": config["repeat"]}
+        )
         row["level"] = level
-        row["uniform_bytes"] = (2 ** level + 1) ** 3 * UNIFORM_BYTES_PER_VALUE
+        row["uniform_bytes"] = (2**level + 1) ** 3 * UNIFORM_BYTES_PER_VALUE
         row["uniform_fits_in_memory"] = row["uniform_bytes"] <= mem_total
         rows.append(row)
-        print(f"bench_levels: n={level}: {row['points']} points, build {row['build_s']:.3f} s, "
-              f"frame {row['frame_s']:.3f} s", file=sys.stderr, flush=True)
+        print(
+            f"bench_levels: n={level}: {row['points']} points, build {row['build_s']:.3f} s, "
+            f"frame {row['frame_s']:.3f} s",
+            file=sys.stderr,
+            flush=True,
+        )
     report["levels"] = rows
     # Uniform sizes grow monotonically with n, so the first level that does not fit is the mark.
-    too_big = [level for level in range(1, 31) if (2 ** level + 1) ** 3 * UNIFORM_BYTES_PER_VALUE > mem_total]
+    too_big = [level for level in range(1, 31) if (2**level + 1) ** 3 * UNIFORM_BYTES_PER_VALUE > mem_total]
     report["uniform_stops_fitting_at_level"] = too_big[0] if too_big else None
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start

@@ -21,6 +21,7 @@ Needs X (run under Testing/with_xvfb.sh). Without root it writes a results file 
 Writes results/multihost.json and results/multihost.png (medians of `repeat` runs; ratios within this run).
 Usage: bench_multihost.py [--full | --tiny] [--out DIR]
 """
+
 import json
 import math
 import os
@@ -38,24 +39,50 @@ import bench_util as bu  # noqa: E402
 from sgtesting.testhosts import TestHosts, available  # noqa: E402
 
 SGRENDER = os.path.join(bu.ROOT, "Python", "scripts", "sgrender.py")
-PYTHON = "/usr/bin/python3"   # the interpreter the build's modules are made for, on every host
-GATHER_BYTES_PER_PIXEL = 8     # (pixel index, RGBA8) per rendered pixel, to rank 0
+PYTHON = "/usr/bin/python3"  # the interpreter the build's modules are made for, on every host
+GATHER_BYTES_PER_PIXEL = 8  # (pixel index, RGBA8) per rendered pixel, to rank 0
 COMPOSITE_BYTES_PER_PIXEL = 8  # RGBA8 + 32-bit depth, what a depth compositor exchanges
-DISPLAY_BYTES_PER_PIXEL = 4    # RGBA8 of the composited image, collected on the display rank
-GEOMETRY_BYTES_PER_PIXEL = 8   # the packed depth and colour of the geometry AllReduce at a restart
+DISPLAY_BYTES_PER_PIXEL = 4  # RGBA8 of the composited image, collected on the display rank
+GEOMETRY_BYTES_PER_PIXEL = 8  # the packed depth and colour of the geometry AllReduce at a restart
 BASELINE_SIZE = [8, 8]
-NETWORKS = {"10 GbE": {"bytes_per_s": 1.25e9, "latency_s": 20e-6},
-            "HDR InfiniBand": {"bytes_per_s": 25e9, "latency_s": 1e-6}}
+NETWORKS = {
+    "10 GbE": {"bytes_per_s": 1.25e9, "latency_s": 20e-6},
+    "HDR InfiniBand": {"bytes_per_s": 25e9, "latency_s": 1e-6},
+}
 MODEL_RANKS = [96, 256, 1024]
 MODEL_IMAGE = [1920, 1080]
 
 MODES = {
-    "full": {"level": 8, "image": [512, 512], "ranks": 4, "byte_sizes": [256, 512, 1024], "byte_ranks": [2, 4],
-             "pvserver": True, "passes": 8, "repeat": 5},
-    "standard": {"level": 8, "image": [512, 512], "ranks": 4, "byte_sizes": [256, 512], "byte_ranks": [2, 4],
-                 "pvserver": True, "passes": 8, "repeat": 3},
-    "tiny": {"level": 5, "image": [64, 64], "ranks": 2, "byte_sizes": [32, 64], "byte_ranks": [2],
-             "pvserver": False, "passes": 4, "repeat": 1},
+    "full": {
+        "level": 8,
+        "image": [512, 512],
+        "ranks": 4,
+        "byte_sizes": [256, 512, 1024],
+        "byte_ranks": [2, 4],
+        "pvserver": True,
+        "passes": 8,
+        "repeat": 5,
+    },
+    "standard": {
+        "level": 8,
+        "image": [512, 512],
+        "ranks": 4,
+        "byte_sizes": [256, 512],
+        "byte_ranks": [2, 4],
+        "pvserver": True,
+        "passes": 8,
+        "repeat": 3,
+    },
+    "tiny": {
+        "level": 5,
+        "image": [64, 64],
+        "ranks": 2,
+        "byte_sizes": [32, 64],
+        "byte_ranks": [2],
+        "pvserver": False,
+        "passes": 4,
+        "repeat": 1,
+    },
 }
 
 # pvpython on the client host: argv HOST:PORT LEVEL W H PASSES REPEATS FOLDER. After a first render (the
@@ -111,8 +138,9 @@ wait_for("finish")
 # --- link counters --------------------------------------------------------------------------------
 def loopback_bytes(namespace):
     """Bytes sent over loopback in `namespace`: TCP between ranks on one host."""
-    listing = subprocess.run(["ip", "netns", "exec", namespace, "cat", "/proc/net/dev"], capture_output=True,
-                             text=True, check=True).stdout
+    listing = subprocess.run(
+        ["ip", "netns", "exec", namespace, "cat", "/proc/net/dev"], capture_output=True, text=True, check=True
+    ).stdout
     for line in listing.splitlines():
         name, _, fields = line.partition(":")
         if name.strip() == "lo":
@@ -127,9 +155,14 @@ def link_statistic(link, name):
 
 def counters(hosts):
     """{host: {sent, received, loopback}} bytes so far. The root-side veth receives what the host sends."""
-    return {name: {"sent": link_statistic(hosts.links[name], "rx_bytes"),
-                   "received": link_statistic(hosts.links[name], "tx_bytes"),
-                   "loopback": loopback_bytes(hosts.namespaces[name])} for name in hosts.names}
+    return {
+        name: {
+            "sent": link_statistic(hosts.links[name], "rx_bytes"),
+            "received": link_statistic(hosts.links[name], "tx_bytes"),
+            "loopback": loopback_bytes(hosts.namespaces[name]),
+        }
+        for name in hosts.names
+    }
 
 
 def difference(after, before):
@@ -140,9 +173,13 @@ def traffic(delta):
     """Bytes between the rank hosts, within them (loopback), to and from the client host."""
     client = delta.get("client", {"sent": 0, "received": 0, "loopback": 0})
     ranks = [h for h in delta if h != "client"]
-    return {"inter_host": sum(delta[h]["sent"] for h in ranks) - client["received"],
-            "intra_host": sum(delta[h]["loopback"] for h in ranks),
-            "to_client": client["received"], "from_client": client["sent"], "per_host": delta}
+    return {
+        "inter_host": sum(delta[h]["sent"] for h in ranks) - client["received"],
+        "intra_host": sum(delta[h]["loopback"] for h in ranks),
+        "to_client": client["received"],
+        "from_client": client["sent"],
+        "per_host": delta,
+    }
 
 
 class HostedCpu:
@@ -176,7 +213,7 @@ class HostedCpu:
                     continue
                 with open(f"/proc/{pid}/stat") as f:
                     fields = f.read().rsplit(")", 1)[1].split()
-            except OSError:   # ended meanwhile
+            except OSError:  # ended meanwhile
                 continue
             # ppid, utime, stime and the start time (fields 4, 14, 15 and 22 of proc(5)) after the name
             if int(fields[1]) != os.getpid():
@@ -198,9 +235,25 @@ def other_cpu_share(start, hosted_seconds):
 def sgrender(hosts, slots, config, size, workdir):
     """One sgrender run over `slots` ({host: ranks}): its --stats and the bytes its hosts sent."""
     stats_path = os.path.join(workdir, "stats.json")
-    command = hosts.mpiexec(slots, [PYTHON, SGRENDER, "--scene", "galaxy", "--level", str(config["level"]),
-                                    "--size", *map(str, size), "--threads", "1",
-                                    "--out", os.path.join(workdir, "image"), "--stats", stats_path])
+    command = hosts.mpiexec(
+        slots,
+        [
+            PYTHON,
+            SGRENDER,
+            "--scene",
+            "galaxy",
+            "--level",
+            str(config["level"]),
+            "--size",
+            *map(str, size),
+            "--threads",
+            "1",
+            "--out",
+            os.path.join(workdir, "image"),
+            "--stats",
+            stats_path,
+        ],
+    )
     before = counters(hosts)
     result = subprocess.run(command, capture_output=True, text=True, env=hosts.mpi_env(os.environ), timeout=900)
     delta = difference(counters(hosts), before)
@@ -233,14 +286,26 @@ def sgrender_timing(hosts, slots, config, workdir):
     totals = [stats["total_seconds"] for stats, _ in runs]
     stats, bytes_sent = sorted(runs, key=lambda run: run[0]["total_seconds"])[len(runs) // 2]
     slowest = max(stats["ranks"], key=lambda r: r["seconds"])
-    entry = {"program": "sgrender", "slots": slots, "hosts": len(slots), "ranks": sum(slots.values()),
-             "image": config["image"], "passes": stats["passes"], "total_s": stats["total_seconds"],
-             "total_times_s": totals, "per_pass_s": pass_split(stats),
-             "cast_s_per_ray_slowest_rank": slowest["seconds"] / slowest["rays"],
-             "rank_stats": stats["ranks"], "traffic": bytes_sent}
-    print(f"bench_multihost: sgrender {describe(slots)}: {stats['passes']} passes in {stats['total_seconds']:.2f} s, "
-          f"per pass {', '.join(f'{k} {v:.3f} s' for k, v in entry['per_pass_s'].items())}",
-          file=sys.stderr, flush=True)
+    entry = {
+        "program": "sgrender",
+        "slots": slots,
+        "hosts": len(slots),
+        "ranks": sum(slots.values()),
+        "image": config["image"],
+        "passes": stats["passes"],
+        "total_s": stats["total_seconds"],
+        "total_times_s": totals,
+        "per_pass_s": pass_split(stats),
+        "cast_s_per_ray_slowest_rank": slowest["seconds"] / slowest["rays"],
+        "rank_stats": stats["ranks"],
+        "traffic": bytes_sent,
+    }
+    print(
+        f"bench_multihost: sgrender {describe(slots)}: {stats['passes']} passes in {stats['total_seconds']:.2f} s, "
+        f"per pass {', '.join(f'{k} {v:.3f} s' for k, v in entry['per_pass_s'].items())}",
+        file=sys.stderr,
+        flush=True,
+    )
     return entry
 
 
@@ -249,14 +314,16 @@ def wait_for(path, client, timeout=300):
     deadline = time.monotonic() + timeout
     while not os.path.exists(path):
         if client.poll() is not None or time.monotonic() > deadline:
-            raise RuntimeError(f"the client ended or stalled before {os.path.basename(path)}:\n"
-                               f"{client.communicate()[0][-3000:]}")
+            raise RuntimeError(
+                f"the client ended or stalled before {os.path.basename(path)}:\n{client.communicate()[0][-3000:]}"
+            )
         time.sleep(0.05)
 
 
 def pvserver_session(hosts, slots, config, workdir):
     """Client wall seconds of each timed Render() and the link bytes of those passes."""
     from sgtesting.processes import pvserver
+
     folder = tempfile.mkdtemp(dir=workdir)
     script = os.path.join(folder, "client.py")
     with open(script, "w") as f:
@@ -264,10 +331,19 @@ def pvserver_session(hosts, slots, config, workdir):
     env = hosts.mpi_env(os.environ)
     launch = lambda port: hosts.mpiexec(slots, ["pvserver", f"--server-port={port}"])  # noqa: E731
     with pvserver(sum(slots.values()), env, launch) as (port, _):
-        argv = ["pvpython", script, f"{hosts.addresses['h1']}:{port}", str(config["level"]),
-                *map(str, config["image"]), str(config["passes"]), str(config["repeat"]), folder]
-        client = subprocess.Popen(hosts.command("client", argv), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                  text=True, env=env)
+        argv = [
+            "pvpython",
+            script,
+            f"{hosts.addresses['h1']}:{port}",
+            str(config["level"]),
+            *map(str, config["image"]),
+            str(config["passes"]),
+            str(config["repeat"]),
+            folder,
+        ]
+        client = subprocess.Popen(
+            hosts.command("client", argv), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env
+        )
         try:
             wait_for(os.path.join(folder, "ready"), client)
             before = counters(hosts)
@@ -296,16 +372,28 @@ def pvserver_timing(hosts, slots, config, workdir, cast_s_per_ray):
     restart = [frame[0] for frame in times["frames"]]
     wall = statistics.median(steady)
     cast = cast_s_per_ray * times["rays_per_rank_per_pass"]
-    entry = {"program": "pvserver", "slots": slots, "hosts": len(slots), "ranks": times["ranks"],
-             "image": config["image"], "passes_per_frame": config["passes"], "frames": config["repeat"],
-             "rays_per_rank_per_pass": times["rays_per_rank_per_pass"], "client_pass_times_s": times["frames"],
-             "restart_pass_s": statistics.median(restart),
-             "per_pass_s": {"client_wall": wall, "cast_estimate": cast, "composite_transfer_display": wall - cast},
-             "cast_s_per_ray_from_sgrender": cast_s_per_ray, "traffic": bytes_sent,
-             "per_pass_bytes_per_pixel": per_pass_per_pixel(bytes_sent, config)}
-    print(f"bench_multihost: pvserver {describe(slots)}: client {wall:.3f} s per pass "
-          f"(casting estimate {cast:.3f} s), restart pass {entry['restart_pass_s']:.3f} s",
-          file=sys.stderr, flush=True)
+    entry = {
+        "program": "pvserver",
+        "slots": slots,
+        "hosts": len(slots),
+        "ranks": times["ranks"],
+        "image": config["image"],
+        "passes_per_frame": config["passes"],
+        "frames": config["repeat"],
+        "rays_per_rank_per_pass": times["rays_per_rank_per_pass"],
+        "client_pass_times_s": times["frames"],
+        "restart_pass_s": statistics.median(restart),
+        "per_pass_s": {"client_wall": wall, "cast_estimate": cast, "composite_transfer_display": wall - cast},
+        "cast_s_per_ray_from_sgrender": cast_s_per_ray,
+        "traffic": bytes_sent,
+        "per_pass_bytes_per_pixel": per_pass_per_pixel(bytes_sent, config),
+    }
+    print(
+        f"bench_multihost: pvserver {describe(slots)}: client {wall:.3f} s per pass "
+        f"(casting estimate {cast:.3f} s), restart pass {entry['restart_pass_s']:.3f} s",
+        file=sys.stderr,
+        flush=True,
+    )
     return entry
 
 
@@ -318,8 +406,10 @@ def spread(ranks):
 def expected_gather(slots, pixels):
     """The gather's payload: every rank but rank 0 (on h1) sends 8 bytes per pixel it rendered."""
     ranks = sum(slots.values())
-    return {"inter_host": GATHER_BYTES_PER_PIXEL * pixels * slots["h2"] / ranks,
-            "intra_host": GATHER_BYTES_PER_PIXEL * pixels * (slots["h1"] - 1) / ranks}
+    return {
+        "inter_host": GATHER_BYTES_PER_PIXEL * pixels * slots["h2"] / ranks,
+        "intra_host": GATHER_BYTES_PER_PIXEL * pixels * (slots["h1"] - 1) / ranks,
+    }
 
 
 def byte_entry(slots, size, measured, baseline):
@@ -328,11 +418,20 @@ def byte_entry(slots, size, measured, baseline):
     expected = expected_gather(slots, pixels)
     baseline_payload = expected_gather(slots, BASELINE_SIZE[0] * BASELINE_SIZE[1])
     per_frame = {k: measured[k] - (baseline[k] - baseline_payload[k]) for k in expected}
-    return {"program": "sgrender", "slots": slots, "ranks": sum(slots.values()), "image": size, "pixels": pixels,
-            "measured": measured, "baseline": baseline, "per_frame": per_frame,
-            "per_pixel": {k: v / pixels for k, v in per_frame.items()},
-            "expected_payload": expected, "expected_per_pixel": {k: v / pixels for k, v in expected.items()},
-            "measured_over_expected": {k: per_frame[k] / expected[k] for k in expected if expected[k] > 0}}
+    return {
+        "program": "sgrender",
+        "slots": slots,
+        "ranks": sum(slots.values()),
+        "image": size,
+        "pixels": pixels,
+        "measured": measured,
+        "baseline": baseline,
+        "per_frame": per_frame,
+        "per_pixel": {k: v / pixels for k, v in per_frame.items()},
+        "expected_payload": expected,
+        "expected_per_pixel": {k: v / pixels for k, v in expected.items()},
+        "measured_over_expected": {k: per_frame[k] / expected[k] for k in expected if expected[k] > 0},
+    }
 
 
 def bytes_per_frame(hosts, config, workdir, measured_runs):
@@ -347,10 +446,14 @@ def bytes_per_frame(hosts, config, workdir, measured_runs):
             measured = measured_runs.get((ranks, tuple(size))) or sgrender(hosts, slots, config, size, workdir)[1]
             entries.append(byte_entry(slots, size, measured, baseline))
             e = entries[-1]
-            print(f"bench_multihost: bytes {describe(slots)} at {side}x{side}: "
-                  f"{e['per_pixel']['inter_host']:.2f} B/pixel between hosts (payload "
-                  f"{e['expected_per_pixel']['inter_host']:.2f}), {e['per_pixel']['intra_host']:.2f} within "
-                  f"(payload {e['expected_per_pixel']['intra_host']:.2f})", file=sys.stderr, flush=True)
+            print(
+                f"bench_multihost: bytes {describe(slots)} at {side}x{side}: "
+                f"{e['per_pixel']['inter_host']:.2f} B/pixel between hosts (payload "
+                f"{e['expected_per_pixel']['inter_host']:.2f}), {e['per_pixel']['intra_host']:.2f} within "
+                f"(payload {e['expected_per_pixel']['intra_host']:.2f})",
+                file=sys.stderr,
+                flush=True,
+            )
     return entries
 
 
@@ -366,8 +469,7 @@ def binary_swap_seconds(pixels, ranks, network):
     then the composited RGBA8 collected on the display rank."""
     swap = COMPOSITE_BYTES_PER_PIXEL * pixels * (1 - 1 / ranks)
     collect = DISPLAY_BYTES_PER_PIXEL * pixels * (ranks - 1) / ranks
-    return ((swap + collect) / network["bytes_per_s"] +
-            (math.ceil(math.log2(ranks)) + ranks - 1) * network["latency_s"])
+    return (swap + collect) / network["bytes_per_s"] + (math.ceil(math.log2(ranks)) + ranks - 1) * network["latency_s"]
 
 
 def allreduce_seconds(pixels, ranks, network):
@@ -376,9 +478,11 @@ def allreduce_seconds(pixels, ranks, network):
     return payload / network["bytes_per_s"] + 2 * math.ceil(math.log2(ranks)) * network["latency_s"]
 
 
-SCHEMES = {"gather to rank 0 (sgrender, per frame)": gather_seconds,
-           "binary swap + collect (IceT-style, per pass)": binary_swap_seconds,
-           "geometry AllReduce (per restart)": allreduce_seconds}
+SCHEMES = {
+    "gather to rank 0 (sgrender, per frame)": gather_seconds,
+    "binary swap + collect (IceT-style, per pass)": binary_swap_seconds,
+    "geometry AllReduce (per restart)": allreduce_seconds,
+}
 
 
 def calibration(timing, traffic_entry):
@@ -386,11 +490,15 @@ def calibration(timing, traffic_entry):
     per frame (from h2 over the link, from h1's other ranks over loopback), start-up excluded."""
     gather = timing["per_pass_s"]["gather"] * timing["passes"]
     received = traffic_entry["per_frame"]["inter_host"] + traffic_entry["per_frame"]["intra_host"]
-    return {"gather_s_per_frame": gather, "bytes_received_per_frame": received,
-            "bytes_per_s": received / gather, "latency_s": 0.0,
-            "includes": "latency, the per-pass synchronisation and the ranks' sharing of this machine's cores: "
-                        "an upper bound on the links' own cost",
-            "from": f"sgrender {describe(timing['slots'])}, {timing['image'][0]}x{timing['image'][1]}"}
+    return {
+        "gather_s_per_frame": gather,
+        "bytes_received_per_frame": received,
+        "bytes_per_s": received / gather,
+        "latency_s": 0.0,
+        "includes": "latency, the per-pass synchronisation and the ranks' sharing of this machine's cores: "
+        "an upper bound on the links' own cost",
+        "from": f"sgrender {describe(timing['slots'])}, {timing['image'][0]}x{timing['image'][1]}",
+    }
 
 
 def model(calibrated, pvserver_entry=None):
@@ -398,35 +506,60 @@ def model(calibrated, pvserver_entry=None):
     the calibrated binary swap against pvserver's measured compositing where it ran."""
     networks = dict(NETWORKS, **{"calibrated here": calibrated})
     pixels = MODEL_IMAGE[0] * MODEL_IMAGE[1]
-    predictions = {scheme: {name: {str(p): seconds(pixels, p, network) for p in MODEL_RANKS}
-                            for name, network in networks.items()} for scheme, seconds in SCHEMES.items()}
-    result = {"image": MODEL_IMAGE, "ranks": MODEL_RANKS, "networks": networks, "seconds": predictions,
-              "bytes_per_pixel": {"gather": GATHER_BYTES_PER_PIXEL, "composite": COMPOSITE_BYTES_PER_PIXEL,
-                                  "display": DISPLAY_BYTES_PER_PIXEL, "geometry": GEOMETRY_BYTES_PER_PIXEL},
-              "leaves_out": ["the ray casting itself and its load imbalance (waits at the collectives)",
-                             "contention: every link is assumed to run at the nominal rate, the switch never "
-                             "congests (the gather's incast at rank 0 is serialised by its own link only)",
-                             "IceT's choice of strategy, its skipping of empty pixels and image compression",
-                             "the transfer of the image to the client and its display",
-                             "the small per-pass collectives (statistics, ray counts, the 'geometry changed' flag)",
-                             "overlap of communication with casting",
-                             "progressive passes: each adds the gather's p - 1 message latencies (its bytes are "
-                             "per frame) and, in ParaView, a whole compositing"]}
+    predictions = {
+        scheme: {name: {str(p): seconds(pixels, p, network) for p in MODEL_RANKS} for name, network in networks.items()}
+        for scheme, seconds in SCHEMES.items()
+    }
+    result = {
+        "image": MODEL_IMAGE,
+        "ranks": MODEL_RANKS,
+        "networks": networks,
+        "seconds": predictions,
+        "bytes_per_pixel": {
+            "gather": GATHER_BYTES_PER_PIXEL,
+            "composite": COMPOSITE_BYTES_PER_PIXEL,
+            "display": DISPLAY_BYTES_PER_PIXEL,
+            "geometry": GEOMETRY_BYTES_PER_PIXEL,
+        },
+        "leaves_out": [
+            "the ray casting itself and its load imbalance (waits at the collectives)",
+            "contention: every link is assumed to run at the nominal rate, the switch never "
+            "congests (the gather's incast at rank 0 is serialised by its own link only)",
+            "IceT's choice of strategy, its skipping of empty pixels and image compression",
+            "the transfer of the image to the client and its display",
+            "the small per-pass collectives (statistics, ray counts, the 'geometry changed' flag)",
+            "overlap of communication with casting",
+            "progressive passes: each adds the gather's p - 1 message latencies (its bytes are "
+            "per frame) and, in ParaView, a whole compositing",
+        ],
+    }
     if pvserver_entry:
         w, h = pvserver_entry["image"]
         result["check_against_pvserver"] = {
             "setting": f"pvserver {describe(pvserver_entry['slots'])}, {w}x{h}",
             "binary_swap_calibrated_s": binary_swap_seconds(w * h, pvserver_entry["ranks"], calibrated),
-            "measured_composite_transfer_display_s": pvserver_entry["per_pass_s"]["composite_transfer_display"]}
+            "measured_composite_transfer_display_s": pvserver_entry["per_pass_s"]["composite_transfer_display"],
+        }
     return result
 
 
 # --- the plot --------------------------------------------------------------------------------------
-PHASE_COLOURS = {"cast": "#4c72b0", "cast_estimate": "#4c72b0", "gather": "#dd8452",
-                 "composite_transfer_display": "#dd8452", "display": "#55a868", "other": "#8c8c8c"}
-PHASE_LABELS = {"cast": "ray casting (slowest rank)", "cast_estimate": "ray casting (estimate, pvserver)",
-                "gather": "gather to rank 0", "composite_transfer_display": "compositing + transfer + display "
-                "(pvserver)", "display": "display (rank 0)", "other": "other"}
+PHASE_COLOURS = {
+    "cast": "#4c72b0",
+    "cast_estimate": "#4c72b0",
+    "gather": "#dd8452",
+    "composite_transfer_display": "#dd8452",
+    "display": "#55a868",
+    "other": "#8c8c8c",
+}
+PHASE_LABELS = {
+    "cast": "ray casting (slowest rank)",
+    "cast_estimate": "ray casting (estimate, pvserver)",
+    "gather": "gather to rank 0",
+    "composite_transfer_display": "compositing + transfer + display (pvserver)",
+    "display": "display (rank 0)",
+    "other": "other",
+}
 
 
 def plot_phases(ax, timings):
@@ -440,8 +573,7 @@ def plot_phases(ax, timings):
             label = None if phase in seen else PHASE_LABELS[phase]
             seen.add(phase)
             hatch = "//" if phase in ("cast_estimate", "composite_transfer_display") else None
-            ax.bar(k, seconds, bottom=bottom, color=PHASE_COLOURS[phase], hatch=hatch, label=label,
-                   edgecolor="white")
+            ax.bar(k, seconds, bottom=bottom, color=PHASE_COLOURS[phase], hatch=hatch, label=label, edgecolor="white")
             bottom += seconds
     ax.set_xticks(range(len(timings)))
     ax.set_xticklabels(labels, fontsize=8)
@@ -459,8 +591,10 @@ def pvserver_bytes_text(timing):
     for t in timing:
         if t["program"] == "pvserver":
             b, passes = t["per_pass_bytes_per_pixel"], t["passes_per_frame"]
-            lines.append(f"pvserver {describe(t['slots'])}, a frame of {passes} passes: "
-                         f"{b['inter_host'] * passes:.1f} between hosts, {b['intra_host'] * passes:.1f} within")
+            lines.append(
+                f"pvserver {describe(t['slots'])}, a frame of {passes} passes: "
+                f"{b['inter_host'] * passes:.1f} between hosts, {b['intra_host'] * passes:.1f} within"
+            )
     return "\n".join(["bytes per pixel (IceT composites every pass):"] + lines) if lines else ""
 
 
@@ -469,14 +603,28 @@ def plot_bytes(ax, entries, timing):
     width = 0.38
     for offset, kind, colour in ((-width / 2, "inter_host", "#4c72b0"), (width / 2, "intra_host", "#dd8452")):
         where = [k + offset for k in at]
-        ax.bar(where, [e["per_pixel"][kind] for e in entries], width, color=colour,
-               label=f"measured {kind.replace('_', '-')} (less the 8x8 run)")
-        ax.scatter(where, [e["expected_per_pixel"][kind] for e in entries], marker="_", s=300, color="black",
-                   zorder=3, label=None if offset < 0 else "gather payload: 8 B per pixel rendered on h2 "
-                   "(inter-host)\nor on h1's other ranks (intra-host)")
+        ax.bar(
+            where,
+            [e["per_pixel"][kind] for e in entries],
+            width,
+            color=colour,
+            label=f"measured {kind.replace('_', '-')} (less the 8x8 run)",
+        )
+        ax.scatter(
+            where,
+            [e["expected_per_pixel"][kind] for e in entries],
+            marker="_",
+            s=300,
+            color="black",
+            zorder=3,
+            label=None
+            if offset < 0
+            else "gather payload: 8 B per pixel rendered on h2 (inter-host)\nor on h1's other ranks (intra-host)",
+        )
     ax.set_xticks(list(at))
-    ax.set_xticklabels([f"{e['image'][0]}x{e['image'][1]}\n{e['slots']['h1']} + {e['slots']['h2']} ranks"
-                        for e in entries], fontsize=8)
+    ax.set_xticklabels(
+        [f"{e['image'][0]}x{e['image'][1]}\n{e['slots']['h1']} + {e['slots']['h2']} ranks" for e in entries], fontsize=8
+    )
     ax.set_xlabel("image, ranks on h1 + h2")
     ax.set_ylabel("bytes per image pixel per frame")
     ax.set_title("sgrender: bytes sent per frame on the links", fontsize=10)
@@ -488,12 +636,19 @@ def plot_bytes(ax, entries, timing):
 
 def plot_model(ax, result):
     from matplotlib.ticker import NullLocator
+
     styles = {"10 GbE": "-", "HDR InfiniBand": "--", "calibrated here": ":"}
     colours = dict(zip(SCHEMES, ("#4c72b0", "#dd8452", "#55a868")))
     for scheme, by_network in result["seconds"].items():
         for network, seconds in by_network.items():
-            ax.plot(result["ranks"], [seconds[str(p)] for p in result["ranks"]], styles[network], marker="o",
-                    color=colours[scheme], label=f"{scheme.split(' (')[0]}, {network}")
+            ax.plot(
+                result["ranks"],
+                [seconds[str(p)] for p in result["ranks"]],
+                styles[network],
+                marker="o",
+                color=colours[scheme],
+                label=f"{scheme.split(' (')[0]}, {network}",
+            )
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.xaxis.set_minor_locator(NullLocator())
@@ -509,14 +664,18 @@ def plot_model(ax, result):
 
 def plot(report, path):
     plt = bu.pyplot()
-    fig, (phase_ax, bytes_ax, model_ax) = plt.subplots(1, 3, figsize=(17, 5.2),
-                                                      gridspec_kw={"width_ratios": [1.1, 1, 1]})
+    fig, (phase_ax, bytes_ax, model_ax) = plt.subplots(
+        1, 3, figsize=(17, 5.2), gridspec_kw={"width_ratios": [1.1, 1, 1]}
+    )
     plot_phases(phase_ax, report["timing"])
     plot_bytes(bytes_ax, report["bytes"], report["timing"])
     plot_model(model_ax, report["model"])
     m = report["machine"]
-    fig.suptitle(f"Rendering across hosts (network namespaces over veth, one machine; {report['mode']} mode) on "
-                 f"{m['cpu']}, {m['usable_cores']} cores", fontsize=11)
+    fig.suptitle(
+        f"Rendering across hosts (network namespaces over veth, one machine; {report['mode']} mode) on "
+        f"{m['cpu']}, {m['usable_cores']} cores",
+        fontsize=11,
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -530,15 +689,21 @@ def measure(config, workdir):
     with TestHosts(["h1", "h2", "client"]) as hosts, HostedCpu(hosts) as hosted:
         timing = [sgrender_timing(hosts, slots, config, workdir) for slots in (one_host, two_hosts)]
         if config["pvserver"]:
-            timing += [pvserver_timing(hosts, slots, config, workdir, t["cast_s_per_ray_slowest_rank"])
-                       for slots, t in zip((one_host, two_hosts), timing)]
+            timing += [
+                pvserver_timing(hosts, slots, config, workdir, t["cast_s_per_ray_slowest_rank"])
+                for slots, t in zip((one_host, two_hosts), timing)
+            ]
         measured = {(ranks, tuple(config["image"])): timing[1]["traffic"]}
         entries = bytes_per_frame(hosts, config, workdir, measured)
     at_timing = next(e for e in entries if e["slots"] == two_hosts and e["image"] == config["image"])
     pvserver_two_hosts = timing[3] if config["pvserver"] else None
-    return {"timing": timing, "bytes": entries, "baseline_size": BASELINE_SIZE,
-            "model": model(calibration(timing[1], at_timing), pvserver_two_hosts),
-            "test_hosts_cpu_s": hosted.seconds()}
+    return {
+        "timing": timing,
+        "bytes": entries,
+        "baseline_size": BASELINE_SIZE,
+        "model": model(calibration(timing[1], at_timing), pvserver_two_hosts),
+        "test_hosts_cpu_s": hosted.seconds(),
+    }
 
 
 def main(argv=None):
@@ -553,8 +718,10 @@ def main(argv=None):
         bu.write_results(report, args.out, "multihost.json")
         print(f"bench_multihost: skipped: {reason}", file=sys.stderr)
         return 0
-    report["network_here"] = ("veth pairs on a Linux bridge between network namespaces of one machine, "
-                              "Open MPI btl tcp; ranks on one host talk TCP over its loopback")
+    report["network_here"] = (
+        "veth pairs on a Linux bridge between network namespaces of one machine, "
+        "Open MPI btl tcp; ranks on one host talk TCP over its loopback"
+    )
     start, cpu_start = time.perf_counter(), bu.cpu_snapshot()
     with tempfile.TemporaryDirectory(prefix="bench_multihost_") as workdir:
         report.update(measure(config, workdir))

@@ -7,6 +7,7 @@ balance (fastest / slowest rank) of each run. Needs X (run under Testing/with_xv
 Writes results/parallel.json and results/parallel.png.
 Usage: bench_parallel.py [--full | --tiny] [--out DIR]
 """
+
 import json
 import os
 import statistics
@@ -19,7 +20,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_util as bu  # noqa: E402
 
 SGRENDER = os.path.join(bu.ROOT, "Python", "scripts", "sgrender.py")
-CONFIGURATIONS = [(1, 1), (2, 1), (1, 2)]   # (ranks, threads per rank)
+CONFIGURATIONS = [(1, 1), (2, 1), (1, 2)]  # (ranks, threads per rank)
 
 MODES = {
     "full": {"scene": "galaxy", "level": 12, "image": [400, 300], "repeat": 5},
@@ -31,11 +32,33 @@ MODES = {
 
 def render_once(config, ranks, threads, workdir):
     stats_path = os.path.join(workdir, f"stats_{ranks}_{threads}.json")
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    command = ["mpiexec", "-n", str(ranks), sys.executable, SGRENDER, "--scene", config["scene"],
-               "--level", str(config["level"]), "--size", *map(str, config["image"]), "--mode", "dvr",
-               "--threads", str(threads), "--out", os.path.join(workdir, "image"), "--stats", stats_path]
+    env = dict(
+        os.environ,
+        OMPI_ALLOW_RUN_AS_ROOT="1",
+        OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+        OMPI_MCA_rmaps_base_oversubscribe="1",
+    )
+    command = [
+        "mpiexec",
+        "-n",
+        str(ranks),
+        sys.executable,
+        SGRENDER,
+        "--scene",
+        config["scene"],
+        "--level",
+        str(config["level"]),
+        "--size",
+        *map(str, config["image"]),
+        "--mode",
+        "dvr",
+        "--threads",
+        str(threads),
+        "--out",
+        os.path.join(workdir, "image"),
+        "--stats",
+        stats_path,
+    ]
     result = subprocess.run(command, capture_output=True, text=True, env=env, timeout=1800)
     if result.returncode != 0:
         raise RuntimeError(f"{' '.join(command)} failed:\n{result.stdout[-2000:]}\n{result.stderr[-2000:]}")
@@ -50,8 +73,14 @@ def plot(report, path):
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.bar(labels, [r["total_s"] for r in rows], color=["#888", "#36c", "#c63"])
     for k, r in enumerate(rows):
-        ax.annotate(f"{r['speedup_vs_serial']:.2f}x", (k, r["total_s"]), ha="center", fontsize=8,
-                    xytext=(0, 3), textcoords="offset points")
+        ax.annotate(
+            f"{r['speedup_vs_serial']:.2f}x",
+            (k, r["total_s"]),
+            ha="center",
+            fontsize=8,
+            xytext=(0, 3),
+            textcoords="offset points",
+        )
     ax.set_ylabel("render time (s, median)")
     c = report["config"]
     ax.set_title(f"{c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}", fontsize=9)
@@ -72,13 +101,21 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as workdir:
         for ranks, threads in CONFIGURATIONS:
             stats = [render_once(config, ranks, threads, workdir) for _ in range(config["repeat"])]
-            runs.append({"ranks": ranks, "threads": threads,
-                         "total_s": statistics.median(s["total_seconds"] for s in stats),
-                         "total_times_s": [s["total_seconds"] for s in stats],
-                         "load_balance": statistics.median(s["load_balance"] for s in stats),
-                         "rank_seconds": stats[-1]["ranks"]})
-            print(f"bench_parallel: {ranks} rank(s) x {threads} thread(s): {runs[-1]['total_s']:.3f} s",
-                  file=sys.stderr, flush=True)
+            runs.append(
+                {
+                    "ranks": ranks,
+                    "threads": threads,
+                    "total_s": statistics.median(s["total_seconds"] for s in stats),
+                    "total_times_s": [s["total_seconds"] for s in stats],
+                    "load_balance": statistics.median(s["load_balance"] for s in stats),
+                    "rank_seconds": stats[-1]["ranks"],
+                }
+            )
+            print(
+                f"bench_parallel: {ranks} rank(s) x {threads} thread(s): {runs[-1]['total_s']:.3f} s",
+                file=sys.stderr,
+                flush=True,
+            )
     serial = runs[0]["total_s"]
     for r in runs:
         r["speedup_vs_serial"] = serial / r["total_s"]

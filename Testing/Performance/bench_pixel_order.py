@@ -5,6 +5,7 @@ Writes results/pixel_order.json, results/pixel_*.png and docs/PIXEL_ORDER.md. --
 images and fewer rank counts (for the test that keeps this script working) and writes no docs.
 Usage: bench_pixel_order.py [--full | --tiny] [--out DIR] [--docs FILE]
 """
+
 import math
 import os
 import sys
@@ -77,7 +78,7 @@ def tile_count_spread(width, height, n, owners):
 
 def spread_table(sizes, rank_counts):
     rows = []
-    for (w, h) in sizes:
+    for w, h in sizes:
         for n in rank_counts:
             if n > w * h // 4:
                 continue
@@ -110,8 +111,9 @@ def block_owners(width, height, n, kind):
 def load_balance(cost, rank_counts):
     height, width = cost.shape
     flat = cost.ravel()
-    schemes = ["row strips", "square tiles", "scanline round-robin", "random pixels"] + \
-        [f"slots: {s}" for s in SLOT_SELECTIONS]
+    schemes = ["row strips", "square tiles", "scanline round-robin", "random pixels"] + [
+        f"slots: {s}" for s in SLOT_SELECTIONS
+    ]
     result = {s: [] for s in schemes}
     for n in rank_counts:
         for scheme in schemes:
@@ -120,14 +122,29 @@ def load_balance(cost, rank_counts):
             else:
                 owners = block_owners(width, height, n, scheme)
             load = np.bincount(owners, weights=flat, minlength=n)
-            result[scheme].append({"ranks": n, "fastest_over_slowest": float(load.min() / load.max()),
-                                   "max_over_mean": float(load.max() / load.mean())})
+            result[scheme].append(
+                {
+                    "ranks": n,
+                    "fastest_over_slowest": float(load.min() / load.max()),
+                    "max_over_mean": float(load.max() / load.mean()),
+                }
+            )
     return result
 
 
 # ---------------------------------------------------------------------------------------------
-ADAM7 = np.array([[1, 6, 4, 6, 2, 6, 4, 6], [7] * 8, [5, 6, 5, 6, 5, 6, 5, 6], [7] * 8,
-                  [3, 6, 4, 6, 3, 6, 4, 6], [7] * 8, [5, 6, 5, 6, 5, 6, 5, 6], [7] * 8])
+ADAM7 = np.array(
+    [
+        [1, 6, 4, 6, 2, 6, 4, 6],
+        [7] * 8,
+        [5, 6, 5, 6, 5, 6, 5, 6],
+        [7] * 8,
+        [3, 6, 4, 6, 3, 6, 4, 6],
+        [7] * 8,
+        [5, 6, 5, 6, 5, 6, 5, 6],
+        [7] * 8,
+    ]
+)
 
 
 def adam7_order(width, height):
@@ -140,6 +157,7 @@ def nearest_fill(image, done):
     """Every pixel takes the value of its nearest rendered pixel (the kindest fill for orders
     that have no block structure of their own)."""
     from scipy.ndimage import distance_transform_edt
+
     _, (iy, ix) = distance_transform_edt(~done, return_indices=True)
     return image[iy, ix]
 
@@ -147,14 +165,18 @@ def nearest_fill(image, done):
 def preview_quality(final, fractions):
     height, width = final.shape[:2]
     total = width * height
-    orders = {"scanline": np.arange(total), "random": np.random.default_rng(1).permutation(total),
-              "adam7": adam7_order(width, height)}
+    orders = {
+        "scanline": np.arange(total),
+        "random": np.random.default_rng(1).permutation(total),
+        "adam7": adam7_order(width, height),
+    }
     result = {name: [] for name in ["sparsegrid order (block preview)"] + list(orders)}
     for fraction in fractions:
         k = max(1, int(round(fraction * total)))
         ours = sparsegrid.preview(final, k)
         result["sparsegrid order (block preview)"].append(
-            {"fraction": fraction, "psnr": psnr(ours, final), "ssim": ssim(ours, final)})
+            {"fraction": fraction, "psnr": psnr(ours, final), "ssim": ssim(ours, final)}
+        )
         for name, order in orders.items():
             done = np.zeros(total, bool)
             done[order[:k]] = True
@@ -171,11 +193,11 @@ def scenes(size, tiny):
     image, cost = render(galaxy, size, size, samples=48 if tiny else 128, lo=0.05, hi=0.8)
     yield "galaxy", image, cost
     orbital = sparsegrid.scene("orbital", level)
-    image, cost = render(orbital, size, size, samples=48 if tiny else 128, lo=0.05, hi=0.5,
-                         opacity_scale=0.15)
+    image, cost = render(orbital, size, size, samples=48 if tiny else 128, lo=0.05, hi=0.5, opacity_scale=0.15)
     yield "orbital", image, cost
     # The real CT head (../shared/data), as a level-n sparse grid, seen from the front.
     from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
     reader = vtkXMLImageDataReader()
     reader.SetFileName(os.path.join(HERE, "..", "..", "..", "shared", "data", "ct_head_64x64x93.vti"))
     convert = sparsegrid.vtkImageDataToSparseGrid()
@@ -183,8 +205,7 @@ def scenes(size, tiny):
     convert.SetLevel(level)
     convert.Update()
     head = sparsegrid.from_image(convert.GetOutput())
-    image, cost = render(head, size, size, samples=64 if tiny else 160, lo=600.0, hi=2500.0,
-                         opacity_scale=0.2)
+    image, cost = render(head, size, size, samples=64 if tiny else 160, lo=600.0, hi=2500.0, opacity_scale=0.2)
     yield "ct-head", image, cost
 
 
@@ -210,6 +231,7 @@ def distribution_cost(width, height, ranks, level):
     first 6.25 % preview and for the whole image, against the time that rank needs to render its
     rays of that preview (level-n Marschner-Lobb, default step, emission-absorption)."""
     from vtkmodules.vtkRenderingCore import vtkCamera
+
     preview_slots = math.ceil(0.0625 * width * height / ranks)
     rank = ranks // 2
     result = {"width": width, "height": height, "ranks": ranks, "preview_slots": preview_slots, "seconds": {}}
@@ -279,42 +301,72 @@ def write_report(report, path, figures):
         cells = [("-" if row[s] is None else f"{row[s]:.3f}") for s in SLOT_SELECTIONS]
         lines.append(f"| {row['width']}x{row['height']} | {row['ranks']} | " + " | ".join(cells) + " |")
     d = report["distribution_seconds"]
-    lines += ["", f"### Cost of the assignment ({d['width']}x{d['height']}, {d['ranks']} ranks)", "",
-              "Every rank computes its own rays, slot by slot, on demand (no messages). Time for one rank to "
-              f"find its rays of the first 6.25 % preview ({d['preview_slots']} slots) and of the whole image, "
-              f"against the {d['render_first_preview_s'] * 1000:.0f} ms that rank needs to render its rays of "
-              f"that preview (level-{d['render_level']} Marschner-Lobb, one thread):", "",
-              "| selection | first preview, new size (ms) | whole image, new size (ms) | first preview after a camera change (ms) |",
-              "|---|---|---|---|"]
-    lines += [f"| {s} | {t['first_preview'] * 1000:.2f} | {t['whole_image'] * 1000:.1f} | "
-              f"{t['first_preview_after_restart'] * 1000:.3f} |" for s, t in d["seconds"].items()]
+    lines += [
+        "",
+        f"### Cost of the assignment ({d['width']}x{d['height']}, {d['ranks']} ranks)",
+        "",
+        "Every rank computes its own rays, slot by slot, on demand (no messages). Time for one rank to "
+        f"find its rays of the first 6.25 % preview ({d['preview_slots']} slots) and of the whole image, "
+        f"against the {d['render_first_preview_s'] * 1000:.0f} ms that rank needs to render its rays of "
+        f"that preview (level-{d['render_level']} Marschner-Lobb, one thread):",
+        "",
+        "| selection | first preview, new size (ms) | whole image, new size (ms) "
+        "| first preview after a camera change (ms) |",
+        "|---|---|---|---|",
+    ]
+    lines += [
+        f"| {s} | {t['first_preview'] * 1000:.2f} | {t['whole_image'] * 1000:.1f} | "
+        f"{t['first_preview_after_restart'] * 1000:.3f} |"
+        for s, t in d["seconds"].items()
+    ]
     lines.append("")
-    lines += ["## Load balance", "",
-              "Per-pixel ray costs come from a proxy ray caster (Testing/Performance/proxy_render.py: 1 per "
-              "ray, 1 per shaded sample before early termination, 0.05 per empty sample). Each scheme assigns "
-              "the pixels to P ranks; a rank's load is the sum of its rays' costs. Reported: slowest/mean "
-              "(max/mean) and fastest/slowest, the measure Hopf and Ertl report (docs/METHOD.md).", ""]
+    lines += [
+        "## Load balance",
+        "",
+        "Per-pixel ray costs come from a proxy ray caster (Testing/Performance/proxy_render.py: 1 per "
+        "ray, 1 per shaded sample before early termination, 0.05 per empty sample). Each scheme assigns "
+        "the pixels to P ranks; a rank's load is the sum of its rays' costs. Reported: slowest/mean "
+        "(max/mean) and fastest/slowest, the measure Hopf and Ertl report (docs/METHOD.md).",
+        "",
+    ]
     for scene, data in report["load_balance"].items():
         schemes = data["schemes"]
         counts = [e["ranks"] for e in next(iter(schemes.values()))]
-        lines += [f"### {scene} ({data['image'][0]}x{data['image'][1]})", "",
-                  f"![balance]({figures}/pixel_balance_{scene}.png) ![cost]({figures}/pixel_cost_{scene}.png)", "",
-                  "max/mean (fastest/slowest):", "",
-                  "| scheme | " + " | ".join(f"P={n}" for n in counts) + " |",
-                  "|---|" + "---|" * len(counts)]
+        lines += [
+            f"### {scene} ({data['image'][0]}x{data['image'][1]})",
+            "",
+            f"![balance]({figures}/pixel_balance_{scene}.png) ![cost]({figures}/pixel_cost_{scene}.png)",
+            "",
+            "max/mean (fastest/slowest):",
+            "",
+            "| scheme | " + " | ".join(f"P={n}" for n in counts) + " |",
+            "|---|" + "---|" * len(counts),
+        ]
         for scheme, rows in schemes.items():
-            lines.append(f"| {scheme} | " + " | ".join(
-                f"{e['max_over_mean']:.3f} ({e['fastest_over_slowest']:.2f})" for e in rows) + " |")
+            lines.append(
+                f"| {scheme} | "
+                + " | ".join(f"{e['max_over_mean']:.3f} ({e['fastest_over_slowest']:.2f})" for e in rows)
+                + " |"
+            )
         lines.append("")
-    lines += ["## Preview quality", "",
-              "PSNR (dB) / SSIM of the preview against the final proxy render after a fraction of the rays. "
-              "The sparse grid order uses its own block preview; scanline, random and Adam7 orders are given "
-              "the kindest fill (every pixel takes its nearest rendered pixel).", ""]
+    lines += [
+        "## Preview quality",
+        "",
+        "PSNR (dB) / SSIM of the preview against the final proxy render after a fraction of the rays. "
+        "The sparse grid order uses its own block preview; scanline, random and Adam7 orders are given "
+        "the kindest fill (every pixel takes its nearest rendered pixel).",
+        "",
+    ]
     for scene, data in report["preview"].items():
         fractions = [e["fraction"] for e in next(iter(data.values()))]
-        lines += [f"### {scene}", "", f"![preview]({figures}/pixel_preview_{scene}.png)", "",
-                  "| order | " + " | ".join(f"{100 * f:g} %" for f in fractions) + " |",
-                  "|---|" + "---|" * len(fractions)]
+        lines += [
+            f"### {scene}",
+            "",
+            f"![preview]({figures}/pixel_preview_{scene}.png)",
+            "",
+            "| order | " + " | ".join(f"{100 * f:g} %" for f in fractions) + " |",
+            "|---|" + "---|" * len(fractions),
+        ]
         for order, rows in data.items():
             lines.append(f"| {order} | " + " | ".join(f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in rows) + " |")
         lines.append("")
@@ -323,13 +375,15 @@ def write_report(report, path, figures):
 
 
 def add_options(parser):
-    parser.add_argument("--docs", default=None, help="write the markdown report here "
-                        "(default: docs/PIXEL_ORDER.md unless --tiny)")
+    parser.add_argument(
+        "--docs", default=None, help="write the markdown report here (default: docs/PIXEL_ORDER.md unless --tiny)"
+    )
 
 
 def main(argv=None):
-    args, mode = bu.parse_mode(__doc__.splitlines()[0], "the standard sizes: this benchmark has no larger ones",
-                               argv, options=add_options)
+    args, mode = bu.parse_mode(
+        __doc__.splitlines()[0], "the standard sizes: this benchmark has no larger ones", argv, options=add_options
+    )
     tiny = mode == "tiny"
     if args.docs is None and not tiny:
         args.docs = os.path.join(HERE, "..", "..", "docs", "PIXEL_ORDER.md")
@@ -343,8 +397,9 @@ def main(argv=None):
     counts = [2, 3, 4, 5, 8, 16] if tiny else [2, 3, 4, 5, 8, 16, 64, 96, 256, 1024]
     report["spread"] = spread_table(sizes, counts)
 
-    report["distribution_seconds"] = distribution_cost(*((256, 144, 64) if tiny else (1920, 1080, 1024)),
-                                                       level=6 if tiny else 12)
+    report["distribution_seconds"] = distribution_cost(
+        *((256, 144, 64) if tiny else (1920, 1080, 1024)), level=6 if tiny else 12
+    )
 
     size = 128 if tiny else 512
     balance_counts = [2, 4, 8, 16] if tiny else [2, 3, 4, 5, 8, 16, 32, 64, 96, 128, 256, 512, 1024]
@@ -352,18 +407,31 @@ def main(argv=None):
     report["load_balance"], report["preview"] = {}, {}
     for name, image, cost in scenes(size, tiny):
         start = time.perf_counter()
-        report["load_balance"][name] = {"image": [size, size], "total_cost": float(cost.sum()),
-                                        "schemes": load_balance(cost, balance_counts)}
+        report["load_balance"][name] = {
+            "image": [size, size],
+            "total_cost": float(cost.sum()),
+            "schemes": load_balance(cost, balance_counts),
+        }
         report["preview"][name] = preview_quality(image, fractions)
-        plot_lines(os.path.join(args.out, f"pixel_balance_{name}.png"),
-                   f"Load balance, {name} {size}x{size} (cost: samples per ray)", "ranks",
-                   "slowest / mean rank load",
-                   {s: ([e["ranks"] for e in v], [e["max_over_mean"] for e in v])
-                    for s, v in report["load_balance"][name]["schemes"].items()}, logx=True)
-        plot_lines(os.path.join(args.out, f"pixel_preview_{name}.png"),
-                   f"Preview quality, {name} {size}x{size}", "fraction of rays", "PSNR (dB)",
-                   {s: ([e["fraction"] for e in v], [e["psnr"] for e in v])
-                    for s, v in report["preview"][name].items()}, logx=True)
+        plot_lines(
+            os.path.join(args.out, f"pixel_balance_{name}.png"),
+            f"Load balance, {name} {size}x{size} (cost: samples per ray)",
+            "ranks",
+            "slowest / mean rank load",
+            {
+                s: ([e["ranks"] for e in v], [e["max_over_mean"] for e in v])
+                for s, v in report["load_balance"][name]["schemes"].items()
+            },
+            logx=True,
+        )
+        plot_lines(
+            os.path.join(args.out, f"pixel_preview_{name}.png"),
+            f"Preview quality, {name} {size}x{size}",
+            "fraction of rays",
+            "PSNR (dB)",
+            {s: ([e["fraction"] for e in v], [e["psnr"] for e in v]) for s, v in report["preview"][name].items()},
+            logx=True,
+        )
         p = bu.pyplot()
         fig, axes = p.subplots(1, 2, figsize=(8, 4))
         axes[0].imshow(np.clip(image, 0, 1), origin="lower")

@@ -11,6 +11,7 @@ Writes results/speed.json and results/speed_*.png:
 All times on one thread unless said; medians of --repeat runs.
 Usage: bench_speed.py [--full | --tiny] [--repeat N] [--out DIR]
 """
+
 import os
 import statistics
 import sys
@@ -44,12 +45,18 @@ def difference_255(a, b):
 
 
 def options(mode):
-    return dict(mode=mode, tf_table=TABLE, tf_range=(0.0, 1.0), unit_distance=0.05, xray_scale=1.0,
-                iso=[(0.5, (1.0, 0.6, 0.3), 1.0)])
+    return dict(
+        mode=mode,
+        tf_table=TABLE,
+        tf_range=(0.0, 1.0),
+        unit_distance=0.05,
+        xray_scale=1.0,
+        iso=[(0.5, (1.0, 0.6, 0.3), 1.0)],
+    )
 
 
 def cell(grid):
-    return 2.0 / 2 ** grid.level  # the scenes live on [-1, 1]^3
+    return 2.0 / 2**grid.level  # the scenes live on [-1, 1]^3
 
 
 def per_ray(levels, size, repeat):
@@ -63,24 +70,42 @@ def per_ray(levels, size, repeat):
         for steps in CELL_STEPS:
             entry = {"level": level, "step_cells": steps, "image": [w, h]}
             images = {}
-            for name, evaluation, skip in (("direct", "direct", True), ("incremental", "incremental", True),
-                                           ("incremental_noskip", "incremental", False)):
-                seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(
-                    grid, matrix, w, h, step=steps * cell(grid), evaluation=evaluation, threads=1,
-                    skip_empty=skip, **options("dvr")), runs)
+            for name, evaluation, skip in (
+                ("direct", "direct", True),
+                ("incremental", "incremental", True),
+                ("incremental_noskip", "incremental", False),
+            ):
+                seconds, (rgba, _, stats) = timed(
+                    lambda: sparsegrid.render(
+                        grid,
+                        matrix,
+                        w,
+                        h,
+                        step=steps * cell(grid),
+                        evaluation=evaluation,
+                        threads=1,
+                        skip_empty=skip,
+                        **options("dvr"),
+                    ),
+                    runs,
+                )
                 entry[f"{name}_us_per_ray"] = stats["seconds"] / stats["rays"] * 1e6
                 if evaluation == "incremental":
                     entry["prepare_seconds"] = stats["prepare_seconds"]
                 images[name] = rgba
             entry["speedup"] = entry["direct_us_per_ray"] / entry["incremental_us_per_ray"]
             entry["speedup_noskip"] = entry["direct_us_per_ray"] / entry["incremental_noskip_us_per_ray"]
-            entry["max_difference_255"] = max(difference_255(images["direct"], images[k])
-                                              for k in ("incremental", "incremental_noskip"))
+            entry["max_difference_255"] = max(
+                difference_255(images["direct"], images[k]) for k in ("incremental", "incremental_noskip")
+            )
             rows.append(entry)
-            print(f"per-ray n={level} step={steps} cells: direct {entry['direct_us_per_ray']:.0f} us, "
-                  f"incremental {entry['incremental_us_per_ray']:.0f} us ({entry['speedup']:.1f}x), "
-                  f"without skipping {entry['incremental_noskip_us_per_ray']:.0f} us ({entry['speedup_noskip']:.1f}x), "
-                  f"max diff {entry['max_difference_255']:.2g}/255", flush=True)
+            print(
+                f"per-ray n={level} step={steps} cells: direct {entry['direct_us_per_ray']:.0f} us, "
+                f"incremental {entry['incremental_us_per_ray']:.0f} us ({entry['speedup']:.1f}x), "
+                f"without skipping {entry['incremental_noskip_us_per_ray']:.0f} us ({entry['speedup_noskip']:.1f}x), "
+                f"max diff {entry['max_difference_255']:.2g}/255",
+                flush=True,
+            )
     return rows
 
 
@@ -104,21 +129,38 @@ def equal_error(level, size, repeat):
         rows = {"direct": [], "incremental": [], "incremental_lod": []}
         for steps in reversed(CELL_STEPS):  # coarsest first
             seconds, rgba, _ = frame(grid, matrix, size, repeat, evaluation="direct", step=steps * cell(grid), **base)
-            rows["direct"].append({"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference)})
+            rows["direct"].append(
+                {"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference)}
+            )
         walk_step = 0.0 if mode != "dvr" else None
-        for steps in ([0.0] if mode != "dvr" else list(reversed(CELL_STEPS))):
-            seconds, rgba, stats = frame(grid, matrix, size, repeat, evaluation="incremental", step=steps * cell(grid), **base)
-            rows["incremental"].append({"step_cells": steps, "seconds": seconds, "max_difference_255": difference_255(rgba, reference),
-                                        "prepare_seconds": stats["prepare_seconds"]})
+        for steps in [0.0] if mode != "dvr" else list(reversed(CELL_STEPS)):
+            seconds, rgba, stats = frame(
+                grid, matrix, size, repeat, evaluation="incremental", step=steps * cell(grid), **base
+            )
+            rows["incremental"].append(
+                {
+                    "step_cells": steps,
+                    "seconds": seconds,
+                    "max_difference_255": difference_255(rgba, reference),
+                    "prepare_seconds": stats["prepare_seconds"],
+                }
+            )
         # Level of detail on top of the incremental path's best step.
         for eps in (1e-2, 3e-3, 1e-3, 3e-4, 1e-4):
             steps = walk_step if walk_step is not None else best_step(rows["incremental"])
-            seconds, rgba, stats = frame(grid, matrix, size, repeat, evaluation="incremental",
-                                         step=(steps or 0.0) * cell(grid), eps=eps, **base)
-            rows["incremental_lod"].append({"eps": eps, "step_cells": steps, "seconds": seconds,
-                                            "max_difference_255": difference_255(rgba, reference),
-                                            "mean_kept_subspaces": stats["mean_kept_subspaces"],
-                                            "prepare_seconds": stats["prepare_seconds"]})
+            seconds, rgba, stats = frame(
+                grid, matrix, size, repeat, evaluation="incremental", step=(steps or 0.0) * cell(grid), eps=eps, **base
+            )
+            rows["incremental_lod"].append(
+                {
+                    "eps": eps,
+                    "step_cells": steps,
+                    "seconds": seconds,
+                    "max_difference_255": difference_255(rgba, reference),
+                    "mean_kept_subspaces": stats["mean_kept_subspaces"],
+                    "prepare_seconds": stats["prepare_seconds"],
+                }
+            )
         summary = {}
         for path, entries in rows.items():
             good = [e for e in entries if e["max_difference_255"] <= 1.0]
@@ -127,9 +169,12 @@ def equal_error(level, size, repeat):
             best = min(e["seconds"] for e in (summary["incremental"], summary["incremental_lod"]) if e)
             summary["speedup_at_equal_error"] = summary["direct"]["seconds"] / best
         result[mode] = {"rows": rows, "best": summary}
-        print(f"equal error {mode}: " + ", ".join(
-            f"{k} {v['seconds']:.2f}s" for k, v in summary.items() if isinstance(v, dict)) +
-            (f"; speed-up {summary['speedup_at_equal_error']:.1f}x" if "speedup_at_equal_error" in summary else ""), flush=True)
+        print(
+            f"equal error {mode}: "
+            + ", ".join(f"{k} {v['seconds']:.2f}s" for k, v in summary.items() if isinstance(v, dict))
+            + (f"; speed-up {summary['speedup_at_equal_error']:.1f}x" if "speedup_at_equal_error" in summary else ""),
+            flush=True,
+        )
     return result
 
 
@@ -148,12 +193,24 @@ def lod_sweep(level, size, repeat):
         rows = []
         for eps in (1e-4, 1e-3, 3e-3, 1e-2, 3e-2):
             for lod in ("global", "blockwise"):
-                seconds, rgba, stats = frame(grid, matrix, size, repeat, evaluation="incremental", eps=eps, lod=lod, **base)
-                rows.append({"eps": eps, "lod": lod, "seconds": seconds, "speedup": exact_seconds / seconds,
-                             "max_difference_255": difference_255(rgba, exact),
-                             "mean_kept_subspaces": stats["mean_kept_subspaces"]})
-                print(f"lod {scene} eps={eps:g} {lod}: {seconds:.2f}s ({exact_seconds / seconds:.1f}x), "
-                      f"{rows[-1]['max_difference_255']:.2f}/255, {stats['mean_kept_subspaces']:.0f} subspaces", flush=True)
+                seconds, rgba, stats = frame(
+                    grid, matrix, size, repeat, evaluation="incremental", eps=eps, lod=lod, **base
+                )
+                rows.append(
+                    {
+                        "eps": eps,
+                        "lod": lod,
+                        "seconds": seconds,
+                        "speedup": exact_seconds / seconds,
+                        "max_difference_255": difference_255(rgba, exact),
+                        "mean_kept_subspaces": stats["mean_kept_subspaces"],
+                    }
+                )
+                print(
+                    f"lod {scene} eps={eps:g} {lod}: {seconds:.2f}s ({exact_seconds / seconds:.1f}x), "
+                    f"{rows[-1]['max_difference_255']:.2f}/255, {stats['mean_kept_subspaces']:.0f} subspaces",
+                    flush=True,
+                )
         result[scene] = {"exact_seconds": exact_seconds, "rows": rows}
     return result
 
@@ -181,10 +238,20 @@ def footprint(level, size, repeat):
         for k in range(max(3, level - 6), level):
             coarse = sparsegrid.scene(scene, k)
             seconds, rgba, _ = frame(coarse, matrix, size, repeat, evaluation="incremental", step=step, **base)
-            result["rows"].append({"scene": scene, "level": k, "seconds": seconds, "speedup": exact_seconds / seconds,
-                                   "max_difference_255": difference_255(rgba, exact)})
-            print(f"footprint {scene}: level {k} of {level} ({across:.0f} pixels across): "
-                  f"{result['rows'][-1]['max_difference_255']:.1f}/255, {exact_seconds / seconds:.1f}x", flush=True)
+            result["rows"].append(
+                {
+                    "scene": scene,
+                    "level": k,
+                    "seconds": seconds,
+                    "speedup": exact_seconds / seconds,
+                    "max_difference_255": difference_255(rgba, exact),
+                }
+            )
+            print(
+                f"footprint {scene}: level {k} of {level} ({across:.0f} pixels across): "
+                f"{result['rows'][-1]['max_difference_255']:.1f}/255, {exact_seconds / seconds:.1f}x",
+                flush=True,
+            )
     return result
 
 
@@ -194,8 +261,7 @@ def level16(size):
     preview and to the final frame at that eps, with the level-of-detail table built first."""
     start = time.perf_counter()
     grid = sparsegrid.scene("galaxy", 16)
-    entry = {"size": list(size), "level": 16, "build_seconds": time.perf_counter() - start,
-             "step_cells": 16.0}
+    entry = {"size": list(size), "level": 16, "build_seconds": time.perf_counter() - start, "step_cells": 16.0}
     matrix = camera_matrix(*size)
     common = dict(options("dvr"), evaluation="incremental", step=16.0 * cell(grid), threads=0)
     order = sparsegrid.pixel_order(*size)
@@ -210,35 +276,54 @@ def level16(size):
     entry["preview_seconds"] = frame(grid, matrix, size, 1, pixels=preview, eps=eps, **common)[0]
     entry["preview_with_table_seconds"] = time.perf_counter() - start
     entry["final_seconds"] = frame(grid, matrix, size, 1, eps=eps, **common)[0]
-    print(f"level 16: eps {eps:g}, preview {entry['preview_seconds']:.1f} s, final {entry['final_seconds']:.1f} s",
-          flush=True)
+    print(
+        f"level 16: eps {eps:g}, preview {entry['preview_seconds']:.1f} s, final {entry['final_seconds']:.1f} s",
+        flush=True,
+    )
     return entry
 
 
 def plot(report, out):
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     fig, axes = plt.subplots(1, 3, figsize=(15, 4))
     for level in sorted({r["level"] for r in report["per_ray"]}):
         rows = [r for r in report["per_ray"] if r["level"] == level]
-        axes[0].loglog([r["step_cells"] for r in rows], [r["direct_us_per_ray"] for r in rows], "o--", label=f"direct n={level}")
-        axes[0].loglog([r["step_cells"] for r in rows], [r["incremental_us_per_ray"] for r in rows], "s-", label=f"incremental n={level}")
+        axes[0].loglog(
+            [r["step_cells"] for r in rows], [r["direct_us_per_ray"] for r in rows], "o--", label=f"direct n={level}"
+        )
+        axes[0].loglog(
+            [r["step_cells"] for r in rows],
+            [r["incremental_us_per_ray"] for r in rows],
+            "s-",
+            label=f"incremental n={level}",
+        )
     axes[0].set(xlabel="step (finest cells)", ylabel="time per ray (us)", title="dvr, galaxy")
     axes[0].legend(fontsize=7)
     for mode, entry in report["equal_error"].items():
         for path, marker in (("direct", "o--"), ("incremental", "s-"), ("incremental_lod", "^-")):
             rows = entry["rows"][path]
-            axes[1].loglog([r["seconds"] for r in rows], [max(r["max_difference_255"], 1e-3) for r in rows], marker,
-                           label=f"{mode} {path}")
+            axes[1].loglog(
+                [r["seconds"] for r in rows],
+                [max(r["max_difference_255"], 1e-3) for r in rows],
+                marker,
+                label=f"{mode} {path}",
+            )
     axes[1].axhline(1.0, color="gray", lw=0.8)
     axes[1].set(xlabel="frame time (s)", ylabel="max pixel difference (1/255)", title="speed against error")
     axes[1].legend(fontsize=6)
     for scene, entry in report["lod"].items():
         for lod in ("global", "blockwise"):
             rows = [r for r in entry["rows"] if r["lod"] == lod]
-            axes[2].loglog([r["eps"] for r in rows], [r["seconds"] for r in rows], "o-" if lod == "blockwise" else "o--",
-                           label=f"{scene} {lod}")
+            axes[2].loglog(
+                [r["eps"] for r in rows],
+                [r["seconds"] for r in rows],
+                "o-" if lod == "blockwise" else "o--",
+                label=f"{scene} {lod}",
+            )
     axes[2].set(xlabel="eps", ylabel="frame time (s)", title="level of detail (xray)")
     axes[2].legend(fontsize=7)
     fig.tight_layout()
@@ -247,22 +332,30 @@ def plot(report, out):
 
 
 def main(argv=None):
-    args, mode = bu.parse_mode(__doc__.splitlines()[0], "larger images and the level-16 scene", argv,
-                               options=lambda parser: parser.add_argument("--repeat", type=int, default=3))
+    args, mode = bu.parse_mode(
+        __doc__.splitlines()[0],
+        "larger images and the level-16 scene",
+        argv,
+        options=lambda parser: parser.add_argument("--repeat", type=int, default=3),
+    )
     os.makedirs(args.out, exist_ok=True)
-    levels, image, level, repeat = {"tiny": ([5, 6], (8, 6), 6, 1),
-                                     "standard": ([8, 10, 12, 14], (24, 18), 12, args.repeat),
-                                     "full": ([8, 10, 12, 14], (64, 48), 12, args.repeat)}[mode]
+    levels, image, level, repeat = {
+        "tiny": ([5, 6], (8, 6), 6, 1),
+        "standard": ([8, 10, 12, 14], (24, 18), 12, args.repeat),
+        "full": ([8, 10, 12, 14], (64, 48), 12, args.repeat),
+    }[mode]
     start = bu.cpu_snapshot()
     report = bu.header("speed against error", mode)
-    report.update({
-        "image": list(image),
-        "repeat": repeat,
-        "per_ray": per_ray(levels, image, repeat),
-        "equal_error": equal_error(level, image, repeat),
-        "lod": lod_sweep(level, image, repeat),
-        "footprint": footprint(level, image, repeat),
-    })
+    report.update(
+        {
+            "image": list(image),
+            "repeat": repeat,
+            "per_ray": per_ray(levels, image, repeat),
+            "equal_error": equal_error(level, image, repeat),
+            "lod": lod_sweep(level, image, repeat),
+            "footprint": footprint(level, image, repeat),
+        }
+    )
     if mode == "full":
         report["level16"] = level16((512, 512))
     report["other_processes_cpu_share"] = bu.other_cpu_share(start)

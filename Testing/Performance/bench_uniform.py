@@ -13,6 +13,7 @@ Each case runs in its own process (peak RSS is its own). Needs X (run under Test
 Writes results/uniform.json, results/uniform_*.png.
 Usage: bench_uniform.py [--full | --tiny] [--out DIR]
 """
+
 import json
 import os
 import sys
@@ -28,19 +29,30 @@ SCRIPT = os.path.abspath(__file__)
 # The project's mapper samples every 1/256 of the smallest box side when SampleDistance is 0
 # (vtkSparseGridRayCastMapper.h); the VTK mappers get the same distance.
 DEFAULT_STEP_FRACTION = 1.0 / 256.0
-REFERENCE_REFINEMENT = 8      # reference step = default step / 8
-CHECK_REFINEMENT = 4          # a second, coarser reference shows how converged the reference is
+REFERENCE_REFINEMENT = 8  # reference step = default step / 8
+CHECK_REFINEMENT = 4  # a second, coarser reference shows how converged the reference is
 # Bytes per voxel while expanding and rendering: float64 values + 1-byte valid mask (probe), the
 # fixed-point mapper's 16-bit copy, the GPU path's float texture staging: a conservative bound.
 BYTES_PER_VOXEL_NEEDED = 8 + 1 + 2 + 4 + 4
 
 MODES = {
-    "full": {"scenes": ["galaxy", "orbital"], "level": 12, "sizes": [64, 128, 256, 512],
-             "image": [400, 300], "repeat": 3, "ct_levels": [8, 10]},
-    "standard": {"scenes": ["galaxy", "orbital"], "level": 8, "sizes": [64, 128, 256, 512],
-                 "image": [200, 150], "repeat": 3, "ct_levels": [8, 10]},
-    "tiny": {"scenes": ["galaxy"], "level": 5, "sizes": [16, 24], "image": [48, 36], "repeat": 1,
-             "ct_levels": [5]},
+    "full": {
+        "scenes": ["galaxy", "orbital"],
+        "level": 12,
+        "sizes": [64, 128, 256, 512],
+        "image": [400, 300],
+        "repeat": 3,
+        "ct_levels": [8, 10],
+    },
+    "standard": {
+        "scenes": ["galaxy", "orbital"],
+        "level": 8,
+        "sizes": [64, 128, 256, 512],
+        "image": [200, 150],
+        "repeat": 3,
+        "ct_levels": [8, 10],
+    },
+    "tiny": {"scenes": ["galaxy"], "level": 5, "sizes": [16, 24], "image": [48, 36], "repeat": 1, "ct_levels": [5]},
 }
 
 
@@ -49,6 +61,7 @@ MODES = {
 def analytic_scene(case):
     import sparsegrid
     from sparsegrid.rendering import Scene
+
     source = sparsegrid.vtkSparseGridSource()
     source.SetSceneName(case["scene"])
     source.SetLevel(case["level"])
@@ -61,6 +74,7 @@ def analytic_scene(case):
 
 def ct_reader():
     from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
     reader = vtkXMLImageDataReader()
     reader.SetFileName(ct_head_path())
     reader.Update()
@@ -72,6 +86,7 @@ def ct_scene(case, level):
     the face-on camera of the rendering tests, so every CT render shares property and view."""
     import sparsegrid
     from sparsegrid.rendering import Scene, default_property
+
     reader = ct_reader()
     voxels = reader.GetOutput()
     convert = sparsegrid.vtkImageDataToSparseGrid()
@@ -113,6 +128,7 @@ def time_renders(scene, restart, repeat):
     def again():
         restart()
         scene.window.Render()
+
     median, times = bu.median_seconds(again, repeat)
     return {"first_render_s": first, "render_s": median, "render_times_s": times}
 
@@ -134,6 +150,7 @@ def render_vtk(case, scene, volume_data, mapper_name, step):
     from vtkmodules.vtkRenderingCore import vtkVolume
     from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkSmartVolumeMapper
+
     if mapper_name == "fixed_point":
         mapper = vtkFixedPointVolumeRayCastMapper()
         mapper.SetLockSampleDistanceToInputSpacing(0)
@@ -156,8 +173,11 @@ def render_vtk(case, scene, volume_data, mapper_name, step):
     timing["step"] = step
     if mapper_name == "smart":
         used = mapper.GetLastUsedRenderMode()
-        names = {getattr(vtkSmartVolumeMapper, n): n for n in dir(vtkSmartVolumeMapper) if n.endswith("RenderMode")
-                 and isinstance(getattr(vtkSmartVolumeMapper, n), int)}
+        names = {
+            getattr(vtkSmartVolumeMapper, n): n
+            for n in dir(vtkSmartVolumeMapper)
+            if n.endswith("RenderMode") and isinstance(getattr(vtkSmartVolumeMapper, n), int)
+        }
         timing["render_mode"] = names.get(used, str(used))
     pixels = scene.screenshot()
     renderer.RemoveVolume(volume)
@@ -170,12 +190,13 @@ def expand(source, n, volume_bounds):
     """The sparse grid probed at an n^3 uniform grid spanning its bounds (values only, float64)."""
     import sparsegrid
     from vtkmodules.vtkCommonDataModel import vtkImageData
+
     target = vtkImageData()
     target.SetDimensions(n, n, n)
     lo = volume_bounds[0::2]
     hi = volume_bounds[1::2]
     target.SetOrigin(*lo)
-    target.SetSpacing(*[(h - l) / (n - 1) for l, h in zip(lo, hi)])
+    target.SetSpacing(*[(top - bottom) / (n - 1) for bottom, top in zip(lo, hi)])
     probe = sparsegrid.vtkSparseGridProbe()
     probe.SetInputData(target)
     probe.SetSourceConnection(source.GetOutputPort())
@@ -194,6 +215,7 @@ def expand(source, n, volume_bounds):
 
 def run_child(case):
     import sparsegrid
+
     images = case["images"]
     result = {"rss_after_import_bytes": bu.status_bytes("VmRSS")}
     kind = case["kind"]
@@ -210,8 +232,15 @@ def run_child(case):
             bu.reset_peak_rss()
             before = bu.status_bytes("VmRSS")
             volume, seconds, nbytes, dtype = expand(source, case["n"], image_data.GetBounds())
-            result.update({"expand_s": seconds, "array_bytes": nbytes, "dtype": dtype,
-                           "rss_before_expand_bytes": before, "peak_rss_expand_bytes": bu.status_bytes("VmHWM")})
+            result.update(
+                {
+                    "expand_s": seconds,
+                    "array_bytes": nbytes,
+                    "dtype": dtype,
+                    "rss_before_expand_bytes": before,
+                    "peak_rss_expand_bytes": bu.status_bytes("VmHWM"),
+                }
+            )
             for name in ("fixed_point", "smart"):
                 result[name], pixels = render_vtk(case, scene, volume, name, step)
                 np.save(os.path.join(images, f"{case['name']}_{name}.npy"), pixels)
@@ -243,22 +272,27 @@ def load(images, name):
 
 
 def analytic_entry(scene_name, config, images, log):
-    base = {"scene": scene_name, "level": config["level"], "image": config["image"], "repeat": config["repeat"],
-            "images": images}
+    base = {
+        "scene": scene_name,
+        "level": config["level"],
+        "image": config["image"],
+        "repeat": config["repeat"],
+        "images": images,
+    }
     entry = {"scene": scene_name, "level": config["level"]}
-    for name, refinement in (("reference", REFERENCE_REFINEMENT), ("reference_check", CHECK_REFINEMENT),
-                             ("sparse", 1)):
+    for name, refinement in (("reference", REFERENCE_REFINEMENT), ("reference_check", CHECK_REFINEMENT), ("sparse", 1)):
         # The reference is rendered once: its timing is not the point, and it is the slowest render.
         repeat = config["repeat"] if name == "sparse" else 0
-        entry[name] = bu.run_case(SCRIPT, dict(base, kind="sparse", name=f"{scene_name}_{name}",
-                                               refinement=refinement, repeat=repeat))
+        entry[name] = bu.run_case(
+            SCRIPT, dict(base, kind="sparse", name=f"{scene_name}_{name}", refinement=refinement, repeat=repeat)
+        )
         log(f"{scene_name} {name}: {entry[name]['render']['first_render_s']:.2f} s")
     reference = load(images, f"{scene_name}_reference")
     entry["reference_check"]["error"] = bu.image_errors(load(images, f"{scene_name}_reference_check"), reference)
     entry["sparse"]["error"] = bu.image_errors(load(images, f"{scene_name}_sparse"), reference)
     entry["uniform"] = []
     for n in config["sizes"]:
-        needed = n ** 3 * BYTES_PER_VOXEL_NEEDED
+        needed = n**3 * BYTES_PER_VOXEL_NEEDED
         available = bu.meminfo_bytes("MemAvailable")
         if needed > 0.8 * available:
             entry["uniform"].append({"n": n, "skipped": f"needs about {needed} bytes, {available} available"})
@@ -269,9 +303,12 @@ def analytic_entry(scene_name, config, images, log):
         for name in ("fixed_point", "smart"):
             result[name]["error"] = bu.image_errors(load(images, f"{scene_name}_{n}_{name}"), reference)
         entry["uniform"].append(result)
-        log(f"{scene_name} {n}^3: expand {result['expand_s']:.2f} s, fixed point {result['fixed_point']['render_s']:.3f} s"
+        log(
+            f"{scene_name} {n}^3: expand {result['expand_s']:.2f} s,"
+            f" fixed point {result['fixed_point']['render_s']:.3f} s"
             f" (rms {result['fixed_point']['error']['rms']:.2f}), smart {result['smart']['render_s']:.3f} s"
-            f" ({result['smart']['render_mode']}, rms {result['smart']['error']['rms']:.2f})")
+            f" ({result['smart']['render_mode']}, rms {result['smart']['error']['rms']:.2f})"
+        )
     return entry
 
 
@@ -289,8 +326,10 @@ def ct_entry(config, images, log):
         result["error_vs_fixed_point"] = bu.image_errors(mine, reference)
         result["error_vs_smart"] = bu.image_errors(mine, load(images, "ct_voxels_smart"))
         entry["sparse"].append(result)
-        log(f"ct head level {level}: render {result['render']['render_s']:.3f} s, "
-            f"rms vs VTK fixed point {result['error_vs_fixed_point']['rms']:.2f}")
+        log(
+            f"ct head level {level}: render {result['render']['render_s']:.3f} s, "
+            f"rms vs VTK fixed point {result['error_vs_fixed_point']['rms']:.2f}"
+        )
     return entry
 
 
@@ -308,7 +347,7 @@ def montage(path, title, panels):
     plt.close(fig)
 
 
-ERROR_FLOOR = 0.01   # RMS errors below this (bit-identical renders) are drawn on the floor of the log axis
+ERROR_FLOOR = 0.01  # RMS errors below this (bit-identical renders) are drawn on the floor of the log axis
 
 
 def plot_speed_error(path, entries):
@@ -319,10 +358,16 @@ def plot_speed_error(path, entries):
     for column, entry in enumerate(entries):
         done = [u for u in entry["uniform"] if "skipped" not in u]
         sparse = entry["sparse"]
-        for row, (label, uniform_time, sparse_time) in enumerate((
+        for row, (label, uniform_time, sparse_time) in enumerate(
+            (
                 ("render time (s, median)", lambda u, m: u[m]["render_s"], sparse["render"]["render_s"]),
-                ("expansion + first render (s)", lambda u, m: u["expand_s"] + u[m]["first_render_s"],
-                 sparse["build_s"] + sparse["render"]["first_render_s"]))):
+                (
+                    "expansion + first render (s)",
+                    lambda u, m: u["expand_s"] + u[m]["first_render_s"],
+                    sparse["build_s"] + sparse["render"]["first_render_s"],
+                ),
+            )
+        ):
             ax = axes[row][column]
             for name, marker in (("fixed_point", "o-"), ("smart", "s-")):
                 xs = [uniform_time(u, name) for u in done]
@@ -330,9 +375,15 @@ def plot_speed_error(path, entries):
                 ax.plot(xs, ys, marker, label=f"VTK {name.replace('_', ' ')} (uniform)")
                 for u, x, y in zip(done, xs, ys):
                     ax.annotate(f"{u['n']}^3", (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
-            ax.plot([sparse_time], [max(ERROR_FLOOR, sparse["error"]["rms"])], "r*", markersize=12,
-                    label=f"sparse grid, level {entry['level']} (build + render)" if row else
-                    f"sparse grid, level {entry['level']}")
+            ax.plot(
+                [sparse_time],
+                [max(ERROR_FLOOR, sparse["error"]["rms"])],
+                "r*",
+                markersize=12,
+                label=f"sparse grid, level {entry['level']} (build + render)"
+                if row
+                else f"sparse grid, level {entry['level']}",
+            )
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlabel(label)
@@ -358,10 +409,14 @@ def main(argv=None):
 
     report = bu.header("sparse grid against uniform grids in VTK", mode)
     report["config"] = {k: v for k, v in config.items()}
-    report["config"].update({"reference_step": f"default step / {REFERENCE_REFINEMENT}",
-                             "reference_check_step": f"default step / {CHECK_REFINEMENT}",
-                             "sample_distance": "default step of the project's mapper for every mapper",
-                             "default_step_fraction_of_box": DEFAULT_STEP_FRACTION})
+    report["config"].update(
+        {
+            "reference_step": f"default step / {REFERENCE_REFINEMENT}",
+            "reference_check_step": f"default step / {CHECK_REFINEMENT}",
+            "sample_distance": "default step of the project's mapper for every mapper",
+            "default_step_fraction_of_box": DEFAULT_STEP_FRACTION,
+        }
+    )
     start = time.perf_counter()
     cpu_start = bu.cpu_snapshot()
     with tempfile.TemporaryDirectory() as images:
@@ -369,17 +424,25 @@ def main(argv=None):
         report["ct_head"] = ct_entry(config, images, log)
         for entry in report["scenes"]:
             s = entry["scene"]
-            panels = [(f"reference (step/{REFERENCE_REFINEMENT})", load(images, f"{s}_reference")),
-                      (f"sparse grid, level {entry['level']}", load(images, f"{s}_sparse"))]
+            panels = [
+                (f"reference (step/{REFERENCE_REFINEMENT})", load(images, f"{s}_reference")),
+                (f"sparse grid, level {entry['level']}", load(images, f"{s}_sparse")),
+            ]
             for u in entry["uniform"]:
                 if "skipped" not in u:
-                    panels += [(f"{u['n']}^3 fixed point", load(images, f"{s}_{u['n']}_fixed_point")),
-                               (f"{u['n']}^3 smart", load(images, f"{s}_{u['n']}_smart"))]
+                    panels += [
+                        (f"{u['n']}^3 fixed point", load(images, f"{s}_{u['n']}_fixed_point")),
+                        (f"{u['n']}^3 smart", load(images, f"{s}_{u['n']}_smart")),
+                    ]
             montage(os.path.join(args.out, f"uniform_images_{s}.png"), f"{s}: renders compared", panels)
-        panels = [("voxels, VTK fixed point", load(images, "ct_voxels_fixed_point")),
-                  ("voxels, VTK smart", load(images, "ct_voxels_smart"))]
-        panels += [(f"sparse grid, level {e['level']}", load(images, f"ct_sparse_{e['level']}"))
-                   for e in report["ct_head"]["sparse"]]
+        panels = [
+            ("voxels, VTK fixed point", load(images, "ct_voxels_fixed_point")),
+            ("voxels, VTK smart", load(images, "ct_voxels_smart")),
+        ]
+        panels += [
+            (f"sparse grid, level {e['level']}", load(images, f"ct_sparse_{e['level']}"))
+            for e in report["ct_head"]["sparse"]
+        ]
         montage(os.path.join(args.out, "uniform_images_ct_head.png"), "CT head: renders compared", panels)
     plot_speed_error(os.path.join(args.out, "uniform_speed_error.png"), report["scenes"])
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)

@@ -3,6 +3,7 @@
 Each measured case runs in its own child process (run_case) so that its peak resident memory is its
 own and not the maximum of everything run before it.
 """
+
 import json
 import math
 import os
@@ -23,8 +24,12 @@ CASE_MARK = "CASE-RESULT "
 def commit():
     """The checked-out revision every results file and report names ("unknown" outside a git checkout)."""
     try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                              cwd=HERE).stdout.strip() or "unknown"
+        return (
+            subprocess.run(
+                ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, cwd=HERE
+            ).stdout.strip()
+            or "unknown"
+        )
     except OSError:
         return "unknown"
 
@@ -47,8 +52,23 @@ def meminfo_bytes(field):
 
 
 # The vector extensions a results file lists, named as in /proc/cpuinfo's flags.
-VECTOR_FLAGS = ("sse4_1", "sse4_2", "avx", "avx2", "fma", "bmi2", "f16c", "avx512f", "avx512cd", "avx512bw",
-                "avx512dq", "avx512vl", "avx512_vnni", "avx512_bf16", "avx512_fp16")
+VECTOR_FLAGS = (
+    "sse4_1",
+    "sse4_2",
+    "avx",
+    "avx2",
+    "fma",
+    "bmi2",
+    "f16c",
+    "avx512f",
+    "avx512cd",
+    "avx512bw",
+    "avx512dq",
+    "avx512vl",
+    "avx512_vnni",
+    "avx512_bf16",
+    "avx512_fp16",
+)
 
 
 def cpu_info():
@@ -79,28 +99,42 @@ def machine():
         return int(info[name]) if info.get(name, "").isdigit() else None
 
     flags = set(info.get("flags", "").split())
-    return {"cpu": cpu_model(), "vendor": info.get("vendor_id"), "family": number("cpu family"),
-            "model": number("model"), "stepping": number("stepping"),
-            "vector_flags": [f for f in VECTOR_FLAGS if f in flags], "cores": os.cpu_count(),
-            "usable_cores": len(os.sched_getaffinity(0)), "mem_total_bytes": meminfo_bytes("MemTotal")}
+    return {
+        "cpu": cpu_model(),
+        "vendor": info.get("vendor_id"),
+        "family": number("cpu family"),
+        "model": number("model"),
+        "stepping": number("stepping"),
+        "vector_flags": [f for f in VECTOR_FLAGS if f in flags],
+        "cores": os.cpu_count(),
+        "usable_cores": len(os.sched_getaffinity(0)),
+        "mem_total_bytes": meminfo_bytes("MemTotal"),
+    }
 
 
 def build():
     """The sparsegrid build being measured: compiler, build type, kernel flags (sparsegrid.build_info)."""
     import sparsegrid
+
     return sparsegrid.build_info()
 
 
 def header(benchmark, mode):
-    return {"benchmark": benchmark, "mode": mode, "date": time.strftime("%Y-%m-%d %H:%M:%S"),
-            "commit": commit(), "machine": machine(), "build": build()}
+    return {
+        "benchmark": benchmark,
+        "mode": mode,
+        "date": time.strftime("%Y-%m-%d %H:%M:%S"),
+        "commit": commit(),
+        "machine": machine(),
+        "build": build(),
+    }
 
 
 def cpu_snapshot():
     """(wall, machine-wide busy CPU seconds, CPU seconds of this process and its reaped children)."""
     with open("/proc/stat") as f:
         fields = [int(v) for v in f.readline().split()[1:]]
-    idle = fields[3] + fields[4]   # idle + iowait
+    idle = fields[3] + fields[4]  # idle + iowait
     busy = (sum(fields[:8]) - idle) / os.sysconf("SC_CLK_TCK")
     t = os.times()
     return time.perf_counter(), busy, t.user + t.system + t.children_user + t.children_system
@@ -146,7 +180,7 @@ def median_seconds(work, repeat):
 def image_errors(image, reference):
     """Max abs and RMS difference of two (H, W, 3) uint8 images in 0..255, and PSNR in dB."""
     diff = image.astype(np.float64) - reference.astype(np.float64)
-    rms = float(np.sqrt(np.mean(diff ** 2)))
+    rms = float(np.sqrt(np.mean(diff**2)))
     # A bit-identical pair has no finite PSNR: JSON gets a large finite stand-in, flagged.
     psnr = 20.0 * math.log10(255.0 / rms) if rms > 0 else 999.0
     return {"max_abs": float(np.abs(diff).max()), "rms": rms, "psnr_db": psnr, "identical": rms == 0}
@@ -159,9 +193,10 @@ def run_case(script, case, timeout=1800, env=None):
     result = subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env)
     for line in result.stdout.splitlines():
         if line.startswith(CASE_MARK):
-            return json.loads(line[len(CASE_MARK):])
-    raise RuntimeError(f"case {case} failed (exit {result.returncode}):\n{result.stdout[-3000:]}\n"
-                       f"{result.stderr[-3000:]}")
+            return json.loads(line[len(CASE_MARK) :])
+    raise RuntimeError(
+        f"case {case} failed (exit {result.returncode}):\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}"
+    )
 
 
 def emit_case(result):
@@ -180,8 +215,10 @@ def finite(value):
 
 def pyplot():
     import matplotlib
+
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
     return plt
 
 
@@ -192,6 +229,7 @@ def parse_mode(description, full_help, argv=None, child_cases=False, options=Non
     --case JSON runs one measured case in a child process.
     Returns (args, mode) with mode one of "standard", "full", "tiny"."""
     import argparse
+
     parser = argparse.ArgumentParser(description=description)
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--full", action="store_true", help=full_help)

@@ -6,6 +6,7 @@ balance is measured on. A ray costs 1 for its setup, 1 per sample it shades (non
 before early termination, and EMPTY_COST per sample in empty space (what empty-space skipping
 leaves of a sample), so rays through the object cost far more than rays beside it.
 """
+
 import numpy as np
 
 EMPTY_COST = 0.05
@@ -14,8 +15,8 @@ EMPTY_COST = 0.05
 def transfer(values, lo, hi, opacity_scale):
     """Colour (warm ramp) and per-sample opacity for values, linear in [lo, hi]."""
     t = np.clip((values - lo) / (hi - lo), 0.0, 1.0)
-    colour = np.stack([t ** 0.5, t ** 1.5, 0.2 + 0.6 * (1 - t) * t], axis=-1)
-    return colour, opacity_scale * t ** 1.5
+    colour = np.stack([t**0.5, t**1.5, 0.2 + 0.6 * (1 - t) * t], axis=-1)
+    return colour, opacity_scale * t**1.5
 
 
 def render(grid, width, height, samples=128, lo=0.0, hi=1.0, opacity_scale=0.08, termination=0.99):

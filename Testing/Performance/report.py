@@ -4,6 +4,7 @@ from those files; a section whose file is missing says how to produce it instead
 
 Usage: report.py [--results DIR] [--out FILE]
 """
+
 import argparse
 import json
 import os
@@ -13,7 +14,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_util as bu  # noqa: E402
 
-OTHERS_NOTICEABLE = 0.1   # share of CPU time taken by other processes that makes timings suspect
+OTHERS_NOTICEABLE = 0.1  # share of CPU time taken by other processes that makes timings suspect
 NOT_MEASURED = "_Not measured yet: run `./sgvis bench`._"
 SECTIONS = [
     "1. Against uniform grids rendered by VTK",
@@ -36,7 +37,7 @@ def load(results, name):
 
 
 def size(nbytes):
-    for unit, scale in (("TiB", 2 ** 40), ("GiB", 2 ** 30), ("MiB", 2 ** 20), ("KiB", 2 ** 10)):
+    for unit, scale in (("TiB", 2**40), ("GiB", 2**30), ("MiB", 2**20), ("KiB", 2**10)):
         if nbytes >= scale:
             return f"{nbytes / scale:.3g} {unit}"
     return f"{nbytes:.0f} B"
@@ -77,7 +78,9 @@ def machine_text(m):
 
 def build_text(b):
     """Compiler and kernel flags of a results file's build."""
-    return f"{b['compiler']['id']} {b['compiler']['version']} {' '.join(b['kernel_flags'])} (SPARSEGRID_ARCH={b['arch']})"
+    return (
+        f"{b['compiler']['id']} {b['compiler']['version']} {' '.join(b['kernel_flags'])} (SPARSEGRID_ARCH={b['arch']})"
+    )
 
 
 def source_line(data, name):
@@ -90,8 +93,10 @@ def source_line(data, name):
     where = f" on {machine_text(data['machine'])}" if "machine" in data else ""
     if "build" in data:
         where += f", kernels built by {build_text(data['build'])}"
-    return (f"_From `{name}`: mode {data.get('mode', '?')}, run {data.get('date', '?')} at commit "
-            f"{data.get('commit', '?')}{where}{busy}._")
+    return (
+        f"_From `{name}`: mode {data.get('mode', '?')}, run {data.get('date', '?')} at commit "
+        f"{data.get('commit', '?')}{where}{busy}._"
+    )
 
 
 class Report:
@@ -121,17 +126,25 @@ def headline(uniform, levels, speed=None, core=None):
                 f"- **Incremental evaluation** (level-12 galaxy, emission-absorption at half-cell steps): "
                 f"{e['incremental_us_per_ray']:.0f} us per ray against {e['direct_us_per_ray']:.0f} us for direct "
                 f"evaluation ({e['speedup']:.1f}x; {e['speedup_noskip']:.1f}x without empty-space skipping), "
-                f"images within {e['max_difference_255']:.2g}/255.")
-        gains = [f"{mode} {entry['best']['speedup_at_equal_error']:.1f}x" for mode, entry in speed["equal_error"].items()
-                 if entry["best"].get("speedup_at_equal_error")]
+                f"images within {e['max_difference_255']:.2g}/255."
+            )
+        gains = [
+            f"{mode} {entry['best']['speedup_at_equal_error']:.1f}x"
+            for mode, entry in speed["equal_error"].items()
+            if entry["best"].get("speedup_at_equal_error")
+        ]
         if gains:
-            lines.append(f"- **At equal error** (within 1/255 of the exact image, level-12 galaxy) the incremental and "
-                         f"level-of-detail paths are faster than the best direct render by: {', '.join(gains)}.")
+            lines.append(
+                f"- **At equal error** (within 1/255 of the exact image, level-12 galaxy) the incremental and "
+                f"level-of-detail paths are faster than the best direct render by: {', '.join(gains)}."
+            )
         if speed.get("level16"):
             l16 = speed["level16"]
-            lines.append(f"- **Level 16** (full grid 65535^3) at {l16['size'][0]}x{l16['size'][1]} on this machine's "
-                         f"cores: 6.25 % preview in {sec(l16['preview_seconds'])}, final frame in "
-                         f"{sec(l16['final_seconds'])} (eps {num(l16['eps'])}, within 2/255 of eps = 0).")
+            lines.append(
+                f"- **Level 16** (full grid 65535^3) at {l16['size'][0]}x{l16['size'][1]} on this machine's "
+                f"cores: 6.25 % preview in {sec(l16['preview_seconds'])}, final frame in "
+                f"{sec(l16['final_seconds'])} (eps {num(l16['eps'])}, within 2/255 of eps = 0)."
+            )
     if core:
         lines += core_headline(core)
     if uniform:
@@ -150,7 +163,8 @@ def headline(uniform, levels, speed=None, core=None):
                 f"{largest['n']}^3 ({size(largest['array_bytes'])}, {sec(largest['expand_s'])} to expand) VTK's "
                 f"fixed-point mapper takes {sec(fp['render_s'])} with RMS error {fp['error']['rms']:.2f}, "
                 f"the smart mapper ({largest['smart']['render_mode']}) {sec(largest['smart']['render_s'])} with "
-                f"{largest['smart']['error']['rms']:.2f}.")
+                f"{largest['smart']['error']['rms']:.2f}."
+            )
     if levels and levels["levels"]:
         top = levels["levels"][-1]
         lines.append(
@@ -158,7 +172,8 @@ def headline(uniform, levels, speed=None, core=None):
             f"built in {sec(top['build_s'])}, a {levels['config']['image'][0]}x{levels['config']['image'][1]} "
             f"frame in {sec(top['frame_s'])}; the uniform grid of the same resolution would need "
             f"{size(top['uniform_bytes'])}. On this machine a uniform float32 grid stops fitting in memory at "
-            f"level {levels['uniform_stops_fitting_at_level']}.")
+            f"level {levels['uniform_stops_fitting_at_level']}."
+        )
     return lines
 
 
@@ -168,27 +183,45 @@ def section_uniform(r, data):
         r.add(NOT_MEASURED, "")
         return
     c = data["config"]
-    r.add(source_line(data, "uniform.json"), "",
-          f"Each built-in scene is built as a level-{c['level']} sparse grid, expanded with `vtkSparseGridProbe` "
-          f"to uniform N^3 float64 grids and rendered by `vtkFixedPointVolumeRayCastMapper` and "
-          f"`vtkSmartVolumeMapper` at {c['image'][0]}x{c['image'][1]}, with the transfer function, camera and "
-          f"sample distance of the project's mapper ({num(c['default_step_fraction_of_box'])} of the smallest box side, "
-          f"its default; otherwise the project's mapper keeps its defaults, exact: no level of detail). Errors (max abs / RMS in "
-          f"0..255 / PSNR) are against the project's render at {c['reference_step']}; the same render at "
-          f"{c['reference_check_step']} shows how converged that reference is. Times are medians of "
-          f"{c['repeat']} renders after the first; the first render (uploads, tables) is listed apart. "
-          "Peak RSS is per phase (expanding, rendering with one mapper), in a process of its own that holds "
-          f"about {size(data['scenes'][0]['sparse']['rss_after_import_bytes'])} after importing VTK and the "
-          "project, before any data.", "")
+    r.add(
+        source_line(data, "uniform.json"),
+        "",
+        f"Each built-in scene is built as a level-{c['level']} sparse grid, expanded with `vtkSparseGridProbe` "
+        f"to uniform N^3 float64 grids and rendered by `vtkFixedPointVolumeRayCastMapper` and "
+        f"`vtkSmartVolumeMapper` at {c['image'][0]}x{c['image'][1]}, with the transfer function, camera and "
+        f"sample distance of the project's mapper ({num(c['default_step_fraction_of_box'])} of the smallest box "
+        f"side, its default; otherwise the project's mapper keeps its defaults, exact: no level of detail). "
+        f"Errors (max abs / RMS in 0..255 / PSNR) are against the project's render at {c['reference_step']}; "
+        f"the same render at {c['reference_check_step']} shows how converged that reference is. Times are medians of "
+        f"{c['repeat']} renders after the first; the first render (uploads, tables) is listed apart. "
+        "Peak RSS is per phase (expanding, rendering with one mapper), in a process of its own that holds "
+        f"about {size(data['scenes'][0]['sparse']['rss_after_import_bytes'])} after importing VTK and the "
+        "project, before any data.",
+        "",
+    )
     for entry in data["scenes"]:
         s = entry["sparse"]
         r.add(f"### {entry['scene']}, level {entry['level']}", "")
-        rows = [["sparse grid, project mapper", size(s["coefficient_bytes"]), sec(s["build_s"]) + " (build)",
-                 size(s["render"]["peak_rss_bytes"]), sec(s["render"]["first_render_s"]),
-                 sec(s["render"]["render_s"]), err(s["error"])],
-                [f"reference check ({c['reference_check_step']})", "", "", "",
-                 sec(entry["reference_check"]["render"]["first_render_s"]), "",
-                 err(entry["reference_check"]["error"])]]
+        rows = [
+            [
+                "sparse grid, project mapper",
+                size(s["coefficient_bytes"]),
+                sec(s["build_s"]) + " (build)",
+                size(s["render"]["peak_rss_bytes"]),
+                sec(s["render"]["first_render_s"]),
+                sec(s["render"]["render_s"]),
+                err(s["error"]),
+            ],
+            [
+                f"reference check ({c['reference_check_step']})",
+                "",
+                "",
+                "",
+                sec(entry["reference_check"]["render"]["first_render_s"]),
+                "",
+                err(entry["reference_check"]["error"]),
+            ],
+        ]
         for u in entry["uniform"]:
             if "skipped" in u:
                 rows.append([f"uniform {u['n']}^3", "skipped: " + u["skipped"], "", "", "", "", ""])
@@ -196,33 +229,98 @@ def section_uniform(r, data):
             for name, label in (("fixed_point", "fixed point"), ("smart", "smart")):
                 m = u[name]
                 mode = f" ({m['render_mode']})" if name == "smart" else ""
-                rows.append([f"uniform {u['n']}^3, VTK {label}{mode}", size(u["array_bytes"]),
-                             sec(u["expand_s"]) + " (expand)", size(m["peak_rss_bytes"]),
-                             sec(m["first_render_s"]), sec(m["render_s"]), err(m["error"])])
-        r.add(*table(["render", "data memory", "preparation", "peak RSS while rendering", "first render",
-                      "render (median)", "error max / RMS / PSNR"], rows))
-        r.add("Peak RSS while expanding: " + ", ".join(
-            f"{u['n']}^3 {size(u['peak_rss_expand_bytes'])}" for u in entry["uniform"] if "skipped" not in u) + ".", "")
+                rows.append(
+                    [
+                        f"uniform {u['n']}^3, VTK {label}{mode}",
+                        size(u["array_bytes"]),
+                        sec(u["expand_s"]) + " (expand)",
+                        size(m["peak_rss_bytes"]),
+                        sec(m["first_render_s"]),
+                        sec(m["render_s"]),
+                        err(m["error"]),
+                    ]
+                )
+        r.add(
+            *table(
+                [
+                    "render",
+                    "data memory",
+                    "preparation",
+                    "peak RSS while rendering",
+                    "first render",
+                    "render (median)",
+                    "error max / RMS / PSNR",
+                ],
+                rows,
+            )
+        )
+        r.add(
+            "Peak RSS while expanding: "
+            + ", ".join(
+                f"{u['n']}^3 {size(u['peak_rss_expand_bytes'])}" for u in entry["uniform"] if "skipped" not in u
+            )
+            + ".",
+            "",
+        )
         r.image(f"uniform_images_{entry['scene']}.png", f"{entry['scene']} renders")
     r.image("uniform_speed_error.png", "render time against error")
     ct = data["ct_head"]
     v = ct["voxels"]
-    r.add(f"### CT head ({ct['volume']}, {'x'.join(map(str, v['dimensions']))} {v['dtype']} voxels)", "",
-          "Here the original voxels rendered by VTK's fixed-point mapper are the reference; the sparse "
-          "grids are built from the voxels (`vtkImageDataToSparseGrid`, trilinear samples, boundary "
-          "hats) and rendered by the project. Error columns: against the VTK fixed-point render, and "
-          "against the VTK smart-mapper render.", "")
-    rows = [["voxels, VTK fixed point", size(v["array_bytes"]), "", size(v["fixed_point"]["peak_rss_bytes"]),
-             sec(v["fixed_point"]["render_s"]), "reference", ""],
-            [f"voxels, VTK smart ({v['smart']['render_mode']})", size(v["array_bytes"]), "",
-             size(v["smart"]["peak_rss_bytes"]), sec(v["smart"]["render_s"]), err(v["smart"]["error_vs_fixed_point"]),
-             "reference"]]
+    r.add(
+        f"### CT head ({ct['volume']}, {'x'.join(map(str, v['dimensions']))} {v['dtype']} voxels)",
+        "",
+        "Here the original voxels rendered by VTK's fixed-point mapper are the reference; the sparse "
+        "grids are built from the voxels (`vtkImageDataToSparseGrid`, trilinear samples, boundary "
+        "hats) and rendered by the project. Error columns: against the VTK fixed-point render, and "
+        "against the VTK smart-mapper render.",
+        "",
+    )
+    rows = [
+        [
+            "voxels, VTK fixed point",
+            size(v["array_bytes"]),
+            "",
+            size(v["fixed_point"]["peak_rss_bytes"]),
+            sec(v["fixed_point"]["render_s"]),
+            "reference",
+            "",
+        ],
+        [
+            f"voxels, VTK smart ({v['smart']['render_mode']})",
+            size(v["array_bytes"]),
+            "",
+            size(v["smart"]["peak_rss_bytes"]),
+            sec(v["smart"]["render_s"]),
+            err(v["smart"]["error_vs_fixed_point"]),
+            "reference",
+        ],
+    ]
     for e in ct["sparse"]:
-        rows.append([f"sparse grid level {e['level']}, project mapper", size(e["coefficient_bytes"]),
-                     sec(e["convert_s"]) + " (convert)", size(e["render"]["peak_rss_bytes"]),
-                     sec(e["render"]["render_s"]), err(e["error_vs_fixed_point"]), err(e["error_vs_smart"])])
-    r.add(*table(["render", "data memory", "preparation", "peak RSS while rendering", "render (median)",
-                  "error vs VTK fixed point", "error vs VTK smart"], rows))
+        rows.append(
+            [
+                f"sparse grid level {e['level']}, project mapper",
+                size(e["coefficient_bytes"]),
+                sec(e["convert_s"]) + " (convert)",
+                size(e["render"]["peak_rss_bytes"]),
+                sec(e["render"]["render_s"]),
+                err(e["error_vs_fixed_point"]),
+                err(e["error_vs_smart"]),
+            ]
+        )
+    r.add(
+        *table(
+            [
+                "render",
+                "data memory",
+                "preparation",
+                "peak RSS while rendering",
+                "render (median)",
+                "error vs VTK fixed point",
+                "error vs VTK smart",
+            ],
+            rows,
+        )
+    )
     r.image("uniform_images_ct_head.png", "CT head renders")
 
 
@@ -232,18 +330,31 @@ def section_levels(r, data):
         r.add(NOT_MEASURED, "")
         return
     c = data["config"]
-    r.add(source_line(data, "levels.json"), "",
-          f"Scene {c['scene']}; build is `vtkSparseGridSource` (sampling and hierarchization); frame is a "
-          f"{c['image'][0]}x{c['image'][1]} render by the project's mapper, median of {c['repeat']} after the first. "
-          "The built-in scenes carry boundary hats, hence more points than the README's count without. "
-          f"The uniform column is (2^n+1)^3 values of {data['uniform_bytes_per_value']} bytes, computed, not built, "
-          f"against MemTotal = {size(data['mem_total_bytes'])}: it stops fitting at level "
-          f"{data['uniform_stops_fitting_at_level']}.", "")
-    rows = [[row["level"], row["points"], size(row["coefficient_bytes"]), size(row["peak_rss_bytes"]),
-             sec(row["build_s"]), sec(row["frame_s"]), size(row["uniform_bytes"]),
-             "yes" if row["uniform_fits_in_memory"] else "**no**"] for row in data["levels"]]
-    r.add(*table(["n", "points", "coefficients", "peak RSS", "build", "frame", "uniform grid",
-                  "uniform fits"], rows))
+    r.add(
+        source_line(data, "levels.json"),
+        "",
+        f"Scene {c['scene']}; build is `vtkSparseGridSource` (sampling and hierarchization); frame is a "
+        f"{c['image'][0]}x{c['image'][1]} render by the project's mapper, median of {c['repeat']} after the first. "
+        "The built-in scenes carry boundary hats, hence more points than the README's count without. "
+        f"The uniform column is (2^n+1)^3 values of {data['uniform_bytes_per_value']} bytes, computed, not built, "
+        f"against MemTotal = {size(data['mem_total_bytes'])}: it stops fitting at level "
+        f"{data['uniform_stops_fitting_at_level']}.",
+        "",
+    )
+    rows = [
+        [
+            row["level"],
+            row["points"],
+            size(row["coefficient_bytes"]),
+            size(row["peak_rss_bytes"]),
+            sec(row["build_s"]),
+            sec(row["frame_s"]),
+            size(row["uniform_bytes"]),
+            "yes" if row["uniform_fits_in_memory"] else "**no**",
+        ]
+        for row in data["levels"]
+    ]
+    r.add(*table(["n", "points", "coefficients", "peak RSS", "build", "frame", "uniform grid", "uniform fits"], rows))
     r.image("levels.png", "level scaling")
 
 
@@ -253,21 +364,54 @@ def section_speed(r, data):
         r.add(NOT_MEASURED + " (`results/speed.json`, from `bench_speed.py`)", "")
         return
     w, h = data["image"]
-    r.add(source_line(data, "speed.json"), "",
-          f"Galaxy scene unless said, {w}x{h} pixels, one thread, median of {data['repeat']}. Steps are in "
-          "finest mesh widths 2^-n of the box. _Direct_ evaluates every kept subspace at every sample; "
-          "_incremental_ walks the exact cubic pieces between the grid's planes (`--evaluation`), with "
-          "empty-space skipping; _LOD_ adds the blockwise `--epsilon` truncation.", "")
+    r.add(
+        source_line(data, "speed.json"),
+        "",
+        f"Galaxy scene unless said, {w}x{h} pixels, one thread, median of {data['repeat']}. Steps are in "
+        "finest mesh widths 2^-n of the box. _Direct_ evaluates every kept subspace at every sample; "
+        "_incremental_ walks the exact cubic pieces between the grid's planes (`--evaluation`), with "
+        "empty-space skipping; _LOD_ adds the blockwise `--epsilon` truncation.",
+        "",
+    )
     r.add("### Per-ray cost (emission-absorption)", "")
     images = sorted({tuple(e.get("image", data["image"])) for e in data["per_ray"]}, reverse=True)
-    r.add("Ray time only; the level-of-detail table (built once per data set and kept across camera "
-          "changes) is the last column. Images: " + ", ".join(f"{a}x{b}" for a, b in images) +
-          " (the finest level on the smallest).", "")
-    rows = [[e["level"], num(e["step_cells"]), f"{e['direct_us_per_ray']:.0f}", f"{e['incremental_us_per_ray']:.0f}",
-             f"{e['speedup']:.1f}x", f"{e['incremental_noskip_us_per_ray']:.0f}", f"{e['speedup_noskip']:.1f}x",
-             f"{e['max_difference_255']:.2g}", sec(e["prepare_seconds"])] for e in data["per_ray"]]
-    r.add(*table(["n", "step", "direct (us/ray)", "incremental (us/ray)", "speed-up", "without skipping (us/ray)",
-                  "speed-up", "max difference (1/255)", "table"], rows))
+    r.add(
+        "Ray time only; the level-of-detail table (built once per data set and kept across camera "
+        "changes) is the last column. Images: "
+        + ", ".join(f"{a}x{b}" for a, b in images)
+        + " (the finest level on the smallest).",
+        "",
+    )
+    rows = [
+        [
+            e["level"],
+            num(e["step_cells"]),
+            f"{e['direct_us_per_ray']:.0f}",
+            f"{e['incremental_us_per_ray']:.0f}",
+            f"{e['speedup']:.1f}x",
+            f"{e['incremental_noskip_us_per_ray']:.0f}",
+            f"{e['speedup_noskip']:.1f}x",
+            f"{e['max_difference_255']:.2g}",
+            sec(e["prepare_seconds"]),
+        ]
+        for e in data["per_ray"]
+    ]
+    r.add(
+        *table(
+            [
+                "n",
+                "step",
+                "direct (us/ray)",
+                "incremental (us/ray)",
+                "speed-up",
+                "without skipping (us/ray)",
+                "speed-up",
+                "max difference (1/255)",
+                "table",
+            ],
+            rows,
+        )
+    )
     r.add("### Frame time at equal error (within 1/255 of the exact image)", "")
     rows = []
     for mode, entry in data["equal_error"].items():
@@ -282,31 +426,62 @@ def section_speed(r, data):
                 what += f", eps {num(e['eps'])}"
             table_time = f", table {sec(e['prepare_seconds'])}" if e.get("prepare_seconds") else ""
             return f"{sec(e['seconds'])} ({what}, {e['max_difference_255']:.2f}/255{table_time})"
+
         speedup = best.get("speedup_at_equal_error")
-        rows.append([mode, cell("direct"), cell("incremental"), cell("incremental_lod"),
-                     f"**{speedup:.1f}x**" if speedup else "-"])
+        rows.append(
+            [
+                mode,
+                cell("direct"),
+                cell("incremental"),
+                cell("incremental_lod"),
+                f"**{speedup:.1f}x**" if speedup else "-",
+            ]
+        )
     r.add(*table(["mode", "direct", "incremental", "incremental + LOD", "speed-up"], rows))
     r.add("### Level of detail (X-ray): global against blockwise truncation", "")
     for scene, entry in data["lod"].items():
         r.add(f"{scene}: exact frame {sec(entry['exact_seconds'])}.", "")
-        rows = [[num(e["eps"]), e["lod"], sec(e["seconds"]), f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.2f}",
-                 f"{e['mean_kept_subspaces']:.0f}"] for e in entry["rows"]]
-        r.add(*table(["eps", "truncation", "frame", "speed-up", "max difference (1/255)", "kept subspaces per block"], rows))
+        rows = [
+            [
+                num(e["eps"]),
+                e["lod"],
+                sec(e["seconds"]),
+                f"{e['speedup']:.1f}x",
+                f"{e['max_difference_255']:.2f}",
+                f"{e['mean_kept_subspaces']:.0f}",
+            ]
+            for e in entry["rows"]
+        ]
+        r.add(
+            *table(
+                ["eps", "truncation", "frame", "speed-up", "max difference (1/255)", "kept subspaces per block"], rows
+            )
+        )
     fp = data.get("footprint")
     if fp:
-        r.add("### Dropping subspaces finer than a pixel", "",
-              f"The box spans {fp['pixels_across_box']:.0f} pixels (pixel level {fp['pixel_level']:.1f}). Rendering the "
-              "level-k scene equals dropping every subspace above level k. Measured, not kept: the errors below "
-              "are far above 1/255.", "")
-        rows = [[e["scene"], e["level"], sec(e["seconds"]), f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.1f}"]
-                for e in fp["rows"]]
+        r.add(
+            "### Dropping subspaces finer than a pixel",
+            "",
+            f"The box spans {fp['pixels_across_box']:.0f} pixels (pixel level {fp['pixel_level']:.1f}). Rendering the "
+            "level-k scene equals dropping every subspace above level k. Measured, not kept: the errors below "
+            "are far above 1/255.",
+            "",
+        )
+        rows = [
+            [e["scene"], e["level"], sec(e["seconds"]), f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.1f}"]
+            for e in fp["rows"]
+        ]
         r.add(*table(["scene", "kept up to level", "frame", "speed-up", "max difference (1/255)"], rows))
     l16 = data.get("level16")
     if l16:
-        r.add("### A level-16 scene", "",
-              f"Galaxy at level 16 (full grid 65535^3), {l16['size'][0]}x{l16['size'][1]}, eps {num(l16['eps'])} "
-              f"(within 2/255 of eps = 0 on the preview rays): 6.25 % preview in {sec(l16['preview_seconds'])}, "
-              f"final frame in {sec(l16['final_seconds'])}.", "")
+        r.add(
+            "### A level-16 scene",
+            "",
+            f"Galaxy at level 16 (full grid 65535^3), {l16['size'][0]}x{l16['size'][1]}, eps {num(l16['eps'])} "
+            f"(within 2/255 of eps = 0 on the preview rays): 6.25 % preview in {sec(l16['preview_seconds'])}, "
+            f"final frame in {sec(l16['final_seconds'])}.",
+            "",
+        )
     r.image("speed.png", "speed against error")
 
 
@@ -316,23 +491,53 @@ def section_parallel(r, parallel, pixel):
         r.add("### Measured", "", NOT_MEASURED, "")
     else:
         c = parallel["config"]
-        r.add("### Measured", "", source_line(parallel, "parallel.json"), "",
-              f"`sgrender.py --stats` on {c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, "
-              f"median of {c['repeat']} runs (render time only; start-up and scene construction excluded). "
-              "The machine has "
-              f"{parallel['machine']['cores']} cores, so 2 ranks or 2 threads is its whole width.", "")
-        rows = [[r_["ranks"], r_["threads"], sec(r_["total_s"]), f"{r_['speedup_vs_serial']:.2f}",
-                 f"{r_['parallel_efficiency']:.2f}", f"{r_['load_balance']:.3f}"] for r_ in parallel["runs"]]
-        r.add(*table(["ranks", "threads per rank", "render time", "speed-up", "efficiency",
-                      "load balance (fastest/slowest)"], rows))
+        r.add(
+            "### Measured",
+            "",
+            source_line(parallel, "parallel.json"),
+            "",
+            f"`sgrender.py --stats` on {c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, "
+            f"median of {c['repeat']} runs (render time only; start-up and scene construction excluded). "
+            "The machine has "
+            f"{parallel['machine']['cores']} cores, so 2 ranks or 2 threads is its whole width.",
+            "",
+        )
+        rows = [
+            [
+                r_["ranks"],
+                r_["threads"],
+                sec(r_["total_s"]),
+                f"{r_['speedup_vs_serial']:.2f}",
+                f"{r_['parallel_efficiency']:.2f}",
+                f"{r_['load_balance']:.3f}",
+            ]
+            for r_ in parallel["runs"]
+        ]
+        r.add(
+            *table(
+                [
+                    "ranks",
+                    "threads per rank",
+                    "render time",
+                    "speed-up",
+                    "efficiency",
+                    "load balance (fastest/slowest)",
+                ],
+                rows,
+            )
+        )
         r.image("parallel.png", "ranks and threads")
     r.add("### Load balance simulated to many ranks", "")
     if pixel is None:
         r.add(NOT_MEASURED, "")
         return
-    r.add(source_line(pixel, "pixel_order.json"), "",
-          "Per-pixel costs are the samples per ray of a proxy render; each scheme assigns the pixels to "
-          "ranks and the table gives fastest / slowest rank load (1 is perfect).", "")
+    r.add(
+        source_line(pixel, "pixel_order.json"),
+        "",
+        "Per-pixel costs are the samples per ray of a proxy render; each scheme assigns the pixels to "
+        "ranks and the table gives fastest / slowest rank load (1 is perfect).",
+        "",
+    )
     for name, scene in pixel["load_balance"].items():
         schemes = scene["schemes"]
         counts = [row["ranks"] for row in next(iter(schemes.values()))]
@@ -351,8 +556,12 @@ def section_preview(r, pixel):
     if pixel is None:
         r.add(NOT_MEASURED, "")
         return
-    r.add(source_line(pixel, "pixel_order.json"), "",
-          "PSNR (dB) / SSIM of the preview after a fraction of the rays against the final image.", "")
+    r.add(
+        source_line(pixel, "pixel_order.json"),
+        "",
+        "PSNR (dB) / SSIM of the preview after a fraction of the rays against the final image.",
+        "",
+    )
     for name, orders in pixel["preview"].items():
         fractions = [e["fraction"] for e in next(iter(orders.values()))]
         rows = [[order] + [f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in entries] for order, entries in orders.items()]
@@ -367,20 +576,28 @@ def core_headline(core):
     more = "".join(f", {ours[t]:.2g} on {t}" for t in ours if t != "1")
     line = f"- **Evaluation** at level {top['level']}: {ours['1']:.2g} points/s on one thread{more}"
     if tas:
-        line += (f"; thread for thread {' / '.join(f'{x:.0f}x' for x in top['speedup_vs_tasmanian'].values())} "
-                 f"Tasmanian {tas['version']} on {' / '.join(top['speedup_vs_tasmanian'])} threads")
+        line += (
+            f"; thread for thread {' / '.join(f'{x:.0f}x' for x in top['speedup_vs_tasmanian'].values())} "
+            f"Tasmanian {tas['version']} on {' / '.join(top['speedup_vs_tasmanian'])} threads"
+        )
     if sgpp:
         line += f", {top['speedup_1thread_vs_sgpp']:.0f}x SG++ {sgpp['version']} (single-threaded) on one thread"
-    lines = [line + f"; measured on {machine_text(core['machine'])}, kernels {' '.join(core['build']['arch_flags']) or 'without -march'}."]
+    lines = [
+        line
+        + f"; measured on {machine_text(core['machine'])}, "
+        + f"kernels {' '.join(core['build']['arch_flags']) or 'without -march'}."
+    ]
     compared = [e for e in core["instruction_sets"]["results"] if "native_over_x86_64_v3" in e]
     if compared:
         e = compared[-1]
         v = e["variants"]
-        lines.append(f"- **Instruction set** (level {e['level']}, one thread, the same evaluator built twice): "
-                     f"x86-64-v3 {v['x86-64-v3']['points_per_s']:.3g} points/s, native "
-                     f"{v['native']['points_per_s']:.3g} points/s: native/x86-64-v3 = "
-                     f"{e['native_over_x86_64_v3']:.2f} (rounds {ratio_range(e)}, fastest runs "
-                     f"{e['native_over_x86_64_v3_best']:.2f}).")
+        lines.append(
+            f"- **Instruction set** (level {e['level']}, one thread, the same evaluator built twice): "
+            f"x86-64-v3 {v['x86-64-v3']['points_per_s']:.3g} points/s, native "
+            f"{v['native']['points_per_s']:.3g} points/s: native/x86-64-v3 = "
+            f"{e['native_over_x86_64_v3']:.2f} (rounds {ratio_range(e)}, fastest runs "
+            f"{e['native_over_x86_64_v3_best']:.2f})."
+        )
     return lines
 
 
@@ -395,18 +612,24 @@ def section_core(r, data):
         r.add(NOT_MEASURED, "")
         return
     threads = [str(t) for t in data["threads"]]
-    r.add(source_line(data, "core.json"), "",
-          f"Evaluation of the same interpolant (level n without boundary; Tasmanian depth n-1, SG++ "
-          f"regular(n)) at {data['evaluation_points']} random points (the libraries on a subset), median of "
-          f"{data['repeat']}. Thread for thread: Tasmanian's OpenMP runs in a child process with "
-          "OMP_NUM_THREADS at each of our thread counts, and a speed-up divides our rate by Tasmanian's "
-          "on as many threads. SG++'s evaluation is single-threaded; it is compared with our one thread.", "")
+    r.add(
+        source_line(data, "core.json"),
+        "",
+        f"Evaluation of the same interpolant (level n without boundary; Tasmanian depth n-1, SG++ "
+        f"regular(n)) at {data['evaluation_points']} random points (the libraries on a subset), median of "
+        f"{data['repeat']}. Thread for thread: Tasmanian's OpenMP runs in a child process with "
+        "OMP_NUM_THREADS at each of our thread counts, and a speed-up divides our rate by Tasmanian's "
+        "on as many threads. SG++'s evaluation is single-threaded; it is compared with our one thread.",
+        "",
+    )
     rows = []
     for e in data["results"]:
         t, g = e.get("tasmanian"), e.get("sgpp")
         row = [e["level"], e["grid_points"]] + [f"{e['points_per_s'][n]:.3g}" for n in threads]
         for n in threads:
-            row += [f"{t['points_per_s'][n]:.3g}", f"{e['speedup_vs_tasmanian'][n]:.1f}x"] if t else ["not installed", ""]
+            row += (
+                [f"{t['points_per_s'][n]:.3g}", f"{e['speedup_vs_tasmanian'][n]:.1f}x"] if t else ["not installed", ""]
+            )
         row += [f"{g['points_per_s']['1']:.3g}", f"{e['speedup_1thread_vs_sgpp']:.1f}x"] if g else ["not installed", ""]
         rows.append(row + [sec(e["hierarchize_s"]), f"{e['max_error']:.2g}"])
     header = ["n", "grid points"] + [f"points/s, {n} thread{'s' * (n != '1')}" for n in threads]
@@ -420,13 +643,17 @@ def section_core(r, data):
 def section_instruction_sets(r, data):
     sets = data["instruction_sets"]
     native = data["build"].get("native_march")
-    r.add("### Instruction set: x86-64-v3 against native", "",
-          "`BenchEvaluate` (Testing/Performance) built twice from the same sources, the core compiled "
-          f"with `-march=x86-64-v3` (AVX2, FMA, BMI2) and with `-march=native`{f' ({native} here)' if native else ''}, "
-          f"evaluates {sets['points']} random points on one thread: {sets['rounds']} rounds that run both "
-          f"variants back to back, {sets['repeat_per_round']} evaluations each. Points/s from the median "
-          "time, the range from the slowest and fastest; the ratio's range over the rounds shows the noise, "
-          "and the ratio of the fastest runs is the one least slowed by other processes.", "")
+    r.add(
+        "### Instruction set: x86-64-v3 against native",
+        "",
+        "`BenchEvaluate` (Testing/Performance) built twice from the same sources, the core compiled "
+        f"with `-march=x86-64-v3` (AVX2, FMA, BMI2) and with `-march=native`{f' ({native} here)' if native else ''}, "
+        f"evaluates {sets['points']} random points on one thread: {sets['rounds']} rounds that run both "
+        f"variants back to back, {sets['repeat_per_round']} evaluations each. Points/s from the median "
+        "time, the range from the slowest and fastest; the ratio's range over the rounds shows the noise, "
+        "and the ratio of the fastest runs is the one least slowed by other processes.",
+        "",
+    )
     if sets["not_built"]:
         r.add(f"Not built here: {', '.join(sets['not_built'])} (the compiler or this CPU lacks it).", "")
     rows = []
@@ -442,8 +669,9 @@ def section_instruction_sets(r, data):
                 low, high = v["points_per_s_range"]
                 row.append(f"{v['points_per_s']:.3g} ({low:.3g}..{high:.3g})")
         ratio = e.get("native_over_x86_64_v3")
-        row.append(f"**{ratio:.2f}** (rounds {ratio_range(e)}, fastest {e['native_over_x86_64_v3_best']:.2f})"
-                   if ratio else "")
+        row.append(
+            f"**{ratio:.2f}** (rounds {ratio_range(e)}, fastest {e['native_over_x86_64_v3_best']:.2f})" if ratio else ""
+        )
         rows.append(row)
     r.add(*table(["n", "grid points", "x86-64-v3 points/s", "native points/s", "native / x86-64-v3"], rows))
 
@@ -454,38 +682,91 @@ def section_interop(r, data):
         r.add(NOT_MEASURED + " (`results/interop.json`, from `bench_interop.py`)", "")
         return
     c, threads = data["config"], [str(t) for t in data["threads"]]
-    r.add(source_line(data, "interop.json"), "",
-          "Each library wrote regular grids of rising level (SG++ linearBoundary, Tasmanian localp-boundary) "
-          f"until the next would take more than {sec(c['write_budget_s'])} to build and write; the largest "
-          "files are read by us and by the library, each read in a process of its own (peak RSS above the "
-          f"RSS before the read; times median of {c['repeat']}). Every grid loads as its embedding, the "
-          "smallest regular grid that holds all its points.", "")
-    rows = [[f"{e['library']} {e['format']}", e["level"], e["points_in_file"], size(e["file_bytes"]),
-             f"{sec(e['library_write_s'])} (build {sec(e['library_build_s'])})",
-             f"{e['embedding_level']} ({e['embedding_points']})", sec(e["read_s"]),
-             size(e["peak_rss_delta_bytes"]), sec(e["library_read"]["seconds"]),
-             size(e["library_read"]["peak_rss_delta_bytes"])] for e in data["reading"]["cases"]]
-    r.add(*table(["file", "level", "points in the file", "file size", "library's write (build)",
-                  "embedding level (points)",
-                  "our read", "our peak RSS", "library's read", "library's peak RSS"], rows))
-    r.add(f"Adaptive grids each library refined {c['refine_rounds']} rounds around a sharp front, evaluated at "
-          f"{data['evaluation']['points']} random points (Tasmanian with OMP_NUM_THREADS at each of our thread "
-          "counts, SG++'s single-threaded OperationMultipleEval against our one thread); a "
-          f"{c['image'][0]}x{c['image'][1]} emission-absorption frame of the embedding against the library "
-          "evaluating as many samples at its rate.", "")
+    r.add(
+        source_line(data, "interop.json"),
+        "",
+        "Each library wrote regular grids of rising level (SG++ linearBoundary, Tasmanian localp-boundary) "
+        f"until the next would take more than {sec(c['write_budget_s'])} to build and write; the largest "
+        "files are read by us and by the library, each read in a process of its own (peak RSS above the "
+        f"RSS before the read; times median of {c['repeat']}). Every grid loads as its embedding, the "
+        "smallest regular grid that holds all its points.",
+        "",
+    )
+    rows = [
+        [
+            f"{e['library']} {e['format']}",
+            e["level"],
+            e["points_in_file"],
+            size(e["file_bytes"]),
+            f"{sec(e['library_write_s'])} (build {sec(e['library_build_s'])})",
+            f"{e['embedding_level']} ({e['embedding_points']})",
+            sec(e["read_s"]),
+            size(e["peak_rss_delta_bytes"]),
+            sec(e["library_read"]["seconds"]),
+            size(e["library_read"]["peak_rss_delta_bytes"]),
+        ]
+        for e in data["reading"]["cases"]
+    ]
+    r.add(
+        *table(
+            [
+                "file",
+                "level",
+                "points in the file",
+                "file size",
+                "library's write (build)",
+                "embedding level (points)",
+                "our read",
+                "our peak RSS",
+                "library's read",
+                "library's peak RSS",
+            ],
+            rows,
+        )
+    )
+    r.add(
+        f"Adaptive grids each library refined {c['refine_rounds']} rounds around a sharp front, evaluated at "
+        f"{data['evaluation']['points']} random points (Tasmanian with OMP_NUM_THREADS at each of our thread "
+        "counts, SG++'s single-threaded OperationMultipleEval against our one thread); a "
+        f"{c['image'][0]}x{c['image'][1]} emission-absorption frame of the embedding against the library "
+        "evaluating as many samples at its rate.",
+        "",
+    )
     renders = {e["library"]: e for e in data["rendering"]}
     rows = []
     for g in data["evaluation"]["grids"]:
         f = renders[g["library"]]
         for t in threads:
             theirs = g["library_points_per_s"].get(t)
-            rows.append([g["library"], g["points_in_file"], f"{g['embedding_level']} ({g['embedding_points']})", t,
-                         f"{g['points_per_s'][t]:.3g}", f"{theirs:.3g} ({g['speedup'][t]:.1f}x)" if theirs else "",
-                         f"{g['max_relative_difference']:.2g}", sec(f["frame_s"][t]),
-                         f"{sec(f['library_samples_s'][t])} ({f['library_over_frame'][t]:.1f}x)" if theirs else ""])
-    r.add(*table(["grid", "points", "embedding level (points)", "threads", "our points/s",
-                  "library points/s (ours / library)", "max relative difference", "our frame",
-                  "library for as many samples (library / ours)"], rows))
+            rows.append(
+                [
+                    g["library"],
+                    g["points_in_file"],
+                    f"{g['embedding_level']} ({g['embedding_points']})",
+                    t,
+                    f"{g['points_per_s'][t]:.3g}",
+                    f"{theirs:.3g} ({g['speedup'][t]:.1f}x)" if theirs else "",
+                    f"{g['max_relative_difference']:.2g}",
+                    sec(f["frame_s"][t]),
+                    f"{sec(f['library_samples_s'][t])} ({f['library_over_frame'][t]:.1f}x)" if theirs else "",
+                ]
+            )
+    r.add(
+        *table(
+            [
+                "grid",
+                "points",
+                "embedding level (points)",
+                "threads",
+                "our points/s",
+                "library points/s (ours / library)",
+                "max relative difference",
+                "our frame",
+                "library for as many samples (library / ours)",
+            ],
+            rows,
+        )
+    )
     r.image("interop.png", "SG++ and Tasmanian grids")
 
 
@@ -496,11 +777,26 @@ def slots_text(slots):
 def phase_row(t):
     p = t["per_pass_s"]
     if t["program"] == "sgrender":
-        return ["sgrender", slots_text(t["slots"]), t["passes"], sec(p["cast"]), sec(p["gather"]),
-                sec(p["display"]), sec(p["other"]), sec(t["total_s"] / t["passes"])]
-    return ["pvserver (client wall)", slots_text(t["slots"]), f"{t['frames']} x {t['passes_per_frame']}",
-            sec(p["cast_estimate"]) + " (estimate)", sec(p["composite_transfer_display"]) + " (with display)", "",
-            "", sec(p["client_wall"])]
+        return [
+            "sgrender",
+            slots_text(t["slots"]),
+            t["passes"],
+            sec(p["cast"]),
+            sec(p["gather"]),
+            sec(p["display"]),
+            sec(p["other"]),
+            sec(t["total_s"] / t["passes"]),
+        ]
+    return [
+        "pvserver (client wall)",
+        slots_text(t["slots"]),
+        f"{t['frames']} x {t['passes_per_frame']}",
+        sec(p["cast_estimate"]) + " (estimate)",
+        sec(p["composite_transfer_display"]) + " (with display)",
+        "",
+        "",
+        sec(p["client_wall"]),
+    ]
 
 
 def section_multihost(r, data):
@@ -513,11 +809,14 @@ def section_multihost(r, data):
         r.add(f"Skipped, no test hosts (network namespaces) here: {data['skipped']}.", "")
         return
     c = data["config"]
-    r.add(f"Test hosts on one machine: {data['network_here']}. Galaxy level {c['level']}, one thread per rank; "
-          f"the machine has {data['machine']['cores']} cores, which {c['ranks']} ranks (and the client) share, so "
-          "waits at the collectives are long. A link here is a memory copy between namespaces, not a wire: "
-          "1 against 2 hosts shows the cost of the path through the TCP stack and the bridge, not of a "
-          "network; the model below puts the bytes on real ones.", "")
+    r.add(
+        f"Test hosts on one machine: {data['network_here']}. Galaxy level {c['level']}, one thread per rank; "
+        f"the machine has {data['machine']['cores']} cores, which {c['ranks']} ranks (and the client) share, so "
+        "waits at the collectives are long. A link here is a memory copy between namespaces, not a wire: "
+        "1 against 2 hosts shows the cost of the path through the TCP stack and the bridge, not of a "
+        "network; the model below puts the bytes on real ones.",
+        "",
+    )
     section_multihost_phases(r, data)
     section_multihost_bytes(r, data)
     section_multihost_model(r, data["model"])
@@ -526,68 +825,113 @@ def section_multihost(r, data):
 
 def section_multihost_phases(r, data):
     c = data["config"]
-    r.add("### Where a pass goes", "",
-          f"sgrender: the run of median total time of {c['repeat']}, its `--stats` divided by its passes: "
-          "casting is the slowest rank's, gather is rank 0's gather seconds less its wait for the slowest rank "
-          "(that wait is casting), display is rank 0 drawing the frame, other is the rest of the total "
-          "(the render window, Python between passes). pvserver: the median of the client's timed Render() "
-          f"calls, {c['passes']} passes a frame (the first of each frame, a restart, apart); the client cannot "
-          "see the servers' casting, so it is estimated from the sgrender run's casting seconds per ray of "
-          "its slowest rank times the rays per rank per pass, and the rest of the wall time is IceT "
-          "compositing, the transfer to the client and display.", "")
-    r.add(*table(["program", "ranks", "passes", "casting", "gather / compositing", "display", "other",
-                  "per pass"], [phase_row(t) for t in data["timing"]]))
-    restarts = [f"{slots_text(t['slots'])} {sec(t['restart_pass_s'])}" for t in data["timing"]
-                if t["program"] == "pvserver"]
+    r.add(
+        "### Where a pass goes",
+        "",
+        f"sgrender: the run of median total time of {c['repeat']}, its `--stats` divided by its passes: "
+        "casting is the slowest rank's, gather is rank 0's gather seconds less its wait for the slowest rank "
+        "(that wait is casting), display is rank 0 drawing the frame, other is the rest of the total "
+        "(the render window, Python between passes). pvserver: the median of the client's timed Render() "
+        f"calls, {c['passes']} passes a frame (the first of each frame, a restart, apart); the client cannot "
+        "see the servers' casting, so it is estimated from the sgrender run's casting seconds per ray of "
+        "its slowest rank times the rays per rank per pass, and the rest of the wall time is IceT "
+        "compositing, the transfer to the client and display.",
+        "",
+    )
+    r.add(
+        *table(
+            ["program", "ranks", "passes", "casting", "gather / compositing", "display", "other", "per pass"],
+            [phase_row(t) for t in data["timing"]],
+        )
+    )
+    restarts = [
+        f"{slots_text(t['slots'])} {sec(t['restart_pass_s'])}" for t in data["timing"] if t["program"] == "pvserver"
+    ]
     if restarts:
         r.add(f"pvserver's restart passes (the geometry AllReduce, a new ray caster): {', '.join(restarts)}.", "")
 
 
 def section_multihost_bytes(r, data):
-    r.add("### Bytes per frame", "",
-          "sgrender on 2 hosts, the bytes on the links (each host's veth) and on each host's loopback "
-          f"(ranks on one host), less those of the same command at {'x'.join(map(str, data['baseline_size']))} "
-          "beyond its own payload (start-up, MPI initialisation). The payload is the gather's: every rank but "
-          "rank 0 sends 8 bytes per pixel it rendered (between hosts: the pixels of h2's ranks).", "")
-    rows = [[f"{e['image'][0]}x{e['image'][1]}", slots_text(e["slots"]), size(e["per_frame"]["inter_host"]),
-             f"{e['per_pixel']['inter_host']:.2f} ({e['expected_per_pixel']['inter_host']:.2f})",
-             size(e["per_frame"]["intra_host"]),
-             f"{e['per_pixel']['intra_host']:.2f} ({e['expected_per_pixel']['intra_host']:.2f})"]
-            for e in data["bytes"]]
-    r.add(*table(["image", "ranks", "between hosts per frame", "bytes per pixel (payload)", "within hosts per frame",
-                  "bytes per pixel (payload)"], rows))
+    r.add(
+        "### Bytes per frame",
+        "",
+        "sgrender on 2 hosts, the bytes on the links (each host's veth) and on each host's loopback "
+        f"(ranks on one host), less those of the same command at {'x'.join(map(str, data['baseline_size']))} "
+        "beyond its own payload (start-up, MPI initialisation). The payload is the gather's: every rank but "
+        "rank 0 sends 8 bytes per pixel it rendered (between hosts: the pixels of h2's ranks).",
+        "",
+    )
+    rows = [
+        [
+            f"{e['image'][0]}x{e['image'][1]}",
+            slots_text(e["slots"]),
+            size(e["per_frame"]["inter_host"]),
+            f"{e['per_pixel']['inter_host']:.2f} ({e['expected_per_pixel']['inter_host']:.2f})",
+            size(e["per_frame"]["intra_host"]),
+            f"{e['per_pixel']['intra_host']:.2f} ({e['expected_per_pixel']['intra_host']:.2f})",
+        ]
+        for e in data["bytes"]
+    ]
+    r.add(
+        *table(
+            [
+                "image",
+                "ranks",
+                "between hosts per frame",
+                "bytes per pixel (payload)",
+                "within hosts per frame",
+                "bytes per pixel (payload)",
+            ],
+            rows,
+        )
+    )
     for t in data["timing"]:
         if t["program"] == "pvserver":
             b = t["per_pass_bytes_per_pixel"]
-            r.add(f"- pvserver {slots_text(t['slots'])}, per pass and image pixel: {b['inter_host']:.2f} bytes between "
-                  f"the server hosts, {b['intra_host']:.2f} within them, {b['to_client']:.2f} to the client; "
-                  f"{(b['inter_host'] + b['intra_host']) * t['passes_per_frame']:.1f} between ranks per frame of "
-                  f"{t['passes_per_frame']} passes (IceT composites the whole image every pass).")
+            r.add(
+                f"- pvserver {slots_text(t['slots'])}, per pass and image pixel: {b['inter_host']:.2f} bytes between "
+                f"the server hosts, {b['intra_host']:.2f} within them, {b['to_client']:.2f} to the client; "
+                f"{(b['inter_host'] + b['intra_host']) * t['passes_per_frame']:.1f} between ranks per frame of "
+                f"{t['passes_per_frame']} passes (IceT composites the whole image every pass)."
+            )
     r.add("")
 
 
 def section_multihost_model(r, m):
     w, h = m["image"]
     cal = m["networks"]["calibrated here"]
-    networks = ", ".join(f"{name}: {n['bytes_per_s'] / 1e9:.3g} GB/s, {n['latency_s'] * 1e6:.3g} us latency"
-                         for name, n in m["networks"].items() if name != "calibrated here")
+    networks = ", ".join(
+        f"{name}: {n['bytes_per_s'] / 1e9:.3g} GB/s, {n['latency_s'] * 1e6:.3g} us latency"
+        for name, n in m["networks"].items()
+        if name != "calibrated here"
+    )
     b = m["bytes_per_pixel"]
-    r.add(f"### Compositing modelled to {', '.join(map(str, m['ranks']))} ranks at {w}x{h}", "",
-          f"Networks: {networks}; calibrated here: {cal['bytes_per_s'] / 1e6:.3g} MB/s, rank 0's gather seconds "
-          f"per frame over the bytes it received per frame ({cal['from']}); it includes {cal['includes']}. "
-          f"Gather: rank 0 "
-          f"receives {b['gather']} bytes per pixel from every other rank's share, p - 1 messages in a row. "
-          f"Binary swap: log2 p rounds exchanging RGBA8 + depth ({b['composite']} bytes per pixel, "
-          f"8 N (1 - 1/p) bytes a rank), then the {b['display']}-byte colour collected on one rank. Geometry "
-          f"AllReduce (MIN, {b['geometry']} bytes per pixel) at each restart: reduce-scatter + allgather.", "")
-    rows = [[scheme, network] + [sec(s[str(p)]) for p in m["ranks"]]
-            for scheme, by_network in m["seconds"].items() for network, s in by_network.items()]
+    r.add(
+        f"### Compositing modelled to {', '.join(map(str, m['ranks']))} ranks at {w}x{h}",
+        "",
+        f"Networks: {networks}; calibrated here: {cal['bytes_per_s'] / 1e6:.3g} MB/s, rank 0's gather seconds "
+        f"per frame over the bytes it received per frame ({cal['from']}); it includes {cal['includes']}. "
+        f"Gather: rank 0 "
+        f"receives {b['gather']} bytes per pixel from every other rank's share, p - 1 messages in a row. "
+        f"Binary swap: log2 p rounds exchanging RGBA8 + depth ({b['composite']} bytes per pixel, "
+        f"8 N (1 - 1/p) bytes a rank), then the {b['display']}-byte colour collected on one rank. Geometry "
+        f"AllReduce (MIN, {b['geometry']} bytes per pixel) at each restart: reduce-scatter + allgather.",
+        "",
+    )
+    rows = [
+        [scheme, network] + [sec(s[str(p)]) for p in m["ranks"]]
+        for scheme, by_network in m["seconds"].items()
+        for network, s in by_network.items()
+    ]
     r.add(*table(["scheme", "network"] + [f"{p} ranks" for p in m["ranks"]], rows))
     check = m.get("check_against_pvserver")
     if check:
-        r.add(f"Check: the calibrated binary swap at {check['setting']} predicts "
-              f"{sec(check['binary_swap_calibrated_s'])}; pvserver's measured compositing + transfer + display was "
-              f"{sec(check['measured_composite_transfer_display_s'])}.", "")
+        r.add(
+            f"Check: the calibrated binary swap at {check['setting']} predicts "
+            f"{sec(check['binary_swap_calibrated_s'])}; pvserver's measured compositing + transfer + display was "
+            f"{sec(check['measured_composite_transfer_display_s'])}.",
+            "",
+        )
     r.add("The model leaves out: " + "; ".join(m["leaves_out"]) + ".", "")
 
 
@@ -600,15 +944,20 @@ def main(argv=None):
     pixel = load(args.results, "pixel_order.json")
     m = bu.machine()
     r = Report(args.results, args.out)
-    r.add("# Performance: speed against error", "",
-          "Generated by `Testing/Performance/report.py` from `Testing/Performance/results/*.json` "
-          "(`./sgvis bench` runs the benchmarks at their standard sizes, `./sgvis bench --full` at the "
-          "larger sizes); do not edit by hand.", "",
-          f"- report written {time.strftime('%Y-%m-%d %H:%M:%S')} at commit {bu.commit()} on "
-          f"{machine_text(m)}, {size(m['mem_total_bytes'])} memory; each section names the run, commit, "
-          "machine and build of its results.",
-          "- level n: finest mesh width 2^-n (SG++ `regular(n)`, Tasmanian depth n-1); image errors are "
-          "in 8-bit pixel units (0..255).", "")
+    r.add(
+        "# Performance: speed against error",
+        "",
+        "Generated by `Testing/Performance/report.py` from `Testing/Performance/results/*.json` "
+        "(`./sgvis bench` runs the benchmarks at their standard sizes, `./sgvis bench --full` at the "
+        "larger sizes); do not edit by hand.",
+        "",
+        f"- report written {time.strftime('%Y-%m-%d %H:%M:%S')} at commit {bu.commit()} on "
+        f"{machine_text(m)}, {size(m['mem_total_bytes'])} memory; each section names the run, commit, "
+        "machine and build of its results.",
+        "- level n: finest mesh width 2^-n (SG++ `regular(n)`, Tasmanian depth n-1); image errors are "
+        "in 8-bit pixel units (0..255).",
+        "",
+    )
     speed, core = load(args.results, "speed.json"), load(args.results, "core.json")
     top = headline(uniform, levels, speed, core)
     if top:

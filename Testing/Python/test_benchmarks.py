@@ -1,5 +1,6 @@
 """The benchmark scripts keep working: runs at their tiny sizes (--tiny) write complete, finite results.
 (Speeds are not asserted: they are measured by ./sgvis bench.)"""
+
 # ctest labels: benchmarks
 import json
 import math
@@ -23,8 +24,12 @@ def finite_numbers(value):
 
 
 def run(script, out, *args):
-    result = subprocess.run([sys.executable, os.path.join(PERFORMANCE, script), "--out", str(out), *args],
-                            capture_output=True, text=True, timeout=600)
+    result = subprocess.run(
+        [sys.executable, os.path.join(PERFORMANCE, script), "--out", str(out), *args],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert result.returncode == 0, result.stdout + result.stderr
 
 
@@ -59,21 +64,21 @@ def test_core_benchmark_writes_its_results(tmp_path):
         assert sorted(entry["speedup_vs_tasmanian"]) == sorted(threads)
         assert list(entry["sgpp"]["points_per_s"]) == ["1"] and entry["sgpp"]["points_per_s"]["1"] > 0
         assert entry["sgpp"]["max_error"] < 1 and entry["tasmanian"]["max_error"] < 1
-        times = entry["hierarchize_times_s"]   # the reported time is the median of the timed runs
+        times = entry["hierarchize_times_s"]  # the reported time is the median of the timed runs
         assert len(times) == report["repeat"] and min(times) > 0 and entry["hierarchize_s"] == statistics.median(times)
     sets = report["instruction_sets"]
     assert [e["level"] for e in sets["results"]] == [6]
     for entry in sets["results"]:
         built = [v for v in ("x86-64-v3", "native") if v not in sets["not_built"]]
         assert sorted(entry["variants"]) == sorted(built)
-        assert entry["grid_points"] == report["results"][1]["grid_points"]   # both at level 6
+        assert entry["grid_points"] == report["results"][1]["grid_points"]  # both at level 6
         for name, variant in entry["variants"].items():
             assert variant["points_per_s"] > 0, name
             assert variant["points_per_s_range"][0] <= variant["points_per_s"] <= variant["points_per_s_range"][1]
         if len(built) == 2:
             assert entry["native_over_x86_64_v3"] > 0 and entry["native_over_x86_64_v3_best"] > 0
             assert len(entry["native_over_x86_64_v3_per_round"]) == sets["rounds"] and entry["checksums_agree"]
-        if {"avx2", "fma", "bmi2"} <= set(report["machine"]["vector_flags"]):   # GCC 12 builds it here
+        if {"avx2", "fma", "bmi2"} <= set(report["machine"]["vector_flags"]):  # GCC 12 builds it here
             assert "x86-64-v3" in built and {"avx2", "fma"} <= set(entry["variants"]["x86-64-v3"]["extensions"])
     assert finite_numbers(report)
     assert (tmp_path / "core_throughput.png").stat().st_size > 1000
@@ -86,8 +91,11 @@ def test_interop_benchmark_writes_its_results(tmp_path):
     assert finite_numbers(report)
     threads = [str(t) for t in report["threads"]]
     ladders, cases = report["reading"]["ladders"], report["reading"]["cases"]
-    assert [(c["library"], c["format"]) for c in cases] == [("sgpp", "ascii"), ("tasmanian", "ascii"),
-                                                             ("tasmanian", "binary")]
+    assert [(c["library"], c["format"]) for c in cases] == [
+        ("sgpp", "ascii"),
+        ("tasmanian", "ascii"),
+        ("tasmanian", "binary"),
+    ]
     for library, ladder in ladders.items():
         levels = [e["level"] for e in ladder]
         assert levels == list(range(4, levels[-1] + 1))
@@ -106,7 +114,7 @@ def test_interop_benchmark_writes_its_results(tmp_path):
     for g in grids:
         assert 0 < g["points_in_file"] <= g["embedding_points"] and g["points"] == report["evaluation"]["points"]
         assert sorted(g["points_per_s"]) == sorted(threads) and all(v > 0 for v in g["points_per_s"].values())
-        expected = ["1"] if g["library"] == "sgpp" else threads   # SG++ single-threaded, Tasmanian thread for thread
+        expected = ["1"] if g["library"] == "sgpp" else threads  # SG++ single-threaded, Tasmanian thread for thread
         assert sorted(g["library_points_per_s"]) == sorted(expected) == sorted(g["speedup"])
         assert all(v > 0 for v in g["library_points_per_s"].values())
         assert g["max_relative_difference"] <= 1e-12
@@ -126,12 +134,12 @@ def test_multihost_benchmark_writes_its_results(tmp_path):
     assert finite_numbers(report)
     text = report_text(tmp_path, tmp_path / "report.md")
     assert "## 8. Across hosts" in text
-    if "skipped" in report:   # no test hosts (not root): the report says why
+    if "skipped" in report:  # no test hosts (not root): the report says why
         assert f"Skipped, no test hosts (network namespaces) here: {report['skipped']}" in text
         return
     assert [(t["program"], t["hosts"]) for t in report["timing"]] == [("sgrender", 1), ("sgrender", 2)]
     for t in report["timing"]:
-        phases = t["per_pass_s"]   # intervals on rank 0's clock: together its total
+        phases = t["per_pass_s"]  # intervals on rank 0's clock: together its total
         assert t["passes"] >= 1
         assert math.isclose(sum(phases.values()), t["total_s"] / t["passes"], rel_tol=1e-9), phases
     for e in report["bytes"]:
@@ -149,10 +157,15 @@ def test_multihost_benchmark_writes_its_results(tmp_path):
 
 def test_build_info_describes_this_build():
     import sparsegrid
+
     info = sparsegrid.build_info()
     assert info["build_type"] and info["compiler"]["id"] and set(info["arch_flags"]) <= set(info["kernel_flags"])
-    expected = {"auto": (["-march=x86-64-v3"], []), "x86-64-v3": (["-march=x86-64-v3"],),
-                "native": (["-march=native"],), "none": ([],)}
+    expected = {
+        "auto": (["-march=x86-64-v3"], []),
+        "x86-64-v3": (["-march=x86-64-v3"],),
+        "native": (["-march=native"],),
+        "none": ([],),
+    }
     assert info["arch_flags"] in expected[info["arch"]]
 
 
@@ -169,8 +182,12 @@ def test_pixel_order_benchmark_writes_its_results(tmp_path):
     assert report["spread"] and set(report["distribution_seconds"]["seconds"]) >= {"tiles", "golden"}
     assert report["distribution_seconds"]["render_first_preview_s"] > 0
     assert finite_numbers({k: v for k, v in report.items() if k != "spread"})
-    for name in ("pixel_first_rays.png", "pixel_distributions.png", "pixel_balance_galaxy.png",
-                 "pixel_preview_ct-head.png"):
+    for name in (
+        "pixel_first_rays.png",
+        "pixel_distributions.png",
+        "pixel_balance_galaxy.png",
+        "pixel_preview_ct-head.png",
+    ):
         assert (tmp_path / name).stat().st_size > 1000
 
 
@@ -220,7 +237,7 @@ def test_levels_benchmark_writes_its_results(tmp_path):
         assert row["build_s"] > 0 and row["frame_s"] > 0 and row["peak_rss_bytes"] > 0
         assert row["uniform_bytes"] == (2 ** row["level"] + 1) ** 3 * 4 and row["uniform_fits_in_memory"]
     level = report["uniform_stops_fitting_at_level"]
-    assert (2 ** level + 1) ** 3 * 4 > report["mem_total_bytes"] >= (2 ** (level - 1) + 1) ** 3 * 4
+    assert (2**level + 1) ** 3 * 4 > report["mem_total_bytes"] >= (2 ** (level - 1) + 1) ** 3 * 4
     assert finite_numbers(report)
     assert (tmp_path / "levels.png").stat().st_size > 1000
 
@@ -237,14 +254,24 @@ def test_parallel_benchmark_writes_its_results(tmp_path):
 
 
 def report_text(results, out):
-    result = subprocess.run([sys.executable, os.path.join(PERFORMANCE, "report.py"), "--results", str(results),
-                             "--out", str(out)], capture_output=True, text=True, timeout=120)
+    result = subprocess.run(
+        [sys.executable, os.path.join(PERFORMANCE, "report.py"), "--results", str(results), "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     return out.read_text()
 
 
-SECTION_HEADINGS = ["## 1. Against uniform grids", "## 2. Level scaling", "## 3. Speed against error",
-                    "## 4. Parallel rendering", "## 5. Preview quality", "## 6. Sparse grid evaluation"]
+SECTION_HEADINGS = [
+    "## 1. Against uniform grids",
+    "## 2. Level scaling",
+    "## 3. Speed against error",
+    "## 4. Parallel rendering",
+    "## 5. Preview quality",
+    "## 6. Sparse grid evaluation",
+]
 
 
 def test_report_has_every_section_with_or_without_results(tmp_path):

@@ -1,5 +1,6 @@
 """sgrender.py and pvserver across hosts: test hosts made of network namespaces on one machine
 (sgtesting.testhosts), Open MPI over TCP between them, a ParaView client on a host of its own."""
+
 # ctest labels: mpi paraview multihost
 import json
 import os
@@ -41,8 +42,24 @@ def command_line(pid):
 
 
 def sgrender(out, *extra):
-    return [PYTHON, SGRENDER, "--scene", "galaxy", "--level", "6", "--size", "90", "61", "--threads", "1",
-            "--out", str(out), "--stats", f"{out}.json", *extra]
+    return [
+        PYTHON,
+        SGRENDER,
+        "--scene",
+        "galaxy",
+        "--level",
+        "6",
+        "--size",
+        "90",
+        "61",
+        "--threads",
+        "1",
+        "--out",
+        str(out),
+        "--stats",
+        f"{out}.json",
+        *extra,
+    ]
 
 
 def test_sgrender_across_hosts_equals_one_rank(tmp_path):
@@ -73,22 +90,42 @@ def test_pvserver_across_hosts_with_a_client_on_a_third(tmp_path):
         servers = {"h1": 1, "h2": 1}
         launch = lambda port: hosts.mpiexec(servers, ["pvserver", f"--server-port={port}"])  # noqa: E731
         with pvserver(2, env, launch) as (port, log):
-            client = hosts.command("client", ["pvpython", str(tmp_path / "client.py"),
-                                              f"{hosts.addresses['h1']}:{port}", str(tmp_path / "forward")])
+            client = hosts.command(
+                "client",
+                ["pvpython", str(tmp_path / "client.py"), f"{hosts.addresses['h1']}:{port}", str(tmp_path / "forward")],
+            )
             result = run(client, env, timeout=240)
         assert "CLIENT-RAYS 0 RANKS 2" in result.stdout
         # Reverse: the client listens on its host, the servers connect to it.
         log = tmp_path / "reverse.log"
         with open(log, "w") as sink:
-            client = subprocess.Popen(hosts.command("client", ["pvpython", str(tmp_path / "client.py"),
-                                                               f"rc:{port}", str(tmp_path / "reverse")]),
-                                      stdout=sink, stderr=subprocess.STDOUT, env=env)
+            client = subprocess.Popen(
+                hosts.command(
+                    "client", ["pvpython", str(tmp_path / "client.py"), f"rc:{port}", str(tmp_path / "reverse")]
+                ),
+                stdout=sink,
+                stderr=subprocess.STDOUT,
+                env=env,
+            )
         try:
-            wait_until(lambda: "Accepting connection" in log.read_text() or client.poll() is not None, 120,
-                       "the client to listen")
-            server = run(hosts.mpiexec(servers, ["pvserver", "--reverse-connection",
-                                                 f"--client-host={hosts.addresses['client']}",
-                                                 f"--server-port={port}"]), env, timeout=240)
+            wait_until(
+                lambda: "Accepting connection" in log.read_text() or client.poll() is not None,
+                120,
+                "the client to listen",
+            )
+            server = run(
+                hosts.mpiexec(
+                    servers,
+                    [
+                        "pvserver",
+                        "--reverse-connection",
+                        f"--client-host={hosts.addresses['client']}",
+                        f"--server-port={port}",
+                    ],
+                ),
+                env,
+                timeout=240,
+            )
             status = client.wait(timeout=60)
         finally:
             client.kill()
@@ -108,10 +145,13 @@ def test_faults_across_hosts_end_every_process(fault, tmp_path):
     with TestHosts(["h1", "h2"]) as hosts:
         log = tmp_path / "job.log"
         with open(log, "w") as sink:
-            job = subprocess.Popen(hosts.mpiexec({"h1": 1, "h2": 1}, [PYTHON, SGRENDER, *LONG_RENDER, "--out",
-                                                                       str(tmp_path / "g")]),
-                                   stdout=sink, stderr=subprocess.STDOUT, env=hosts.mpi_env(MPI_ENV),
-                                   start_new_session=True)
+            job = subprocess.Popen(
+                hosts.mpiexec({"h1": 1, "h2": 1}, [PYTHON, SGRENDER, *LONG_RENDER, "--out", str(tmp_path / "g")]),
+                stdout=sink,
+                stderr=subprocess.STDOUT,
+                env=hosts.mpi_env(MPI_ENV),
+                start_new_session=True,
+            )
         try:
             wait_until(lambda: (tmp_path / PREVIEW).exists() or job.poll() is not None, 120, "the first preview")
             assert job.poll() is None, log.read_text()[-3000:]
@@ -179,15 +219,30 @@ def test_client_reports_lost_servers_and_stays_usable(tmp_path):
         launch = lambda port: hosts.mpiexec(servers, ["pvserver", f"--server-port={port}"])  # noqa: E731
         with pvserver(2, env, launch) as (port, _):
             with open(log, "w") as sink:
-                client = subprocess.Popen(hosts.command("client", [
-                    "pvpython", str(tmp_path / "client.py"), f"{hosts.addresses['h1']}:{port}", str(go),
-                    str(tmp_path / "usable.png")]), stdout=sink, stderr=subprocess.STDOUT, env=env)
+                client = subprocess.Popen(
+                    hosts.command(
+                        "client",
+                        [
+                            "pvpython",
+                            str(tmp_path / "client.py"),
+                            f"{hosts.addresses['h1']}:{port}",
+                            str(go),
+                            str(tmp_path / "usable.png"),
+                        ],
+                    ),
+                    stdout=sink,
+                    stderr=subprocess.STDOUT,
+                    env=env,
+                )
             try:
                 wait_until(lambda: "PAUSED" in log.read_text() or client.poll() is not None, 120, "three passes")
                 assert client.poll() is None, log.read_text()[-3000:]
                 hosts.link_down("h2")
-                wait_until(lambda: not pids_in(hosts, "h1") and not pids_in(hosts, "h2"), ENDS_WITHIN,
-                           "every server process to end")
+                wait_until(
+                    lambda: not pids_in(hosts, "h1") and not pids_in(hosts, "h2"),
+                    ENDS_WITHIN,
+                    "every server process to end",
+                )
                 go.touch()
                 status = client.wait(timeout=ENDS_WITHIN)
             finally:

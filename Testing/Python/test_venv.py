@@ -1,6 +1,7 @@
 """The test venv is made the way `./sgvis setup` makes it (Testing/make_test_venv.py), in fresh
 directories: Tasmanian and SG++ evaluate whether or not pip sees the `wheel` package, and a venv
 that lost Tasmanian's library links is repaired by the next run."""
+
 # ctest labels: setup
 import glob
 import os

@@ -1,5 +1,5 @@
-// A deliberately plain evaluator for the tests: it sums every coefficient times its product of hats,
-// sharing nothing with sgEvaluator but the storage order.
+// A deliberately plain evaluator for the tests: it sums every coefficient times its product of
+// hats, sharing nothing with sgEvaluator but the storage order.
 #ifndef ReferenceEvaluator_h
 #define ReferenceEvaluator_h
 

@@ -26,8 +26,9 @@ TEST(Evaluator, EqualsReferenceAtRandomPoints)
   {
     for (int n = 2; n <= 10; ++n)
     {
-      const SparseGrid grid = SparseGrid::FromFunction(
-        n, boundary ? FieldFunction(Trig) : FieldFunction(reference::SmoothBump), UnitBounds, boundary);
+      const SparseGrid grid = SparseGrid::FromFunction(n,
+        boundary ? FieldFunction(Trig) : FieldFunction(reference::SmoothBump), UnitBounds,
+        boundary);
       const std::int64_t count = n <= 8 ? 300 : 40;
       const std::vector<double> xyz = reference::RandomPoints(count, 17 + n);
       std::vector<double> got(count);
@@ -45,7 +46,8 @@ TEST(Evaluator, EqualsReferenceAtRandomPoints)
 TEST(Evaluator, WorldBoundsMapAffinely)
 {
   const Bounds bounds = { -5.0, 5.0, 100.0, 101.0, -1e-3, 1e-3 };
-  auto f = [&](const double* xyz, std::int64_t count, double* values) {
+  auto f = [&](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
     {
       double unit[3];
@@ -99,12 +101,14 @@ TEST(Evaluator, GradientMatchesDifferencesInsideCells)
     for (int d = 0; d < 3; ++d)
     {
       // Skip the rare sample within h of a plane x_d = m 2^-7, where the gradient jumps.
-      const double cell = std::ldexp((p[d] - bounds[2 * d]) / (bounds[2 * d + 1] - bounds[2 * d]), 7);
+      const double cell =
+        std::ldexp((p[d] - bounds[2 * d]) / (bounds[2 * d + 1] - bounds[2 * d]), 7);
       if (cell - std::floor(cell) > 1 - 1e-4)
         continue;
       double q[3] = { p[0], p[1], p[2] };
       q[d] += h;
-      const double forward = (eval.Evaluate(q[0], q[1], q[2]) - eval.Evaluate(p[0], p[1], p[2])) / h;
+      const double forward =
+        (eval.Evaluate(q[0], q[1], q[2]) - eval.Evaluate(p[0], p[1], p[2])) / h;
       ASSERT_NEAR(g[d], forward, 1e-5 * std::max(1.0, std::abs(forward))) << k << " dim " << d;
     }
   }

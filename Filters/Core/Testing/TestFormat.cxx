@@ -51,7 +51,8 @@ SparseGrid Sample(bool boundary)
 {
   return SparseGrid::FromFunction(
     5,
-    [](const double* xyz, std::int64_t count, double* values) {
+    [](const double* xyz, std::int64_t count, double* values)
+    {
       for (std::int64_t k = 0; k < count; ++k)
         values[k] = std::sin(xyz[3 * k]) + xyz[3 * k + 1] * xyz[3 * k + 2];
     },
@@ -125,7 +126,8 @@ TEST(Format, EveryCorruptionHasItsOwnMessage)
     const char* Expect;
     std::function<void(std::vector<char>&)> Corrupt;
   };
-  auto putU32 = [](std::vector<char>& b, std::size_t at, std::uint32_t v) { std::memcpy(&b[at], &v, 4); };
+  auto putU32 = [](std::vector<char>& b, std::size_t at, std::uint32_t v)
+  { std::memcpy(&b[at], &v, 4); };
   auto putF64 = [](std::vector<char>& b, std::size_t at, double v) { std::memcpy(&b[at], &v, 8); };
   const std::vector<Case> cases = {
     { "wrong magic", [](std::vector<char>& b) { b[0] = 'X'; } },
@@ -136,7 +138,12 @@ TEST(Format, EveryCorruptionHasItsOwnMessage)
     { "count mismatch", [&](std::vector<char>& b) { putU32(b, 16, 6); } },
     { "count mismatch", [&](std::vector<char>& b) { b[72] ^= 1; } },
     { "value name length", [&](std::vector<char>& b) { putU32(b, 20, 1u << 30); } },
-    { "invalid bounds", [&](std::vector<char>& b) { putF64(b, 32, 0.0); putF64(b, 24, 0.0); } },
+    { "invalid bounds",
+      [&](std::vector<char>& b)
+      {
+        putF64(b, 32, 0.0);
+        putF64(b, 24, 0.0);
+      } },
     { "invalid bounds", [&](std::vector<char>& b) { putF64(b, 40, 5.0); } },
     { "invalid bounds", [&](std::vector<char>& b) { putF64(b, 56, std::nan("")); } },
     { "truncated: expected", [](std::vector<char>& b) { b.resize(b.size() - 9); } },
@@ -146,9 +153,17 @@ TEST(Format, EveryCorruptionHasItsOwnMessage)
     { "checksum mismatch", [&](std::vector<char>& b) { b[coefficients + 8 * 5 + 3] ^= 0x10; } },
     { "checksum mismatch", [](std::vector<char>& b) { b[b.size() - 1] ^= 1; } },
     { "coefficient 3 is NaN",
-      [&](std::vector<char>& b) { putF64(b, coefficients + 24, std::nan("")); Reseal(b); } },
+      [&](std::vector<char>& b)
+      {
+        putF64(b, coefficients + 24, std::nan(""));
+        Reseal(b);
+      } },
     { "coefficient 0 is infinite",
-      [&](std::vector<char>& b) { putF64(b, coefficients, -INFINITY); Reseal(b); } },
+      [&](std::vector<char>& b)
+      {
+        putF64(b, coefficients, -INFINITY);
+        Reseal(b);
+      } },
   };
   for (const Case& c : cases)
   {

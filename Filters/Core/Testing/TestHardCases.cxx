@@ -58,7 +58,8 @@ TEST(HardCases, StepIsExactAtNodesAndBoundedBetween)
 {
   // A sphere of value 1 in a field of 0: the jump cannot be resolved, but nodes stay exact, values
   // between stay within the span of the surpluses' sum, and the L1 error shrinks with the level.
-  auto step = [](const double* xyz, std::int64_t count, double* values) {
+  auto step = [](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
     {
       const double dx = xyz[3 * k] - 0.5, dy = xyz[3 * k + 1] - 0.5, dz = xyz[3 * k + 2] - 0.5;
@@ -92,7 +93,8 @@ TEST(HardCases, StepIsExactAtNodesAndBoundedBetween)
 
 TEST(HardCases, SteepTanhConverges)
 {
-  auto steep = [](const double* xyz, std::int64_t count, double* values) {
+  auto steep = [](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
     {
       const double x = xyz[3 * k], y = xyz[3 * k + 1], z = xyz[3 * k + 2];
@@ -110,11 +112,13 @@ TEST(HardCases, LargeOffsetKeepsRelativeAccuracy)
 {
   // 1e9 + small wave with a boundary grid: the constant lives in the boundary hats, the wave in
   // the surpluses, so the error relative to 1e9 stays at 1e-14 (a few dozen roundings).
-  auto offset = [](const double* xyz, std::int64_t count, double* values) {
+  auto offset = [](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
       values[k] = 1e9 + std::sin(3 * xyz[3 * k]) * std::cos(2 * xyz[3 * k + 1]) + xyz[3 * k + 2];
   };
-  auto wave = [](const double* xyz, std::int64_t count, double* values) {
+  auto wave = [](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
       values[k] = std::sin(3 * xyz[3 * k]) * std::cos(2 * xyz[3 * k + 1]) + xyz[3 * k + 2];
   };
@@ -127,7 +131,8 @@ TEST(HardCases, LargeOffsetKeepsRelativeAccuracy)
 
 TEST(HardCases, TinyValuesAroundTenToMinus300)
 {
-  auto tiny = [](const double* xyz, std::int64_t count, double* values) {
+  auto tiny = [](const double* xyz, std::int64_t count, double* values)
+  {
     reference::SmoothBump(xyz, count, values);
     for (std::int64_t k = 0; k < count; ++k)
       values[k] *= 1e-300;
@@ -167,9 +172,11 @@ TEST(HardCases, BoundaryOutsideAndNonFinitePoints)
   EXPECT_EQ(gradients[5], 0.0);
 
   // With boundary hats the faces carry the function: a trilinear field is reproduced everywhere.
-  auto trilinear = [](const double* xyz, std::int64_t count, double* values) {
+  auto trilinear = [](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
-      values[k] = 2 + xyz[3 * k] - 3 * xyz[3 * k + 1] * xyz[3 * k + 2] + xyz[3 * k] * xyz[3 * k + 1] * xyz[3 * k + 2];
+      values[k] = 2 + xyz[3 * k] - 3 * xyz[3 * k + 1] * xyz[3 * k + 2] +
+        xyz[3 * k] * xyz[3 * k + 1] * xyz[3 * k + 2];
   };
   const Errors errors = Measure(4, trilinear, true);
   EXPECT_LE(errors.Random, 1e-14);
@@ -186,7 +193,8 @@ TEST(HardCases, ValuesOnDyadicPlanesAreContinuous)
   {
     const double plane = m / 256.0;
     const double on = eval.Evaluate(plane, 0.37, plane);
-    const double expected = reference::Evaluate(grid, std::array<double, 3>{ plane, 0.37, plane }.data());
+    const double expected =
+      reference::Evaluate(grid, std::array<double, 3>{ plane, 0.37, plane }.data());
     EXPECT_NEAR(on, expected, 1e-14);
     EXPECT_NEAR(on, eval.Evaluate(std::nextafter(plane, 0.0), 0.37, plane), 1e-12);
     EXPECT_NEAR(on, eval.Evaluate(std::nextafter(plane, 1.0), 0.37, plane), 1e-12);

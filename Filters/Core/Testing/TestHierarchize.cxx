@@ -49,7 +49,8 @@ TEST(Hierarchize, InterpolantReproducesNodalValues)
       double worst = 0.0;
       for (std::size_t k = 0; k < got.size(); ++k)
       {
-        worst = std::max(worst, std::abs(got[k] - expected[k]) / std::max(1.0, std::abs(expected[k])));
+        worst =
+          std::max(worst, std::abs(got[k] - expected[k]) / std::max(1.0, std::abs(expected[k])));
       }
       EXPECT_LE(worst, 1e-13) << "level " << n << " boundary " << boundary;
     }
@@ -107,12 +108,14 @@ TEST(Hierarchize, FromNodalValuesEqualsFromFunction)
   EXPECT_EQ(std::memcmp(a.GetCoefficients(), b.GetCoefficients(),
               8 * static_cast<std::size_t>(a.GetNumberOfPoints())),
     0);
-  EXPECT_THROW(SparseGrid::FromNodalValues(7, std::vector<double>(10), Shifted), std::invalid_argument);
+  EXPECT_THROW(
+    SparseGrid::FromNodalValues(7, std::vector<double>(10), Shifted), std::invalid_argument);
 }
 
 TEST(Hierarchize, NonFiniteFunctionValuesAreRejected)
 {
-  auto bad = [](const double* xyz, std::int64_t count, double* values) {
+  auto bad = [](const double* xyz, std::int64_t count, double* values)
+  {
     for (std::int64_t k = 0; k < count; ++k)
       values[k] = xyz[3 * k] > 0.7 ? std::nan("") : 1.0;
   };

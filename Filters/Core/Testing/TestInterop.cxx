@@ -20,7 +20,8 @@ SparseGrid Sample(int level, bool boundary)
 {
   return SparseGrid::FromFunction(
     level,
-    [](const double* xyz, std::int64_t count, double* values) {
+    [](const double* xyz, std::int64_t count, double* values)
+    {
       for (std::int64_t k = 0; k < count; ++k)
         values[k] = std::exp(xyz[3 * k]) * std::cos(3 * xyz[3 * k + 1]) + xyz[3 * k + 2];
     },
@@ -64,11 +65,13 @@ TEST(Embedding, PointsOfARegularGridGiveThatGrid)
     const SparseGrid grid = Sample(4, boundary);
     std::vector<HierarchicalPoint> points;
     std::vector<double> surpluses;
-    ForEachPoint(grid.GetLayout(), [&](std::int64_t k, const HierarchicalPoint& p) {
-      EXPECT_EQ(CoefficientIndex(grid.GetLayout(), p), k);
-      points.push_back(p);
-      surpluses.push_back(grid.GetCoefficients()[k]);
-    });
+    ForEachPoint(grid.GetLayout(),
+      [&](std::int64_t k, const HierarchicalPoint& p)
+      {
+        EXPECT_EQ(CoefficientIndex(grid.GetLayout(), p), k);
+        points.push_back(p);
+        surpluses.push_back(grid.GetCoefficients()[k]);
+      });
     // Reversed, so that storage order is not what makes the result right.
     std::reverse(points.begin(), points.end());
     std::reverse(surpluses.begin(), surpluses.end());
@@ -93,23 +96,42 @@ TEST(Embedding, SmallestLevelHoldsTheDeepestPoint)
 
 TEST(Embedding, RefusesInvalidRepeatedAndNonFinitePoints)
 {
-  EXPECT_NE(ErrorOf([] { EmbedPoints({ Point({ 2, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "f: "); })
-              .find("f: point 0 (level 2 1 1, index 2 1 1): along x index 2 is not a hat of level 2"),
+  EXPECT_NE(
+    ErrorOf(
+      [] {
+        EmbedPoints({ Point({ 2, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "f: ");
+      })
+      .find("f: point 0 (level 2 1 1, index 2 1 1): along x index 2 is not a hat of level 2"),
     std::string::npos);
-  EXPECT_NE(ErrorOf([] { EmbedPoints({ Point({ 1, 0, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", ""); })
-              .find("level 0 is the boundary, which this grid has not"),
+  EXPECT_NE(
+    ErrorOf(
+      [] {
+        EmbedPoints({ Point({ 1, 0, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "");
+      })
+      .find("level 0 is the boundary, which this grid has not"),
     std::string::npos);
-  EXPECT_NE(ErrorOf([] { EmbedPoints({ Point({ 0, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, true, "v", ""); })
-              .find("index 2 is not a hat of level 0"),
+  EXPECT_NE(
+    ErrorOf(
+      [] {
+        EmbedPoints({ Point({ 0, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, true, "v", "");
+      })
+      .find("index 2 is not a hat of level 0"),
     std::string::npos);
-  EXPECT_NE(ErrorOf([] {
-    EmbedPoints({ Point({ 1, 2, 1 }, { 1, 3, 1 }), Point({ 1, 1, 1 }, { 1, 1, 1 }),
-                  Point({ 1, 2, 1 }, { 1, 3, 1 }) },
-      { 1.0, 2.0, 3.0 }, UnitBounds, false, "v", "");
-  }).find("point 2 (level 1 2 1, index 1 3 1) repeats point 0"),
+  EXPECT_NE(ErrorOf(
+              []
+              {
+                EmbedPoints({ Point({ 1, 2, 1 }, { 1, 3, 1 }), Point({ 1, 1, 1 }, { 1, 1, 1 }),
+                              Point({ 1, 2, 1 }, { 1, 3, 1 }) },
+                  { 1.0, 2.0, 3.0 }, UnitBounds, false, "v", "");
+              })
+              .find("point 2 (level 1 2 1, index 1 3 1) repeats point 0"),
     std::string::npos);
-  EXPECT_NE(ErrorOf([] { EmbedPoints({ Point({ 1, 1, 1 }, { 1, 1, 1 }) }, { NAN }, UnitBounds, false, "v", ""); })
-              .find("the surplus of point 0 (level 1 1 1, index 1 1 1) is NaN"),
+  EXPECT_NE(
+    ErrorOf(
+      [] {
+        EmbedPoints({ Point({ 1, 1, 1 }, { 1, 1, 1 }) }, { NAN }, UnitBounds, false, "v", "");
+      })
+      .find("the surplus of point 0 (level 1 1 1, index 1 1 1) is NaN"),
     std::string::npos);
 }
 
@@ -124,10 +146,13 @@ TEST(Embedding, RefusesAnEmbeddingThatDoesNotFitBeforeAllocating)
   catch (const OutOfMemory& error)
   {
     const std::string message = error.what();
-    EXPECT_NE(message.find("big: the regular grid that holds its 1 points (level 26"), std::string::npos) << message;
+    EXPECT_NE(
+      message.find("big: the regular grid that holds its 1 points (level 26"), std::string::npos)
+      << message;
     EXPECT_NE(message.find(" GB ("), std::string::npos) << message;
   }
-  EXPECT_THROW(EmbedPoints({ Point({ 30, 30, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", ""),
+  EXPECT_THROW(
+    EmbedPoints({ Point({ 30, 30, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", ""),
     OutOfMemory);
 }
 
@@ -158,29 +183,43 @@ TEST(SGpp, ReadsOlderStorageVersionsAndPlainSurplusLists)
 TEST(SGpp, NamesWhatIsWrong)
 {
   const std::string good = SGppGridText(Sample(2, false));
-  auto error = [&](const std::string& text, const std::vector<double>& s = std::vector<double>(7, 1.0)) {
-    return ErrorOf([&] { FromSGpp(text, s, "v", "g: "); });
-  };
-  auto replaced = [&](const std::string& from, const std::string& to) {
+  auto error =
+    [&](const std::string& text, const std::vector<double>& s = std::vector<double>(7, 1.0))
+  { return ErrorOf([&] { FromSGpp(text, s, "v", "g: "); }); };
+  auto replaced = [&](const std::string& from, const std::string& to)
+  {
     std::string text = good;
     text.replace(text.find(from), from.size(), to);
     return text;
   };
   EXPECT_EQ(error(good), "no error");
-  EXPECT_NE(error(replaced("linear", "modlinear")).find("SG++ grid type 'modlinear' is not supported"), std::string::npos);
-  EXPECT_NE(error(replaced("9 3 7", "9 2 7")).find("dimension 2: only 3-dimensional"), std::string::npos);
-  EXPECT_NE(error(replaced("9 3 7", "12 3 7")).find("storage version 12 is newer"), std::string::npos);
+  EXPECT_NE(
+    error(replaced("linear", "modlinear")).find("SG++ grid type 'modlinear' is not supported"),
+    std::string::npos);
+  EXPECT_NE(
+    error(replaced("9 3 7", "9 2 7")).find("dimension 2: only 3-dimensional"), std::string::npos);
+  EXPECT_NE(
+    error(replaced("9 3 7", "12 3 7")).find("storage version 12 is newer"), std::string::npos);
   EXPECT_NE(error(replaced("9 3 7\n0", "9 3 7\n1")).find("analytic stretching"), std::string::npos);
   EXPECT_NE(error(replaced("9 3 7", "9 3 8")).find("truncated"), std::string::npos);
   EXPECT_NE(error(good.substr(0, good.size() - 3)).find("truncated"), std::string::npos);
   EXPECT_NE(error(good + "x").find("unexpected text after the last point"), std::string::npos);
-  EXPECT_NE(error(replaced("2 1 1 1 1 1", "2 5 1 1 1 1")).find("index 5 is not a hat of level 2"), std::string::npos);
-  EXPECT_NE(error(replaced("2 1 1 1 1 1", "1 1 1 1 1 1")).find("repeats point 0"), std::string::npos);
-  EXPECT_NE(error(replaced("-1.50000000000000000e+00 2.", "-1.50000000000000000e+00 -2.")).find("invalid bounding box"), std::string::npos);
-  EXPECT_NE(error(good, std::vector<double>(6, 1.0)).find("7 points but there are 6 surpluses"), std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, 2.0", "s: "); }).find("s: truncated"), std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, abc]", "s: "); }).find("a surplus must be a number, got 'abc' (surplus 1)"), std::string::npos);
-  EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("", "s: "); }).find("holds no surpluses"), std::string::npos);
+  EXPECT_NE(error(replaced("2 1 1 1 1 1", "2 5 1 1 1 1")).find("index 5 is not a hat of level 2"),
+    std::string::npos);
+  EXPECT_NE(
+    error(replaced("2 1 1 1 1 1", "1 1 1 1 1 1")).find("repeats point 0"), std::string::npos);
+  EXPECT_NE(error(replaced("-1.50000000000000000e+00 2.", "-1.50000000000000000e+00 -2."))
+              .find("invalid bounding box"),
+    std::string::npos);
+  EXPECT_NE(error(good, std::vector<double>(6, 1.0)).find("7 points but there are 6 surpluses"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, 2.0", "s: "); }).find("s: truncated"),
+    std::string::npos);
+  EXPECT_NE(ErrorOf([] { ParseSGppSurpluses("[1.0, abc]", "s: "); })
+              .find("a surplus must be a number, got 'abc' (surplus 1)"),
+    std::string::npos);
+  EXPECT_NE(
+    ErrorOf([] { ParseSGppSurpluses("", "s: "); }).find("holds no surpluses"), std::string::npos);
 }
 
 TEST(SGpp, EveryTruncationIsAnError)
@@ -222,25 +261,37 @@ TEST(Tasmanian, EveryTruncationIsAnError)
 TEST(Tasmanian, NamesWhatIsUnsupported)
 {
   const std::string good = TasmanianBytes(Sample(2, false), false);
-  auto error = [&](const std::string& from, const std::string& to) {
+  auto error = [&](const std::string& from, const std::string& to)
+  {
     std::string text = good;
     text.replace(text.find(from), from.size(), to);
     return ErrorOf([&] { FromTasmanian(text, "v", "t: "); });
   };
-  EXPECT_NE(error("localpolynomial", "global").find("a Tasmanian 'global' grid"), std::string::npos);
+  EXPECT_NE(
+    error("localpolynomial", "global").find("a Tasmanian 'global' grid"), std::string::npos);
   EXPECT_NE(error("3 1 1 ", "2 1 1 ").find("2 dimensions"), std::string::npos);
-  EXPECT_NE(error("3 1 1 ", "3 2 1 ").find("2 outputs: only grids with one output"), std::string::npos);
+  EXPECT_NE(
+    error("3 1 1 ", "3 2 1 ").find("2 outputs: only grids with one output"), std::string::npos);
   EXPECT_NE(error("3 1 1 ", "3 1 2 ").find("order 2 are not supported"), std::string::npos);
   EXPECT_NE(error("3 1 1 ", "3 1 0 ").find("order 0 (piecewise constant)"), std::string::npos);
-  EXPECT_NE(error("localp-zero", "semi-localp").find("rule 'semi-localp' is not supported"), std::string::npos);
+  EXPECT_NE(error("localp-zero", "semi-localp").find("rule 'semi-localp' is not supported"),
+    std::string::npos);
   EXPECT_NE(error("nonconformal", "asinconformal").find("asin conformal map"), std::string::npos);
   EXPECT_NE(error("static", "constructing").find("dynamic construction"), std::string::npos);
-  EXPECT_NE(error("1 3 7 0 0 0", "1 3 7 0 0 1").find("repeat or are not in Tasmanian's sorted order"), std::string::npos);
-  EXPECT_NE(error("custom\n-1.50000000000000000e+00", "custom\nnan").find("invalid domain transform"), std::string::npos);
-  EXPECT_NE(error("TASMANIAN SG end", "TASMANIAN SG fin").find("does not end with 'TASMANIAN SG end'"), std::string::npos);
+  EXPECT_NE(
+    error("1 3 7 0 0 0", "1 3 7 0 0 1").find("repeat or are not in Tasmanian's sorted order"),
+    std::string::npos);
+  EXPECT_NE(
+    error("custom\n-1.50000000000000000e+00", "custom\nnan").find("invalid domain transform"),
+    std::string::npos);
+  EXPECT_NE(
+    error("TASMANIAN SG end", "TASMANIAN SG fin").find("does not end with 'TASMANIAN SG end'"),
+    std::string::npos);
   // A surplus that is not finite names the point.
   const std::size_t at = good.find('\n', good.find("\n1 3 7") + 1) + 3;
   std::string text = good;
   text.replace(at, text.find(' ', at) - at, "inf");
-  EXPECT_NE(ErrorOf([&] { FromTasmanian(text, "v", ""); }).find("the surplus of point 0 (0, 0, 0) is infinite"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { FromTasmanian(text, "v", ""); })
+              .find("the surplus of point 0 (0, 0, 0) is infinite"),
+    std::string::npos);
 }

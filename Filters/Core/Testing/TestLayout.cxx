@@ -13,7 +13,8 @@ using namespace sparsegrid;
 
 namespace
 {
-/// Level of the coordinate p / 2^n on the full grid: 0 on the boundary, n - (trailing zeros) inside.
+/// Level of the coordinate p / 2^n on the full grid: 0 on the boundary, n - (trailing zeros)
+/// inside.
 int CoordinateLevel(std::int64_t p, int n)
 {
   if (p == 0 || p == (std::int64_t(1) << n))
@@ -29,8 +30,8 @@ int CoordinateLevel(std::int64_t p, int n)
   return level;
 }
 
-/// Nodes of the sparse grid found by scanning the full grid (2^n + 1)^3 and keeping every node whose
-/// levels satisfy the selection rule: independent of Layout's enumeration.
+/// Nodes of the sparse grid found by scanning the full grid (2^n + 1)^3 and keeping every node
+/// whose levels satisfy the selection rule: independent of Layout's enumeration.
 std::set<std::tuple<std::int64_t, std::int64_t, std::int64_t>> NodesByScan(int n, bool boundary)
 {
   std::set<std::tuple<std::int64_t, std::int64_t, std::int64_t>> nodes;
@@ -39,7 +40,8 @@ std::set<std::tuple<std::int64_t, std::int64_t, std::int64_t>> NodesByScan(int n
     for (std::int64_t b = 0; b <= side; ++b)
       for (std::int64_t c = 0; c <= side; ++c)
       {
-        const int la = CoordinateLevel(a, n), lb = CoordinateLevel(b, n), lc = CoordinateLevel(c, n);
+        const int la = CoordinateLevel(a, n), lb = CoordinateLevel(b, n),
+                  lc = CoordinateLevel(c, n);
         if (!boundary && (la == 0 || lb == 0 || lc == 0))
           continue;
         if (std::max(la, 1) + std::max(lb, 1) + std::max(lc, 1) <= n + 2)
@@ -140,7 +142,8 @@ TEST(Layout, OversizedGridIsRefusedBeforeAllocating)
     const std::string message = error.what();
     EXPECT_NE(message.find("level 26"), std::string::npos) << message;
     EXPECT_NE(message.find("bytes"), std::string::npos) << message;
-    EXPECT_NE(message.find(std::to_string(static_cast<long long>(8 * Layout::CountPoints(26, false)))),
+    EXPECT_NE(
+      message.find(std::to_string(static_cast<long long>(8 * Layout::CountPoints(26, false)))),
       std::string::npos)
       << message;
   }
@@ -153,9 +156,9 @@ TEST(Layout, OversizedGridIsRefusedBeforeAllocating)
 TEST(Layout, BadBoundsAreRejected)
 {
   const double nan = std::nan("");
-  for (Bounds bounds : { Bounds{ 0, 0, 0, 1, 0, 1 }, Bounds{ 0, 1, 1, 0, 0, 1 },
-         Bounds{ 0, 1, 0, 1, nan, 1 }, Bounds{ 0, INFINITY, 0, 1, 0, 1 },
-         Bounds{ -1e308, 1e308, 0, 1, 0, 1 } })
+  for (Bounds bounds :
+    { Bounds{ 0, 0, 0, 1, 0, 1 }, Bounds{ 0, 1, 1, 0, 0, 1 }, Bounds{ 0, 1, 0, 1, nan, 1 },
+      Bounds{ 0, INFINITY, 0, 1, 0, 1 }, Bounds{ -1e308, 1e308, 0, 1, 0, 1 } })
   {
     EXPECT_THROW(SparseGrid(3, bounds), std::invalid_argument);
   }

@@ -48,7 +48,7 @@ double LargestError(vtkImageDataToSparseGrid* convert, const double bounds[6])
   }
   return largest;
 }
-}
+} // namespace
 
 int TestImageDataToSparseGrid(int, char*[])
 {

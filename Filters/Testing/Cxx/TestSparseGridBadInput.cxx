@@ -59,7 +59,7 @@ void WriteFile(const std::string& fileName, const std::string& bytes)
 {
   std::ofstream(fileName, std::ios::binary) << bytes;
 }
-}
+} // namespace
 
 int TestSparseGridBadInput(int argc, char* argv[])
 {

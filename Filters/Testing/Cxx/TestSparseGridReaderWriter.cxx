@@ -77,7 +77,7 @@ bool RoundTrip(vtkSparseGridSource* source, vtkSparseGridWriter* writer,
   reader->Update();
   return SameGrid(source->GetOutput(), reader->GetOutput(), fileName);
 }
-}
+} // namespace
 
 int TestSparseGridReaderWriter(int argc, char* argv[])
 {

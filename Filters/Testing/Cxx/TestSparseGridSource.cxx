@@ -152,8 +152,8 @@ bool CheckCentreLines(vtkSparseGridSource* source)
       const double expected = MarschnerLobb(p[0], p[1], p[2]);
       if (std::abs(nodeValues->GetTuple1(k) - expected) > tolerance)
       {
-        std::cerr << "Node (" << p[0] << ", " << p[1] << ", " << p[2] << "): "
-                  << nodeValues->GetTuple1(k) << ", the scene is " << expected << "\n";
+        std::cerr << "Node (" << p[0] << ", " << p[1] << ", " << p[2]
+                  << "): " << nodeValues->GetTuple1(k) << ", the scene is " << expected << "\n";
         return false;
       }
       if (k < cells)
@@ -162,8 +162,7 @@ bool CheckCentreLines(vtkSparseGridSource* source)
         if (std::abs(midValues->GetTuple1(k) - linear) > tolerance)
         {
           std::cerr << "Axis " << axis << ", between nodes " << k << " and " << k + 1 << ": "
-                    << midValues->GetTuple1(k) << ", linear interpolation gives " << linear
-                    << "\n";
+                    << midValues->GetTuple1(k) << ", linear interpolation gives " << linear << "\n";
           return false;
         }
       }
@@ -223,7 +222,7 @@ bool CheckMask(vtkSparseGridSource* source)
   }
   return true;
 }
-}
+} // namespace
 
 int TestSparseGridSource(int, char*[])
 {

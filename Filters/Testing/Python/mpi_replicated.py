@@ -1,5 +1,6 @@
 """Run under mpiexec: every rank asks the source and the reader for its piece and must get the
 whole grid. Rank 0 prints one line per rank: rank, coefficient count, sha256 of the coefficients."""
+
 import hashlib
 import sys
 
@@ -32,8 +33,9 @@ reader.UpdatePiece(rank, size, 0)
 lines = []
 for output in (image, reader.GetOutput()):
     coefficients = numpy_support.vtk_to_numpy(sparsegrid.vtkSparseGridImage.GetCoefficients(output))
-    lines.append(f"{rank} {len(coefficients)} {hashlib.sha256(coefficients.tobytes()).hexdigest()} "
-                 f"{output.GetExtent()}")
+    lines.append(
+        f"{rank} {len(coefficients)} {hashlib.sha256(coefficients.tobytes()).hexdigest()} {output.GetExtent()}"
+    )
 everything = MPI.COMM_WORLD.gather(lines, root=0)
 if rank == 0:
     for rank_lines in everything:

@@ -1,4 +1,5 @@
 """The sparsegrid Python API over the numeric core."""
+
 # ctest labels: core
 import threading
 import time
@@ -26,8 +27,7 @@ def test_point_counts_follow_closed_form():
 
 
 def test_from_function_interpolates_at_the_nodes():
-    g = sparsegrid.SparseGrid.from_function(8, lambda p: wavy(to_unit(p)), bounds=BOUNDS,
-                                            boundary=True, name="wavy")
+    g = sparsegrid.SparseGrid.from_function(8, lambda p: wavy(to_unit(p)), bounds=BOUNDS, boundary=True, name="wavy")
     assert (g.level, g.boundary, g.name) == (8, True, "wavy")
     assert g.bounds == [list(b) for b in BOUNDS]
     pts = g.points()
@@ -102,8 +102,9 @@ def test_thread_count_does_not_change_results(rng):
 
 def test_special_points():
     g = sparsegrid.SparseGrid.from_function(6, smooth_bump)
-    pts = np.array([[0.0, 0.5, 0.5], [1.0, 1.0, 1.0], [1.5, 0.5, 0.5], [np.nan, 0.5, 0.5],
-                    [0.5, np.inf, 0.5], [0.5, 0.5, 0.5]])
+    pts = np.array(
+        [[0.0, 0.5, 0.5], [1.0, 1.0, 1.0], [1.5, 0.5, 0.5], [np.nan, 0.5, 0.5], [0.5, np.inf, 0.5], [0.5, 0.5, 0.5]]
+    )
     v = g.evaluate(pts)
     assert v[0] == 0.0 and v[1] == 0.0 and v[2] == 0.0
     assert np.isnan(v[3]) and np.isnan(v[4])
@@ -111,8 +112,9 @@ def test_special_points():
 
 
 def test_save_load_round_trip(tmp_path):
-    g = sparsegrid.SparseGrid.from_function(7, lambda p: wavy(to_unit(p)), bounds=BOUNDS,
-                                            boundary=True, name="temperature")
+    g = sparsegrid.SparseGrid.from_function(
+        7, lambda p: wavy(to_unit(p)), bounds=BOUNDS, boundary=True, name="temperature"
+    )
     path = tmp_path / "t.sgrid"
     g.save(str(path))
     back = sparsegrid.SparseGrid.load(str(path))

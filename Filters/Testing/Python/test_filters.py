@@ -1,4 +1,5 @@
 """SparseGrid::Filters: the sparse grid image in VTK pipelines."""
+
 # ctest labels: filters
 import os
 
@@ -47,7 +48,8 @@ def test_source_parameters_change_the_field():
     assert not np.array_equal(a, b)
     narrow = make_source("marschner-lobb", 5, Frequency=3.0, Alpha=0.5).GetOutput()
     ref = sparsegrid.SparseGrid.from_function(
-        5, lambda p: SCENES["marschner-lobb"](p, 3.0, 0.5), bounds=SCENE_BOUNDS, boundary=True)
+        5, lambda p: SCENES["marschner-lobb"](p, 3.0, 0.5), bounds=SCENE_BOUNDS, boundary=True
+    )
     np.testing.assert_allclose(surpluses(narrow), ref.surpluses, rtol=0, atol=1e-12)
 
 
@@ -59,7 +61,7 @@ def test_sparse_grid_image_geometry_and_no_point_arrays():
     assert image.GetBounds() == (-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)
     assert sparsegrid.vtkSparseGridImage.GetNumberOfCoefficients(image) == sparsegrid.point_count(9, True)
     # Above level 20 the equivalent full grid is shown with 2^20 cells per axis.
-    assert sparsegrid.vtkSparseGridImage.GetFullGridCells(25) == 2 ** 20
+    assert sparsegrid.vtkSparseGridImage.GetFullGridCells(25) == 2**20
 
 
 def test_bad_source_parameters_fail_cleanly():
@@ -127,6 +129,7 @@ def test_probe_on_image_region_and_with_epsilon():
     region.SetSpacing(0.05, 0.05, 0.05)
 
     from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+
     producer = vtkTrivialProducer()
     producer.SetOutput(region)
     out = probe(source.GetOutputPort(), producer, Epsilon=1e-3).GetOutput()
@@ -220,6 +223,7 @@ def linear_volume(dims=(17, 12, 9), origin=(-2.0, 1.0, 0.5), spacing=(0.25, 0.5,
 
 def convert(image, level, boundary=True, **properties):
     from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+
     producer = vtkTrivialProducer()
     producer.SetOutput(image)
     c = sparsegrid.vtkImageDataToSparseGrid()

@@ -1,6 +1,7 @@
 """Faults and limits of the numeric core and the filters: a writer killed mid-write keeps the
 previous file, and requests too large to allocate are refused, before allocating, with their
 reason (the scripts' limits: Rendering/Testing/Python/test_render_faults.py)."""
+
 # ctest labels: core filters large
 import os
 import signal
@@ -21,7 +22,8 @@ import numpy as np
 import sparsegrid
 path, way = sys.argv[1], sys.argv[2]
 level = 16  # 7 929 855 coefficients: a 63 MB file
-grid = sparsegrid.SparseGrid.from_surpluses(level, np.random.default_rng(5).standard_normal(sparsegrid.point_count(level)))
+surpluses = np.random.default_rng(5).standard_normal(sparsegrid.point_count(level))
+grid = sparsegrid.SparseGrid.from_surpluses(level, surpluses)
 if way == "vtk":
     writer = sparsegrid.vtkSparseGridWriter()
     writer.SetInputData(sparsegrid.to_image(grid))
@@ -42,8 +44,13 @@ def test_writer_killed_mid_write_leaves_the_previous_file_intact(tmp_path, way):
     old_grid = sparsegrid.scene("galaxy", 6)
     old_grid.save(str(target))
     old_bytes = target.read_bytes()
-    writer = subprocess.Popen([PYTHON, "-c", BIG_WRITER, str(target), way], stdin=subprocess.PIPE,
-                              stdout=subprocess.PIPE, text=True, env=MPI_ENV)
+    writer = subprocess.Popen(
+        [PYTHON, "-c", BIG_WRITER, str(target), way],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+        env=MPI_ENV,
+    )
     try:
         assert writer.stdout.readline() == "READY\n"
         writer.stdin.write("go\n")
@@ -97,13 +104,14 @@ def test_python_api_limits_of_the_core():
         grid.evaluate(np.zeros((2, 2)))
     with pytest.raises(ValueError, match="a level 5 grid has"):
         sparsegrid.SparseGrid.from_surpluses(5, np.zeros(7))
-    for threads in (-1, 10 ** 6):
+    for threads in (-1, 10**6):
         with pytest.raises(ValueError, match=f"thread count must be within 0 .*got {threads}"):
             grid.evaluate(np.zeros((2, 3)), threads=threads)
 
 
 def test_probe_refuses_a_huge_request_before_allocating():
     from vtkmodules.vtkCommonDataModel import vtkImageData
+
     source = sparsegrid.vtkSparseGridSource()
     source.SetSceneName("galaxy")
     source.SetLevel(5)
@@ -116,4 +124,3 @@ def test_probe_refuses_a_huge_request_before_allocating():
     probe.Update()
     assert "Probing 8000000000 points needs 264000 MB, above the MemoryLimit of 4096 MB" in errors.text()
     assert probe.GetOutput().GetNumberOfPoints() == 0
-

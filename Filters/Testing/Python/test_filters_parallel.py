@@ -1,4 +1,5 @@
 """Filters under MPI and at scale: replicated data on every rank, bounded memory at level 16."""
+
 # ctest labels: filters mpi large
 import os
 import subprocess
@@ -12,9 +13,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 def test_both_ranks_hold_the_complete_identical_grid(tmp_path):
     result = subprocess.run(
-        ["mpiexec", "-n", "2", sys.executable, os.path.join(HERE, "mpi_replicated.py"),
-         str(tmp_path / "galaxy.sgrid")],
-        capture_output=True, text=True, timeout=300, env=MPI_ENV)
+        ["mpiexec", "-n", "2", sys.executable, os.path.join(HERE, "mpi_replicated.py"), str(tmp_path / "galaxy.sgrid")],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=MPI_ENV,
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     lines = [line.split(maxsplit=3) for line in result.stdout.strip().splitlines()]
     assert [int(line[0]) for line in lines] == [0, 0, 1, 1]
@@ -25,12 +29,15 @@ def test_both_ranks_hold_the_complete_identical_grid(tmp_path):
 
 
 def test_level_16_source_stays_within_its_memory_bound():
-    result = subprocess.run([sys.executable, os.path.join(HERE, "memory_level16.py")],
-                            capture_output=True, text=True, timeout=600)
+    result = subprocess.run(
+        [sys.executable, os.path.join(HERE, "memory_level16.py")], capture_output=True, text=True, timeout=600
+    )
     assert result.returncode == 0, result.stderr
     count, coefficient_bytes, peak = map(int, result.stdout.split())
     assert count == 7929855
     bound = 2 * coefficient_bytes + 300e6
-    print(f"level 16: {coefficient_bytes / 1e6:.1f} MB of coefficients, peak RSS {peak / 1e6:.1f} MB, "
-          f"bound {bound / 1e6:.1f} MB")
+    print(
+        f"level 16: {coefficient_bytes / 1e6:.1f} MB of coefficients, peak RSS {peak / 1e6:.1f} MB, "
+        f"bound {bound / 1e6:.1f} MB"
+    )
     assert peak < bound

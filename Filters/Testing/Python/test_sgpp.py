@@ -1,6 +1,7 @@
 """Evaluation and hierarchization equal SG++ 3.3's regular linear grid without boundary on smooth
 and oscillating test functions: a second independent library, with the same level convention
 (SG++ regular(n) is our level n, README "Level convention")."""
+
 # ctest labels: core
 import numpy as np
 import pytest
@@ -26,9 +27,10 @@ def test_surpluses_equal_sgpp_hierarchization(rng):
     ours = sparsegrid.SparseGrid.from_function(level, smooth_bump)
     grid, alpha = sgpp_interpolant(level, smooth_bump)
     storage = grid.getStorage()
-    theirs = {tuple(round(storage.getPoint(i).getStandardCoordinate(d) * 2 ** level) for d in range(3)): alpha[i]
-              for i in range(storage.getSize())}
-    mine = {tuple(int(round(c * 2 ** level)) for c in p): a for p, a in zip(ours.points(), ours.surpluses)}
+    theirs = {
+        tuple(round(storage.getPoint(i).getStandardCoordinate(d) * 2**level) for d in range(3)): alpha[i]
+        for i in range(storage.getSize())
+    }
+    mine = {tuple(int(round(c * 2**level)) for c in p): a for p, a in zip(ours.points(), ours.surpluses)}
     assert mine.keys() == theirs.keys()
     assert max(abs(mine[k] - theirs[k]) for k in mine) <= 1e-14
-

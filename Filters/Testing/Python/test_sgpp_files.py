@@ -1,13 +1,21 @@
 """SG++ grids in and out: files SG++ writes (Grid.serialize, DataVector.toFile) and live objects,
 regular and adaptive, compared with SG++'s own evaluation."""
+
 # ctest labels: core
 import numpy as np
 import pytest
 
 import sparsegrid
 from sgtesting.fields import wavy
-from sgtesting.interop import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
-                               converted_volume, embedding_level, sample_points)
+from sgtesting.interop import (
+    BOXES,
+    assert_relative,
+    assert_renders_as_its_embedding,
+    assert_vtk_reader_fails_as,
+    converted_volume,
+    embedding_level,
+    sample_points,
+)
 from sgtesting.sgpp_grids import interpolate, new_grid, pysgpp, refined, sgpp_evaluate
 
 
@@ -89,21 +97,25 @@ def good_files(tmp_path):
 BAD = {
     # name: (how the grid text / surplus text is spoiled, what the error says)
     "truncated": (lambda g, s: (g[: len(g) // 2], s), "truncated"),
-    "wrong count": (lambda g, s: (g.replace("9 3 7", "9 3 9", 1), s),
-                    r"truncated: the file ended before the dimension \(point 7\)"),
-    "type": (lambda g, s: (g.replace("linear", "modlinear", 1), s),
-             r"SG\+\+ grid type 'modlinear' is not supported"),
+    "wrong count": (
+        lambda g, s: (g.replace("9 3 7", "9 3 9", 1), s),
+        r"truncated: the file ended before the dimension \(point 7\)",
+    ),
+    "type": (lambda g, s: (g.replace("linear", "modlinear", 1), s), r"SG\+\+ grid type 'modlinear' is not supported"),
     "dimension": (lambda g, s: (g.replace("9 3 7", "9 2 7", 1), s), "dimension 2: only 3-dimensional"),
     "stretched": (lambda g, s: (g.replace("9 3 7\n0", "9 3 7\n2", 1), s), "discrete stretching"),
-    "index range": (lambda g, s: (g.replace("\n1 1 1 1 2 1", "\n1 1 1 1 2 5", 1), s),
-                    r"point 5 \(level 1 1 2, index 1 1 5\): along z index 5 is not a hat of level 2"),
-    "duplicate": (lambda g, s: (g.replace("\n1 1 1 1 2 1", "\n1 1 1 1 1 1", 1), s),
-                  r"point 5 \(level 1 1 1, index 1 1 1\) repeats point 0"),
-    "NaN surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "nan", 1)), "the surplus of point 0 .* is NaN"),
-    "inf surplus": (lambda g, s: (g, s.replace(s[1:s.index(",")], "-inf", 1)), "is infinite"),
+    "index range": (
+        lambda g, s: (g.replace("\n1 1 1 1 2 1", "\n1 1 1 1 2 5", 1), s),
+        r"point 5 \(level 1 1 2, index 1 1 5\): along z index 5 is not a hat of level 2",
+    ),
+    "duplicate": (
+        lambda g, s: (g.replace("\n1 1 1 1 2 1", "\n1 1 1 1 1 1", 1), s),
+        r"point 5 \(level 1 1 1, index 1 1 1\) repeats point 0",
+    ),
+    "NaN surplus": (lambda g, s: (g, s.replace(s[1 : s.index(",")], "nan", 1)), "the surplus of point 0 .* is NaN"),
+    "inf surplus": (lambda g, s: (g, s.replace(s[1 : s.index(",")], "-inf", 1)), "is infinite"),
     "surplus count": (lambda g, s: (g, s[: s.rindex(",")] + "]"), "7 points but there are 6 surpluses"),
-    "surplus text": (lambda g, s: (g, s.replace(",", ", x,", 1)),
-                     r"a surplus must be a number, got 'x' \(surplus 1\)"),
+    "surplus text": (lambda g, s: (g, s.replace(",", ", x,", 1)), r"a surplus must be a number, got 'x' \(surplus 1\)"),
 }
 
 

@@ -1,6 +1,7 @@
 """Evaluation equals Tasmanian 8.3's local polynomial grid of order 1 without boundary
 (localp-zero, depth n - 1 for our level n) on smooth and oscillating test functions: an
 independent library."""
+
 # ctest labels: core
 import numpy as np
 import pytest

@@ -1,13 +1,20 @@
 """Tasmanian grids in and out: files TasmanianSparseGrid.write writes (ASCII and binary) and live
 objects, regular and adaptive, compared with Tasmanian's own evaluation."""
+
 # ctest labels: core
 import numpy as np
 import pytest
 
 import sparsegrid
 from sgtesting.fields import wavy
-from sgtesting.interop import (BOXES, assert_relative, assert_renders_as_its_embedding, assert_vtk_reader_fails_as,
-                               converted_volume, sample_points)
+from sgtesting.interop import (
+    BOXES,
+    assert_relative,
+    assert_renders_as_its_embedding,
+    assert_vtk_reader_fails_as,
+    converted_volume,
+    sample_points,
+)
 from sgtesting.tasmanian_grids import CANONICAL, Tasmanian, make, refined
 
 # Tasmanian depth of our level n, per rule; localp-zero has our hats without boundary,
@@ -34,7 +41,7 @@ def test_regular_grids_read_equal_tasmanian(level, rule, rng, tmp_path):
 
 def dyadic_levels(unit_points):
     """The level of each coordinate of points i / 2^l on the unit cube (0 for the faces)."""
-    k = np.rint(unit_points * 2.0 ** 30).astype(np.int64)
+    k = np.rint(unit_points * 2.0**30).astype(np.int64)
     lowest = np.where(k == 0, 1 << 30, k & -k)
     return 30 - np.log2(lowest).astype(int)
 
@@ -98,6 +105,7 @@ def spoil_ascii(old, new):
         text = path.read_text()
         assert old in text
         path.write_text(text.replace(old, new, 1))
+
     return spoil
 
 
@@ -127,14 +135,18 @@ BAD = {
     "no values": (dict(values=False), None, "no values are loaded"),
     "NaN surplus": (dict(), spoil_first_surplus, r"the surplus of point 0 \(0, 0, 0\) is NaN"),
     "point count": (dict(), spoil_ascii("1 3 7 ", "1 3 8 "), "truncated|must be an integer"),
-    "duplicate": (dict(), spoil_ascii("1 3 7 0 0 0 0 0 1", "1 3 7 0 0 1 0 0 1"),
-                  "points 0 and 1 repeat or are not in Tasmanian's sorted order"),
+    "duplicate": (
+        dict(),
+        spoil_ascii("1 3 7 0 0 0 0 0 1", "1 3 7 0 0 1 0 0 1"),
+        "points 0 and 1 repeat or are not in Tasmanian's sorted order",
+    ),
     "index range": (dict(), spoil_ascii("1 3 7 0 0 0", "1 3 7 0 0 -1"), "outside"),
 }
 
 
-def tasmanian_file(path, kind="local", rule="localp-zero", order=1, outputs=1, dimensions=3,
-                   conformal=False, values=True, binary=False):
+def tasmanian_file(
+    path, kind="local", rule="localp-zero", order=1, outputs=1, dimensions=3, conformal=False, values=True, binary=False
+):
     if kind == "global":
         grid = Tasmanian.makeGlobalGrid(3, 1, 2, "level", "clenshaw-curtis")
     else:
@@ -170,8 +182,10 @@ def test_an_embedding_that_does_not_fit_is_refused_before_allocating(tmp_path, m
     level = sparsegrid.read_tasmanian(path).level
     count = sparsegrid.point_count(level)
     monkeypatch.setenv("SPARSEGRID_MEMORY_LIMIT", str(4 * count))  # half of what the coefficients need
-    message = (rf"the regular grid that holds its {grid.getNumPoints()} points \(level {level}, {count} "
-               rf"coefficients\) needs [\d.]+ MB \({8 * count} bytes\) but only")
+    message = (
+        rf"the regular grid that holds its {grid.getNumPoints()} points \(level {level}, {count} "
+        rf"coefficients\) needs [\d.]+ MB \({8 * count} bytes\) but only"
+    )
     with pytest.raises(MemoryError, match=message) as raised:
         sparsegrid.read_tasmanian(path)
     assert_vtk_reader_fails_as(sparsegrid.vtkTasmanianReader, path, raised.value.args[0])

@@ -1,4 +1,5 @@
 """The SparseGridVis ParaView plugin through paraview.simple (pvpython, pvbatch)."""
+
 # ctest labels: paraview mpi
 import ast
 import json
@@ -34,7 +35,9 @@ def run_paraview(tmp_path, body, program="pvpython", ranks=None):
 
 def test_source_reader_writer_and_filters(tmp_path):
     out = tmp_path / "galaxy.sgrid"
-    result = run_paraview(tmp_path, f"""
+    result = run_paraview(
+        tmp_path,
+        f"""
 src = SparseGridSource(Scene="galaxy", Level=6)
 src.UpdatePipeline()
 print("SOURCE", src.GetDataInformation().GetBounds(), src.GetDataInformation().GetNumberOfPoints())
@@ -48,13 +51,17 @@ probe.UpdatePipeline()
 fetched = servermanager.Fetch(probe)
 values = fetched.GetPointData().GetArray("galaxy")
 print("PROBE", " ".join(repr(values.GetValue(k)) for k in range(values.GetNumberOfTuples())))
-head = XMLImageDataReader(FileName=[r"{shared_data('ct_head_64x64x93.vti')}"])
+head = XMLImageDataReader(FileName=[r"{shared_data("ct_head_64x64x93.vti")}"])
 grid = VolumeToSparseGrid(Input=head, Level=6, Scalars=['POINTS', 'scalars'])
 grid.UpdatePipeline()
 print("VOLUME", grid.GetDataInformation().GetBounds())
-""")
-    lines = {line.split()[0]: line.split(maxsplit=1)[1] for line in result.stdout.splitlines()
-             if line.split() and line.split()[0].isupper()}
+""",
+    )
+    lines = {
+        line.split()[0]: line.split(maxsplit=1)[1]
+        for line in result.stdout.splitlines()
+        if line.split() and line.split()[0].isupper()
+    }
     assert lines["SOURCE"] == "(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0) 274625"
     assert lines["REPRESENTATION"] == "'Outline'"  # never expands the 2^n extent
     assert lines["READER"].startswith("SparseGridReader (-1.0, 1.0")
@@ -65,47 +72,74 @@ print("VOLUME", grid.GetDataInformation().GetBounds())
     # vtkLineSource stores float32 points: evaluate where the probe did.
     points = (np.linspace(-1, 1, 21)[:, None] * np.ones((1, 3))).astype(np.float32).astype(np.float64)
     assert [float(v) for v in lines["PROBE"].split()] == list(grid.evaluate(points))
-    assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == \
-        sparsegrid.scene("galaxy", 6).surpluses.tobytes()
+    assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == sparsegrid.scene("galaxy", 6).surpluses.tobytes()
 
 
 def test_bad_files_give_errors_not_crashes(tmp_path):
     bad = tmp_path / "bad.sgrid"
     bad.write_bytes(b"SGVISGRD" + bytes(100))
-    result = run_paraview(tmp_path, f"""
+    result = run_paraview(
+        tmp_path,
+        f"""
 reader = SparseGridReader(FileName=r"{bad}")
 reader.UpdatePipeline()
 print("POINTS", reader.GetDataInformation().GetNumberOfPoints())
-""")
+""",
+    )
     assert "unsupported format version 0" in result.stderr
     assert "POINTS 0" in result.stdout
 
 
 def test_pvbatch_on_two_ranks_writes_one_file(tmp_path):
     out = tmp_path / "orbital.sgrid"
-    run_paraview(tmp_path, f"""
+    run_paraview(
+        tmp_path,
+        f"""
 src = SparseGridSource(Scene="orbital", Level=5)
 SaveData(r"{out}", proxy=src)
-""", program="pvbatch", ranks=2)
-    assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == \
-        sparsegrid.scene("orbital", 5).surpluses.tobytes()
+""",
+        program="pvbatch",
+        ranks=2,
+    )
+    assert (
+        sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == sparsegrid.scene("orbital", 5).surpluses.tobytes()
+    )
     assert sorted(p.name for p in tmp_path.iterdir()) == ["orbital.sgrid", "script.py"]
 
 
 def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
     for ranks in (1, 2):
         out = tmp_path / f"r{ranks}"
-        command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "6", "--size", "120", "90",
-                   "--out", str(out), "--previews", "0.625,6.25", "--stats", str(out) + ".json"]
-        result = subprocess.run(["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True,
-                                timeout=120, env=MPI_ENV)
+        command = [
+            "pvbatch",
+            PVSGRENDER,
+            "--scene",
+            "galaxy",
+            "--level",
+            "6",
+            "--size",
+            "120",
+            "90",
+            "--out",
+            str(out),
+            "--previews",
+            "0.625,6.25",
+            "--stats",
+            str(out) + ".json",
+        ]
+        result = subprocess.run(
+            ["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True, timeout=120, env=MPI_ENV
+        )
         assert result.returncode == 0, result.stdout + result.stderr
         stats = json.loads((tmp_path / f"r{ranks}.json").read_text())
         assert len(stats["ranks"]) == ranks
         assert sum(r["rays"] for r in stats["ranks"]) == 120 * 90
         assert all(r["rays"] > 0 and r["samples"] > 0 for r in stats["ranks"])
-        images = [read_png(f"{out}_preview_0.625.png"), read_png(f"{out}_preview_6.25.png"),
-                  read_png(f"{out}_final.png")]
+        images = [
+            read_png(f"{out}_preview_0.625.png"),
+            read_png(f"{out}_preview_6.25.png"),
+            read_png(f"{out}_final.png"),
+        ]
         assert not np.array_equal(images[0], images[1]) and not np.array_equal(images[1], images[2])
         assert images[2].std() > 5  # the volume and outline are there, not a flat background
 
@@ -118,10 +152,26 @@ def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path, baseline
     for ranks in (1, 2, 3):
         out = tmp_path / f"r{ranks}"
         # 6.25 % of 160 x 120 is 1200 rays: whole slots for 1, 2 and 3 ranks.
-        command = ["pvbatch", PVSGRENDER, "--scene", "galaxy", "--level", "7", "--size", "160", "120",
-                   "--mode", mode, "--out", str(out), "--previews", "6.25"]
-        result = subprocess.run(["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True,
-                                timeout=120, env=MPI_ENV)
+        command = [
+            "pvbatch",
+            PVSGRENDER,
+            "--scene",
+            "galaxy",
+            "--level",
+            "7",
+            "--size",
+            "160",
+            "120",
+            "--mode",
+            mode,
+            "--out",
+            str(out),
+            "--previews",
+            "6.25",
+        ]
+        result = subprocess.run(
+            ["mpiexec", "-n", str(ranks)] + command, capture_output=True, text=True, timeout=120, env=MPI_ENV
+        )
         assert result.returncode == 0, result.stdout + result.stderr
         images[ranks] = [read_png(f"{out}_preview_6.25.png"), read_png(f"{out}_final.png")]
     for ranks in (2, 3):
@@ -136,8 +186,13 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     with pvserver(2, MPI_ENV) as (port, server):
         (tmp_path / "client.py").write_text(PASSES_AND_RANKS_CLIENT)
         out = tmp_path / "cs"
-        result = subprocess.run(["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
-                                capture_output=True, text=True, timeout=240, env=MPI_ENV)
+        result = subprocess.run(
+            ["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
+            capture_output=True,
+            text=True,
+            timeout=240,
+            env=MPI_ENV,
+        )
     assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server.text[-5000:]
     # The client rendered no ray itself: the server ranks did.
     assert "CLIENT-RAYS 0 RANKS 2" in result.stdout
@@ -151,8 +206,13 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     assert errors[0] > errors[1] > errors[2] > 0, errors
     # The same script in pvbatch (one process, no compositing) gives the same image bit for bit.
     script = tmp_path / "client.py"
-    batch = subprocess.run(["pvbatch", str(script), "builtin", str(tmp_path / "batch")], capture_output=True,
-                           text=True, timeout=120, env=MPI_ENV)
+    batch = subprocess.run(
+        ["pvbatch", str(script), "builtin", str(tmp_path / "batch")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=MPI_ENV,
+    )
     assert batch.returncode == 0, batch.stdout + batch.stderr
     reference = read_png(tmp_path / "batch_pass3.png").astype(int)
     differ = int((passes[-1] != reference).any(axis=-1).sum())
@@ -197,8 +257,13 @@ def gui_env(tmp_path, env, **extra):
 def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
     script = tmp_path / "gui.py"
     script.write_text(GUI_SCRIPT)
-    result = subprocess.run(["paraview", f"--script={script}"], capture_output=True, text=True, timeout=120,
-                            env=gui_env(tmp_path, os.environ))
+    result = subprocess.run(
+        ["paraview", f"--script={script}"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=gui_env(tmp_path, os.environ),
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     assert (tmp_path / "done.txt").read_text() == "Sparse Grid Volume"
     image = read_png(tmp_path / "gui.png").reshape(120, 160, -1).astype(int)
@@ -206,7 +271,7 @@ def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
     # The volume, coloured by the default map, covers the middle; the corners show the background.
     middle = image[40:80, 60:100]
     assert (np.abs(middle - background).max(axis=-1) > 10).mean() > 0.5
-    assert (np.abs(image[:5, :5] - background).max() == 0)
+    assert np.abs(image[:5, :5] - background).max() == 0
 
 
 # Continuous refinement: after the script's one Render() the GUI's event loop renders pass after pass
@@ -340,8 +405,9 @@ def run_gui_refinement(tmp_path, env, server=None):
         env = dict(env, SPARSEGRID_GUI_SERVER=server)
     result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=gui_env(tmp_path, env))
     error, outcome = tmp_path / "error.txt", tmp_path / "refinement.json"
-    assert result.returncode == 0, result.stdout + result.stderr + "".join(
-        path.read_text() for path in (error, outcome) if path.exists())
+    assert result.returncode == 0, (
+        result.stdout + result.stderr + "".join(path.read_text() for path in (error, outcome) if path.exists())
+    )
     return json.loads(outcome.read_text())
 
 
@@ -423,20 +489,37 @@ def test_sgpp_and_tasmanian_files_open_in_pvpython_and_render_as_in_pvbatch(tmp_
     (tmp_path / "s.grid").write_text(sgpp.serialize())
     alpha.toFile(str(tmp_path / "s.alpha"))
     ranges = {}
-    for name, grid in (("t", sparsegrid.read_tasmanian(tmp_path / "t.grid")),
-                       ("s", sparsegrid.read_sgpp(tmp_path / "s.grid"))):
+    for name, grid in (
+        ("t", sparsegrid.read_tasmanian(tmp_path / "t.grid")),
+        ("s", sparsegrid.read_sgpp(tmp_path / "s.grid")),
+    ):
         grid.save(str(tmp_path / f"{name}.sgrid"))
         values = grid.nodal_values()
         ranges[name] = (float(values.min()), float(values.max()))
-    result = run_paraview(tmp_path, SHOT + "".join(f"""
+    result = run_paraview(
+        tmp_path,
+        SHOT
+        + "".join(
+            f"""
 reader = OpenDataFile(r"{tmp_path / name}.grid")
 print("READER", reader.GetXMLName())
 shot(reader, r"{tmp_path / name}_pvpython.png", {ranges[name]})
-""" for name in "ts"))
+"""
+            for name in "ts"
+        ),
+    )
     assert result.stdout.split("READER")[1:] == [" TasmanianReader\n", " SGppReader\n"]
-    run_paraview(tmp_path, SHOT + "".join(f"""
+    run_paraview(
+        tmp_path,
+        SHOT
+        + "".join(
+            f"""
 shot(SparseGridReader(FileName=r"{tmp_path / name}.sgrid"), r"{tmp_path / name}_pvbatch.png", {ranges[name]})
-""" for name in "ts"), program="pvbatch")
+"""
+            for name in "ts"
+        ),
+        program="pvbatch",
+    )
     for name in "ts":
         ours, reference = read_png(tmp_path / f"{name}_pvpython.png"), read_png(tmp_path / f"{name}_pvbatch.png")
         assert reference.std() > 5
@@ -446,12 +529,15 @@ shot(SparseGridReader(FileName=r"{tmp_path / name}.sgrid"), r"{tmp_path / name}_
 def test_bad_sgpp_and_tasmanian_files_give_errors_not_crashes(tmp_path):
     (tmp_path / "bad.tsg").write_text("TASMANIAN SG 8.3\nWARNING: do not edit this manually\nglobal\n")
     (tmp_path / "bad.sgpp").write_text("linear\n9 3 1\n0\n0 1 0 0 0 1 0 0 0 1 0 0\n3\n1 1 1 1 1 1\n0\n")
-    result = run_paraview(tmp_path, f"""
-for path in (r"{tmp_path / 'bad.tsg'}", r"{tmp_path / 'bad.sgpp'}"):
+    result = run_paraview(
+        tmp_path,
+        f"""
+for path in (r"{tmp_path / "bad.tsg"}", r"{tmp_path / "bad.sgpp"}"):
     reader = OpenDataFile(path)
     reader.UpdatePipeline()
     print("POINTS", reader.GetXMLName(), reader.GetDataInformation().GetNumberOfPoints())
-""")
+""",
+    )
     assert "a Tasmanian 'global' grid: only local polynomial grids can be read" in result.stderr
     assert f"cannot open '{tmp_path / 'bad.alpha'}'" in result.stderr
     assert "POINTS TasmanianReader 0" in result.stdout and "POINTS SGppReader 0" in result.stdout
@@ -464,19 +550,32 @@ def test_pvsgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
     sparsegrid.write_tasmanian(grid, tmp_path / "g.tsg")
     images = {}
     for name in ("g.sgrid", "g.grid", "g.tsg"):
-        command = ["pvbatch", PVSGRENDER, "--file", str(tmp_path / name), "--size", "90", "61",
-                   "--out", str(tmp_path / name)]
+        command = [
+            "pvbatch",
+            PVSGRENDER,
+            "--file",
+            str(tmp_path / name),
+            "--size",
+            "90",
+            "61",
+            "--out",
+            str(tmp_path / name),
+        ]
         result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=MPI_ENV)
         assert result.returncode == 0, result.stdout + result.stderr
         images[name] = read_png(tmp_path / f"{name}_final.png")
     assert images["g.sgrid"].std() > 5
     assert np.array_equal(images["g.grid"], images["g.sgrid"]) and np.array_equal(images["g.tsg"], images["g.sgrid"])
     # pvbatch's OpenDataFile chooses the reader by the file's content, whatever the extension.
-    result = run_paraview(tmp_path, f"""
-for path in (r"{tmp_path / 'g.grid'}", r"{tmp_path / 'g.tsg'}"):
+    result = run_paraview(
+        tmp_path,
+        f"""
+for path in (r"{tmp_path / "g.grid"}", r"{tmp_path / "g.tsg"}"):
     reader = OpenDataFile(path)
     reader.UpdatePipeline()
     print("READER", reader.GetXMLName(), reader.GetDataInformation().GetBounds())
-""", program="pvbatch")
+""",
+        program="pvbatch",
+    )
     assert result.stdout.count("(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)") == 2
     assert "READER SGppReader" in result.stdout and "READER TasmanianReader" in result.stdout

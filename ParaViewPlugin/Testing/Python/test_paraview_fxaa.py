@@ -1,6 +1,7 @@
 """The Sparse Grid Volume turns the view's FXAA off while it is shown (FXAA would smooth the
 composite on several ranks but not the volume on one, so images would depend on the rank count),
 and only the last Sparse Grid Volume hidden in a view turns it back on."""
+
 # ctest labels: paraview
 import subprocess
 
@@ -35,8 +36,7 @@ print("SHOWN-AGAIN", fxaa())
 def test_fxaa_stays_off_until_the_last_sparse_grid_volume_is_hidden(order, tmp_path):
     script = tmp_path / "two_volumes.py"
     script.write_text(TWO_VOLUMES.replace("{order}", order))
-    result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120,
-                            env=MPI_ENV)
+    result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     lines = [line for line in result.stdout.splitlines() if line.split()[0] in ("BOTH", "HID", "SHOWN-AGAIN")]
     # After each Hide and after the render that follows it.

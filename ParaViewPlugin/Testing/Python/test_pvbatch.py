@@ -1,4 +1,5 @@
 """The sparsegrid package in ParaView's pvbatch (after `source build/env.sh`)."""
+
 # ctest labels: paraview
 import os
 import subprocess
@@ -17,11 +18,11 @@ print("coefficients", grid.num_points, "value", grid.evaluate([[0.0, 0.0, 0.3]])
 def test_pvbatch_imports_and_runs_the_filters(tmp_path):
     script = tmp_path / "pv.py"
     script.write_text(SCRIPT)
-    result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120,
-                            env=dict(os.environ))
+    result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120, env=dict(os.environ))
     assert result.returncode == 0, result.stdout + result.stderr
     import sparsegrid
+
     expected = sparsegrid.scene("orbital", 6)
-    line = [l for l in result.stdout.splitlines() if l.startswith("coefficients")][0].split()
+    line = [text for text in result.stdout.splitlines() if text.startswith("coefficients")][0].split()
     assert int(line[1]) == expected.num_points
     assert float(line[3]) == expected.evaluate([[0.0, 0.0, 0.3]])[0]

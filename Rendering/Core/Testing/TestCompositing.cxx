@@ -130,7 +130,8 @@ TEST(Compositing, LocalFramesCompositeToTheGatheredFrame)
   {
     depth[r].resize(pixels);
     for (float& z : depth[r])
-      z = random() % 3 == 0 ? 1.0f : static_cast<float>((random() % 1000) * ranks + r) / (1000.0f * ranks);
+      z = random() % 3 == 0 ? 1.0f
+                            : static_cast<float>((random() % 1000) * ranks + r) / (1000.0f * ranks);
     colors[r] = RandomColors(pixels, random);
     for (float& c : colors[r])
       c = Quantize(c) / 255.0f; // as a frame buffer holds it

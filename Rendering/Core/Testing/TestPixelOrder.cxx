@@ -51,7 +51,8 @@ TEST(PixelOrder, CroppingKeepsTheSquareOrder)
     std::vector<std::pair<std::uint64_t, std::int64_t>> byIndex;
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
-        byIndex.emplace_back(PixelOrder::SquareIndex(x, y, m), static_cast<std::int64_t>(y) * w + x);
+        byIndex.emplace_back(
+          PixelOrder::SquareIndex(x, y, m), static_cast<std::int64_t>(y) * w + x);
     std::sort(byIndex.begin(), byIndex.end());
     for (std::size_t k = 0; k < byIndex.size(); ++k)
       ASSERT_EQ(order.GetOrder()[k], byIndex[k].second) << w << "x" << h << " position " << k;
@@ -65,7 +66,8 @@ TEST(PixelOrder, PositionOfAndPixelAtMatchTheList)
     const PixelOrder order(w, h);
     for (std::int64_t k = 0; k < order.GetNumberOfPixels(); ++k)
       ASSERT_EQ(order.PixelAt(k), order.GetOrder()[static_cast<std::size_t>(k)]) << w << "x" << h;
-    for (std::int64_t first : { std::int64_t(0), order.GetNumberOfPixels() / 3, order.GetNumberOfPixels() - 1 })
+    for (std::int64_t first :
+      { std::int64_t(0), order.GetNumberOfPixels() / 3, order.GetNumberOfPixels() - 1 })
     {
       const std::int64_t count = std::min<std::int64_t>(50, order.GetNumberOfPixels() - first);
       std::vector<std::int64_t> run(static_cast<std::size_t>(count));

@@ -18,9 +18,8 @@ std::vector<std::int64_t> ReferenceSources(
 {
   const PixelOrder order(w, h);
   std::vector<std::int64_t> sources(static_cast<std::size_t>(w) * h, -1);
-  auto rendered = [&](int x, int y) {
-    return order.GetPositions()[static_cast<std::size_t>(y) * w + x] < k;
-  };
+  auto rendered = [&](int x, int y)
+  { return order.GetPositions()[static_cast<std::size_t>(y) * w + x] < k; };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int s = 0; s <= order.GetExponent(); ++s)
@@ -119,7 +118,8 @@ TEST(Preview, WithRayEndsEqualsTheStraightforwardReconstruction)
     const PixelOrder order(w, h);
     const std::vector<unsigned char> ends = OutlineEnds(w, h);
     const std::int64_t pixels = order.GetNumberOfPixels();
-    for (std::int64_t k : { std::int64_t(1), std::int64_t(5), pixels / 64, pixels / 16, pixels / 3, pixels })
+    for (std::int64_t k :
+      { std::int64_t(1), std::int64_t(5), pixels / 64, pixels / 16, pixels / 3, pixels })
     {
       if (k < 1 || k > pixels)
         continue;
@@ -135,7 +135,8 @@ TEST(Preview, NoPixelShowsARayThatEndedOtherwiseThanItsOwn)
   const PixelOrder order(w, h);
   const std::vector<unsigned char> ends = OutlineEnds(w, h);
   const std::vector<unsigned char> open(ends.size(), RayCrossesVolume);
-  for (std::int64_t k : { std::int64_t(30), std::int64_t(600), std::int64_t(1200), std::int64_t(4800) })
+  for (std::int64_t k :
+    { std::int64_t(30), std::int64_t(600), std::int64_t(1200), std::int64_t(4800) })
   {
     const auto plain = PreviewSources(order, k);
     const auto sources = PreviewSources(order, k, ends);
@@ -148,7 +149,8 @@ TEST(Preview, NoPixelShowsARayThatEndedOtherwiseThanItsOwn)
       ASSERT_EQ(ends[static_cast<std::size_t>(sources[p])], ends[p]) << "pixel " << p << " k " << k;
       ASSERT_LT(order.GetPositions()[static_cast<std::size_t>(sources[p])], k);
     }
-    EXPECT_GT(mixedBefore, 0) << "the outline and silhouette must meet preview blocks for the test to mean anything";
+    EXPECT_GT(mixedBefore, 0)
+      << "the outline and silhouette must meet preview blocks for the test to mean anything";
     // Where every ray ends alike the preview is the plain one.
     ASSERT_EQ(PreviewSources(order, k, open), plain);
   }
@@ -173,15 +175,18 @@ TEST(Preview, RayEndsOfABoxSeenFromAbove)
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x)
     {
-      ASSERT_EQ(open[y * 64 + x], inside(x, y) ? RayCrossesVolume : RayMissesVolume) << x << "," << y;
-      // Geometry in front of the box in the left third, inside it in the middle, behind on the right.
+      ASSERT_EQ(open[y * 64 + x], inside(x, y) ? RayCrossesVolume : RayMissesVolume)
+        << x << "," << y;
+      // Geometry in front of the box in the left third, inside it in the middle, behind on the
+      // right.
       depth[y * 64 + x] = x < 24 ? 0.25f : (x < 40 ? 0.5f : 0.9f);
     }
   const auto stopped = RayEnds(camera, box, depth.data());
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x)
     {
-      const unsigned char expected = !inside(x, y) || x < 24 ? RayMissesVolume
+      const unsigned char expected = !inside(x, y) || x < 24
+        ? RayMissesVolume
         : (x < 40 ? RayStoppedInVolume : RayCrossesVolume);
       ASSERT_EQ(stopped[y * 64 + x], expected) << x << "," << y;
     }

@@ -18,9 +18,9 @@ namespace
 {
 struct RayCheck
 {
-  double MaxError = 0.0;      ///< largest |cubic - direct| over the checked points
+  double MaxError = 0.0; ///< largest |cubic - direct| over the checked points
   std::int64_t Pieces = 0;
-  double Covered = 0.0;       ///< total length of the pieces
+  double Covered = 0.0; ///< total length of the pieces
 };
 
 /// Walks the ray and compares each piece with direct evaluation at its ends and 3 inner points.
@@ -31,18 +31,21 @@ RayCheck CheckRay(const SparseGrid& grid, const WalkTerms& terms, const Evaluato
   RayCheck check;
   double expected = s0;
   auto never = [](const BlockTable::Block&) { return false; };
-  check.Pieces = walker.Walk(o, d, s0, s1, never, [&](double s, double h, const Cubic& c) {
-    EXPECT_NEAR(s, expected, 1e-12 * (1.0 + std::abs(s1))) << "pieces must be contiguous";
-    expected = s + h;
-    check.Covered += h;
-    for (double f : { 0.0, 0.2, 0.5, 0.8, 1.0 })
+  check.Pieces = walker.Walk(o, d, s0, s1, never,
+    [&](double s, double h, const Cubic& c)
     {
-      const double t = s + f * h;
-      const double p[3] = { o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2] };
-      check.MaxError = std::max(check.MaxError, std::abs(EvaluateCubic(c, f * h) - direct.Evaluate(p[0], p[1], p[2])));
-    }
-    return true;
-  });
+      EXPECT_NEAR(s, expected, 1e-12 * (1.0 + std::abs(s1))) << "pieces must be contiguous";
+      expected = s + h;
+      check.Covered += h;
+      for (double f : { 0.0, 0.2, 0.5, 0.8, 1.0 })
+      {
+        const double t = s + f * h;
+        const double p[3] = { o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2] };
+        check.MaxError = std::max(
+          check.MaxError, std::abs(EvaluateCubic(c, f * h) - direct.Evaluate(p[0], p[1], p[2])));
+      }
+      return true;
+    });
   return check;
 }
 
@@ -102,7 +105,8 @@ TEST_P(WalkerRays, HardRaysEqualDirectEvaluation)
   const SparseGrid grid = RandomGrid(level, boundary, 7 + level);
   const Evaluator direct(grid);
   const WalkTerms terms(grid,
-    std::make_shared<const BlockTable>(grid, 0.0, Truncation::Global, BlockTable::DefaultBlockLevel(level)));
+    std::make_shared<const BlockTable>(
+      grid, 0.0, Truncation::Global, BlockTable::DefaultBlockLevel(level)));
   const double h = std::ldexp(2.0, -level); // finest mesh width in world units
   struct Case
   {
@@ -194,21 +198,24 @@ TEST(BlockTable, BoundsHoldAndTruncationKeepsTheErrorBound)
       Normalize(dir);
       RayWalker walker(grid, terms);
       auto never = [](const BlockTable::Block&) { return false; };
-      walker.Walk(o, dir, 0.0, 1e-3, never, [&](double s, double h, const Cubic& c) {
-        const double v = EvaluateCubic(c, 0.5 * h);
-        const double t = s + 0.5 * h;
-        const double p[3] = { o[0] + t * dir[0], o[1] + t * dir[1], o[2] + t * dir[2] };
-        EXPECT_LE(std::abs(v - full.Evaluate(p[0], p[1], p[2])), eps * (1 + 1e-12));
-        const std::int64_t n = table.GetBlocksPerAxis();
-        std::int64_t cell[3];
-        for (int a = 0; a < 3; ++a)
-          cell[a] = std::min<std::int64_t>(n - 1,
-            static_cast<std::int64_t>((p[a] - b[2 * a]) / (b[2 * a + 1] - b[2 * a]) * static_cast<double>(n)));
-        const auto& block = table.GetBlock(cell[0], cell[1], cell[2]);
-        EXPECT_GE(v, block.Min);
-        EXPECT_LE(v, block.Max);
-        return true;
-      });
+      walker.Walk(o, dir, 0.0, 1e-3, never,
+        [&](double s, double h, const Cubic& c)
+        {
+          const double v = EvaluateCubic(c, 0.5 * h);
+          const double t = s + 0.5 * h;
+          const double p[3] = { o[0] + t * dir[0], o[1] + t * dir[1], o[2] + t * dir[2] };
+          EXPECT_LE(std::abs(v - full.Evaluate(p[0], p[1], p[2])), eps * (1 + 1e-12));
+          const std::int64_t n = table.GetBlocksPerAxis();
+          std::int64_t cell[3];
+          for (int a = 0; a < 3; ++a)
+            cell[a] = std::min<std::int64_t>(n - 1,
+              static_cast<std::int64_t>(
+                (p[a] - b[2 * a]) / (b[2 * a + 1] - b[2 * a]) * static_cast<double>(n)));
+          const auto& block = table.GetBlock(cell[0], cell[1], cell[2]);
+          EXPECT_GE(v, block.Min);
+          EXPECT_LE(v, block.Max);
+          return true;
+        });
     }
   }
   const BlockTable global(grid, 1e-3, Truncation::Global, 3);

@@ -178,6 +178,6 @@ inline int RegressionTestImage(int argc, char* argv[], vtkRenderWindow* window)
   }
   return vtkTesting::PASSED;
 }
-}
+} // namespace SparseGridTest
 
 #endif

@@ -31,8 +31,8 @@ int TestSparseGridRayCastMapper(int argc, char* argv[])
   const int renders = 1 + SparseGridTest::RenderToCompletion(window, { mapper });
   if (renders != 5 || mapper->GetNumberOfPassesDone() != 5 || mapper->GetFractionDone() != 1.0)
   {
-    std::cerr << "Completed after " << renders << " renders and "
-              << mapper->GetNumberOfPassesDone() << " passes with " << mapper->GetFractionDone()
+    std::cerr << "Completed after " << renders << " renders and " << mapper->GetNumberOfPassesDone()
+              << " passes with " << mapper->GetFractionDone()
               << " of the rays done; expected 5 passes\n";
     return EXIT_FAILURE;
   }

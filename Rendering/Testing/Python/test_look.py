@@ -1,4 +1,5 @@
 """sparsegrid.look: the default look that sgrender.py, pvsgrender.py and the tests share."""
+
 # ctest labels: rendering
 import numpy as np
 import pytest
@@ -15,6 +16,7 @@ def test_levels_are_the_range_and_the_median():
 
 def test_galaxy_scene_starts_opacity_near_zero():
     import sparsegrid
+
     values = sparsegrid.scene("galaxy", 6).nodal_values()
     lo, hi, start = look.value_levels(values)
     assert lo == values.min() and hi == values.max()

@@ -1,4 +1,5 @@
 """The progressive pixel order, its distribution over ranks and previews, through the Python API."""
+
 # ctest labels: rendering
 import numpy as np
 import pytest
@@ -40,7 +41,7 @@ def test_first_rays_of_a_square_are_its_coarse_grids():
     for k in range(7):
         step = 64 >> k
         ys, xs = np.mgrid[0:64:step, 0:64:step]
-        assert set(order[: 4 ** k]) == set((ys * 64 + xs).ravel())
+        assert set(order[: 4**k]) == set((ys * 64 + xs).ravel())
 
 
 def reference_preview(image, rendered):

@@ -8,6 +8,7 @@ Copying a stopped ray over the background showed black dashes along the box's hi
 The displayed previews of the VTK mapper are checked pixel for pixel against that rule, rebuilt in
 numpy from the final rays, the bare frame and the camera; sgrender.py, pvbatch and client-server
 then show the same previews on 1, 2 and 3 ranks (sgrender's equal the checked ones)."""
+
 # ctest labels: rendering paraview mpi
 import math
 import subprocess
@@ -23,8 +24,20 @@ from sparsegrid.rendering import Scene
 
 SIZE = (160, 120)
 PERCENTS = (3.125, 6.25)
-COMMON = ["--scene", "marschner-lobb", "--level", "6", "--size", *map(str, SIZE), "--mode", "dvr",
-          "--threads", "1", "--previews", ",".join(map(str, PERCENTS))]
+COMMON = [
+    "--scene",
+    "marschner-lobb",
+    "--level",
+    "6",
+    "--size",
+    *map(str, SIZE),
+    "--mode",
+    "dvr",
+    "--threads",
+    "1",
+    "--previews",
+    ",".join(map(str, PERCENTS)),
+]
 
 
 def read_rgb(path):
@@ -58,7 +71,7 @@ def checked_vtk_previews():
     ends = scene_ray_ends(scene, source.GetOutput(), width, height).ravel()
     scene.volume.VisibilityOff()
     scene.window.Render()
-    frame = scene.screenshot()[::-1].astype(int)   # the bare frame: background and outline
+    frame = scene.screenshot()[::-1].astype(int)  # the bare frame: background and outline
     scene.volume.VisibilityOn()
     # The case is there: rays that cross, rays stopped by the outline, rays that miss.
     assert min(np.count_nonzero(ends == e) for e in (0, 1, 2)) > 100
@@ -114,6 +127,7 @@ def assert_rank_independent(render, tmp_path):
 def test_sgrender_previews_are_the_checked_ones_on_any_rank_count(tmp_path):
     def render(ranks, prefix):
         run(["mpiexec", "-n", str(ranks), PYTHON, SGRENDER, *COMMON, "--out", prefix])
+
     one_rank = assert_rank_independent(render, tmp_path)
     # The same scene rendered in-process, its previews checked pixel for pixel.
     checked = checked_vtk_previews()
@@ -124,6 +138,7 @@ def test_sgrender_previews_are_the_checked_ones_on_any_rank_count(tmp_path):
 def test_pvbatch_previews_do_not_depend_on_the_rank_count(tmp_path):
     def render(ranks, prefix):
         run(["mpiexec", "-n", str(ranks), "pvbatch", PVSGRENDER, *COMMON, "--out", prefix])
+
     assert_rank_independent(render, tmp_path)
 
 
@@ -171,10 +186,15 @@ def test_client_server_previews_do_not_depend_on_the_rank_count(tmp_path):
 
     def render(ranks, prefix):
         with pvserver(ranks, MPI_ENV) as (port, server):
-            result = subprocess.run(["pvpython", str(client), str(port), prefix, *map(str, SIZE),
-                                     ",".join(map(str, PERCENTS))], capture_output=True, text=True,
-                                    timeout=240, env=MPI_ENV)
+            result = subprocess.run(
+                ["pvpython", str(client), str(port), prefix, *map(str, SIZE), ",".join(map(str, PERCENTS))],
+                capture_output=True,
+                text=True,
+                timeout=240,
+                env=MPI_ENV,
+            )
         assert result.returncode == 0, result.stdout + result.stderr[-3000:] + "\nserver:\n" + server.text[-3000:]
         assert f"RANKS {ranks}" in result.stdout
+
     first = assert_rank_independent(render, tmp_path)
     assert first[-1].std() > 5  # the volume and outline are there

@@ -6,6 +6,7 @@ ParaViewPlugin/Testing/Python/test_paraview_faults.py).
 Every fault is injected at a point the test has observed (a preview on disk, a temporary file
 growing), never after a fixed sleep; every wait is bounded. Timings are printed (pytest -s shows
 them)."""
+
 # ctest labels: rendering mpi large
 import json
 import os
@@ -19,8 +20,13 @@ import pytest
 import sparsegrid
 from sparsegrid import cli
 from sgtesting.images import png_is_complete, read_png
-from sgtesting.long_render import (ENDS_WITHIN, assert_a_signal_mid_render_leaves_no_partial_output,
-                                   assert_only_the_complete_preview, signal_cases, start_long_render)
+from sgtesting.long_render import (
+    ENDS_WITHIN,
+    assert_a_signal_mid_render_leaves_no_partial_output,
+    assert_only_the_complete_preview,
+    signal_cases,
+    start_long_render,
+)
 from sgtesting.paths import PYTHON, SGRENDER
 from sgtesting.processes import MPI_ENV, alive, mpi_ranks, wait_until
 from sgtesting.rendering import scene_source
@@ -30,6 +36,7 @@ from sparsegrid.rendering import Scene, write_png
 # ---------------------------------------------------------------------------------------------
 # The output helpers themselves
 
+
 def test_png_check_rejects_truncated_and_corrupted_files(tmp_path):
     """The PNG check (sgtesting.images) must be able to fail, or the fault tests prove nothing."""
     pixels = np.random.default_rng(3).integers(0, 255, (30, 40, 3), dtype=np.uint8)
@@ -37,8 +44,13 @@ def test_png_check_rejects_truncated_and_corrupted_files(tmp_path):
     write_png(pixels, str(path))
     assert png_is_complete(path)
     data = path.read_bytes()
-    for damaged in (data[:-1], data[:len(data) // 2], data[:-12], data + b"x",
-                    data[:40] + bytes([data[40] ^ 1]) + data[41:]):
+    for damaged in (
+        data[:-1],
+        data[: len(data) // 2],
+        data[:-12],
+        data + b"x",
+        data[:40] + bytes([data[40] ^ 1]) + data[41:],
+    ):
         path.write_bytes(damaged)
         assert not png_is_complete(path)
 
@@ -81,8 +93,9 @@ sys.exit(run_main("slow-writer", main))
 def test_signal_during_an_atomic_write_keeps_the_previous_file(tmp_path, signum):
     target = tmp_path / "out.txt"
     target.write_bytes(b"previous complete file")
-    writer = subprocess.Popen([PYTHON, "-c", SLOW_WRITER, str(target)], stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, text=True, env=MPI_ENV)
+    writer = subprocess.Popen(
+        [PYTHON, "-c", SLOW_WRITER, str(target)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=MPI_ENV
+    )
     try:
         assert writer.stdout.readline() == "WRITING\n"
         temp = f"{target}.part-{writer.pid}"
@@ -101,6 +114,7 @@ def test_signal_during_an_atomic_write_keeps_the_previous_file(tmp_path, signum)
 
 # ---------------------------------------------------------------------------------------------
 # Fault: a rank killed mid-render
+
 
 @pytest.mark.parametrize("victim", [0, 1])
 def test_rank_killed_mid_render_ends_the_job(tmp_path, jobs, victim):
@@ -122,37 +136,58 @@ def test_rank_killed_mid_render_ends_the_job(tmp_path, jobs, victim):
 # ---------------------------------------------------------------------------------------------
 # Fault: SIGINT / SIGTERM during sgrender.py
 
-@pytest.mark.parametrize("program,ranks,target,signum", signal_cases("sgrender", [
-    (0, "process", signal.SIGINT),
-    (0, "process", signal.SIGTERM),
-    (2, "mpiexec", signal.SIGINT),
-    (2, "mpiexec", signal.SIGTERM),
-    (2, "rank 0", signal.SIGTERM),
-]))
+
+@pytest.mark.parametrize(
+    "program,ranks,target,signum",
+    signal_cases(
+        "sgrender",
+        [
+            (0, "process", signal.SIGINT),
+            (0, "process", signal.SIGTERM),
+            (2, "mpiexec", signal.SIGINT),
+            (2, "mpiexec", signal.SIGTERM),
+            (2, "rank 0", signal.SIGTERM),
+        ],
+    ),
+)
 def test_signal_mid_render_leaves_no_partial_output(tmp_path, jobs, program, ranks, target, signum):
     assert_a_signal_mid_render_leaves_no_partial_output(jobs, tmp_path, program, ranks, target, signum)
 
 
 def test_pass_planner_aims_at_one_second_passes():
     planner = cli.PassPlanner()
-    assert planner.next(10 ** 6) == 4096 and planner.next(100) == 100
-    planner.measured(4096, 0.1)    # fast: at most doubles
+    assert planner.next(10**6) == 4096 and planner.next(100) == 100
+    planner.measured(4096, 0.1)  # fast: at most doubles
     assert planner.chunk == 8192
-    planner.measured(100, 0.001)   # a short last pass says nothing about the speed
+    planner.measured(100, 0.001)  # a short last pass says nothing about the speed
     assert planner.chunk == 8192
-    planner.measured(8192, 1.6)    # slow: shrinks towards one second
+    planner.measured(8192, 1.6)  # slow: shrinks towards one second
     assert planner.chunk == 5120
     for _ in range(10):
         planner.measured(planner.chunk, 100.0)
-    assert planner.chunk == 1024   # never below
+    assert planner.chunk == 1024  # never below
 
 
 def test_short_passes_do_not_change_the_image(tmp_path):
     """sgrender.py renders in short passes (so signals are handled promptly); its final image must
     equal a single-pass render of the same scene, bit for bit."""
     size = (150, 100)
-    command = [PYTHON, SGRENDER, "--scene", "galaxy", "--level", "6", "--size", *map(str, size),
-               "--threads", "1", "--out", str(tmp_path / "g"), "--stats", str(tmp_path / "g.json")]
+    command = [
+        PYTHON,
+        SGRENDER,
+        "--scene",
+        "galaxy",
+        "--level",
+        "6",
+        "--size",
+        *map(str, size),
+        "--threads",
+        "1",
+        "--out",
+        str(tmp_path / "g"),
+        "--stats",
+        str(tmp_path / "g.json"),
+    ]
     result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     assert json.loads((tmp_path / "g.json").read_text())["passes"] >= 2
@@ -250,9 +285,13 @@ def test_absurd_level_is_refused_before_allocating(tmp_path):
     """Level 30 is a valid level whose grid needs terabytes: refused with the bytes it needs,
     without the memory (the child's peak RSS stays small)."""
     start = time.monotonic()
-    result = subprocess.run([PYTHON, "-c", MAX_RSS, PYTHON, SGRENDER, "--scene", "galaxy", "--level", "30",
-                             "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120,
-                            env=MPI_ENV)
+    result = subprocess.run(
+        [PYTHON, "-c", MAX_RSS, PYTHON, SGRENDER, "--scene", "galaxy", "--level", "30", "--out", str(tmp_path / "x")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=MPI_ENV,
+    )
     elapsed = time.monotonic() - start
     assert result.returncode == 1, result.stderr
     assert "a level 30 boundary sparse grid (667867414529 coefficients) needs" in result.stderr
@@ -266,7 +305,7 @@ def test_absurd_level_is_refused_before_allocating(tmp_path):
 
 def test_pixel_order_limits():
     with pytest.raises(ValueError, match="outside 1..2\\^20 per side"):
-        sparsegrid.pixel_order(2 ** 21, 1)
+        sparsegrid.pixel_order(2**21, 1)
     with pytest.raises(ValueError, match="outside 1..2\\^20 per side"):
         sparsegrid.pixel_order(0, 5)
     with pytest.raises(ValueError, match="number of ranks or threads must be in 1..1048576, got 0"):
@@ -309,8 +348,20 @@ def test_a_rank_refusing_the_image_buffers_stops_every_rank_without_a_hang(tmp_p
     script = tmp_path / "mapper_on_ranks.py"
     script.write_text(MAPPER_ON_RANKS)
     # Rank 1 alone may allocate only 1 MB: its source fits, the 200x150 image buffers do not.
-    command = ["mpiexec", "-n", "1", PYTHON, str(script), ":",
-               "-n", "1", "-x", "SPARSEGRID_MEMORY_LIMIT=1000000", PYTHON, str(script)]
+    command = [
+        "mpiexec",
+        "-n",
+        "1",
+        PYTHON,
+        str(script),
+        ":",
+        "-n",
+        "1",
+        "-x",
+        "SPARSEGRID_MEMORY_LIMIT=1000000",
+        PYTHON,
+        str(script),
+    ]
     result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     lines = sorted(line for line in result.stdout.splitlines() if line.startswith("RANK"))

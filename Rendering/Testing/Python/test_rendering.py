@@ -1,5 +1,6 @@
 """vtkSparseGridRayCastMapper: regression images, accuracy against independent references,
 progressive passes, rank and thread independence."""
+
 # ctest labels: rendering mpi
 import math
 import subprocess
@@ -16,8 +17,10 @@ from sgtesting.rendering import camera_matrix, last_image, rays_through_box, sce
 from sgtesting.vtk_errors import VTKErrors
 from sparsegrid.rendering import Scene
 
+
 def ct_head_source(level):
     from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+
     reader = vtkXMLImageDataReader()
     reader.SetFileName(shared_data("ct_head_64x64x93.vti"))
     convert = sparsegrid.vtkImageDataToSparseGrid()
@@ -27,8 +30,10 @@ def ct_head_source(level):
     return convert
 
 
-@pytest.mark.parametrize("scene_name,level,mode", [
-    ("galaxy", 7, "dvr"), ("marschner-lobb", 7, "xray"), ("orbital", 7, "mip"), ("marschner-lobb", 7, "iso")])
+@pytest.mark.parametrize(
+    "scene_name,level,mode",
+    [("galaxy", 7, "dvr"), ("marschner-lobb", 7, "xray"), ("orbital", 7, "mip"), ("marschner-lobb", 7, "iso")],
+)
 def test_render_modes_match_baselines(scene_name, level, mode, baselines):
     source = scene_source(scene_name, level)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), (160, 120), mode)
@@ -80,15 +85,17 @@ def test_camera_inside_the_volume_without_outline_matches_baseline(baselines):
 @pytest.mark.parametrize("parallel", [False, True])
 def test_xray_equals_an_independent_quadrature(parallel, evaluation):
     from scipy.integrate import quad
+
     grid = sparsegrid.scene("marschner-lobb", 6)
     width, height = 40, 30
     matrix = camera_matrix(width, height, parallel)
     pixels = np.array([p for p in range(0, width * height, 37)])
     scale = 0.5
     # The direct path is exact only when its step resolves the finest planes.
-    step = 2.0 / 2 ** grid.level if evaluation == "direct" else 0.0
-    rgba, _, stats = sparsegrid.render(grid, matrix, width, height, mode="xray", xray_scale=scale, pixels=pixels,
-                                       evaluation=evaluation, step=step)
+    step = 2.0 / 2**grid.level if evaluation == "direct" else 0.0
+    rgba, _, stats = sparsegrid.render(
+        grid, matrix, width, height, mode="xray", xray_scale=scale, pixels=pixels, evaluation=evaluation, step=step
+    )
     assert stats["evaluation"] == evaluation
     bounds = [v for pair in grid.bounds for v in pair]
     checked = 0
@@ -97,14 +104,17 @@ def test_xray_equals_an_independent_quadrature(parallel, evaluation):
         if length <= 0:
             assert intensity == 0.0
             continue
-        f = lambda s: grid.evaluate((entry + s * direction).reshape(1, 3))[0]
+
+        def f(s):
+            return grid.evaluate((entry + s * direction).reshape(1, 3))[0]
+
         # The interpolant has kinks on the planes x_k = lo + m (hi - lo) 2^-level: tell quad.
         kinks = []
         for axis in range(3):
             lo, hi = grid.bounds[axis]
             if direction[axis] != 0:
-                for m in range(2 ** grid.level + 1):
-                    s = (lo + m * (hi - lo) / 2 ** grid.level - entry[axis]) / direction[axis]
+                for m in range(2**grid.level + 1):
+                    s = (lo + m * (hi - lo) / 2**grid.level - entry[axis]) / direction[axis]
                     if 0 < s < length:
                         kinks.append(s)
         reference, _ = quad(f, 0.0, length, epsabs=0, epsrel=1e-12, limit=5000, points=sorted(kinks))
@@ -125,7 +135,8 @@ def brute_force_dvr(grid, matrix, width, height, step, lo, hi, table, unit_dista
     image = np.zeros((height * width, 4))
     xs = np.linspace(lo, hi, len(table))
     for p, (entry, direction, length) in enumerate(
-            rays_through_box(matrix, width, height, range(width * height), bounds)):
+        rays_through_box(matrix, width, height, range(width * height), bounds)
+    ):
         n = int(math.ceil(length / step))
         if n == 0:
             continue
@@ -146,8 +157,9 @@ def test_emission_absorption_equals_a_brute_force_reference():
     matrix = camera_matrix(width, height)
     table = np.array([[0, 0, 0, 0], [0.2, 0.4, 1.0, 0.05], [1.0, 0.8, 0.3, 0.6], [1, 1, 1, 0.9]])
     step = 0.02
-    rgba, _, _ = sparsegrid.render(grid, matrix, width, height, mode="dvr", step=step, tf_range=(0.0, 1.0),
-                                   tf_table=table, unit_distance=0.1)
+    rgba, _, _ = sparsegrid.render(
+        grid, matrix, width, height, mode="dvr", step=step, tf_range=(0.0, 1.0), tf_table=table, unit_distance=0.1
+    )
     reference = brute_force_dvr(grid, matrix, width, height, step, 0.0, 1.0, table, 0.1)
     close = np.all(np.abs(rgba - reference) <= 1 / 255, axis=2)
     assert close.mean() >= 0.99, close.mean()
@@ -195,13 +207,15 @@ def test_thread_count_does_not_change_the_image():
     grid = sparsegrid.scene("galaxy", 6)
     matrix = camera_matrix(64, 48)
     table = np.array([[0, 0, 0, 0], [1, 0.5, 0.2, 0.5]])
-    images = [sparsegrid.render(grid, matrix, 64, 48, tf_table=table, unit_distance=0.1, threads=t)[0]
-              for t in (1, 2, 3)]
+    images = [
+        sparsegrid.render(grid, matrix, 64, 48, tf_table=table, unit_distance=0.1, threads=t)[0] for t in (1, 2, 3)
+    ]
     assert np.array_equal(images[0], images[1]) and np.array_equal(images[0], images[2])
 
 
 def test_mapper_errors_are_reported_not_crashes():
     from vtkmodules.vtkCommonDataModel import vtkImageData
+
     source = scene_source("hdr", 4)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), (32, 32))
     errors = VTKErrors(scene.mapper)
@@ -216,16 +230,39 @@ def test_mapper_errors_are_reported_not_crashes():
 
 def run_sgrender(ranks, out, *extra):
     result = subprocess.run(
-        ["mpiexec", "-n", str(ranks), sys.executable, SGRENDER,
-         "--scene", "galaxy", "--level", "6", "--size", "90", "61", "--out", str(out), "--threads", "1",
-         "--stats", str(out) + ".json", *extra],
-        capture_output=True, text=True, timeout=300, env=MPI_ENV)
+        [
+            "mpiexec",
+            "-n",
+            str(ranks),
+            sys.executable,
+            SGRENDER,
+            "--scene",
+            "galaxy",
+            "--level",
+            "6",
+            "--size",
+            "90",
+            "61",
+            "--out",
+            str(out),
+            "--threads",
+            "1",
+            "--stats",
+            str(out) + ".json",
+            *extra,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=MPI_ENV,
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     return result
 
 
 def test_one_two_and_three_ranks_render_identical_images(tmp_path):
     import json
+
     images = {}
     for ranks in (1, 2, 3):
         run_sgrender(ranks, tmp_path / f"r{ranks}", "--previews", "6.25")
@@ -241,11 +278,16 @@ def test_one_two_and_three_ranks_render_identical_images(tmp_path):
 
 def test_sgrender_rejects_bad_arguments(tmp_path):
     for bad in (["--size", "0", "10"], ["--previews", "150"], ["--mode", "phong"], ["--scene", "teapot"]):
-        result = subprocess.run([sys.executable, SGRENDER, "--out", str(tmp_path / "x"), *bad],
-                                capture_output=True, text=True, timeout=120)
+        result = subprocess.run(
+            [sys.executable, SGRENDER, "--out", str(tmp_path / "x"), *bad], capture_output=True, text=True, timeout=120
+        )
         assert result.returncode != 0 and "error" in result.stderr, bad
-    missing = subprocess.run([sys.executable, SGRENDER, "--file", str(tmp_path / "none.sgrid"),
-                              "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=120)
+    missing = subprocess.run(
+        [sys.executable, SGRENDER, "--file", str(tmp_path / "none.sgrid"), "--out", str(tmp_path / "x")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert missing.returncode == 1 and "cannot load" in missing.stderr
     assert not list(tmp_path.glob("x*"))
 
@@ -256,16 +298,29 @@ def test_sgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
     sparsegrid.write_sgpp(grid, tmp_path / "g.grid", tmp_path / "surpluses.txt")
     sparsegrid.write_tasmanian(grid, tmp_path / "g.tsg", binary=True)
     images = {}
-    for name, source in (("sgrid", ["g.sgrid"]), ("sgpp", ["g.grid", "--surplus-file", "surpluses.txt"]),
-                         ("tasmanian", ["g.tsg"])):
-        result = subprocess.run([sys.executable, SGRENDER, "--size", "90", "61", "--out", name, "--file", *source],
-                                capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    for name, source in (
+        ("sgrid", ["g.sgrid"]),
+        ("sgpp", ["g.grid", "--surplus-file", "surpluses.txt"]),
+        ("tasmanian", ["g.tsg"]),
+    ):
+        result = subprocess.run(
+            [sys.executable, SGRENDER, "--size", "90", "61", "--out", name, "--file", *source],
+            capture_output=True,
+            text=True,
+            timeout=120,
+            cwd=tmp_path,
+        )
         assert result.returncode == 0, result.stdout + result.stderr
         images[name] = read_png(tmp_path / f"{name}_final.png")
     assert images["sgrid"].std() > 5
     assert np.array_equal(images["sgpp"], images["sgrid"]) and np.array_equal(images["tasmanian"], images["sgrid"])
-    missing = subprocess.run([sys.executable, SGRENDER, "--file", "g.grid", "--out", "x"], capture_output=True,
-                             text=True, timeout=120, cwd=tmp_path)
+    missing = subprocess.run(
+        [sys.executable, SGRENDER, "--file", "g.grid", "--out", "x"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
     assert missing.returncode == 1 and "cannot open 'g.alpha'" in missing.stderr  # the default surplus file
 
 

@@ -1,6 +1,7 @@
 """vtkSparseGridRayCastMapper as a VTK volume mapper: VTK's blend modes and the volume property's
 iso values are honoured, and a transform no ray can be cast through is an error on every rank,
 after which the mapper renders again."""
+
 # ctest labels: rendering mpi
 import subprocess
 import sys
@@ -32,11 +33,14 @@ def rendered(scene):
     return scene.screenshot()
 
 
-@pytest.mark.parametrize("blend, mode", [
-    (vtkVolumeMapper.COMPOSITE_BLEND, Mapper.EMISSION_ABSORPTION),
-    (vtkVolumeMapper.ADDITIVE_BLEND, Mapper.XRAY),
-    (vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND, Mapper.MAXIMUM_INTENSITY),
-])
+@pytest.mark.parametrize(
+    "blend, mode",
+    [
+        (vtkVolumeMapper.COMPOSITE_BLEND, Mapper.EMISSION_ABSORPTION),
+        (vtkVolumeMapper.ADDITIVE_BLEND, Mapper.XRAY),
+        (vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND, Mapper.MAXIMUM_INTENSITY),
+    ],
+)
 def test_blend_mode_selects_the_render_mode(blend, mode):
     by_blend = galaxy_scene()
     by_mode = galaxy_scene()
@@ -51,8 +55,11 @@ def test_blend_mode_selects_the_render_mode(blend, mode):
 
 def test_blend_modes_give_different_images():
     images = []
-    for blend in (vtkVolumeMapper.COMPOSITE_BLEND, vtkVolumeMapper.ADDITIVE_BLEND,
-                  vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND):
+    for blend in (
+        vtkVolumeMapper.COMPOSITE_BLEND,
+        vtkVolumeMapper.ADDITIVE_BLEND,
+        vtkVolumeMapper.MAXIMUM_INTENSITY_BLEND,
+    ):
         scene = galaxy_scene()
         scene.mapper.SetBlendMode(blend)
         images.append(rendered(scene))
@@ -143,8 +150,9 @@ print(f"RANK {rank} FAILED {failed} ERRORS {len(messages)} DONE {scene.mapper.Ge
 def test_a_singular_transform_on_one_rank_stops_every_rank_without_a_hang(tmp_path):
     script = tmp_path / "one_rank_singular.py"
     script.write_text(ONE_RANK_SINGULAR)
-    result = subprocess.run(["mpiexec", "-n", "2", sys.executable, str(script)], capture_output=True,
-                            text=True, timeout=120, env=MPI_ENV)
+    result = subprocess.run(
+        ["mpiexec", "-n", "2", sys.executable, str(script)], capture_output=True, text=True, timeout=120, env=MPI_ENV
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     lines = sorted(line for line in result.stdout.splitlines() if line.startswith("RANK"))
     assert len(lines) == 2, result.stdout

@@ -11,6 +11,7 @@ fails the test, naming the file: a baseline compared with itself proves nothing,
 still let ctest count the file as passed. The failure ends the test, so each test compares one
 image (a second one would never be written).
 """
+
 import os
 import pathlib
 
@@ -33,6 +34,7 @@ class Baselines:
     def assert_window_matches(self, window, name, threshold=10.0):
         """The render window's back buffer as it is (no render) against the baseline `name`."""
         from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
         grab = vtkWindowToImageFilter()
         grab.SetInput(window)
         grab.ReadFrontBufferOff()
@@ -43,6 +45,7 @@ class Baselines:
     def assert_png_matches(self, png, name, threshold=10.0):
         """A PNG file against the baseline `name`."""
         from vtkmodules.vtkIOImage import vtkPNGReader
+
         reader = vtkPNGReader()
         reader.SetFileName(str(png))
         reader.Update()
@@ -55,6 +58,7 @@ class Baselines:
         from vtkmodules.util import numpy_support
         from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
         from vtkmodules.vtkTestingRendering import vtkTesting
+
         baseline = self.path(name)
         if os.environ.get("SPARSEGRID_UPDATE_BASELINES") == "1":
             writer = vtkPNGWriter()
@@ -66,8 +70,9 @@ class Baselines:
         testing = vtkTesting()
         for argument in ("-V", str(baseline), "-T", str(self.work_dir)):
             testing.AddArgument(argument)
-        assert testing.RegressionTest(image_source, threshold) == vtkTesting.PASSED, \
+        assert testing.RegressionTest(image_source, threshold) == vtkTesting.PASSED, (
             f"{name} differs from its baseline {baseline}"
+        )
         reader = vtkPNGReader()
         reader.SetFileName(str(baseline))
         reader.Update()
@@ -78,5 +83,6 @@ class Baselines:
             arrays.append(values.reshape(values.shape[0], -1)[:, :3])
         assert arrays[0].shape == arrays[1].shape, f"{name}: size differs from its baseline"
         difference = np.abs(arrays[0] - arrays[1]).max(axis=1)
-        assert (difference > 2).mean() <= 0.005 and difference.max() <= 64, \
+        assert (difference > 2).mean() <= 0.005 and difference.max() <= 64, (
             f"{name}: {(difference > 2).mean():.2%} of the pixels differ by more than 2, the most by {difference.max()}"
+        )

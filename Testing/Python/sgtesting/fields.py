@@ -1,4 +1,5 @@
 """Test functions on the unit cube: (N, 3) points to (N,) values."""
+
 import numpy as np
 
 

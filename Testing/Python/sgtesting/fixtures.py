@@ -1,5 +1,6 @@
 """The suite's pytest fixtures, a plugin that the repository's conftest.py loads for every test
 directory."""
+
 import numpy as np
 import pytest
 

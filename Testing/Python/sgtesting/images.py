@@ -1,4 +1,5 @@
 """PNG files: their pixels, and an independent check that one is whole."""
+
 import struct
 import zlib
 
@@ -7,6 +8,7 @@ def read_png(path):
     """The pixels of a PNG as VTK reads them: (W * H, channels) uint8, bottom row first."""
     from vtkmodules.util import numpy_support
     from vtkmodules.vtkIOImage import vtkPNGReader
+
     reader = vtkPNGReader()
     reader.SetFileName(str(path))
     reader.Update()
@@ -22,9 +24,9 @@ def png_is_complete(path):
         return False
     position, header, compressed = 8, None, b""
     while position + 12 <= len(data):
-        length, kind = struct.unpack(">I4s", data[position:position + 8])
-        body = data[position + 8:position + 8 + length]
-        crc = data[position + 8 + length:position + 12 + length]
+        length, kind = struct.unpack(">I4s", data[position : position + 8])
+        body = data[position + 8 : position + 8 + length]
+        crc = data[position + 8 + length : position + 12 + length]
         if len(body) != length or len(crc) != 4 or zlib.crc32(kind + body) != struct.unpack(">I", crc)[0]:
             return False
         position += 12 + length

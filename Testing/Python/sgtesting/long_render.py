@@ -1,5 +1,6 @@
 """A render long enough to inject a fault into it after its first preview, and what it must leave
 behind: sgrender.py or pvsgrender.py (pvbatch) on 0 (no mpiexec), 1 or more MPI ranks."""
+
 import os
 import time
 
@@ -11,8 +12,7 @@ from sgtesting.processes import mpi_ranks, processes_with, wait_until
 
 # About 13 s on 2 ranks of this 2-core machine, the 1 % preview after well under a second of rays:
 # a fault injected after the preview lands mid-render.
-LONG_RENDER = ["--scene", "galaxy", "--level", "11", "--size", "640", "480", "--threads", "1",
-               "--previews", "1"]
+LONG_RENDER = ["--scene", "galaxy", "--level", "11", "--size", "640", "480", "--threads", "1", "--previews", "1"]
 PREVIEW = "g_preview_1.png"
 ENDS_WITHIN = 60  # seconds a faulted job may take to end by itself
 
@@ -29,8 +29,7 @@ def start_long_render(jobs, directory, program, ranks):
     out_dir = directory / "out"
     out_dir.mkdir()
     job = jobs.start(render_command(program, ranks, out_dir), directory / "log")
-    wait_until(lambda: (out_dir / PREVIEW).exists() or job.done(), 240,
-               f"the first preview of {program}")
+    wait_until(lambda: (out_dir / PREVIEW).exists() or job.done(), 240, f"the first preview of {program}")
     job.check_started(program)
     return job, out_dir
 
@@ -44,9 +43,10 @@ def assert_only_the_complete_preview(out_dir, output):
 def signal_cases(program, cases):
     """pytest parameters (program, ranks, target, signum) of `program` for each case (ranks (0: no
     mpiexec), who gets the signal: "process", "mpiexec" or "rank 0", the signal)."""
-    return [pytest.param(program, ranks, target, signum,
-                         id=f"{program}-n{ranks}-{target.replace(' ', '')}-{signum.name}")
-            for ranks, target, signum in cases]
+    return [
+        pytest.param(program, ranks, target, signum, id=f"{program}-n{ranks}-{target.replace(' ', '')}-{signum.name}")
+        for ranks, target, signum in cases
+    ]
 
 
 def assert_a_signal_mid_render_leaves_no_partial_output(jobs, directory, program, ranks, target, signum):
@@ -73,5 +73,6 @@ def assert_a_signal_mid_render_leaves_no_partial_output(jobs, directory, program
     # threshold: how soon it stopped is printed, not asserted).
     assert_only_the_complete_preview(out_dir, output)
     wait_until(lambda: not processes_with(str(out_dir)), 10, "no process of the run left")
-    print(f"\n{program} on {ranks or 'no'} mpiexec ranks, {signum.name} to {target}: "
-          f"exit {status} after {elapsed:.2f} s")
+    print(
+        f"\n{program} on {ranks or 'no'} mpiexec ranks, {signum.name} to {target}: exit {status} after {elapsed:.2f} s"
+    )

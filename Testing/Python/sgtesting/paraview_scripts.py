@@ -18,7 +18,8 @@ rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
 # Four progressive passes of the galaxy, then the same image coloured by rank (argv: target, output
 # prefix; writes PREFIX_pass0..3.png and PREFIX_ranks.png and prints CLIENT-RAYS n RANKS k). Run by a
 # pvpython client or, with the target "builtin", by pvbatch itself.
-PASSES_AND_RANKS_CLIENT = """
+PASSES_AND_RANKS_CLIENT = (
+    """
 import math
 import sys
 from paraview.simple import *
@@ -31,7 +32,9 @@ elif target != "builtin":
     Connect(host or "localhost", int(port))
 out = sys.argv[2]
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-""" + show_galaxy_script(6, (120, 90)) + """
+"""
+    + show_galaxy_script(6, (120, 90))
+    + """
 # ParaView's default comes from the data information, which counts the replicated cells once a rank.
 rep.ScalarOpacityUnitDistance = 0.05
 # Progressive: each Render() adds one pass; the limit keeps the screenshot's render from adding rays.
@@ -49,3 +52,4 @@ SaveScreenshot(f"{out}_ranks.png", view, ImageResolution=[120, 90])
 client_mapper = rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
 print("CLIENT-RAYS", client_mapper.GetRays(), "RANKS", ranks)
 """
+)

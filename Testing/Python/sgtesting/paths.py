@@ -1,4 +1,5 @@
 """Where the project's scripts and data are."""
+
 import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
@@ -13,6 +14,7 @@ def shared_data(name):
     root = os.environ.get("SPARSEGRID_SHARED_DATA") or os.path.join(ROOT, "..", "shared", "data")
     path = os.path.join(root, name)
     if not os.path.exists(path):
-        raise FileNotFoundError(f"{path} is missing: the shared data sits beside the checkout "
-                                "(or set SPARSEGRID_SHARED_DATA)")
+        raise FileNotFoundError(
+            f"{path} is missing: the shared data sits beside the checkout (or set SPARSEGRID_SHARED_DATA)"
+        )
     return path

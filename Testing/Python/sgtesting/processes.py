@@ -1,5 +1,6 @@
 """Processes of the tests: MPI's environment, jobs that cannot block on a pipe, /proc, bounded
 polling, and pvserver for the duration of a block."""
+
 import contextlib
 import os
 import random
@@ -10,8 +11,9 @@ import threading
 import time
 
 # Open MPI refuses to run as root without these (CI runs as root); oversubscribe: more ranks than cores.
-MPI_ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
+MPI_ENV = dict(
+    os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1"
+)
 
 
 class Job:
@@ -20,8 +22,14 @@ class Job:
     def __init__(self, command, log):
         self.log = log
         with open(log, "w") as sink:
-            self.process = subprocess.Popen(command, stdout=sink, stderr=subprocess.STDOUT,
-                                            stdin=subprocess.DEVNULL, env=MPI_ENV, start_new_session=True)
+            self.process = subprocess.Popen(
+                command,
+                stdout=sink,
+                stderr=subprocess.STDOUT,
+                stdin=subprocess.DEVNULL,
+                env=MPI_ENV,
+                start_new_session=True,
+            )
         self.pid = self.process.pid
 
     def output(self):
@@ -40,8 +48,7 @@ class Job:
     def check_started(self, what):
         """Fails when the job has already ended."""
         if self.done():
-            raise AssertionError(f"{what} ended early (status {self.process.returncode}):\n"
-                                 f"{self.output()[-4000:]}")
+            raise AssertionError(f"{what} ended early (status {self.process.returncode}):\n{self.output()[-4000:]}")
 
     def stop(self):
         if not self.done():

@@ -1,5 +1,6 @@
 """The renderer's tests' view of a scene: a fixed camera, rays through the box, built-in scene
 sources, and the images and ray ends of a sparsegrid.rendering.Scene."""
+
 import numpy as np
 
 import sparsegrid
@@ -9,6 +10,7 @@ def camera_matrix(width, height, parallel=False):
     """The view-projection matrix of a fixed camera looking at the [-1, 1]^3 box of the built-in
     scenes from the front, slightly from above."""
     from vtkmodules.vtkRenderingCore import vtkCamera
+
     camera = vtkCamera()
     camera.SetPosition(0.3, -3.5, 1.2)
     camera.SetFocalPoint(0.05, 0.0, 0.1)
@@ -55,6 +57,7 @@ def last_image(mapper, width, height):
     """The mapper's last image: every rendered pixel's own ray, (H, W, 4) straight RGBA8."""
     from vtkmodules.util import numpy_support
     from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+
     size, rgba = [0, 0], vtkUnsignedCharArray()
     mapper.GetLastImage(size, rgba)
     assert size == [width, height]
@@ -65,6 +68,7 @@ def scene_ray_ends(scene, image, width, height):
     """sparsegrid.ray_ends of a Scene: its camera, its volume's box and the depth buffer of the
     scene drawn without its volume (where the outline stops each ray)."""
     from vtkmodules.vtkCommonCore import vtkFloatArray
+
     scene.volume.VisibilityOff()
     scene.window.Render()
     depth = vtkFloatArray()

@@ -1,5 +1,6 @@
 """Grids that SG++ itself makes, interpolates, refines and evaluates: the reference of the SG++
 tests. `pysgpp` is imported from here, which says how to install it when it is missing."""
+
 import numpy as np
 
 from sgtesting.interop import BOXES, from_unit, to_unit, vanishing_front
@@ -7,8 +8,9 @@ from sgtesting.interop import BOXES, from_unit, to_unit, vanishing_front
 try:
     import pysgpp
 except ImportError as error:  # a missing reference must fail, not skip: ./sgvis setup installs it
-    raise ImportError("SG++ 3.3.1 (pysgpp) is needed for this test; run ./sgvis setup (it installs "
-                      "it into build/venv)") from error
+    raise ImportError(
+        "SG++ 3.3.1 (pysgpp) is needed for this test; run ./sgvis setup (it installs it into build/venv)"
+    ) from error
 
 
 def new_grid(boundary, bounds):
@@ -21,8 +23,9 @@ def new_grid(boundary, bounds):
 
 def nodes(grid, bounds):
     storage = grid.getStorage()
-    unit = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)]
-                     for i in range(storage.getSize())])
+    unit = np.array(
+        [[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)] for i in range(storage.getSize())]
+    )
     return from_unit(unit, bounds)
 
 

@@ -1,5 +1,6 @@
 """Grids that Tasmanian itself makes and refines: the reference of the Tasmanian tests.
 `Tasmanian` is imported from here, which says how to install it when it is missing."""
+
 import numpy as np
 
 from sgtesting.interop import BOXES, to_unit, vanishing_front
@@ -7,8 +8,9 @@ from sgtesting.interop import BOXES, to_unit, vanishing_front
 try:
     import Tasmanian
 except ImportError as error:  # a missing reference must fail, not skip: ./sgvis setup installs it
-    raise ImportError("Tasmanian 8.3 is needed for this test; run ./sgvis setup (it installs it "
-                      "into build/venv)") from error
+    raise ImportError(
+        "Tasmanian 8.3 is needed for this test; run ./sgvis setup (it installs it into build/venv)"
+    ) from error
 
 CANONICAL = ((-1.0, 1.0),) * 3
 

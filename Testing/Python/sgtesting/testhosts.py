@@ -12,6 +12,7 @@ Everything is removed when the ``with`` block ends, also on an exception, SIGINT
 of test processes that died without cleaning up (SIGKILL) are removed when the next one starts.
 Needs root (or CAP_NET_ADMIN and CAP_SYS_ADMIN); ``available()`` says why not otherwise.
 """
+
 import itertools
 import os
 import re
@@ -146,12 +147,23 @@ class TestHosts:
     # -- running things --------------------------------------------------------------------------
     def command(self, name, argv):
         """`argv` run in host `name`, with the host's name as hostname."""
-        return ["ip", "netns", "exec", self.namespaces[name], "unshare", "--uts", "sh", "-c",
-                'hostname "$0" && exec "$@"', name, *argv]
+        return [
+            "ip",
+            "netns",
+            "exec",
+            self.namespaces[name],
+            "unshare",
+            "--uts",
+            "sh",
+            "-c",
+            'hostname "$0" && exec "$@"',
+            name,
+            *argv,
+        ]
 
     def _agent_script(self):
         # Open MPI calls "AGENT HOST COMMAND..." as it would call ssh: COMMAND is shell text.
-        cases = "\n".join(f'  {self.addresses[n]}) ns={self.namespaces[n]}; name={n} ;;' for n in self.names)
+        cases = "\n".join(f"  {self.addresses[n]}) ns={self.namespaces[n]}; name={n} ;;" for n in self.names)
         return f"""#!/bin/sh
 # Open MPI's rsh agent for the test hosts: enters the host's network namespace instead of ssh.
 host="$1"; shift
@@ -165,12 +177,21 @@ exec ip netns exec "$ns" unshare --uts sh -c 'hostname "$0" && exec sh -c "$1"' 
     def mpi_env(self, env):
         """`env` with the Open MPI settings that launch across the test hosts over their links."""
         network = f"{self.subnet}.0/24"
-        return dict(env, OMPI_MCA_plm_rsh_agent=self.agent, OMPI_MCA_plm_rsh_no_tree_spawn="1",
-                    OMPI_MCA_pml="ob1", OMPI_MCA_btl="tcp,self", OMPI_MCA_btl_tcp_if_include=network,
-                    OMPI_MCA_oob_tcp_if_include=network, OMPI_MCA_oob_tcp_keepalive_time="2",
-                    OMPI_MCA_oob_tcp_keepalive_intvl="1", OMPI_MCA_oob_tcp_keepalive_probes="3",
-                    OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-                    OMPI_MCA_rmaps_base_oversubscribe="1")
+        return dict(
+            env,
+            OMPI_MCA_plm_rsh_agent=self.agent,
+            OMPI_MCA_plm_rsh_no_tree_spawn="1",
+            OMPI_MCA_pml="ob1",
+            OMPI_MCA_btl="tcp,self",
+            OMPI_MCA_btl_tcp_if_include=network,
+            OMPI_MCA_oob_tcp_if_include=network,
+            OMPI_MCA_oob_tcp_keepalive_time="2",
+            OMPI_MCA_oob_tcp_keepalive_intvl="1",
+            OMPI_MCA_oob_tcp_keepalive_probes="3",
+            OMPI_ALLOW_RUN_AS_ROOT="1",
+            OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+            OMPI_MCA_rmaps_base_oversubscribe="1",
+        )
 
     def mpiexec(self, slots, argv):
         """mpiexec over `slots` ({host name: ranks}, in rank order) running `argv`, as on a real
@@ -178,9 +199,17 @@ exec ip netns exec "$ns" unshare --uts sh -c 'hostname "$0" && exec sh -c "$1"' 
         hostfile = os.path.join(self.folder, f"hosts-{next(_instances)}")
         with open(hostfile, "w") as f:
             f.writelines(f"{self.addresses[name]} slots={count}\n" for name, count in slots.items())
-        return ["mpiexec", "--hostfile", hostfile, "-n", str(sum(slots.values())), "--map-by", "slot",
-                *[a for v in ("DISPLAY", "PV_PLUGIN_PATH", "PYTHONPATH") if v in os.environ for a in ("-x", v)],
-                *argv]
+        return [
+            "mpiexec",
+            "--hostfile",
+            hostfile,
+            "-n",
+            str(sum(slots.values())),
+            "--map-by",
+            "slot",
+            *[a for v in ("DISPLAY", "PV_PLUGIN_PATH", "PYTHONPATH") if v in os.environ for a in ("-x", v)],
+            *argv,
+        ]
 
     def link_down(self, name):
         """Cuts host `name` off the network (its link goes down; nothing is told)."""
