@@ -167,6 +167,8 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "CompositeMode: " << (this->CompositeMode == LOCAL_PIXELS ? "local" : "gather")
      << "\n";
+  os << indent << "CompositeBackground: " << this->CompositeBackground[0] << ", "
+     << this->CompositeBackground[1] << ", " << this->CompositeBackground[2] << "\n";
   os << indent << "FractionDone: " << this->GetFractionDone() << "\n";
 }
 
