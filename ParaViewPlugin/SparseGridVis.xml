@@ -50,6 +50,10 @@
         <DoubleRangeDomain name="range" min="0" max="300"/>
         <Documentation>hdr: values span 10^-Decades .. 10^Decades.</Documentation>
       </DoubleVectorProperty>
+      <Hints>
+        <!-- Shown as a volume straight from the coefficients, never as the 2^n-cell image. -->
+        <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="SparseGridReader" class="vtkSparseGridReader" label="Sparse Grid Reader">
@@ -63,6 +67,7 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="sgrid" file_description="Sparse Grid Files"/>
+        <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
       </Hints>
     </SourceProxy>
 
@@ -82,6 +87,7 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="sgpp grid" file_description="SG++ Grid Files"/>
+        <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
       </Hints>
     </SourceProxy>
 
@@ -96,6 +102,7 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="tsg grid" file_description="Tasmanian Grid Files"/>
+        <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
@@ -167,6 +174,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>Add boundary hats (recommended for real volumes).</Documentation>
       </IntVectorProperty>
+      <Hints>
+        <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import sparsegrid
+import sparsegrid.interop
 from sgtesting.images import read_png
 from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
 from sgtesting.paths import PVSGRENDER, shared_data
@@ -63,7 +64,7 @@ print("VOLUME", grid.GetDataInformation().GetBounds())
         if line.split() and line.split()[0].isupper()
     }
     assert lines["SOURCE"] == "(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0) 274625"
-    assert lines["REPRESENTATION"] == "'Outline'"  # never expands the 2^n extent
+    assert lines["REPRESENTATION"] == "'Sparse Grid Volume'"  # never expands the 2^n extent
     assert lines["READER"].startswith("SparseGridReader (-1.0, 1.0")
     # 64 x 64 x 93 voxels of 3.2 x 3.2 x 1.5 (the bounds, not their floating-point spelling).
     assert ast.literal_eval(lines["VOLUME"]) == pytest.approx((0.0, 63 * 3.2, 0.0, 63 * 3.2, 0.0, 92 * 1.5))
@@ -73,6 +74,47 @@ print("VOLUME", grid.GetDataInformation().GetBounds())
     points = (np.linspace(-1, 1, 21)[:, None] * np.ones((1, 3))).astype(np.float32).astype(np.float64)
     assert [float(v) for v in lines["PROBE"].split()] == list(grid.evaluate(points))
     assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == sparsegrid.scene("galaxy", 6).surpluses.tobytes()
+
+
+def test_every_sparse_grid_producer_shows_as_a_sparse_grid_volume(tmp_path):
+    """Show() (and the GUI's first Apply) picks the Sparse Grid Volume for the source, the three
+    readers and Volume To Sparse Grid, and that default draws the volume."""
+    grid = sparsegrid.scene("orbital", 5)
+    grid.save(str(tmp_path / "g.sgrid"))
+    sparsegrid.interop.write_sgpp(grid, tmp_path / "g.sgpp")
+    sparsegrid.interop.write_tasmanian(grid, tmp_path / "g.tsg")
+    result = run_paraview(
+        tmp_path,
+        f"""
+head = XMLImageDataReader(FileName=[r"{shared_data("ct_head_64x64x93.vti")}"])
+producers = {{
+    "source": SparseGridSource(Scene="orbital", Level=5),
+    "sgrid": OpenDataFile(r"{tmp_path / "g.sgrid"}"),
+    "sgpp": OpenDataFile(r"{tmp_path / "g.sgpp"}"),
+    "tasmanian": OpenDataFile(r"{tmp_path / "g.tsg"}"),
+    "volume": VolumeToSparseGrid(Input=head, Level=5, Scalars=['POINTS', 'scalars']),
+}}
+for name, producer in producers.items():
+    view = CreateView("RenderView")
+    view.ViewSize = [64, 48]
+    view.OrientationAxesVisibility = 0
+    print("SHOWN", name, Show(producer, view).Representation)
+    view.ResetCamera()
+    Render(view)
+    SaveScreenshot(r"{tmp_path}/" + name + ".png", view)
+    Hide(producer, view)
+    SaveScreenshot(r"{tmp_path}/" + name + "_hidden.png", view)
+""",
+    )
+    shown = [line.split()[1:] for line in result.stdout.splitlines() if line.startswith("SHOWN")]
+    assert shown == [
+        [name, "'Sparse", "Grid", "Volume'"] for name in ("source", "sgrid", "sgpp", "tasmanian", "volume")
+    ]
+    for name, _, _, _ in shown:
+        image = read_png(tmp_path / f"{name}.png")[:, :3].astype(int)
+        hidden = read_png(tmp_path / f"{name}_hidden.png")[:, :3].astype(int)
+        drawn = (np.abs(image - hidden).sum(axis=1) > 30).mean()
+        assert drawn > 0.01, f"{name}: the default Show drew {drawn:.1%} of the view"
 
 
 def test_bad_files_give_errors_not_crashes(tmp_path):
