@@ -117,6 +117,71 @@ for name, producer in producers.items():
         assert drawn > 0.01, f"{name}: the default Show drew {drawn:.1%} of the view"
 
 
+STATE_SAVED = """
+from paraview import smstate
+src = SparseGridSource(Scene="marschner-lobb", Level=6)
+view = CreateView("RenderView")
+view.ViewSize = [120, 90]
+view.OrientationAxesVisibility = 0
+rep = Show(src, view)
+lut = GetColorTransferFunction("marschner-lobb")
+lut.ApplyPreset("Inferno (matplotlib)", True)
+opacity = GetOpacityTransferFunction("marschner-lobb")
+opacity.Points = [0.0, 0.0, 0.5, 0.0, 0.6, 0.0, 0.5, 0.0, 1.0, 0.8, 0.5, 0.0]
+rep.LookupTable = lut
+rep.ScalarOpacityFunction = opacity
+rep.SparseGridRenderMode = "Maximum Intensity"
+rep.SparseGridEpsilon = 0.01
+rep.SparseGridLevelOfDetail = "Global"
+view.CameraPosition = [3.0, 2.0, 4.0]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 1.0, 0.0]
+Render(view)
+SaveScreenshot(r"{out}/saved.png", view)
+SaveState(r"{out}/state.pvsm")
+open(r"{out}/state.py", "w").write(smstate.get_state())
+"""
+
+STATE_LOADED = """
+import sys
+path = sys.argv[1]
+if path.endswith(".pvsm"):
+    LoadState(path)
+else:
+    exec(open(path).read())
+view = GetActiveViewOrCreate("RenderView")
+rep = GetDisplayProperties(FindSource("SparseGridSource1"), view)
+print("LOADED", rep.Representation, rep.SparseGridRenderMode, rep.SparseGridEpsilon, rep.SparseGridLevelOfDetail)
+Render(view)
+SaveScreenshot(sys.argv[2], view)
+"""
+
+
+def test_state_files_restore_the_sparse_grid_volume(tmp_path):
+    """Save State (.pvsm) and the Python state (smstate) restore the Sparse Grid Volume with its
+    colour preset, opacity, mode and level-of-detail settings: the same image, bit for bit."""
+    run_paraview(tmp_path, STATE_SAVED.replace("{out}", str(tmp_path)))
+    loader = tmp_path / "load.py"
+    loader.write_text(PREAMBLE + STATE_LOADED)
+    saved = read_png(tmp_path / "saved.png")
+    for state in ("state.pvsm", "state.py"):
+        result = subprocess.run(
+            ["pvpython", str(loader), str(tmp_path / state), str(tmp_path / f"{state}.png")],
+            capture_output=True,
+            text=True,
+            timeout=120,
+            env=MPI_ENV,
+        )
+        assert result.returncode == 0, result.stdout + result.stderr
+        assert "LOADED 'Sparse Grid Volume' 'Maximum Intensity' 0.01 'Global'" in result.stdout, result.stdout
+        loaded = read_png(tmp_path / f"{state}.png")
+        assert loaded.shape == saved.shape
+        differ = int((loaded != saved).any(axis=-1).sum())
+        assert differ == 0, f"{state}: {differ} pixels differ from the saved view"
+    # Not a blank view: the state holds the volume.
+    assert saved.std() > 5
+
+
 def test_bad_files_give_errors_not_crashes(tmp_path):
     bad = tmp_path / "bad.sgrid"
     bad.write_bytes(b"SGVISGRD" + bytes(100))
