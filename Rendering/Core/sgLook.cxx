@@ -6,6 +6,29 @@
 namespace sparsegrid
 {
 
+namespace
+{
+/// LevelsOfValues on [first, last), which it reorders.
+ValueLevels LevelsInPlace(double* first, double* last)
+{
+  if (first == last)
+    throw std::invalid_argument("the default look needs at least one value");
+  const auto [lo, hi] = std::minmax_element(first, last);
+  ValueLevels levels{ *lo, *hi, 0.0 };
+  if (!(levels.Hi > levels.Lo))
+    levels.Hi = levels.Lo + 1.0;
+  // The median, as numpy's: the mean of the two middle values of an even count.
+  const std::ptrdiff_t count = last - first, half = count / 2;
+  std::nth_element(first, first + half, last);
+  double median = first[half];
+  if (count % 2 == 0)
+    median = 0.5 * (median + *std::max_element(first, first + half));
+  const double start = std::min(std::max(median, levels.Lo), levels.Hi);
+  levels.Start = start < levels.Hi ? start : levels.Lo;
+  return levels;
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 const std::vector<std::pair<std::string, std::vector<ColorMapPoint>>>& ColorMaps()
 {
@@ -37,29 +60,16 @@ const std::vector<ColorMapPoint>& ColorMap(const std::string& name)
 //------------------------------------------------------------------------------
 ValueLevels LevelsOfValues(std::vector<double> values)
 {
-  if (values.empty())
-    throw std::invalid_argument("the default look needs at least one value");
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  ValueLevels levels{ *lo, *hi, 0.0 };
-  if (!(levels.Hi > levels.Lo))
-    levels.Hi = levels.Lo + 1.0;
-  // The median, as numpy's: the mean of the two middle values of an even count.
-  const std::size_t half = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + half, values.end());
-  double median = values[half];
-  if (values.size() % 2 == 0)
-    median = 0.5 * (median + *std::max_element(values.begin(), values.begin() + half));
-  const double start = std::min(std::max(median, levels.Lo), levels.Hi);
-  levels.Start = start < levels.Hi ? start : levels.Lo;
-  return levels;
+  return LevelsInPlace(values.data(), values.data() + values.size());
 }
 
 //------------------------------------------------------------------------------
 ValueLevels LevelsOfGrid(const SparseGrid& grid, int threads)
 {
-  const SparseGrid nodal = grid.NodalGrid(threads);
-  const double* values = nodal.GetCoefficients();
-  return LevelsOfValues(std::vector<double>(values, values + nodal.GetNumberOfPoints()));
+  // The dehierarchized copy is scratch already: the median reorders it, no second copy.
+  SparseGrid nodal = grid.NodalGrid(threads);
+  double* values = nodal.GetCoefficients();
+  return LevelsInPlace(values, values + nodal.GetNumberOfPoints());
 }
 
 //------------------------------------------------------------------------------
