@@ -83,8 +83,11 @@
         <Documentation>X-ray intensity is 1 - exp(-scale * line integral).</Documentation>
       </DoubleVectorProperty>
       <IdTypeVectorProperty name="SparseGridRaysPerPass" command="SetRaysPerPass" number_of_elements="1" default_values="0">
-        <Documentation>Rays each server rank renders per render (0: all): progressive previews. In the GUI the view keeps rendering passes until the image is complete; interaction restarts the sequence.</Documentation>
+        <Documentation>Rays each server rank renders per render, exactly (0: as many as Pass Time allows). In the GUI the view keeps rendering passes until the image is complete; interaction restarts the sequence.</Documentation>
       </IdTypeVectorProperty>
+      <DoubleVectorProperty name="SparseGridPassTime" command="SetPassTime" number_of_elements="1" default_values="0">
+        <Documentation>Seconds each render may take when Rays Per Pass is 0; the server ranks agree on the rays. 0 follows ParaView: an interactive render gets the interactive share of a second (a preview while you drag), a still render the whole image. A time above 0 makes still renders progressive too: the GUI keeps rendering passes of that length. Below 0: the whole image in every render. Previews and the final image do not depend on it.</Documentation>
+      </DoubleVectorProperty>
       <IdTypeVectorProperty name="SparseGridRaysLimit" command="SetRaysLimit" number_of_elements="1" default_values="0">
         <Documentation>Stop refining after this many rays per rank (0: no limit).</Documentation>
       </IdTypeVectorProperty>
@@ -118,6 +121,7 @@
           <Property name="SparseGridNumberOfThreads"/>
           <Property name="SparseGridXRayScale"/>
           <Property name="SparseGridRaysPerPass"/>
+          <Property name="SparseGridPassTime"/>
           <Property name="SparseGridRaysLimit"/>
           <Property name="SparseGridShowPreview"/>
           <Property name="SparseGridColorByRank"/>

@@ -262,6 +262,46 @@ void BindRendering(py::module_& m)
     "For each flat pixel, the flat pixel whose value it shows after the first `rendered` rays "
     "(-1 while none is rendered). With `ray_ends` (ray_ends()), a pixel only shows a ray that "
     "ended as its own (-1 where none is rendered yet).");
+  m.def(
+    "reconstruct",
+    [](py::array_t<float, py::array::c_style | py::array::forcecast> image, py::object rendered,
+      py::object classes)
+    {
+      if (image.ndim() != 2 && image.ndim() != 3)
+        throw py::value_error(
+          "image must be (H, W) or (H, W, C), got " + std::to_string(image.ndim()) + " dimensions");
+      const int height = static_cast<int>(image.shape(0)), width = static_cast<int>(image.shape(1));
+      const int channels = image.ndim() == 3 ? static_cast<int>(image.shape(2)) : 1;
+      auto mask = [&](py::object given, const char* name)
+      {
+        auto array =
+          py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(given);
+        if (!array || array.ndim() != 2 || array.shape(0) != height || array.shape(1) != width)
+          throw py::value_error(std::string(name) + " must be (" + std::to_string(height) + ", " +
+            std::to_string(width) + "), like the image's first two dimensions");
+        return array;
+      };
+      auto known = mask(rendered, "rendered");
+      py::array_t<std::uint8_t> classArray;
+      if (!classes.is_none())
+        classArray = mask(classes, "classes");
+      py::array_t<float> filled(image.request().shape);
+      std::fill(filled.mutable_data(), filled.mutable_data() + filled.size(), 0.0f);
+      std::vector<unsigned char> valid;
+      {
+        py::gil_scoped_release release;
+        valid = Reconstruct(width, height, channels, image.data(), known.data(),
+          classes.is_none() ? nullptr : classArray.data(), filled.mutable_data());
+      }
+      py::array_t<bool> validArray({ height, width });
+      std::copy(valid.begin(), valid.end(), validArray.mutable_data());
+      return py::make_tuple(filled, validArray);
+    },
+    py::arg("image"), py::arg("rendered"), py::arg("classes") = py::none(),
+    "Fills the pixels of `image` (H, W) or (H, W, C) where `rendered` (H, W) is false from those "
+    "where it is true, by the previews' pull-push reconstruction; with `classes` (H, W) a pixel is "
+    "filled from rendered pixels of its own class only. Returns (filled, valid): valid is false "
+    "where the pixel's class has no rendered pixel.");
   m.def("selection_names",
     []
     {

@@ -111,6 +111,11 @@ struct vtkSparseGridRayCastMapper::Internals
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
   double GatherSeconds = 0.0, DisplaySeconds = 0.0;
+  // Budgeted passes: the slowest rank's seconds per slot and gather-and-display seconds.
+  double SecondsPerSlot = 0.0, Overhead = 0.0;
+  double OwnSecondsPerSlot = 0.0, OwnOverhead = 0.0; ///< this rank's, of its last pass
+  double LastBudget = 0.0;
+  std::int64_t LastPassSlots = 0;
 };
 
 /// What one Render() works with: read from the renderer and the volume, merged over the ranks.
@@ -128,7 +133,20 @@ struct vtkSparseGridRayCastMapper::Pass
   std::vector<float> LocalDepth;    ///< local: this rank's own depth buffer
   sparsegrid::PackedFrame Geometry; ///< local: this rank's geometry as fragments
   std::vector<std::int32_t> Pixels; ///< this rank's new (pixel, RGBA8) pairs
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+  double Budget = 0.0;      ///< seconds this pass may take (0: no limit)
+  double Elapsed = 0.0;     ///< budgeted: the slowest rank's seconds so far, when agreed
+  bool Timed = false;       ///< budgeted: SecondsPerSlot holds this sequence's speed
+  std::int64_t Slots = 0;   ///< cast in this pass
+  double CastSeconds = 0.0; ///< this rank's, in this pass
 };
+
+namespace
+{
+/// Slots the first pass after a restart casts to time the rays before it fills its budget: the
+/// first slots of the order spread over the whole image, so their cost is representative.
+constexpr std::int64_t ProbeSlots = 32;
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkSparseGridRayCastMapper::vtkSparseGridRayCastMapper()
@@ -159,6 +177,7 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "XRayScale: " << this->XRayScale << "\n";
   os << indent << "IsoSurfaces: " << this->Internal->Surfaces.size() << "\n";
   os << indent << "RaysPerPass: " << this->RaysPerPass << "\n";
+  os << indent << "PassTime: " << this->PassTime << "\n";
   os << indent << "RaysLimit: " << this->RaysLimit << "\n";
   os << indent << "ShowPreview: " << this->ShowPreview << "\n";
   os << indent << "ColorByRank: " << this->ColorByRank << "\n";
@@ -169,6 +188,7 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "CompositeBackground: " << this->CompositeBackground[0] << ", "
      << this->CompositeBackground[1] << ", " << this->CompositeBackground[2] << "\n";
+  os << indent << "LastPassBudget: " << this->GetLastPassBudget() << "\n";
   os << indent << "FractionDone: " << this->GetFractionDone() << "\n";
 }
 
@@ -253,6 +273,18 @@ double vtkSparseGridRayCastMapper::GetFractionDone()
   const std::int64_t total = in.Order->GetNumberOfPixels();
   const std::int64_t done = std::min(total, in.SlotsDone * in.Distribution->GetNumberOfParts());
   return static_cast<double>(done) / static_cast<double>(total);
+}
+
+//------------------------------------------------------------------------------
+double vtkSparseGridRayCastMapper::GetLastPassBudget()
+{
+  return this->Internal->LastBudget;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkSparseGridRayCastMapper::GetLastPassRays()
+{
+  return static_cast<vtkIdType>(this->Internal->LastPassSlots);
 }
 
 //------------------------------------------------------------------------------
@@ -566,17 +598,55 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::CastPass(Pass& pass)
+void vtkSparseGridRayCastMapper::AgreeOnBudget(vtkVolume* volume, Pass& pass)
+{
+  Internals& in = *this->Internal;
+  const bool more =
+    !in.Interrupted && in.SlotsDone < SlotsWanted(this->RaysLimit, *in.Distribution);
+  pass.Budget = 0.0;
+  if (this->RaysPerPass > 0 || this->PassTime < 0.0 || !more)
+    return;
+  pass.Budget = this->PassTime > 0.0 ? this->PassTime : volume->GetAllocatedRenderTime();
+  pass.Timed = in.Passes > 0;
+  if (!pass.Timed)
+    in.OwnSecondsPerSlot = 0.0;
+  // The smallest budget, the slowest rank's speed and overhead of the last pass.
+  double mine[3] = { -pass.Budget, in.OwnSecondsPerSlot, in.OwnOverhead }, all[3];
+  std::copy(mine, mine + 3, all);
+  if (pass.Ranks > 1)
+    this->Controller->AllReduce(mine, all, 3, vtkCommunicator::MAX_OP);
+  pass.Budget = -all[0];
+  in.SecondsPerSlot = all[1];
+  in.Overhead = all[2];
+}
+
+//------------------------------------------------------------------------------
+std::int64_t vtkSparseGridRayCastMapper::SlotsToCast(const Pass& pass)
+{
+  Internals& in = *this->Internal;
+  const std::int64_t wanted = SlotsWanted(this->RaysLimit, *in.Distribution);
+  const std::int64_t remaining =
+    in.Interrupted ? 0 : std::max<std::int64_t>(0, wanted - in.SlotsDone);
+  if (this->RaysPerPass > 0)
+    return std::min<std::int64_t>(this->RaysPerPass, remaining);
+  if (pass.Budget <= 0.0 || remaining == 0)
+    return remaining;
+  if (!pass.Timed)
+    return std::min(remaining, ProbeSlots);
+  const double left = pass.Budget - pass.Elapsed - in.Overhead;
+  if (!(in.SecondsPerSlot > 0.0) || left >= static_cast<double>(remaining) * in.SecondsPerSlot)
+    return remaining;
+  // Every pass adds at least one slot; the rest of a timed first pass may add none.
+  const auto fit = static_cast<std::int64_t>(std::max(0.0, left / in.SecondsPerSlot));
+  return pass.Slots == 0 ? std::max<std::int64_t>(1, fit) : fit;
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::CastSlots(Pass& pass, std::int64_t slots)
 {
   // This rank's rays in the next slots, found in time proportional to their number.
   Internals& in = *this->Internal;
-  const std::int64_t wanted = SlotsWanted(this->RaysLimit, *in.Distribution);
-  std::int64_t slots = 0;
-  if (!in.Interrupted && in.SlotsDone < wanted)
-  {
-    slots = this->RaysPerPass > 0 ? std::min<std::int64_t>(this->RaysPerPass, wanted - in.SlotsDone)
-                                  : wanted - in.SlotsDone;
-  }
+  const auto start = std::chrono::steady_clock::now();
   const std::vector<std::int64_t> rays =
     in.Distribution->PixelsOf(pass.Rank, in.SlotsDone, in.SlotsDone + slots);
   const std::int64_t count = static_cast<std::int64_t>(rays.size());
@@ -584,9 +654,53 @@ void vtkSparseGridRayCastMapper::CastPass(Pass& pass)
   std::vector<float> depth(static_cast<std::size_t>(count));
   in.Caster->Render(in.Camera, rays.data(), count, rgba.data(), depth.data(), in.DepthLimit.data(),
     this->NumberOfThreads, in.Stats);
-  pass.Pixels = sparsegrid::PackPixels(rays.data(), count, rgba.data());
+  const std::vector<std::int32_t> pixels = sparsegrid::PackPixels(rays.data(), count, rgba.data());
+  pass.Pixels.insert(pass.Pixels.end(), pixels.begin(), pixels.end());
   in.SlotsDone += slots;
-  ++in.Passes;
+  pass.Slots += slots;
+  pass.CastSeconds += SecondsSince(start);
+  in.OwnSecondsPerSlot = pass.Slots > 0 ? pass.CastSeconds / static_cast<double>(pass.Slots) : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::AgreeOnSpeed(Pass& pass)
+{
+  Internals& in = *this->Internal;
+  double mine[2] = { in.OwnSecondsPerSlot, SecondsSince(pass.Start) },
+         all[2] = { mine[0], mine[1] };
+  if (pass.Ranks > 1)
+    this->Controller->AllReduce(mine, all, 2, vtkCommunicator::MAX_OP);
+  in.SecondsPerSlot = all[0];
+  pass.Elapsed = all[1];
+  pass.Timed = true;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::int32_t> vtkSparseGridRayCastMapper::CollectPixels(
+  const std::vector<std::int32_t>& mine, bool everywhere)
+{
+  // Every rank's (pixel, RGBA8) pairs, on rank 0 or on every rank.
+  const int ranks = this->Controller->GetNumberOfProcesses();
+  vtkIdType length = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> lengths(ranks, 0), offsets(ranks, 0);
+  if (everywhere)
+    this->Controller->AllGather(&length, lengths.data(), 1);
+  else
+    this->Controller->Gather(&length, lengths.data(), 1, 0);
+  std::vector<std::int32_t> received;
+  if (everywhere || this->Controller->GetLocalProcessId() == 0)
+  {
+    for (int r = 1; r < ranks; ++r)
+      offsets[r] = offsets[r - 1] + lengths[r - 1];
+    received.resize(static_cast<std::size_t>(offsets[ranks - 1] + lengths[ranks - 1]));
+  }
+  if (everywhere)
+    this->Controller->AllGatherV(
+      mine.data(), received.data(), length, lengths.data(), offsets.data());
+  else
+    this->Controller->GatherV(
+      mine.data(), received.data(), length, lengths.data(), offsets.data(), 0);
+  return received;
 }
 
 //------------------------------------------------------------------------------
@@ -603,30 +717,50 @@ bool vtkSparseGridRayCastMapper::GatherPixels(Pass& pass)
   else
     in.RankStats = stats;
 
+  // Local compositing: every rank interpolates its pixels between all ranks' rays, so until the
+  // image is complete every rank receives every new pixel.
+  const bool local = this->CompositeMode == LOCAL_PIXELS;
+  const bool complete = in.SlotsDone * pass.Ranks >= in.Order->GetNumberOfPixels();
   std::vector<std::int32_t> received;
-  if (this->CompositeMode == LOCAL_PIXELS || pass.Ranks == 1)
-  {
+  if (pass.Ranks == 1 || (local && complete))
     received = std::move(pass.Pixels);
-  }
   else
-  {
-    vtkIdType length = static_cast<vtkIdType>(pass.Pixels.size());
-    std::vector<vtkIdType> lengths(pass.Ranks, 0), offsets(pass.Ranks, 0);
-    this->Controller->Gather(&length, lengths.data(), 1, 0);
-    if (pass.Rank == 0)
-    {
-      for (int r = 1; r < pass.Ranks; ++r)
-        offsets[r] = offsets[r - 1] + lengths[r - 1];
-      received.resize(static_cast<std::size_t>(offsets[pass.Ranks - 1] + lengths[pass.Ranks - 1]));
-    }
-    this->Controller->GatherV(
-      pass.Pixels.data(), received.data(), length, lengths.data(), offsets.data(), 0);
-  }
+    received = this->CollectPixels(pass.Pixels, local);
   in.GatherSeconds += SecondsSince(start);
   const bool displays = this->CompositeMode == LOCAL_PIXELS || pass.Rank == 0;
   if (displays)
     sparsegrid::UnpackPixels(received.data(), received.size() / 2, in.Image);
   return displays;
+}
+
+//------------------------------------------------------------------------------
+std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
+  std::int64_t rendered, std::vector<std::int64_t>& sources)
+{
+  // The premultiplied RGBA8 of every pixel after the first `rendered` rays (all of them known
+  // on this rank), each pixel its own source, or -1 where no ray has ended as its own yet.
+  Internals& in = *this->Internal;
+  const std::size_t pixels = in.RayEnds.size();
+  std::vector<unsigned char> known(pixels, 0);
+  const std::vector<std::int64_t>& order = in.Order->GetOrder();
+  for (std::int64_t x = 0; x < rendered; ++x)
+    known[static_cast<std::size_t>(order[x])] = 1;
+  std::vector<float> values(4 * pixels), filled(4 * pixels, 0.0f);
+  for (std::size_t k = 0; k < values.size(); ++k)
+    values[k] = in.Image[k] / 255.0f;
+  const std::vector<unsigned char> valid = sparsegrid::Reconstruct(
+    in.Width, in.Height, 4, values.data(), known.data(), in.RayEnds.data(), filled.data());
+  std::vector<unsigned char> image(4 * pixels, 0);
+  sources.assign(pixels, -1);
+  for (std::size_t p = 0; p < pixels; ++p)
+  {
+    if (!valid[p])
+      continue;
+    sources[p] = static_cast<std::int64_t>(p);
+    for (int c = 0; c < 4; ++c)
+      image[4 * p + c] = sparsegrid::Quantize(filled[4 * p + c]);
+  }
+  return image;
 }
 
 //------------------------------------------------------------------------------
@@ -639,9 +773,15 @@ void vtkSparseGridRayCastMapper::Display(Pass& pass)
   const std::int64_t pixels = in.Order->GetNumberOfPixels();
   const std::int64_t rendered = std::min(pixels, in.SlotsDone * pass.Ranks);
   std::vector<std::int64_t> sources;
-  if (this->ShowPreview || rendered == pixels)
+  std::vector<unsigned char> interpolated;
+  if (this->ShowPreview && !this->ColorByRank && rendered < pixels)
   {
-    // A ray stands in only for rays that end as it does (cross, stopped by geometry, miss).
+    // Every pixel shows itself, interpolated between rendered rays that end as its own does.
+    interpolated = this->InterpolatedPreview(rendered, sources);
+  }
+  else if (this->ShowPreview || rendered == pixels)
+  {
+    // Colour by rank shows which rank's ray stands in: the block preview.
     sources = sparsegrid::PreviewSources(*in.Order, rendered, in.RayEnds);
   }
   else
@@ -655,7 +795,7 @@ void vtkSparseGridRayCastMapper::Display(Pass& pass)
   }
   sparsegrid::CompositeInput input;
   input.Sources = &sources;
-  input.Image = &in.Image;
+  input.Image = interpolated.empty() ? &in.Image : &interpolated;
   input.ColorByRank = this->ColorByRank;
   input.OwnerOf = [&in](std::int64_t pixel)
   { return in.Distribution->OwnerOf(in.Order->GetPositions()[static_cast<std::size_t>(pixel)]); };
@@ -698,9 +838,23 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     return;
   if (this->CompositeMode == LOCAL_PIXELS)
     this->MergeGeometry(pass);
-  if (!this->OnAllRanks([&] { this->RestartIfChanged(pass); }) ||
-    !this->OnAllRanks([&] { this->CastPass(pass); }))
+  if (!this->OnAllRanks([&] { this->RestartIfChanged(pass); }))
     return;
+  // A budgeted pass after a restart first times a few rays; the ranks then agree on the rest.
+  Internals& in = *this->Internal;
+  this->AgreeOnBudget(volume, pass);
+  if (!this->OnAllRanks([&] { this->CastSlots(pass, this->SlotsToCast(pass)); }))
+    return;
+  if (pass.Budget > 0.0 && !pass.Timed)
+  {
+    this->AgreeOnSpeed(pass);
+    if (!this->OnAllRanks([&] { this->CastSlots(pass, this->SlotsToCast(pass)); }))
+      return;
+  }
+  ++in.Passes;
+  in.LastBudget = pass.Budget;
+  in.LastPassSlots = pass.Slots;
+  const auto shown = std::chrono::steady_clock::now();
   const bool displays = this->GatherPixels(pass);
   this->OnAllRanks(
     [&]
@@ -708,4 +862,5 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
       if (displays)
         this->Display(pass);
     });
+  in.OwnOverhead = SecondsSince(shown);
 }

@@ -31,6 +31,7 @@
 #include "SparseGridRenderingModule.h" // For export macro
 #include "vtkVolumeMapper.h"
 
+#include <cstdint>    // For pixel indices
 #include <functional> // For OnAllRanks
 #include <memory>     // For the PIMPL
 #include <string>     // For the restart key
@@ -140,9 +141,22 @@ public:
   ///@}
 
   ///@{
-  /// Rays each rank renders per Render() call; 0 renders everything in one pass. Default: 0.
+  /// Rays each rank renders per Render() call: an exact number of rays, for tests and scripts.
+  /// 0: the pass lasts PassTime. Default: 0.
   vtkSetClampMacro(RaysPerPass, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(RaysPerPass, vtkIdType);
+  ///@}
+
+  ///@{
+  /// The time one Render() may take when RaysPerPass is 0, in seconds: every rank casts as many
+  /// rays of the order as fit (the ranks agree on the count, one small collective per pass; the
+  /// first pass after a restart times a few rays first). 0 follows the time the renderer allots
+  /// the volume (vtkProp::GetAllocatedRenderTime, from the render window's desired update rate:
+  /// interactive renders get a fraction of a second, VTK's still renders thousands of seconds,
+  /// which renders the whole image). Below 0: no limit, the whole image in one pass. The pixels
+  /// and colours of every preview and of the final image do not depend on it. Default: 0.
+  vtkSetMacro(PassTime, double);
+  vtkGetMacro(PassTime, double);
   ///@}
 
   ///@{
@@ -212,6 +226,10 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  /// The time the last pass was allowed (agreed by all ranks; 0 when it had no limit: RaysPerPass
+  /// set, PassTime below 0) and the rays every rank cast in it.
+  double GetLastPassBudget();
+  vtkIdType GetLastPassRays();
   /// Fraction of all rays rendered since the last restart (identical on every rank).
   double GetFractionDone();
   /// Render() passes since the last restart.
@@ -261,6 +279,7 @@ protected:
   bool SkipEmptySpace = true;
   double XRayScale = 1.0;
   vtkIdType RaysPerPass = 0;
+  double PassTime = 0.0;
   vtkIdType RaysLimit = 0;
   bool ShowPreview = true;
   bool ColorByRank = false;
@@ -289,12 +308,24 @@ private:
   std::string RestartKey(const Pass& pass);
   /// Restarts the progressive sequence when anything that changes the image changed.
   void RestartIfChanged(Pass& pass);
-  /// Casts this rank's rays of the next pass.
-  void CastPass(Pass& pass);
+  /// The time the next pass may take on every rank (a collective when it has a limit).
+  void AgreeOnBudget(vtkVolume* volume, Pass& pass);
+  /// Slots of the next pass: all, RaysPerPass, or as many as the budget left allows.
+  std::int64_t SlotsToCast(const Pass& pass);
+  /// Casts this rank's rays in the next `slots` slots and times them.
+  void CastSlots(Pass& pass, std::int64_t slots);
+  /// Budgeted passes: the slowest rank's seconds per slot so far in this pass (collective).
+  void AgreeOnSpeed(Pass& pass);
+  /// Every rank's new (pixel, RGBA8) pairs on rank 0, or on every rank (collective).
+  std::vector<std::int32_t> CollectPixels(const std::vector<std::int32_t>& mine, bool everywhere);
   /// Collects the new pixels where they are drawn (collective); true on the ranks that draw.
   bool GatherPixels(Pass& pass);
   /// Draws the rendered and preview pixels into the window.
   void Display(Pass& pass);
+  /// The interpolated preview after `rendered` rays (premultiplied RGBA8) and, per pixel, itself
+  /// as its source or -1 where nothing can stand in for it yet.
+  std::vector<unsigned char> InterpolatedPreview(
+    std::int64_t rendered, std::vector<std::int64_t>& sources);
   /// The window's RGBA over the renderer's area (zeros when it cannot be read).
   std::vector<float> ReadFrame(vtkRenderWindow* window, int x0, int y0, int width, int height);
 

@@ -328,6 +328,11 @@ void vtkSparseGridVolumeRepresentation::SetRaysPerPass(vtkIdType rays)
   this->Mapper->SetRaysPerPass(rays);
 }
 
+void vtkSparseGridVolumeRepresentation::SetPassTime(double seconds)
+{
+  this->Mapper->SetPassTime(seconds);
+}
+
 void vtkSparseGridVolumeRepresentation::SetRaysLimit(vtkIdType rays)
 {
   this->Mapper->SetRaysLimit(rays);

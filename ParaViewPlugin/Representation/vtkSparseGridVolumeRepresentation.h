@@ -7,7 +7,8 @@
  * IceT composites the ranks by depth. The data is replicated (every rank holds the whole grid), so
  * nothing is redistributed, and distributed rendering is required: the client never evaluates the
  * grid. Colours and opacities come from ParaView's colour map (LookupTable) and opacity editor
- * (ScalarOpacityFunction). Each render adds one progressive pass of RaysPerPass rays per rank;
+ * (ScalarOpacityFunction). Each render adds one progressive pass per rank: RaysPerPass rays, or as
+ * many as PassTime (or the time ParaView allots the render: a preview while interacting) allows;
  * the GUI renders again while GetRefining() holds (pqSparseGridRefinement).
  *
  * @sa vtkSparseGridRayCastMapper vtkPVDataRepresentation
@@ -66,6 +67,7 @@ public:
   void SetNumberOfThreads(int threads);
   void SetXRayScale(double scale);
   void SetRaysPerPass(vtkIdType rays);
+  void SetPassTime(double seconds);
   void SetRaysLimit(vtkIdType rays);
   void SetShowPreview(bool show);
   void SetColorByRank(bool color);

@@ -14,7 +14,7 @@ import os
 import sys
 import time
 
-from sparsegrid.cli import EVALUATIONS, LEVELS_OF_DETAIL, PassPlanner, parse, report, world_step
+from sparsegrid.cli import EVALUATIONS, LEVELS_OF_DETAIL, parse, report, world_step
 
 # paraview.simple's name of the reader proxy for each reader class (from the proxies' labels).
 READERS = {
@@ -100,22 +100,18 @@ def main(argv=None):
     total = args.size[0] * args.size[1]
     total_slots = math.ceil(total / ranks)
     stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]
-    written, done, first_image = [], 0, None
-    planner = PassPlanner()
+    written, first_image = [], None
+    volume.SparseGridPassTime = args.pass_time
+    mapper = None
     begun = time.perf_counter()
     for percent, slot in stops:
-        # The limit keeps the screenshot's own render from adding rays.
+        # Passes of --pass-time seconds (signals are handled between them); the limit ends them
+        # where the preview is due and keeps the screenshot's own render from adding rays.
         volume.SparseGridRaysLimit = slot
-        # Short passes: signals are handled between them (see PassPlanner).
-        while True:
-            rays = planner.next(slot - done)
-            volume.SparseGridRaysPerPass = max(1, rays)
-            begin = time.perf_counter()
+        pv.Render(view)
+        mapper = mapper or volume.GetClientSideObject().GetActiveRepresentation().GetMapper()
+        while mapper.IsRefining():
             pv.Render(view)
-            planner.measured(rays, time.perf_counter() - begin)
-            done += rays
-            if done >= slot:
-                break
         name = f"{args.out}_final.png" if percent is None else f"{args.out}_preview_{percent:g}.png"
         # SaveScreenshot picks the format by extension: the temporary name ends in .png.
         with atomic_output(name, suffix=".png") as temp:
@@ -124,7 +120,6 @@ def main(argv=None):
         written.append(name)
         first_image = first_image or time.perf_counter() - begun
     total_seconds = time.perf_counter() - begun
-    mapper = volume.GetClientSideObject().GetActiveRepresentation().GetMapper()
     report("pvsgrender", mapper, args, ranks, total_seconds, first_image, written)
     return 0
 

@@ -17,7 +17,7 @@ import socket
 import sys
 import time
 
-from sparsegrid.cli import EVALUATIONS, LEVELS_OF_DETAIL, PassPlanner, parse, report, world_step
+from sparsegrid.cli import EVALUATIONS, LEVELS_OF_DETAIL, parse, report, world_step
 
 
 def main(argv=None):
@@ -69,21 +69,16 @@ def main(argv=None):
 
     total = args.size[0] * args.size[1]
     total_slots = math.ceil(total / ranks)
-    # Passes end exactly where the previews are due; short passes (PassPlanner) render the rest.
+    # Passes of --pass-time seconds; the rays limit ends them exactly where the previews are due.
     stops = [(p, math.ceil(p / 100 * total / ranks)) for p in args.previews] + [(None, total_slots)]
+    mapper.SetPassTime(args.pass_time)
     written, first_image = [], None
     start = time.perf_counter()
-    done = 0
-    planner = PassPlanner()
     for percent, slot in stops:
-        while done < slot:
-            rays = planner.next(slot - done)
-            mapper.SetRaysPerPass(rays)
-            begin = time.perf_counter()
+        mapper.SetRaysLimit(slot)
+        scene.window.Render()
+        while mapper.IsRefining():
             scene.window.Render()
-            planner.measured(rays, time.perf_counter() - begin)
-            planner.chunk = MPI.COMM_WORLD.bcast(planner.chunk, root=0)
-            done += rays
         if rank == 0:
             name = f"{args.out}_final.png" if percent is None else f"{args.out}_preview_{percent:g}.png"
             write_png(scene.screenshot(), name)  # atomic

@@ -21,6 +21,10 @@ MAX_THREADS = 1024  # the mapper's own bound (it would clamp silently)
 MAX_PREVIEWS = 100  # each preview is one pass and one image
 EVALUATIONS = ("auto", "direct", "incremental")
 LEVELS_OF_DETAIL = ("blockwise", "global")
+# Python handles signals only between passes (a pass is one C++ call): a pass of about a second
+# lets SIGINT/SIGTERM act promptly while the work each pass does on the whole frame (gathering,
+# the preview) stays a small share. Passes never change a pixel of a preview or the final image.
+PASS_TIME = 1.0
 
 
 def world_step(step, image):
@@ -83,6 +87,12 @@ def parse(argv):
     parser.add_argument("--previews", default="", help="comma-separated percentages, e.g. 0.625,3.125,6.25")
     parser.add_argument("--stats", help="write statistics JSON here (rank 0)")
     parser.add_argument(
+        "--pass-time",
+        type=float,
+        default=PASS_TIME,
+        help="seconds each pass may take (the ranks agree on its rays); signals are handled between passes",
+    )
+    parser.add_argument(
         "--step",
         type=float,
         default=0.0,
@@ -130,6 +140,8 @@ def parse(argv):
     for name in ("azimuth", "elevation"):
         if not math.isfinite(getattr(args, name)):
             parser.error(f"--{name} must be a finite number of degrees")
+    if not (math.isfinite(args.pass_time) and args.pass_time > 0):
+        parser.error(f"--pass-time must be a finite number of seconds > 0, got {args.pass_time}")
     for name in ("step", "epsilon"):
         value = getattr(args, name)
         if not (math.isfinite(value) and value >= 0):
@@ -141,29 +153,6 @@ def parse(argv):
         if path is not None and not os.path.isdir(os.path.dirname(os.path.abspath(path))):
             parser.error(f"{option}: the directory of '{path}' does not exist")
     return args
-
-
-class PassPlanner:
-    """Rays per rank of each pass. Python runs signal handlers only between passes (a pass is one
-    C++ call), so a pass should last about TARGET seconds: short enough that SIGINT/SIGTERM act
-    within about a second, long enough that the work each pass does on the whole frame (about
-    0.07 s at 800 x 600 on this machine) stays a small share. Passes never change a pixel of the
-    final image. Under MPI every rank must render the same passes: rank 0's plan is broadcast."""
-
-    TARGET = 1.0
-    FIRST, SMALLEST = 4096, 1024
-
-    def __init__(self):
-        self.chunk = self.FIRST
-
-    def next(self, remaining):
-        return min(self.chunk, remaining)
-
-    def measured(self, rays, seconds):
-        """Scales the chunk (by 1/2 .. 2) towards TARGET seconds; only full passes tell the speed."""
-        if rays == self.chunk and seconds > 0:
-            scale = min(2.0, max(0.5, self.TARGET / seconds))
-            self.chunk = max(self.SMALLEST, int(self.chunk * scale))
 
 
 def report(program, mapper, args, ranks, total_seconds, first_image_seconds, written, rank_facts=None):

@@ -1,5 +1,7 @@
 #include "sgPreview.h"
 
+#include <algorithm>
+#include <array>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -74,6 +76,179 @@ std::vector<std::int64_t> PreviewSources(
     [&rayEnds](std::int64_t pixel, std::int64_t corner) {
       return rayEnds[static_cast<std::size_t>(pixel)] == rayEnds[static_cast<std::size_t>(corner)];
     });
+}
+
+} // namespace sparsegrid
+
+namespace sparsegrid
+{
+
+namespace
+{
+/// One level of the pull-push pyramid: node (i, j) sits on node (2i, 2j) of the level below.
+struct Level
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<float> Values;        ///< channels per node
+  std::vector<unsigned char> Known; ///< 1 where the node has a value
+};
+
+/// The next coarser level: every node averages the known nodes around its place on `fine`,
+/// with tent weights 4 (itself), 2 (edge neighbours) and 1 (diagonal ones).
+Level Pull(const Level& fine, int channels)
+{
+  Level coarse;
+  coarse.Width = (fine.Width + 1) / 2;
+  coarse.Height = (fine.Height + 1) / 2;
+  const std::size_t nodes = static_cast<std::size_t>(coarse.Width) * coarse.Height;
+  coarse.Values.assign(nodes * channels, 0.0f);
+  coarse.Known.assign(nodes, 0);
+  std::vector<float> sum(static_cast<std::size_t>(channels));
+  for (int i = 0; i < coarse.Height; ++i)
+  {
+    for (int j = 0; j < coarse.Width; ++j)
+    {
+      const std::size_t node = static_cast<std::size_t>(i) * coarse.Width + j;
+      const std::size_t below = static_cast<std::size_t>(2 * i) * fine.Width + 2 * j;
+      if (fine.Known[below])
+      {
+        // A known node keeps its value at every level: the pyramid interpolates.
+        coarse.Known[node] = 1;
+        std::copy(&fine.Values[below * channels], &fine.Values[(below + 1) * channels],
+          &coarse.Values[node * channels]);
+        continue;
+      }
+      std::fill(sum.begin(), sum.end(), 0.0f);
+      float weights = 0.0f;
+      for (int y = std::max(0, 2 * i - 1); y <= std::min(fine.Height - 1, 2 * i + 1); ++y)
+      {
+        for (int x = std::max(0, 2 * j - 1); x <= std::min(fine.Width - 1, 2 * j + 1); ++x)
+        {
+          const std::size_t tap = static_cast<std::size_t>(y) * fine.Width + x;
+          if (!fine.Known[tap])
+            continue;
+          const float h = (y == 2 * i ? 2.0f : 1.0f) * (x == 2 * j ? 2.0f : 1.0f);
+          weights += h;
+          for (int c = 0; c < channels; ++c)
+            sum[c] += h * fine.Values[tap * channels + c];
+        }
+      }
+      if (weights > 0.0f)
+      {
+        coarse.Known[node] = 1;
+        for (int c = 0; c < channels; ++c)
+          coarse.Values[node * channels + c] = sum[c] / weights;
+      }
+    }
+  }
+  return coarse;
+}
+
+/// Bilinear value of the complete level `coarse` at node (y, x) of the level below it.
+void Interpolate(const Level& coarse, int channels, int y, int x, float* out)
+{
+  const int rows[2] = { y / 2, (y + 1) / 2 }, columns[2] = { x / 2, (x + 1) / 2 };
+  const int rowCount = (y % 2 && rows[1] < coarse.Height) ? 2 : 1;
+  const int columnCount = (x % 2 && columns[1] < coarse.Width) ? 2 : 1;
+  for (int c = 0; c < channels; ++c)
+    out[c] = 0.0f;
+  for (int r = 0; r < rowCount; ++r)
+    for (int k = 0; k < columnCount; ++k)
+    {
+      const std::size_t node = static_cast<std::size_t>(rows[r]) * coarse.Width + columns[k];
+      for (int c = 0; c < channels; ++c)
+        out[c] += coarse.Values[node * channels + c];
+    }
+  const float share = 1.0f / static_cast<float>(rowCount * columnCount);
+  for (int c = 0; c < channels; ++c)
+    out[c] *= share;
+}
+
+/// Fills the unknown nodes of `fine` from the complete level above it.
+void Push(const Level& coarse, int channels, Level& fine)
+{
+  for (int y = 0; y < fine.Height; ++y)
+    for (int x = 0; x < fine.Width; ++x)
+    {
+      const std::size_t node = static_cast<std::size_t>(y) * fine.Width + x;
+      if (!fine.Known[node])
+      {
+        Interpolate(coarse, channels, y, x, &fine.Values[node * channels]);
+        fine.Known[node] = 1;
+      }
+    }
+}
+
+/// Reconstructs the pixels of class `only` (every pixel when `classes` is null).
+void ReconstructClass(int width, int height, int channels, const float* values,
+  const unsigned char* rendered, const unsigned char* classes, unsigned char only, float* filled,
+  std::vector<unsigned char>& valid)
+{
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  auto inClass = [&](std::size_t p) { return !classes || classes[p] == only; };
+  std::vector<Level> levels(1);
+  levels[0].Width = width;
+  levels[0].Height = height;
+  levels[0].Known.assign(pixels, 0);
+  levels[0].Values.assign(pixels * channels, 0.0f);
+  for (std::size_t p = 0; p < pixels; ++p)
+    if (rendered[p] && inClass(p))
+    {
+      levels[0].Known[p] = 1;
+      std::copy(
+        values + p * channels, values + (p + 1) * channels, &levels[0].Values[p * channels]);
+    }
+  while (levels.back().Width > 1 || levels.back().Height > 1)
+    levels.push_back(Pull(levels.back(), channels));
+  if (!levels.back().Known[0])
+    return; // no rendered pixel of this class yet
+  for (std::size_t l = levels.size() - 1; l > 1; --l)
+    Push(levels[l], channels, levels[l - 1]);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+    {
+      const std::size_t p = static_cast<std::size_t>(y) * width + x;
+      if (!inClass(p))
+        continue;
+      valid[p] = 1;
+      if (rendered[p])
+        std::copy(values + p * channels, values + (p + 1) * channels, filled + p * channels);
+      else
+        Interpolate(levels[1], channels, y, x, filled + p * channels);
+    }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+std::vector<unsigned char> Reconstruct(int width, int height, int channels, const float* values,
+  const unsigned char* rendered, const unsigned char* classes, float* filled)
+{
+  if (width < 1 || height < 1 || channels < 1)
+  {
+    throw std::invalid_argument("cannot reconstruct a " + std::to_string(width) + "x" +
+      std::to_string(height) + " image of " + std::to_string(channels) + " channels");
+  }
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  std::vector<unsigned char> valid(pixels, 0);
+  if (pixels == 1)
+  {
+    // A single pixel has no coarser level.
+    if (rendered[0])
+    {
+      valid[0] = 1;
+      std::copy(values, values + channels, filled);
+    }
+    return valid;
+  }
+  std::array<bool, 256> present{};
+  for (std::size_t p = 0; p < pixels; ++p)
+    present[classes ? classes[p] : 0] = true;
+  for (int c = 0; c < 256; ++c)
+    if (present[c])
+      ReconstructClass(width, height, channels, values, rendered, classes,
+        static_cast<unsigned char>(c), filled, valid);
+  return valid;
 }
 
 } // namespace sparsegrid

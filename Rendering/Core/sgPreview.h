@@ -17,6 +17,13 @@
  * Given every pixel's ray end, a pixel therefore takes the finest rendered corner whose ray ended
  * as its own did, and none if there is no such corner yet (the frame behind shows). The ray ends
  * depend on the camera and the merged depth limits only, so every rank knows them without messages.
+ *
+ * Block previews (above) show a rendered pixel over the block to its lower right, which shifts the
+ * picture by half a block. Previews interpolate instead (Reconstruct): a pull-push pyramid whose
+ * nodes sit on the pixels x, y multiples of 2^l, so that on the lattice of the first 4^k rays it is
+ * bilinear interpolation of the rendered rays, and on any other set of rendered pixels a smooth
+ * fill that keeps every rendered pixel exact. Pixels of each ray end are filled from rendered
+ * pixels of the same ray end only.
  * See docs/METHOD.md (Previews from the first rays).
  */
 #ifndef sgPreview_h
@@ -40,6 +47,16 @@ std::vector<std::int64_t> PreviewSources(const PixelOrder& order, std::int64_t r
 /// @throws std::invalid_argument for rendered outside [0, pixels] or ray ends of another size.
 std::vector<std::int64_t> PreviewSources(
   const PixelOrder& order, std::int64_t rendered, const std::vector<unsigned char>& rayEnds);
+
+/// Fills the pixels of a width x height image that are not rendered from those that are, by
+/// pull-push. `values` holds `channels` floats per flat pixel, read only where `rendered` is
+/// non-zero; `classes` (one per flat pixel, or null for a single class) restricts each pixel to
+/// rendered pixels of its own class. Writes `channels` floats per pixel to `filled` (rendered
+/// pixels unchanged) and returns per flat pixel 1 where a value was written, 0 where the pixel's
+/// class has no rendered pixel. Deterministic: the same input gives the same bits.
+/// @throws std::invalid_argument for sizes or channel counts below 1.
+std::vector<unsigned char> Reconstruct(int width, int height, int channels, const float* values,
+  const unsigned char* rendered, const unsigned char* classes, float* filled);
 
 } // namespace sparsegrid
 

@@ -162,27 +162,52 @@ def nearest_fill(image, done):
     return image[iy, ix]
 
 
+OURS = "sparsegrid order"
+RECONSTRUCTIONS = ("interpolated", "nearest fill")
+
+
+def interpolated(image, done):
+    """The previews' pull-push reconstruction (sparsegrid.reconstruct) on any set of pixels."""
+    filled, _ = sparsegrid.reconstruct(image, done)
+    return filled
+
+
+def quality(fraction, image, final):
+    return {"fraction": fraction, "psnr": psnr(image, final), "ssim": ssim(image, final)}
+
+
 def preview_quality(final, fractions):
+    """PSNR and SSIM after each fraction of the rays: every order under both reconstructions, and
+    our order with the block fill the renderer used before; `goal` says for each reconstruction
+    whether our order is at least as good as every other at every fraction (PSNR and SSIM)."""
     height, width = final.shape[:2]
     total = width * height
     orders = {
-        "scanline": np.arange(total),
-        "random": np.random.default_rng(1).permutation(total),
+        OURS: sparsegrid.pixel_order(width, height),
         "adam7": adam7_order(width, height),
+        "random": np.random.default_rng(1).permutation(total),
+        "scanline": np.arange(total),
     }
-    result = {name: [] for name in ["sparsegrid order (block preview)"] + list(orders)}
+    fills = {"interpolated": interpolated, "nearest fill": nearest_fill}
+    result = {f"{OURS}, block fill": []}
+    result.update({f"{o}, {r}": [] for r in RECONSTRUCTIONS for o in orders})
     for fraction in fractions:
         k = max(1, int(round(fraction * total)))
-        ours = sparsegrid.preview(final, k)
-        result["sparsegrid order (block preview)"].append(
-            {"fraction": fraction, "psnr": psnr(ours, final), "ssim": ssim(ours, final)}
-        )
+        block = sparsegrid.preview(final, k, method="block")
+        result[f"{OURS}, block fill"].append(quality(fraction, block, final))
         for name, order in orders.items():
             done = np.zeros(total, bool)
             done[order[:k]] = True
-            filled = nearest_fill(final, done.reshape(height, width))
-            result[name].append({"fraction": fraction, "psnr": psnr(filled, final), "ssim": ssim(filled, final)})
-    return result
+            for reconstruction, fill in fills.items():
+                image = fill(final, done.reshape(height, width))
+                result[f"{name}, {reconstruction}"].append(quality(fraction, image, final))
+    goal = {}
+    for reconstruction in RECONSTRUCTIONS:
+        ours = result[f"{OURS}, {reconstruction}"]
+        others = [result[f"{o}, {reconstruction}"] for o in orders if o != OURS]
+        pairs = [(mine, theirs) for other in others for mine, theirs in zip(ours, other)]
+        goal[reconstruction] = all(mine[m] >= theirs[m] - 1e-9 for mine, theirs in pairs for m in ("psnr", "ssim"))
+    return {"series": result, "goal": goal}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -352,22 +377,29 @@ def write_report(report, path, figures):
     lines += [
         "## Preview quality",
         "",
-        "PSNR (dB) / SSIM of the preview against the final proxy render after a fraction of the rays. "
-        "The sparse grid order uses its own block preview; scanline, random and Adam7 orders are given "
-        "the kindest fill (every pixel takes its nearest rendered pixel).",
+        "PSNR (dB) / SSIM of the preview against the final proxy render after a fraction of the rays, for "
+        "four orders under two reconstructions: *interpolated* (the renderer's pull-push previews, "
+        "`sparsegrid.reconstruct`, applied to every order alike) and *nearest fill* (every pixel takes its "
+        "nearest rendered pixel); and the sparse grid order with the block fill the renderer used before "
+        "(each rendered pixel fills the block to its lower right). Goal: the sparse grid order at least as "
+        "good as every other order at every fraction, under each reconstruction.",
         "",
     ]
     for scene, data in report["preview"].items():
-        fractions = [e["fraction"] for e in next(iter(data.values()))]
+        series = data["series"]
+        fractions = [e["fraction"] for e in next(iter(series.values()))]
+        met = ", ".join(f"{r}: {'met' if ok else 'NOT met'}" for r, ok in data["goal"].items())
         lines += [
             f"### {scene}",
             "",
+            f"Goal ({met}).",
+            "",
             f"![preview]({figures}/pixel_preview_{scene}.png)",
             "",
-            "| order | " + " | ".join(f"{100 * f:g} %" for f in fractions) + " |",
+            "| order, reconstruction | " + " | ".join(f"{100 * f:g} %" for f in fractions) + " |",
             "|---|" + "---|" * len(fractions),
         ]
-        for order, rows in data.items():
+        for order, rows in series.items():
             lines.append(f"| {order} | " + " | ".join(f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in rows) + " |")
         lines.append("")
     with open(path, "w") as f:
@@ -403,7 +435,7 @@ def main(argv=None):
 
     size = 128 if tiny else 512
     balance_counts = [2, 4, 8, 16] if tiny else [2, 3, 4, 5, 8, 16, 32, 64, 96, 128, 256, 512, 1024]
-    fractions = [0.00625, 0.03125, 0.0625, 0.125, 0.25]
+    fractions = [0.00625, 0.015625, 0.03125, 0.0625, 0.125, 0.25]
     report["load_balance"], report["preview"] = {}, {}
     for name, image, cost in scenes(size, tiny):
         start = time.perf_counter()
@@ -429,7 +461,10 @@ def main(argv=None):
             f"Preview quality, {name} {size}x{size}",
             "fraction of rays",
             "PSNR (dB)",
-            {s: ([e["fraction"] for e in v], [e["psnr"] for e in v]) for s, v in report["preview"][name].items()},
+            {
+                s: ([e["fraction"] for e in v], [e["psnr"] for e in v])
+                for s, v in report["preview"][name]["series"].items()
+            },
             logx=True,
         )
         p = bu.pyplot()

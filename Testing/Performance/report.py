@@ -559,14 +559,20 @@ def section_preview(r, pixel):
     r.add(
         source_line(pixel, "pixel_order.json"),
         "",
-        "PSNR (dB) / SSIM of the preview after a fraction of the rays against the final image.",
+        "PSNR (dB) / SSIM of the preview after a fraction of the rays against the final image: four "
+        "orders, each *interpolated* (the renderer's pull-push previews, `sparsegrid.reconstruct`, applied "
+        "to every order alike) and with *nearest fill*, and the sparse grid order with the block fill "
+        "previews used before. Goal: the sparse grid order at least as good as every other order at "
+        "every fraction under each reconstruction.",
         "",
     )
-    for name, orders in pixel["preview"].items():
+    for name, data in pixel["preview"].items():
+        orders = data["series"]
         fractions = [e["fraction"] for e in next(iter(orders.values()))]
         rows = [[order] + [f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in entries] for order, entries in orders.items()]
-        r.add(f"**{name}**", "")
-        r.add(*table(["order"] + [f"{100 * f:g} %" for f in fractions], rows))
+        met = ", ".join(f"{r}: {'met' if ok else 'NOT met'}" for r, ok in data["goal"].items())
+        r.add(f"**{name}** (goal {met})", "")
+        r.add(*table(["order, reconstruction"] + [f"{100 * f:g} %" for f in fractions], rows))
         r.image(f"pixel_preview_{name}.png", f"preview {name}")
 
 

@@ -178,7 +178,11 @@ def test_pixel_order_benchmark_writes_its_results(tmp_path):
         for rows in scene["schemes"].values():
             assert all(1.0 <= r["max_over_mean"] and 0 < r["fastest_over_slowest"] <= 1.0 for r in rows)
     for scene in report["preview"].values():
-        assert len(scene["sparsegrid order (block preview)"]) == 5
+        assert len(scene["series"]) == 9 and all(len(rows) == 6 for rows in scene["series"].values())
+        assert set(scene["goal"]) == {"interpolated", "nearest fill"}
+        # Interpolated, our order beats its own old block fill at every fraction.
+        ours, block = scene["series"]["sparsegrid order, interpolated"], scene["series"]["sparsegrid order, block fill"]
+        assert all(a["psnr"] > b["psnr"] for a, b in zip(ours, block))
     assert report["spread"] and set(report["distribution_seconds"]["seconds"]) >= {"tiles", "golden"}
     assert report["distribution_seconds"]["render_first_preview_s"] > 0
     assert finite_numbers({k: v for k, v in report.items() if k != "spread"})

@@ -66,13 +66,31 @@ def test_preview_equals_reference_and_rank_composite(width, height, rng):
     image = rng.random((height, width, 3))
     total = width * height
     for rendered in (1, 3, total // 40, total // 8, total // 2, total):
-        full = sparsegrid.preview(image, rendered)
-        assert np.array_equal(full, reference_preview(image, rendered))
-        for n in (2, 5):
-            composite = sum(sparsegrid.preview(image, rendered, nranks=n, rank=r) for r in range(n))
-            assert np.array_equal(composite, full)
-    assert np.array_equal(sparsegrid.preview(image, total), image)
-    assert not sparsegrid.preview(image, 0).any()
+        for method in ("block", "interpolate"):
+            full = sparsegrid.preview(image, rendered, method=method)
+            if method == "block":
+                assert np.array_equal(full, reference_preview(image, rendered))
+            for n in (2, 5):
+                parts = [sparsegrid.preview(image, rendered, nranks=n, rank=r, method=method) for r in range(n)]
+                assert np.array_equal(sum(parts), full)
+                # Interpolated, a rank fills exactly the pixels it renders.
+                if method == "interpolate":
+                    owners = sparsegrid.pixel_owners(width, height, n).reshape(height, width)
+                    for r, part in enumerate(parts):
+                        assert not part[owners != r].any()
+        assert np.array_equal(
+            sparsegrid.preview(image, rendered)[known_mask(width, height, rendered)],
+            image[known_mask(width, height, rendered)],
+        )
+    for method in ("block", "interpolate"):
+        assert np.array_equal(sparsegrid.preview(image, total, method=method), image)
+        assert not sparsegrid.preview(image, 0, method=method).any()
+
+
+def known_mask(width, height, rendered):
+    done = np.zeros(width * height, bool)
+    done[sparsegrid.pixel_order(width, height)[:rendered]] = True
+    return done.reshape(height, width)
 
 
 def test_bad_arguments_raise():
@@ -86,6 +104,10 @@ def test_bad_arguments_raise():
         sparsegrid.rank_pixels(8, 8, 2, 2)
     with pytest.raises(ValueError, match="outside"):
         sparsegrid.preview(np.zeros((4, 4)), 17)
+    with pytest.raises(ValueError, match="outside"):
+        sparsegrid.preview(np.zeros((4, 4)), 17, method="block")
+    with pytest.raises(ValueError, match="method must be one of interpolate, block"):
+        sparsegrid.preview(np.zeros((4, 4)), 3, method="bilinear")
     with pytest.raises(ValueError, match="rank 3"):
         sparsegrid.preview(np.zeros((4, 4)), 3, nranks=2, rank=3)
     with pytest.raises(ValueError, match=r"ray_ends must be \(4, 4\)"):

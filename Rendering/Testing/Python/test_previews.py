@@ -1,8 +1,8 @@
 """Progressive previews without artefacts where geometry (the outline) meets preview blocks.
 
 The outline stops the rays that meet it inside the volume, and rays outside the box's silhouette
-miss the volume. A preview pixel may only show a rendered ray of one of its dyadic block corners
-that ended as its own ray would (sparsegrid.ray_ends), blended over its own frame, or nothing yet.
+miss the volume. A preview pixel is interpolated only between rendered rays that ended as its own
+ray would (sparsegrid.ray_ends), blended over its own frame, or shows the frame while there is none.
 Copying a stopped ray over the background showed black dashes along the box's hidden edges.
 
 The displayed previews of the VTK mapper are checked pixel for pixel against that rule, rebuilt in
@@ -15,11 +15,10 @@ import subprocess
 
 import numpy as np
 
-import sparsegrid
 from sgtesting.images import read_png
 from sgtesting.paths import PVSGRENDER, PYTHON, SGRENDER
 from sgtesting.processes import MPI_ENV, pvserver
-from sgtesting.rendering import last_image, scene_ray_ends, scene_source
+from sgtesting.rendering import interpolated_preview, last_image, scene_ray_ends, scene_source
 from sparsegrid.rendering import Scene
 
 SIZE = (160, 120)
@@ -51,13 +50,13 @@ def rendered_rays(percent, ranks):
     return min(pixels, ranks * math.ceil(percent / 100 * pixels / ranks))
 
 
-def expected_preview(rays, frame, sources):
-    """Each pixel: its source's straight RGBA ray blended over the pixel's own frame, or the frame."""
-    flat_rays = rays.reshape(-1, 4).astype(float) / 255.0
+def expected_preview(rays, frame, rendered, ends=None):
+    """Each pixel: its preview, interpolated between the rendered rays (those that end as its own
+    with `ends`), blended over the pixel's own frame; the frame where nothing stands in yet."""
+    colours, valid = interpolated_preview(rays, rendered, ends)
+    colours = colours.reshape(-1, 4) * valid.reshape(-1, 1)
     flat_frame = frame.reshape(-1, 3).astype(float)
-    picked = flat_rays[np.maximum(sources, 0)]
-    alpha = picked[:, 3:4] * (sources[:, None] >= 0)
-    blended = alpha * picked[:, :3] * 255.0 + (1.0 - alpha) * flat_frame
+    blended = colours[:, :3] * 255.0 + (1.0 - colours[:, 3:4]) * flat_frame
     return blended.reshape(frame.shape)
 
 
@@ -86,12 +85,11 @@ def checked_vtk_previews():
     rays = last_image(scene.mapper, width, height)  # every pixel's own ray, straight RGBA8
     for percent in PERCENTS:
         k = rendered_rays(percent, 1)
-        sources = sparsegrid.preview_sources(width, height, k, ends)
-        error = np.abs(previews[percent] - expected_preview(rays, frame, sources)).max(axis=2)
+        error = np.abs(previews[percent] - expected_preview(rays, frame, k, ends)).max(axis=2)
         bad = np.argwhere(error > 2)
         assert len(bad) == 0, f"{percent} %: {len(bad)} pixels off the rule, first (y, x) {bad[:8].tolist()}"
-        # The rule matters here: the plain block preview would show other rays at many pixels.
-        plain = expected_preview(rays, frame, sparsegrid.preview_sources(width, height, k))
+        # The rule matters here: interpolating between all rays alike would differ at many pixels.
+        plain = expected_preview(rays, frame, k)
         assert (np.abs(previews[percent] - plain).max(axis=2) > 20).sum() > 20
     return [previews[p] for p in PERCENTS]
 

@@ -154,23 +154,9 @@ def test_signal_mid_render_leaves_no_partial_output(tmp_path, jobs, program, ran
     assert_a_signal_mid_render_leaves_no_partial_output(jobs, tmp_path, program, ranks, target, signum)
 
 
-def test_pass_planner_aims_at_one_second_passes():
-    planner = cli.PassPlanner()
-    assert planner.next(10**6) == 4096 and planner.next(100) == 100
-    planner.measured(4096, 0.1)  # fast: at most doubles
-    assert planner.chunk == 8192
-    planner.measured(100, 0.001)  # a short last pass says nothing about the speed
-    assert planner.chunk == 8192
-    planner.measured(8192, 1.6)  # slow: shrinks towards one second
-    assert planner.chunk == 5120
-    for _ in range(10):
-        planner.measured(planner.chunk, 100.0)
-    assert planner.chunk == 1024  # never below
-
-
 def test_short_passes_do_not_change_the_image(tmp_path):
-    """sgrender.py renders in short passes (so signals are handled promptly); its final image must
-    equal a single-pass render of the same scene, bit for bit."""
+    """sgrender.py renders in passes of --pass-time seconds (so signals are handled promptly); its
+    final image must equal a single-pass render of the same scene, bit for bit."""
     size = (150, 100)
     command = [
         PYTHON,
@@ -183,6 +169,8 @@ def test_short_passes_do_not_change_the_image(tmp_path):
         *map(str, size),
         "--threads",
         "1",
+        "--pass-time",
+        "0.01",
         "--out",
         str(tmp_path / "g"),
         "--stats",
@@ -194,7 +182,7 @@ def test_short_passes_do_not_change_the_image(tmp_path):
     source = scene_source("galaxy", 6)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), size, "dvr")
     scene.mapper.SetNumberOfThreads(1)
-    scene.mapper.SetRaysPerPass(0)  # everything in one pass
+    scene.mapper.SetPassTime(-1)  # everything in one pass
     scene.window.Render()
     single = scene.screenshot()
     chunked = read_png(tmp_path / "g_final.png").reshape(size[1], size[0], 3)[::-1]
@@ -214,6 +202,8 @@ BAD_ARGUMENTS = [
     (["--step", "-0.5"], "--step must be a finite number >= 0, got -0.5"),
     (["--step", "nan"], "--step must be a finite number >= 0, got nan"),
     (["--epsilon", "inf"], "--epsilon must be a finite number >= 0, got inf"),
+    (["--pass-time", "0"], "--pass-time must be a finite number of seconds > 0, got 0.0"),
+    (["--pass-time", "inf"], "--pass-time must be a finite number of seconds > 0, got inf"),
     (["--previews", "0"], "--previews must be percentages strictly between 0 and 100"),
     (["--previews", "100"], "--previews must be percentages strictly between 0 and 100"),
     (["--previews", "1,x"], "--previews must be comma-separated numbers"),

@@ -13,7 +13,15 @@ import sparsegrid
 from sgtesting.images import read_png
 from sgtesting.paths import SGRENDER, shared_data
 from sgtesting.processes import MPI_ENV
-from sgtesting.rendering import camera_matrix, last_image, rays_through_box, scene_ray_ends, scene_source
+from sgtesting.rendering import (
+    camera_matrix,
+    interpolated_preview,
+    last_image,
+    premultiplied,
+    rays_through_box,
+    scene_ray_ends,
+    scene_source,
+)
 from sgtesting.vtk_errors import VTKErrors
 from sparsegrid.rendering import Scene
 
@@ -191,8 +199,13 @@ def test_progressive_passes_previews_and_restart():
     ends = scene_ray_ends(scene, source.GetOutput(), width, height)
     assert {0, 1, 2} <= set(np.unique(ends))
     for k in checkpoints:
-        assert np.array_equal(shown[k], sparsegrid.preview(final, k, ray_ends=ends)), k
-    assert any(not np.array_equal(shown[k], sparsegrid.preview(final, k)) for k in checkpoints)
+        expected, valid = interpolated_preview(final, k, ends)
+        got = premultiplied(shown[k])
+        assert np.abs(got - expected)[valid].max() <= 2 / 255, k
+        assert not got[~valid].any(), k
+    # The rule matters: interpolating between all rays alike would show other colours.
+    unruled = [np.abs(premultiplied(shown[k]) - interpolated_preview(final, k)[0]).max() for k in checkpoints]
+    assert max(unruled) > 20 / 255
     # More Render() calls change nothing once done; a camera change restarts.
     mapper.SetRaysPerPass(checkpoints[0])
     scene.window.Render()

@@ -79,3 +79,20 @@ def scene_ray_ends(scene, image, width, height):
     view_projection = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
     limit = np.array([depth.GetValue(k) for k in range(width * height)], dtype=np.float32)
     return sparsegrid.ray_ends(view_projection, width, height, image.GetBounds(), limit).reshape(height, width)
+
+
+def premultiplied(straight):
+    """Straight RGBA8 (..., 4) as premultiplied RGBA in [0, 1]."""
+    s = np.asarray(straight, float) / 255.0
+    return np.concatenate([s[..., :3] * s[..., 3:], s[..., 3:]], axis=-1)
+
+
+def interpolated_preview(final, rendered, ray_ends=None):
+    """The mapper's preview after `rendered` rays, rebuilt from its final straight RGBA8 image
+    (H, W, 4): (premultiplied RGBA in [0, 1], valid), interpolated between the rendered rays that
+    end as each pixel's own (all rays alike without `ray_ends`)."""
+    height, width = final.shape[:2]
+    known = np.zeros(width * height, bool)
+    known[sparsegrid.pixel_order(width, height)[:rendered]] = True
+    classes = None if ray_ends is None else np.reshape(ray_ends, (height, width))
+    return sparsegrid.reconstruct(premultiplied(final), known.reshape(height, width), classes)

@@ -1,0 +1,116 @@
+"""Passes sized in time (vtkSparseGridRayCastMapper::SetPassTime) rather than in rays.
+
+A pass with a budget casts as many rays of the order as fit, the first pass after a restart timing
+a few rays first; the ranks agree on every pass's rays. Checked without absolute clocks: the first
+pass of a level-14 render costs at most twice the budget in the renderer's own measured per-ray
+time; the previews and the final image do not depend on the budget, the rank count or on how the
+passes were cut; without a pass time the mapper follows the time the renderer allots the volume
+(interactive: a fraction of a second, VTK's still renders: the whole image)."""
+
+# ctest labels: rendering mpi
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from sgtesting.images import read_png
+from sgtesting.paths import SGRENDER
+from sgtesting.processes import MPI_ENV
+from sgtesting.rendering import last_image, scene_source
+from sparsegrid.rendering import Scene
+
+SIZE = (160, 120)
+
+
+def galaxy_scene(level, size=SIZE):
+    source = scene_source("galaxy", level)
+    scene = Scene(source.GetOutputPort(), source.GetOutput(), size, "dvr")
+    scene.mapper.SetNumberOfThreads(1)
+    return scene
+
+
+def render_until_done(scene, limit=None):
+    """Renders passes until the sequence is complete (or reaches `limit` rays per rank)."""
+    mapper = scene.mapper
+    if limit is not None:
+        mapper.SetRaysLimit(limit)
+    scene.window.Render()
+    while mapper.IsRefining():
+        scene.window.Render()
+    return last_image(mapper, *scene.window.GetSize())
+
+
+@pytest.fixture(scope="module")
+def level14():
+    return galaxy_scene(14)
+
+
+def test_first_pass_of_a_level_14_render_keeps_the_budget(level14):
+    mapper, budget = level14.mapper, 0.1
+    mapper.SetPassTime(budget)
+    level14.window.Render()
+    first = mapper.GetLastPassRays()
+    assert mapper.GetLastPassBudget() == budget
+    assert 0 < first < SIZE[0] * SIZE[1] // 2
+    render_until_done(level14)
+    assert mapper.GetFractionDone() == 1.0 and mapper.GetNumberOfPassesDone() > 2
+    # The renderer's own per-ray time over the whole image: the first pass's rays cost at most
+    # twice the budget (the first rays of the order spread over the image, so they are typical).
+    seconds_per_ray = mapper.GetRenderSeconds() / mapper.GetRays()
+    assert first * seconds_per_ray <= 2 * budget, (first, seconds_per_ray)
+
+
+def test_previews_and_final_image_do_not_depend_on_the_budget():
+    scene = galaxy_scene(8)
+    mapper = scene.mapper
+    total = SIZE[0] * SIZE[1]
+    stops = [math.ceil(p / 100 * total) for p in (0.625, 3.125, 12.5)] + [total]
+    # Reference: each stop in exactly the rays asked for, no budget.
+    mapper.SetPassTime(-1)
+    reference, done = [], 0
+    for stop in stops:
+        mapper.SetRaysPerPass(stop - done)
+        scene.window.Render()
+        done = stop
+        reference.append(last_image(mapper, *SIZE))
+    assert mapper.GetLastPassBudget() == 0
+    for budget in (0.002, 0.02):
+        fresh = galaxy_scene(8)  # the same view, a fresh sequence
+        fresh.mapper.SetPassTime(budget)
+        shown = [render_until_done(fresh, stop) for stop in stops]
+        assert fresh.mapper.GetLastPassBudget() == budget
+        for stop, got, want in zip(stops, shown, reference):
+            assert np.array_equal(got, want), (budget, stop)
+    assert not np.array_equal(reference[0], reference[-1])
+
+
+def test_without_a_pass_time_the_renderer_allots_the_time():
+    scene = galaxy_scene(8)
+    mapper, window = scene.mapper, scene.window
+    window.SetDesiredUpdateRate(15.0)  # what an interactor asks while the user drags
+    window.Render()
+    allotted = scene.volume.GetAllocatedRenderTime()
+    assert 0 < allotted < 1 and mapper.GetLastPassBudget() == allotted
+    assert mapper.IsRefining()
+    window.SetDesiredUpdateRate(0.0001)  # VTK's still rate: thousands of seconds, all rays
+    window.Render()
+    assert mapper.GetLastPassBudget() == scene.volume.GetAllocatedRenderTime() > 1000
+    assert mapper.GetFractionDone() == 1.0 and not mapper.IsRefining()
+
+
+def test_ranks_agree_on_budgeted_passes(tmp_path):
+    """sgrender.py on 1 and 2 ranks with tiny passes: every preview and the final image equal."""
+    images = {}
+    for ranks, pass_time in ((1, "10"), (2, "0.005")):
+        prefix = tmp_path / f"r{ranks}"
+        command = ["mpiexec", "-n", str(ranks), sys.executable, SGRENDER, "--scene", "galaxy", "--level", "7"]
+        command += ["--size", *map(str, SIZE), "--threads", "1", "--previews", "1.5625,6.25", "--out", str(prefix)]
+        command += ["--pass-time", pass_time, "--stats", f"{prefix}.json"]
+        result = subprocess.run(command, capture_output=True, text=True, timeout=600, env=MPI_ENV)
+        assert result.returncode == 0, result.stdout + result.stderr
+        names = [f"{prefix}_preview_1.5625.png", f"{prefix}_preview_6.25.png", f"{prefix}_final.png"]
+        images[ranks] = [read_png(name) for name in names]
+    for one, two in zip(images[1], images[2]):
+        assert np.array_equal(one, two)
