@@ -155,6 +155,7 @@ int vtkImageDataToSparseGrid::RequestData(
     }
     vtkSparseGridImage::Interpolate(output, this->Level, volume.GetBounds(), this->Boundary,
       array->GetName() ? array->GetName() : "value", sampler, this->NumberOfThreads);
+    vtkSparseGridImage::KeepExtentOnFirstPiece(outputVector->GetInformationObject(0), output);
   }
   catch (const std::exception& error)
   {

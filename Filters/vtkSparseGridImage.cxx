@@ -222,6 +222,16 @@ std::optional<sparsegrid::SparseGrid> Carried(vtkDataObject* data)
 } // namespace
 
 //------------------------------------------------------------------------------
+void vtkSparseGridImage::KeepExtentOnFirstPiece(vtkInformation* outInfo, vtkImageData* image)
+{
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
+  {
+    image->SetExtent(0, -1, 0, -1, 0, -1);
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkSparseGridImage::IsSparseGridImage(vtkDataObject* data)
 {
   return Carried(data).has_value();

@@ -91,6 +91,12 @@ public:
   /// others are copied once.
   static void Store(const sparsegrid::SparseGrid& grid, vtkImageData* image);
 
+  /// Every piece of a producer's output carries the whole grid (its field data); only piece 0
+  /// keeps the image's extent, so that what sums over pieces (points, cells and memory in
+  /// ParaView's data information, and the defaults ParaView derives from them, such as the
+  /// opacity unit distance) does not depend on the number of ranks. Call after Store.
+  static void KeepExtentOnFirstPiece(vtkInformation* outInfo, vtkImageData* image);
+
   /// Makes `image` the sparse grid image of the level-n interpolant of `field` (coefficients in a
   /// new vtkDoubleArray, no copies). @throws what sparsegrid::SparseGrid::Interpolate throws.
   static void Interpolate(vtkImageData* image, int level, const sparsegrid::Bounds& bounds,

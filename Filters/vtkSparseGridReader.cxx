@@ -90,6 +90,7 @@ int vtkSparseGridReader::RequestData(
   {
     std::shared_ptr<sparsegrid::SparseGrid> grid = std::move(this->GridOfInformation);
     vtkSparseGridImage::Store(grid ? *grid : this->ReadGrid(), output);
+    vtkSparseGridImage::KeepExtentOnFirstPiece(outputVector->GetInformationObject(0), output);
   }
   catch (const std::exception& error)
   {

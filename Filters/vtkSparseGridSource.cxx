@@ -91,6 +91,7 @@ int vtkSparseGridSource::RequestData(
     vtkSparseGridImage::Interpolate(output, this->Level, sparsegrid::SceneBounds, this->Boundary,
       sparsegrid::SceneName(scene), sparsegrid::SceneFunction(scene, parameters),
       this->NumberOfThreads);
+    vtkSparseGridImage::KeepExtentOnFirstPiece(outputVector->GetInformationObject(0), output);
   }
   catch (const std::exception& error)
   {

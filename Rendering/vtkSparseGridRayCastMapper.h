@@ -17,11 +17,12 @@
  * Pixels are rendered in the progressive order of sgPixelOrder.h, shared among MPI ranks (the
  * Controller, by default the global controller) and threads by the implicit slot scheme of
  * sgRayDistribution.h: no communication decides who renders what. Each Render() renders one pass
- * (RaysPerPass rays on every rank; 0 = all); rank 0 gathers the new pixels of every rank (index
- * and RGBA8: 8 bytes a pixel) and draws the image, filling not-yet-rendered pixels from their
- * preview source. Calling Render() again continues; any change of camera, property, input,
- * window size or mapper setting restarts. Images are bit-identical for any number of ranks and
- * threads. All ranks must call Render() the same number of times (the gather is collective).
+ * (RaysPerPass rays on every rank, or as many as PassTime or the renderer's allotted time allow);
+ * rank 0 gathers the new pixels of every rank (index and RGBA8: 8 bytes a pixel) and draws the
+ * image, interpolating not-yet-rendered pixels between the rendered ones (sgPreview.h). Calling
+ * Render() again continues; any change of camera, property, input, window size or mapper setting
+ * restarts. Images and previews are bit-identical for any number of ranks and threads. All ranks
+ * must call Render() the same number of times (the gather is collective).
  *
  * @sa vtkSparseGridImage vtkVolumeMapper
  */
@@ -168,7 +169,8 @@ public:
   ///@}
 
   ///@{
-  /// Fill not-yet-rendered pixels from the rays rendered so far. Default: on.
+  /// Fill not-yet-rendered pixels from the rays rendered so far (interpolated; with ColorByRank,
+  /// the block of the rank whose ray stands in). Default: on.
   vtkSetMacro(ShowPreview, bool);
   vtkGetMacro(ShowPreview, bool);
   vtkBooleanMacro(ShowPreview, bool);
@@ -203,10 +205,11 @@ public:
 
   ///@{
   /// GATHER_TO_ROOT: rank 0 gathers every rank's pixels and draws the whole image (plain VTK).
-  /// LOCAL_PIXELS: every rank draws only its own pixels and the preview blocks they own, opaque
-  /// and in front of the geometry, for a depth compositor such as ParaView's IceT; rays stop at
-  /// the geometry of all ranks (a collective merges the ranks' frames by depth whenever one
-  /// changes). Default: GATHER_TO_ROOT.
+  /// LOCAL_PIXELS: every rank draws only the pixels it owns, rendered or interpolated (until the
+  /// image is complete every rank receives every rank's new pixels), opaque and in front of the
+  /// geometry, for a depth compositor such as ParaView's IceT; rays stop at the geometry of all
+  /// ranks (a collective merges the ranks' frames by depth whenever one changes). Default:
+  /// GATHER_TO_ROOT.
   vtkSetClampMacro(CompositeMode, int, GATHER_TO_ROOT, LOCAL_PIXELS);
   vtkGetMacro(CompositeMode, int);
   ///@}

@@ -25,24 +25,25 @@ vtkStandardNewMacro(vtkSparseGridVolumeRepresentation);
 
 namespace
 {
-/// A view's FXAA held off by the Sparse Grid Volumes shown in it, and whether it was on.
-struct FXAAHold
+/// The settings of a view held by the Sparse Grid Volumes shown in it, and what they were.
+struct ViewHold
 {
   vtkWeakPointer<vtkPVRenderView> View;
   int Holders = 0;
-  bool WasOn = false;
+  bool FXAAWasOn = false;
+  int ReductionFactor = 1; ///< the interactive image reduction factor before the hold
 };
 
 /// The hold of `view`, made when there is none (holds of deleted views are dropped first).
-FXAAHold& HoldOf(vtkPVRenderView* view)
+ViewHold& HoldOf(vtkPVRenderView* view)
 {
-  static std::vector<FXAAHold> holds;
-  holds.erase(std::remove_if(holds.begin(), holds.end(), [](const FXAAHold& h) { return !h.View; }),
+  static std::vector<ViewHold> holds;
+  holds.erase(std::remove_if(holds.begin(), holds.end(), [](const ViewHold& h) { return !h.View; }),
     holds.end());
-  for (FXAAHold& hold : holds)
+  for (ViewHold& hold : holds)
     if (hold.View == view)
       return hold;
-  holds.push_back({ view, 0, false });
+  holds.push_back({ view, 0, false, 1 });
   return holds.back();
 }
 } // namespace
@@ -147,11 +148,8 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
       // The view's background now; while rendering, the compositor replaces it by transparent
       // black (FixBackground) and blends the composite over it.
       this->Mapper->SetCompositeBackground(view->GetBackground());
-      // FXAA runs before volumes on one rank but over the composite, volume included, on
-      // several (and on the client): the image would depend on the rank count. Off while this
-      // is shown, also on the client, which has no data but smooths the image it receives.
       if (this->GetVisibility())
-        this->HoldFXAAOff(view);
+        this->HoldViewSettings(view);
     }
     this->Volume->SetVisibility(show);
   }
@@ -174,7 +172,7 @@ bool vtkSparseGridVolumeRepresentation::RemoveFromView(vtkView* view)
 {
   if (vtkPVRenderView* renderView = vtkPVRenderView::SafeDownCast(view))
   {
-    this->RestoreFXAA();
+    this->RestoreViewSettings();
     renderView->GetRenderer()->RemoveVolume(this->Volume);
     return this->Superclass::RemoveFromView(view);
   }
@@ -187,38 +185,53 @@ void vtkSparseGridVolumeRepresentation::SetVisibility(bool visible)
   this->Superclass::SetVisibility(visible);
   this->Volume->SetVisibility(visible);
   if (!visible)
-    this->RestoreFXAA();
+    this->RestoreViewSettings();
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridVolumeRepresentation::HoldFXAAOff(vtkPVRenderView* view)
+void vtkSparseGridVolumeRepresentation::HoldViewSettings(vtkPVRenderView* view)
 {
-  if (this->FXAAView != view)
+  if (this->HeldView != view)
   {
-    this->RestoreFXAA();
+    this->RestoreViewSettings();
     ++HoldOf(view).Holders;
-    this->FXAAView = view;
+    this->HeldView = view;
   }
-  if (view->GetUseFXAA()) // also when a user turned it on while held
+  ViewHold& hold = HoldOf(view);
+  // FXAA runs before volumes on one rank but over the composite, volume included, on several
+  // (and on the client, which has no data but smooths the image it receives): the image would
+  // depend on the rank count. Checked on every update: a user may turn it on while held.
+  if (view->GetUseFXAA())
   {
-    HoldOf(view).WasOn = true;
+    hold.FXAAWasOn = true;
     view->SetUseFXAA(false);
   }
+  // Interactive renders on several ranks draw a reduced image through a changed projection: the
+  // volume would cast rays for the whole window, of which the compositor keeps a corner, and
+  // restart at every switch between interactive and still renders. Its own passes, sized by the
+  // interactive time, are the reduction instead.
+  if (view->GetInteractiveRenderImageReductionFactor() > 1)
+  {
+    hold.ReductionFactor = view->GetInteractiveRenderImageReductionFactor();
+    view->SetInteractiveRenderImageReductionFactor(1);
+  }
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridVolumeRepresentation::RestoreFXAA()
+void vtkSparseGridVolumeRepresentation::RestoreViewSettings()
 {
-  if (!this->FXAAView)
+  if (!this->HeldView)
     return;
-  FXAAHold& hold = HoldOf(this->FXAAView);
+  ViewHold& hold = HoldOf(this->HeldView);
   if (--hold.Holders == 0)
   {
-    if (hold.WasOn)
-      this->FXAAView->SetUseFXAA(true);
+    if (hold.FXAAWasOn)
+      this->HeldView->SetUseFXAA(true);
+    if (hold.ReductionFactor > 1)
+      this->HeldView->SetInteractiveRenderImageReductionFactor(hold.ReductionFactor);
     hold.View = nullptr; // dropped with the next lookup
   }
-  this->FXAAView = nullptr;
+  this->HeldView = nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -103,11 +103,12 @@ protected:
   vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
   vtkSmartPointer<vtkImageData> Cache;
   double DataBounds[6];
-  /// The view whose FXAA this holds off while shown. Every Sparse Grid Volume shown in a view
-  /// holds it; the last one hidden or removed turns it back on if it was on.
-  vtkWeakPointer<vtkPVRenderView> FXAAView;
-  void HoldFXAAOff(vtkPVRenderView* view);
-  void RestoreFXAA();
+  /// The view whose settings (FXAA off, no interactive image reduction) this holds while shown.
+  /// Every Sparse Grid Volume shown in a view holds them; the last one hidden or removed restores
+  /// what the view had.
+  vtkWeakPointer<vtkPVRenderView> HeldView;
+  void HoldViewSettings(vtkPVRenderView* view);
+  void RestoreViewSettings();
 
 private:
   vtkSparseGridVolumeRepresentation(const vtkSparseGridVolumeRepresentation&) = delete;

@@ -1,5 +1,6 @@
 """Run under mpiexec: every rank asks the source and the reader for its piece and must get the
-whole grid. Rank 0 prints one line per rank: rank, coefficient count, sha256 of the coefficients."""
+whole grid. Rank 0 prints one line per rank and producer: rank, coefficient count, sha256 of the
+coefficients, the image's extent."""
 
 import hashlib
 import sys

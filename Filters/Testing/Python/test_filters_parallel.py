@@ -1,4 +1,5 @@
-"""Filters under MPI and at scale: replicated data on every rank, bounded memory at level 16."""
+"""Filters under MPI and at scale: the grid replicated on every rank (the extent on piece 0 only),
+bounded memory at level 16."""
 
 # ctest labels: filters mpi large
 import os
@@ -25,7 +26,9 @@ def test_both_ranks_hold_the_complete_identical_grid(tmp_path):
     expected = sparsegrid.point_count(8, True)
     assert all(int(line[1]) == expected for line in lines)
     assert len({line[2] for line in lines}) == 1, "ranks or source/reader disagree"
-    assert all(line[3] == "(0, 256, 0, 256, 0, 256)" for line in lines)
+    # Only piece 0 keeps the image's extent, so that counts summed over pieces (ParaView's data
+    # information and the defaults it derives) do not depend on the number of ranks.
+    assert [line[3] for line in lines] == ["(0, 256, 0, 256, 0, 256)"] * 2 + ["(0, -1, 0, -1, 0, -1)"] * 2
 
 
 def test_level_16_source_stays_within_its_memory_bound():

@@ -289,6 +289,33 @@ def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path, baseline
     baselines.assert_png_matches(tmp_path / "r1_final.png", f"galaxy_{mode}")
 
 
+DEFAULT_LOOK = """
+src = SparseGridSource(Scene="galaxy", Level=6)
+view = CreateView("RenderView")
+view.ViewSize = [120, 90]
+view.OrientationAxesVisibility = 0
+rep = Show(src, view)
+info = src.GetDataInformation()
+print("LOOK", rep.ScalarOpacityUnitDistance, info.GetNumberOfPoints(), info.GetNumberOfCells())
+SaveScreenshot(r"{out}", view, ImageResolution=[120, 90])
+"""
+
+
+def test_the_default_look_does_not_depend_on_the_rank_count(tmp_path):
+    """Show() with every default: ParaView derives the opacity unit distance from the data
+    information, which sums over ranks; every rank's output holds the grid, but only piece 0 its
+    extent, so the defaults, the counts and the picture are those of one rank."""
+    looks, images = {}, {}
+    for ranks in (1, 2, 3):
+        out = tmp_path / f"look{ranks}.png"
+        result = run_paraview(tmp_path, DEFAULT_LOOK.replace("{out}", str(out)), "pvbatch", ranks)
+        looks[ranks] = next(line for line in result.stdout.splitlines() if line.startswith("LOOK"))
+        images[ranks] = read_png(out)
+    assert looks[2] == looks[1] and looks[3] == looks[1], looks
+    assert looks[1].split()[2:] == [str(65**3), str(64**3)]
+    assert np.array_equal(images[2], images[1]) and np.array_equal(images[3], images[1])
+
+
 def test_client_server_renders_on_both_server_ranks(tmp_path):
     with pvserver(2, MPI_ENV) as (port, server):
         (tmp_path / "client.py").write_text(PASSES_AND_RANKS_CLIENT)
