@@ -748,8 +748,10 @@ std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
   std::vector<float> values(4 * pixels), filled(4 * pixels, 0.0f);
   for (std::size_t k = 0; k < values.size(); ++k)
     values[k] = in.Image[k] / 255.0f;
-  const std::vector<unsigned char> valid = sparsegrid::Reconstruct(
-    in.Width, in.Height, 4, values.data(), known.data(), in.RayEnds.data(), filled.data());
+  // Rays that miss the volume are transparent: nothing to interpolate, the frame shows there.
+  const std::vector<unsigned char> valid =
+    sparsegrid::Reconstruct(in.Width, in.Height, 4, values.data(), known.data(), in.RayEnds.data(),
+      filled.data(), this->NumberOfThreads, sparsegrid::RayMissesVolume);
   std::vector<unsigned char> image(4 * pixels, 0);
   sources.assign(pixels, -1);
   for (std::size_t p = 0; p < pixels; ++p)

@@ -1,5 +1,7 @@
 #include "sgPreview.h"
 
+#include "sgParallel.h"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -94,54 +96,62 @@ struct Level
   std::vector<unsigned char> Known; ///< 1 where the node has a value
 };
 
-/// The next coarser level: every node averages the known nodes around its place on `fine`,
-/// with tent weights 4 (itself), 2 (edge neighbours) and 1 (diagonal ones).
-Level Pull(const Level& fine, int channels)
+/// Rows per thread worth starting a thread for.
+std::int64_t RowGrain(int width)
+{
+  return std::max<std::int64_t>(1, 16384 / std::max(1, width));
+}
+
+/// The level above a fine level of `width` x `height` nodes whose node k is known when
+/// `known(k)` and then holds `values + k * channels`: a coarse node keeps the value of a known
+/// node below it, else averages the known nodes around that place with tent weights 4 (itself),
+/// 2 (edge neighbours) and 1 (diagonal ones).
+template <typename Known>
+Level Pull(int width, int height, const float* values, Known known, int channels, int threads)
 {
   Level coarse;
-  coarse.Width = (fine.Width + 1) / 2;
-  coarse.Height = (fine.Height + 1) / 2;
+  coarse.Width = (width + 1) / 2;
+  coarse.Height = (height + 1) / 2;
   const std::size_t nodes = static_cast<std::size_t>(coarse.Width) * coarse.Height;
   coarse.Values.assign(nodes * channels, 0.0f);
   coarse.Known.assign(nodes, 0);
-  std::vector<float> sum(static_cast<std::size_t>(channels));
-  for (int i = 0; i < coarse.Height; ++i)
-  {
-    for (int j = 0; j < coarse.Width; ++j)
+  ParallelFor(coarse.Height, threads, RowGrain(coarse.Width),
+    [&](std::int64_t firstRow, std::int64_t endRow)
     {
-      const std::size_t node = static_cast<std::size_t>(i) * coarse.Width + j;
-      const std::size_t below = static_cast<std::size_t>(2 * i) * fine.Width + 2 * j;
-      if (fine.Known[below])
-      {
-        // A known node keeps its value at every level: the pyramid interpolates.
-        coarse.Known[node] = 1;
-        std::copy(&fine.Values[below * channels], &fine.Values[(below + 1) * channels],
-          &coarse.Values[node * channels]);
-        continue;
-      }
-      std::fill(sum.begin(), sum.end(), 0.0f);
-      float weights = 0.0f;
-      for (int y = std::max(0, 2 * i - 1); y <= std::min(fine.Height - 1, 2 * i + 1); ++y)
-      {
-        for (int x = std::max(0, 2 * j - 1); x <= std::min(fine.Width - 1, 2 * j + 1); ++x)
+      std::vector<float> sum(static_cast<std::size_t>(channels));
+      for (int i = static_cast<int>(firstRow); i < endRow; ++i)
+        for (int j = 0; j < coarse.Width; ++j)
         {
-          const std::size_t tap = static_cast<std::size_t>(y) * fine.Width + x;
-          if (!fine.Known[tap])
+          const std::size_t node = static_cast<std::size_t>(i) * coarse.Width + j;
+          float* out = &coarse.Values[node * channels];
+          const std::size_t below = static_cast<std::size_t>(2 * i) * width + 2 * j;
+          if (known(below))
+          {
+            coarse.Known[node] = 1;
+            std::copy(values + below * channels, values + (below + 1) * channels, out);
             continue;
-          const float h = (y == 2 * i ? 2.0f : 1.0f) * (x == 2 * j ? 2.0f : 1.0f);
-          weights += h;
-          for (int c = 0; c < channels; ++c)
-            sum[c] += h * fine.Values[tap * channels + c];
+          }
+          std::fill(sum.begin(), sum.end(), 0.0f);
+          float weights = 0.0f;
+          for (int y = std::max(0, 2 * i - 1); y <= std::min(height - 1, 2 * i + 1); ++y)
+            for (int x = std::max(0, 2 * j - 1); x <= std::min(width - 1, 2 * j + 1); ++x)
+            {
+              const std::size_t tap = static_cast<std::size_t>(y) * width + x;
+              if (!known(tap))
+                continue;
+              const float h = (y == 2 * i ? 2.0f : 1.0f) * (x == 2 * j ? 2.0f : 1.0f);
+              weights += h;
+              for (int c = 0; c < channels; ++c)
+                sum[c] += h * values[tap * channels + c];
+            }
+          if (weights > 0.0f)
+          {
+            coarse.Known[node] = 1;
+            for (int c = 0; c < channels; ++c)
+              out[c] = sum[c] / weights;
+          }
         }
-      }
-      if (weights > 0.0f)
-      {
-        coarse.Known[node] = 1;
-        for (int c = 0; c < channels; ++c)
-          coarse.Values[node * channels + c] = sum[c] / weights;
-      }
-    }
-  }
+    });
   return coarse;
 }
 
@@ -165,64 +175,72 @@ void Interpolate(const Level& coarse, int channels, int y, int x, float* out)
     out[c] *= share;
 }
 
-/// Fills the unknown nodes of `fine` from the complete level above it.
-void Push(const Level& coarse, int channels, Level& fine)
+/// Calls fill(y, x) for every node of a width x height level, rows spread over threads.
+template <typename Fill>
+void ForNodes(int width, int height, int threads, Fill fill)
 {
-  for (int y = 0; y < fine.Height; ++y)
-    for (int x = 0; x < fine.Width; ++x)
+  ParallelFor(height, threads, RowGrain(width),
+    [&](std::int64_t firstRow, std::int64_t endRow)
     {
-      const std::size_t node = static_cast<std::size_t>(y) * fine.Width + x;
-      if (!fine.Known[node])
-      {
-        Interpolate(coarse, channels, y, x, &fine.Values[node * channels]);
-        fine.Known[node] = 1;
-      }
-    }
+      for (int y = static_cast<int>(firstRow); y < endRow; ++y)
+        for (int x = 0; x < width; ++x)
+          fill(y, x);
+    });
 }
 
 /// Reconstructs the pixels of class `only` (every pixel when `classes` is null).
 void ReconstructClass(int width, int height, int channels, const float* values,
   const unsigned char* rendered, const unsigned char* classes, unsigned char only, float* filled,
-  std::vector<unsigned char>& valid)
+  std::vector<unsigned char>& valid, int threads)
 {
-  const std::size_t pixels = static_cast<std::size_t>(width) * height;
   auto inClass = [&](std::size_t p) { return !classes || classes[p] == only; };
-  std::vector<Level> levels(1);
-  levels[0].Width = width;
-  levels[0].Height = height;
-  levels[0].Known.assign(pixels, 0);
-  levels[0].Values.assign(pixels * channels, 0.0f);
-  for (std::size_t p = 0; p < pixels; ++p)
-    if (rendered[p] && inClass(p))
-    {
-      levels[0].Known[p] = 1;
-      std::copy(
-        values + p * channels, values + (p + 1) * channels, &levels[0].Values[p * channels]);
-    }
+  std::vector<Level> levels;
+  levels.push_back(Pull(
+    width, height, values, [&](std::size_t p) { return rendered[p] && inClass(p); }, channels,
+    threads));
   while (levels.back().Width > 1 || levels.back().Height > 1)
-    levels.push_back(Pull(levels.back(), channels));
+  {
+    const Level& fine = levels.back();
+    levels.push_back(Pull(
+      fine.Width, fine.Height, fine.Values.data(),
+      [&fine](std::size_t k) { return fine.Known[k] != 0; }, channels, threads));
+  }
   if (!levels.back().Known[0])
     return; // no rendered pixel of this class yet
-  for (std::size_t l = levels.size() - 1; l > 1; --l)
-    Push(levels[l], channels, levels[l - 1]);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
+  for (std::size_t l = levels.size() - 1; l > 0; --l)
+  {
+    const Level& coarse = levels[l];
+    Level& fine = levels[l - 1];
+    ForNodes(fine.Width, fine.Height, threads,
+      [&](int y, int x)
+      {
+        const std::size_t node = static_cast<std::size_t>(y) * fine.Width + x;
+        if (!fine.Known[node])
+        {
+          Interpolate(coarse, channels, y, x, &fine.Values[node * channels]);
+          fine.Known[node] = 1;
+        }
+      });
+  }
+  ForNodes(width, height, threads,
+    [&](int y, int x)
     {
       const std::size_t p = static_cast<std::size_t>(y) * width + x;
       if (!inClass(p))
-        continue;
+        return;
       valid[p] = 1;
       if (rendered[p])
         std::copy(values + p * channels, values + (p + 1) * channels, filled + p * channels);
       else
-        Interpolate(levels[1], channels, y, x, filled + p * channels);
-    }
+        Interpolate(levels[0], channels, y, x, filled + p * channels);
+    });
 }
 } // namespace
 
 //------------------------------------------------------------------------------
 std::vector<unsigned char> Reconstruct(int width, int height, int channels, const float* values,
-  const unsigned char* rendered, const unsigned char* classes, float* filled)
+  const unsigned char* rendered, const unsigned char* classes, float* filled, int threads,
+  int classCount)
 {
   if (width < 1 || height < 1 || channels < 1)
   {
@@ -234,7 +252,7 @@ std::vector<unsigned char> Reconstruct(int width, int height, int channels, cons
   if (pixels == 1)
   {
     // A single pixel has no coarser level.
-    if (rendered[0])
+    if (rendered[0] && (classes ? classes[0] : 0) < classCount)
     {
       valid[0] = 1;
       std::copy(values, values + channels, filled);
@@ -244,10 +262,10 @@ std::vector<unsigned char> Reconstruct(int width, int height, int channels, cons
   std::array<bool, 256> present{};
   for (std::size_t p = 0; p < pixels; ++p)
     present[classes ? classes[p] : 0] = true;
-  for (int c = 0; c < 256; ++c)
+  for (int c = 0; c < std::min(classCount, 256); ++c)
     if (present[c])
       ReconstructClass(width, height, channels, values, rendered, classes,
-        static_cast<unsigned char>(c), filled, valid);
+        static_cast<unsigned char>(c), filled, valid, threads);
   return valid;
 }
 

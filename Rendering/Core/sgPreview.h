@@ -50,13 +50,16 @@ std::vector<std::int64_t> PreviewSources(
 
 /// Fills the pixels of a width x height image that are not rendered from those that are, by
 /// pull-push. `values` holds `channels` floats per flat pixel, read only where `rendered` is
-/// non-zero; `classes` (one per flat pixel, or null for a single class) restricts each pixel to
-/// rendered pixels of its own class. Writes `channels` floats per pixel to `filled` (rendered
-/// pixels unchanged) and returns per flat pixel 1 where a value was written, 0 where the pixel's
-/// class has no rendered pixel. Deterministic: the same input gives the same bits.
+/// non-zero; `classes` (one per flat pixel, or null for a single class 0) restricts each pixel to
+/// rendered pixels of its own class, and pixels of classes from `classCount` on are left alone.
+/// Writes `channels` floats per pixel to `filled` (rendered pixels unchanged) and returns per
+/// flat pixel 1 where a value was written, 0 where none was (its class has no rendered pixel, or
+/// is left alone). `threads` (0: one per core) share the rows; the result is the same bits for
+/// any thread count.
 /// @throws std::invalid_argument for sizes or channel counts below 1.
 std::vector<unsigned char> Reconstruct(int width, int height, int channels, const float* values,
-  const unsigned char* rendered, const unsigned char* classes, float* filled);
+  const unsigned char* rendered, const unsigned char* classes, float* filled, int threads = 1,
+  int classCount = 256);
 
 } // namespace sparsegrid
 
