@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 using namespace sparsegrid;
 
 namespace
@@ -192,4 +194,45 @@ TEST(Preview, RayEndsOfABoxSeenFromAbove)
     }
   camera.ViewProjection.fill(0.0);
   EXPECT_THROW(RayEnds(camera, box, nullptr), std::invalid_argument);
+}
+
+TEST(Preview, ReconstructionDoesNotDependOnTheThreadCount)
+{
+  // A size whose levels are odd and even, a sparse random mask and three classes: the rows of
+  // every level are split differently over 1, 2, 3 and 7 threads, the bits must not change.
+  const int w = 333, h = 217;
+  std::vector<float> values(4 * static_cast<std::size_t>(w) * h);
+  std::vector<unsigned char> rendered(static_cast<std::size_t>(w) * h), classes(rendered.size());
+  std::uint32_t state = 12345;
+  auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  for (std::size_t p = 0; p < rendered.size(); ++p)
+  {
+    rendered[p] = next() % 23 == 0;
+    classes[p] = static_cast<unsigned char>((p % w) / 120);
+    for (int c = 0; c < 4; ++c)
+      values[4 * p + c] = static_cast<float>(next() % 1000) / 999.0f;
+  }
+  std::vector<float> one(values.size()), many(values.size());
+  const auto valid =
+    Reconstruct(w, h, 4, values.data(), rendered.data(), classes.data(), one.data(), 1);
+  for (int threads : { 2, 3, 7 })
+  {
+    std::fill(many.begin(), many.end(), 0.0f);
+    EXPECT_EQ(
+      Reconstruct(w, h, 4, values.data(), rendered.data(), classes.data(), many.data(), threads),
+      valid);
+    EXPECT_EQ(std::memcmp(one.data(), many.data(), 4 * one.size()), 0) << threads;
+  }
+  // Classes from classCount on are left alone; the others are filled exactly as before.
+  std::fill(many.begin(), many.end(), 0.0f);
+  const auto two =
+    Reconstruct(w, h, 4, values.data(), rendered.data(), classes.data(), many.data(), 2, 2);
+  for (std::size_t p = 0; p < rendered.size(); ++p)
+  {
+    ASSERT_EQ(two[p], classes[p] < 2 ? valid[p] : 0) << p;
+    if (classes[p] < 2)
+      ASSERT_EQ(std::memcmp(&one[4 * p], &many[4 * p], 16), 0) << p;
+  }
+  EXPECT_THROW(Reconstruct(0, h, 4, values.data(), rendered.data(), nullptr, one.data()),
+    std::invalid_argument);
 }
