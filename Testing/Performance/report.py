@@ -8,6 +8,7 @@ Usage: report.py [--results DIR] [--out FILE]
 import argparse
 import json
 import os
+import statistics
 import sys
 import time
 
@@ -25,6 +26,7 @@ SECTIONS = [
     "6. Sparse grid evaluation against Tasmanian",
     "7. SG++ and Tasmanian grids",
     "8. Across hosts",
+    "9. Interaction",
 ]
 
 
@@ -941,6 +943,144 @@ def section_multihost_model(r, m):
     r.add("The model leaves out: " + "; ".join(m["leaves_out"]) + ".", "")
 
 
+def psnr_text(stats_or_error):
+    """PSNR of an image_errors dict, or the median (min) of bench_interaction's per-frame stats."""
+
+    def one(db):
+        return "identical" if db >= 999.0 else f"{db:.1f} dB"
+
+    if "median" in stats_or_error:
+        return f"{one(stats_or_error['median'])} ({one(stats_or_error['min'])})"
+    return "identical" if stats_or_error.get("identical") else one(stats_or_error["psnr_db"])
+
+
+def interaction_headline(data):
+    """The orbit on the most ranks at the middle budget, and VTK's fixed-point mapper beside it."""
+    if not data:
+        return []
+    c = data["config"]
+    budget = c["budgets"][len(c["budgets"]) // 2]
+    orbit = data["orbits"][-1]
+    run = next(x for x in orbit["runs"] if x["budget_s"] == budget)
+    fp = data["fixed_point"]
+    fp_run = next(x for x in fp["runs"] if x["budget_s"] == budget)
+    final = "bit-identical to the one-pass image" if run["final_identical_to_reference"] else "**not** identical"
+    return [
+        f"- **Interaction** ({c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, {c['steps']}-step "
+        f"orbit, {sec(budget)} budget, {orbit['ranks']} ranks): frames take {sec(run['frame_s']['median'])} "
+        f"median ({sec(run['frame_s']['max'])} max) with {100 * run['fraction']['median']:.2g} % of the rays, "
+        f"PSNR {psnr_text(run['psnr_db'])}; once the camera stops the final image ({final}) follows in "
+        f"{sec(run['time_to_final_s'])}. VTK's fixed-point mapper on the {fp['n']}^3 expansion: "
+        f"{sec(fp_run['frame_s']['median'])} frames at PSNR {psnr_text(fp_run['psnr_db'])}."
+    ]
+
+
+def section_interaction(r, data):
+    r.add(f"## {SECTIONS[8]}", "")
+    if data is None:
+        r.add(NOT_MEASURED + " (`results/interaction.json`, from `bench_interaction.py`)", "")
+        return
+    c, refs, fp = data["config"], data["references"], data["fixed_point"]
+    w, h = c["image"]
+    r.add(
+        source_line(data, "interaction.json"),
+        "",
+        f"A {c['steps']}-step camera orbit ({num(c['azimuth_step_deg'])} degrees of azimuth a step) of the "
+        f"{c['scene']} scene at level {c['level']}, {w}x{h}; every step renders once and that render is the "
+        "displayed frame. The project's mapper sizes each pass in time (`SetPassTime`, the budget). Frame: "
+        "the wall time of the window's Render() on rank 0 (casting, gathering the pixels, drawing the frame and "
+        "the outline). Rays: the fraction of the image's rays done. PSNR: the displayed frame (previews, "
+        "background and outline included) against the full image of the project's mapper at that camera, "
+        f"rendered in one pass ({sec(refs['render_s']['median'])} median on 1 rank x {refs['threads']} "
+        "threads); median (min) over the orbit. Once the camera stops, budgeted passes go on until the image "
+        "is complete: the time to the final image counts from the last step's Render() (that frame included). "
+        f"Each configuration first renders one pass at the starting camera; ranks run under `{c['mpiexec']}` "
+        f"and share the machine's {data['machine']['cores']} cores.",
+        "",
+    )
+    rows = []
+    for orbit in data["orbits"]:
+        for run in orbit["runs"]:
+            fraction = run["fraction"]
+            rows.append(
+                [
+                    f"{orbit['ranks']} x {orbit['threads']}",
+                    sec(run["budget_s"]),
+                    sec(run["frame_s"]["median"]),
+                    sec(run["frame_s"]["max"]),
+                    f"{run['frames_over_budget']} of {len(run['frames'])}",
+                    f"{100 * fraction['median']:.3g} % ({100 * fraction['min']:.3g}..{100 * fraction['max']:.3g})",
+                    psnr_text(run["psnr_db"]),
+                    f"{sec(run['time_to_final_s'])} ({run['passes_to_final']})",
+                    "yes" if run["final_identical_to_reference"] else "**no**",
+                ]
+            )
+    r.add(
+        *table(
+            [
+                "ranks x threads",
+                "budget",
+                "frame (median)",
+                "frame (max)",
+                "frames over budget",
+                "rays (median, min..max)",
+                "PSNR median (min)",
+                "to the final image (passes)",
+                "final = reference",
+            ],
+            rows,
+        )
+    )
+    share = statistics.median(run["allocated_share_of_budget"] for run in fp["runs"])
+    checked = all(run["allocated_as_expected"] for run in fp["runs"])
+    culler = "as the frustum coverage culler's multipliers say" if checked else "**not** as the culler's say"
+    r.add(
+        f"VTK's `vtkFixedPointVolumeRayCastMapper` ({fp['threads']} threads) on the grid expanded to {fp['n']}^3 "
+        f"({fp['dtype']}, {size(fp['array_bytes'])}, {sec(fp['expand_s'])} to expand), `AutoAdjustSampleDistances` "
+        "on, driven by the render window's DesiredUpdateRate = 1 / budget over the same orbit. The renderer "
+        f"shares that time among the props by screen coverage: the volume gets {100 * share:.0f} % of it, the "
+        f"outline's box the rest ({culler}). Interactive frames step {num(fp['interactive_sample_distance'])} "
+        f"along the rays (twice the still step {num(fp['sample_distance'])}, the project's default, as VTK "
+        "doubles it when it locks the step to the spacing) and cast one ray per ImageSampleDistance^2 pixels; "
+        f"once the camera stops it renders still (DesiredUpdateRate {num(fp['still_update_rate'])}). Its errors "
+        "are against the same references of the project's mapper, so they include the "
+        f"{fp['n']}^3 discretisation of the grid: its full-quality still render ({sec(fp['still_render_s'])}; "
+        f"the first, with its tables, {sec(fp['setup_render_s'])}) is at "
+        f"{psnr_text(fp['still_error_vs_reference'])}.",
+        "",
+    )
+    rows = [
+        [
+            sec(run["budget_s"]),
+            sec(run["allocated_render_time_s"]["median"]),
+            sec(run["frame_s"]["median"]),
+            sec(run["frame_s"]["max"]),
+            f"{run['image_sample_distance']['median']:.2f} ({run['image_sample_distance']['min']:.2f}.."
+            f"{run['image_sample_distance']['max']:.2f})",
+            psnr_text(run["psnr_db"]),
+            sec(run["still_after_stop_s"]),
+            psnr_text(run["still_error"]),
+        ]
+        for run in fp["runs"]
+    ]
+    r.add(
+        *table(
+            [
+                "budget",
+                "allotted to the volume",
+                "frame (median)",
+                "frame (max)",
+                "image sample distance (median, min..max)",
+                "PSNR median (min)",
+                "still render once stopped",
+                "its PSNR",
+            ],
+            rows,
+        )
+    )
+    r.image("interaction.png", "camera orbit: frame time, PSNR and rays per step")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", default=bu.RESULTS)
@@ -965,7 +1105,8 @@ def main(argv=None):
         "",
     )
     speed, core = load(args.results, "speed.json"), load(args.results, "core.json")
-    top = headline(uniform, levels, speed, core)
+    interaction = load(args.results, "interaction.json")
+    top = headline(uniform, levels, speed, core) + interaction_headline(interaction)
     if top:
         r.add("## Headline", "", *top, "")
     section_uniform(r, uniform)
@@ -976,6 +1117,7 @@ def main(argv=None):
     section_core(r, core)
     section_interop(r, load(args.results, "interop.json"))
     section_multihost(r, load(args.results, "multihost.json"))
+    section_interaction(r, interaction)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")

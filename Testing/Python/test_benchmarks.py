@@ -257,6 +257,60 @@ def test_parallel_benchmark_writes_its_results(tmp_path):
     assert (tmp_path / "parallel.png").stat().st_size > 1000
 
 
+def test_interaction_benchmark_writes_its_results(tmp_path):
+    run("bench_interaction.py", tmp_path, "--tiny")
+    report = json.loads((tmp_path / "interaction.json").read_text())
+    check_header(report, "interaction: camera orbit at a time budget")
+    c = report["config"]
+    steps, budgets = c["steps"], c["budgets"]
+    assert steps == 3 and len(budgets) == 3 and [ranks for ranks, _ in c["rank_cases"]] == [1, 2]
+    assert len(report["references"]["render_times_s"]) == steps and min(report["references"]["render_times_s"]) > 0
+    assert [[o["ranks"], o["threads"]] for o in report["orbits"]] == c["rank_cases"]
+    for orbit in report["orbits"]:
+        assert [entry["budget_s"] for entry in orbit["runs"]] == budgets
+        for entry in orbit["runs"]:
+            frames = entry["frames"]
+            assert [f["step"] for f in frames] == list(range(1, steps + 1))
+            for f in frames:
+                # Every camera step restarts: the frame is one pass of that budget, partial or complete.
+                assert 0 < f["fraction"] <= 1 and f["frame_s"] > 0 and f["pass_rays_per_rank"] >= 1
+                assert f["pass_budget_s"] == entry["budget_s"] and f["refining"] == (f["fraction"] < 1)
+                e = f["error"]
+                assert e["identical"] == (e["rms"] == 0)
+                if f["fraction"] == 1:  # a complete image is the one-pass reference bit for bit
+                    assert e["identical"]
+                if not e["identical"]:
+                    assert 0 < e["psnr_db"] < 999 and e["max_abs"] > 0
+            times = [f["frame_s"] for f in frames]
+            assert entry["frame_s"]["median"] == statistics.median(times) and entry["frame_s"]["max"] == max(times)
+            assert entry["fraction"]["min"] == min(f["fraction"] for f in frames)
+            # Once the camera stops, passes go on to the complete image, identical to the reference.
+            assert entry["final_identical_to_reference"] and entry["final_error"]["identical"]
+            assert entry["final_fraction"] == 1 and entry["passes_to_final"] == 1 + len(entry["still_passes_s"])
+            assert math.isclose(entry["time_to_final_s"], frames[-1]["frame_s"] + sum(entry["still_passes_s"]))
+            assert (entry["passes_to_final"] == 1) == (frames[-1]["fraction"] == 1)
+    fp = report["fixed_point"]
+    assert fp["array_bytes"] == fp["n"] ** 3 * 8 and fp["expand_s"] > 0 and fp["still_render_s"] > 0
+    assert fp["interactive_sample_distance"] == 2 * fp["sample_distance"]
+    assert [entry["budget_s"] for entry in fp["runs"]] == budgets
+    lowest, highest = fp["image_sample_distance_range"]
+    for entry in fp["runs"]:
+        # The volume gets its share of the window's budget; the outline takes the rest.
+        assert entry["allocated_as_expected"] and 0 < entry["allocated_share_of_budget"] < 1
+        assert [f["step"] for f in entry["frames"]] == list(range(1, steps + 1))
+        for f in entry["frames"]:
+            assert 0 < f["allocated_render_time_s"] < entry["budget_s"] and f["frame_s"] > 0
+            assert lowest <= f["image_sample_distance"] <= highest and 0 < f["error"]["psnr_db"]
+        # Still once the camera stops: every pixel's ray, as the full-quality still render.
+        assert entry["still_image_sample_distance"] == lowest and entry["still_allocated_render_time_s"] > 1
+        assert entry["still_error"] == fp["still_error_vs_reference"]
+    assert finite_numbers(report)
+    assert (tmp_path / "interaction.png").stat().st_size > 1000
+    text = report_text(tmp_path, tmp_path / "report.md")
+    assert "## 9. Interaction" in text and "| 2 x 1 |" in text and "interaction.png" in text
+    assert "- **Interaction** (galaxy level 5" in text
+
+
 def report_text(results, out):
     result = subprocess.run(
         [sys.executable, os.path.join(PERFORMANCE, "report.py"), "--results", str(results), "--out", str(out)],
