@@ -633,7 +633,13 @@ std::int64_t vtkSparseGridRayCastMapper::SlotsToCast(const Pass& pass)
     return remaining;
   if (!pass.Timed)
     return std::min(remaining, ProbeSlots);
-  const double left = pass.Budget - pass.Elapsed - in.Overhead;
+  double left = pass.Budget - pass.Elapsed - in.Overhead;
+  if (pass.Slots == 0)
+  {
+    // A pass after the first casts for at least half its budget: where drawing the frame takes
+    // longer than the budget, passes would otherwise add one slot each and never finish.
+    left = std::max(left, 0.5 * pass.Budget);
+  }
   if (!(in.SecondsPerSlot > 0.0) || left >= static_cast<double>(remaining) * in.SecondsPerSlot)
     return remaining;
   // Every pass adds at least one slot; the rest of a timed first pass may add none.

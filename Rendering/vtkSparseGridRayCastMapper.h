@@ -151,7 +151,8 @@ public:
   ///@{
   /// The time one Render() may take when RaysPerPass is 0, in seconds: every rank casts as many
   /// rays of the order as fit (the ranks agree on the count, one small collective per pass; the
-  /// first pass after a restart times a few rays first). 0 follows the time the renderer allots
+  /// first pass after a restart times a few rays first; later passes cast for at least half the
+  /// time even where drawing the frame takes longer). 0 follows the time the renderer allots
   /// the volume (vtkProp::GetAllocatedRenderTime, from the render window's desired update rate:
   /// interactive renders get a fraction of a second, VTK's still renders thousands of seconds,
   /// which renders the whole image). Below 0: no limit, the whole image in one pass. The pixels
