@@ -16,7 +16,7 @@ then its still render once the camera stops.
 The references (one full image per camera, PassTime -1) are rendered once and shared by every
 budget and rank count. Needs X (run under Testing/with_xvfb.sh).
 Writes results/interaction.json and results/interaction.png.
-Usage: bench_interaction.py [--full | --tiny] [--out DIR]
+Usage: bench_interaction.py [--full | --tiny] [--out DIR] [--references DIR]
 """
 
 import json
@@ -387,10 +387,37 @@ def plot(report, path):
     plt.close(fig)
 
 
+def add_options(parser):
+    parser.add_argument(
+        "--references",
+        help="keep the reference images in this folder and reuse them when its set was made for the same "
+        "settings (they take most of the time and do not depend on the machine's load)",
+    )
+
+
+def kept_references(folder, config):
+    """The references a --references folder holds for `config`, or None."""
+    path = os.path.join(folder, "references.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        kept = json.load(f)
+    steps = range(1, config["steps"] + 1)
+    if kept["config"] != config or not all(os.path.exists(reference_path(folder, k)) for k in steps):
+        return None
+    return kept["references"]
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(
-        __doc__.splitlines()[0], "800x600, level 12, 36 steps, VTK on 256^3", argv, child_cases=True
+        __doc__.splitlines()[0],
+        "800x600, level 12, 36 steps, VTK on 256^3",
+        argv,
+        child_cases=True,
+        options=add_options,
     )
+    if args.references:
+        os.makedirs(args.references, exist_ok=True)
     if args.case:
         run_child(json.loads(args.case))
         return 0
@@ -410,9 +437,15 @@ def main(argv=None):
     )
     start = time.perf_counter()
     cpu_start = bu.cpu_snapshot()
-    with tempfile.TemporaryDirectory() as images:
+    with tempfile.TemporaryDirectory() as scratch:
+        images = args.references or scratch
         base = dict(config, images=images)
-        references = bu.run_case(SCRIPT, dict(base, kind="references", threads=cores), timeout=6 * 3600)
+        references = kept_references(images, config) or bu.run_case(
+            SCRIPT, dict(base, kind="references", threads=cores), timeout=6 * 3600
+        )
+        if args.references:
+            with open(os.path.join(images, "references.json"), "w") as f:
+                json.dump({"config": config, "references": references}, f)
         references["render_s"] = stats(references["render_times_s"])
         report["references"] = references
         log(f"{config['steps']} references in {sum(references['render_times_s']):.1f} s")
