@@ -1,4 +1,4 @@
-// Bindings of the VTK-free rendering core: pixel order, ray distribution, preview sources.
+// Bindings of the VTK-free rendering core: pixel order, ray distribution, previews.
 #include "sgPixelOrder.h"
 #include "sgPreview.h"
 #include "sgRayCaster.h"

@@ -465,10 +465,11 @@ void vtkSparseGridRayCastMapper::Prepare(vtkRenderer* renderer, vtkVolume* volum
   if (pass.Width < 1 || pass.Height < 1)
     return;
   // The per-pixel buffers (image, depths, frame, preview sources, the pixel order): about 64 bytes
-  // a pixel, refused up front rather than failing half-way; the local mode's merge of the ranks'
-  // frames (packed, merged, the local depth) adds about 24.
+  // a pixel, and the interpolated preview (its input, output and pyramid) about 60 more, refused
+  // up front rather than failing half-way; the local mode's merge of the ranks' frames (packed,
+  // merged, the local depth) adds about 24.
   const bool local = this->CompositeMode == LOCAL_PIXELS;
-  sparsegrid::RequireMemory((local ? 88.0 : 64.0) * pass.Width * pass.Height,
+  sparsegrid::RequireMemory((local ? 148.0 : 124.0) * pass.Width * pass.Height,
     "the ray caster's buffers for a " + std::to_string(pass.Width) + " x " +
       std::to_string(pass.Height) + " image");
 
@@ -774,8 +775,9 @@ std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
 //------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::Display(Pass& pass)
 {
-  // Rendered pixels, the rest from their preview source, composited over the frame here rather
-  // than by GL blending, so that colour and alpha both come out right for a later compositor.
+  // Rendered pixels, the rest interpolated (or, by rank, their block's source), composited over the
+  // frame here rather than by GL blending, so that colour and alpha both come out right for a later
+  // compositor.
   Internals& in = *this->Internal;
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t pixels = in.Order->GetNumberOfPixels();

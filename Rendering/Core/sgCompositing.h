@@ -6,7 +6,7 @@
  * - The stream: every rank sends (flat pixel, premultiplied RGBA8) of its new rays, 8 bytes a
  *   pixel; the receiver writes them into one premultiplied RGBA8 image.
  * - Gathered compositing (one process draws the whole image): every displayed pixel, rendered or
- *   filled from its preview source, is blended over the frame already drawn.
+ *   or filled for the preview, is blended over the frame already drawn.
  * - Local compositing (a depth compositor such as IceT merges the ranks' frames): a rank draws
  *   only the pixels whose source is one of its own rays, blended over the nearest geometry of all
  *   ranks (or the compositor's background), opaque and at depth 0, so that the composite equals a

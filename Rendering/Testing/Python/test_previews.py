@@ -1,4 +1,4 @@
-"""Progressive previews without artefacts where geometry (the outline) meets preview blocks.
+"""Progressive previews without artefacts where geometry (the outline) meets the volume.
 
 The outline stops the rays that meet it inside the volume, and rays outside the box's silhouette
 miss the volume. A preview pixel is interpolated only between rendered rays that ended as its own
