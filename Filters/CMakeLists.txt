@@ -5,6 +5,7 @@ set(classes
   vtkSparseGridImage
   vtkSparseGridProbe
   vtkSparseGridReader
+  vtkSparseGridSlice
   vtkSparseGridSource
   vtkSparseGridWriter
   vtkTasmanianReader

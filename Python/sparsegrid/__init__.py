@@ -37,6 +37,7 @@ from .SparseGridFilters import (  # noqa: F401
     vtkSparseGridImage,
     vtkSparseGridProbe,
     vtkSparseGridReader,
+    vtkSparseGridSlice,
     vtkSparseGridSource,
     vtkSparseGridWriter,
     vtkTasmanianReader,
