@@ -140,6 +140,52 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Level-of-detail tolerance (data units): values within Epsilon of the full grid.</Documentation>
       </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Sparse Grid"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SparseGridSlice" class="vtkSparseGridSlice" label="Sparse Grid Slice">
+      <Documentation short_help="A plane through a sparse grid, evaluated straight from the grid."
+        long_help="The part of a plane (Origin, Normal) inside the sparse grid's box as a quad mesh clipped to the box, with the grid's value at every point (named after it), ready to colour as any slice. Resolution points along the longer side; only those points are evaluated, never the full grid.">
+        Resolution is a property rather than taken from the view: the filter runs on the data
+        server, which does not know the views. 512 points resolve the slice about as finely as a
+        typical view shows it; raise it for large views or close-ups (at most 4096).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>A sparse grid image (Sparse Grid Source, the readers, Volume To Sparse Grid).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="0 0 0">
+        <BoundsDomain name="range" mode="normal" default_mode="mid">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>A point of the plane (default: the centre of the box).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Normal" command="SetNormal" number_of_elements="3" default_values="0 0 1">
+        <DoubleRangeDomain name="range"/>
+        <Documentation>The plane's normal; along an axis the slice is axis-aligned.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Plane Parameters" panel_widget="InteractivePlane">
+        <Property function="Origin" name="Origin"/>
+        <Property function="Normal" name="Normal"/>
+        <Property function="Input" name="Input"/>
+      </PropertyGroup>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="512">
+        <IntRangeDomain name="range" min="2" max="4096"/>
+        <Documentation>Points along the longer side of the plane inside the box (2..4096).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Sparse Grid"/>
+      </Hints>
     </SourceProxy>
 
     <SourceProxy name="ImageDataToSparseGrid" class="vtkImageDataToSparseGrid" label="Volume To Sparse Grid">
@@ -176,6 +222,7 @@
       </IntVectorProperty>
       <Hints>
         <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
+        <ShowInMenu category="Sparse Grid"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -1,0 +1,124 @@
+"""Sparse Grid Slice in ParaView: the filter on the source and a reader, coloured by the value,
+the same picture and data information on 1 and 2 pvbatch ranks."""
+
+# ctest labels: paraview mpi
+import ast
+import subprocess
+
+import numpy as np
+
+import sparsegrid
+from sgtesting.images import read_png
+from sgtesting.processes import MPI_ENV
+
+BOUNDS = ((0.0, 2.0), (0.0, 1.0), (0.0, 1.0))
+
+
+def wave(p):
+    return np.sin(4 * p[:, 0]) * np.cos(5 * p[:, 1]) + p[:, 2]
+
+
+SCRIPT = """
+import sys
+from paraview.simple import *
+from paraview import servermanager
+
+reader = OpenDataFile(sys.argv[1])
+reader.UpdatePipeline()  # as after Apply in the GUI: the bounds are known
+sl = SparseGridSlice(Input=reader)
+print("DEFAULTS", list(sl.Origin), list(sl.Normal), sl.Resolution)
+hints = sl.SMProxy.GetHints()
+print("CATEGORY", hints.FindNestedElementByName("ShowInMenu").GetAttribute("category"))
+sl.Origin = [1.0, 0.5, 0.4]
+sl.Normal = [0.2, -0.3, 1.0]
+sl.Resolution = 200
+view = CreateView("RenderView")
+view.ViewSize = [240, 160]
+view.OrientationAxesVisibility = 0
+rep = Show(sl, view)
+ColorBy(rep, ("POINTS", "wave"))
+rep.RescaleTransferFunctionToDataRange(True, False)
+outline = Show(reader, view)
+outline.SetRepresentationType("Outline")
+view.CameraPosition = [3.2, -2.4, 2.6]
+view.CameraFocalPoint = [1.0, 0.5, 0.5]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.CameraParallelScale = 1.0
+view.CameraParallelProjection = 1
+Render(view)
+SaveScreenshot(sys.argv[2], view, ImageResolution=[240, 160])
+info = sl.GetDataInformation()
+array = info.GetPointDataInformation().GetArrayInformation("wave")
+print("INFO", info.GetNumberOfPoints(), info.GetNumberOfCells(), list(array.GetComponentRange(0)))
+print("REPRESENTATION", rep.Representation, rep.ColorArrayName[1])
+# The slice as the server made it, against the file's grid evaluated by the Python API.
+import numpy as np
+import sparsegrid
+from vtkmodules.util import numpy_support
+oblique = servermanager.Fetch(sl)
+xyz = numpy_support.vtk_to_numpy(oblique.GetPoints().GetData()).astype(np.float64)
+got = numpy_support.vtk_to_numpy(oblique.GetPointData().GetArray("wave"))
+expected = sparsegrid.SparseGrid.load(sys.argv[1]).evaluate(xyz)
+print("OBLIQUE", len(xyz), np.abs(got - expected).max(), got.min(), got.max())
+
+source = SparseGridSource(Scene="marschner-lobb", Level=6)
+axis = SparseGridSlice(Input=source, Origin=[0.0, 0.1, 0.0], Normal=[0.0, 1.0, 0.0], Resolution=33)
+fetched = servermanager.Fetch(axis)
+points = fetched.GetPoints()
+values = fetched.GetPointData().GetArray("marschner-lobb")
+print("SOURCE", fetched.GetNumberOfPoints(), fetched.GetNumberOfCells())
+for k in range(fetched.GetNumberOfPoints()):
+    print("AT", *points.GetPoint(k), repr(values.GetValue(k)))
+"""
+
+
+def run(tmp_path, ranks):
+    grid = sparsegrid.SparseGrid.from_function(7, wave, bounds=BOUNDS, boundary=True, name="wave")
+    grid.save(str(tmp_path / "wave.sgrid"))
+    script = tmp_path / "slice.py"
+    script.write_text(SCRIPT)
+    png = tmp_path / f"slice_{ranks}.png"
+    command = ["mpiexec", "-n", str(ranks), "pvbatch", str(script), str(tmp_path / "wave.sgrid"), str(png)]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=MPI_ENV)
+    assert result.returncode == 0, result.stdout + result.stderr
+    lines = {}
+    at = []
+    for line in result.stdout.splitlines():
+        if line.startswith("AT "):
+            at.append([float(v) for v in line.split()[1:]])
+        elif line.split() and line.split()[0].isupper():
+            lines[line.split()[0]] = line.split(maxsplit=1)[1]
+    return lines, np.array(at), read_png(png)
+
+
+def test_sparse_grid_slice_in_pvbatch_on_one_and_two_ranks(tmp_path, baselines):
+    one, at, image = run(tmp_path, 1)
+    # The Origin defaults to the box's centre (the plane widget's bounds domain).
+    assert ast.literal_eval(one["DEFAULTS"].rsplit(" ", 1)[0].replace("] [", "], [")) == (
+        [1.0, 0.5, 0.5],
+        [0.0, 0.0, 1.0],
+    )
+    assert one["DEFAULTS"].endswith(" 512")
+    assert one["CATEGORY"] == "Sparse Grid"
+    assert one["REPRESENTATION"] == "'Surface' wave"
+    # The oblique slice equals the file's grid evaluated at its points; the data information
+    # counts its points once and has its value range.
+    points, cells, value_range = one["INFO"].split(maxsplit=2)
+    count, error, low, high = (float(v) for v in one["OBLIQUE"].split())
+    assert int(points) == count > 200 * 50 and int(cells) > 199 * 49
+    assert error <= 1e-12
+    assert ast.literal_eval(value_range) == [low, high] and high - low > 1.0
+    # The slice of the source, fetched from the server, equals the core's evaluation of the scene.
+    assert one["SOURCE"] == f"{33 * 33} {32 * 32}"
+    scene = sparsegrid.scene("marschner-lobb", 6)
+    assert np.all(at[:, 1] == 0.1)
+    np.testing.assert_allclose(at[:, 3], scene.evaluate(at[:, :3]), rtol=0, atol=1e-12)
+
+    # Two ranks: every rank holds the grid, piece 0 slices; the same data information and picture.
+    two, at_two, image_two = run(tmp_path, 2)
+    assert [two[k] for k in ("INFO", "OBLIQUE", "SOURCE")] == [one[k] for k in ("INFO", "OBLIQUE", "SOURCE")]
+    assert np.array_equal(at_two, at)
+    differ = int((image_two != image).any(axis=-1).sum())
+    assert differ == 0, f"2 ranks: {differ} pixels differ from 1 rank"
+    assert image[:, :3].std() > 20  # a coloured slice, not a flat background
+    baselines.assert_png_matches(tmp_path / "slice_1.png", "wave")
