@@ -52,6 +52,7 @@
       </DoubleVectorProperty>
       <Hints>
         <!-- Shown as a volume straight from the coefficients, never as the 2^n-cell image. -->
+        <Representation view="RenderView" type="SparseGridImageRepresentation"/>
         <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
       </Hints>
     </SourceProxy>
@@ -67,6 +68,7 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="sgrid" file_description="Sparse Grid Files"/>
+        <Representation view="RenderView" type="SparseGridImageRepresentation"/>
         <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
       </Hints>
     </SourceProxy>
@@ -87,6 +89,7 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="sgpp grid" file_description="SG++ Grid Files"/>
+        <Representation view="RenderView" type="SparseGridImageRepresentation"/>
         <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
       </Hints>
     </SourceProxy>
@@ -102,6 +105,7 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="tsg grid" file_description="Tasmanian Grid Files"/>
+        <Representation view="RenderView" type="SparseGridImageRepresentation"/>
         <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
       </Hints>
     </SourceProxy>
@@ -221,6 +225,7 @@
         <Documentation>Add boundary hats (recommended for real volumes).</Documentation>
       </IntVectorProperty>
       <Hints>
+        <Representation view="RenderView" type="SparseGridImageRepresentation"/>
         <RepresentationType view="RenderView" type="Sparse Grid Volume"/>
         <ShowInMenu category="Sparse Grid"/>
       </Hints>

@@ -128,5 +128,13 @@
         </ExposedProperties>
       </SubProxy>
     </Extension>
+    <PVRepresentationProxy name="SparseGridImageRepresentation" class="vtkSparseGridImageRepresentation"
+      base_proxygroup="representations" base_proxyname="UniformGridRepresentation"
+      processes="client|renderserver|dataserver">
+      <Documentation short_help="A sparse grid image in a render view: Outline or Sparse Grid Volume only.">
+        The image representation with the types that would expand the grid (Surface, Points,
+        Wireframe, Slice, Volume, ...) refused with an error.
+      </Documentation>
+    </PVRepresentationProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,4 +1,5 @@
 set(classes
+  vtkSparseGridImageRepresentation
   vtkSparseGridVolumeRepresentation)
 
 vtk_module_add_module(SparseGrid::Representation CLASSES ${classes})
