@@ -12,6 +12,7 @@ from sgtesting.images import read_png
 from sgtesting.processes import MPI_ENV
 
 BOUNDS = ((0.0, 2.0), (0.0, 1.0), (0.0, 1.0))
+KEYS = ("DEFAULTS", "INFO", "OBLIQUE", "SOURCE")
 
 
 def wave(p):
@@ -116,7 +117,7 @@ def test_sparse_grid_slice_in_pvbatch_on_one_and_two_ranks(tmp_path, baselines):
 
     # Two ranks: every rank holds the grid, piece 0 slices; the same data information and picture.
     two, at_two, image_two = run(tmp_path, 2)
-    assert [two[k] for k in ("INFO", "OBLIQUE", "SOURCE")] == [one[k] for k in ("INFO", "OBLIQUE", "SOURCE")]
+    assert [two[k] for k in KEYS] == [one[k] for k in KEYS]
     assert np.array_equal(at_two, at)
     differ = int((image_two != image).any(axis=-1).sum())
     assert differ == 0, f"2 ranks: {differ} pixels differ from 1 rank"
