@@ -123,3 +123,51 @@ def test_sparse_grid_slice_in_pvbatch_on_one_and_two_ranks(tmp_path, baselines):
     assert differ == 0, f"2 ranks: {differ} pixels differ from 1 rank"
     assert image[:, :3].std() > 20  # a coloured slice, not a flat background
     baselines.assert_png_matches(tmp_path / "slice_1.png", "wave")
+
+
+GUI_SCRIPT = """
+import os
+from paraview.simple import *
+out = os.environ["SPARSEGRID_GUI_OUT"]
+src = SparseGridSource(Scene="marschner-lobb", Level=7)
+sl = SparseGridSlice(Input=src, Resolution=128)
+SetActiveSource(sl)  # the properties panel shows the slice, with its plane widget
+rep = Show(sl)
+ColorBy(rep, ("POINTS", "marschner-lobb"))
+view = GetActiveView()
+view.ViewSize = [320, 240]
+view.OrientationAxesVisibility = 0
+view.CameraPosition = [3, -4, 3]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 0, 1]
+Render()
+SaveScreenshot(os.path.join(out, "widget.png"), view, ImageResolution=[320, 240])
+Hide3DWidgets(proxy=sl)
+Render()
+SaveScreenshot(os.path.join(out, "nowidget.png"), view, ImageResolution=[320, 240])
+with open(os.path.join(out, "done.txt"), "w") as f:
+    f.write("done")
+os._exit(0)
+"""
+
+
+def test_the_gui_shows_the_plane_widget_of_the_slice(tmp_path):
+    """In the GUI the slice's properties carry ParaView's interactive plane widget: it is drawn
+    (red handles) while the slice is the active source and goes away with Hide3DWidgets."""
+    config = tmp_path / "config" / "ParaView"
+    config.mkdir(parents=True)
+    (config / "ParaView5.11.0.ini").write_text("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
+    script = tmp_path / "gui.py"
+    script.write_text(GUI_SCRIPT)
+    env = dict(MPI_ENV, XDG_CONFIG_HOME=str(tmp_path / "config"), SPARSEGRID_GUI_OUT=str(tmp_path))
+    result = subprocess.run(["paraview", f"--script={script}"], capture_output=True, text=True, timeout=120, env=env)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert (tmp_path / "done.txt").read_text() == "done"
+    shown = read_png(tmp_path / "widget.png").astype(int)
+    hidden = read_png(tmp_path / "nowidget.png").astype(int)
+    assert hidden[:, :3].std() > 5  # the coloured slice
+    widget = (shown != hidden).any(axis=-1)
+    assert widget.mean() > 0.02, f"the widget changed {widget.mean():.1%} of the view"
+    pixels = shown[widget]
+    red = (pixels[:, 0] > 150) & (pixels[:, 1] < 80) & (pixels[:, 2] < 80)
+    assert red.mean() > 0.2
