@@ -38,6 +38,16 @@ std::shared_ptr<double> Share(vtkDoubleArray* array)
 {
   return std::shared_ptr<double>(array->GetPointer(0), ArrayKeeper{ array });
 }
+
+/// The name of the value-range array: the value name, or "value" when it is empty or collides
+/// with an internal array.
+std::string RangeArrayName(const std::string& valueName)
+{
+  if (valueName.empty() || valueName == HeaderName || valueName == CoefficientsName ||
+    valueName == ValueNameName)
+    return "value";
+  return valueName;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -141,10 +151,24 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
   name->SetName(ValueNameName);
   name->InsertNextValue(grid.GetValueName());
 
+  // What ParaView colours by (Color By, its range for the colour map): the range of the nodal
+  // values, from one dehierarchized copy (O(N), nothing expanded).
+  vtkNew<vtkDoubleArray> valueRange;
+  valueRange->SetName(RangeArrayName(grid.GetValueName()).c_str());
+  valueRange->SetNumberOfTuples(2);
+  {
+    const sparsegrid::SparseGrid nodal = grid.NodalGrid();
+    const double* values = nodal.GetCoefficients();
+    const auto [lo, hi] = std::minmax_element(values, values + nodal.GetNumberOfPoints());
+    valueRange->SetValue(0, *lo);
+    valueRange->SetValue(1, *hi);
+  }
+
   vtkNew<vtkFieldData> fields;
   fields->AddArray(header);
   fields->AddArray(coefficients);
   fields->AddArray(name);
+  fields->AddArray(valueRange);
   image->SetFieldData(fields);
 }
 

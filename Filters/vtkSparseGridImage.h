@@ -12,6 +12,11 @@
  * - `SparseGridCoefficients` (vtkDoubleArray, one component): the hierarchical surpluses in
  *   storage order (sgLayout.h)
  * - `SparseGridValueName` (vtkStringArray, 1 value): what the values are
+ * - an array named after the value ("value" when the name is empty or taken; vtkDoubleArray,
+ *   2 values): the minimum and maximum of the values at the nodes, as GetValueRange gives them.
+ *   ParaView colours by it (Color By) and takes the colour map's range from it. The three arrays
+ *   above are not hidden from ParaView's array lists: filters that pass only listed arrays
+ *   (Pass Arrays) would drop them, and with them the grid.
  *
  * The equivalent full grid spans the bounds with 2^n cells per axis (boundary nodes included);
  * above level 20 it is shown with 2^20 cells so that its point count stays within vtkIdType.
@@ -88,7 +93,7 @@ public:
 
   /// Makes `image` the sparse grid image of `grid`: geometry and field data; point data cleared.
   /// Coefficients made by NewGrid()/NewCoefficients() or taken from another image are shared, any
-  /// others are copied once.
+  /// others are copied once. The value range takes one dehierarchized copy (O(N)).
   static void Store(const sparsegrid::SparseGrid& grid, vtkImageData* image);
 
   /// Every piece of a producer's output carries the whole grid (its field data); only piece 0

@@ -343,3 +343,18 @@ def test_value_range_is_the_range_at_the_nodes(scene, boundary):
     formula = SCENES[scene](grid.points())
     assert value_range == pytest.approx([formula.min(), formula.max()], abs=1e-12)
     assert not sparsegrid.vtkSparseGridImage.GetValueRange(vtkImageData(), value_range)
+
+
+@pytest.mark.parametrize("scene, boundary", [("galaxy", False), ("hdr", True)])
+def test_the_value_range_travels_as_a_field_array_named_after_the_value(scene, boundary):
+    """ParaView lists the field array named after the value in Color By and takes the colour map's
+    range from it."""
+    for image in (make_source(scene, 6, Boundary=boundary).GetOutput(), vtkImageData()):
+        if image.GetFieldData().GetNumberOfArrays() == 0:
+            sparsegrid.to_image(sparsegrid.scene(scene, 6, boundary=boundary), image)
+        values = sparsegrid.scene(scene, 6, boundary=boundary).nodal_values()
+        value_range = [0.0, 0.0]
+        assert sparsegrid.vtkSparseGridImage.GetValueRange(image, value_range)
+        array = image.GetFieldData().GetArray(scene)
+        assert array.GetNumberOfTuples() == 2 and array.GetNumberOfComponents() == 1
+        assert [array.GetValue(0), array.GetValue(1)] == value_range == [values.min(), values.max()]
