@@ -94,8 +94,8 @@ protected:
 
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkVolumeProperty> Property;
-  // Used until ParaView's colour map and opacity function are given (a sparse grid image has no
-  // point array to colour by, so none is assigned by default): a ramp over the data's range.
+  // Used while ParaView gives no colour map and opacity function (Show() colours by nothing, and
+  // Solid Color removes them): the scripts' look (sgLook) from the grid's nodal values.
   void UpdateDefaultTransferFunction();
   vtkNew<vtkColorTransferFunction> DefaultColors;
   vtkNew<vtkPiecewiseFunction> DefaultOpacity;
