@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 vtkStandardNewMacro(vtkSparseGridImage);
 
@@ -47,6 +49,16 @@ std::string RangeArrayName(const std::string& valueName)
     valueName == ValueNameName)
     return "value";
   return valueName;
+}
+
+/// The smallest and largest value at the grid's nodes, from one dehierarchized copy (O(N),
+/// nothing expanded).
+std::pair<double, double> NodalRange(const sparsegrid::SparseGrid& grid)
+{
+  const sparsegrid::SparseGrid nodal = grid.NodalGrid();
+  const double* values = nodal.GetCoefficients();
+  const auto [lo, hi] = std::minmax_element(values, values + nodal.GetNumberOfPoints());
+  return { *lo, *hi };
 }
 } // namespace
 
@@ -151,18 +163,13 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
   name->SetName(ValueNameName);
   name->InsertNextValue(grid.GetValueName());
 
-  // What ParaView colours by (Color By, its range for the colour map): the range of the nodal
-  // values, from one dehierarchized copy (O(N), nothing expanded).
+  // What ParaView colours by (Color By, its range for the colour map): the nodal value range.
   vtkNew<vtkDoubleArray> valueRange;
   valueRange->SetName(RangeArrayName(grid.GetValueName()).c_str());
   valueRange->SetNumberOfTuples(2);
-  {
-    const sparsegrid::SparseGrid nodal = grid.NodalGrid();
-    const double* values = nodal.GetCoefficients();
-    const auto [lo, hi] = std::minmax_element(values, values + nodal.GetNumberOfPoints());
-    valueRange->SetValue(0, *lo);
-    valueRange->SetValue(1, *hi);
-  }
+  const auto [lo, hi] = NodalRange(grid);
+  valueRange->SetValue(0, lo);
+  valueRange->SetValue(1, hi);
 
   vtkNew<vtkFieldData> fields;
   fields->AddArray(header);
@@ -313,11 +320,7 @@ bool vtkSparseGridImage::GetValueRange(vtkDataObject* data, double range[2])
   const auto grid = Carried(data);
   if (!grid)
     return false;
-  const sparsegrid::SparseGrid nodal = grid->NodalGrid();
-  const double* values = nodal.GetCoefficients();
-  const auto [lo, hi] = std::minmax_element(values, values + nodal.GetNumberOfPoints());
-  range[0] = *lo;
-  range[1] = *hi;
+  std::tie(range[0], range[1]) = NodalRange(*grid);
   return true;
 }
 
