@@ -38,8 +38,11 @@ def render_once(config, ranks, threads, workdir):
         OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
         OMPI_MCA_rmaps_base_oversubscribe="1",
     )
+    # Open MPI binds each of one or two ranks to a core: one rank's threads would share it.
     command = [
         "mpiexec",
+        "--bind-to",
+        "none",
         "-n",
         str(ranks),
         sys.executable,
