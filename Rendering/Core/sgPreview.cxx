@@ -80,11 +80,6 @@ std::vector<std::int64_t> PreviewSources(
     });
 }
 
-} // namespace sparsegrid
-
-namespace sparsegrid
-{
-
 namespace
 {
 /// One level of the pull-push pyramid: node (i, j) sits on node (2i, 2j) of the level below.
@@ -249,16 +244,6 @@ std::vector<unsigned char> Reconstruct(int width, int height, int channels, cons
   }
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
   std::vector<unsigned char> valid(pixels, 0);
-  if (pixels == 1)
-  {
-    // A single pixel has no coarser level.
-    if (rendered[0] && (classes ? classes[0] : 0) < classCount)
-    {
-      valid[0] = 1;
-      std::copy(values, values + channels, filled);
-    }
-    return valid;
-  }
   std::array<bool, 256> present{};
   for (std::size_t p = 0; p < pixels; ++p)
     present[classes ? classes[p] : 0] = true;
