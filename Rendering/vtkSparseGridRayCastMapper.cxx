@@ -111,9 +111,8 @@ struct vtkSparseGridRayCastMapper::Internals
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
   double GatherSeconds = 0.0, DisplaySeconds = 0.0;
-  // Budgeted passes: the slowest rank's seconds per slot and gather-and-display seconds.
-  double SecondsPerSlot = 0.0, Overhead = 0.0;
-  double OwnSecondsPerSlot = 0.0, OwnOverhead = 0.0; ///< this rank's, of its last pass
+  // Budgeted passes: this rank's seconds per slot and gather-and-display seconds, of its last pass.
+  double OwnSecondsPerSlot = 0.0, OwnOverhead = 0.0;
   double LastBudget = 0.0;
   std::int64_t LastPassSlots = 0;
 };
@@ -134,11 +133,13 @@ struct vtkSparseGridRayCastMapper::Pass
   sparsegrid::PackedFrame Geometry; ///< local: this rank's geometry as fragments
   std::vector<std::int32_t> Pixels; ///< this rank's new (pixel, RGBA8) pairs
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
-  double Budget = 0.0;      ///< seconds this pass may take (0: no limit)
-  double Elapsed = 0.0;     ///< budgeted: the slowest rank's seconds so far, when agreed
-  bool Timed = false;       ///< budgeted: SecondsPerSlot holds this sequence's speed
-  std::int64_t Slots = 0;   ///< cast in this pass
-  double CastSeconds = 0.0; ///< this rank's, in this pass
+  double Budget = 0.0;         ///< seconds this pass may take (0: no limit)
+  double Elapsed = 0.0;        ///< budgeted: the slowest rank's seconds so far, when agreed
+  bool Timed = false;          ///< budgeted: SecondsPerSlot holds this sequence's speed
+  double SecondsPerSlot = 0.0; ///< budgeted: the slowest rank's, agreed
+  double Overhead = 0.0;       ///< budgeted: the slowest rank's gather and display, last pass
+  std::int64_t Slots = 0;      ///< cast in this pass
+  double CastSeconds = 0.0;    ///< this rank's, in this pass
 };
 
 namespace
@@ -609,16 +610,15 @@ void vtkSparseGridRayCastMapper::AgreeOnBudget(vtkVolume* volume, Pass& pass)
     return;
   pass.Budget = this->PassTime > 0.0 ? this->PassTime : volume->GetAllocatedRenderTime();
   pass.Timed = in.Passes > 0;
-  if (!pass.Timed)
-    in.OwnSecondsPerSlot = 0.0;
-  // The smallest budget, the slowest rank's speed and overhead of the last pass.
+  // The smallest budget, the slowest rank's speed and overhead of the last pass (the speed is
+  // not used in the first pass after a restart: it times its own rays).
   double mine[3] = { -pass.Budget, in.OwnSecondsPerSlot, in.OwnOverhead }, all[3];
   std::copy(mine, mine + 3, all);
   if (pass.Ranks > 1)
     this->Controller->AllReduce(mine, all, 3, vtkCommunicator::MAX_OP);
   pass.Budget = -all[0];
-  in.SecondsPerSlot = all[1];
-  in.Overhead = all[2];
+  pass.SecondsPerSlot = all[1];
+  pass.Overhead = all[2];
 }
 
 //------------------------------------------------------------------------------
@@ -634,17 +634,17 @@ std::int64_t vtkSparseGridRayCastMapper::SlotsToCast(const Pass& pass)
     return remaining;
   if (!pass.Timed)
     return std::min(remaining, ProbeSlots);
-  double left = pass.Budget - pass.Elapsed - in.Overhead;
+  double left = pass.Budget - pass.Elapsed - pass.Overhead;
   if (pass.Slots == 0)
   {
     // A pass after the first casts for at least half its budget: where drawing the frame takes
     // longer than the budget, passes would otherwise add one slot each and never finish.
     left = std::max(left, 0.5 * pass.Budget);
   }
-  if (!(in.SecondsPerSlot > 0.0) || left >= static_cast<double>(remaining) * in.SecondsPerSlot)
+  if (!(pass.SecondsPerSlot > 0.0) || left >= static_cast<double>(remaining) * pass.SecondsPerSlot)
     return remaining;
   // Every pass adds at least one slot; the rest of a timed first pass may add none.
-  const auto fit = static_cast<std::int64_t>(std::max(0.0, left / in.SecondsPerSlot));
+  const auto fit = static_cast<std::int64_t>(std::max(0.0, left / pass.SecondsPerSlot));
   return pass.Slots == 0 ? std::max<std::int64_t>(1, fit) : fit;
 }
 
@@ -672,12 +672,12 @@ void vtkSparseGridRayCastMapper::CastSlots(Pass& pass, std::int64_t slots)
 //------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::AgreeOnSpeed(Pass& pass)
 {
-  Internals& in = *this->Internal;
+  const Internals& in = *this->Internal;
   double mine[2] = { in.OwnSecondsPerSlot, SecondsSince(pass.Start) },
          all[2] = { mine[0], mine[1] };
   if (pass.Ranks > 1)
     this->Controller->AllReduce(mine, all, 2, vtkCommunicator::MAX_OP);
-  in.SecondsPerSlot = all[0];
+  pass.SecondsPerSlot = all[0];
   pass.Elapsed = all[1];
   pass.Timed = true;
 }
