@@ -330,7 +330,10 @@ scene.mapper.AddObserver("ErrorEvent", collect)
 scene.window.Render()
 scene.window.Render()
 text = " | ".join(m.replace("\n", " ") for m in messages)
-print(f"RANK {controller.GetLocalProcessId()} ERRORS {len(messages)}: {text}", flush=True)
+# One print on rank 0: two ranks printing at once can interleave within a line on mpiexec's stdout.
+lines = MPI.COMM_WORLD.gather(f"RANK {controller.GetLocalProcessId()} ERRORS {len(messages)}: {text}")
+if lines:
+    print("\n".join(lines), flush=True)
 """
 
 

@@ -116,7 +116,7 @@ def test_a_transform_without_rays_is_an_error_and_the_mapper_recovers():
 
 ONE_RANK_SINGULAR = """
 import sys
-from mpi4py import MPI  # noqa: F401  (initializes MPI before VTK's controller)
+from mpi4py import MPI  # initializes MPI before VTK's controller; gathers the result lines
 from vtkmodules.vtkParallelMPI import vtkMPIController
 import sparsegrid
 from sparsegrid.rendering import Scene
@@ -142,8 +142,11 @@ scene.window.Render()
 failed = len(messages)
 scene.volume.SetScale(1.0)
 scene.window.Render()
-print(f"RANK {rank} FAILED {failed} ERRORS {len(messages)} DONE {scene.mapper.GetFractionDone()}: "
-      + " | ".join(messages), flush=True)
+# One print on rank 0: two ranks printing at once can interleave within a line on mpiexec's stdout.
+lines = MPI.COMM_WORLD.gather(f"RANK {rank} FAILED {failed} ERRORS {len(messages)} "
+                              f"DONE {scene.mapper.GetFractionDone()}: " + " | ".join(messages))
+if lines:
+    print("\\n".join(lines), flush=True)
 """
 
 
