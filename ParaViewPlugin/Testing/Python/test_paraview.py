@@ -12,6 +12,7 @@ import pytest
 import sparsegrid
 import sparsegrid.interop
 from sgtesting.images import read_png
+from sgtesting.paraview_gui import gui_env
 from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
 from sgtesting.paths import PVSGRENDER, shared_data
 from sgtesting.processes import MPI_ENV, pvserver
@@ -377,15 +378,6 @@ except Exception:
     code = 1
 os._exit(code)  # the GUI would otherwise wait for its user
 """
-
-
-def gui_env(tmp_path, env, **extra):
-    """The GUI's environment: its own settings (no welcome dialog, which would block a connection to a
-    server given on the command line), and nothing from the user's."""
-    config = tmp_path / "config"
-    (config / "ParaView").mkdir(parents=True, exist_ok=True)
-    (config / "ParaView" / "ParaView5.11.0.ini").write_text("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
-    return dict(env, XDG_CONFIG_HOME=str(config), SPARSEGRID_GUI_OUT=str(tmp_path), **extra)
 
 
 def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):

@@ -1,0 +1,47 @@
+"""The ParaView GUI in tests: its settings, and ParaView's own test playback (QtTesting XML)."""
+
+import os
+import pathlib
+import signal
+import subprocess
+
+
+def gui_env(tmp_path, env, window_size=None, **extra):
+    """The GUI's environment: its own settings (no welcome dialog, which would block a connection to a
+    server given on the command line), and nothing from the user's. `window_size` (width, height) sets
+    the main window's, which must leave room for a 300 x 300 test view beside the docks."""
+    config = pathlib.Path(tmp_path) / "config"
+    (config / "ParaView").mkdir(parents=True, exist_ok=True)
+    settings = "[General]\nGeneralSettings.ShowWelcomeDialog=false\n"
+    if window_size:
+        settings += f"\n[MainWindow]\nSize=@Size({window_size[0]} {window_size[1]})\n"
+    (config / "ParaView" / "ParaView5.11.0.ini").write_text(settings)
+    return dict(env, XDG_CONFIG_HOME=str(config), SPARSEGRID_GUI_OUT=str(tmp_path), **extra)
+
+
+def play_gui_test(script, test_directory, env, server=None, timeout=240):
+    """`paraview --test-script=SCRIPT --exit`: the GUI plays the XML events (menus, dialogs, widgets) and
+    quits, with status 1 when an event fails (a widget not found, a value a combo box lacks, a pqcheck
+    that differs). $PARAVIEW_TEST_ROOT in the script's file names is `test_directory`. The GUI runs in a
+    session of its own, killed with everything it started should it outlive `timeout` (a modal dialog
+    the script does not expect waits for ever). Returns its output."""
+    command = ["paraview", f"--test-directory={test_directory}", f"--test-script={script}", "--exit"]
+    if server:
+        command.insert(1, f"--server-url={server}")
+    log = pathlib.Path(env["SPARSEGRID_GUI_OUT"]) / (pathlib.Path(script).stem + ".log")
+    with open(log, "w") as sink:
+        gui = subprocess.Popen(
+            command, stdout=sink, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env, start_new_session=True
+        )
+        try:
+            status = gui.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            status = None
+        finally:
+            if gui.poll() is None:
+                os.killpg(gui.pid, signal.SIGKILL)
+                gui.wait()
+    output = log.read_text(errors="replace")
+    assert status is not None, f"{script}: the GUI still ran after {timeout} s (killed):\n{output[-6000:]}"
+    assert status == 0, f"{script}: the playback failed (status {status}):\n{output[-6000:]}"
+    return output
