@@ -70,7 +70,12 @@ def sessions(tmp_path_factory):
         if mode not in done:
             folder = tmp_path_factory.mktemp(f"session_{mode}")
             sparsegrid.scene("galaxy", LEVEL).save(str(folder / "galaxy.sgrid"))
-            done[mode] = folder, with_server(mode, lambda url: play("session.xml", folder, folder, MPI_ENV, url))
+            try:
+                done[mode] = folder, with_server(mode, lambda url: play("session.xml", folder, folder, MPI_ENV, url))
+            except AssertionError as error:
+                done[mode] = error  # every test of the mode fails with it, without playing it again
+        if isinstance(done[mode], AssertionError):
+            raise done[mode]
         folder, records = done[mode]
         assert sorted(records) == sorted(STEPS)
         return folder, records
