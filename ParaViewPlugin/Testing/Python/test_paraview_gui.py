@@ -181,22 +181,25 @@ def test_load_state_in_a_fresh_gui(kind, mode, sessions, tmp_path):
     assert differ == 0, f"{differ} pixels differ from the saved GUI's"
 
 
+# argv: target (builtin or PORT), the trace, record.py. The replayed view goes through the GUI's own
+# sg_record (into $SPARSEGRID_GUI_OUT).
 REPLAY = """
 import sys
 from paraview.simple import *
-target, trace, out = sys.argv[1:4]
+target, trace, record = sys.argv[1:4]
 if target != "builtin":
     Connect("localhost", int(target))
 exec(open(trace).read())
-SaveScreenshot(out, GetActiveView(), ImageResolution=[300, 300])
+exec(open(record).read())
+sg_record("replayed")
 """
 
 
 @pytest.mark.parametrize("mode", ["builtin", "cs"])
 def test_python_trace_of_the_gui_replays_in_pvpython(mode, sessions, tmp_path):
     """The trace (Tools > Start Trace ... Stop Trace, saved from the trace editor) holds what the widgets
-    did; pvpython (built in, or the client of two pvserver ranks) replays it to the GUI's picture at
-    Stop Trace, bit for bit."""
+    did; pvpython (built in, or the client of two pvserver ranks) replays it to the GUI's colour map,
+    opacity and settings at Stop Trace, and its picture, bit for bit."""
     folder, records = sessions(mode)
     trace = (folder / "trace.py").read_text()
     lo, hi = value_range()
@@ -216,13 +219,21 @@ def test_python_trace_of_the_gui_replays_in_pvpython(mode, sessions, tmp_path):
 
     def replay(url):
         target = "builtin" if url is None else url.rsplit(":", 1)[1]
-        command = ["pvpython", str(script), target, str(folder / "trace.py"), str(tmp_path / "replayed.png")]
-        result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=MPI_ENV)
+        command = ["pvpython", str(script), target, str(folder / "trace.py"), str(GUI_DATA / "record.py")]
+        env = dict(MPI_ENV, SPARSEGRID_GUI_OUT=str(tmp_path))
+        result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=env)
         assert result.returncode == 0, result.stdout + result.stderr[-4000:]
+        assert not (tmp_path / "error.txt").exists(), (tmp_path / "error.txt").read_text()
 
     with_server(mode, replay)
-    replayed = read_png(tmp_path / "replayed.png")
-    gui = records["settings"][1]
-    assert replayed.shape == gui.shape
-    differ = int((replayed[:, :3] != gui[:, :3]).any(axis=-1).sum())
+    replayed = json.loads((tmp_path / "replayed.json").read_text())
+    gui = json.loads(json.dumps(records["settings"][0]))  # a copy
+    # ParaView 5.11 traces the custom range's RescaleTransferFunction but not the lock that "Rescale and
+    # disable automatic rescaling" sets: the replay's colour map keeps the automatic rescaling (the
+    # picture does not depend on it).
+    assert volume(gui)["lut"]["automatic_rescale"] == "Never"
+    volume(gui)["lut"]["automatic_rescale"] = "Grow and update on 'Apply'"
+    assert replayed == gui
+    image = read_png(tmp_path / "replayed.png")
+    differ = int((image != records["settings"][1]).any(axis=-1).sum())
     assert differ == 0, f"{differ} pixels differ from the GUI's picture at Stop Trace"
