@@ -34,12 +34,18 @@ def value_range():
     return float(values.min()), float(values.max())
 
 
+def plugin_errors(log):
+    """The plugin's error messages in a ParaView log (vtkErrorMacro: "ERR| vtkSparseGrid... (0x...)")."""
+    return [line for line in log.splitlines() if "ERR|" in line and "SparseGrid" in line]
+
+
 def play(script, test_directory, out, env, server=None):
     """Plays GUI/`script` in a fresh GUI whose records go to `out`; returns {record: (json, image)}."""
     env = gui_env(out, env, window_size=WINDOW, SPARSEGRID_GUI_RECORD=str(GUI_DATA / "record.py"))
     output = play_gui_test(GUI_DATA / script, test_directory, env, server)
     error = out / "error.txt"
     assert not error.exists(), error.read_text() + output[-4000:]
+    assert not plugin_errors(output), output[-6000:]
     records = {}
     for path in sorted(out.glob("*.json")):
         record = json.loads(path.read_text())
@@ -55,7 +61,9 @@ def with_server(mode, action):
         return action(None)
     with pvserver(2, MPI_ENV) as (port, server):
         try:
-            return action(f"cs://localhost:{port}")
+            result = action(f"cs://localhost:{port}")
+            assert not plugin_errors(server.text), "the server reported errors"
+            return result
         except AssertionError as error:
             raise AssertionError(f"{error}\nserver:\n{server.text[-4000:]}") from None
 
