@@ -88,10 +88,13 @@ int vtkImageDataToSparseGrid::RequestInformation(
 int vtkImageDataToSparseGrid::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Every node may sample any voxel: ask for the whole input.
+  // Every node may sample any voxel: ask for the whole input, on every rank (a piece request
+  // would give each rank its own piece, and each rank a different grid).
   vtkInformation* in = inputVector[0]->GetInformationObject(0);
   int extent[6];
   in->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
   in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   return 1;
 }

@@ -2,7 +2,9 @@
 
 #include "sgLayout.h"
 #include "sgMemory.h"
+#include "sgStatistics.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -16,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <tuple>
 #include <utility>
 
@@ -26,6 +29,9 @@ namespace
 const char* HeaderName = "SparseGridHeader";
 const char* CoefficientsName = "SparseGridCoefficients";
 const char* ValueNameName = "SparseGridValueName";
+const char* QuantilesName = "SparseGridValueQuantiles";
+const char* SummaryName = "SparseGridSummary";
+constexpr int NumberOfQuantiles = 33;
 constexpr double LayoutVersion = 1.0;
 constexpr int MaxFullGridLevel = 20;
 
@@ -41,16 +47,6 @@ std::shared_ptr<double> Share(vtkDoubleArray* array)
   return std::shared_ptr<double>(array->GetPointer(0), ArrayKeeper{ array });
 }
 
-/// The name of the value-range array: the value name, or "value" when it is empty or collides
-/// with an internal array.
-std::string RangeArrayName(const std::string& valueName)
-{
-  if (valueName.empty() || valueName == HeaderName || valueName == CoefficientsName ||
-    valueName == ValueNameName)
-    return "value";
-  return valueName;
-}
-
 /// The smallest and largest value at the grid's nodes, from one dehierarchized copy (O(N),
 /// nothing expanded).
 std::pair<double, double> NodalRange(const sparsegrid::SparseGrid& grid)
@@ -60,7 +56,58 @@ std::pair<double, double> NodalRange(const sparsegrid::SparseGrid& grid)
   const auto [lo, hi] = std::minmax_element(values, values + nodal.GetNumberOfPoints());
   return { *lo, *hi };
 }
+
+/// What ParaView's Information panel shows of the grid, in one line.
+std::string Summary(const sparsegrid::SparseGrid& grid)
+{
+  const int level = grid.GetLevel();
+  const double axis = std::ldexp(1.0, level) + (grid.HasBoundary() ? 1.0 : -1.0);
+  std::ostringstream text;
+  text << "level " << level << (grid.HasBoundary() ? " with" : " without")
+       << " boundary: " << grid.GetNumberOfPoints() << " points, "
+       << sparsegrid::FormatBytes(8.0 * static_cast<double>(grid.GetNumberOfPoints()))
+       << " of coefficients; equivalent full grid " << axis << "^3 = " << axis * axis * axis
+       << " points";
+  return text.str();
+}
+
+/// The quantiles of a sample of the interpolant (sgStatistics.h), one tuple of
+/// NumberOfQuantiles components, hidden from ParaView's array lists (Color By): ParaView's default
+/// opacity map is chosen from them.
+vtkSmartPointer<vtkDoubleArray> QuantilesArray(const sparsegrid::SparseGrid& grid)
+{
+  const std::vector<double> quantiles =
+    sparsegrid::Quantiles(sparsegrid::SampleValues(grid), NumberOfQuantiles);
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(QuantilesName);
+  array->SetNumberOfComponents(NumberOfQuantiles);
+  array->SetNumberOfTuples(1);
+  std::copy(quantiles.begin(), quantiles.end(), array->GetPointer(0));
+  array->GetInformation()->Set(vtkAbstractArray::GUI_HIDE(), 1);
+  return array;
+}
 } // namespace
+
+//------------------------------------------------------------------------------
+std::string vtkSparseGridImage::GetValueArrayName(const std::string& valueName)
+{
+  if (valueName.empty() || valueName == HeaderName || valueName == CoefficientsName ||
+    valueName == ValueNameName || valueName == QuantilesName || valueName == SummaryName)
+    return "value";
+  return valueName;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkSparseGridImage::GetValueNameArrayName()
+{
+  return ValueNameName;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkSparseGridImage::GetQuantilesArrayName()
+{
+  return QuantilesName;
+}
 
 //------------------------------------------------------------------------------
 void vtkSparseGridImage::PrintSelf(ostream& os, vtkIndent indent)
@@ -165,7 +212,7 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
 
   // What ParaView colours by (Color By, its range for the colour map): the nodal value range.
   vtkNew<vtkDoubleArray> valueRange;
-  valueRange->SetName(RangeArrayName(grid.GetValueName()).c_str());
+  valueRange->SetName(GetValueArrayName(grid.GetValueName()).c_str());
   valueRange->SetNumberOfTuples(2);
   const auto [lo, hi] = NodalRange(grid);
   valueRange->SetValue(0, lo);
@@ -176,6 +223,12 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
   fields->AddArray(coefficients);
   fields->AddArray(name);
   fields->AddArray(valueRange);
+  fields->AddArray(QuantilesArray(grid));
+  vtkNew<vtkStringArray> summary;
+  summary->SetName(SummaryName);
+  summary->InsertNextValue(Summary(grid));
+  summary->GetInformation()->Set(vtkAbstractArray::GUI_HIDE(), 1); // Information panel only
+  fields->AddArray(summary);
   image->SetFieldData(fields);
 }
 
@@ -259,6 +312,8 @@ void vtkSparseGridImage::KeepExtentOnFirstPiece(vtkInformation* outInfo, vtkImag
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
   {
     image->SetExtent(0, -1, 0, -1, 0, -1);
+    // ParaView joins the strings of all pieces: one summary, not one per rank.
+    image->GetFieldData()->RemoveArray(SummaryName);
   }
 }
 

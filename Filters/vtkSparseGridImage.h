@@ -17,6 +17,14 @@
  *   ParaView colours by it (Color By) and takes the colour map's range from it. The three arrays
  *   above are not hidden from ParaView's array lists: filters that pass only listed arrays
  *   (Pass Arrays) would drop them, and with them the grid.
+ * - `SparseGridValueQuantiles` (vtkDoubleArray, one tuple of 33 components): the quantiles at
+ *   0, 1/32, ..., 1 of the interpolant's values at 4096 points spread through the box
+ *   (sgStatistics.h), hidden from array lists (GUI_HIDE); ParaView's default opacity map is
+ *   chosen from them.
+ * - `SparseGridSummary` (vtkStringArray, 1 value): level, boundary, points, memory of the
+ *   coefficients and the equivalent full grid, for ParaView's Information panel (hidden from
+ *   array lists; on piece 0 only, see KeepExtentOnFirstPiece).
+ * The last two are derived: an image without them is still a sparse grid image.
  *
  * The equivalent full grid spans the bounds with 2^n cells per axis (boundary nodes included);
  * above level 20 it is shown with 2^20 cells so that its point count stays within vtkIdType.
@@ -76,6 +84,16 @@ public:
   /// little beyond it between nodes. False when `data` carries no sparse grid.
   static bool GetValueRange(vtkDataObject* data, double range[2]);
 
+  /// The name of the value-range array for a value name: the name itself, or "value" when it is
+  /// empty or an internal array's name.
+  static std::string GetValueArrayName(const std::string& valueName);
+
+  ///@{
+  /// Names of the field arrays holding the value name and the value quantiles.
+  static const char* GetValueNameArrayName();
+  static const char* GetQuantilesArrayName();
+  ///@}
+
   /// Makes `image` the sparse grid image of a level-n grid whose surpluses are `coefficients`
   /// (shared, not copied). Returns false, with an error, when the count or bounds do not fit.
   static bool Create(vtkImageData* image, int level, bool boundary, const double bounds[6],
@@ -93,13 +111,15 @@ public:
 
   /// Makes `image` the sparse grid image of `grid`: geometry and field data; point data cleared.
   /// Coefficients made by NewGrid()/NewCoefficients() or taken from another image are shared, any
-  /// others are copied once. The value range takes one dehierarchized copy (O(N)).
+  /// others are copied once. The value range takes one dehierarchized copy (O(N)), the value
+  /// quantiles 4096 evaluations.
   static void Store(const sparsegrid::SparseGrid& grid, vtkImageData* image);
 
   /// Every piece of a producer's output carries the whole grid (its field data); only piece 0
   /// keeps the image's extent, so that what sums over pieces (points, cells and memory in
   /// ParaView's data information, and the defaults ParaView derives from them, such as the
-  /// opacity unit distance) does not depend on the number of ranks. Call after Store.
+  /// opacity unit distance) does not depend on the number of ranks; the summary too, whose
+  /// strings ParaView would join over pieces. Call after Store.
   static void KeepExtentOnFirstPiece(vtkInformation* outInfo, vtkImageData* image);
 
   /// Makes `image` the sparse grid image of the level-n interpolant of `field` (coefficients in a

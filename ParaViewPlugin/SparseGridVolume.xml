@@ -128,13 +128,14 @@
         </ExposedProperties>
       </SubProxy>
     </Extension>
-    <PVRepresentationProxy name="SparseGridImageRepresentation" class="vtkSparseGridImageRepresentation"
+    <SparseGridImageRepresentationProxy name="SparseGridImageRepresentation" class="vtkSparseGridImageRepresentation"
       base_proxygroup="representations" base_proxyname="UniformGridRepresentation"
       processes="client|renderserver|dataserver">
       <Documentation short_help="A sparse grid image in a render view: Outline or Sparse Grid Volume only.">
         The image representation with the types that would expand the grid (Surface, Points,
-        Wireframe, Slice, Volume, ...) refused with an error.
+        Wireframe, Slice, Volume, ...) refused with an error. The Sparse Grid Volume colours by the
+        grid's value (vtkSMSparseGridImageRepresentationProxy).
       </Documentation>
-    </PVRepresentationProxy>
+    </SparseGridImageRepresentationProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,4 +1,5 @@
 set(classes
+  vtkSMSparseGridImageRepresentationProxy
   vtkSparseGridImageRepresentation
   vtkSparseGridVolumeRepresentation)
 

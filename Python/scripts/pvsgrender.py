@@ -62,6 +62,7 @@ def main(argv=None):
     view.OrientationAxesVisibility = 0
     outline = pv.Show(source, view)
     outline.SetRepresentationType("Outline")
+    pv.ColorBy(outline, None)  # Show() coloured the volume by the value; the box is plain
     outline.AmbientColor = outline.DiffuseColor = [0.9, 0.9, 0.9]
     volume = pv.Show(pv.PassArrays(Input=source), view)
     volume.SetRepresentationType("Sparse Grid Volume")

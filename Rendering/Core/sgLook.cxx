@@ -1,7 +1,9 @@
 #include "sgLook.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace sparsegrid
 {
@@ -61,6 +63,107 @@ const std::vector<ColorMapPoint>& ColorMap(const std::string& name)
 ValueLevels LevelsOfValues(std::vector<double> values)
 {
   return LevelsInPlace(values.data(), values.data() + values.size());
+}
+
+namespace
+{
+/// The mean of -ln(1 - peak * ramp(v)) over values distributed as `quantiles` (uniform between
+/// neighbouring quantiles: midpoint rule on each interval), ramp rising 0..1 over [start, hi].
+double MeanExtinction(const std::vector<double>& quantiles, double start, double hi, double peak)
+{
+  constexpr int steps = 16;
+  double sum = 0.0;
+  for (std::size_t k = 0; k + 1 < quantiles.size(); ++k)
+    for (int s = 0; s < steps; ++s)
+    {
+      const double v = quantiles[k] + (s + 0.5) / steps * (quantiles[k + 1] - quantiles[k]);
+      const double ramp = std::min(std::max((v - start) / (hi - start), 0.0), 1.0);
+      sum -= std::log1p(-peak * ramp);
+    }
+  return sum / (steps * static_cast<double>(quantiles.size() - 1));
+}
+
+/// The fraction of values below `x` under `quantiles` (uniform between neighbours).
+double Below(const std::vector<double>& quantiles, double x)
+{
+  const double step = 1.0 / static_cast<double>(quantiles.size() - 1);
+  double mass = 0.0;
+  for (std::size_t k = 0; k + 1 < quantiles.size(); ++k)
+  {
+    const double a = quantiles[k], b = quantiles[k + 1];
+    mass += x >= b ? step : (x > a ? step * (x - a) / (b - a) : 0.0);
+  }
+  return mass;
+}
+
+/// Otsu's threshold of the distribution: the value that splits it into the two classes of
+/// largest between-class variance, searched over 256 bins of the range; and the mass above it.
+std::pair<double, double> OtsuThreshold(const std::vector<double>& quantiles)
+{
+  constexpr int bins = 256;
+  const double lo = quantiles.front(), width = (quantiles.back() - lo) / bins;
+  double total = 0.0, previous = 0.0;
+  std::vector<double> mass(bins), centre(bins);
+  for (int b = 0; b < bins; ++b)
+  {
+    const double below = Below(quantiles, lo + (b + 1) * width);
+    mass[b] = below - previous;
+    previous = below;
+    centre[b] = lo + (b + 0.5) * width;
+    total += mass[b] * centre[b];
+  }
+  double best = -1.0, threshold = lo, weight = 0.0, moment = 0.0, above = 1.0;
+  for (int b = 0; b + 1 < bins; ++b)
+  {
+    weight += mass[b];
+    moment += mass[b] * centre[b];
+    if (weight <= 0.0 || weight >= 1.0)
+      continue;
+    const double spread = total * weight - moment;
+    const double variance = spread * spread / (weight * (1.0 - weight));
+    if (variance > best)
+      std::tie(best, threshold, above) =
+        std::make_tuple(variance, lo + (b + 1) * width, 1.0 - weight);
+  }
+  return { threshold, above };
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+double OpacityStart(const std::vector<double>& quantiles)
+{
+  const double lo = quantiles.front(), hi = quantiles.back();
+  const auto [threshold, above] = OtsuThreshold(quantiles);
+  const double median = quantiles[(quantiles.size() - 1) / 2];
+  const double start = above >= MinObjectFraction ? threshold : median;
+  return start < hi ? std::max(start, lo) : lo;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::array<double, 2>> BalancedOpacityPoints(const std::vector<double>& quantiles,
+  double lo, double hi, double rayLength, double unitDistance, double depth)
+{
+  if (quantiles.size() < 2)
+    throw std::invalid_argument("the default opacity needs at least two quantiles");
+  if (!(quantiles.front() >= lo && quantiles.back() <= hi))
+    throw std::invalid_argument("the default opacity needs quantiles within the range");
+  if (!(rayLength > 0.0 && unitDistance > 0.0 && depth > 0.0))
+    throw std::invalid_argument("the default opacity needs positive lengths and depth");
+  if (!(hi > lo))
+    return { { lo, 0.0 }, { lo + 1.0, MaxOpacity } }; // a constant: LevelsOfValues' unit range
+  const double start = quantiles.back() > quantiles.front() ? OpacityStart(quantiles) : lo;
+  // The depth grows with the peak: bisect for the peak that reaches `depth`.
+  const double samples = rayLength / unitDistance;
+  double below = 0.0, above = MaxOpacity;
+  if (samples * MeanExtinction(quantiles, start, hi, above) > depth)
+    for (int k = 0; k < 60; ++k)
+    {
+      const double peak = 0.5 * (below + above);
+      (samples * MeanExtinction(quantiles, start, hi, peak) > depth ? above : below) = peak;
+    }
+  if (start > lo)
+    return { { lo, 0.0 }, { start, 0.0 }, { hi, above } };
+  return { { lo, 0.0 }, { hi, above } };
 }
 
 //------------------------------------------------------------------------------

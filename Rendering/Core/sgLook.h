@@ -60,6 +60,33 @@ std::vector<std::array<double, 4>> ColorPoints(
 /// [(value, opacity)]: transparent up to `start`, then linear to MaxOpacity at `hi`.
 std::vector<std::array<double, 2>> OpacityPoints(const ValueLevels& levels);
 
+/// The mean optical depth of a ray through the box under ParaView's default opacity map: the
+/// volume is translucent, its dense parts stand out.
+constexpr double DefaultOpticalDepth = 1.0;
+
+/// The smallest share of the box above Otsu's threshold for the values above it to count as an
+/// object (OpacityStart).
+constexpr double MinObjectFraction = 0.2;
+
+/// Where ParaView's default opacity starts for values distributed as `quantiles` (ascending, at
+/// the probabilities 0, 1/(n-1), ..., 1; sgStatistics.h). Otsu's threshold, which separates an
+/// object from its background (a head from the air around it), when at least MinObjectFraction of
+/// the box lies above it; otherwise the values above it are a sparse feature (a galaxy's cores,
+/// an orbital's lobes), whose faint outskirts the median keeps visible. Within [min, max).
+double OpacityStart(const std::vector<double>& quantiles);
+
+/// ParaView's default opacity map, [(value, opacity)], over the colour map's range [lo, hi] for a
+/// volume whose values are distributed as `quantiles` (within [lo, hi]): transparent from lo up to
+/// OpacityStart, then linear to a peak opacity at hi. The peak (at most MaxOpacity) gives a ray
+/// of length `rayLength` through such values the mean optical depth `depth`, opacity being given
+/// per `unitDistance` of ray (ParaView's Scalar Opacity Unit Distance), so the look does not
+/// depend on the grid's level. The first and last points lie on lo and hi, where ParaView
+/// rescales from.
+/// @throws std::invalid_argument for fewer than two quantiles, quantiles outside [lo, hi] or
+/// non-positive lengths.
+std::vector<std::array<double, 2>> BalancedOpacityPoints(const std::vector<double>& quantiles,
+  double lo, double hi, double rayLength, double unitDistance, double depth = DefaultOpticalDepth);
+
 /// The colour of `value` under `points` (piecewise linear, clamped at the ends).
 std::array<double, 3> ColorAt(double value, const std::vector<std::array<double, 4>>& points);
 

@@ -46,7 +46,6 @@ def make_view():
 def show(source, view):
     rep = Show(source, view)
     rep.SparseGridRaysPerPass = rep.SparseGridRaysLimit = W * H  # the whole image in one pass
-    rep.ScalarOpacityUnitDistance = 0.3
     view.ResetCamera()
     return rep
 
