@@ -1,9 +1,10 @@
 """The ParaView GUI driven through its widgets by ParaView's own test playback (QtTesting XML in
 ParaViewPlugin/Testing/Data/GUI), built in and against `mpiexec -n 2 pvserver`: File > Open a .sgrid
-file and Apply, Color By the value, the Color Map Editor (a preset from the preset dialog, opacity points
-in the opacity editor and its table, a custom range, the data range), the Sparse Grid Volume's settings
-in the Display section, Filters > Sparse Grid > Sparse Grid Slice, Save State as .pvsm and .py and Load
-State in a fresh GUI, and the Python trace of these actions replayed in pvpython."""
+file and Apply, Color By (Solid Color and the value), the Color Map Editor (Restore Defaults, a preset
+from the preset dialog, opacity points in the opacity editor and its table, a custom range, the data
+range), the Sparse Grid Volume's settings in the Display section, Filters > Sparse Grid > Sparse Grid
+Slice, Save State as .pvsm and .py and Load State in a fresh GUI, and the Python trace of these actions
+replayed in pvpython."""
 
 # ctest labels: paraview mpi
 import json
@@ -23,9 +24,11 @@ WINDOW = (1260, 1000)  # room for the 300 x 300 test view beside the docks the s
 SIZE = [300, 300]
 LEVEL = 6
 # The records session.xml makes, in order; the trace ends after "settings".
-STEPS = ["opened", "colored", "preset", "opacity", "custom_range", "rescaled", "settings", "slice"]
+STEPS = ["opened", "solid", "colored", "preset", "opacity", "custom_range", "rescaled", "settings", "slice"]
+SAME_AS = {"colored": "opened", "rescaled": "opacity"}  # steps that give an earlier step's picture back
 CUSTOM = (0.1, 0.6)  # the range typed into the custom range dialog
-# Matplotlib's inferno starts and ends with these colours.
+# ParaView's default colour map (Cool to Warm) and matplotlib's inferno start and end with these colours.
+COOL_TO_WARM_ENDS = ([0.231373, 0.298039, 0.752941], [0.705882, 0.0156863, 0.14902])
 INFERNO_ENDS = ([0.001462, 0.000466, 0.013866], [0.988362, 0.998364, 0.644924])
 
 
@@ -102,27 +105,36 @@ def check_step(step, records):
     shown = records[step][0]["shown"]
     rep = volume(records[step][0])
     assert rep["xml_name"] == "SparseGridReader" and rep["representation"] == "Sparse Grid Volume"
-    if step == "opened":
-        assert rep["color_by"] == ["None", ""] and "lut" not in rep  # the representation's own look
+    if step == "solid":
+        assert rep["color_by"][1] == ""  # no array: the representation's own look
+        assert not np.array_equal(records["solid"][1], records["opened"][1])
         return
     assert rep["color_by"] == ["FIELD", "galaxy"]
     lut = rep["lut"]
     assert lut["name"] == "galaxy.PVLookupTable" and lut["same_opacity"]
     x, colours = lut["rgb_points"][0::4], np.reshape(lut["rgb_points"], (-1, 4))[:, 1:]
     opacity = lut["opacity"]
+    if step in ("opened", "colored"):
+        # Apply colours by the value over its range with an opacity fitted to the data: transparent at
+        # the minimum, rising to the maximum (test_paraview_default_look.py checks its points); the
+        # value chosen again in the combo box after Solid Color keeps them.
+        assert [x[0], x[-1]] == [lo, hi] and colours[0].tolist() == COOL_TO_WARM_ENDS[0]
+        assert colours[-1].tolist() == COOL_TO_WARM_ENDS[1]
+        points = np.reshape(opacity, (-1, 4))
+        assert points[0, :2].tolist() == [lo, 0.0] and points[-1, 0] == hi and len(points) > 2
+        assert np.all(np.diff(points[:, 0]) >= 0) and np.all(np.diff(points[:, 1]) >= 0)
+        assert records["colored"][0] == records["opened"][0]
+        return
     settings = (rep["SparseGridRenderMode"], rep["SparseGridLevelOfDetail"], rep["SparseGridEpsilon"])
     ramp = [lo, 0.0, 0.5, 0.0, 0.2, 0.1, 0.5, 0.0, hi, 0.8, 0.5, 0.0]  # the points the table set
     if STEPS.index(step) < STEPS.index("settings"):
         assert settings == ("Emission-Absorption", "Blockwise", 0.0)
     else:
         assert settings == ("Emission-Absorption", "Global", 0.01)
-    if step == "colored":
-        assert [x[0], x[-1]] == [lo, hi] and opacity == [lo, 0.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
-        return
     # From the preset on: inferno's colours, the data range or the custom one.
     assert colours[0].tolist() == INFERNO_ENDS[0] and colours[-1].tolist() == INFERNO_ENDS[1]
     assert len(colours) > 100 and x == sorted(x)
-    if step == "preset":
+    if step == "preset":  # Restore Defaults gave ParaView's ramp over the range
         assert [x[0], x[-1]] == [lo, hi] and opacity == [lo, 0.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
         assert lut["automatic_rescale"] == "Grow and update on 'Apply'"
     elif step == "opacity":
@@ -158,9 +170,10 @@ def test_gui_session_step(step, mode, sessions, baselines):
     assert image[:, :3].std() > 10, f"{step}: a flat view"
     if step == "settings":  # the level of detail and epsilon reached the ray caster
         assert not np.array_equal(image, records["rescaled"][1])
-    if step == "rescaled":
-        # Back to the data range: the opacity step's picture (the ramp's point back to 0.2 within rounding).
-        assert np.array_equal(image, records["opacity"][1])
+    if step in SAME_AS:
+        # The value chosen again: the first picture; back to the data range: the opacity step's (the
+        # ramp's point back at 0.2 within rounding).
+        assert np.array_equal(image, records[SAME_AS[step]][1])
         return
     baselines.assert_png_matches(folder / f"{step}.png", step)
 
@@ -213,6 +226,7 @@ def test_python_trace_of_the_gui_replays_in_pvpython(mode, sessions, tmp_path):
     lo, hi = value_range()
     for line in [
         f"SparseGridReader(registrationName='galaxy.sgrid', FileName='{folder / 'galaxy.sgrid'}')",
+        "ColorBy(galaxysgridDisplay, None)",
         "ColorBy(galaxysgridDisplay, ('FIELD', 'galaxy'))",
         "galaxyLUT.ApplyPreset('Inferno (matplotlib)', True)",
         f"galaxyPWF.Points = {[lo, 0.0, 0.5, 0.0, 0.2, 0.1, 0.5, 0.0, hi, 0.8, 0.5, 0.0]}",

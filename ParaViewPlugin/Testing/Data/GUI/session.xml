@@ -11,18 +11,24 @@
   <pqevent object="pqClientMainWindow/menubar/menuTools" command="activate" arguments="actionToolsStartStopTrace" />
   <pqevent object="TraceOptionsDialog/widget/OKButton" command="activate" arguments="" />
 
-  <!-- File > Open the .sgrid file, Apply: a Sparse Grid Volume. -->
+  <!-- File > Open the .sgrid file, Apply: a Sparse Grid Volume coloured by the value, its opacity
+       fitted to the data. -->
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/galaxy.sgrid" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="sg_record('opened')&#xA;" />
 
-  <!-- Color By the value in the toolbar's combo box. -->
+  <!-- Color By in the toolbar's combo box: Solid Color (the representation's own look), then the
+       value again. -->
+  <pqevent object="pqClientMainWindow/variableToolbar/displayColor/Variables" command="activated" arguments="Solid Color" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="sg_record('solid')&#xA;" />
   <pqevent object="pqClientMainWindow/variableToolbar/displayColor/Variables" command="activated" arguments="galaxy" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="sg_record('colored')&#xA;" />
 
-  <!-- Color Map Editor: the preset dialog, searched by name. -->
+  <!-- Color Map Editor: Restore Defaults (ParaView's linear opacity ramp over the range: the fitted
+       one's points depend on the data), then the preset dialog, searched by name. -->
   <pqevent object="pqClientMainWindow/variableToolbar/actionEditColorMap" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/colorMapEditorDock/colorMapEditorPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/RestoreDefaults" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/colorMapEditorDock/colorMapEditorPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/Properties/ColorOpacityEditor/ChoosePreset" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pqPresetDialog/widget/searchBox/SearchLineEdit" command="set_string" arguments="Inferno (matplotlib)" />
   <pqevent object="pqClientMainWindow/pqPresetDialog/gradients" command="setCurrent" arguments="0.0" />
