@@ -130,7 +130,7 @@ def check_step(step, records):
     if STEPS.index(step) < STEPS.index("settings"):
         assert settings == ("Emission-Absorption", "Blockwise", 0.0)
     else:
-        assert settings == ("Emission-Absorption", "Global", 0.01)
+        assert settings == ("Maximum Intensity", "Global", 0.01)
     # From the preset on: inferno's colours, the data range or the custom one.
     assert colours[0].tolist() == INFERNO_ENDS[0] and colours[-1].tolist() == INFERNO_ENDS[1]
     assert len(colours) > 100 and x == sorted(x)
@@ -168,7 +168,7 @@ def test_gui_session_step(step, mode, sessions, baselines):
     check_step(step, records)
     image = records[step][1]
     assert image[:, :3].std() > 10, f"{step}: a flat view"
-    if step == "settings":  # the level of detail and epsilon reached the ray caster
+    if step == "settings":  # the mode, level of detail and epsilon reached the ray caster
         assert not np.array_equal(image, records["rescaled"][1])
     if step in SAME_AS:
         # The value chosen again: the first picture; back to the data range: the opacity step's (the
@@ -232,6 +232,7 @@ def test_python_trace_of_the_gui_replays_in_pvpython(mode, sessions, tmp_path):
         f"galaxyPWF.Points = {[lo, 0.0, 0.5, 0.0, 0.2, 0.1, 0.5, 0.0, hi, 0.8, 0.5, 0.0]}",
         "galaxyLUT.RescaleTransferFunction(0.1, 0.6)",
         "galaxysgridDisplay.RescaleTransferFunctionToDataRange(False, True)",
+        "galaxysgridDisplay.SparseGridRenderMode = 'Maximum Intensity'",
         "galaxysgridDisplay.SparseGridLevelOfDetail = 'Global'",
         "galaxysgridDisplay.SparseGridEpsilon = 0.01",
     ]:

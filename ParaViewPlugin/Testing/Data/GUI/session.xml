@@ -66,7 +66,8 @@
   <pqevent object="pqClientMainWindow/colorMapEditorDock/colorMapEditorPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/PropertiesFrame/Properties/ColorOpacityEditor/ResetRangeToData" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="sg_record('rescaled')&#xA;" />
 
-  <!-- The Sparse Grid Volume's own settings in the Display section. -->
+  <!-- The Sparse Grid Volume's own settings in the Display section: mode, level of detail, epsilon. -->
+  <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/SparseGridRenderMode/ComboBox" command="activated" arguments="Maximum Intensity" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/SparseGridLevelOfDetail/ComboBox" command="activated" arguments="Global" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/scrollArea/qt_scrollarea_viewport/scrollAreaWidgetContents/DisplayFrame/ProxyPanel/SparseGridEpsilon/DoubleLineEdit0" command="set_string" arguments="0.01" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/consoleWidget" command="executeCommand" arguments="sg_record('settings')&#xA;" />
