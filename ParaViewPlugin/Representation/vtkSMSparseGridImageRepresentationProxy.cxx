@@ -30,10 +30,12 @@ bool IsDefaultOpacity(vtkSMProxy* opacity)
   return points && points->IsValueDefault();
 }
 
-/// The colour map's range is kept as the user or a state set it.
-bool IsRangeLocked(vtkSMProxy* lookupTable)
+/// The colour map already serves data (ParaView marks a rescaled map) or keeps the range the
+/// user or a state set: it is not fitted again.
+bool IsInUse(vtkSMProxy* lookupTable)
 {
-  return vtkSMPropertyHelper(lookupTable, "AutomaticRescaleRangeMode", true).GetAsInt() ==
+  return vtkSMPropertyHelper(lookupTable, "ScalarRangeInitialized", true).GetAsInt() != 0 ||
+    vtkSMPropertyHelper(lookupTable, "AutomaticRescaleRangeMode", true).GetAsInt() ==
     vtkSMTransferFunctionManager::NEVER;
 }
 
@@ -96,7 +98,7 @@ void vtkSMSparseGridImageRepresentationProxy::FitTransferFunctions(
     vtkSparseGridImage::GetQuantilesArrayName());
   const double unitDistance =
     vtkSMPropertyHelper(this, "ScalarOpacityUnitDistance", true).GetAsDouble();
-  if (!lookupTable || !IsDefaultOpacity(opacity) || IsRangeLocked(lookupTable) || !quantileInfo ||
+  if (!lookupTable || !IsDefaultOpacity(opacity) || IsInUse(lookupTable) || !quantileInfo ||
     !(unitDistance > 0.0))
     return;
   std::vector<double> quantiles(quantileInfo->GetNumberOfComponents());

@@ -10,10 +10,10 @@
  * - Color By becomes the value array (vtkSparseGridImage: named after the value) and the
  *   value's colour map and opacity function come from ParaView's transfer function manager, so
  *   the Color Map Editor, presets, the legend and "Rescale to data range" work as for any array.
- * - When the opacity function is still ParaView's default ramp (nothing set it for this value
- *   yet, and the colour map's range is not locked), both are fitted to the data: the colour map
- *   to the nodal value range, the opacity to the value distribution of a sample of the grid
- *   (sgLook.h BalancedOpacityPoints: transparent below the median, translucent on average, for
+ * - When the value's colour map and opacity function are new (the opacity still ParaView's
+ *   default ramp, the colour map never rescaled nor locked), both are fitted to the data: the
+ * colour map to the nodal value range, the opacity to the value distribution of a sample of the
+ * grid (sgLook.h BalancedOpacityPoints: transparent below the median, translucent on average, for
  *   any level). A state file, a trace or a user's own map is never overwritten.
  *
  * Everything comes from the producer's data information (field arrays of the sparse grid image),

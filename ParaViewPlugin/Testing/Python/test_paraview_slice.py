@@ -36,11 +36,12 @@ sl.Resolution = 200
 view = CreateView("RenderView")
 view.ViewSize = [240, 160]
 view.OrientationAxesVisibility = 0
-rep = Show(sl, view)
-ColorBy(rep, ("POINTS", "wave"))
-rep.RescaleTransferFunctionToDataRange(True, False)
 outline = Show(reader, view)
 outline.SetRepresentationType("Outline")
+ColorBy(outline, None)  # a plain box (Show() coloured the grid by its value)
+rep = Show(sl, view)
+ColorBy(rep, ("POINTS", "wave"))
+rep.RescaleTransferFunctionToDataRange(False, True)  # the slice's range, not the grid's
 view.CameraPosition = [3.2, -2.4, 2.6]
 view.CameraFocalPoint = [1.0, 0.5, 0.5]
 view.CameraViewUp = [0.0, 0.0, 1.0]

@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(test_name TestCompositing TestPixelOrder TestRayDistribution TestPreview TestRayWalker)
+foreach(test_name TestCompositing TestLook TestPixelOrder TestRayDistribution TestPreview
+    TestRayWalker)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::RenderCore GTest::gtest_main)
   gtest_discover_tests(${test_name} TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
