@@ -312,8 +312,11 @@ void vtkSparseGridImage::KeepExtentOnFirstPiece(vtkInformation* outInfo, vtkImag
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
   {
     image->SetExtent(0, -1, 0, -1, 0, -1);
-    // ParaView joins the strings of all pieces: one summary, not one per rank.
-    image->GetFieldData()->RemoveArray(SummaryName);
+    // ParaView joins the strings of all pieces, skipping empty ones: one summary, not one per
+    // rank, and not marked partial as an array missing on some pieces would be.
+    if (auto* summary =
+          vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray(SummaryName)))
+      summary->SetValue(0, "");
   }
 }
 

@@ -23,7 +23,7 @@
  *   chosen from them.
  * - `SparseGridSummary` (vtkStringArray, 1 value): level, boundary, points, memory of the
  *   coefficients and the equivalent full grid, for ParaView's Information panel (hidden from
- *   array lists; on piece 0 only, see KeepExtentOnFirstPiece).
+ *   array lists; empty but on pieces other than 0, see KeepExtentOnFirstPiece).
  * The last two are derived: an image without them is still a sparse grid image.
  *
  * The equivalent full grid spans the bounds with 2^n cells per axis (boundary nodes included);
@@ -118,8 +118,8 @@ public:
   /// Every piece of a producer's output carries the whole grid (its field data); only piece 0
   /// keeps the image's extent, so that what sums over pieces (points, cells and memory in
   /// ParaView's data information, and the defaults ParaView derives from them, such as the
-  /// opacity unit distance) does not depend on the number of ranks; the summary too, whose
-  /// strings ParaView would join over pieces. Call after Store.
+  /// opacity unit distance) does not depend on the number of ranks; the summary too, which is
+  /// empty on the other pieces (ParaView joins the strings of all pieces). Call after Store.
   static void KeepExtentOnFirstPiece(vtkInformation* outInfo, vtkImageData* image);
 
   /// Makes `image` the sparse grid image of the level-n interpolant of `field` (coefficients in a
