@@ -26,7 +26,7 @@ paraview_add_plugin(SparseGridVis
   VERSION "${PROJECT_VERSION}"
   XML_DOCUMENTATION OFF
   MODULES SparseGrid::Filters SparseGrid::Rendering SparseGrid::Representation
-  SERVER_MANAGER_XML SparseGridVis.xml SparseGridVolume.xml
+  SERVER_MANAGER_XML SparseGridVis.xml SparseGridVolume.xml SparseGridSettings.xml
   UI_INTERFACES ${refinement_interfaces}
   SOURCES GUI/pqSparseGridRefinement.cxx GUI/pqSparseGridRefinement.h ${refinement_sources})
 target_include_directories(SparseGridVis PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/GUI")

@@ -147,6 +147,11 @@ namespace
 /// Slots the first pass after a restart casts to time the rays before it fills its budget: the
 /// first slots of the order spread over the whole image, so their cost is representative.
 constexpr std::int64_t ProbeSlots = 32;
+/// A pass allowed more seconds than this, or without a time limit (a still render, RaysPerPass),
+/// reports its progress while it casts; an interactive pass is too short to show any.
+constexpr double ProgressPassSeconds = 1.0;
+/// ... in steps of about this fraction of the image: the progress bar's resolution (1%).
+constexpr std::int64_t ProgressSteps = 100;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -650,6 +655,26 @@ std::int64_t vtkSparseGridRayCastMapper::SlotsToCast(const Pass& pass)
 
 //------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::CastSlots(Pass& pass, std::int64_t slots)
+{
+  // A long pass casts its slots in steps and reports the fraction done after each (from this,
+  // the calling thread); which rays it casts, and so the image, does not depend on the steps.
+  const bool reports = pass.Budget <= 0.0 || pass.Budget > ProgressPassSeconds;
+  const std::int64_t step = reports
+    ? std::max<std::int64_t>(1, this->Internal->Distribution->GetNumberOfSlots() / ProgressSteps)
+    : std::max<std::int64_t>(1, slots);
+  std::int64_t cast = 0;
+  do
+  {
+    const std::int64_t chunk = std::min(step, slots - cast);
+    this->CastChunk(pass, chunk);
+    cast += chunk;
+    if (cast < slots)
+      this->UpdateProgress(this->GetFractionDone());
+  } while (cast < slots);
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridRayCastMapper::CastChunk(Pass& pass, std::int64_t slots)
 {
   // This rank's rays in the next slots, found in time proportional to their number.
   Internals& in = *this->Internal;

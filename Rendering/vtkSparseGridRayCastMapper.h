@@ -24,6 +24,12 @@
  * restarts. Images and previews are bit-identical for any number of ranks and threads. All ranks
  * must call Render() the same number of times (the gather is collective).
  *
+ * Progress: a pass without a time limit or allowed more than a second (a still render, which
+ * usually renders the whole image) casts in steps of about 1% of the image's rays and fires
+ * vtkCommand::ProgressEvent (UpdateProgress with GetFractionDone) after each step but the last,
+ * from the thread that called Render(); shorter passes (interactive previews) fire none. The steps
+ * do not change the image.
+ *
  * @sa vtkSparseGridImage vtkVolumeMapper
  */
 #ifndef vtkSparseGridRayCastMapper_h
@@ -316,8 +322,10 @@ private:
   void AgreeOnBudget(vtkVolume* volume, Pass& pass);
   /// Slots of the next pass: all, RaysPerPass, or as many as the budget left allows.
   std::int64_t SlotsToCast(const Pass& pass);
-  /// Casts this rank's rays in the next `slots` slots and times them.
+  /// Casts this rank's rays in the next `slots` slots; a long pass in steps, reporting progress.
   void CastSlots(Pass& pass, std::int64_t slots);
+  /// Casts this rank's rays in the next `slots` slots and times them.
+  void CastChunk(Pass& pass, std::int64_t slots);
   /// Budgeted passes: the slowest rank's seconds per slot so far in this pass (collective).
   void AgreeOnSpeed(Pass& pass);
   /// Every rank's new (pixel, RGBA8) pairs on rank 0, or on every rank (collective).

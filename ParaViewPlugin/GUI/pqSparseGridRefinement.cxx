@@ -1,6 +1,7 @@
 #include "pqSparseGridRefinement.h"
 
 #include "pqApplicationCore.h"
+#include "pqProgressManager.h"
 #include "pqRepresentation.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
@@ -13,9 +14,13 @@
 #include "vtkSMProxy.h"
 #include "vtkSMRenderViewProxy.h"
 #include "vtkSMSession.h"
+#include "vtkSMSessionProxyManager.h"
+#include "vtkSparseGridVolumeRepresentation.h"
 
 #include <QPointer>
 #include <QTimer>
+
+#include <algorithm>
 
 //------------------------------------------------------------------------------
 pqSparseGridRefinement::pqSparseGridRefinement(QObject* parent)
@@ -31,6 +36,8 @@ void pqSparseGridRefinement::onStartup()
 {
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(model, &pqServerManagerModel::viewAdded, this, &pqSparseGridRefinement::watch);
+  QObject::connect(model, &pqServerManagerModel::preViewRemoved, this,
+    [this](pqView* view) { this->clearProgress(view); });
   for (pqView* view : model->findItems<pqView*>())
   {
     this->watch(view);
@@ -40,6 +47,7 @@ void pqSparseGridRefinement::onStartup()
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::onShutdown()
 {
+  this->clearProgress(nullptr);
   this->InteractorConnections->Disconnect();
   this->disconnect();
 }
@@ -67,12 +75,27 @@ void pqSparseGridRefinement::watch(pqView* view)
 void pqSparseGridRefinement::onStartInteraction()
 {
   this->Interacting = true;
+  this->clearProgress(nullptr); // the interaction restarts the images
 }
 
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::onEndInteraction()
 {
   this->Interacting = false;
+  this->SinceInteraction.start();
+}
+
+//------------------------------------------------------------------------------
+int pqSparseGridRefinement::delayLeft(pqView* view) const
+{
+  vtkSMProxy* settings =
+    view->getServer()->proxyManager()->GetProxy("settings", "SparseGridSettings");
+  if (!settings || !this->SinceInteraction.isValid())
+  {
+    return 0;
+  }
+  const int delay = vtkSMPropertyHelper(settings, "RefinementDelay", /*quiet*/ true).GetAsInt();
+  return static_cast<int>(std::max<qint64>(0, delay - this->SinceInteraction.elapsed()));
 }
 
 //------------------------------------------------------------------------------
@@ -82,6 +105,27 @@ void pqSparseGridRefinement::refineLater(pqView* view, int milliseconds)
   QTimer::singleShot(milliseconds, this,
     [this, guarded]()
     {
+      if (guarded)
+      {
+        this->refine(guarded);
+      }
+    });
+}
+
+//------------------------------------------------------------------------------
+void pqSparseGridRefinement::refineAfterDelay(pqView* view, int milliseconds)
+{
+  // One wait a view: the renders after two drags' ends would otherwise each start one.
+  if (this->Delayed.contains(view))
+  {
+    return;
+  }
+  this->Delayed.insert(view);
+  QPointer<pqView> guarded(view);
+  QTimer::singleShot(milliseconds, this,
+    [this, guarded, view]()
+    {
+      this->Delayed.remove(view);
       if (guarded)
       {
         this->refine(guarded);
@@ -103,35 +147,112 @@ void pqSparseGridRefinement::refine(pqView* view)
     this->refineLater(view, 50); // busy (a filter is executing): try again once it is idle
     return;
   }
+  const double fraction = pqSparseGridRefinement::RefiningFraction(view);
+  if (fraction < 0.0)
+  {
+    this->clearProgress(view);
+    return;
+  }
+  if (const int wait = this->delayLeft(view))
+  {
+    this->refineAfterDelay(view, wait); // an interaction within the delay cancels it (Interacting)
+    return;
+  }
+  this->showProgress(view, fraction);
+  view->render(); // deferred and collapsed by pqView; its endRender brings us back
+}
+
+//------------------------------------------------------------------------------
+double pqSparseGridRefinement::RefiningFraction(pqView* view)
+{
+  double fraction = -1.0;
   for (pqRepresentation* representation : view->getRepresentations())
   {
-    if (representation->isVisible() &&
-      pqSparseGridRefinement::IsRefining(representation->getProxy()))
+    vtkSMProxy* proxy = representation->getProxy();
+    if (representation->isVisible() && pqSparseGridRefinement::IsRefining(proxy))
     {
-      view->render(); // deferred and collapsed by pqView; its endRender brings us back
-      return;
+      double done = 0.0;
+      AskRenderServer(proxy, "GetFractionDone")->GetArgument(0, 0, &done);
+      fraction = fraction < 0.0 ? done : std::min(fraction, done);
     }
   }
+  return fraction;
 }
 
 //------------------------------------------------------------------------------
 bool pqSparseGridRefinement::IsRefining(vtkSMProxy* representation)
+{
+  const vtkClientServerStream* result = AskRenderServer(representation, "GetRefining");
+  bool refining = false;
+  return result && result->GetArgument(0, 0, &refining) && refining;
+}
+
+//------------------------------------------------------------------------------
+const vtkClientServerStream* pqSparseGridRefinement::AskRenderServer(
+  vtkSMProxy* representation, const char* method)
 {
   // The Sparse Grid Volume subproxy is the parent of the properties the representation exposes.
   vtkSMProperty* exposed =
     representation ? representation->GetProperty("SparseGridRaysPerPass") : nullptr;
   if (!exposed)
   {
-    return false;
+    return nullptr;
   }
-  // Asked of the first render-server rank, where the rays are cast (an information property would
-  // be read from the client's copy, which renders nothing in client-server mode).
   vtkClientServerStream stream;
-  stream << vtkClientServerStream::Invoke << VTKOBJECT(exposed->GetParent()) << "GetRefining"
+  stream << vtkClientServerStream::Invoke << VTKOBJECT(exposed->GetParent()) << method
          << vtkClientServerStream::End;
   vtkSMSession* session = representation->GetSession();
   session->ExecuteStream(vtkPVSession::RENDER_SERVER_ROOT, stream);
-  bool refining = false;
-  return session->GetLastResult(vtkPVSession::RENDER_SERVER_ROOT).GetArgument(0, 0, &refining) &&
-    refining;
+  return &session->GetLastResult(vtkPVSession::RENDER_SERVER_ROOT);
+}
+
+//------------------------------------------------------------------------------
+void pqSparseGridRefinement::showProgress(pqView* view, double fraction)
+{
+  this->Progress[view] = fraction;
+  view->getProxy()->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+  this->updateProgressBar();
+}
+
+//------------------------------------------------------------------------------
+void pqSparseGridRefinement::clearProgress(pqView* view)
+{
+  const QList<pqView*> views = view ? QList<pqView*>{ view } : this->Progress.keys();
+  for (pqView* shown : views)
+  {
+    if (this->Progress.remove(shown))
+    {
+      double released = -1.0;
+      shown->getProxy()->InvokeEvent(vtkCommand::ProgressEvent, &released);
+    }
+  }
+  this->updateProgressBar();
+}
+
+//------------------------------------------------------------------------------
+void pqSparseGridRefinement::updateProgressBar()
+{
+  pqProgressManager* manager = pqApplicationCore::instance()->getProgressManager();
+  if (this->Progress.isEmpty())
+  {
+    if (this->HoldsProgressBar)
+    {
+      manager->setEnableProgress(false);
+      manager->unblockEvents(this->InputWasUnblocked);
+      this->HoldsProgressBar = false;
+    }
+    return;
+  }
+  if (!this->HoldsProgressBar)
+  {
+    // Held between the passes, when ParaView's progress of a render would hide it; a held bar
+    // blocks mouse and key presses, which must reach the views (an interaction stops the passes).
+    manager->setEnableProgress(true);
+    this->InputWasUnblocked = manager->unblockEvents(true);
+    this->HoldsProgressBar = true;
+  }
+  const double fraction = *std::min_element(this->Progress.begin(), this->Progress.end());
+  // As ParaView's progress handler rounds: down to a whole percent.
+  manager->setProgress(vtkSparseGridVolumeRepresentation::GetRefiningProgressText(),
+    static_cast<int>(fraction * 100.0));
 }

@@ -10,6 +10,19 @@
  * user interacts, and the interaction's own renders restart the sequence (a camera change
  * restarts the mapper).
  *
+ * Refinement delay: after an interaction ends, refinement renders wait until the Sparse Grid
+ * settings' RefinementDelay (milliseconds, Edit > Settings > Sparse Grid) has passed since its
+ * end; an interaction that starts meanwhile cancels them. ParaView's Non-Interactive Render Delay
+ * still decides when the view's own still render comes; this delay is for the passes after it.
+ *
+ * Progress: while it renders refinement passes, the status bar's progress bar shows the fraction
+ * of the image's rays done ("Refining Sparse Grid Volume", the smallest fraction of the refining
+ * views), held through pqProgressManager between the passes (with user input left unblocked, so
+ * the user can interact) and released when the images are complete or an interaction starts.
+ * The progress events of the representation update it during a long pass. Every change is also
+ * reported as vtkCommand::ProgressEvent of the view's proxy with a double: the fraction shown, or
+ * -1 once the bar is released (for scripts and tests, which cannot see the Qt widgets).
+ *
  * Loaded by the plugin's auto-start interface in the GUI only; pvpython and pvbatch scripts
  * step the passes themselves with Render().
  */
@@ -19,9 +32,13 @@
 #include "vtkEventQtSlotConnect.h" // For the member
 #include "vtkNew.h"                // For the member
 
+#include <QElapsedTimer>
+#include <QMap>
 #include <QObject>
+#include <QSet>
 
 class pqView;
+class vtkClientServerStream;
 class vtkSMProxy;
 
 class pqSparseGridRefinement : public QObject
@@ -46,12 +63,35 @@ private:
   void refine(pqView* view);
   /// refine(view) from the event loop after `milliseconds`, unless the view is gone by then.
   void refineLater(pqView* view, int milliseconds);
-  /// Whether a (visible) representation proxy is a Sparse Grid Volume whose next render would
-  /// add rays, asked of the first render-server rank.
+  /// refine(view) once the refinement delay is over, `milliseconds` from now; one wait a view.
+  void refineAfterDelay(pqView* view, int milliseconds);
+  /// Milliseconds of the refinement delay still to wait since the last interaction ended.
+  int delayLeft(pqView* view) const;
+  /// The smallest fraction done of the visible Sparse Grid Volumes of `view` whose next render
+  /// would add rays, asked of the first render-server rank; -1 when none would.
+  static double RefiningFraction(pqView* view);
+  /// Whether a representation proxy is a Sparse Grid Volume whose next render would add rays.
   static bool IsRefining(vtkSMProxy* representation);
+  /// The result of a method of the Sparse Grid Volume subproxy, run on the first render-server
+  /// rank (an information property would be read from the client's copy, which renders nothing
+  /// in client-server mode); null when the proxy is no Sparse Grid Volume.
+  static const vtkClientServerStream* AskRenderServer(
+    vtkSMProxy* representation, const char* method);
+
+  /// Shows `fraction` as the refinement progress of `view`.
+  void showProgress(pqView* view, double fraction);
+  /// Takes `view`'s progress away (all views' when null); releases the bar when none is left.
+  void clearProgress(pqView* view);
+  /// The progress bar shows the smallest fraction of the views refining.
+  void updateProgressBar();
 
   vtkNew<vtkEventQtSlotConnect> InteractorConnections; ///< its observers go with this object
   bool Interacting = false;                            ///< a view is being dragged now
+  QElapsedTimer SinceInteraction;                      ///< since the last interaction ended
+  QMap<pqView*, double> Progress;                      ///< fraction done of each refining view
+  QSet<pqView*> Delayed;                               ///< views waiting for the delay's end
+  bool HoldsProgressBar = false;                       ///< this holds pqProgressManager's bar
+  bool InputWasUnblocked = false; ///< pqProgressManager's unblockEvents before the hold
   Q_DISABLE_COPY(pqSparseGridRefinement)
 };
 

@@ -1,6 +1,7 @@
 #include "vtkSparseGridVolumeRepresentation.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -60,6 +61,8 @@ vtkSparseGridVolumeRepresentation::vtkSparseGridVolumeRepresentation()
   this->Property->SetColor(this->DefaultColors);
   this->Property->SetScalarOpacity(this->DefaultOpacity);
   vtkMath::UninitializeBounds(this->DataBounds);
+  this->Mapper->AddObserver(
+    vtkCommand::ProgressEvent, this, &vtkSparseGridVolumeRepresentation::ForwardProgress);
 }
 
 //------------------------------------------------------------------------------
@@ -71,6 +74,20 @@ void vtkSparseGridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Mapper:\n";
   this->Mapper->PrintSelf(os, indent.GetNextIndent());
+}
+
+//------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::ForwardProgress(vtkObject*, unsigned long, void* fraction)
+{
+  // The rays' progress lies strictly between 0 and 1; the mapper's pipeline update reports 0 and 1
+  // around its (empty) execution, which is no refinement.
+  const double done = *static_cast<double*>(fraction);
+  if (!(done > 0.0 && done < 1.0))
+    return;
+  // Named only while the rays progress: the representation's own updates keep the class name.
+  this->SetProgressText(vtkSparseGridVolumeRepresentation::GetRefiningProgressText());
+  this->UpdateProgress(done);
+  this->SetProgressText(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -375,6 +392,16 @@ void vtkSparseGridVolumeRepresentation::RemoveAllIsoSurfaces()
 bool vtkSparseGridVolumeRepresentation::GetRefining()
 {
   return this->GetVisibility() && this->Volume->GetVisibility() && this->Mapper->IsRefining();
+}
+
+const char* vtkSparseGridVolumeRepresentation::GetRefiningProgressText()
+{
+  return "Refining Sparse Grid Volume";
+}
+
+double vtkSparseGridVolumeRepresentation::GetFractionDone()
+{
+  return this->Mapper->GetFractionDone();
 }
 
 vtkSparseGridRayCastMapper* vtkSparseGridVolumeRepresentation::GetMapper()

@@ -11,6 +11,11 @@
  * many as PassTime (or the time ParaView allots the render: a preview while interacting) allows;
  * the GUI renders again while GetRefining() holds (pqSparseGridRefinement).
  *
+ * Progress: the mapper's progress events during a long pass (a still render) are this
+ * algorithm's, with the progress text "Refining Sparse Grid Volume": ParaView's progress handler,
+ * which observes every representation, shows them in the status bar (from the first server rank
+ * in client-server mode). Between passes the GUI shows GetFractionDone() itself.
+ *
  * @sa vtkSparseGridRayCastMapper vtkPVDataRepresentation
  */
 #ifndef vtkSparseGridVolumeRepresentation_h
@@ -80,6 +85,12 @@ public:
   /// GUI keeps rendering while this holds: continuous refinement.
   bool GetRefining();
 
+  /// The fraction of the image's rays cast since the last restart (the mapper's).
+  double GetFractionDone();
+
+  /// The text of this representation's progress, which the GUI shows between passes too.
+  static const char* GetRefiningProgressText();
+
   /// The mapper, for statistics (GetRankRays, GetLoadBalance, GetFractionDone ...).
   vtkSparseGridRayCastMapper* GetMapper();
 
@@ -101,6 +112,8 @@ protected:
   vtkNew<vtkPiecewiseFunction> DefaultOpacity;
 
   vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
+  /// The mapper's progress becomes this algorithm's, which ParaView's progress handler observes.
+  void ForwardProgress(vtkObject* mapper, unsigned long event, void* fraction);
   vtkSmartPointer<vtkImageData> Cache;
   double DataBounds[6];
   /// The view whose settings (FXAA off, no interactive image reduction) this holds while shown.

@@ -1,0 +1,292 @@
+"""Progress and the refinement delay in the ParaView GUI, built in and against two pvserver ranks."""
+
+# ctest labels: paraview mpi
+import json
+import os
+import subprocess
+
+from sgtesting.processes import MPI_ENV, pvserver
+
+# One GUI session in three phases, each ending after a quiet second (the delay and a second in phase 3):
+# 1. a still render of the whole image in one pass (the default pass time), whose progress events
+#    reach ParaView's progress handler, which feeds the status bar;
+# 2. six passes of RaysPerPass rays, the GUI rendering the five after the first and showing the
+#    fraction done between them (pqSparseGridRefinement's view-proxy progress events);
+# 3. a drag that ends, a second drag soon after its still render (well within the refinement delay),
+#    which cancels the passes, and its end, after which the passes resume no earlier than the delay.
+# Built in, the mapper's fraction is read at every event; client-server, it lives on the server.
+GUI_PROGRESS_SCRIPT = """
+import json, os, time, traceback
+out = os.environ["SPARSEGRID_GUI_OUT"]
+builtin = os.environ.get("SPARSEGRID_GUI_SERVER") is None
+
+
+def fail(code):  # the GUI shows tracebacks in its own window: keep them for the test
+    with open(os.path.join(out, "error.txt"), "w") as f:
+        f.write(traceback.format_exc())
+    os._exit(code)
+
+
+def finish(code, **result):
+    with open(os.path.join(out, "progress.json"), "w") as f:
+        json.dump(result, f)
+    os._exit(code)
+
+
+try:
+    from paraview.simple import *
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_DOUBLE, VTK_INT
+    import sparsegrid.SparseGridRepresentation  # typed access to the representation
+    settings = GetSettingsProxy("SparseGridSettings")
+    delay_property = settings.GetProperty("RefinementDelay")
+    state = {"phase": 0, "log": [], "quiet": None, "timers": {}}
+    state["settings"] = {"default": delay_property.GetDefaultValue(0),
+                         "value": settings.RefinementDelay}
+    src = SparseGridSource(Scene="galaxy", Level=7)
+    view = GetActiveViewOrCreate("RenderView")
+    rep = Show(src, view)
+    rep.SetRepresentationType("Sparse Grid Volume")
+    rep.ScalarOpacityUnitDistance = 0.05
+    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    width, height = 320, 240
+    view.ViewSize = [width, height]
+    view.OrientationAxesVisibility = 0
+    ResetCamera(view)
+    camera = view.GetActiveCamera()
+    interactor = view.GetInteractor()
+
+    def volume():  # the active representation exists once a render updated it
+        return rep.GetClientSideObject().GetActiveRepresentation()
+
+    def fraction_done():
+        return volume().GetFractionDone() if builtin else None
+
+    def log(kind, *values):
+        state["log"].append([state["phase"], kind, *values, time.time()])
+
+    handler = servermanager.ActiveConnection.Session.GetProgressHandler()
+
+    def handler_event(caller, event):
+        try:
+            if event == "ProgressEvent":
+                log("handler", caller.GetLastProgressText(), caller.GetLastProgress())
+            else:
+                log(event)
+        except Exception:
+            fail(4)
+
+    for event in ("StartEvent", "ProgressEvent", "EndEvent"):
+        handler.AddObserver(event, handler_event)
+
+    @calldata_type(VTK_DOUBLE)
+    def bar_event(caller, event, fraction):
+        try:
+            log("bar", fraction, fraction_done())
+        except Exception:
+            fail(4)
+
+    view.SMProxy.AddObserver("ProgressEvent", bar_event)
+
+    @calldata_type(VTK_DOUBLE)
+    def representation_event(caller, event, fraction):
+        log("representation", fraction, fraction_done())
+
+    def rendered(caller, event):
+        try:
+            log("render", fraction_done())
+            quiet_later()
+            if state.pop("drag_again", False):  # the still render after the first drag
+                after(100, drag_and_release)
+        except Exception:
+            fail(4)
+
+    def quiet_later():
+        if state["quiet"] is not None:
+            interactor.DestroyTimer(state["quiet"])
+        # In phase 3 the passes wait for the delay: quiet means a second more than that.
+        wait = 1000 + (settings.RefinementDelay if state["phase"] == 3 else 0)
+        state["quiet"] = interactor.CreateOneShotTimer(wait)
+
+    def after(milliseconds, action):
+        state["timers"][interactor.CreateOneShotTimer(milliseconds)] = action
+
+    def drag():  # as ParaView's interactor helper sees a mouse drag: start, a move, a render
+        log("start")
+        interactor.InvokeEvent("StartInteractionEvent")
+        camera.Azimuth(30)
+        interactor.InvokeEvent("InteractionEvent")
+        interactor.Render()
+
+    def release():  # the helper renders once more (still), then the refinement delay runs
+        log("end")
+        interactor.InvokeEvent("EndInteractionEvent")
+
+    def drag_and_release():
+        drag()
+        after(200, release)
+
+    def release_and_drag_again():  # the second drag starts soon after the first one's still render
+        state["drag_again"] = True
+        release()
+
+    def phase_done():
+        state["quiet"] = None
+        state["phase"] += 1
+        if state["phase"] == 1:
+            if builtin:
+                volume().AddObserver("ProgressEvent", representation_event)
+            camera.Azimuth(10)  # restarts the complete image the GUI rendered on Show
+            Render(view)  # the whole image in one still render
+        elif state["phase"] == 2:
+            rep.SparseGridRaysPerPass = width * height // (6 * ranks)  # six passes
+            camera.Azimuth(20)
+            Render(view)  # the first pass; the GUI renders the others
+        elif state["phase"] == 3:
+            drag()
+            after(200, release_and_drag_again)
+        else:
+            finish(0, log=state["log"], ranks=ranks, settings=state["settings"])
+
+    @calldata_type(VTK_INT)
+    def timer(caller, event, timer_id):
+        try:
+            if timer_id == state["watchdog"]:
+                finish(3, log=state["log"][-40:], phase=state["phase"])
+            elif timer_id == state["quiet"]:
+                phase_done()
+            elif timer_id in state["timers"]:
+                state["timers"].pop(timer_id)()
+        except Exception:
+            fail(5)
+
+    # Never leave a GUI behind (an event-loop timer: Python threads do not run while the GUI idles).
+    state["watchdog"] = interactor.CreateOneShotTimer(90000)
+    view.GetRenderWindow().AddObserver("EndEvent", rendered)
+    interactor.AddObserver("TimerEvent", timer)
+    # Phase 1 starts after a quiet second: a server rank forwards at most one progress event a second.
+    quiet_later()
+except Exception:
+    fail(1)
+"""
+
+DELAY_MS = 1500
+TEXT = "Refining Sparse Grid Volume"
+
+
+def gui_env(tmp_path, env):
+    """The GUI's own settings (no welcome dialog) with the refinement delay saved as a user's setting."""
+    config = tmp_path / "config" / "ParaView"
+    config.mkdir(parents=True, exist_ok=True)
+    (config / "ParaView5.11.0.ini").write_text("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
+    user_settings = {"settings": {"SparseGridSettings": {"RefinementDelay": DELAY_MS}}}
+    (config / "ParaView-UserSettings.json").write_text(json.dumps(user_settings))
+    return dict(env, XDG_CONFIG_HOME=str(tmp_path / "config"), SPARSEGRID_GUI_OUT=str(tmp_path))
+
+
+def run_gui(tmp_path, env, server=None):
+    script = tmp_path / "gui.py"
+    script.write_text(GUI_PROGRESS_SCRIPT)
+    command = ["paraview", f"--script={script}"]
+    if server:
+        command.insert(1, f"--server-url={server}")
+        env = dict(env, SPARSEGRID_GUI_SERVER=server)
+    result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=gui_env(tmp_path, env))
+    error, outcome = tmp_path / "error.txt", tmp_path / "progress.json"
+    assert result.returncode == 0, (
+        result.stdout + result.stderr + "".join(path.read_text() for path in (error, outcome) if path.exists())
+    )
+    return json.loads(outcome.read_text())
+
+
+def events(outcome, phase, kind):
+    return [entry[2:] for entry in outcome["log"] if entry[0] == phase and entry[1] == kind]
+
+
+def check_settings(outcome):
+    # The Sparse Grid settings proxy exists, defaults to no delay, and holds the user's saved value.
+    assert outcome["settings"] == {"default": 0, "value": DELAY_MS}
+
+
+def check_still_render_progress(outcome, builtin):
+    """Phase 1: what the status bar receives during one long render."""
+    log = [entry[1:] for entry in outcome["log"] if entry[0] == 1]
+    kinds = [entry[0] for entry in log]
+    handler = events(outcome, 1, "handler")
+    assert handler, log
+    percents = [percent for _, percent, _ in handler]
+    assert {text for text, _, _ in handler} == {TEXT}
+    assert percents == sorted(percents) and 0 <= percents[0] and percents[-1] < 100, percents
+    # Reported between the render's start and end of progress; the GUI showed no bar of its own after
+    # it: the image was complete.
+    first, last = kinds.index("handler"), len(kinds) - 1 - kinds[::-1].index("handler")
+    assert "StartEvent" in kinds[:first] and "EndEvent" in kinds[last:], kinds
+    assert "bar" not in kinds
+    if builtin:
+        # The representation reports the mapper's fraction about every 1% of the rays, rising, below 1
+        # while it renders; the handler passes some of them on, as whole percents.
+        reported = events(outcome, 1, "representation")
+        fractions = [fraction for fraction, _, _ in reported]
+        assert [fraction for _, fraction, _ in reported] == fractions
+        assert fractions == sorted(set(fractions)) and fractions[-1] < 1.0
+        assert 90 <= len(fractions) <= 100, len(fractions)
+        assert set(percents) <= {int(fraction * 100) for fraction in fractions}
+        assert events(outcome, 1, "render")[-1][0] == 1.0
+
+
+def check_pass_progress(outcome, builtin):
+    """Phase 2: the bar between the passes the GUI renders."""
+    bar = events(outcome, 2, "bar")
+    shown = [fraction for fraction, _, _ in bar[:-1]]
+    # Before each of the five passes the GUI renders, the fraction done so far; released at the end.
+    assert len(shown) == 5 and shown == sorted(set(shown)) and 0.0 < shown[0] and shown[-1] < 1.0, bar
+    assert bar[-1][0] == -1.0
+    if builtin:
+        assert [done for _, done, _ in bar[:-1]] == shown  # the mapper's fraction
+        assert bar[-1][1] == 1.0  # released once the image is complete
+        renders = [done for done, _ in events(outcome, 2, "render")]
+        assert shown == renders[:-1] and renders[-1] == 1.0
+
+
+def check_delay(outcome, builtin):
+    """Phase 3: no refinement pass starts before the delay after an interaction's end has passed."""
+    starts = [when for (when,) in events(outcome, 3, "start")]
+    ends = [when for (when,) in events(outcome, 3, "end")]
+    bar = events(outcome, 3, "bar")
+    shown = [when for fraction, _, when in bar if fraction >= 0]
+    # The second drag began within the delay of the first one's end: nothing refined in between.
+    assert len(starts) == len(ends) == 2 and starts[1] - ends[0] < DELAY_MS / 1000
+    assert not [when for when in shown if ends[0] <= when < starts[1]], bar
+    # After the second end the passes resumed, none before the delay, and completed.
+    assert shown and min(shown) - ends[1] >= DELAY_MS / 1000, (ends, bar)
+    assert bar[-1][0] == -1.0
+    if builtin:
+        assert bar[-1][1] == 1.0
+
+
+def check_refining_percents(outcome):
+    # Every progress of the rays lies strictly between 0 and 100%: the pipeline's own 0 and 1 of an
+    # update are not refinement.
+    percents = [entry[3] for entry in outcome["log"] if entry[1] == "handler" and entry[2] == TEXT]
+    assert percents and all(0 < percent < 100 for percent in percents), percents
+
+
+def check_all(outcome, builtin):
+    check_settings(outcome)
+    check_refining_percents(outcome)
+    check_still_render_progress(outcome, builtin)
+    check_pass_progress(outcome, builtin)
+    check_delay(outcome, builtin)
+
+
+def test_gui_shows_refinement_progress_and_honours_the_delay(tmp_path):
+    outcome = run_gui(tmp_path, os.environ)
+    assert outcome["ranks"] == 1
+    check_all(outcome, builtin=True)
+
+
+def test_gui_shows_refinement_progress_and_honours_the_delay_in_client_server_mode(tmp_path):
+    with pvserver(2, MPI_ENV) as (port, _):
+        outcome = run_gui(tmp_path, MPI_ENV, f"cs://localhost:{port}")
+    assert outcome["ranks"] == 2
+    check_all(outcome, builtin=False)
