@@ -99,33 +99,25 @@ int pqSparseGridRefinement::delayLeft(pqView* view) const
 }
 
 //------------------------------------------------------------------------------
-void pqSparseGridRefinement::refineLater(pqView* view, int milliseconds)
+void pqSparseGridRefinement::refineLater(pqView* view, int milliseconds, bool delay)
 {
-  QPointer<pqView> guarded(view);
-  QTimer::singleShot(milliseconds, this,
-    [this, guarded]()
-    {
-      if (guarded)
-      {
-        this->refine(guarded);
-      }
-    });
-}
-
-//------------------------------------------------------------------------------
-void pqSparseGridRefinement::refineAfterDelay(pqView* view, int milliseconds)
-{
-  // One wait a view: the renders after two drags' ends would otherwise each start one.
-  if (this->Delayed.contains(view))
+  // One wait for the delay a view: the renders after two drags' ends would each start one.
+  if (delay && this->Delayed.contains(view))
   {
     return;
   }
-  this->Delayed.insert(view);
+  if (delay)
+  {
+    this->Delayed.insert(view);
+  }
   QPointer<pqView> guarded(view);
   QTimer::singleShot(milliseconds, this,
-    [this, guarded, view]()
+    [this, guarded, view, delay]()
     {
-      this->Delayed.remove(view);
+      if (delay)
+      {
+        this->Delayed.remove(view);
+      }
       if (guarded)
       {
         this->refine(guarded);
@@ -155,7 +147,7 @@ void pqSparseGridRefinement::refine(pqView* view)
   }
   if (const int wait = this->delayLeft(view))
   {
-    this->refineAfterDelay(view, wait); // an interaction within the delay cancels it (Interacting)
+    this->refineLater(view, wait, true); // an interaction within the delay cancels it (Interacting)
     return;
   }
   this->showProgress(view, fraction);
@@ -232,7 +224,12 @@ void pqSparseGridRefinement::clearProgress(pqView* view)
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::updateProgressBar()
 {
-  pqProgressManager* manager = pqApplicationCore::instance()->getProgressManager();
+  pqApplicationCore* core = pqApplicationCore::instance();
+  pqProgressManager* manager = core ? core->getProgressManager() : nullptr;
+  if (!manager)
+  {
+    return; // the application is going away
+  }
   if (this->Progress.isEmpty())
   {
     if (this->HoldsProgressBar)

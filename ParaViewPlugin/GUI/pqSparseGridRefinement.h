@@ -61,10 +61,9 @@ private:
   void watch(pqView* view);
   /// Renders `view` again when one of its Sparse Grid Volumes is still refining.
   void refine(pqView* view);
-  /// refine(view) from the event loop after `milliseconds`, unless the view is gone by then.
-  void refineLater(pqView* view, int milliseconds);
-  /// refine(view) once the refinement delay is over, `milliseconds` from now; one wait a view.
-  void refineAfterDelay(pqView* view, int milliseconds);
+  /// refine(view) from the event loop after `milliseconds`, unless the view is gone by then;
+  /// `delay`: the wait for the refinement delay's end, of which a view has one at a time.
+  void refineLater(pqView* view, int milliseconds, bool delay = false);
   /// Milliseconds of the refinement delay still to wait since the last interaction ended.
   int delayLeft(pqView* view) const;
   /// The smallest fraction done of the visible Sparse Grid Volumes of `view` whose next render

@@ -290,3 +290,33 @@ def test_gui_shows_refinement_progress_and_honours_the_delay_in_client_server_mo
         outcome = run_gui(tmp_path, MPI_ENV, f"cs://localhost:{port}")
     assert outcome["ranks"] == 2
     check_all(outcome, builtin=False)
+
+
+# Edit > Settings > Sparse Grid, played by ParaView's own GUI test player: the tab and its Refinement Delay
+# field exist (a missing widget fails the playback), and OK saves the value with the user's settings.
+SETTINGS_PLAYBACK = """<?xml version="1.0" ?>
+<pqevents>
+  <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditSettings" />
+  <pqevent object="pqClientMainWindow/ApplicationSettings/tabBar" command="set_tab_with_text"
+           arguments="Sparse Grid" />
+  <pqevent object="{settings}/ProxyWidget/RefinementDelay/IntRangeWidget/LineEdit" command="set_string"
+           arguments="250" />
+  <pqevent object="pqClientMainWindow/ApplicationSettings/buttonBox/1QPushButton2" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/ApplicationSettings/buttonBox/1QPushButton0" command="activate" arguments="" />
+</pqevents>
+""".replace(
+    "{settings}",
+    "pqClientMainWindow/ApplicationSettings/stackedWidget/ScrollAreaSparseGridSettings/qt_scrollarea_viewport/Container",
+)
+
+
+def test_the_refinement_delay_is_set_in_the_settings_dialog_and_saved(tmp_path):
+    playback = tmp_path / "settings.xml"
+    playback.write_text(SETTINGS_PLAYBACK)
+    env = gui_env(tmp_path, os.environ)
+    result = subprocess.run(
+        ["paraview", f"--test-script={playback}", "--exit"], capture_output=True, text=True, timeout=120, env=env
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+    saved = json.loads((tmp_path / "config" / "ParaView" / "ParaView-UserSettings.json").read_text())
+    assert saved["settings"]["SparseGridSettings"] == {"RefinementDelay": 250}
