@@ -19,7 +19,7 @@
  * of the image's rays done ("Refining Sparse Grid Volume", the smallest fraction of the refining
  * views), held through pqProgressManager between the passes (with user input left unblocked, so
  * the user can interact) and released when the images are complete or an interaction starts.
- * The progress events of the representation update it during a long pass. Every change is also
+ * Built in, the representation's progress events update it during a long pass. Every change is also
  * reported as vtkCommand::ProgressEvent of the view's proxy with a double: the fraction shown, or
  * -1 once the bar is released (for scripts and tests, which cannot see the Qt widgets).
  *

@@ -10,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkProcessModule.h"
 #include "vtkRenderer.h"
 #include "vtkSparseGridImage.h"
 #include "vtkSparseGridRayCastMapper.h"
@@ -77,12 +78,23 @@ void vtkSparseGridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
+bool vtkSparseGridVolumeRepresentation::ReportsRayProgress()
+{
+  // A server's progress reaches its client while the client's render waits for the server's
+  // image; ParaView 5.11's GUI then repaints its status bar, which composes the window with OpenGL
+  // and leaves the view's OpenGL state broken ("Error in cache state" warnings as the image is
+  // pushed). Built in, the render runs in the GUI's own process and the bar repaints safely.
+  const int process = vtkProcessModule::GetProcessType();
+  return process == vtkProcessModule::PROCESS_CLIENT || process == vtkProcessModule::PROCESS_BATCH;
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridVolumeRepresentation::ForwardProgress(vtkObject*, unsigned long, void* fraction)
 {
   // The rays' progress lies strictly between 0 and 1; the mapper's pipeline update reports 0 and 1
   // around its (empty) execution, which is no refinement.
   const double done = *static_cast<double*>(fraction);
-  if (!(done > 0.0 && done < 1.0))
+  if (!(done > 0.0 && done < 1.0) || !ReportsRayProgress())
     return;
   // Named only while the rays progress: the representation's own updates keep the class name.
   this->SetProgressText(vtkSparseGridVolumeRepresentation::GetRefiningProgressText());

@@ -11,10 +11,12 @@
  * many as PassTime (or the time ParaView allots the render: a preview while interacting) allows;
  * the GUI renders again while GetRefining() holds (pqSparseGridRefinement).
  *
- * Progress: the mapper's progress events during a long pass (a still render) are this
- * algorithm's, with the progress text "Refining Sparse Grid Volume": ParaView's progress handler,
- * which observes every representation, shows them in the status bar (from the first server rank
- * in client-server mode). Between passes the GUI shows GetFractionDone() itself.
+ * Progress: built in (and in pvbatch), the mapper's progress events during a long pass (a still
+ * render) are this algorithm's, with the progress text "Refining Sparse Grid Volume", which
+ * ParaView's progress handler, observing every representation, shows in the status bar. Server
+ * processes report none: their progress would reach the GUI while its render waits for their
+ * image, and the status bar's repaint then breaks the view's OpenGL state. Between passes the GUI
+ * shows GetFractionDone() itself, in both modes.
  *
  * @sa vtkSparseGridRayCastMapper vtkPVDataRepresentation
  */
@@ -114,6 +116,9 @@ protected:
   vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
   /// The mapper's progress becomes this algorithm's, which ParaView's progress handler observes.
   void ForwardProgress(vtkObject* mapper, unsigned long event, void* fraction);
+  /// Whether the rays' progress is reported from this process: built in and in batch, not on a
+  /// server, whose progress would reach the GUI in the middle of its render.
+  static bool ReportsRayProgress();
   vtkSmartPointer<vtkImageData> Cache;
   double DataBounds[6];
   /// The view whose settings (FXAA off, no interactive image reduction) this holds while shown.

@@ -9,7 +9,7 @@ from sgtesting.processes import MPI_ENV, pvserver
 
 # One GUI session in three phases, each ending after a quiet second (the delay and a second in phase 3):
 # 1. a still render of the whole image in one pass (the default pass time), whose progress events
-#    reach ParaView's progress handler, which feeds the status bar;
+#    reach ParaView's progress handler, which feeds the status bar (built in; server ranks send none);
 # 2. six passes of RaysPerPass rays, the GUI rendering the five after the first and showing the
 #    fraction done between them (pqSparseGridRefinement's view-proxy progress events);
 # 3. a drag that ends, a second drag soon after its still render (well within the refinement delay),
@@ -196,6 +196,8 @@ def run_gui(tmp_path, env, server=None):
     assert result.returncode == 0, (
         result.stdout + result.stderr + "".join(path.read_text() for path in (error, outcome) if path.exists())
     )
+    # A status bar repainted in the middle of a render breaks the view's OpenGL state, which VTK reports.
+    assert "Error in cache state" not in result.stdout + result.stderr
     return json.loads(outcome.read_text())
 
 
@@ -213,25 +215,27 @@ def check_still_render_progress(outcome, builtin):
     log = [entry[1:] for entry in outcome["log"] if entry[0] == 1]
     kinds = [entry[0] for entry in log]
     handler = events(outcome, 1, "handler")
+    assert "bar" not in kinds  # the image was complete after the render: the GUI showed nothing
+    if not builtin:
+        # Server ranks report no rays' progress: it would reach the GUI in the middle of its render.
+        assert handler == [], log
+        return
     assert handler, log
     percents = [percent for _, percent, _ in handler]
     assert {text for text, _, _ in handler} == {TEXT}
     assert percents == sorted(percents) and 0 <= percents[0] and percents[-1] < 100, percents
-    # Reported between the render's start and end of progress; the GUI showed no bar of its own after
-    # it: the image was complete.
+    # Reported between the render's start and end of progress.
     first, last = kinds.index("handler"), len(kinds) - 1 - kinds[::-1].index("handler")
     assert "StartEvent" in kinds[:first] and "EndEvent" in kinds[last:], kinds
-    assert "bar" not in kinds
-    if builtin:
-        # The representation reports the mapper's fraction about every 1% of the rays, rising, below 1
-        # while it renders; the handler passes some of them on, as whole percents.
-        reported = events(outcome, 1, "representation")
-        fractions = [fraction for fraction, _, _ in reported]
-        assert [fraction for _, fraction, _ in reported] == fractions
-        assert fractions == sorted(set(fractions)) and fractions[-1] < 1.0
-        assert 90 <= len(fractions) <= 100, len(fractions)
-        assert set(percents) <= {int(fraction * 100) for fraction in fractions}
-        assert events(outcome, 1, "render")[-1][0] == 1.0
+    # The representation reports the mapper's fraction about every 1% of the rays, rising, below 1
+    # while it renders; the handler passes some of them on, as whole percents.
+    reported = events(outcome, 1, "representation")
+    fractions = [fraction for fraction, _, _ in reported]
+    assert [fraction for _, fraction, _ in reported] == fractions
+    assert fractions == sorted(set(fractions)) and fractions[-1] < 1.0
+    assert 90 <= len(fractions) <= 100, len(fractions)
+    assert set(percents) <= {int(fraction * 100) for fraction in fractions}
+    assert events(outcome, 1, "render")[-1][0] == 1.0
 
 
 def check_pass_progress(outcome, builtin):
@@ -264,16 +268,16 @@ def check_delay(outcome, builtin):
         assert bar[-1][1] == 1.0
 
 
-def check_refining_percents(outcome):
-    # Every progress of the rays lies strictly between 0 and 100%: the pipeline's own 0 and 1 of an
-    # update are not refinement.
+def check_refining_percents(outcome, builtin):
+    # Built in, every progress of the rays lies strictly between 0 and 100%: the pipeline's own 0 and 1
+    # of an update are not refinement. Client-server, the server reports none.
     percents = [entry[3] for entry in outcome["log"] if entry[1] == "handler" and entry[2] == TEXT]
-    assert percents and all(0 < percent < 100 for percent in percents), percents
+    assert all(0 < percent < 100 for percent in percents) and bool(percents) == builtin, percents
 
 
 def check_all(outcome, builtin):
     check_settings(outcome)
-    check_refining_percents(outcome)
+    check_refining_percents(outcome, builtin)
     check_still_render_progress(outcome, builtin)
     check_pass_progress(outcome, builtin)
     check_delay(outcome, builtin)
