@@ -11,6 +11,13 @@
  * many as PassTime (or the time ParaView allots the render: a preview while interacting) allows;
  * the GUI renders again while GetRefining() holds (pqSparseGridRefinement).
  *
+ * Progress: built in (and in pvbatch), the mapper's progress events during a long pass (a still
+ * render) are this algorithm's, with the progress text "Refining Sparse Grid Volume", which
+ * ParaView's progress handler, observing every representation, shows in the status bar. Server
+ * processes report none: their progress would reach the GUI while its render waits for their
+ * image, and the status bar's repaint then breaks the view's OpenGL state. Between passes the GUI
+ * shows GetFractionDone() itself, in both modes.
+ *
  * @sa vtkSparseGridRayCastMapper vtkPVDataRepresentation
  */
 #ifndef vtkSparseGridVolumeRepresentation_h
@@ -80,6 +87,12 @@ public:
   /// GUI keeps rendering while this holds: continuous refinement.
   bool GetRefining();
 
+  /// The fraction of the image's rays cast since the last restart (the mapper's).
+  double GetFractionDone();
+
+  /// The text of this representation's progress, which the GUI shows between passes too.
+  static const char* GetRefiningProgressText();
+
   /// The mapper, for statistics (GetRankRays, GetLoadBalance, GetFractionDone ...).
   vtkSparseGridRayCastMapper* GetMapper();
 
@@ -101,6 +114,11 @@ protected:
   vtkNew<vtkPiecewiseFunction> DefaultOpacity;
 
   vtkSmartPointer<vtkSparseGridRayCastMapper> Mapper;
+  /// The mapper's progress becomes this algorithm's, which ParaView's progress handler observes.
+  void ForwardProgress(vtkObject* mapper, unsigned long event, void* fraction);
+  /// Whether the rays' progress is reported from this process: built in and in batch, not on a
+  /// server, whose progress would reach the GUI in the middle of its render.
+  static bool ReportsRayProgress();
   vtkSmartPointer<vtkImageData> Cache;
   double DataBounds[6];
   /// The view whose settings (FXAA off, no interactive image reduction) this holds while shown.
