@@ -691,7 +691,10 @@ void vtkSparseGridRayCastMapper::CastChunk(Pass& pass, std::int64_t slots)
   in.SlotsDone += slots;
   pass.Slots += slots;
   pass.CastSeconds += SecondsSince(start);
-  in.OwnSecondsPerSlot = pass.Slots > 0 ? pass.CastSeconds / static_cast<double>(pass.Slots) : 0.0;
+  // A pass that casts nothing (its rays limit reached) keeps the last speed: an unknown speed
+  // would make the next pass cast the whole rest of the image at once.
+  if (pass.Slots > 0)
+    in.OwnSecondsPerSlot = pass.CastSeconds / static_cast<double>(pass.Slots);
 }
 
 //------------------------------------------------------------------------------

@@ -62,6 +62,23 @@ def test_first_pass_of_a_level_14_render_keeps_the_budget(level14):
     assert first * seconds_per_ray <= 2 * budget, (first, seconds_per_ray)
 
 
+def test_a_pass_at_the_rays_limit_keeps_the_speed_for_the_next():
+    """A render at the rays limit (a screenshot of a preview) casts nothing; the pass after the
+    limit is raised must still keep its budget, not cast the rest of the image at once."""
+    scene = galaxy_scene(13)
+    mapper, budget = scene.mapper, 0.05
+    mapper.SetPassTime(budget)
+    render_until_done(scene, limit=SIZE[0] * SIZE[1] // 100)
+    scene.window.Render()  # at the limit: no rays
+    assert mapper.GetLastPassRays() == 0
+    mapper.SetRaysLimit(0)
+    scene.window.Render()
+    rays = mapper.GetLastPassRays()
+    seconds_per_ray = mapper.GetRenderSeconds() / mapper.GetRays()
+    assert rays > 0 and mapper.IsRefining()  # not the whole rest of the image
+    assert rays * seconds_per_ray <= 2 * budget, (rays, seconds_per_ray)
+
+
 def test_previews_and_final_image_do_not_depend_on_the_budget():
     scene = galaxy_scene(8)
     mapper = scene.mapper
