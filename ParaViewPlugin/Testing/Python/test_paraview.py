@@ -12,7 +12,7 @@ import pytest
 import sparsegrid
 import sparsegrid.interop
 from sgtesting.images import read_png
-from sgtesting.paraview_gui import gui_env
+from sgtesting.paraview_gui import gui_env, gui_script
 from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
 from sgtesting.paths import PVSGRENDER, shared_data
 from sgtesting.processes import MPI_ENV, pvserver
@@ -405,23 +405,10 @@ def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
 # a render); a simulated mouse drag pauses it and restarts the sequence, which completes again. Built-in: the
 # passes are read from the mapper, and a one-pass render of the first camera equals the refined image.
 # Client-server: the mapper is on the server, so only the renders are counted.
-GUI_REFINEMENT_SCRIPT = """
-import hashlib, json, os, time, traceback
-out = os.environ["SPARSEGRID_GUI_OUT"]
-builtin = os.environ.get("SPARSEGRID_GUI_SERVER") is None
-
-
-def fail(code):  # the GUI shows tracebacks in its own window: keep them for the test
-    with open(os.path.join(out, "error.txt"), "w") as f:
-        f.write(traceback.format_exc())
-    os._exit(code)
-
-
-def finish(code, **result):
-    with open(os.path.join(out, "refinement.json"), "w") as f:
-        json.dump(result, f)
-    os._exit(code)
-
+GUI_REFINEMENT_SCRIPT = gui_script(
+    "refinement.json",
+    """
+import hashlib, time
 
 try:
     from paraview.simple import *
@@ -519,7 +506,8 @@ try:
     Render(view)  # the first pass; the GUI renders the others
 except Exception:
     fail(1)
-"""
+""",
+)
 
 
 def run_gui_refinement(tmp_path, env, server=None):

@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 
+from sgtesting.paraview_gui import gui_script
 from sgtesting.processes import MPI_ENV, pvserver
 
 # One GUI session in three phases, each ending after a quiet second (the delay and a second in phase 3):
@@ -15,23 +16,10 @@ from sgtesting.processes import MPI_ENV, pvserver
 # 3. a drag that ends, a second drag soon after its still render (well within the refinement delay),
 #    which cancels the passes, and its end, after which the passes resume no earlier than the delay.
 # Built in, the mapper's fraction is read at every event; client-server, it lives on the server.
-GUI_PROGRESS_SCRIPT = """
-import json, os, time, traceback
-out = os.environ["SPARSEGRID_GUI_OUT"]
-builtin = os.environ.get("SPARSEGRID_GUI_SERVER") is None
-
-
-def fail(code):  # the GUI shows tracebacks in its own window: keep them for the test
-    with open(os.path.join(out, "error.txt"), "w") as f:
-        f.write(traceback.format_exc())
-    os._exit(code)
-
-
-def finish(code, **result):
-    with open(os.path.join(out, "progress.json"), "w") as f:
-        json.dump(result, f)
-    os._exit(code)
-
+GUI_PROGRESS_SCRIPT = gui_script(
+    "progress.json",
+    """
+import time
 
 try:
     from paraview.simple import *
@@ -168,7 +156,8 @@ try:
     quiet_later()
 except Exception:
     fail(1)
-"""
+""",
+)
 
 DELAY_MS = 1500
 TEXT = "Refining Sparse Grid Volume"

@@ -6,6 +6,34 @@ import signal
 import subprocess
 
 
+def gui_script(result_file, body):
+    """A Python script for `paraview --script=`: `body` runs in the GUI with `out` (the folder of
+    $SPARSEGRID_GUI_OUT), `builtin` (no $SPARSEGRID_GUI_SERVER), `fail(code)` (writes the traceback
+    to error.txt: the GUI shows it in its own window otherwise) and `finish(code, **result)` (writes
+    the result to `result_file` as JSON); both end the GUI, which would otherwise wait for its user."""
+    return (
+        f"""
+import json, os, traceback
+out = os.environ["SPARSEGRID_GUI_OUT"]
+builtin = os.environ.get("SPARSEGRID_GUI_SERVER") is None
+
+
+def fail(code):
+    with open(os.path.join(out, "error.txt"), "w") as f:
+        f.write(traceback.format_exc())
+    os._exit(code)
+
+
+def finish(code, **result):
+    with open(os.path.join(out, "{result_file}"), "w") as f:
+        json.dump(result, f)
+    os._exit(code)
+
+"""
+        + body
+    )
+
+
 def gui_env(tmp_path, env, window_size=None, **extra):
     """The GUI's environment: its own settings (no welcome dialog, which would block a connection to a
     server given on the command line), and nothing from the user's. `window_size` (width, height) sets

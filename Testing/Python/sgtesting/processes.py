@@ -137,9 +137,20 @@ def mpi_ranks(launcher, marker, count):
 
 
 def free_port():
-    with socket.socket() as probe:
-        probe.bind(("localhost", 0))
-        return probe.getsockname()[1]
+    """A port no socket uses now, below the kernel's ephemeral range: a port from that range
+    (what binding port 0 gives) may become the source port of any new connection (Open MPI's
+    ranks open many) as soon as it is released, so a server started on it later could fail to
+    bind ("Address already in use")."""
+    with open("/proc/sys/net/ipv4/ip_local_port_range") as f:
+        ephemeral = int(f.read().split()[0])
+    while True:
+        port = random.randint(min(20000, ephemeral // 2), ephemeral - 1)
+        with socket.socket() as probe:
+            try:
+                probe.bind(("", port))
+                return port
+            except OSError:
+                continue
 
 
 @contextlib.contextmanager
@@ -148,7 +159,7 @@ def pvserver(ranks, env, launch=None):
     accepts connections (a fixed wait lost the race on a busy machine): yields the port and a
     ServerLog whose text is the server's output so far, all of it once the block has ended.
     `launch(port)`, when given, is the command that starts the servers instead."""
-    port = random.randint(20000, 40000)
+    port = free_port()
     command = launch(port) if launch else ["mpiexec", "-n", str(ranks), "pvserver", f"--server-port={port}"]
     server = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
     log = ServerLog()
