@@ -170,6 +170,18 @@ vtkSparseGridRayCastMapper::~vtkSparseGridRayCastMapper()
 }
 
 //------------------------------------------------------------------------------
+double* vtkSparseGridRayCastMapper::GetBounds()
+{
+  if (this->GetInput())
+  {
+    this->Update();
+    if (vtkSparseGridImage::GetBounds(this->GetInput(), this->Bounds))
+      return this->Bounds;
+  }
+  return this->Superclass::GetBounds();
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -277,6 +277,12 @@ public:
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
 
+  /// The sparse grid's box, on every rank: a producer's pieces other than 0 carry the grid with an
+  /// empty extent (vtkSparseGridImage::KeepExtentOnFirstPiece), whose bounds would give those
+  /// ranks' renderers other clipping planes, and so other ray ends, than rank 0's.
+  double* GetBounds() override;
+  using Superclass::GetBounds;
+
 protected:
   vtkSparseGridRayCastMapper();
   ~vtkSparseGridRayCastMapper() override;

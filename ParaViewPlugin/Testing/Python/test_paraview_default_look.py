@@ -175,7 +175,7 @@ def test_the_first_show_looks_the_same_on_two_server_ranks(tmp_path):
         for key in ("rgb", "opacity", "unit_distance", "bounds", "quantiles"):
             # Volume To Sparse Grid hierarchizes the pieces of the ranks: rounding (1e-14) differs.
             assert np.allclose(mine[key], theirs[key], rtol=1e-12, atol=1e-12), (name, key)
-    # The head's image is not compared: on two ranks a grid on this box (not a cube around the
-    # origin) renders differently from one rank with any transfer function (a known bug, see
-    # the closing note of this change), which this test is not about.
-    assert np.array_equal(images["galaxy"], PVBATCH["images"]["galaxy"])
+    # The head's box is not the unit cube around the origin: its ranks' renderers must clip
+    # alike (the mapper reports the grid's box on every rank, not its piece's empty extent).
+    for name in ("galaxy", "head"):
+        assert np.array_equal(images[name], PVBATCH["images"][name]), name
