@@ -12,7 +12,7 @@ import pytest
 import sparsegrid
 import sparsegrid.interop
 from sgtesting.images import read_png
-from sgtesting.paraview_gui import gui_env, gui_script
+from sgtesting.paraview_gui import gui_env, gui_script, run_gui_script
 from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
 from sgtesting.paths import PVSGRENDER, shared_data
 from sgtesting.processes import MPI_ENV, pvserver
@@ -511,18 +511,7 @@ except Exception:
 
 
 def run_gui_refinement(tmp_path, env, server=None):
-    script = tmp_path / "gui.py"
-    script.write_text(GUI_REFINEMENT_SCRIPT)
-    command = ["paraview", f"--script={script}"]
-    if server:
-        command.insert(1, f"--server-url={server}")
-        env = dict(env, SPARSEGRID_GUI_SERVER=server)
-    result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=gui_env(tmp_path, env))
-    error, outcome = tmp_path / "error.txt", tmp_path / "refinement.json"
-    assert result.returncode == 0, (
-        result.stdout + result.stderr + "".join(path.read_text() for path in (error, outcome) if path.exists())
-    )
-    return json.loads(outcome.read_text())
+    return run_gui_script(tmp_path, GUI_REFINEMENT_SCRIPT, "refinement.json", gui_env(tmp_path, env), server)[1]
 
 
 def renders_of(outcome, phase):

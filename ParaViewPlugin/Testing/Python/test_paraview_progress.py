@@ -5,7 +5,7 @@ import json
 import os
 import subprocess
 
-from sgtesting.paraview_gui import gui_script
+from sgtesting.paraview_gui import gui_env, gui_script, run_gui_script
 from sgtesting.processes import MPI_ENV, pvserver
 
 # One GUI session in three phases, each ending after a quiet second (the delay and a second in phase 3):
@@ -163,31 +163,21 @@ DELAY_MS = 1500
 TEXT = "Refining Sparse Grid Volume"
 
 
-def gui_env(tmp_path, env):
-    """The GUI's own settings (no welcome dialog) with the refinement delay saved as a user's setting."""
-    config = tmp_path / "config" / "ParaView"
-    config.mkdir(parents=True, exist_ok=True)
-    (config / "ParaView5.11.0.ini").write_text("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
+def settings_env(tmp_path, env):
+    """The GUI's own settings (gui_env) with the refinement delay saved as a user's setting."""
+    env = gui_env(tmp_path, env)
     user_settings = {"settings": {"SparseGridSettings": {"RefinementDelay": DELAY_MS}}}
-    (config / "ParaView-UserSettings.json").write_text(json.dumps(user_settings))
-    return dict(env, XDG_CONFIG_HOME=str(tmp_path / "config"), SPARSEGRID_GUI_OUT=str(tmp_path))
+    (tmp_path / "config" / "ParaView" / "ParaView-UserSettings.json").write_text(json.dumps(user_settings))
+    return env
 
 
 def run_gui(tmp_path, env, server=None):
-    script = tmp_path / "gui.py"
-    script.write_text(GUI_PROGRESS_SCRIPT)
-    command = ["paraview", f"--script={script}"]
-    if server:
-        command.insert(1, f"--server-url={server}")
-        env = dict(env, SPARSEGRID_GUI_SERVER=server)
-    result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=gui_env(tmp_path, env))
-    error, outcome = tmp_path / "error.txt", tmp_path / "progress.json"
-    assert result.returncode == 0, (
-        result.stdout + result.stderr + "".join(path.read_text() for path in (error, outcome) if path.exists())
+    result, outcome = run_gui_script(
+        tmp_path, GUI_PROGRESS_SCRIPT, "progress.json", settings_env(tmp_path, env), server, timeout=180
     )
     # A status bar repainted in the middle of a render breaks the view's OpenGL state, which VTK reports.
     assert "Error in cache state" not in result.stdout + result.stderr
-    return json.loads(outcome.read_text())
+    return outcome
 
 
 def events(outcome, phase, kind):
@@ -306,7 +296,7 @@ SETTINGS_PLAYBACK = """<?xml version="1.0" ?>
 def test_the_refinement_delay_is_set_in_the_settings_dialog_and_saved(tmp_path):
     playback = tmp_path / "settings.xml"
     playback.write_text(SETTINGS_PLAYBACK)
-    env = gui_env(tmp_path, os.environ)
+    env = settings_env(tmp_path, os.environ)
     result = subprocess.run(
         ["paraview", f"--test-script={playback}", "--exit"], capture_output=True, text=True, timeout=120, env=env
     )

@@ -1,5 +1,6 @@
 """The ParaView GUI in tests: its settings, and ParaView's own test playback (QtTesting XML)."""
 
+import json
 import os
 import pathlib
 import signal
@@ -45,6 +46,24 @@ def gui_env(tmp_path, env, window_size=None, **extra):
         settings += f"\n[MainWindow]\nSize=@Size({window_size[0]} {window_size[1]})\n"
     (config / "ParaView" / "ParaView5.11.0.ini").write_text(settings)
     return dict(env, XDG_CONFIG_HOME=str(config), SPARSEGRID_GUI_OUT=str(tmp_path), **extra)
+
+
+def run_gui_script(tmp_path, script, result_file, env, server=None, timeout=120):
+    """`paraview --script=` of a gui_script() text (against `server`, a cs:// URL, when given) in
+    the environment `env` made by gui_env; returns the GUI's run and its result file's JSON. The
+    failure shows the GUI's output, the traceback it kept and what it wrote so far."""
+    path = pathlib.Path(tmp_path) / "gui.py"
+    path.write_text(script)
+    command = ["paraview", f"--script={path}"]
+    if server:
+        command.insert(1, f"--server-url={server}")
+        env = dict(env, SPARSEGRID_GUI_SERVER=server)
+    result = subprocess.run(command, capture_output=True, text=True, timeout=timeout, env=env)
+    error, outcome = pathlib.Path(tmp_path) / "error.txt", pathlib.Path(tmp_path) / result_file
+    assert result.returncode == 0, (
+        result.stdout + result.stderr + "".join(p.read_text() for p in (error, outcome) if p.exists())
+    )
+    return result, json.loads(outcome.read_text())
 
 
 def play_gui_test(script, test_directory, env, server=None, timeout=240):
