@@ -28,7 +28,8 @@ paraview_add_plugin(SparseGridVis
   MODULES SparseGrid::Filters SparseGrid::Rendering SparseGrid::Representation
   SERVER_MANAGER_XML SparseGridVis.xml SparseGridVolume.xml SparseGridSettings.xml
   UI_INTERFACES ${refinement_interfaces}
-  SOURCES GUI/pqSparseGridRefinement.cxx GUI/pqSparseGridRefinement.h ${refinement_sources})
+  SOURCES GUI/pqSparseGridRefinement.cxx GUI/pqSparseGridRefinement.h
+    GUI/pqSparseGridProgressBar.cxx GUI/pqSparseGridProgressBar.h ${refinement_sources})
 target_include_directories(SparseGridVis PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/GUI")
 
 # Python sees the representation's own methods (statistics) as sparsegrid.SparseGridRepresentation.

@@ -1,10 +1,10 @@
 #include "pqSparseGridRefinement.h"
 
 #include "pqApplicationCore.h"
-#include "pqProgressManager.h"
 #include "pqRepresentation.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
+#include "pqSparseGridProgressBar.h"
 #include "pqView.h"
 #include "vtkClientServerStream.h"
 #include "vtkCommand.h"
@@ -34,6 +34,7 @@ pqSparseGridRefinement::~pqSparseGridRefinement() = default;
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::onStartup()
 {
+  this->Bar = new pqSparseGridProgressBar(this);
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(model, &pqServerManagerModel::viewAdded, this, &pqSparseGridRefinement::watch);
   QObject::connect(model, &pqServerManagerModel::preViewRemoved, this,
@@ -224,32 +225,14 @@ void pqSparseGridRefinement::clearProgress(pqView* view)
 //------------------------------------------------------------------------------
 void pqSparseGridRefinement::updateProgressBar()
 {
-  pqApplicationCore* core = pqApplicationCore::instance();
-  pqProgressManager* manager = core ? core->getProgressManager() : nullptr;
-  if (!manager)
+  if (!this->Bar)
   {
-    return; // the application is going away
+    return;
   }
   if (this->Progress.isEmpty())
   {
-    if (this->HoldsProgressBar)
-    {
-      manager->setEnableProgress(false);
-      manager->unblockEvents(this->InputWasUnblocked);
-      this->HoldsProgressBar = false;
-    }
+    this->Bar->release();
     return;
   }
-  if (!this->HoldsProgressBar)
-  {
-    // Held between the passes, when ParaView's progress of a render would hide it; a held bar
-    // blocks mouse and key presses, which must reach the views (an interaction stops the passes).
-    manager->setEnableProgress(true);
-    this->InputWasUnblocked = manager->unblockEvents(true);
-    this->HoldsProgressBar = true;
-  }
-  const double fraction = *std::min_element(this->Progress.begin(), this->Progress.end());
-  // As ParaView's progress handler rounds: down to a whole percent.
-  manager->setProgress(vtkSparseGridVolumeRepresentation::GetRefiningProgressText(),
-    static_cast<int>(fraction * 100.0));
+  this->Bar->show(*std::min_element(this->Progress.begin(), this->Progress.end()));
 }

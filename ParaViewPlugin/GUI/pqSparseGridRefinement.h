@@ -17,8 +17,8 @@
  *
  * Progress: while it renders refinement passes, the status bar's progress bar shows the fraction
  * of the image's rays done ("Refining Sparse Grid Volume", the smallest fraction of the refining
- * views), held through pqProgressManager between the passes (with user input left unblocked, so
- * the user can interact) and released when the images are complete or an interaction starts.
+ * views), held between the passes (pqSparseGridProgressBar, which says why ParaView's own progress
+ * is kept off it meanwhile) and released when the images are complete or an interaction starts.
  * Built in, the representation's progress events update it during a long pass. Every change is also
  * reported as vtkCommand::ProgressEvent of the view's proxy with a double: the fraction shown, or
  * -1 once the bar is released (for scripts and tests, which cannot see the Qt widgets).
@@ -37,6 +37,7 @@
 #include <QObject>
 #include <QSet>
 
+class pqSparseGridProgressBar;
 class pqView;
 class vtkClientServerStream;
 class vtkSMProxy;
@@ -89,8 +90,7 @@ private:
   QElapsedTimer SinceInteraction;                      ///< since the last interaction ended
   QMap<pqView*, double> Progress;                      ///< fraction done of each refining view
   QSet<pqView*> Delayed;                               ///< views waiting for the delay's end
-  bool HoldsProgressBar = false;                       ///< this holds pqProgressManager's bar
-  bool InputWasUnblocked = false; ///< pqProgressManager's unblockEvents before the hold
+  pqSparseGridProgressBar* Bar = nullptr;              ///< a child of this, from onStartup
   Q_DISABLE_COPY(pqSparseGridRefinement)
 };
 
