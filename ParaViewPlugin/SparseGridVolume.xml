@@ -41,9 +41,19 @@
           <Entry value="1" text="X-Ray"/>
           <Entry value="2" text="Maximum Intensity"/>
           <Entry value="3" text="Iso-Surfaces"/>
+          <Entry value="4" text="Slice"/>
         </EnumerationDomain>
-        <Documentation>How rays combine samples.</Documentation>
+        <Documentation>How rays combine samples. Slice shows the plane of Slice Type instead, opaque and in the colour map's colours: one evaluation per pixel where its ray meets the plane, so the plane is sampled at the view's resolution whatever the zoom.</Documentation>
       </IntVectorProperty>
+      <ProxyProperty name="SparseGridSliceFunction" command="SetSliceFunction" label="Slice Type">
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="implicit_functions" name="Plane"/>
+        </ProxyListDomain>
+        <Documentation>The plane the Slice render mode shows (the plane widget moves it).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SparseGridRenderMode" value="4"/>
+        </Hints>
+      </ProxyProperty>
       <DoubleVectorProperty name="SparseGridIsoSurfaces" command="AddIsoSurface" clean_command="RemoveAllIsoSurfaces"
         repeat_command="1" number_of_elements_per_command="5" number_of_elements="0" default_values="">
         <Documentation>Iso-surfaces: value, red, green, blue, opacity for each.</Documentation>
@@ -113,6 +123,7 @@
         <ExposedProperties>
           <Property name="SparseGridRenderMode"/>
           <Property name="SparseGridIsoSurfaces"/>
+          <Property name="SparseGridSliceFunction"/>
           <Property name="SparseGridSampleDistance"/>
           <Property name="SparseGridEpsilon"/>
           <Property name="SparseGridEvaluation"/>

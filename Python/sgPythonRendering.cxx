@@ -8,6 +8,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+
 namespace py = pybind11;
 using namespace sparsegrid;
 
@@ -42,7 +44,8 @@ void BindRendering(py::module_& m)
       py::array_t<double, py::array::c_style | py::array::forcecast> tfTable, double unitDistance,
       double xrayScale, std::vector<std::tuple<double, std::array<double, 3>, double>> iso,
       bool shade, int threads, py::object pixels, py::object depthLimit,
-      const std::string& evaluation, const std::string& lod, bool skipEmpty, int blockLevel)
+      const std::string& evaluation, const std::string& lod, bool skipEmpty, int blockLevel,
+      py::object slice)
     {
       if (matrix.size() != 16)
         throw py::value_error("view_projection must be a 4x4 matrix");
@@ -70,6 +73,16 @@ void BindRendering(py::module_& m)
       settings.LevelOfDetail = lod == "global" ? Truncation::Global : Truncation::Blockwise;
       settings.SkipEmptySpace = skipEmpty;
       settings.BlockLevel = blockLevel;
+      if (!slice.is_none())
+      {
+        const auto plane = slice.cast<std::pair<std::array<double, 3>, std::array<double, 3>>>();
+        settings.Slice = { plane.first, plane.second };
+      }
+      else
+      {
+        const Bounds& b = grid.GetBounds();
+        settings.Slice.Origin = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+      }
       RayCamera camera;
       std::copy(matrix.data(), matrix.data() + 16, camera.ViewProjection.begin());
       camera.Width = width;
@@ -133,8 +146,11 @@ void BindRendering(py::module_& m)
     py::arg("shade") = false, py::arg("threads") = 0, py::arg("pixels") = py::none(),
     py::arg("depth_limit") = py::none(), py::arg("evaluation") = "auto",
     py::arg("lod") = "blockwise", py::arg("skip_empty") = true, py::arg("block_level") = -1,
+    py::arg("slice") = py::none(),
     "Ray-cast `grid` for a camera given by its row-major world->clip matrix. Returns (rgba, depth, "
     "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom. "
+    "mode: dvr, xray, mip, iso or slice; slice: the plane of mode slice as (origin, normal) "
+    "(default: through the box's centre, normal to z). "
     "evaluation: auto, direct or incremental; lod: how eps drops subspaces on the incremental path "
     "(blockwise or global); skip_empty: jump over blocks that cannot contribute.");
 
@@ -212,7 +228,7 @@ void BindRendering(py::module_& m)
   m.def(
     "ray_ends",
     [](py::array_t<double, py::array::c_style | py::array::forcecast> matrix, int width, int height,
-      const Bounds& bounds, py::object depthLimit)
+      const Bounds& bounds, py::object depthLimit, py::object slice)
     {
       if (matrix.size() != 16)
         throw py::value_error("view_projection must be a 4x4 matrix");
@@ -223,19 +239,28 @@ void BindRendering(py::module_& m)
       camera.Width = width;
       camera.Height = height;
       const std::vector<float> limit = DepthLimits(depthLimit, width, height);
+      std::optional<Plane> plane;
+      if (!slice.is_none())
+      {
+        const auto given = slice.cast<std::pair<std::array<double, 3>, std::array<double, 3>>>();
+        plane = Plane{ given.first, given.second };
+      }
       std::vector<unsigned char> ends;
       {
         py::gil_scoped_release release;
-        ends = RayEnds(camera, bounds, limit.empty() ? nullptr : limit.data());
+        ends = RayEnds(
+          camera, bounds, limit.empty() ? nullptr : limit.data(), plane ? &*plane : nullptr);
       }
       py::array_t<std::uint8_t> out(static_cast<py::ssize_t>(ends.size()));
       std::copy(ends.begin(), ends.end(), out.mutable_data());
       return out;
     },
     py::arg("view_projection"), py::arg("width"), py::arg("height"), py::arg("bounds"),
-    py::arg("depth_limit") = py::none(),
+    py::arg("depth_limit") = py::none(), py::arg("slice") = py::none(),
     "How each flat pixel's ray ends for a volume filling `bounds` (xmin, xmax, ymin, ymax, zmin, "
-    "zmax): 0 crosses it, 1 is stopped by the geometry at `depth_limit` inside it, 2 misses it.");
+    "zmax): 0 crosses it, 1 is stopped by the geometry at `depth_limit` inside it, 2 misses it. "
+    "With `slice` (origin, normal), only that plane is shown: 0 meets it inside the box before "
+    "the geometry, 2 misses it.");
   m.def(
     "preview_sources",
     [](int width, int height, std::int64_t rendered, py::object rayEnds)

@@ -17,11 +17,13 @@
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedCharArray.h"
@@ -185,7 +187,7 @@ double* vtkSparseGridRayCastMapper::GetBounds()
 void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* modes[] = { "dvr", "xray", "mip", "iso" };
+  const char* modes[] = { "dvr", "xray", "mip", "iso", "slice" };
   os << indent << "RenderMode: " << modes[this->RenderMode] << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "Epsilon: " << this->Epsilon << "\n";
@@ -213,10 +215,9 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 //------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::SetRenderMode(int mode)
 {
-  mode =
-    std::min(std::max(mode, static_cast<int>(EMISSION_ABSORPTION)), static_cast<int>(ISO_SURFACES));
-  const int blend[] = { COMPOSITE_BLEND, ADDITIVE_BLEND, MAXIMUM_INTENSITY_BLEND,
-    ISOSURFACE_BLEND };
+  mode = std::min(std::max(mode, static_cast<int>(EMISSION_ABSORPTION)), static_cast<int>(SLICE));
+  const int blend[] = { COMPOSITE_BLEND, ADDITIVE_BLEND, MAXIMUM_INTENSITY_BLEND, ISOSURFACE_BLEND,
+    SLICE_BLEND };
   if (this->RenderMode == mode && this->BlendMode == blend[mode])
     return;
   this->RenderMode = mode;
@@ -237,11 +238,13 @@ void vtkSparseGridRayCastMapper::SetBlendMode(int mode)
       return this->SetRenderMode(MAXIMUM_INTENSITY);
     case ISOSURFACE_BLEND:
       return this->SetRenderMode(ISO_SURFACES);
+    case SLICE_BLEND:
+      return this->SetRenderMode(SLICE);
     default:
       vtkWarningMacro("Blend mode "
         << mode
         << " is not supported by the sparse grid ray caster (it "
-           "has composite, maximum intensity, additive and iso-surface);"
+           "has composite, maximum intensity, additive, iso-surface and slice);"
            " the render mode stays as it is.");
   }
 }
@@ -440,7 +443,39 @@ sparsegrid::RenderSettings vtkSparseGridRayCastMapper::SettingsFor(vtkVolume* vo
   settings.Diffuse = property->GetDiffuse(0);
   settings.Specular = property->GetSpecular(0);
   settings.SpecularPower = property->GetSpecularPower(0);
+  if (this->RenderMode == SLICE)
+    settings.Slice = SlicePlane(volume);
   return settings;
+}
+
+//------------------------------------------------------------------------------
+sparsegrid::Plane vtkSparseGridRayCastMapper::SlicePlane(vtkVolume* volume)
+{
+  auto* plane = vtkPlane::SafeDownCast(volume->GetProperty()->GetSliceFunction());
+  if (!plane)
+    throw std::invalid_argument("slice mode needs a vtkPlane as the volume property's slice "
+                                "function (vtkVolumeProperty::SetSliceFunction)");
+  // The rays run in the volume's own coordinates: the world plane is brought there, its origin
+  // by the inverse of the volume's matrix, its normal by the matrix's transpose.
+  vtkNew<vtkMatrix4x4> toVolume;
+  vtkMatrix4x4::Invert(volume->GetMatrix(), toVolume);
+  double origin[4] = { 0, 0, 0, 1 }, normal[3];
+  plane->GetOrigin(origin);
+  plane->GetNormal(normal);
+  // The plane's zero set, which a subclass may shift off its origin (ParaView's offset).
+  const double shift = plane->EvaluateFunction(origin) / vtkMath::Dot(normal, normal);
+  for (int a = 0; a < 3; ++a)
+    origin[a] -= shift * normal[a];
+  toVolume->MultiplyPoint(origin, origin);
+  sparsegrid::Plane slice;
+  for (int a = 0; a < 3; ++a)
+  {
+    slice.Origin[a] = origin[a] / origin[3];
+    slice.Normal[a] = 0.0;
+    for (int k = 0; k < 3; ++k)
+      slice.Normal[a] += volume->GetMatrix()->GetElement(k, a) * normal[k];
+  }
+  return slice;
 }
 
 //------------------------------------------------------------------------------
@@ -564,6 +599,8 @@ std::string vtkSparseGridRayCastMapper::RestartKey(const Pass& pass)
   for (const auto& iso : s.Surfaces)
     key << iso.Value << ',' << iso.Color[0] << ',' << iso.Color[1] << ',' << iso.Color[2] << ','
         << iso.Opacity << ' ';
+  for (int a = 0; a < 3; ++a)
+    key << s.Slice.Origin[a] << ',' << s.Slice.Normal[a] << ' ';
   std::uint64_t depthHash = sparsegrid::HashStart;
   for (float z : pass.DepthLimit)
   {
@@ -602,7 +639,8 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
       std::make_unique<sparsegrid::RayDistribution>(in.Order, pass.Ranks, selection);
     in.Choice = selection;
   }
-  in.RayEnds = sparsegrid::RayEnds(pass.Camera, grid.GetBounds(), pass.DepthLimit.data());
+  in.RayEnds = sparsegrid::RayEnds(pass.Camera, grid.GetBounds(), pass.DepthLimit.data(),
+    this->RenderMode == SLICE ? &pass.Settings.Slice : nullptr);
   in.SlotsDone = 0;
   in.Passes = 0;
   in.Interrupted = false;

@@ -47,8 +47,9 @@
 class vtkMultiProcessController;
 namespace sparsegrid
 {
+struct Plane;
 struct RenderSettings;
-}
+} // namespace sparsegrid
 class vtkRenderWindow;
 class vtkUnsignedCharArray;
 
@@ -64,7 +65,8 @@ public:
     EMISSION_ABSORPTION = 0,
     XRAY,
     MAXIMUM_INTENSITY,
-    ISO_SURFACES
+    ISO_SURFACES,
+    SLICE ///< the volume property's slice function (a vtkPlane), opaque, in its colours
   };
 
   ///@{
@@ -72,14 +74,17 @@ public:
   /// SetRenderMode sets the matching BlendMode and SetBlendMode the matching RenderMode.
   void SetRenderMode(int mode);
   vtkGetMacro(RenderMode, int);
-  /// By name: dvr, xray, mip, iso. Returns false (with an error) for another name.
+  /// By name: dvr, xray, mip, iso, slice. Returns false (with an error) for another name.
   bool SetRenderModeByName(const char* name);
   ///@}
 
   /// VTK's blend modes map onto the render modes: COMPOSITE_BLEND to EMISSION_ABSORPTION,
   /// MAXIMUM_INTENSITY_BLEND to MAXIMUM_INTENSITY, ADDITIVE_BLEND to XRAY (the line integral of the
-  /// value, shown as 1 - exp(-XRayScale * integral)) and ISOSURFACE_BLEND to ISO_SURFACES. The
-  /// others (minimum and average intensity, slice) are refused with a warning, the mode unchanged.
+  /// value, shown as 1 - exp(-XRayScale * integral)), ISOSURFACE_BLEND to ISO_SURFACES and
+  /// SLICE_BLEND to SLICE: as VTK's GPU ray caster, the plane is the volume property's slice
+  /// function, a vtkPlane in world coordinates. Slices evaluate the grid once per pixel, where the
+  /// ray meets the plane, so they are sampled at the view's resolution whatever the zoom. The
+  /// others (minimum and average intensity) are refused with a warning, the mode unchanged.
   void SetBlendMode(int mode) override;
 
   ///@{
@@ -318,6 +323,8 @@ private:
   void Prepare(vtkRenderer* renderer, vtkVolume* volume, Pass& pass);
   /// Settings from the mapper and the volume property.
   sparsegrid::RenderSettings SettingsFor(vtkVolume* volume);
+  /// Slice mode: the volume property's slice plane in the volume's coordinates.
+  static sparsegrid::Plane SlicePlane(vtkVolume* volume);
   /// Local mode: the nearest geometry of all ranks becomes the depth limit, its colours
   /// MergedFrame (collective when there are several ranks).
   void MergeGeometry(Pass& pass);

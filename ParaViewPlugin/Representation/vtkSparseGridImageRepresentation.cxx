@@ -62,7 +62,8 @@ std::string vtkSparseGridImageRepresentation::RefusalMessage(const char* key)
     message << " of " << double(dimensions[0]) * dimensions[1] * dimensions[2] << " points";
   }
   message << "; refused, the Outline is shown instead. Show sparse grids as 'Sparse Grid Volume' "
-             "or 'Outline', and slice them with the Sparse Grid Slice filter.";
+             "or 'Outline'. To slice one at the view's resolution, choose the Sparse Grid Volume's "
+             "Slice mode; the Sparse Grid Slice filter makes a slice as data.";
   return message.str();
 }
 

@@ -3,6 +3,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkImageData.h"
+#include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
@@ -302,6 +303,11 @@ void vtkSparseGridVolumeRepresentation::SetScalarOpacityUnitDistance(double dist
 void vtkSparseGridVolumeRepresentation::SetShade(bool shade)
 {
   this->Property->SetShade(shade);
+}
+
+void vtkSparseGridVolumeRepresentation::SetSliceFunction(vtkImplicitFunction* plane)
+{
+  this->Property->SetSliceFunction(plane);
 }
 
 void vtkSparseGridVolumeRepresentation::SetAmbient(double value)

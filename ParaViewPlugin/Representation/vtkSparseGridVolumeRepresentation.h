@@ -31,6 +31,7 @@
 
 class vtkImageData;
 class vtkPiecewiseFunction;
+class vtkImplicitFunction;
 class vtkPVRenderView;
 class vtkScalarsToColors;
 class vtkSparseGridRayCastMapper;
@@ -61,6 +62,8 @@ public:
   void SetDiffuse(double value);
   void SetSpecular(double value);
   void SetSpecularPower(double value);
+  /// The plane of the Slice render mode (ParaView's plane widget edits it).
+  void SetSliceFunction(vtkImplicitFunction* plane);
   ///@}
 
   ///@{

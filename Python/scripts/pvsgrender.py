@@ -22,7 +22,13 @@ READERS = {
     "vtkSGppReader": "SGppGridReader",
     "vtkTasmanianReader": "TasmanianGridReader",
 }
-MODES = {"dvr": "Emission-Absorption", "xray": "X-Ray", "mip": "Maximum Intensity", "iso": "Iso-Surfaces"}
+MODES = {
+    "dvr": "Emission-Absorption",
+    "xray": "X-Ray",
+    "mip": "Maximum Intensity",
+    "iso": "Iso-Surfaces",
+    "slice": "Slice",
+}
 
 
 def main(argv=None):
@@ -32,7 +38,7 @@ def main(argv=None):
     from paraview import servermanager
     from sparsegrid import look
     from sparsegrid._outputs import atomic_output
-    from sparsegrid.rendering import image_levels
+    from sparsegrid.rendering import image_levels, slice_plane
 
     args = parse(argv)
     if args.file:
@@ -68,7 +74,8 @@ def main(argv=None):
     volume.SetRepresentationType("Sparse Grid Volume")
     # The look of sgrender.py (sparsegrid.look): the same control points.
     lut = pv.GetColorTransferFunction("sparsegrid")
-    lut.RGBPoints = [v for point in look.color_points(start, hi, args.colormap) for v in point]
+    colors_from = lo if args.mode == "slice" else start  # a slice shows the whole range
+    lut.RGBPoints = [v for point in look.color_points(colors_from, hi, args.colormap) for v in point]
     opacity = pv.GetOpacityTransferFunction("sparsegrid")
     opacity.Points = [v for value, alpha in look.opacity_points(lo, hi, start) for v in (value, alpha, 0.5, 0.0)]
     volume.LookupTable = lut
@@ -87,6 +94,10 @@ def main(argv=None):
         ]
     if args.mode == "xray":
         volume.SparseGridXRayScale = 2.0 / (max(abs(lo), abs(hi)) * box)
+    if args.mode == "slice":
+        plane = slice_plane(bounds, args.slice)
+        volume.SparseGridSliceFunction.Origin = plane.GetOrigin()
+        volume.SparseGridSliceFunction.Normal = plane.GetNormal()
     view.ResetCamera(bounds)
     camera = view.GetActiveCamera()
     camera.Azimuth(args.azimuth)

@@ -56,6 +56,7 @@ def main(argv=None):
         colormap=args.colormap,
         iso=args.iso,
         view=(args.azimuth, args.elevation),
+        slice=args.slice,
     )
     mapper = scene.mapper
     mapper.SetSampleDistance(world_step(args.step, image))

@@ -15,7 +15,7 @@ from ._outputs import write_text
 # The description both scripts' --help shows.
 DESCRIPTION = "Render a sparse grid with the parallel progressive ray caster, on any number of MPI ranks."
 
-RENDER_MODES = ("dvr", "xray", "mip", "iso")
+RENDER_MODES = ("dvr", "xray", "mip", "iso", "slice")
 MAX_SIZE = 16384  # pixels per side
 MAX_THREADS = 1024  # the mapper's own bound (it would clamp silently)
 MAX_PREVIEWS = 100  # each preview is one pass and one image
@@ -52,6 +52,21 @@ def parse_iso(text):
     return surfaces
 
 
+def parse_plane(text):
+    """'ox,oy,oz,nx,ny,nz' -> ((ox, oy, oz), (nx, ny, nz)), or None for ''; ValueError saying why."""
+    if not text.strip():
+        return None
+    try:
+        numbers = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise ValueError(f"'{text}' is not six comma-separated numbers") from None
+    if len(numbers) != 6 or not all(math.isfinite(v) for v in numbers):
+        raise ValueError(f"'{text}' is not six finite numbers (a point and a normal)")
+    if not any(numbers[3:]):
+        raise ValueError("the normal must not be zero")
+    return tuple(numbers[:3]), tuple(numbers[3:])
+
+
 def parse(argv):
     parser = argparse.ArgumentParser(description=DESCRIPTION)
     source = parser.add_mutually_exclusive_group()
@@ -75,6 +90,12 @@ def parse(argv):
         default="",
         metavar="VALUE:OPACITY,...",
         help="iso-surfaces for --mode iso, e.g. 0.5:1,0.25:0.3 (default: at 30 %% and 60 %% of the value range)",
+    )
+    parser.add_argument(
+        "--slice",
+        default="",
+        metavar="OX,OY,OZ,NX,NY,NZ",
+        help="the plane of --mode slice: a point and the normal (default: the box's centre, normal to z)",
     )
     parser.add_argument("--azimuth", type=float, default=30.0, help="camera azimuth in degrees")
     parser.add_argument(
@@ -129,6 +150,12 @@ def parse(argv):
         parser.error(f"--iso: {error}")
     if args.iso is not None and args.mode != "iso":
         parser.error("--iso needs --mode iso")
+    try:
+        args.slice = parse_plane(args.slice)
+    except ValueError as error:
+        parser.error(f"--slice: {error}")
+    if args.slice is not None and args.mode != "slice":
+        parser.error("--slice needs --mode slice")
     try:
         args.previews = sorted({float(p) for p in args.previews.split(",") if p.strip()})
     except ValueError:

@@ -21,7 +21,7 @@ from .SparseGridRendering import vtkSparseGridRayCastMapper
 from ._outputs import atomic_output
 from ._vtk import from_image
 
-MODES = ("dvr", "xray", "mip", "iso")
+MODES = ("dvr", "xray", "mip", "iso", "slice")
 
 
 def default_property(lo, hi, box_size, start=None, colormap="cool-to-warm"):
@@ -40,6 +40,18 @@ def default_property(lo, hi, box_size, start=None, colormap="cool-to-warm"):
     prop.SetScalarOpacityUnitDistance(box_size / 40.0)
     prop.SetInterpolationTypeToLinear()
     return prop
+
+
+def slice_plane(bounds, plane=None):
+    """A vtkPlane: `plane` (origin, normal), or through the centre of `bounds`, normal to z."""
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+
+    result = vtkPlane()
+    if plane is None:
+        plane = ([0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)], (0.0, 0.0, 1.0))
+    result.SetOrigin(*plane[0])
+    result.SetNormal(*plane[1])
+    return result
 
 
 def image_levels(image):
@@ -61,9 +73,12 @@ class Scene:
         colormap="cool-to-warm",
         iso=None,
         view=(30.0, 20.0),
+        slice=None,
     ):
-        """`iso`: [(value, opacity)] surfaces for mode "iso" (default: sparsegrid.look's); `view`:
-        the camera's (azimuth, elevation) in degrees from the default view down the z axis."""
+        """`iso`: [(value, opacity)] surfaces for mode "iso" (default: sparsegrid.look's); `slice`:
+        the plane (origin, normal) of mode "slice" (default: through the box's centre, normal to z),
+        coloured over the whole value range; `view`: the camera's (azimuth, elevation) in degrees
+        from the default view down the z axis."""
         if mode not in MODES:
             raise ValueError(f"unknown mode '{mode}'; choose one of {', '.join(MODES)}")
         self.mapper = vtkSparseGridRayCastMapper()
@@ -81,7 +96,9 @@ class Scene:
             self.mapper.SetXRayScale(2.0 / (max(abs(lo), abs(hi)) * box))
         self.volume = vtkVolume()
         self.volume.SetMapper(self.mapper)
-        self.volume.SetProperty(default_property(lo, hi, box, start, colormap))
+        self.volume.SetProperty(default_property(lo, hi, box, lo if mode == "slice" else start, colormap))
+        if mode == "slice":
+            self.volume.GetProperty().SetSliceFunction(slice_plane(bounds, slice))
         self.renderer = vtkRenderer()
         self.renderer.SetBackground(0.08, 0.08, 0.1)
         self.renderer.AddVolume(self.volume)

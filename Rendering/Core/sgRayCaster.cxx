@@ -69,6 +69,19 @@ bool ClipToBox(const Bounds& b, const PixelRay& r, double& t0, double& t1)
   return t1 > t0;
 }
 
+/// The ray parameter t in [t0, t1] where the ray meets the plane; false when it does not (a ray
+/// in the plane's direction never does: the plane has no thickness).
+bool MeetPlane(const Plane& plane, const PixelRay& r, double t0, double t1, double& t)
+{
+  const double along = Dot(plane.Normal, r.D);
+  if (along == 0.0)
+    return false;
+  const Vec3 toOrigin = { plane.Origin[0] - r.Near[0], plane.Origin[1] - r.Near[1],
+    plane.Origin[2] - r.Near[2] };
+  t = Dot(plane.Normal, toOrigin) / along;
+  return t >= t0 && t <= t1;
+}
+
 /// Ambient + diffuse colour plus specular highlight with a headlight (light along the view).
 std::array<double, 3> Shade(const RenderSettings& s, const std::array<double, 3>& color,
   const Vec3& gradient, const Vec3& view)
@@ -112,7 +125,10 @@ RenderMode RenderModeFromName(const std::string& name)
     return RenderMode::MaximumIntensity;
   if (name == "iso")
     return RenderMode::IsoSurfaces;
-  throw std::invalid_argument("unknown render mode '" + name + "'; choose dvr, xray, mip or iso");
+  if (name == "slice")
+    return RenderMode::Slice;
+  throw std::invalid_argument(
+    "unknown render mode '" + name + "'; choose dvr, xray, mip, iso or slice");
 }
 
 //------------------------------------------------------------------------------
@@ -145,14 +161,20 @@ RayCaster::RayCaster(
     throw std::invalid_argument("the X-ray scale must be positive");
   if (!(settings.Epsilon >= 0.0) || !std::isfinite(settings.Epsilon))
     throw std::invalid_argument("the level-of-detail tolerance must be finite and >= 0");
+  const Plane& slice = settings.Slice;
+  const double normal = Dot(slice.Normal, slice.Normal);
+  if (settings.Mode == RenderMode::Slice &&
+    (!(normal > 0.0) || !std::isfinite(normal) || !std::isfinite(Dot(slice.Origin, slice.Origin))))
+    throw std::invalid_argument("the slice plane needs a finite origin and a non-zero normal");
 
   this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
 
   const double finestCell = std::ldexp(smallest, -grid.GetLevel());
-  const bool incremental = settings.Evaluation == EvaluationMethod::Incremental ||
-    (settings.Evaluation == EvaluationMethod::Automatic &&
-      (settings.Mode != RenderMode::EmissionAbsorption ||
-        this->Step <= IncrementalStepLimit * finestCell));
+  const bool incremental = settings.Mode != RenderMode::Slice &&
+    (settings.Evaluation == EvaluationMethod::Incremental ||
+      (settings.Evaluation == EvaluationMethod::Automatic &&
+        (settings.Mode != RenderMode::EmissionAbsorption ||
+          this->Step <= IncrementalStepLimit * finestCell)));
   if (incremental)
   {
     const int blockLevel = settings.BlockLevel < 0 ? BlockTable::DefaultBlockLevel(grid.GetLevel())
@@ -314,10 +336,31 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
   const double length = r.Length;
   const Vec3 view = { -d[0] / length, -d[1] / length, -d[2] / length };
   const Ray ray{ camera, nearPoint, d, length, t0, t1, view };
-  if (walker)
+  if (this->Settings.Mode == RenderMode::Slice)
+    this->SliceRay(ray, rgba, depthOut, samples);
+  else if (walker)
     this->WalkRay(ray, *walker, rgba, depthOut, samples);
   else
     this->Sample(ray, rgba, depthOut, samples);
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::SliceRay(const Ray& ray, float* rgba, float* depthOut, std::int64_t& samples) const
+{
+  double t;
+  if (!MeetPlane(
+        this->Settings.Slice, PixelRay{ ray.Near, ray.D, ray.Length, ray.T1 }, ray.T0, ray.T1, t))
+    return;
+  const Bounds& b = this->Grid.GetBounds();
+  Vec3 p = ray.At(t);
+  for (int a = 0; a < 3; ++a)
+    p[a] = std::min(b[2 * a + 1], std::max(b[2 * a], p[a])); // rounding must not leave the box
+  const double value = this->Eval.Evaluate(p[0], p[1], p[2]);
+  ++samples;
+  const auto c = Lookup(this->Settings.Transfer, value);
+  Accumulator result(ray, rgba, depthOut);
+  result.Composite({ c[0], c[1], c[2] }, 1.0, t);
+  result.Finish();
 }
 
 //------------------------------------------------------------------------------
@@ -493,6 +536,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
           break;
         }
         case RenderMode::XRay:
+        case RenderMode::Slice: // neither samples here
           break;
       }
     }
@@ -638,13 +682,15 @@ void RayCaster::WalkRay(
         });
       break;
     }
+    case RenderMode::Slice: // never walks (SliceRay)
+      break;
   }
   result.Finish();
 }
 
 //------------------------------------------------------------------------------
 std::vector<unsigned char> RayEnds(
-  const RayCamera& camera, const Bounds& box, const float* depthLimit)
+  const RayCamera& camera, const Bounds& box, const float* depthLimit, const Plane* slice)
 {
   const std::int64_t pixels = static_cast<std::int64_t>(camera.Width) * camera.Height;
   std::vector<unsigned char> ends(static_cast<std::size_t>(pixels), RayMissesVolume);
@@ -656,7 +702,12 @@ std::vector<unsigned char> RayEnds(
     if (!MakePixelRay(camera, inverse, p, depthLimit, r) || !ClipToBox(box, r, t0, t1) ||
       !(r.End > t0))
       continue;
-    ends[static_cast<std::size_t>(p)] = r.End < t1 ? RayStoppedInVolume : RayCrossesVolume;
+    double t;
+    if (slice)
+      ends[static_cast<std::size_t>(p)] =
+        MeetPlane(*slice, r, t0, std::min(t1, r.End), t) ? RayCrossesVolume : RayMissesVolume;
+    else
+      ends[static_cast<std::size_t>(p)] = r.End < t1 ? RayStoppedInVolume : RayCrossesVolume;
   }
   return ends;
 }

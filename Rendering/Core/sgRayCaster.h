@@ -8,6 +8,9 @@
  * perspective and parallel cameras, cameras inside the volume and clipping ranges all follow from
  * M. A depth limit per pixel (window depth in [0, 1], e.g. from opaque geometry) ends a ray early.
  *
+ * Slice mode shows one plane instead of the volume: each ray evaluates the grid once, where it
+ * meets the plane, so the plane is sampled exactly at the image's resolution.
+ *
  * Output per pixel: premultiplied RGBA (float, 0..1) and the window depth of the first contribution
  * (1 where there is none). Every pixel is computed independently, in a fixed order of operations,
  * so images do not depend on how pixels are split over ranks or threads.
@@ -34,10 +37,11 @@ enum class RenderMode
   EmissionAbsorption,
   XRay,
   MaximumIntensity,
-  IsoSurfaces
+  IsoSurfaces,
+  Slice ///< the plane RenderSettings::Slice, opaque, coloured by the transfer function's colours
 };
 
-/// @throws std::invalid_argument listing the valid names: dvr, xray, mip, iso.
+/// @throws std::invalid_argument listing the valid names: dvr, xray, mip, iso, slice.
 RenderMode RenderModeFromName(const std::string& name);
 
 /// How values along a ray are found.
@@ -58,6 +62,13 @@ struct IsoSurface
   double Opacity;
 };
 
+/// A plane: a point on it and its normal (any non-zero length).
+struct Plane
+{
+  Vec3 Origin = { 0.0, 0.0, 0.0 };
+  Vec3 Normal = { 0.0, 0.0, 1.0 };
+};
+
 struct RenderSettings
 {
   RenderMode Mode = RenderMode::EmissionAbsorption;
@@ -66,6 +77,7 @@ struct RenderSettings
   TransferFunction Transfer;        ///< dvr and mip colours
   double XRayScale = 1.0;           ///< xray: intensity 1 - exp(-XRayScale * integral)
   std::vector<IsoSurface> Surfaces; ///< iso
+  Plane Slice;                      ///< slice (always evaluated directly: one point per ray)
   bool Shade = false;               ///< dvr: Phong with the grid's gradient (always on for iso)
   double Ambient = 0.2, Diffuse = 0.7, Specular = 0.3, SpecularPower = 20.0;
   double TerminationOpacity = 0.99; ///< early ray termination
@@ -129,6 +141,7 @@ private:
   void Sample(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
   void WalkRay(
     const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
+  void SliceRay(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
 
   SparseGrid Grid;
   RenderSettings Settings;
@@ -150,10 +163,11 @@ enum RayEnd : unsigned char
 };
 
 /// The RayEnd of every flat pixel of `camera`'s image for a volume filling `box`; `depthLimit`
-/// (window depth per flat pixel, or null) is where opaque geometry stops the rays.
+/// (window depth per flat pixel, or null) is where opaque geometry stops the rays. With `slice`,
+/// only the plane is shown: a ray crosses it inside the box before the geometry, or misses.
 /// @throws std::invalid_argument for a singular view-projection matrix.
-std::vector<unsigned char> RayEnds(
-  const RayCamera& camera, const Bounds& box, const float* depthLimit);
+std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box,
+  const float* depthLimit, const Plane* slice = nullptr);
 
 } // namespace sparsegrid
 

@@ -76,7 +76,7 @@ def test_expanding_representations_are_refused_on_a_level_20_grid(tmp_path):
             f"The '{name}' representation would expand the level-20 sparse grid image to its equivalent "
             "full grid of 1.15292e+18 points; refused, the Outline is shown instead." in part
         ), part
-        assert "Sparse Grid Slice filter" in part
+        assert "Sparse Grid Volume's Slice mode" in part and "Sparse Grid Slice filter" in part
     outline = read_png(tmp_path / "Outline.png")
     assert outline[:, :3].std() > 5  # the outline is drawn
     for name in EXPANDING:

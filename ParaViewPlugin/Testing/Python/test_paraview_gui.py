@@ -8,7 +8,6 @@ replayed in pvpython."""
 
 # ctest labels: paraview mpi
 import json
-import pathlib
 import subprocess
 
 import numpy as np
@@ -16,10 +15,9 @@ import pytest
 
 import sparsegrid
 from sgtesting.images import read_png
-from sgtesting.paraview_gui import gui_env, play_gui_test
+from sgtesting.paraview_gui import GUI_DATA, play_and_record, plugin_errors
 from sgtesting.processes import MPI_ENV, pvserver
 
-GUI_DATA = pathlib.Path(__file__).resolve().parent.parent / "Data" / "GUI"
 WINDOW = (1260, 1000)  # room for the 300 x 300 test view beside the docks the scripts open
 SIZE = [300, 300]
 LEVEL = 6
@@ -37,24 +35,9 @@ def value_range():
     return float(values.min()), float(values.max())
 
 
-def plugin_errors(log):
-    """The plugin's error messages in a ParaView log (vtkErrorMacro: "ERR| vtkSparseGrid... (0x...)")."""
-    return [line for line in log.splitlines() if "ERR|" in line and "SparseGrid" in line]
-
-
 def play(script, test_directory, out, env, server=None):
     """Plays GUI/`script` in a fresh GUI whose records go to `out`; returns {record: (json, image)}."""
-    env = gui_env(out, env, window_size=WINDOW, SPARSEGRID_GUI_RECORD=str(GUI_DATA / "record.py"))
-    output = play_gui_test(GUI_DATA / script, test_directory, env, server)
-    error = out / "error.txt"
-    assert not error.exists(), error.read_text() + output[-4000:]
-    assert not plugin_errors(output), output[-6000:]
-    records = {}
-    for path in sorted(out.glob("*.json")):
-        record = json.loads(path.read_text())
-        assert record["view_size"] == SIZE and record["image_size"] == SIZE, (path.name, record)
-        records[path.stem] = (record, read_png(path.with_suffix(".png")))
-    return records
+    return play_and_record(script, test_directory, out, env, server, window=WINDOW, view_size=SIZE)
 
 
 def with_server(mode, action):

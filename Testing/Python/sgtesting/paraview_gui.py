@@ -6,6 +6,11 @@ import pathlib
 import signal
 import subprocess
 
+from sgtesting.images import read_png
+from sgtesting.paths import ROOT
+
+GUI_DATA = pathlib.Path(ROOT) / "ParaViewPlugin" / "Testing" / "Data" / "GUI"
+
 
 def gui_script(result_file, body):
     """A Python script for `paraview --script=`: `body` runs in the GUI with `out` (the folder of
@@ -92,3 +97,25 @@ def play_gui_test(script, test_directory, env, server=None, timeout=240):
     assert status is not None, f"{script}: the GUI still ran after {timeout} s (killed):\n{output[-6000:]}"
     assert status == 0, f"{script}: the playback failed (status {status}):\n{output[-6000:]}"
     return output
+
+
+def plugin_errors(log):
+    """The plugin's error messages in a ParaView log (vtkErrorMacro: "ERR| vtkSparseGrid... (0x...)")."""
+    return [line for line in log.splitlines() if "ERR|" in line and "SparseGrid" in line]
+
+
+def play_and_record(script, test_directory, out, env, server=None, window=(1260, 1000), view_size=(300, 300)):
+    """Plays GUI_DATA/`script` in a fresh GUI whose sg_record calls (GUI_DATA/record.py) write into
+    `out`; returns {record: (json, image)}. `window`: the main window's size, with room for the
+    `view_size` test view beside the docks the script opens."""
+    env = gui_env(out, env, window_size=window, SPARSEGRID_GUI_RECORD=str(GUI_DATA / "record.py"))
+    output = play_gui_test(GUI_DATA / script, test_directory, env, server)
+    error = pathlib.Path(out) / "error.txt"
+    assert not error.exists(), error.read_text() + output[-4000:]
+    assert not plugin_errors(output), output[-6000:]
+    records = {}
+    for path in sorted(pathlib.Path(out).glob("*.json")):
+        record = json.loads(path.read_text())
+        assert record["view_size"] == list(view_size) and record["image_size"] == list(view_size), (path.name, record)
+        records[path.stem] = (record, read_png(path.with_suffix(".png")))
+    return records

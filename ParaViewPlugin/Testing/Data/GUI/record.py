@@ -29,6 +29,9 @@ def sg_record(name):
             for prop in ("SparseGridRenderMode", "SparseGridLevelOfDetail", "SparseGridEpsilon"):
                 if rep.GetProperty(prop) is not None:
                     entry[prop] = rep.GetProperty(prop).GetData()  # an enumeration's is its text
+            plane = rep.GetProperty("SparseGridSliceFunction") and rep.SparseGridSliceFunction
+            if plane is not None:
+                entry["slice"] = {"origin": list(plane.Origin), "normal": list(plane.Normal)}
             lut, pwf = rep.LookupTable, rep.GetProperty("ScalarOpacityFunction") and rep.ScalarOpacityFunction
             if lut is not None:
                 entry["lut"] = {
