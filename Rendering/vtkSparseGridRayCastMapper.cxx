@@ -198,6 +198,7 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaces: " << this->Internal->Surfaces.size() << "\n";
   os << indent << "RaysPerPass: " << this->RaysPerPass << "\n";
   os << indent << "PassTime: " << this->PassTime << "\n";
+  os << indent << "MaximumPassTime: " << this->MaximumPassTime << "\n";
   os << indent << "RaysLimit: " << this->RaysLimit << "\n";
   os << indent << "ShowPreview: " << this->ShowPreview << "\n";
   os << indent << "ColorByRank: " << this->ColorByRank << "\n";
@@ -664,6 +665,8 @@ void vtkSparseGridRayCastMapper::AgreeOnBudget(vtkVolume* volume, Pass& pass)
   if (this->RaysPerPass > 0 || this->PassTime < 0.0 || !more)
     return;
   pass.Budget = this->PassTime > 0.0 ? this->PassTime : volume->GetAllocatedRenderTime();
+  if (this->PassTime == 0.0 && this->MaximumPassTime > 0.0)
+    pass.Budget = std::min(pass.Budget, this->MaximumPassTime);
   pass.Timed = in.Passes > 0;
   // The smallest budget, the slowest rank's speed and overhead of the last pass (the speed is
   // not used in the first pass after a restart: it times its own rays).

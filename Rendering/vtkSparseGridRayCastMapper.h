@@ -173,6 +173,14 @@ public:
   ///@}
 
   ///@{
+  /// With PassTime 0, at most this many seconds for one Render() whatever the renderer allots
+  /// (0: no cap). A client that keeps rendering passes while the image is incomplete sets it so
+  /// that a still render returns between passes, to show its progress. Default: 0.
+  vtkSetClampMacro(MaximumPassTime, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumPassTime, double);
+  ///@}
+
+  ///@{
   /// Stop refining once every rank has rendered this many rays (0: no limit), so that extra
   /// renders (a screenshot, an expose) show the same preview. Changing it does not restart.
   /// Default: 0.
@@ -301,6 +309,7 @@ protected:
   double XRayScale = 1.0;
   vtkIdType RaysPerPass = 0;
   double PassTime = 0.0;
+  double MaximumPassTime = 0.0;
   vtkIdType RaysLimit = 0;
   bool ShowPreview = true;
   bool ColorByRank = false;

@@ -37,6 +37,8 @@ void pqSparseGridRefinement::onStartup()
   this->Bar = new pqSparseGridProgressBar(this);
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(model, &pqServerManagerModel::viewAdded, this, &pqSparseGridRefinement::watch);
+  QObject::connect(model, &pqServerManagerModel::representationAdded, this,
+    &pqSparseGridRefinement::onRepresentationAdded);
   QObject::connect(model, &pqServerManagerModel::preViewRemoved, this,
     [this](pqView* view) { this->clearProgress(view); });
   for (pqView* view : model->findItems<pqView*>())
@@ -181,22 +183,43 @@ bool pqSparseGridRefinement::IsRefining(vtkSMProxy* representation)
 }
 
 //------------------------------------------------------------------------------
-const vtkClientServerStream* pqSparseGridRefinement::AskRenderServer(
-  vtkSMProxy* representation, const char* method)
+vtkSMProxy* pqSparseGridRefinement::SparseGridVolume(vtkSMProxy* representation)
 {
   // The Sparse Grid Volume subproxy is the parent of the properties the representation exposes.
   vtkSMProperty* exposed =
     representation ? representation->GetProperty("SparseGridRaysPerPass") : nullptr;
-  if (!exposed)
+  return exposed ? exposed->GetParent() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+const vtkClientServerStream* pqSparseGridRefinement::AskRenderServer(
+  vtkSMProxy* representation, const char* method)
+{
+  vtkSMProxy* volume = pqSparseGridRefinement::SparseGridVolume(representation);
+  if (!volume)
   {
     return nullptr;
   }
   vtkClientServerStream stream;
-  stream << vtkClientServerStream::Invoke << VTKOBJECT(exposed->GetParent()) << method
+  stream << vtkClientServerStream::Invoke << VTKOBJECT(volume) << method
          << vtkClientServerStream::End;
   vtkSMSession* session = representation->GetSession();
   session->ExecuteStream(vtkPVSession::RENDER_SERVER_ROOT, stream);
   return &session->GetLastResult(vtkPVSession::RENDER_SERVER_ROOT);
+}
+
+//------------------------------------------------------------------------------
+void pqSparseGridRefinement::onRepresentationAdded(pqRepresentation* representation)
+{
+  // Built in, the one process renders and reports the rays' progress during a long render.
+  vtkSMProxy* volume = pqSparseGridRefinement::SparseGridVolume(representation->getProxy());
+  if (volume && representation->getServer()->isRemote())
+  {
+    vtkClientServerStream stream;
+    stream << vtkClientServerStream::Invoke << VTKOBJECT(volume) << "SetRefinedByClient" << 1
+           << vtkClientServerStream::End;
+    volume->GetSession()->ExecuteStream(vtkPVSession::RENDER_SERVER, stream);
+  }
 }
 
 //------------------------------------------------------------------------------

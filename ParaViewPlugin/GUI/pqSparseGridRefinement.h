@@ -15,6 +15,11 @@
  * end; an interaction that starts meanwhile cancels them. ParaView's Non-Interactive Render Delay
  * still decides when the view's own still render comes; this delay is for the passes after it.
  *
+ * In client-server mode it tells every Sparse Grid Volume's server ranks so
+ * (vtkSparseGridVolumeRepresentation::SetRefinedByClient): a still render then lasts at most
+ * about a second and the rest of the image comes in passes, with the progress shown between them,
+ * where one long render would keep the GUI waiting without it.
+ *
  * Progress: while it renders refinement passes, the status bar's progress bar shows the fraction
  * of the image's rays done ("Refining Sparse Grid Volume", the smallest fraction of the refining
  * views), held between the passes (pqSparseGridProgressBar, which says why ParaView's own progress
@@ -37,6 +42,7 @@
 #include <QObject>
 #include <QSet>
 
+class pqRepresentation;
 class pqSparseGridProgressBar;
 class pqView;
 class vtkClientServerStream;
@@ -72,6 +78,11 @@ private:
   static double RefiningFraction(pqView* view);
   /// Whether a representation proxy is a Sparse Grid Volume whose next render would add rays.
   static bool IsRefining(vtkSMProxy* representation);
+  /// Client-server: tells a new Sparse Grid Volume on every server rank that this GUI refines it,
+  /// so its still renders are passes too, with the progress shown between them.
+  void onRepresentationAdded(pqRepresentation* representation);
+  /// The Sparse Grid Volume subproxy of a representation proxy; null for other representations.
+  static vtkSMProxy* SparseGridVolume(vtkSMProxy* representation);
   /// The result of a method of the Sparse Grid Volume subproxy, run on the first render-server
   /// rank (an information property would be read from the client's copy, which renders nothing
   /// in client-server mode); null when the proxy is no Sparse Grid Volume.

@@ -28,6 +28,21 @@ vtkStandardNewMacro(vtkSparseGridVolumeRepresentation);
 
 namespace
 {
+/// vtkPVView's flag between PrepareForScreenshot and CleanupAfterScreenshot, whose getter it
+/// keeps protected: a member pointer taken in a subclass's scope calls it.
+struct ScreenshotFlag : vtkPVView
+{
+  static bool Of(vtkPVView* view) { return (view->*(&ScreenshotFlag::GetInCaptureScreenshot))(); }
+};
+
+bool InScreenshot(vtkPVView* view)
+{
+  return ScreenshotFlag::Of(view);
+}
+} // namespace
+
+namespace
+{
 /// The settings of a view held by the Sparse Grid Volumes shown in it, and what they were.
 struct ViewHold
 {
@@ -74,6 +89,7 @@ vtkSparseGridVolumeRepresentation::~vtkSparseGridVolumeRepresentation() = defaul
 void vtkSparseGridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "RefinedByClient: " << this->RefinedByClient << "\n";
   os << indent << "Mapper:\n";
   this->Mapper->PrintSelf(os, indent.GetNextIndent());
 }
@@ -180,6 +196,9 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
       this->Mapper->SetCompositeBackground(view->GetBackground());
       if (this->GetVisibility())
         this->HoldViewSettings(view);
+      // A screenshot takes the whole image in its one render.
+      this->Mapper->SetMaximumPassTime(
+        this->RefinedByClient && !InScreenshot(view) ? ClientPassSeconds : 0.0);
     }
     this->Volume->SetVisibility(show);
   }
@@ -331,6 +350,11 @@ void vtkSparseGridVolumeRepresentation::SetSpecularPower(double value)
 }
 
 //------------------------------------------------------------------------------
+void vtkSparseGridVolumeRepresentation::SetRefinedByClient(bool refined)
+{
+  this->RefinedByClient = refined;
+}
+
 void vtkSparseGridVolumeRepresentation::SetRenderMode(int mode)
 {
   this->Mapper->SetRenderMode(mode);

@@ -93,6 +93,14 @@ public:
   /// The fraction of the image's rays cast since the last restart (the mapper's).
   double GetFractionDone();
 
+  /// Set on the server ranks by a client-server GUI, which renders again while GetRefining()
+  /// holds: a still render then lasts at most ClientPassSeconds (with Pass Time 0; screenshots
+  /// excepted), so the client shows the progress between passes. A client waiting for one long
+  /// render could not: it may not repaint then (docs/ARCHITECTURE.md). Not a property, so not in
+  /// states or traces.
+  void SetRefinedByClient(bool refined);
+  static constexpr double ClientPassSeconds = 1.0;
+
   /// The text of this representation's progress, which the GUI shows between passes too.
   static const char* GetRefiningProgressText();
 
@@ -130,6 +138,7 @@ protected:
   vtkWeakPointer<vtkPVRenderView> HeldView;
   void HoldViewSettings(vtkPVRenderView* view);
   void RestoreViewSettings();
+  bool RefinedByClient = false; ///< SetRefinedByClient
 
 private:
   vtkSparseGridVolumeRepresentation(const vtkSparseGridVolumeRepresentation&) = delete;

@@ -5,12 +5,16 @@ import json
 import os
 import subprocess
 
+import numpy as np
+
+from sgtesting.images import read_png
 from sgtesting.paraview_gui import gui_env, gui_script, run_gui_script
 from sgtesting.processes import MPI_ENV, pvserver
 
 # One GUI session in three phases, each ending after a quiet second (the delay and a second in phase 3):
-# 1. a still render of the whole image in one pass (the default pass time), whose progress events
-#    reach ParaView's progress handler, which feeds the status bar (built in; server ranks send none);
+# 1. a still render with the default pass time: built in, the whole image in one pass, whose progress
+#    events reach ParaView's progress handler, which feeds the status bar; client-server (server ranks
+#    send none), passes of at most a second that the GUI renders, showing the fraction between them;
 # 2. six passes of RaysPerPass rays, the GUI rendering the five after the first and showing the
 #    fraction done between them (pqSparseGridRefinement's view-proxy progress events);
 # 3. a drag that ends, a second drag soon after its still render (well within the refinement delay),
@@ -124,9 +128,16 @@ try:
         if state["phase"] == 1:
             if builtin:
                 volume().AddObserver("ProgressEvent", representation_event)
+            if not builtin:
+                # Client-server the still render comes in passes of a second: make the image take
+                # several, so that ParaView's own renders after the camera change cannot finish it.
+                rep.SparseGridEvaluation = "Direct"  # slower than the incremental walk
+                rep.SparseGridSampleDistance = 0.002
             camera.Azimuth(10)  # restarts the complete image the GUI rendered on Show
-            Render(view)  # the whole image in one still render
+            Render(view)  # the whole image in one still render (built in)
         elif state["phase"] == 2:
+            rep.SparseGridEvaluation = "Automatic"  # fast again for the drags of phase 3
+            rep.SparseGridSampleDistance = 0.0
             rep.SparseGridRaysPerPass = width * height // (6 * ranks)  # six passes
             camera.Azimuth(20)
             Render(view)  # the first pass; the GUI renders the others
@@ -194,11 +205,17 @@ def check_still_render_progress(outcome, builtin):
     log = [entry[1:] for entry in outcome["log"] if entry[0] == 1]
     kinds = [entry[0] for entry in log]
     handler = events(outcome, 1, "handler")
-    assert "bar" not in kinds  # the image was complete after the render: the GUI showed nothing
     if not builtin:
         # Server ranks report no rays' progress: it would reach the GUI in the middle of its render.
         assert handler == [], log
+        # Instead the GUI made the still render a sequence of passes of at most a second (the first
+        # after a restart times a few rays) and showed the fraction done between them.
+        bar = events(outcome, 1, "bar")
+        shown = [fraction for fraction, _, _ in bar[:-1]]
+        assert shown and shown == sorted(set(shown)) and 0.0 < shown[0] and shown[-1] < 1.0, log
+        assert bar[-1][0] == -1.0
         return
+    assert "bar" not in kinds  # the image was complete after the render: the GUI showed nothing
     assert handler, log
     percents = [percent for _, percent, _ in handler]
     assert {text for text, _, _ in handler} == {TEXT}
@@ -303,3 +320,62 @@ def test_the_refinement_delay_is_set_in_the_settings_dialog_and_saved(tmp_path):
     assert result.returncode == 0, result.stdout + result.stderr
     saved = json.loads((tmp_path / "config" / "ParaView" / "ParaView-UserSettings.json").read_text())
     assert saved["settings"]["SparseGridSettings"] == {"RefinementDelay": 250}
+
+
+# Client-server, a still render is one pass of about a second; a screenshot still takes the whole
+# image. The script grabs the client's window after a still render (the image so far), saves a
+# screenshot at once, and another once the GUI has had time to refine.
+SCREENSHOT_SCRIPT = gui_script(
+    "screenshot.json",
+    """
+try:
+    from paraview.simple import *
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    src = SparseGridSource(Scene="galaxy", Level=7)
+    view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = [320, 240]
+    view.OrientationAxesVisibility = 0
+    rep = Show(src, view)
+    rep.SparseGridEvaluation = "Direct"  # a few seconds for the whole image
+    rep.SparseGridSampleDistance = 0.002
+    ResetCamera(view)
+    Render(view)
+    view.GetActiveCamera().Azimuth(15)
+    Render(view)  # one pass after the restart: the image so far
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetInputData(grab.GetOutput())
+    writer.SetFileName(os.path.join(out, "pass.png"))
+    writer.Write()
+    SaveScreenshot(os.path.join(out, "first.png"), view, ImageResolution=[320, 240])
+    interactor = view.GetInteractor()
+
+    def later(caller, event):
+        try:
+            SaveScreenshot(os.path.join(out, "later.png"), view, ImageResolution=[320, 240])
+            finish(0)
+        except Exception:
+            fail(4)
+
+    interactor.AddObserver("TimerEvent", later)
+    interactor.CreateOneShotTimer(3000)
+except Exception:
+    fail(1)
+""",
+)
+
+
+def test_a_screenshot_in_client_server_mode_takes_the_whole_image(tmp_path):
+    with pvserver(2, MPI_ENV) as (port, _):
+        run_gui_script(
+            tmp_path, SCREENSHOT_SCRIPT, "screenshot.json", gui_env(tmp_path, MPI_ENV), f"cs://localhost:{port}"
+        )
+    first, later, partial = (read_png(tmp_path / f"{name}.png") for name in ("first", "later", "pass"))
+    assert not np.array_equal(partial, first)  # the still render left the image incomplete
+    assert np.array_equal(first, later)  # the screenshot completed it: refining added nothing
+    assert first.std() > 5

@@ -117,6 +117,28 @@ def test_without_a_pass_time_the_renderer_allots_the_time():
     assert mapper.GetFractionDone() == 1.0 and not mapper.IsRefining()
 
 
+def test_a_maximum_pass_time_caps_what_the_renderer_allots():
+    """SetMaximumPassTime (set by a client-server GUI that keeps refining): a still render becomes
+    a pass of at most that long; an interactive render's shorter allotment and an explicit pass
+    time are unchanged; the final image is the same as in one pass."""
+    whole = render_until_done(galaxy_scene(8))
+    scene = galaxy_scene(8)
+    mapper, window = scene.mapper, scene.window
+    mapper.SetMaximumPassTime(0.05)
+    window.SetDesiredUpdateRate(0.0001)  # a still render's thousands of seconds
+    window.Render()
+    assert mapper.GetLastPassBudget() == 0.05 and mapper.IsRefining()
+    assert np.array_equal(render_until_done(scene), whole)
+    window.SetDesiredUpdateRate(100.0)  # an interactive render's few milliseconds: below the cap
+    scene.renderer.GetActiveCamera().Azimuth(5)
+    window.Render()
+    assert 0 < mapper.GetLastPassBudget() == scene.volume.GetAllocatedRenderTime() < 0.05
+    mapper.SetPassTime(0.2)  # an explicit pass time is the user's
+    scene.renderer.GetActiveCamera().Azimuth(5)
+    window.Render()
+    assert mapper.GetLastPassBudget() == 0.2
+
+
 def test_ranks_agree_on_budgeted_passes(tmp_path):
     """sgrender.py on 1 and 2 ranks with tiny passes: every preview and the final image equal."""
     images = {}

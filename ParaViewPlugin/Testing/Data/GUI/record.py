@@ -1,7 +1,7 @@
 # Run inside the ParaView GUI's Python shell by the GUI tests' playback scripts (GUI/*.xml):
 #   import os; exec(open(os.environ["SPARSEGRID_GUI_RECORD"]).read())   defines sg_record
 #   sg_record("name")   writes name.png (the active view) and name.json (what its shown representations hold)
-# into $SPARSEGRID_GUI_OUT. The image is the view's render window as the GUI shows it, grabbed without
+# into $SPARSEGRID_GUI_OUT. The image is the view's capture (vtkSMViewProxy::CaptureWindow), taken without
 # SaveScreenshot, which a running Python trace would record. A failure goes to error.txt for the test.
 import json
 import os
@@ -13,7 +13,6 @@ def sg_record(name):
     try:
         from paraview import simple
         from vtkmodules.vtkIOImage import vtkPNGWriter
-        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
         view = simple.GetActiveView()
         shown = {}
@@ -42,13 +41,9 @@ def sg_record(name):
                     "same_opacity": pwf is not None and pwf.SMProxy is lut.ScalarOpacityFunction.SMProxy,
                 }
             shown[key[0]] = entry
-        view.StillRender()
-        grab = vtkWindowToImageFilter()  # what the GUI's view widget shows
-        grab.SetInput(view.GetRenderWindow())
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()
-        grab.Update()
-        image = grab.GetOutput()
+        # The view's image as a screenshot takes it: complete, also where a client-server GUI's
+        # still renders are passes that it refines from the event loop.
+        image = view.SMProxy.CaptureWindow(1)
         writer = vtkPNGWriter()
         writer.SetInputData(image)
         writer.SetFileName(os.path.join(out, name + ".png"))
