@@ -144,18 +144,13 @@ def parse(argv):
         parser.error(f"--size must be within 1..{MAX_SIZE}, got {args.size[0]} {args.size[1]}")
     if args.file is None and not MIN_LEVEL <= args.level <= MAX_LEVEL:
         parser.error(f"--level must be within {MIN_LEVEL}..{MAX_LEVEL}, got {args.level}")
-    try:
-        args.iso = parse_iso(args.iso)
-    except ValueError as error:
-        parser.error(f"--iso: {error}")
-    if args.iso is not None and args.mode != "iso":
-        parser.error("--iso needs --mode iso")
-    try:
-        args.slice = parse_plane(args.slice)
-    except ValueError as error:
-        parser.error(f"--slice: {error}")
-    if args.slice is not None and args.mode != "slice":
-        parser.error("--slice needs --mode slice")
+    for option, parse_option in (("iso", parse_iso), ("slice", parse_plane)):  # each for its own mode
+        try:
+            setattr(args, option, parse_option(getattr(args, option)))
+        except ValueError as error:
+            parser.error(f"--{option}: {error}")
+        if getattr(args, option) is not None and args.mode != option:
+            parser.error(f"--{option} needs --mode {option}")
     try:
         args.previews = sorted({float(p) for p in args.previews.split(",") if p.strip()})
     except ValueError:
