@@ -60,7 +60,12 @@ for name, ((cx, cy), scale) in views.items():
     view.CameraParallelScale = scale
     Render(view)
     SaveScreenshot(os.path.join(out, name + ".png"), view, ImageResolution=[int(W), int(H)])
+SaveState(os.path.join(out, "state.pvsm"))
 print("RESULT", json.dumps(result))
+# The saved state, loaded into an emptied session, shows the last view again.
+ResetSession()
+LoadState(os.path.join(out, "state.pvsm"))
+SaveScreenshot(os.path.join(out, "loaded.png"), GetRenderViews()[0], ImageResolution=[int(W), int(H)])
 """
 
 
@@ -92,11 +97,13 @@ def run(tmp_path, target, program, grid):
     result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr[-4000:]
     line = next(line for line in result.stdout.splitlines() if line.startswith("RESULT "))
-    return json.loads(line[len("RESULT ") :]), {name: read_png(out / f"{name}.png") for name in VIEWS}, (lo, hi)
+    images = {name: read_png(out / f"{name}.png") for name in [*VIEWS, "loaded"]}
+    return json.loads(line[len("RESULT ") :]), images, (lo, hi)
 
 
 def check(result, images, grid, lo, hi):
     assert result == {"mode": "Slice", "plane": "Plane", "colored": ["FIELD", "wave"]}
+    assert np.array_equal(images["loaded"], images["zoomed"])  # the state restores mode and plane
     for name, (centre, scale) in VIEWS.items():
         image = images[name].reshape(H, W, -1).astype(float)
         expected = expected_grey(grid, centre, scale, lo, hi)
