@@ -72,11 +72,12 @@ def test_a_pass_at_the_rays_limit_keeps_the_speed_for_the_next():
     scene.window.Render()  # at the limit: no rays
     assert mapper.GetLastPassRays() == 0
     mapper.SetRaysLimit(0)
+    left = SIZE[0] * SIZE[1] - mapper.GetRays()
     scene.window.Render()
     rays = mapper.GetLastPassRays()
-    seconds_per_ray = mapper.GetRenderSeconds() / mapper.GetRays()
-    assert rays > 0 and mapper.IsRefining()  # not the whole rest of the image
-    assert rays * seconds_per_ray <= 2 * budget, (rays, seconds_per_ray)
+    # Without the kept speed the pass cast all the rays left (99 % of the image, 40 times what
+    # fits in the budget here); a bound in rays, not seconds, holds on a loaded machine too.
+    assert 0 < rays < left / 10 and mapper.IsRefining(), (rays, left)
 
 
 def test_previews_and_final_image_do_not_depend_on_the_budget():
