@@ -22,6 +22,15 @@ py::array_t<std::int64_t> ToArray(std::vector<std::int64_t>&& values)
   return py::array_t<std::int64_t>(static_cast<py::ssize_t>(owned->size()), owned->data(), base);
 }
 
+/// A slice argument: none, or (origin, normal).
+std::optional<Plane> PlaneArgument(const py::object& slice)
+{
+  if (slice.is_none())
+    return std::nullopt;
+  const auto given = slice.cast<std::pair<std::array<double, 3>, std::array<double, 3>>>();
+  return Plane{ given.first, given.second };
+}
+
 /// A depth_limit argument: none (empty) or width * height window depths.
 std::vector<float> DepthLimits(const py::object& depthLimit, int width, int height)
 {
@@ -73,16 +82,9 @@ void BindRendering(py::module_& m)
       settings.LevelOfDetail = lod == "global" ? Truncation::Global : Truncation::Blockwise;
       settings.SkipEmptySpace = skipEmpty;
       settings.BlockLevel = blockLevel;
-      if (!slice.is_none())
-      {
-        const auto plane = slice.cast<std::pair<std::array<double, 3>, std::array<double, 3>>>();
-        settings.Slice = { plane.first, plane.second };
-      }
-      else
-      {
-        const Bounds& b = grid.GetBounds();
-        settings.Slice.Origin = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-      }
+      const Bounds& b = grid.GetBounds();
+      const Plane centre{ { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) } };
+      settings.Slice = PlaneArgument(slice).value_or(centre);
       RayCamera camera;
       std::copy(matrix.data(), matrix.data() + 16, camera.ViewProjection.begin());
       camera.Width = width;
@@ -239,12 +241,7 @@ void BindRendering(py::module_& m)
       camera.Width = width;
       camera.Height = height;
       const std::vector<float> limit = DepthLimits(depthLimit, width, height);
-      std::optional<Plane> plane;
-      if (!slice.is_none())
-      {
-        const auto given = slice.cast<std::pair<std::array<double, 3>, std::array<double, 3>>>();
-        plane = Plane{ given.first, given.second };
-      }
+      const std::optional<Plane> plane = PlaneArgument(slice);
       std::vector<unsigned char> ends;
       {
         py::gil_scoped_release release;

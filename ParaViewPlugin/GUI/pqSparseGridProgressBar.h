@@ -47,7 +47,6 @@ public:
   void show(double fraction);
   /// Gives the bar back to ParaView; nothing when it is not held.
   void release();
-  bool isHeld() const { return this->Held; }
 
 Q_SIGNALS:
   // Connected to pqProgressManager's slots: a locked manager takes calls from its lock only.

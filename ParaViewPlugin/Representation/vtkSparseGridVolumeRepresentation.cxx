@@ -35,14 +35,6 @@ struct ScreenshotFlag : vtkPVView
   static bool Of(vtkPVView* view) { return (view->*(&ScreenshotFlag::GetInCaptureScreenshot))(); }
 };
 
-bool InScreenshot(vtkPVView* view)
-{
-  return ScreenshotFlag::Of(view);
-}
-} // namespace
-
-namespace
-{
 /// The settings of a view held by the Sparse Grid Volumes shown in it, and what they were.
 struct ViewHold
 {
@@ -198,7 +190,7 @@ int vtkSparseGridVolumeRepresentation::ProcessViewRequest(
         this->HoldViewSettings(view);
       // A screenshot takes the whole image in its one render.
       this->Mapper->SetMaximumPassTime(
-        this->RefinedByClient && !InScreenshot(view) ? ClientPassSeconds : 0.0);
+        this->RefinedByClient && !ScreenshotFlag::Of(view) ? ClientPassSeconds : 0.0);
     }
     this->Volume->SetVisibility(show);
   }
