@@ -1,4 +1,5 @@
 // sparsegrid._core: the numeric core for Python. Heavy work runs without the GIL.
+#include "sgEmbedding.h"
 #include "sgEvaluator.h"
 #include "sgFormat.h"
 #include "sgMemory.h"
@@ -91,6 +92,66 @@ py::array_t<double> WorldPoints(const SparseGrid& grid)
     grid.WorldPoints(0, count, out);
   }
   return xyz;
+}
+
+/// An (N, 3) integer array as int64 rows; `what` names it in errors.
+py::array_t<std::int64_t> IntegerRows(const py::handle& object, const char* what)
+{
+  const py::array array = py::array::ensure(object);
+  if (!array || (array.dtype().kind() != 'i' && array.dtype().kind() != 'u') || array.ndim() != 2 ||
+    array.shape(1) != 3)
+  {
+    throw py::value_error(std::string(what) + " must be an (N, 3) array of integers");
+  }
+  return py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(array);
+}
+
+SparseGrid FromPoints(const py::handle& levels, const py::handle& indices,
+  const py::array_t<double, py::array::c_style | py::array::forcecast>& surpluses,
+  const BoundsPairs& bounds, bool boundary, const std::string& name)
+{
+  const auto l = IntegerRows(levels, "levels");
+  const auto i = IntegerRows(indices, "indices");
+  if (surpluses.ndim() != 1 || l.shape(0) != i.shape(0) || l.shape(0) != surpluses.shape(0))
+  {
+    throw py::value_error("levels (N, 3), indices (N, 3) and surpluses (N,) must have the same N");
+  }
+  std::vector<HierarchicalPoint> points(static_cast<std::size_t>(l.shape(0)));
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      const std::int64_t level = l.at(k, d);
+      // Out-of-range levels keep their sign and an out-of-range size for the message.
+      points[k].Level[d] = static_cast<int>(std::clamp<std::int64_t>(level, -1, MaxLevel + 1));
+      if (level != points[k].Level[d])
+      {
+        throw py::value_error("point " + std::to_string(k) + ": level " + std::to_string(level) +
+          " along " + "xyz"[d] + " is outside [0, " + std::to_string(MaxLevel) + "]");
+      }
+      points[k].Index[d] = i.at(k, d);
+    }
+  }
+  std::vector<double> alpha(surpluses.data(), surpluses.data() + surpluses.shape(0));
+  py::gil_scoped_release release;
+  return SparseGrid::FromPoints(points, alpha, ToBounds(bounds), boundary, name);
+}
+
+/// Levels (or indices) of every point in storage order, (N, 3).
+py::array_t<std::int64_t> PointRows(const SparseGrid& grid, bool levels)
+{
+  const Layout& layout = grid.GetLayout();
+  RequireMemory(24.0 * static_cast<double>(grid.GetNumberOfPoints()), "the point table");
+  py::array_t<std::int64_t> rows(
+    { static_cast<py::ssize_t>(grid.GetNumberOfPoints()), py::ssize_t(3) });
+  std::int64_t* out = rows.mutable_data();
+  ForEachPoint(layout,
+    [&](std::int64_t k, const HierarchicalPoint& p)
+    {
+      for (int d = 0; d < 3; ++d)
+        out[3 * k + d] = levels ? p.Level[d] : p.Index[d];
+    });
+  return rows;
 }
 
 SparseGrid FromFunction(int level, py::function f, const BoundsPairs& bounds, bool boundary,
@@ -191,7 +252,9 @@ PYBIND11_MODULE(_core, m)
     "level-n sparse grid; the same grid vtkSparseGridSource makes.");
 
   const BoundsPairs unit = { { { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } } };
-  py::class_<SparseGrid>(m, "SparseGrid", "A regular 3D sparse grid; copies share coefficients.")
+  py::class_<SparseGrid>(m, "SparseGrid",
+    "A 3D sparse grid, regular (a level) or adaptive (any set of hats); copies share "
+    "coefficients.")
     .def(py::init([](int level, const BoundsPairs& bounds, bool boundary, const std::string& name)
            { return SparseGrid(level, ToBounds(bounds), boundary, name); }),
       py::arg("level"), py::arg("bounds") = unit, py::arg("boundary") = false,
@@ -228,6 +291,14 @@ PYBIND11_MODULE(_core, m)
       py::arg("level"), py::arg("surpluses"), py::arg("bounds") = unit, py::arg("boundary") = false,
       py::arg("name") = "value",
       "A grid over existing surpluses (shared with the array when it is contiguous float64).")
+    .def_static("from_points", &FromPoints, py::arg("levels"), py::arg("indices"),
+      py::arg("surpluses"), py::arg("bounds") = unit, py::arg("boundary") = false,
+      py::arg("name") = "value",
+      "A grid of any set of hats: row k of levels and indices (N, 3) is one hat (level 0: the "
+      "boundary hats, index 0 is 1 - x and 1 is x; level l >= 1: odd index below 2^l), "
+      "surpluses[k] its surplus. The grid keeps its own point order (levels, indices); a set "
+      "that is a whole regular grid becomes that regular grid. Pass nodal values and call "
+      "hierarchize() to interpolate them.")
     .def_static(
       "load",
       [](const std::string& path)
@@ -244,7 +315,42 @@ PYBIND11_MODULE(_core, m)
         WriteGrid(grid, path);
       },
       py::arg("path"), "Writes a .sgrid file atomically (temporary file + rename).")
-    .def_property_readonly("level", &SparseGrid::GetLevel)
+    .def_property_readonly(
+      "level",
+      [](const SparseGrid& g)
+      { return g.IsRegular() ? py::object(py::int_(g.GetLevel())) : py::none(); },
+      "The regular grid's level; None for an adaptive grid (see max_level).")
+    .def_property_readonly("is_regular", &SparseGrid::IsRegular,
+      "True for the grid of a level, False for an adaptive point set.")
+    .def_property_readonly(
+      "is_closed", [](const SparseGrid& g) { return g.GetLayout().IsClosed(); },
+      "True when every hat's hierarchical parents are in the grid.")
+    .def_property_readonly(
+      "max_level",
+      [](const SparseGrid& g)
+      {
+        const auto& m = g.GetLayout().GetMaxLevels();
+        return *std::max_element(m.begin(), m.end());
+      },
+      "The largest 1D level of any hat.")
+    .def_property_readonly(
+      "max_levels", [](const SparseGrid& g) { return g.GetLayout().GetMaxLevels(); },
+      "The largest level along x, y and z.")
+    .def_property_readonly(
+      "levels", [](const SparseGrid& g) { return PointRows(g, true); },
+      "Level triple of every point, (N, 3), in surplus order.")
+    .def_property_readonly(
+      "indices", [](const SparseGrid& g) { return PointRows(g, false); },
+      "Index triple of every point, (N, 3), in surplus order (node = index / 2^level).")
+    .def(
+      "to_regular",
+      [](const SparseGrid& g)
+      {
+        py::gil_scoped_release release;
+        return EmbedGrid(g, "");
+      },
+      "The regular grid of the smallest level that holds every point (the same interpolant); "
+      "raises MemoryError before allocating when it does not fit.")
     .def_property_readonly("boundary", &SparseGrid::HasBoundary)
     .def_property_readonly("num_points", &SparseGrid::GetNumberOfPoints)
     .def_property_readonly("bounds", [](const SparseGrid& g) { return ToPairs(g.GetBounds()); })
@@ -309,8 +415,12 @@ PYBIND11_MODULE(_core, m)
       [](const SparseGrid& g)
       {
         std::ostringstream text;
-        text << "<sparsegrid.SparseGrid level=" << g.GetLevel()
-             << (g.HasBoundary() ? " boundary" : "") << " points=" << g.GetNumberOfPoints()
+        text << "<sparsegrid.SparseGrid ";
+        if (g.IsRegular())
+          text << "level=" << g.GetLevel();
+        else
+          text << "adaptive" << (g.GetLayout().IsClosed() ? "" : " (not closed)");
+        text << (g.HasBoundary() ? " boundary" : "") << " points=" << g.GetNumberOfPoints()
              << " name='" << g.GetValueName() << "'>";
         return text.str();
       });

@@ -54,8 +54,9 @@ std::vector<bool> TruncateSubspaces(const std::vector<double>& maxAbs, double ep
 //------------------------------------------------------------------------------
 Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
   : Coefficients(grid.GetCoefficientBuffer())
+  , GridLayout(grid.GetLayoutPointer())
   , WorldBounds(grid.GetBounds())
-  , Level(grid.GetLevel())
+  , Levels(grid.GetLayout().GetMaxLevels())
   , Threads(threads)
   , Epsilon(eps)
 {
@@ -86,6 +87,12 @@ Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
     {
       for (int y = sy.first; y < sy.second; ++y)
       {
+        if (!sub.IsComplete())
+        {
+          for (int z = sz.first; z < sz.second; ++z)
+            this->SparseTerms.push_back({ x, y, z, sub.Hats, sub.Offset });
+          continue;
+        }
         extents[{ x, y }] = { sub.Extent[0], sub.Extent[0] * sub.Extent[1] };
         for (int z = sz.first; z < sz.second; ++z)
         {
@@ -157,7 +164,7 @@ void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
       P[d][1][p] = inside ? u : 0.0;
       D[d][1][p] = inside ? 1.0 : 0.0;
       double scale = 1.0;
-      for (int l = 1; l <= this->Level; ++l)
+      for (int l = 1; l <= this->Levels[d]; ++l)
       {
         scale *= 2.0;
         const double t = u * scale;
@@ -212,6 +219,31 @@ void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
           gy[p] += c * (wdy[p] * pz[p]);
           gz[p] += c * (w[p] * dz[p]);
         }
+      }
+    }
+  }
+
+  for (const SparseTerm& term : this->SparseTerms)
+  {
+    for (int p = 0; p < count; ++p)
+    {
+      const std::int64_t k = kind[p] != Inside
+        ? -1
+        : term.Hats->Find(static_cast<std::uint32_t>(J[0][term.SlotX][p]),
+            static_cast<std::uint32_t>(J[1][term.SlotY][p]),
+            static_cast<std::uint32_t>(J[2][term.SlotZ][p]));
+      if (k < 0)
+      {
+        continue;
+      }
+      const double c = alpha[term.Offset + k];
+      const double px = P[0][term.SlotX][p], py = P[1][term.SlotY][p], pz = P[2][term.SlotZ][p];
+      value[p] += c * (px * py * pz);
+      if (WithGradient)
+      {
+        gx[p] += c * (D[0][term.SlotX][p] * py * pz);
+        gy[p] += c * (px * D[1][term.SlotY][p] * pz);
+        gz[p] += c * (px * py * D[2][term.SlotZ][p]);
       }
     }
   }

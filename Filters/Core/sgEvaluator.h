@@ -23,6 +23,7 @@
 
 #include "sgSparseGrid.h"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -77,16 +78,25 @@ private:
     std::int64_t ExtentX, ExtentXY;
     int TermBegin, TermEnd;
   };
+  /// A slot triple of an incomplete subspace: its hats are looked up in the subspace's hat set.
+  struct SparseTerm
+  {
+    int SlotX, SlotY, SlotZ;
+    const HatSet* Hats;
+    std::int64_t Offset;
+  };
 
   std::shared_ptr<const double> Coefficients;
+  std::shared_ptr<const Layout> GridLayout; ///< keeps the hat sets alive
   Bounds WorldBounds;
-  int Level;
+  std::array<int, 3> Levels; ///< largest level along each dimension
   int Threads;
   double Epsilon;
   double DroppedBound = 0.0;
   int KeptSubspaces = 0;
   std::vector<Group> Groups;
   std::vector<Term> Terms;
+  std::vector<SparseTerm> SparseTerms;
 };
 
 } // namespace sparsegrid

@@ -40,6 +40,7 @@ void PutField(unsigned char* header, std::size_t offset, T value)
 void WriteGrid(const SparseGrid& grid, const std::string& path)
 {
   static_assert(sizeof(double) == 8, "float64 coefficients");
+  RequireRegular(grid, "the .sgrid format");
   const std::string& name = grid.GetValueName();
   if (name.size() > MaxValueNameLength)
   {

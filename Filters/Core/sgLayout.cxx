@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -45,6 +47,66 @@ void ForEachSubspace(int level, bool boundary, Visit&& visit)
 } // namespace
 
 //------------------------------------------------------------------------------
+std::string InvalidPointReason(const HierarchicalPoint& point, bool boundary)
+{
+  const int lowest = boundary ? 0 : MinLevel;
+  for (int d = 0; d < 3; ++d)
+  {
+    const int l = point.Level[d];
+    const std::int64_t i = point.Index[d];
+    const bool levelValid = l >= lowest && l <= MaxLevel;
+    if (levelValid &&
+      (l == 0 ? (i == 0 || i == 1) : (i > 0 && i < (std::int64_t(1) << l) && i % 2 == 1)))
+    {
+      continue;
+    }
+    std::ostringstream why;
+    why << "along "
+        << "xyz"[d] << ' ';
+    if (!levelValid)
+      why << "level " << l << " is outside [" << lowest << ", " << MaxLevel << "]"
+          << (l == 0 ? " (level 0 is the boundary, which this grid has not)" : "");
+    else
+      why << "index " << i << " is not a hat of level " << l
+          << (l == 0 ? " (0 or 1)" : " (an odd index in 1 .. 2^level - 1)");
+    return why.str();
+  }
+  return {};
+}
+
+//------------------------------------------------------------------------------
+std::string DescribePoint(const HierarchicalPoint& p)
+{
+  std::ostringstream text;
+  text << "(level " << p.Level[0] << ' ' << p.Level[1] << ' ' << p.Level[2] << ", index "
+       << p.Index[0] << ' ' << p.Index[1] << ' ' << p.Index[2] << ')';
+  return text.str();
+}
+
+//------------------------------------------------------------------------------
+HatSet::HatSet(std::vector<HatNumbers> hats)
+  : Hats(std::move(hats))
+{
+  std::size_t size = 4;
+  while (size < 2 * this->Hats.size())
+  {
+    size *= 2;
+  }
+  this->Slots.assign(size, Empty);
+  this->Mask = size - 1;
+  for (std::size_t k = 0; k < this->Hats.size(); ++k)
+  {
+    const HatNumbers& h = this->Hats[k];
+    std::uint64_t slot = Hash(h[0], h[1], h[2]) & this->Mask;
+    while (this->Slots[slot] != Empty)
+    {
+      slot = (slot + 1) & this->Mask;
+    }
+    this->Slots[slot] = static_cast<std::uint32_t>(k);
+  }
+}
+
+//------------------------------------------------------------------------------
 std::int64_t Layout::CountPoints(int level, bool boundary)
 {
   CheckLevel(level);
@@ -61,8 +123,6 @@ Layout::Layout(int level, bool boundary)
   , Boundary(boundary)
 {
   CheckLevel(level);
-  const int side = level + 1;
-  this->Lookup.assign(static_cast<std::size_t>(side) * side * side, -1);
   ForEachSubspace(level, boundary,
     [&](int l1, int l2, int l3)
     {
@@ -72,21 +132,252 @@ Layout::Layout(int level, bool boundary)
       s.Offset = this->NumberOfPoints;
       s.Size = s.Extent[0] * s.Extent[1] * s.Extent[2];
       this->NumberOfPoints += s.Size;
-      this->Lookup[(static_cast<std::size_t>(l3) * side + l2) * side + l1] =
-        static_cast<int>(this->Subspaces.size());
       this->Subspaces.push_back(s);
     });
+  this->Index();
+}
+
+//------------------------------------------------------------------------------
+void Layout::Index()
+{
+  this->MaxLevels = { 0, 0, 0 };
+  for (const Subspace& s : this->Subspaces)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      this->MaxLevels[d] = std::max(this->MaxLevels[d], s.Level[d]);
+    }
+  }
+  const int side = 1 + *std::max_element(this->MaxLevels.begin(), this->MaxLevels.end());
+  this->Side = side;
+  this->Lookup.assign(static_cast<std::size_t>(side) * side * side, -1);
+  for (std::size_t s = 0; s < this->Subspaces.size(); ++s)
+  {
+    const auto& l = this->Subspaces[s].Level;
+    this->Lookup[(static_cast<std::size_t>(l[2]) * side + l[1]) * side + l[0]] =
+      static_cast<int>(s);
+  }
+}
+
+//------------------------------------------------------------------------------
+int Layout::GetLevel() const
+{
+  if (!this->IsRegular())
+  {
+    throw std::logic_error("an adaptive grid (a set of " + std::to_string(this->NumberOfPoints) +
+      " points) has no single level");
+  }
+  return this->Level;
 }
 
 //------------------------------------------------------------------------------
 int Layout::Find(int l1, int l2, int l3) const
 {
-  const int side = this->Level + 1;
+  const int side = this->Side;
   if (l1 < 0 || l2 < 0 || l3 < 0 || l1 >= side || l2 >= side || l3 >= side)
   {
     return -1;
   }
   return this->Lookup[(static_cast<std::size_t>(l3) * side + l2) * side + l1];
+}
+
+//------------------------------------------------------------------------------
+std::int64_t Layout::Find(const HierarchicalPoint& point) const
+{
+  const int s = this->Find(point.Level[0], point.Level[1], point.Level[2]);
+  if (s < 0)
+  {
+    return -1;
+  }
+  std::uint32_t j[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    const std::int64_t hat = HatOfIndex(point.Level[d], point.Index[d]);
+    if (hat < 0 || hat >= this->Subspaces[s].Extent[d])
+    {
+      return -1;
+    }
+    j[d] = static_cast<std::uint32_t>(hat);
+  }
+  return this->Coefficient(s, j[0], j[1], j[2]);
+}
+
+//------------------------------------------------------------------------------
+HatNumbers Layout::NumbersOf(int s, std::int64_t local) const
+{
+  const Subspace& sub = this->Subspaces[s];
+  if (sub.Hats)
+  {
+    return sub.Hats->GetHats()[local];
+  }
+  HatNumbers j;
+  for (int d = 0; d < 3; ++d)
+  {
+    j[d] = static_cast<std::uint32_t>(local % sub.Extent[d]);
+    local /= sub.Extent[d];
+  }
+  return j;
+}
+
+//------------------------------------------------------------------------------
+HierarchicalPoint Layout::Point(std::int64_t k) const
+{
+  const int s = this->SubspaceOf(k);
+  const Subspace& sub = this->Subspaces[s];
+  const HatNumbers j = this->NumbersOf(s, k - sub.Offset);
+  HierarchicalPoint point{ sub.Level, {} };
+  for (int d = 0; d < 3; ++d)
+  {
+    point.Index[d] = NodeIndex(sub.Level[d], j[d]);
+  }
+  return point;
+}
+
+//------------------------------------------------------------------------------
+double Layout::GetIndexBytes() const
+{
+  double bytes = 0.0;
+  for (const auto& set : this->HatSets)
+  {
+    bytes += set->GetBytes();
+  }
+  return bytes;
+}
+
+//------------------------------------------------------------------------------
+std::int64_t Layout::FindOrphan() const
+{
+  for (int s = 0; s < static_cast<int>(this->Subspaces.size()); ++s)
+  {
+    const Subspace& sub = this->Subspaces[s];
+    for (std::int64_t local = 0; local < sub.Size; ++local)
+    {
+      const HatNumbers j = this->NumbersOf(s, local);
+      for (int d = 0; d < 3; ++d)
+      {
+        HierarchicalPoint parent{ sub.Level, {} };
+        for (int e = 0; e < 3; ++e)
+        {
+          parent.Index[e] = NodeIndex(sub.Level[e], j[e]);
+        }
+        const int l = sub.Level[d];
+        const std::int64_t i = parent.Index[d];
+        std::vector<std::int64_t> indices; // of the parents along d
+        if (l >= 2)
+          indices = { ((i - 1) / 2) % 2 == 1 ? (i - 1) / 2 : (i + 1) / 2 };
+        else if (l == 1 && this->Boundary)
+          indices = { 0, 1 };
+        parent.Level[d] = l - 1;
+        for (std::int64_t index : indices)
+        {
+          parent.Index[d] = index;
+          if (this->Find(parent) < 0)
+          {
+            return sub.Offset + local;
+          }
+        }
+      }
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
+Layout Layout::RegularIfComplete() const
+{
+  int level = MinLevel;
+  for (const Subspace& s : this->Subspaces)
+  {
+    if (!s.IsComplete())
+    {
+      return *this;
+    }
+    const int sum =
+      SelectionLevel(s.Level[0]) + SelectionLevel(s.Level[1]) + SelectionLevel(s.Level[2]);
+    level = std::max(level, sum - 2);
+  }
+  if (level > MaxLevel)
+  {
+    return *this;
+  }
+  std::size_t regular = 0;
+  ForEachSubspace(level, this->Boundary, [&](int, int, int) { ++regular; });
+  return regular == this->Subspaces.size() ? Layout(level, this->Boundary) : *this;
+}
+
+//------------------------------------------------------------------------------
+Layout Layout::FromPoints(
+  const std::vector<HierarchicalPoint>& points, bool boundary, std::vector<std::int64_t>& position)
+{
+  if (points.empty())
+  {
+    throw std::invalid_argument("a sparse grid needs at least one point");
+  }
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    const std::string reason = InvalidPointReason(points[k], boundary);
+    if (!reason.empty())
+    {
+      throw std::invalid_argument(
+        "point " + std::to_string(k) + ' ' + DescribePoint(points[k]) + ": " + reason);
+    }
+  }
+  // Storage order: selection sum, levels lexicographic, then hat numbers with x fastest.
+  auto key = [&](std::size_t k)
+  {
+    const HierarchicalPoint& p = points[k];
+    const int sum =
+      SelectionLevel(p.Level[0]) + SelectionLevel(p.Level[1]) + SelectionLevel(p.Level[2]);
+    return std::make_tuple(
+      sum, p.Level[0], p.Level[1], p.Level[2], p.Index[2], p.Index[1], p.Index[0]);
+  };
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
+  position.assign(points.size(), 0);
+  for (std::size_t r = 0; r < order.size(); ++r)
+  {
+    if (r > 0 && key(order[r]) == key(order[r - 1]))
+    {
+      throw std::invalid_argument("point " + std::to_string(order[r]) + ' ' +
+        DescribePoint(points[order[r]]) + " repeats point " + std::to_string(order[r - 1]));
+    }
+    position[order[r]] = static_cast<std::int64_t>(r);
+  }
+
+  Layout layout;
+  layout.Boundary = boundary;
+  for (std::size_t begin = 0; begin < order.size();)
+  {
+    const auto& level = points[order[begin]].Level;
+    std::size_t end = begin;
+    std::vector<HatNumbers> hats;
+    for (; end < order.size() && points[order[end]].Level == level; ++end)
+    {
+      const HierarchicalPoint& p = points[order[end]];
+      hats.push_back({ static_cast<std::uint32_t>(HatOfIndex(p.Level[0], p.Index[0])),
+        static_cast<std::uint32_t>(HatOfIndex(p.Level[1], p.Index[1])),
+        static_cast<std::uint32_t>(HatOfIndex(p.Level[2], p.Index[2])) });
+    }
+    Subspace s;
+    s.Level = level;
+    s.Extent = { FunctionsOfLevel(level[0]), FunctionsOfLevel(level[1]),
+      FunctionsOfLevel(level[2]) };
+    s.Offset = layout.NumberOfPoints;
+    s.Size = static_cast<std::int64_t>(end - begin);
+    if (s.Size != s.Extent[0] * s.Extent[1] * s.Extent[2])
+    {
+      layout.HatSets.push_back(std::make_shared<const HatSet>(std::move(hats)));
+      s.Hats = layout.HatSets.back().get();
+    }
+    layout.NumberOfPoints += s.Size;
+    layout.Subspaces.push_back(s);
+    begin = end;
+  }
+  layout.Index();
+  layout.Closed = layout.FindOrphan() < 0;
+  return layout.RegularIfComplete();
 }
 
 //------------------------------------------------------------------------------
@@ -105,13 +396,10 @@ int Layout::SubspaceOf(std::int64_t k) const
 //------------------------------------------------------------------------------
 void Layout::UnitPoint(std::int64_t k, double xyz[3]) const
 {
-  const Subspace& s = this->Subspaces[this->SubspaceOf(k)];
-  std::int64_t rest = k - s.Offset;
+  const HierarchicalPoint p = this->Point(k);
   for (int d = 0; d < 3; ++d)
   {
-    const std::int64_t j = rest % s.Extent[d];
-    rest /= s.Extent[d];
-    xyz[d] = std::ldexp(static_cast<double>(NodeIndex(s.Level[d], j)), -s.Level[d]);
+    xyz[d] = std::ldexp(static_cast<double>(p.Index[d]), -p.Level[d]);
   }
 }
 

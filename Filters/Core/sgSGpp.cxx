@@ -71,6 +71,24 @@ HierarchicalPoint ParsePoint(TokenReader& in, int version)
   return point;
 }
 
+/// SG++'s leaf flag: no child of the hat along any dimension is in the grid. The boundary hats'
+/// child is the level-1 hat; a hat of level l >= 1 has two, of level l + 1.
+bool IsLeaf(const Layout& layout, const HierarchicalPoint& p)
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    HierarchicalPoint child = p;
+    child.Level[d] = p.Level[d] + 1;
+    const std::int64_t first = p.Level[d] == 0 ? 1 : 2 * p.Index[d] - 1;
+    const std::int64_t last = p.Level[d] == 0 ? 1 : 2 * p.Index[d] + 1;
+    for (child.Index[d] = first; child.Index[d] <= last; child.Index[d] += 2)
+    {
+      if (child.Level[d] <= MaxLevel && layout.Find(child) >= 0)
+        return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -208,22 +226,15 @@ std::string SGppGridText(const SparseGrid& grid)
       ExactReal(grid.GetBounds()[2 * d]) + ' ' + ExactReal(grid.GetBounds()[2 * d + 1]) + " 0 0 ";
   }
   text += '\n';
-  // A hat is a leaf when it has no child: a boundary hat always has one (the level-1 hat of the
-  // same selection level), other hats have none on the finest selection level.
-  const int finest = layout.GetLevel() + 2;
   ForEachPoint(layout,
     [&](std::int64_t, const HierarchicalPoint& p)
     {
-      int sum = 0;
-      bool onBoundary = false;
       text += "3\n";
       for (int d = 0; d < 3; ++d)
       {
         text += std::to_string(p.Level[d]) + ' ' + std::to_string(p.Index[d]) + ' ';
-        sum += SelectionLevel(p.Level[d]);
-        onBoundary = onBoundary || p.Level[d] == 0;
       }
-      text += (!onBoundary && sum == finest) ? "\n1\n" : "\n0\n";
+      text += IsLeaf(layout, p) ? "\n1\n" : "\n0\n";
     });
   if (grid.HasBoundary())
   {

@@ -1,5 +1,6 @@
 #include "sgSparseGrid.h"
 
+#include "sgEvaluator.h"
 #include "sgMemory.h"
 #include "sgParallel.h"
 
@@ -26,6 +27,17 @@ void CheckBounds(const Bounds& bounds)
               << hi << "]";
       throw std::invalid_argument(message.str());
     }
+  }
+}
+
+//------------------------------------------------------------------------------
+void RequireRegular(const SparseGrid& grid, const std::string& what)
+{
+  if (!grid.IsRegular())
+  {
+    throw std::invalid_argument(what + " needs a regular sparse grid, and this one is adaptive (" +
+      std::to_string(grid.GetNumberOfPoints()) +
+      " points); embed it in a regular grid first (EmbedGrid, in Python to_regular())");
   }
 }
 
@@ -66,6 +78,53 @@ SparseGrid::SparseGrid(int level, const Bounds& bounds, bool boundary, std::stri
 }
 
 //------------------------------------------------------------------------------
+SparseGrid::SparseGrid(std::shared_ptr<const Layout> layout, const Bounds& bounds,
+  std::string valueName, std::shared_ptr<double> coefficients)
+  : GridLayout(std::move(layout))
+  , WorldBounds(bounds)
+  , ValueName(std::move(valueName))
+  , Coefficients(std::move(coefficients))
+{
+  CheckBounds(bounds);
+  if (!this->GridLayout || !this->Coefficients)
+  {
+    throw std::invalid_argument("sparse grid layout or coefficient buffer is null");
+  }
+}
+
+//------------------------------------------------------------------------------
+SparseGrid SparseGrid::FromPoints(const std::vector<HierarchicalPoint>& points,
+  const std::vector<double>& surpluses, const Bounds& bounds, bool boundary, std::string valueName)
+{
+  CheckBounds(bounds);
+  if (points.size() != surpluses.size())
+  {
+    throw std::invalid_argument(std::to_string(points.size()) + " points but " +
+      std::to_string(surpluses.size()) + " surpluses");
+  }
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    if (!std::isfinite(surpluses[k]))
+    {
+      throw std::invalid_argument("the surplus of point " + std::to_string(k) + ' ' +
+        DescribePoint(points[k]) + " is " + (std::isnan(surpluses[k]) ? "NaN" : "infinite"));
+    }
+  }
+  // Sorting keys and positions, hat numbers and table, coefficients: at most 64 bytes a point.
+  RequireMemory(64.0 * static_cast<double>(points.size()),
+    "a sparse grid of " + std::to_string(points.size()) + " points");
+  std::vector<std::int64_t> position;
+  auto layout = std::make_shared<const Layout>(Layout::FromPoints(points, boundary, position));
+  std::shared_ptr<double> alpha(
+    new double[layout->GetNumberOfPoints()], std::default_delete<double[]>());
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    alpha.get()[position[k]] = surpluses[k];
+  }
+  return SparseGrid(std::move(layout), bounds, std::move(valueName), std::move(alpha));
+}
+
+//------------------------------------------------------------------------------
 void SparseGrid::WorldPoints(std::int64_t begin, std::int64_t end, double* xyz) const
 {
   const Layout& layout = *this->GridLayout;
@@ -80,15 +139,16 @@ void SparseGrid::WorldPoints(std::int64_t begin, std::int64_t end, double* xyz) 
   const auto& subspaces = layout.GetSubspaces();
   int s = layout.SubspaceOf(begin);
   std::int64_t j[3];
-  std::int64_t rest = begin - subspaces[s].Offset;
-  for (int d = 0; d < 3; ++d)
-  {
-    j[d] = rest % subspaces[s].Extent[d];
-    rest /= subspaces[s].Extent[d];
-  }
+  const HatNumbers first = layout.NumbersOf(s, begin - subspaces[s].Offset);
+  std::copy(first.begin(), first.end(), j);
   for (std::int64_t k = begin; k < end; ++k)
   {
     const Subspace& sub = subspaces[s];
+    if (!sub.IsComplete())
+    {
+      const HatNumbers& hat = sub.Hats->GetHats()[k - sub.Offset];
+      std::copy(hat.begin(), hat.end(), j);
+    }
     for (int d = 0; d < 3; ++d)
     {
       const double unit =
@@ -98,7 +158,15 @@ void SparseGrid::WorldPoints(std::int64_t begin, std::int64_t end, double* xyz) 
       xyz[3 * (k - begin) + d] = unit == 1.0 ? hi : lo + unit * (hi - lo);
     }
     // Advance the x-fastest counter, moving to the next subspace at the end of this one.
-    if (++j[0] == sub.Extent[0])
+    if (!sub.IsComplete())
+    {
+      if (k + 1 == sub.Offset + sub.Size)
+      {
+        j[0] = j[1] = j[2] = 0;
+        ++s;
+      }
+    }
+    else if (++j[0] == sub.Extent[0])
     {
       j[0] = 0;
       if (++j[1] == sub.Extent[1])
@@ -208,25 +276,170 @@ void TransformPoles(const Layout& layout, double* alpha, bool inverse, int threa
   }
 }
 
+/// The hat with node m / 2^l along one dimension: its level and hat number. Level -1 for a
+/// boundary node of a grid without boundary, where every hat is zero.
+std::pair<int, std::uint32_t> HatAtNode(std::int64_t m, int l, bool boundary)
+{
+  if (m == 0 || m == (std::int64_t(1) << l))
+  {
+    return { boundary ? 0 : -1, m == 0 ? 0u : 1u };
+  }
+  while (m % 2 == 0)
+  {
+    m /= 2;
+    --l;
+  }
+  return { l, static_cast<std::uint32_t>((m - 1) / 2) };
+}
+
+/// The unidirectional principle on a hierarchically closed point set: along each dimension, a
+/// hat's two neighbour nodes at distance 2^-l are coarser hats of the same pole, all present.
+void TransformClosedPoints(const Layout& layout, double* alpha, bool inverse, int threads)
+{
+  const auto& subspaces = layout.GetSubspaces();
+  for (int d = 0; d < 3; ++d)
+  {
+    const int top = layout.GetMaxLevels()[d];
+    for (int step = 0; step < top; ++step)
+    {
+      // Subspaces of one level along d read only coarser levels along d: one step at a time.
+      const int l = inverse ? 1 + step : top - step;
+      for (int s = 0; s < static_cast<int>(subspaces.size()); ++s)
+      {
+        const Subspace& sub = subspaces[s];
+        if (sub.Level[d] != l)
+        {
+          continue;
+        }
+        ParallelFor(sub.Size, threads, 4096,
+          [&](std::int64_t first, std::int64_t last)
+          {
+            for (std::int64_t local = first; local < last; ++local)
+            {
+              const HatNumbers j = layout.NumbersOf(s, local);
+              const std::int64_t m = NodeIndex(l, j[d]);
+              double neighbours = 0.0;
+              for (const std::int64_t side : { m - 1, m + 1 })
+              {
+                const auto hat = HatAtNode(side, l, layout.HasBoundary());
+                std::array<int, 3> level = sub.Level;
+                HatNumbers at = j;
+                level[d] = hat.first;
+                at[d] = hat.second;
+                const int t = hat.first < 0 ? -1 : layout.Find(level[0], level[1], level[2]);
+                const std::int64_t k = t < 0 ? -1 : layout.Coefficient(t, at[0], at[1], at[2]);
+                neighbours += k < 0 ? 0.0 : alpha[k];
+              }
+              alpha[sub.Offset + local] += (inverse ? 0.5 : -0.5) * neighbours;
+            }
+          });
+      }
+    }
+  }
+}
+
+/// Subspace indices grouped by their level sum l1 + l2 + l3, coarsest first. A hat is zero at
+/// the node of every other hat of the same or a smaller level sum.
+std::vector<std::vector<int>> SubspacesByLevelSum(const Layout& layout)
+{
+  std::vector<std::vector<int>> groups(3 * MaxLevel + 1);
+  const auto& subspaces = layout.GetSubspaces();
+  for (int s = 0; s < static_cast<int>(subspaces.size()); ++s)
+  {
+    const auto& l = subspaces[s].Level;
+    groups[l[0] + l[1] + l[2]].push_back(s);
+  }
+  return groups;
+}
+
+/// Values of the unit-bounds grid `unit` at the nodes of subspace s.
+std::vector<double> NodeValues(const SparseGrid& unit, const Evaluator& evaluator, int s)
+{
+  const Subspace& sub = unit.GetLayout().GetSubspaces()[s];
+  std::vector<double> xyz(3 * static_cast<std::size_t>(sub.Size));
+  std::vector<double> values(static_cast<std::size_t>(sub.Size));
+  unit.WorldPoints(sub.Offset, sub.Offset + sub.Size, xyz.data());
+  evaluator.Evaluate(xyz.data(), sub.Size, values.data());
+  return values;
+}
+
+/// Any point set, closed or not: level sum by level sum, a hat's surplus is its nodal value
+/// minus the interpolant of the coarser hats at its node (the hat matrix is unit triangular).
+void TransformBySums(const SparseGrid& grid, bool inverse, int threads)
+{
+  const SparseGrid unit(
+    grid.GetLayoutPointer(), UnitBounds, grid.GetValueName(), grid.GetCoefficientBuffer());
+  double* alpha = unit.GetCoefficientBuffer().get();
+  const std::int64_t count = unit.GetNumberOfPoints();
+  const Evaluator evaluator(unit, 0.0, threads);
+  const auto groups = SubspacesByLevelSum(unit.GetLayout());
+  const auto& subspaces = unit.GetLayout().GetSubspaces();
+  if (inverse)
+  {
+    std::vector<double> nodal(static_cast<std::size_t>(count));
+    for (int s = 0; s < static_cast<int>(subspaces.size()); ++s)
+    {
+      const std::vector<double> values = NodeValues(unit, evaluator, s);
+      std::copy(values.begin(), values.end(), nodal.begin() + subspaces[s].Offset);
+    }
+    std::copy(nodal.begin(), nodal.end(), alpha);
+    return;
+  }
+  const std::vector<double> nodal(alpha, alpha + count);
+  std::fill_n(alpha, count, 0.0);
+  for (const auto& group : groups)
+  {
+    std::vector<std::vector<double>> coarser;
+    for (int s : group)
+    {
+      coarser.push_back(NodeValues(unit, evaluator, s));
+    }
+    for (std::size_t g = 0; g < group.size(); ++g)
+    {
+      const Subspace& sub = subspaces[group[g]];
+      for (std::int64_t k = 0; k < sub.Size; ++k)
+      {
+        alpha[sub.Offset + k] = nodal[sub.Offset + k] - coarser[g][k];
+      }
+    }
+  }
+}
+
+/// Hierarchization (or its inverse) by the fastest method that is exact for the layout.
+void Transform(const SparseGrid& grid, bool inverse, int threads)
+{
+  const Layout& layout = grid.GetLayout();
+  double* alpha = grid.GetCoefficientBuffer().get();
+  if (layout.IsRegular())
+    TransformPoles(layout, alpha, inverse, threads);
+  else if (layout.IsClosed())
+    TransformClosedPoints(layout, alpha, inverse, threads);
+  else
+    TransformBySums(grid, inverse, threads);
+}
+
 } // namespace
 
 //------------------------------------------------------------------------------
 void SparseGrid::Hierarchize(int threads)
 {
-  TransformPoles(*this->GridLayout, this->GetCoefficients(), false, threads);
+  Transform(*this, false, threads);
 }
 
 //------------------------------------------------------------------------------
 void SparseGrid::Dehierarchize(int threads)
 {
-  TransformPoles(*this->GridLayout, this->GetCoefficients(), true, threads);
+  Transform(*this, true, threads);
 }
 
 //------------------------------------------------------------------------------
 SparseGrid SparseGrid::NodalGrid(int threads) const
 {
-  SparseGrid nodal(this->GetLevel(), this->WorldBounds, this->HasBoundary(), this->ValueName);
-  std::copy_n(this->GetCoefficients(), this->GetNumberOfPoints(), nodal.GetCoefficients());
+  const std::int64_t count = this->GetNumberOfPoints();
+  RequireMemory(8.0 * static_cast<double>(count), "a copy of the grid's coefficients");
+  SparseGrid nodal(this->GridLayout, this->WorldBounds, this->ValueName,
+    std::shared_ptr<double>(new double[count], std::default_delete<double[]>()));
+  std::copy_n(this->GetCoefficients(), count, nodal.GetCoefficients());
   nodal.Dehierarchize(threads);
   return nodal;
 }

@@ -1,6 +1,7 @@
 /**
  * @file sgSparseGrid.h
- * @brief A regular 3D sparse grid: layout, world bounds, value name and hierarchical coefficients.
+ * @brief A 3D sparse grid, regular or adaptive: layout, world bounds, value name and hierarchical
+ * coefficients.
  *
  * Conventions, stated once:
  * - Levels follow sgLayout.h. World bounds are {xmin, xmax, ymin, ymax, zmin, zmax}; the unit cube
@@ -35,6 +36,12 @@ constexpr Bounds UnitBounds = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
 /// @throws std::invalid_argument unless every bound is finite and each max exceeds its min.
 void CheckBounds(const Bounds& bounds);
 
+class SparseGrid;
+
+/// For the parts that handle regular grids only (so far: the ray caster, the sparse grid image,
+/// the .sgrid format): @throws std::invalid_argument naming `what` for an adaptive grid.
+void RequireRegular(const SparseGrid& grid, const std::string& what);
+
 /// f(xyz, count, values): fills values[0..count) at the world points xyz[3*k..3*k+2].
 using FieldFunction = std::function<void(const double* xyz, std::int64_t count, double* values)>;
 
@@ -48,6 +55,20 @@ public:
   /// A grid over coefficients owned elsewhere: `coefficients` must hold Layout::CountPoints values
   /// and stay valid while the returned grid (or a copy) lives.
   SparseGrid(int level, const Bounds& bounds, bool boundary, std::string valueName,
+    std::shared_ptr<double> coefficients);
+
+  /// The grid of a set of hats: surpluses[k] belongs to points[k]. The grid stores them in its
+  /// own order (Layout), which points() and GetLayout().Point(k) list; a set that is exactly a
+  /// regular grid becomes that regular grid. Points need not be hierarchically closed: the
+  /// interpolant is the sum of the hats given (see Layout::IsClosed).
+  /// @throws std::invalid_argument for no points, a count mismatch, an invalid or repeated point,
+  ///         or a surplus that is not finite, naming the point; OutOfMemory before allocating.
+  static SparseGrid FromPoints(const std::vector<HierarchicalPoint>& points,
+    const std::vector<double>& surpluses, const Bounds& bounds = UnitBounds, bool boundary = false,
+    std::string valueName = "value");
+
+  /// A grid of `layout` over coefficients owned elsewhere (GetNumberOfPoints() values).
+  SparseGrid(std::shared_ptr<const Layout> layout, const Bounds& bounds, std::string valueName,
     std::shared_ptr<double> coefficients);
 
   /// Interpolant of f: f is called on chunks of at most `chunk` nodes, in coefficient order, from
@@ -65,6 +86,9 @@ public:
     int threads = 0);
 
   const Layout& GetLayout() const { return *this->GridLayout; }
+  const std::shared_ptr<const Layout>& GetLayoutPointer() const { return this->GridLayout; }
+  bool IsRegular() const { return this->GridLayout->IsRegular(); }
+  /// @throws std::logic_error for an adaptive grid.
   int GetLevel() const { return this->GridLayout->GetLevel(); }
   bool HasBoundary() const { return this->GridLayout->HasBoundary(); }
   std::int64_t GetNumberOfPoints() const { return this->GridLayout->GetNumberOfPoints(); }
@@ -79,7 +103,9 @@ public:
   /// World coordinates of the nodes of coefficients [begin, end), three per node.
   void WorldPoints(std::int64_t begin, std::int64_t end, double* xyz) const;
 
-  /// Nodal values -> hierarchical surpluses, in place, O(N) (unidirectional principle).
+  /// Nodal values -> hierarchical surpluses, in place: O(N) by the unidirectional principle for
+  /// regular and hierarchically closed grids; for other point sets level sum by level sum, each
+  /// surplus the value minus the coarser hats' interpolant at its node.
   void Hierarchize(int threads = 0);
   /// Hierarchical surpluses -> nodal values, in place; the inverse of Hierarchize.
   void Dehierarchize(int threads = 0);

@@ -596,6 +596,12 @@ struct TasmanianFile
 TasmanianFile Prepare(const SparseGrid& grid)
 {
   const Layout& layout = grid.GetLayout();
+  const std::int64_t orphan = layout.FindOrphan();
+  if (orphan >= 0)
+  {
+    throw std::invalid_argument("Tasmanian's grids are trees, and point " + std::to_string(orphan) +
+      ' ' + DescribePoint(layout.Point(orphan)) + " has no hierarchical parent in this grid");
+  }
   const bool boundary = grid.HasBoundary();
   const std::int64_t count = layout.GetNumberOfPoints();
   TasmanianFile file;
@@ -619,9 +625,7 @@ TasmanianFile Prepare(const SparseGrid& grid)
   for (std::int64_t n = 0; n < count; ++n)
     position[order[n]] = n;
 
-  SparseGrid nodal(grid.GetLevel(), grid.GetBounds(), boundary, grid.GetValueName());
-  std::copy(grid.GetCoefficients(), grid.GetCoefficients() + count, nodal.GetCoefficients());
-  nodal.Dehierarchize();
+  const SparseGrid nodal = grid.NodalGrid();
   std::vector<std::int64_t> parent(order.size(), -1), children(order.size() + 1, 0);
   ForEachPoint(layout,
     [&](std::int64_t k, const HierarchicalPoint& p)
@@ -629,7 +633,7 @@ TasmanianFile Prepare(const SparseGrid& grid)
       HierarchicalPoint up = p;
       if (TreeParent(boundary, up))
       {
-        parent[position[k]] = position[CoefficientIndex(layout, up)];
+        parent[position[k]] = position[layout.Find(up)];
         ++children[parent[position[k]] + 1];
       }
     });

@@ -168,6 +168,7 @@ RayCaster::RayCaster(
     throw std::invalid_argument("the slice plane needs a finite origin and a non-zero normal");
 
   this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
+  RequireRegular(grid, "the ray caster");
 
   const double finestCell = std::ldexp(smallest, -grid.GetLevel());
   const bool incremental = settings.Mode != RenderMode::Slice &&

@@ -22,22 +22,16 @@ inline double Evaluate(const sparsegrid::SparseGrid& grid, const double unit[3])
 {
   double sum = 0.0;
   const double* alpha = grid.GetCoefficients();
-  for (const auto& s : grid.GetLayout().GetSubspaces())
-  {
-    for (std::int64_t k = 0; k < s.Size; ++k)
+  sparsegrid::ForEachPoint(grid.GetLayout(),
+    [&](std::int64_t k, const sparsegrid::HierarchicalPoint& p)
     {
-      std::int64_t rest = k;
       double basis = 1.0;
       for (int d = 0; d < 3; ++d)
       {
-        const std::int64_t j = rest % s.Extent[d];
-        rest /= s.Extent[d];
-        const std::int64_t i = s.Level[d] == 0 ? j : 2 * j + 1;
-        basis *= Hat(s.Level[d], i, unit[d]);
+        basis *= Hat(p.Level[d], p.Index[d], unit[d]);
       }
-      sum += alpha[s.Offset + k] * basis;
-    }
-  }
+      sum += alpha[k] * basis;
+    });
   return sum;
 }
 

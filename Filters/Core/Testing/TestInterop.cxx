@@ -68,7 +68,7 @@ TEST(Embedding, PointsOfARegularGridGiveThatGrid)
     ForEachPoint(grid.GetLayout(),
       [&](std::int64_t k, const HierarchicalPoint& p)
       {
-        EXPECT_EQ(CoefficientIndex(grid.GetLayout(), p), k);
+        EXPECT_EQ(grid.GetLayout().Find(p), k);
         points.push_back(p);
         surpluses.push_back(grid.GetCoefficients()[k]);
       });
