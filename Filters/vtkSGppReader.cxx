@@ -63,6 +63,7 @@ int vtkSGppReader::CanReadFile(const char* fileName)
 //------------------------------------------------------------------------------
 sparsegrid::SparseGrid vtkSGppReader::ReadGrid()
 {
-  return sparsegrid::ReadSGpp(
-    this->FileName, this->GetSurplusFileToRead(), "value", &vtkSparseGridImage::NewCoefficients);
+  // The sparse grid image holds regular grids: an adaptive grid becomes its embedding.
+  return sparsegrid::EmbedGrid(sparsegrid::ReadSGpp(this->FileName, this->GetSurplusFileToRead()),
+    "'" + std::string(this->FileName) + "': ", &vtkSparseGridImage::NewCoefficients);
 }

@@ -33,5 +33,7 @@ int vtkTasmanianReader::CanReadFile(const char* fileName)
 //------------------------------------------------------------------------------
 sparsegrid::SparseGrid vtkTasmanianReader::ReadGrid()
 {
-  return sparsegrid::ReadTasmanian(this->FileName, "value", &vtkSparseGridImage::NewCoefficients);
+  // The sparse grid image holds regular grids: an adaptive grid becomes its embedding.
+  return sparsegrid::EmbedGrid(sparsegrid::ReadTasmanian(this->FileName),
+    "'" + std::string(this->FileName) + "': ", &vtkSparseGridImage::NewCoefficients);
 }

@@ -218,6 +218,8 @@ PYBIND11_MODULE(_core, m)
       }
     });
 
+  m.def("_require_regular", &RequireRegular, py::arg("grid"), py::arg("what"),
+    "Raises ValueError naming `what` for an adaptive grid.");
   m.attr("MIN_LEVEL") = MinLevel;
   m.attr("MAX_LEVEL") = MaxLevel;
   m.def("point_count", &Layout::CountPoints, py::arg("level"), py::arg("boundary") = false,

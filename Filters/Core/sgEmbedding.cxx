@@ -68,13 +68,4 @@ SparseGrid PointGrid(const std::vector<HierarchicalPoint>& points,
   }
 }
 
-//------------------------------------------------------------------------------
-SparseGrid EmbedPoints(const std::vector<HierarchicalPoint>& points,
-  const std::vector<double>& surpluses, const Bounds& bounds, bool boundary,
-  const std::string& valueName, const std::string& where, const CoefficientAllocator& allocate)
-{
-  return EmbedGrid(
-    PointGrid(points, surpluses, bounds, boundary, valueName, where), where, allocate);
-}
-
 } // namespace sparsegrid

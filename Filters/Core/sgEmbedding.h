@@ -39,16 +39,6 @@ SparseGrid PointGrid(const std::vector<HierarchicalPoint>& points,
 SparseGrid EmbedGrid(
   const SparseGrid& grid, const std::string& where, const CoefficientAllocator& allocate = nullptr);
 
-/// The interpolant with `surpluses[k]` at `points[k]` as its embedding. `where` starts every
-/// message (for example "'grid.sgpp': ").
-/// @throws FormatError for a count mismatch, an invalid or repeated point or a surplus that is not
-///         finite (naming the point); OutOfMemory, before allocating, when the embedding does not
-///         fit, naming its level and the bytes it needs.
-SparseGrid EmbedPoints(const std::vector<HierarchicalPoint>& points,
-  const std::vector<double>& surpluses, const Bounds& bounds, bool boundary,
-  const std::string& valueName, const std::string& where,
-  const CoefficientAllocator& allocate = nullptr);
-
 } // namespace sparsegrid
 
 #endif

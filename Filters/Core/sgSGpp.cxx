@@ -191,7 +191,7 @@ std::vector<double> ParseSGppSurpluses(const std::string& text, const std::strin
 
 //------------------------------------------------------------------------------
 SparseGrid FromSGpp(const std::string& gridText, const std::vector<double>& surpluses,
-  const std::string& valueName, const std::string& where, const CoefficientAllocator& allocate)
+  const std::string& valueName, const std::string& where)
 {
   const SGppGrid grid = ParseSGppGrid(gridText, where);
   if (surpluses.size() != grid.Points.size())
@@ -199,18 +199,17 @@ SparseGrid FromSGpp(const std::string& gridText, const std::vector<double>& surp
     throw FormatError(where + "the grid has " + std::to_string(grid.Points.size()) +
       " points but there are " + std::to_string(surpluses.size()) + " surpluses");
   }
-  return EmbedPoints(
-    grid.Points, surpluses, grid.WorldBounds, grid.Boundary, valueName, where, allocate);
+  return PointGrid(grid.Points, surpluses, grid.WorldBounds, grid.Boundary, valueName, where);
 }
 
 //------------------------------------------------------------------------------
-SparseGrid ReadSGpp(const std::string& gridPath, const std::string& surplusPath,
-  const std::string& valueName, const CoefficientAllocator& allocate)
+SparseGrid ReadSGpp(
+  const std::string& gridPath, const std::string& surplusPath, const std::string& valueName)
 {
   const std::string gridText = ReadWholeFile(gridPath);
   const std::vector<double> surpluses =
     ParseSGppSurpluses(ReadWholeFile(surplusPath), "'" + surplusPath + "': ");
-  return FromSGpp(gridText, surpluses, valueName, "'" + gridPath + "': ", allocate);
+  return FromSGpp(gridText, surpluses, valueName, "'" + gridPath + "': ");
 }
 
 //------------------------------------------------------------------------------

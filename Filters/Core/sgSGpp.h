@@ -44,15 +44,15 @@ SGppGrid ParseSGppGrid(const std::string& text, const std::string& where);
 /// Parses a surplus vector. @throws FormatError naming the defect.
 std::vector<double> ParseSGppSurpluses(const std::string& text, const std::string& where);
 
-/// The embedding of an SG++ grid with these surpluses (in the grid's point order).
+/// An SG++ grid with these surpluses (in the grid's point order): an adaptive grid of its points,
+/// or the regular grid they make up.
 SparseGrid FromSGpp(const std::string& gridText, const std::vector<double>& surpluses,
-  const std::string& valueName, const std::string& where,
-  const CoefficientAllocator& allocate = nullptr);
+  const std::string& valueName, const std::string& where);
 
 /// Reads a grid file and its surplus file. @throws FormatError, std::runtime_error (unreadable
 /// file, naming it), OutOfMemory.
 SparseGrid ReadSGpp(const std::string& gridPath, const std::string& surplusPath,
-  const std::string& valueName = "value", const CoefficientAllocator& allocate = nullptr);
+  const std::string& valueName = "value");
 
 /// `grid` as SG++ serializes a grid of these points (version 9, boundary level 1), and its
 /// surpluses as `DataVector::toString` writes them, exact to the last bit.

@@ -529,8 +529,8 @@ bool LooksLikeTasmanian(const std::string& bytes)
 }
 
 //------------------------------------------------------------------------------
-SparseGrid FromTasmanian(const std::string& bytes, const std::string& valueName,
-  const std::string& where, const CoefficientAllocator& allocate)
+SparseGrid FromTasmanian(
+  const std::string& bytes, const std::string& valueName, const std::string& where)
 {
   const TasmanianGrid grid =
     bytes.compare(0, 3, "TSG") == 0 ? ReadBinary(bytes, where) : ReadAscii(bytes, where);
@@ -538,14 +538,13 @@ SparseGrid FromTasmanian(const std::string& bytes, const std::string& valueName,
   std::vector<double> surpluses;
   ToOurHats(grid, where, points, surpluses);
   const bool boundary = grid.GridRule != Rule::LocalPZero;
-  return EmbedPoints(points, surpluses, grid.Domain, boundary, valueName, where, allocate);
+  return PointGrid(points, surpluses, grid.Domain, boundary, valueName, where);
 }
 
 //------------------------------------------------------------------------------
-SparseGrid ReadTasmanian(
-  const std::string& path, const std::string& valueName, const CoefficientAllocator& allocate)
+SparseGrid ReadTasmanian(const std::string& path, const std::string& valueName)
 {
-  return FromTasmanian(ReadWholeFile(path), valueName, "'" + path + "': ", allocate);
+  return FromTasmanian(ReadWholeFile(path), valueName, "'" + path + "': ");
 }
 
 namespace
@@ -596,12 +595,6 @@ struct TasmanianFile
 TasmanianFile Prepare(const SparseGrid& grid)
 {
   const Layout& layout = grid.GetLayout();
-  const std::int64_t orphan = layout.FindOrphan();
-  if (orphan >= 0)
-  {
-    throw std::invalid_argument("Tasmanian's grids are trees, and point " + std::to_string(orphan) +
-      ' ' + DescribePoint(layout.Point(orphan)) + " has no hierarchical parent in this grid");
-  }
   const bool boundary = grid.HasBoundary();
   const std::int64_t count = layout.GetNumberOfPoints();
   TasmanianFile file;
@@ -633,7 +626,13 @@ TasmanianFile Prepare(const SparseGrid& grid)
       HierarchicalPoint up = p;
       if (TreeParent(boundary, up))
       {
-        parent[position[k]] = position[layout.Find(up)];
+        const std::int64_t above = layout.Find(up);
+        if (above < 0)
+        {
+          throw std::invalid_argument("Tasmanian's grids are trees, and point " +
+            std::to_string(k) + ' ' + DescribePoint(p) + " lacks its parent " + DescribePoint(up));
+        }
+        parent[position[k]] = position[above];
         ++children[parent[position[k]] + 1];
       }
     });

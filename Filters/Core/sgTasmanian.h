@@ -28,15 +28,14 @@
 namespace sparsegrid
 {
 
-/// The embedding of the grid in a Tasmanian file's bytes (ASCII or binary, told by the first
-/// bytes).
+/// The grid in a Tasmanian file's bytes (ASCII or binary, told by the first bytes): an adaptive
+/// grid of its points, or the regular grid they make up.
 /// @throws FormatError naming the defect or what is unsupported; OutOfMemory before allocating.
-SparseGrid FromTasmanian(const std::string& bytes, const std::string& valueName,
-  const std::string& where, const CoefficientAllocator& allocate = nullptr);
+SparseGrid FromTasmanian(
+  const std::string& bytes, const std::string& valueName, const std::string& where);
 
 /// Reads a Tasmanian file. @throws as FromTasmanian, std::runtime_error for an unreadable file.
-SparseGrid ReadTasmanian(const std::string& path, const std::string& valueName = "value",
-  const CoefficientAllocator& allocate = nullptr);
+SparseGrid ReadTasmanian(const std::string& path, const std::string& valueName = "value");
 
 /// True when `bytes` start like a Tasmanian file (ASCII "TASMANIAN SG" or binary "TSG").
 bool LooksLikeTasmanian(const std::string& bytes);

@@ -3,12 +3,13 @@
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
-from ._core import SparseGrid
+from ._core import SparseGrid, _require_regular
 from .SparseGridFilters import vtkSparseGridImage
 
 
 def to_image(grid, image=None):
     """The sparse grid image of `grid`, sharing its surpluses (no copy)."""
+    _require_regular(grid, "the sparse grid image")
     image = image if image is not None else vtkImageData()
     coefficients = numpy_support.numpy_to_vtk(grid.surpluses, deep=False)
     bounds = [v for pair in grid.bounds for v in pair]

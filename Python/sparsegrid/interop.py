@@ -1,10 +1,12 @@
 """SG++ and Tasmanian grids in and out: their files, and live ``pysgpp`` / ``Tasmanian`` objects.
 
 Reading and writing files needs neither library; the in-memory conversions import the library
-only when they are called. Grids from either library, regular or spatially adaptive, become the
-smallest regular grid that holds all their points (zero surpluses elsewhere), which is the same
-interpolant; a grid whose embedding does not fit in memory raises MemoryError before anything is
-allocated. Unsupported grids (other SG++ types or Tasmanian rules, orders, several outputs,
+only when they are called. A regular grid from either library becomes a regular SparseGrid; a
+spatially adaptive one becomes an adaptive SparseGrid of exactly its points (``is_regular`` is
+False), in memory proportional to them. The VTK readers, whose sparse grid images hold regular
+grids, embed an adaptive grid into the smallest regular grid that holds all its points (zero
+surpluses elsewhere: the same interpolant), and fail before allocating when that does not fit.
+Unsupported grids (other SG++ types or Tasmanian rules, orders, several outputs,
 stretching, conformal maps) and malformed files raise ``sparsegrid.FormatError`` (a ValueError)
 naming the problem.
 """

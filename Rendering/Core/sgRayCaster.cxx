@@ -138,6 +138,7 @@ RayCaster::RayCaster(
   , Settings(settings)
   , Eval(grid, settings.Epsilon, 1)
 {
+  RequireRegular(grid, "the ray caster");
   const Bounds& b = grid.GetBounds();
   const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
   this->Step = settings.StepSize > 0.0 ? settings.StepSize : smallest / 256.0;
@@ -168,7 +169,6 @@ RayCaster::RayCaster(
     throw std::invalid_argument("the slice plane needs a finite origin and a non-zero normal");
 
   this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
-  RequireRegular(grid, "the ray caster");
 
   const double finestCell = std::ldexp(smallest, -grid.GetLevel());
   const bool incremental = settings.Mode != RenderMode::Slice &&

@@ -56,6 +56,13 @@ HierarchicalPoint Point(std::array<int, 3> level, std::array<std::int64_t, 3> in
 {
   return { level, index };
 }
+
+/// The regular embedding of a list of hats, as the VTK readers make it.
+SparseGrid Embed(const std::vector<HierarchicalPoint>& points, const std::vector<double>& surpluses,
+  const Bounds& bounds, bool boundary, const std::string& name, const std::string& where)
+{
+  return EmbedGrid(PointGrid(points, surpluses, bounds, boundary, name, where), where);
+}
 } // namespace
 
 TEST(Embedding, PointsOfARegularGridGiveThatGrid)
@@ -75,7 +82,7 @@ TEST(Embedding, PointsOfARegularGridGiveThatGrid)
     // Reversed, so that storage order is not what makes the result right.
     std::reverse(points.begin(), points.end());
     std::reverse(surpluses.begin(), surpluses.end());
-    ExpectSameGrid(EmbedPoints(points, surpluses, grid.GetBounds(), boundary, "v", ""), grid);
+    ExpectSameGrid(Embed(points, surpluses, grid.GetBounds(), boundary, "v", ""), grid);
   }
 }
 
@@ -84,7 +91,7 @@ TEST(Embedding, SmallestLevelHoldsTheDeepestPoint)
   // One point refined to level 9 along x: selection sum 9 + 1 + 1, so level 9.
   const std::vector<HierarchicalPoint> points = { Point({ 1, 1, 1 }, { 1, 1, 1 }),
     Point({ 9, 1, 1 }, { 511, 1, 1 }) };
-  const SparseGrid grid = EmbedPoints(points, { 2.0, -3.0 }, UnitBounds, false, "v", "");
+  const SparseGrid grid = Embed(points, { 2.0, -3.0 }, UnitBounds, false, "v", "");
   EXPECT_EQ(grid.GetLevel(), 9);
   const double x[] = { 511.0 / 512.0, 0.5, 0.5 };
   double value = 0.0;
@@ -99,39 +106,36 @@ TEST(Embedding, RefusesInvalidRepeatedAndNonFinitePoints)
   EXPECT_NE(
     ErrorOf(
       [] {
-        EmbedPoints({ Point({ 2, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "f: ");
+        Embed({ Point({ 2, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "f: ");
       })
       .find("f: point 0 (level 2 1 1, index 2 1 1): along x index 2 is not a hat of level 2"),
     std::string::npos);
-  EXPECT_NE(
-    ErrorOf(
-      [] {
-        EmbedPoints({ Point({ 1, 0, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "");
-      })
-      .find("level 0 is the boundary, which this grid has not"),
+  EXPECT_NE(ErrorOf(
+              [] {
+                Embed({ Point({ 1, 0, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "");
+              })
+              .find("level 0 is the boundary, which this grid has not"),
     std::string::npos);
-  EXPECT_NE(
-    ErrorOf(
-      [] {
-        EmbedPoints({ Point({ 0, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, true, "v", "");
-      })
-      .find("index 2 is not a hat of level 0"),
+  EXPECT_NE(ErrorOf(
+              [] {
+                Embed({ Point({ 0, 1, 1 }, { 2, 1, 1 }) }, { 1.0 }, UnitBounds, true, "v", "");
+              })
+              .find("index 2 is not a hat of level 0"),
     std::string::npos);
   EXPECT_NE(ErrorOf(
               []
               {
-                EmbedPoints({ Point({ 1, 2, 1 }, { 1, 3, 1 }), Point({ 1, 1, 1 }, { 1, 1, 1 }),
-                              Point({ 1, 2, 1 }, { 1, 3, 1 }) },
+                Embed({ Point({ 1, 2, 1 }, { 1, 3, 1 }), Point({ 1, 1, 1 }, { 1, 1, 1 }),
+                        Point({ 1, 2, 1 }, { 1, 3, 1 }) },
                   { 1.0, 2.0, 3.0 }, UnitBounds, false, "v", "");
               })
               .find("point 2 (level 1 2 1, index 1 3 1) repeats point 0"),
     std::string::npos);
-  EXPECT_NE(
-    ErrorOf(
-      [] {
-        EmbedPoints({ Point({ 1, 1, 1 }, { 1, 1, 1 }) }, { NAN }, UnitBounds, false, "v", "");
-      })
-      .find("the surplus of point 0 (level 1 1 1, index 1 1 1) is NaN"),
+  EXPECT_NE(ErrorOf(
+              [] {
+                Embed({ Point({ 1, 1, 1 }, { 1, 1, 1 }) }, { NAN }, UnitBounds, false, "v", "");
+              })
+              .find("the surplus of point 0 (level 1 1 1, index 1 1 1) is NaN"),
     std::string::npos);
 }
 
@@ -140,7 +144,7 @@ TEST(Embedding, RefusesAnEmbeddingThatDoesNotFitBeforeAllocating)
   // Level 26 along x: the level-26 regular grid needs terabytes.
   try
   {
-    EmbedPoints({ Point({ 26, 1, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "big: ");
+    Embed({ Point({ 26, 1, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", "big: ");
     FAIL() << "no error";
   }
   catch (const OutOfMemory& error)
@@ -152,8 +156,7 @@ TEST(Embedding, RefusesAnEmbeddingThatDoesNotFitBeforeAllocating)
     EXPECT_NE(message.find(" GB ("), std::string::npos) << message;
   }
   EXPECT_THROW(
-    EmbedPoints({ Point({ 30, 30, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", ""),
-    OutOfMemory);
+    Embed({ Point({ 30, 30, 1 }, { 1, 1, 1 }) }, { 1.0 }, UnitBounds, false, "v", ""), OutOfMemory);
 }
 
 TEST(SGpp, TextRoundTripIsExact)

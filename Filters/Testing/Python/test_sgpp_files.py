@@ -48,10 +48,14 @@ def test_adaptive_grids_read_equal_sgpp(boundary, rng, tmp_path):
     levels = np.array([[storage.getPoint(i).getLevel(d) for d in range(3)] for i in range(storage.getSize())])
     assert levels.max(axis=0)[0] >= 12 and levels.max(axis=0)[1:].max() <= 4  # deep along x only
     ours = sparsegrid.read_sgpp(*write(grid, alpha, tmp_path))
-    assert ours.level == embedding_level(levels)
-    points = sample_points(BOXES[0], ours.level, rng)
+    assert not ours.is_regular and ours.num_points == grid.getSize()  # the points, not an embedding
+    assert ours.max_levels == list(levels.max(axis=0))
+    points = sample_points(BOXES[0], ours.max_level, rng)
     assert_relative(ours.evaluate(points), sgpp_evaluate(grid, alpha, points), 1e-12)
-    assert_renders_as_its_embedding(ours)
+    embedding = ours.to_regular()
+    assert embedding.level == embedding_level(levels)
+    assert_relative(embedding.evaluate(points), sgpp_evaluate(grid, alpha, points), 1e-12)
+    assert_renders_as_its_embedding(embedding)
 
 
 @pytest.mark.parametrize("boundary", [False, True], ids=["linear", "linearBoundary"])
@@ -70,7 +74,8 @@ def test_written_grids_round_trip_through_sgpp(boundary, rng, tmp_path):
 def test_live_objects_convert_both_ways(rng):
     grid, alpha = refined(True, steps=5)
     ours = sparsegrid.from_sgpp(grid, alpha)
-    points = sample_points(BOXES[0], ours.level, rng, count=3000)
+    assert not ours.is_regular
+    points = sample_points(BOXES[0], ours.max_level, rng, count=3000)
     assert_relative(ours.evaluate(points), sgpp_evaluate(grid, alpha, points), 1e-12)
     theirs, surpluses = sparsegrid.to_sgpp(ours)
     assert theirs.getType() == pysgpp.GridType_LinearBoundary and theirs.getSize() == ours.num_points

@@ -33,7 +33,12 @@ def test_regular_grids_read_equal_tasmanian(level, rule, rng, tmp_path):
     bounds = (CANONICAL, BOXES[1])[level % 2]
     grid = make(rule, DEPTH[rule](level), bounds, wavy)
     ours = sparsegrid.read_tasmanian(write(grid, tmp_path / "grid.tsg", binary=level % 3 == 0))
-    assert (ours.level, ours.boundary) == (level, rule != "localp-zero")
+    assert ours.boundary == (rule != "localp-zero")
+    assert (ours.num_points == grid.getNumPoints()) == (rule != "localp")  # localp: another basis
+    # Tasmanian's boundary levels count the boundary as level 0, ours as 1: its grids hold fewer
+    # hats than our regular grid of the same finest level, so they stay point sets.
+    assert ours.is_regular == (rule == "localp-zero")
+    assert ours.to_regular().level == level
     assert ours.bounds == [list(b) for b in bounds]
     points = sample_points(bounds, level, rng)
     assert_relative(ours.evaluate(points), grid.evaluateBatch(points)[:, 0], 1e-12)
@@ -51,10 +56,15 @@ def test_adaptive_grids_read_equal_tasmanian(rule, rng, tmp_path):
     grid = refined(rule, rounds=11)
     assert dyadic_levels(grid.getPoints()).max(axis=0)[0] >= 12  # refined 12 levels deep along x
     ours = sparsegrid.read_tasmanian(write(grid, tmp_path / "grid.tsg", binary=rule == "localp"))
-    assert ours.level >= 12
-    points = sample_points(BOXES[0], ours.level, rng)
+    assert not ours.is_regular
+    assert (ours.num_points == grid.getNumPoints()) == (rule != "localp")  # localp: another basis
+    assert ours.max_level >= 12
+    points = sample_points(BOXES[0], ours.max_level, rng)
     assert_relative(ours.evaluate(points), grid.evaluateBatch(points)[:, 0], 1e-12)
-    assert_renders_as_its_embedding(ours)
+    embedding = ours.to_regular()
+    assert embedding.level >= 12
+    assert_relative(embedding.evaluate(points), grid.evaluateBatch(points)[:, 0], 1e-12)
+    assert_renders_as_its_embedding(embedding)
 
 
 @pytest.mark.parametrize("binary", [False, True], ids=["ascii", "binary"])
@@ -78,7 +88,8 @@ def test_written_grids_round_trip_through_tasmanian(boundary, binary, rng, tmp_p
 def test_live_objects_convert_both_ways(rng):
     grid = refined("localp", rounds=5)
     ours = sparsegrid.from_tasmanian(grid)
-    points = sample_points(BOXES[0], ours.level, rng, count=3000)
+    assert not ours.is_regular
+    points = sample_points(BOXES[0], ours.max_level, rng, count=3000)
     assert_relative(ours.evaluate(points), grid.evaluateBatch(points)[:, 0], 1e-12)
     theirs = sparsegrid.to_tasmanian(ours)
     assert theirs.getNumPoints() == ours.num_points
@@ -179,7 +190,8 @@ def test_missing_file_is_named(tmp_path):
 def test_an_embedding_that_does_not_fit_is_refused_before_allocating(tmp_path, monkeypatch):
     grid = refined("localp-zero", rounds=11)
     path = write(grid, tmp_path / "deep.tsg", binary=True)
-    level = sparsegrid.read_tasmanian(path).level
+    ours = sparsegrid.read_tasmanian(path)  # the points themselves: no embedding
+    level = ours.to_regular().level
     count = sparsegrid.point_count(level)
     monkeypatch.setenv("SPARSEGRID_MEMORY_LIMIT", str(4 * count))  # half of what the coefficients need
     message = (
@@ -187,5 +199,5 @@ def test_an_embedding_that_does_not_fit_is_refused_before_allocating(tmp_path, m
         rf"coefficients\) needs [\d.]+ MB \({8 * count} bytes\) but only"
     )
     with pytest.raises(MemoryError, match=message) as raised:
-        sparsegrid.read_tasmanian(path)
+        ours.to_regular()
     assert_vtk_reader_fails_as(sparsegrid.vtkTasmanianReader, path, raised.value.args[0])
