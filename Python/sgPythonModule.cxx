@@ -328,12 +328,7 @@ PYBIND11_MODULE(_core, m)
       "is_closed", [](const SparseGrid& g) { return g.GetLayout().IsClosed(); },
       "True when every hat's hierarchical parents are in the grid.")
     .def_property_readonly(
-      "max_level",
-      [](const SparseGrid& g)
-      {
-        const auto& m = g.GetLayout().GetMaxLevels();
-        return *std::max_element(m.begin(), m.end());
-      },
+      "max_level", [](const SparseGrid& g) { return g.GetLayout().GetFinestLevel(); },
       "The largest 1D level of any hat.")
     .def_property_readonly(
       "max_levels", [](const SparseGrid& g) { return g.GetLayout().GetMaxLevels(); },

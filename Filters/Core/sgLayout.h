@@ -20,6 +20,7 @@
 #ifndef sgLayout_h
 #define sgLayout_h
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -150,6 +151,11 @@ public:
   int GetLevel() const;
   /// Largest level along each dimension.
   const std::array<int, 3>& GetMaxLevels() const { return this->MaxLevels; }
+  /// Largest level of any hat: the finest mesh width is 2^-GetFinestLevel().
+  int GetFinestLevel() const
+  {
+    return std::max({ this->MaxLevels[0], this->MaxLevels[1], this->MaxLevels[2] });
+  }
   /// Every hat's hierarchical parents (along each dimension) are in the grid; true for regular
   /// grids. Parents of level l >= 2 are the hat of level l - 1 whose support holds it; the parents
   /// of level 1 are the two boundary hats, in a grid with boundary.

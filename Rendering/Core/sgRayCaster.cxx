@@ -138,7 +138,6 @@ RayCaster::RayCaster(
   , Settings(settings)
   , Eval(grid, settings.Epsilon, 1)
 {
-  RequireRegular(grid, "the ray caster");
   const Bounds& b = grid.GetBounds();
   const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
   this->Step = settings.StepSize > 0.0 ? settings.StepSize : smallest / 256.0;
@@ -170,8 +169,12 @@ RayCaster::RayCaster(
 
   this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
 
-  const double finestCell = std::ldexp(smallest, -grid.GetLevel());
-  const bool incremental = settings.Mode != RenderMode::Slice &&
+  const double finestCell = std::ldexp(smallest, -grid.GetLayout().GetFinestLevel());
+  if (settings.Evaluation == EvaluationMethod::Incremental)
+    RequireRegular(grid, "incremental evaluation (the ray walker)");
+  // Adaptive grids are sampled by direct evaluation: the walker and its block table need the
+  // subspaces of a regular grid.
+  const bool incremental = grid.IsRegular() && settings.Mode != RenderMode::Slice &&
     (settings.Evaluation == EvaluationMethod::Incremental ||
       (settings.Evaluation == EvaluationMethod::Automatic &&
         (settings.Mode != RenderMode::EmissionAbsorption ||
@@ -388,7 +391,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
     // Exact for the piecewise cubic along the ray: 2-point Gauss-Legendre between the crossings of
     // the planes x_k = m 2^-L, L the finest level the step resolves (the grid's level by default).
     const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
-    const int level = std::min(this->Grid.GetLevel(),
+    const int level = std::min(this->Grid.GetLayout().GetFinestLevel(),
       std::max(1, static_cast<int>(std::ceil(std::log2(smallest / this->Step)))));
     const double cells = std::ldexp(1.0, level);
     std::vector<double> cuts = { t0, t1 };

@@ -48,6 +48,7 @@ RenderMode RenderModeFromName(const std::string& name);
 enum class EvaluationMethod
 {
   Automatic,  ///< incremental, except dvr with a step above RayCaster::IncrementalStepLimit cells
+              ///< and adaptive grids (direct)
   Direct,     ///< every sample evaluates every kept subspace (sgEvaluator)
   Incremental ///< exact cubic pieces between plane crossings (sgRayWalker)
 };
