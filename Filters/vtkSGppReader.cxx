@@ -63,7 +63,5 @@ int vtkSGppReader::CanReadFile(const char* fileName)
 //------------------------------------------------------------------------------
 sparsegrid::SparseGrid vtkSGppReader::ReadGrid()
 {
-  // The sparse grid image holds regular grids: an adaptive grid becomes its embedding.
-  return sparsegrid::EmbedGrid(sparsegrid::ReadSGpp(this->FileName, this->GetSurplusFileToRead()),
-    "'" + std::string(this->FileName) + "': ", &vtkSparseGridImage::NewCoefficients);
+  return sparsegrid::ReadSGpp(this->FileName, this->GetSurplusFileToRead());
 }

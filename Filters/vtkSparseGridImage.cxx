@@ -15,9 +15,14 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkTypeUInt32Array.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -31,8 +36,11 @@ const char* CoefficientsName = "SparseGridCoefficients";
 const char* ValueNameName = "SparseGridValueName";
 const char* QuantilesName = "SparseGridValueQuantiles";
 const char* SummaryName = "SparseGridSummary";
+const char* SubspacesName = "SparseGridSubspaces";
+const char* HatsName = "SparseGridHats";
 constexpr int NumberOfQuantiles = 33;
-constexpr double LayoutVersion = 1.0;
+constexpr double LayoutVersion = 1.0;         // a regular grid
+constexpr double AdaptiveLayoutVersion = 2.0; // a point set
 constexpr int MaxFullGridLevel = 20;
 
 /// The deleter of coefficient buffers that live in a vtkDoubleArray: it holds the array.
@@ -57,9 +65,90 @@ std::pair<double, double> NodalRange(const sparsegrid::SparseGrid& grid)
   return { *lo, *hi };
 }
 
+/// The field arrays of an adaptive grid's layout.
+std::pair<vtkSmartPointer<vtkTypeInt64Array>, vtkSmartPointer<vtkTypeUInt32Array>> LayoutArrays(
+  const sparsegrid::Layout& layout)
+{
+  const std::vector<sparsegrid::SubspaceRecord> records = layout.GetRecords();
+  const std::vector<sparsegrid::HatNumbers> hats = layout.GetIncompleteHats();
+  auto subspaces = vtkSmartPointer<vtkTypeInt64Array>::New();
+  subspaces->SetName(SubspacesName);
+  subspaces->SetNumberOfComponents(4);
+  subspaces->SetNumberOfTuples(static_cast<vtkIdType>(records.size()));
+  for (std::size_t r = 0; r < records.size(); ++r)
+  {
+    const vtkTypeInt64 row[4] = { records[r].Level[0], records[r].Level[1], records[r].Level[2],
+      records[r].Count };
+    subspaces->SetTypedTuple(static_cast<vtkIdType>(r), row);
+  }
+  auto numbers = vtkSmartPointer<vtkTypeUInt32Array>::New();
+  numbers->SetName(HatsName);
+  numbers->SetNumberOfComponents(3);
+  numbers->SetNumberOfTuples(static_cast<vtkIdType>(hats.size()));
+  if (!hats.empty())
+    std::memcpy(numbers->GetPointer(0), hats.data(), 12 * hats.size());
+  return { subspaces, numbers };
+}
+
+/// The layout those arrays describe (`known`, when the caller has it). Sparse grid images are
+/// extracted often (every accessor, every render), so layouts are kept while some grid uses them,
+/// keyed by the arrays and their modification times.
+std::shared_ptr<const sparsegrid::Layout> CachedLayout(vtkTypeInt64Array* subspaces,
+  vtkTypeUInt32Array* hats, bool boundary,
+  std::shared_ptr<const sparsegrid::Layout> known = nullptr)
+{
+  using Key = std::tuple<const void*, vtkMTimeType, const void*, vtkMTimeType, bool>;
+  static std::mutex guard;
+  static std::map<Key, std::weak_ptr<const sparsegrid::Layout>> cache;
+  const Key key{ subspaces, subspaces->GetMTime(), hats, hats->GetMTime(), boundary };
+  {
+    const std::lock_guard<std::mutex> lock(guard);
+    if (known)
+      cache[key] = known;
+    if (auto found = cache[key].lock())
+      return found;
+  }
+  if (subspaces->GetNumberOfComponents() != 4 || hats->GetNumberOfComponents() != 3)
+    throw std::invalid_argument("the image's adaptive grid arrays have the wrong components");
+  std::vector<sparsegrid::SubspaceRecord> records(
+    static_cast<std::size_t>(subspaces->GetNumberOfTuples()));
+  for (std::size_t r = 0; r < records.size(); ++r)
+  {
+    vtkTypeInt64 row[4];
+    subspaces->GetTypedTuple(static_cast<vtkIdType>(r), row);
+    for (int d = 0; d < 3; ++d)
+      if (row[d] < 0 || row[d] > sparsegrid::MaxLevel)
+        throw std::invalid_argument("the image's subspace " + std::to_string(r) +
+          " has a level outside [0, " + std::to_string(sparsegrid::MaxLevel) + "]");
+    records[r] = { { int(row[0]), int(row[1]), int(row[2]) }, row[3] };
+  }
+  std::vector<sparsegrid::HatNumbers> numbers(static_cast<std::size_t>(hats->GetNumberOfTuples()));
+  if (!numbers.empty())
+    std::memcpy(numbers.data(), hats->GetPointer(0), 12 * numbers.size());
+  auto layout = std::make_shared<const sparsegrid::Layout>(
+    sparsegrid::Layout::FromRecords(records, numbers, boundary));
+  const std::lock_guard<std::mutex> lock(guard);
+  for (auto it = cache.begin(); it != cache.end();)
+    it = it->second.expired() ? cache.erase(it) : std::next(it);
+  cache[key] = layout;
+  return layout;
+}
+
 /// What ParaView's Information panel shows of the grid, in one line.
 std::string Summary(const sparsegrid::SparseGrid& grid)
 {
+  const sparsegrid::Layout& layout = grid.GetLayout();
+  if (!layout.IsRegular())
+  {
+    std::ostringstream text;
+    text << "adaptive" << (layout.IsClosed() ? "" : " (not closed)")
+         << (grid.HasBoundary() ? " with" : " without") << " boundary: " << grid.GetNumberOfPoints()
+         << " points up to level " << layout.GetFinestLevel() << ", "
+         << sparsegrid::FormatBytes(
+              8.0 * static_cast<double>(grid.GetNumberOfPoints()) + layout.GetIndexBytes())
+         << " of coefficients and index";
+    return text.str();
+  }
   const int level = grid.GetLevel();
   const double axis = std::ldexp(1.0, level) + (grid.HasBoundary() ? 1.0 : -1.0);
   std::ostringstream text;
@@ -92,7 +181,8 @@ vtkSmartPointer<vtkDoubleArray> QuantilesArray(const sparsegrid::SparseGrid& gri
 std::string vtkSparseGridImage::GetValueArrayName(const std::string& valueName)
 {
   if (valueName.empty() || valueName == HeaderName || valueName == CoefficientsName ||
-    valueName == ValueNameName || valueName == QuantilesName || valueName == SummaryName)
+    valueName == SubspacesName || valueName == HatsName || valueName == ValueNameName ||
+    valueName == QuantilesName || valueName == SummaryName)
     return "value";
   return valueName;
 }
@@ -174,7 +264,9 @@ void vtkSparseGridImage::StoreInformation(
 //------------------------------------------------------------------------------
 void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData* image)
 {
-  const int cells = GetFullGridCells(grid.GetLevel());
+  const sparsegrid::Layout& layout = grid.GetLayout();
+  const int level = layout.GetFinestLevel(); // a regular grid's level
+  const int cells = GetFullGridCells(level);
   const sparsegrid::Bounds& bounds = grid.GetBounds();
   image->Initialize();
   image->SetExtent(0, cells, 0, cells, 0, cells);
@@ -199,8 +291,8 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
   vtkNew<vtkDoubleArray> header;
   header->SetName(HeaderName);
   header->SetNumberOfTuples(9);
-  header->SetValue(0, LayoutVersion);
-  header->SetValue(1, grid.GetLevel());
+  header->SetValue(0, layout.IsRegular() ? LayoutVersion : AdaptiveLayoutVersion);
+  header->SetValue(1, level);
   header->SetValue(2, grid.HasBoundary() ? 1.0 : 0.0);
   for (int k = 0; k < 6; ++k)
   {
@@ -220,6 +312,13 @@ void vtkSparseGridImage::Store(const sparsegrid::SparseGrid& grid, vtkImageData*
 
   vtkNew<vtkFieldData> fields;
   fields->AddArray(header);
+  if (!layout.IsRegular())
+  {
+    const auto arrays = LayoutArrays(layout);
+    CachedLayout(arrays.first, arrays.second, grid.HasBoundary(), grid.GetLayoutPointer());
+    fields->AddArray(arrays.first);
+    fields->AddArray(arrays.second);
+  }
   fields->AddArray(coefficients);
   fields->AddArray(name);
   fields->AddArray(valueRange);
@@ -254,15 +353,17 @@ std::optional<sparsegrid::SparseGrid> vtkSparseGridImage::Extract(
       CoefficientsName + "' as float64 arrays)";
     return std::nullopt;
   }
-  if (header->GetNumberOfValues() != 9 || header->GetValue(0) != LayoutVersion)
+  const double version = header->GetNumberOfValues() == 9 ? header->GetValue(0) : 0.0;
+  if (version != LayoutVersion && version != AdaptiveLayoutVersion)
   {
     error = "the image's sparse grid header has an unknown layout";
     return std::nullopt;
   }
   const double level = header->GetValue(1);
   const double boundary = header->GetValue(2);
-  if (!(level >= sparsegrid::MinLevel && level <= sparsegrid::MaxLevel) ||
-    level != std::floor(level) || (boundary != 0.0 && boundary != 1.0))
+  const double lowest = version == LayoutVersion ? sparsegrid::MinLevel : 0;
+  if (!(level >= lowest && level <= sparsegrid::MaxLevel) || level != std::floor(level) ||
+    (boundary != 0.0 && boundary != 1.0))
   {
     error = "the image's sparse grid header names an invalid level or boundary flag";
     return std::nullopt;
@@ -272,19 +373,31 @@ std::optional<sparsegrid::SparseGrid> vtkSparseGridImage::Extract(
   {
     bounds[k] = header->GetValue(3 + k);
   }
-  const std::int64_t expected =
-    sparsegrid::Layout::CountPoints(static_cast<int>(level), boundary == 1.0);
-  if (coefficients->GetNumberOfComponents() != 1 || coefficients->GetNumberOfTuples() != expected)
-  {
-    error = "the image holds " + std::to_string(coefficients->GetNumberOfValues()) +
-      " sparse grid coefficients but a level " + std::to_string(static_cast<int>(level)) +
-      " grid has " + std::to_string(expected);
-    return std::nullopt;
-  }
   auto* name = vtkStringArray::SafeDownCast(fields->GetAbstractArray(ValueNameName));
   try
   {
-    return sparsegrid::SparseGrid(static_cast<int>(level), bounds, boundary == 1.0,
+    std::shared_ptr<const sparsegrid::Layout> layout;
+    if (version == LayoutVersion)
+      layout = std::make_shared<const sparsegrid::Layout>(static_cast<int>(level), boundary == 1.0);
+    else
+    {
+      auto* subspaces = vtkTypeInt64Array::SafeDownCast(fields->GetAbstractArray(SubspacesName));
+      auto* hats = vtkTypeUInt32Array::SafeDownCast(fields->GetAbstractArray(HatsName));
+      if (!subspaces || !hats)
+        throw std::invalid_argument("the image's adaptive grid lacks its field data '" +
+          std::string(SubspacesName) + "' (int64) and '" + HatsName + "' (uint32)");
+      layout = CachedLayout(subspaces, hats, boundary == 1.0);
+      if (layout->GetFinestLevel() != level)
+        throw std::invalid_argument("the image's sparse grid header names another finest level");
+    }
+    const std::int64_t expected = layout->GetNumberOfPoints();
+    if (coefficients->GetNumberOfComponents() != 1 || coefficients->GetNumberOfTuples() != expected)
+      throw std::invalid_argument("the image holds " +
+        std::to_string(coefficients->GetNumberOfValues()) + " sparse grid coefficients but " +
+        (layout->IsRegular() ? "a level " + std::to_string(layout->GetLevel()) + " grid"
+                             : std::string("its adaptive grid")) +
+        " has " + std::to_string(expected));
+    return sparsegrid::SparseGrid(layout, bounds,
       name && name->GetNumberOfValues() > 0 ? name->GetValue(0) : std::string("value"),
       Share(coefficients));
   }
@@ -330,7 +443,30 @@ bool vtkSparseGridImage::IsSparseGridImage(vtkDataObject* data)
 int vtkSparseGridImage::GetLevel(vtkDataObject* data)
 {
   const auto grid = Carried(data);
-  return grid ? grid->GetLevel() : -1;
+  return grid ? grid->GetLayout().GetFinestLevel() : -1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridImage::IsAdaptive(vtkDataObject* data)
+{
+  const auto grid = Carried(data);
+  return grid && !grid->IsRegular();
+}
+
+//------------------------------------------------------------------------------
+vtkTypeInt64Array* vtkSparseGridImage::GetSubspaces(vtkDataObject* data)
+{
+  return IsAdaptive(data)
+    ? vtkTypeInt64Array::SafeDownCast(data->GetFieldData()->GetAbstractArray(SubspacesName))
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkTypeUInt32Array* vtkSparseGridImage::GetHats(vtkDataObject* data)
+{
+  return IsAdaptive(data)
+    ? vtkTypeUInt32Array::SafeDownCast(data->GetFieldData()->GetAbstractArray(HatsName))
+    : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -408,6 +544,39 @@ bool vtkSparseGridImage::Create(vtkImageData* image, int level, bool boundary,
   catch (const std::exception& error)
   {
     vtkGenericWarningMacro("vtkSparseGridImage::Create: " << error.what());
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkSparseGridImage::CreateAdaptive(vtkImageData* image, vtkTypeInt64Array* subspaces,
+  vtkTypeUInt32Array* hats, bool boundary, const double bounds[6], const char* valueName,
+  vtkDoubleArray* coefficients)
+{
+  try
+  {
+    if (!image || !subspaces || !hats || !coefficients || !bounds)
+    {
+      throw std::invalid_argument(
+        "an image, subspace and hat arrays, bounds and a coefficient array are required");
+    }
+    const auto layout = CachedLayout(subspaces, hats, boundary);
+    if (coefficients->GetNumberOfComponents() != 1 ||
+      coefficients->GetNumberOfTuples() != layout->GetNumberOfPoints())
+    {
+      throw std::invalid_argument("the grid needs " + std::to_string(layout->GetNumberOfPoints()) +
+        " single-component coefficients, the array has " +
+        std::to_string(coefficients->GetNumberOfValues()));
+    }
+    sparsegrid::Bounds box;
+    std::copy(bounds, bounds + 6, box.begin());
+    Store(sparsegrid::SparseGrid(layout, box, valueName ? valueName : "value", Share(coefficients)),
+      image);
+  }
+  catch (const std::exception& error)
+  {
+    vtkGenericWarningMacro("vtkSparseGridImage::CreateAdaptive: " << error.what());
     return false;
   }
   return true;

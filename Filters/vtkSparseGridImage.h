@@ -7,8 +7,13 @@
  * and which holds no point arrays. The sparse grid itself travels in field data, which survives
  * shallow copies, deep copies and ParaView's data delivery:
  *
- * - `SparseGridHeader` (vtkDoubleArray, 9 values): layout version (1), level, boundary (0/1),
- *   xmin, xmax, ymin, ymax, zmin, zmax
+ * - `SparseGridHeader` (vtkDoubleArray, 9 values): layout version (1: a regular grid, 2: an
+ *   adaptive grid), level (an adaptive grid's finest level), boundary (0/1), xmin, xmax, ymin,
+ *   ymax, zmin, zmax
+ * - for an adaptive grid (a point set, sgLayout.h) only: `SparseGridSubspaces`
+ *   (vtkTypeInt64Array, 4 components: l1, l2, l3, hat count per subspace in storage order) and
+ *   `SparseGridHats` (vtkTypeUInt32Array, 3 components: the hat numbers of the incomplete
+ *   subspaces' hats), as the .sgrid format's version 2 holds them
  * - `SparseGridCoefficients` (vtkDoubleArray, one component): the hierarchical surpluses in
  *   storage order (sgLayout.h)
  * - `SparseGridValueName` (vtkStringArray, 1 value): what the values are
@@ -47,6 +52,8 @@
 
 class vtkDataObject;
 class vtkDoubleArray;
+class vtkTypeInt64Array;
+class vtkTypeUInt32Array;
 class vtkImageData;
 class vtkInformation;
 
@@ -60,8 +67,19 @@ public:
   /// True when `data` is an image that carries a complete, consistent sparse grid.
   static bool IsSparseGridImage(vtkDataObject* data);
 
-  /// Level of the sparse grid `data` carries, or -1 when it carries none.
+  /// Level of the sparse grid `data` carries (an adaptive grid's finest level), or -1 when it
+  /// carries none.
   static int GetLevel(vtkDataObject* data);
+
+  /// True when `data` carries an adaptive grid (a point set).
+  static bool IsAdaptive(vtkDataObject* data);
+
+  ///@{
+  /// The subspace records and hat numbers of the adaptive grid `data` carries (shared), or
+  /// nullptr for a regular grid or none.
+  static vtkTypeInt64Array* GetSubspaces(vtkDataObject* data);
+  static vtkTypeUInt32Array* GetHats(vtkDataObject* data);
+  ///@}
 
   /// Number of coefficients of the sparse grid `data` carries, or -1.
   static vtkIdType GetNumberOfCoefficients(vtkDataObject* data);
@@ -98,6 +116,13 @@ public:
   /// (shared, not copied). Returns false, with an error, when the count or bounds do not fit.
   static bool Create(vtkImageData* image, int level, bool boundary, const double bounds[6],
     const char* valueName, vtkDoubleArray* coefficients);
+
+  /// Makes `image` the sparse grid image of an adaptive grid: `subspaces` and `hats` as described
+  /// above (copied), `coefficients` its surpluses (shared, not copied). Returns false, with an
+  /// error, when they are inconsistent.
+  static bool CreateAdaptive(vtkImageData* image, vtkTypeInt64Array* subspaces,
+    vtkTypeUInt32Array* hats, bool boundary, const double bounds[6], const char* valueName,
+    vtkDoubleArray* coefficients);
 
 #ifndef __VTK_WRAP__
   /// A zero grid whose coefficients live in a new vtkDoubleArray, so that Store() hands them to

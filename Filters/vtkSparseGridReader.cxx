@@ -64,7 +64,8 @@ int vtkSparseGridReader::RequestInformation(
     {
       this->GridOfInformation = std::make_shared<sparsegrid::SparseGrid>(this->ReadGrid());
       const sparsegrid::SparseGrid& grid = *this->GridOfInformation;
-      vtkSparseGridImage::StoreInformation(grid.GetLevel(), grid.GetBounds(), info);
+      vtkSparseGridImage::StoreInformation(
+        grid.GetLayout().GetFinestLevel(), grid.GetBounds(), info);
     }
     else
     {

@@ -33,7 +33,5 @@ int vtkTasmanianReader::CanReadFile(const char* fileName)
 //------------------------------------------------------------------------------
 sparsegrid::SparseGrid vtkTasmanianReader::ReadGrid()
 {
-  // The sparse grid image holds regular grids: an adaptive grid becomes its embedding.
-  return sparsegrid::EmbedGrid(sparsegrid::ReadTasmanian(this->FileName),
-    "'" + std::string(this->FileName) + "': ", &vtkSparseGridImage::NewCoefficients);
+  return sparsegrid::ReadTasmanian(this->FileName);
 }

@@ -3,6 +3,7 @@
 #include "sgEvaluator.h"
 #include "sgFormat.h"
 #include "sgMemory.h"
+#include "sgRefine.h"
 #include "sgScenes.h"
 #include "sgSparseGrid.h"
 
@@ -154,10 +155,54 @@ py::array_t<std::int64_t> PointRows(const SparseGrid& grid, bool levels)
   return rows;
 }
 
-SparseGrid FromFunction(int level, py::function f, const BoundsPairs& bounds, bool boundary,
-  const std::string& name, int threads, std::int64_t chunk)
+/// A buffer over a float64 array's memory that keeps the array alive; its deleter may run on any
+/// thread.
+std::shared_ptr<double> SharedBuffer(
+  py::array_t<double, py::array::c_style | py::array::forcecast>& surpluses)
 {
-  auto call = [&f](const double* xyz, std::int64_t count, double* values)
+  auto* owner = new py::object(surpluses);
+  return std::shared_ptr<double>(surpluses.mutable_data(),
+    [owner](double*)
+    {
+      py::gil_scoped_acquire acquire;
+      delete owner;
+    });
+}
+
+/// The grid of a layout given as subspace records (S, 4) and hat numbers (H, 3) over surpluses.
+SparseGrid FromRecords(
+  const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& records,
+  const py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>& hats,
+  py::array_t<double, py::array::c_style | py::array::forcecast> surpluses,
+  const BoundsPairs& bounds, bool boundary, const std::string& name)
+{
+  if (records.ndim() != 2 || records.shape(1) != 4 || hats.ndim() != 2 || hats.shape(1) != 3 ||
+    surpluses.ndim() != 1)
+    throw py::value_error("records must be (S, 4), hats (H, 3) and surpluses (N,)");
+  std::vector<SubspaceRecord> list(static_cast<std::size_t>(records.shape(0)));
+  for (std::size_t r = 0; r < list.size(); ++r)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      if (records.at(r, d) < 0 || records.at(r, d) > MaxLevel)
+        throw py::value_error("subspace " + std::to_string(r) + " has a level outside [0, 30]");
+      list[r].Level[d] = static_cast<int>(records.at(r, d));
+    }
+    list[r].Count = records.at(r, 3);
+  }
+  std::vector<HatNumbers> numbers(static_cast<std::size_t>(hats.shape(0)));
+  std::copy_n(hats.data(), 3 * numbers.size(), &numbers.data()->front());
+  auto layout = std::make_shared<const Layout>(Layout::FromRecords(list, numbers, boundary));
+  if (surpluses.shape(0) != layout->GetNumberOfPoints())
+    throw py::value_error("the layout holds " + std::to_string(layout->GetNumberOfPoints()) +
+      " points, the surpluses " + std::to_string(surpluses.shape(0)));
+  return SparseGrid(std::move(layout), ToBounds(bounds), name, SharedBuffer(surpluses));
+}
+
+/// A Python function of (N, 3) world points to N values as a FieldFunction; it takes the GIL.
+FieldFunction PythonField(const py::function& f)
+{
+  return [&f](const double* xyz, std::int64_t count, double* values)
   {
     py::gil_scoped_acquire acquire;
     py::array_t<double> points({ static_cast<py::ssize_t>(count), py::ssize_t(3) });
@@ -172,6 +217,12 @@ SparseGrid FromFunction(int level, py::function f, const BoundsPairs& bounds, bo
     }
     std::copy(array.data(), array.data() + count, values);
   };
+}
+
+SparseGrid FromFunction(int level, py::function f, const BoundsPairs& bounds, bool boundary,
+  const std::string& name, int threads, std::int64_t chunk)
+{
+  const FieldFunction call = PythonField(f);
   py::gil_scoped_release release;
   return SparseGrid::FromFunction(level, call, ToBounds(bounds), boundary, name, threads, chunk);
 }
@@ -218,8 +269,6 @@ PYBIND11_MODULE(_core, m)
       }
     });
 
-  m.def("_require_regular", &RequireRegular, py::arg("grid"), py::arg("what"),
-    "Raises ValueError naming `what` for an adaptive grid.");
   m.attr("MIN_LEVEL") = MinLevel;
   m.attr("MAX_LEVEL") = MaxLevel;
   m.def("point_count", &Layout::CountPoints, py::arg("level"), py::arg("boundary") = false,
@@ -250,8 +299,24 @@ PYBIND11_MODULE(_core, m)
     py::arg("seed") = defaults.Seed, py::arg("blobs") = defaults.Blobs,
     py::arg("scale") = defaults.Scale, py::arg("radius") = defaults.Radius,
     py::arg("decades") = defaults.Decades,
-    "A built-in scene (marschner-lobb, galaxy, orbital, step-sphere, hdr) on [-1, 1]^3 as a "
-    "level-n sparse grid; the same grid vtkSparseGridSource makes.");
+    "A built-in scene (marschner-lobb, galaxy, orbital, step-sphere, hdr, point-source) on "
+    "[-1, 1]^3 as a level-n sparse grid; the same grid vtkSparseGridSource makes.");
+  m.def(
+    "adaptive_scene",
+    [](const std::string& name, int level, double threshold, std::int64_t maxPoints, bool boundary,
+      int threads, double width)
+    {
+      SceneParameters p;
+      p.Width = width;
+      const Scene which = SceneFromName(name);
+      py::gil_scoped_release release;
+      return MakeAdaptiveScene(which, level, threshold, maxPoints, p, boundary, threads);
+    },
+    py::arg("name"), py::arg("level"), py::arg("threshold"), py::arg("max_points"),
+    py::arg("boundary") = true, py::arg("threads") = 0, py::arg("width") = defaults.Width,
+    "A built-in scene's level-n grid refined (SparseGrid.refine) round after round until no "
+    "surplus exceeds `threshold` or the next round would pass max_points; the grid "
+    "vtkSparseGridSource makes with Adaptive on.");
 
   const BoundsPairs unit = { { { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } } };
   py::class_<SparseGrid>(m, "SparseGrid",
@@ -280,15 +345,7 @@ PYBIND11_MODULE(_core, m)
         if (surpluses.shape(0) != expected)
           throw py::value_error("a level " + std::to_string(level) + " grid has " +
             std::to_string(expected) + " surpluses, got " + std::to_string(surpluses.shape(0)));
-        // Share the array's memory; the deleter keeps the array alive and may run on any thread.
-        auto* owner = new py::object(surpluses);
-        std::shared_ptr<double> buffer(surpluses.mutable_data(),
-          [owner](double*)
-          {
-            py::gil_scoped_acquire acquire;
-            delete owner;
-          });
-        return SparseGrid(level, ToBounds(bounds), boundary, name, std::move(buffer));
+        return SparseGrid(level, ToBounds(bounds), boundary, name, SharedBuffer(surpluses));
       },
       py::arg("level"), py::arg("surpluses"), py::arg("bounds") = unit, py::arg("boundary") = false,
       py::arg("name") = "value",
@@ -301,6 +358,36 @@ PYBIND11_MODULE(_core, m)
       "surpluses[k] its surplus. The grid keeps its own point order (levels, indices); a set "
       "that is a whole regular grid becomes that regular grid. Pass nodal values and call "
       "hierarchize() to interpolate them.")
+    .def_static("_from_records", &FromRecords, py::arg("records"), py::arg("hats"),
+      py::arg("surpluses"), py::arg("bounds"), py::arg("boundary"), py::arg("name"),
+      "An adaptive grid over existing surpluses, its layout as subspace records (S, 4: levels, hat "
+      "count) and the incomplete subspaces' hat numbers (H, 3), as sparse grid images hold it.")
+    .def(
+      "_records",
+      [](const SparseGrid& g)
+      {
+        const auto records = g.GetLayout().GetRecords();
+        py::array_t<std::int64_t> out({ static_cast<py::ssize_t>(records.size()), py::ssize_t(4) });
+        for (std::size_t r = 0; r < records.size(); ++r)
+        {
+          for (int d = 0; d < 3; ++d)
+            out.mutable_at(r, d) = records[r].Level[d];
+          out.mutable_at(r, 3) = records[r].Count;
+        }
+        return out;
+      },
+      "Subspace records (S, 4): levels and hat count, in storage order.")
+    .def(
+      "_hats",
+      [](const SparseGrid& g)
+      {
+        const auto hats = g.GetLayout().GetIncompleteHats();
+        py::array_t<std::uint32_t> out({ static_cast<py::ssize_t>(hats.size()), py::ssize_t(3) });
+        if (!hats.empty())
+          std::copy_n(&hats.data()->front(), 3 * hats.size(), out.mutable_data());
+        return out;
+      },
+      "Hat numbers (H, 3) of the incomplete subspaces' hats, in storage order.")
     .def_static(
       "load",
       [](const std::string& path)
@@ -339,6 +426,20 @@ PYBIND11_MODULE(_core, m)
     .def_property_readonly(
       "indices", [](const SparseGrid& g) { return PointRows(g, false); },
       "Index triple of every point, (N, 3), in surplus order (node = index / 2^level).")
+    .def(
+      "refine",
+      [](const SparseGrid& g, py::function f, double threshold, std::int64_t maxPoints, int threads)
+      {
+        const FieldFunction call = PythonField(f);
+        py::gil_scoped_release release;
+        return Refine(g, call, threshold, maxPoints, threads);
+      },
+      py::arg("f"), py::arg("threshold"), py::arg("max_points"), py::arg("threads") = 0,
+      "One round of surplus-based refinement (as SG++ refines): the hats with |surplus| > "
+      "threshold, largest first, add their children along every axis and any parents these "
+      "lack, while the grid holds at most max_points points; f maps the new nodes, an (N, 3) "
+      "array of world points, to their N values and is called once, on them only. Returns the "
+      "refined grid (this grid itself when nothing was added).")
     .def(
       "to_regular",
       [](const SparseGrid& g)

@@ -8,6 +8,7 @@ add_library(sgcore STATIC
   sgScenes.cxx
   sgMemory.cxx
   sgSGpp.cxx
+  sgRefine.cxx
   sgSlice.cxx
   sgSparseGrid.cxx
   sgStatistics.cxx
@@ -24,7 +25,7 @@ target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgcore EXPORT SparseGridVTK
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgEmbedding.h sgEvaluator.h sgFiles.h sgFormat.h sgHash.h sgLayout.h sgMemory.h sgParallel.h sgScenes.h sgSGpp.h sgSlice.h sgSparseGrid.h sgStatistics.h sgTasmanian.h sgVolume.h
+install(FILES sgEmbedding.h sgEvaluator.h sgFiles.h sgFormat.h sgHash.h sgLayout.h sgMemory.h sgParallel.h sgRefine.h sgScenes.h sgSGpp.h sgSlice.h sgSparseGrid.h sgStatistics.h sgTasmanian.h sgVolume.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

@@ -69,6 +69,13 @@ Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
   const std::vector<bool> kept = eps > 0.0
     ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, this->DroppedBound)
     : std::vector<bool>(subspaces.size(), true);
+  if (!grid.IsRegular() && grid.GetLayout().IsClosed())
+  {
+    this->Descending = true;
+    this->Kept.assign(kept.begin(), kept.end());
+    this->KeptSubspaces = static_cast<int>(std::count(kept.begin(), kept.end(), true));
+    return;
+  }
 
   std::map<std::pair<int, int>, std::vector<Term>> bySlots;
   std::map<std::pair<int, int>, std::pair<std::int64_t, std::int64_t>> extents;
@@ -183,6 +190,32 @@ void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
   alignas(64) double gy[B] = {};
   alignas(64) double gz[B] = {};
   const double* alpha = this->Coefficients.get();
+  if (this->Descending)
+  {
+    for (int p = 0; p < count; ++p)
+    {
+      if (kind[p] != Inside)
+        continue;
+      std::int64_t js[3][MaxSlots];
+      double ps[3][MaxSlots], ds[3][MaxSlots];
+      for (int d = 0; d < 3; ++d)
+        for (int k = 0; k < this->Levels[d] + 2; ++k)
+        {
+          js[d][k] = J[d][k][p];
+          ps[d][k] = P[d][k][p];
+          ds[d][k] = D[d][k][p];
+        }
+      const std::int64_t* j[3] = { js[0], js[1], js[2] };
+      const double* pp[3] = { ps[0], ps[1], ps[2] };
+      const double* dd[3] = { ds[0], ds[1], ds[2] };
+      double sum[4] = { 0.0, 0.0, 0.0, 0.0 };
+      this->Descend<WithGradient>(j, pp, dd, sum);
+      value[p] = sum[0];
+      gx[p] = sum[1];
+      gy[p] = sum[2];
+      gz[p] = sum[3];
+    }
+  }
   for (const Group& group : this->Groups)
   {
     alignas(64) double w[B];
@@ -263,6 +296,64 @@ void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
       out[3 * p + d] = kind[p] == Inside ? g[d] / extent : (kind[p] == NotFinite ? nan : 0.0);
     }
   }
+}
+
+//------------------------------------------------------------------------------
+template <bool WithGradient>
+void Evaluator::Descend(
+  const std::int64_t* j[3], const double* p[3], const double* dp[3], double sum[4]) const
+{
+  // Slots per axis: 0 and 1 are the boundary hats (grids with boundary only), slot l + 1 is level
+  // l. A hat's path from the coarsest hats raises the axes in order x, y, z; along an axis the
+  // chain goes on from the boundary hat x (slot 1, parent of level 1) or a level >= 1 only.
+  const Layout& layout = *this->GridLayout;
+  const double* alpha = this->Coefficients.get();
+  const int first = layout.HasBoundary() ? 0 : 2;
+  auto next = [&](int d, int at) { return at == 0 || at > this->Levels[d] ? -1 : at + 1; };
+  auto level = [](int slot) { return slot < 2 ? 0 : slot - 1; };
+  // Adds the hat at these slots when present; false when absent.
+  auto add = [&](const int at[3])
+  {
+    const int s = layout.Find(level(at[0]), level(at[1]), level(at[2]));
+    if (s < 0)
+      return false;
+    const std::int64_t k = layout.Coefficient(s, static_cast<std::uint32_t>(j[0][at[0]]),
+      static_cast<std::uint32_t>(j[1][at[1]]), static_cast<std::uint32_t>(j[2][at[2]]));
+    if (k < 0)
+      return false;
+    if (this->Kept[s])
+    {
+      const double c = alpha[k];
+      const double px = p[0][at[0]], py = p[1][at[1]], pz = p[2][at[2]];
+      sum[0] += c * (px * py * pz);
+      if (WithGradient)
+      {
+        sum[1] += c * (dp[0][at[0]] * py * pz);
+        sum[2] += c * (px * dp[1][at[1]] * pz);
+        sum[3] += c * (px * py * dp[2][at[2]]);
+      }
+    }
+    return true;
+  };
+  // Depth-first over present hats; `axis` is the first axis the path may still raise.
+  int slot[3];
+  auto descend = [&](auto&& self, int axis) -> void
+  {
+    for (int d = axis; d < 3; ++d)
+    {
+      const int was = slot[d];
+      for (slot[d] = next(d, was); slot[d] >= 0 && add(slot); slot[d] = next(d, slot[d]))
+        self(self, d + 1);
+      slot[d] = was;
+    }
+  };
+  // Roots: the two boundary hats of every axis, or level 1 in a grid without boundary.
+  const int last = layout.HasBoundary() ? 2 : 3;
+  for (slot[2] = first; slot[2] < last; ++slot[2])
+    for (slot[1] = first; slot[1] < last; ++slot[1])
+      for (slot[0] = first; slot[0] < last; ++slot[0])
+        if (add(slot))
+          descend(descend, 0);
 }
 
 //------------------------------------------------------------------------------

@@ -64,6 +64,12 @@ private:
   template <bool WithGradient>
   void EvaluateBatch(const double* xyz, int count, double* out) const;
 
+  /// Sum over the hats of a closed point set that hold one point: `j`, `p`, `dp` are its hat
+  /// numbers, values and slopes per axis and slot (as in EvaluateBatch).
+  template <bool WithGradient>
+  void Descend(
+    const std::int64_t* j[3], const double* p[3], const double* dp[3], double sum[4]) const;
+
   /// Kept subspaces, grouped by their (x, y) slots so the inner loop runs over z.
   /// A slot is a 1D level with each boundary hat split off: slot 0 and 1 are the level-0 hats 1-x
   /// and x, slot l + 1 is level l >= 1.
@@ -97,6 +103,11 @@ private:
   std::vector<Group> Groups;
   std::vector<Term> Terms;
   std::vector<SparseTerm> SparseTerms;
+  /// A hierarchically closed point set is evaluated by descending from the coarsest hats that
+  /// hold a point to their children there, as long as they are present: the hats present at a
+  /// point form a tree of its ancestors. Other grids use the groups and terms above.
+  bool Descending = false;
+  std::vector<char> Kept; ///< per subspace, for the descent
 };
 
 } // namespace sparsegrid

@@ -18,6 +18,18 @@
  *                 (sgHash.h: h = 0xcbf29ce484222325; per word w: h ^= w, h *= 0x100000001b3)
  *
  * The file length must be exactly 88 + P + 8N.
+ *
+ * Version 2 holds an adaptive grid (a point set, sgLayout.h); regular grids are always written
+ * as version 1. It differs in the level field and in what follows the name:
+ *
+ *       16     4  finest level: the largest 1D level of any hat (0..30)
+ *   80 + P    8  subspace count S (1 .. 31^3)
+ *   88 + P  24S  per subspace, in storage order: levels l1, l2, l3 (uint32 each), 4 zero bytes,
+ *                its hat count (uint64, 1 .. its full size); the counts sum to N
+ *     ...   12H  hat numbers j1, j2, j3 (uint32 each; node index 2j + 1, or j on level 0) of
+ *                every hat of the incomplete subspaces, subspace after subspace, x fastest;
+ *                zero-padded to a multiple of 8 bytes. H = the counts of incomplete subspaces.
+ *     ...    8N  surpluses, then the checksum over every byte before it, as in version 1.
  */
 #ifndef sgFormat_h
 #define sgFormat_h
@@ -34,7 +46,8 @@
 namespace sparsegrid
 {
 
-constexpr std::uint32_t FormatVersion = 1;
+constexpr std::uint32_t FormatVersion = 1;         ///< regular grids
+constexpr std::uint32_t AdaptiveFormatVersion = 2; ///< point sets
 constexpr std::uint32_t MaxValueNameLength = 4096;
 
 /// Writes to a temporary file beside `path`, flushes it to disk and renames it over `path`; on any
@@ -45,7 +58,8 @@ void WriteGrid(const SparseGrid& grid, const std::string& path);
 /// What a file's header says, validated against the file's length.
 struct GridHeader
 {
-  int Level;
+  int Level; ///< a regular grid's level; an adaptive grid's finest level
+  bool Regular;
   bool Boundary;
   Bounds WorldBounds;
   std::string ValueName;

@@ -75,6 +75,32 @@ std::string InvalidPointReason(const HierarchicalPoint& point, bool boundary)
 }
 
 //------------------------------------------------------------------------------
+std::vector<HierarchicalPoint> HierarchicalParents(const HierarchicalPoint& p, bool boundary)
+{
+  std::vector<HierarchicalPoint> parents;
+  for (int d = 0; d < 3; ++d)
+  {
+    HierarchicalPoint parent = p;
+    parent.Level[d] = p.Level[d] - 1;
+    const std::int64_t i = p.Index[d];
+    if (p.Level[d] >= 2)
+    {
+      parent.Index[d] = ((i - 1) / 2) % 2 == 1 ? (i - 1) / 2 : (i + 1) / 2;
+      parents.push_back(parent);
+    }
+    else if (p.Level[d] == 1 && boundary)
+    {
+      for (const std::int64_t index : { 0, 1 })
+      {
+        parent.Index[d] = index;
+        parents.push_back(parent);
+      }
+    }
+  }
+  return parents;
+}
+
+//------------------------------------------------------------------------------
 std::string DescribePoint(const HierarchicalPoint& p)
 {
   std::ostringstream text;
@@ -247,39 +273,19 @@ double Layout::GetIndexBytes() const
 //------------------------------------------------------------------------------
 std::int64_t Layout::FindOrphan() const
 {
-  for (int s = 0; s < static_cast<int>(this->Subspaces.size()); ++s)
+  std::int64_t orphan = -1;
+  for (std::int64_t k = 0; k < this->NumberOfPoints && orphan < 0; ++k)
   {
-    const Subspace& sub = this->Subspaces[s];
-    for (std::int64_t local = 0; local < sub.Size; ++local)
+    for (const HierarchicalPoint& parent : HierarchicalParents(this->Point(k), this->Boundary))
     {
-      const HatNumbers j = this->NumbersOf(s, local);
-      for (int d = 0; d < 3; ++d)
+      if (this->Find(parent) < 0)
       {
-        HierarchicalPoint parent{ sub.Level, {} };
-        for (int e = 0; e < 3; ++e)
-        {
-          parent.Index[e] = NodeIndex(sub.Level[e], j[e]);
-        }
-        const int l = sub.Level[d];
-        const std::int64_t i = parent.Index[d];
-        std::vector<std::int64_t> indices; // of the parents along d
-        if (l >= 2)
-          indices = { ((i - 1) / 2) % 2 == 1 ? (i - 1) / 2 : (i + 1) / 2 };
-        else if (l == 1 && this->Boundary)
-          indices = { 0, 1 };
-        parent.Level[d] = l - 1;
-        for (std::int64_t index : indices)
-        {
-          parent.Index[d] = index;
-          if (this->Find(parent) < 0)
-          {
-            return sub.Offset + local;
-          }
-        }
+        orphan = k;
+        break;
       }
     }
   }
-  return -1;
+  return orphan;
 }
 
 //------------------------------------------------------------------------------
@@ -303,6 +309,116 @@ Layout Layout::RegularIfComplete() const
   std::size_t regular = 0;
   ForEachSubspace(level, this->Boundary, [&](int, int, int) { ++regular; });
   return regular == this->Subspaces.size() ? Layout(level, this->Boundary) : *this;
+}
+
+//------------------------------------------------------------------------------
+void Layout::AddSubspace(
+  const std::array<int, 3>& level, std::int64_t count, std::vector<HatNumbers> hats)
+{
+  Subspace s;
+  s.Level = level;
+  s.Extent = { FunctionsOfLevel(level[0]), FunctionsOfLevel(level[1]), FunctionsOfLevel(level[2]) };
+  s.Offset = this->NumberOfPoints;
+  s.Size = count;
+  if (s.Size != s.Extent[0] * s.Extent[1] * s.Extent[2])
+  {
+    this->HatSets.push_back(std::make_shared<const HatSet>(std::move(hats)));
+    s.Hats = this->HatSets.back().get();
+  }
+  this->NumberOfPoints += s.Size;
+  this->Subspaces.push_back(s);
+}
+
+//------------------------------------------------------------------------------
+Layout Layout::FromRecords(
+  const std::vector<SubspaceRecord>& records, const std::vector<HatNumbers>& hats, bool boundary)
+{
+  if (records.empty())
+  {
+    throw std::invalid_argument("a sparse grid needs at least one subspace");
+  }
+  auto key = [](const std::array<int, 3>& l)
+  {
+    return std::make_tuple(
+      SelectionLevel(l[0]) + SelectionLevel(l[1]) + SelectionLevel(l[2]), l[0], l[1], l[2]);
+  };
+  Layout layout;
+  layout.Boundary = boundary;
+  std::size_t next = 0; // the next hat of an incomplete subspace
+  for (std::size_t r = 0; r < records.size(); ++r)
+  {
+    const auto& l = records[r].Level;
+    const std::string which = "subspace " + std::to_string(r) + " (level " + std::to_string(l[0]) +
+      ' ' + std::to_string(l[1]) + ' ' + std::to_string(l[2]) + ")";
+    for (int d = 0; d < 3; ++d)
+    {
+      if (l[d] < (boundary ? 0 : MinLevel) || l[d] > MaxLevel)
+        throw std::invalid_argument(which + " has a level outside [" +
+          std::to_string(boundary ? 0 : MinLevel) + ", " + std::to_string(MaxLevel) + "]");
+    }
+    if (r > 0 && !(key(records[r - 1].Level) < key(l)))
+    {
+      throw std::invalid_argument(which + " is out of storage order or repeated");
+    }
+    const std::int64_t full =
+      FunctionsOfLevel(l[0]) * FunctionsOfLevel(l[1]) * FunctionsOfLevel(l[2]);
+    const std::int64_t count = records[r].Count;
+    if (count < 1 || count > full)
+    {
+      throw std::invalid_argument(which + " holds " + std::to_string(count) +
+        " hats, outside [1, " + std::to_string(full) + "]");
+    }
+    std::vector<HatNumbers> own;
+    if (count < full)
+    {
+      if (hats.size() - next < static_cast<std::size_t>(count))
+      {
+        throw std::invalid_argument(which + " needs more hat numbers than are given");
+      }
+      own.assign(hats.begin() + next, hats.begin() + next + count);
+      next += static_cast<std::size_t>(count);
+      auto order = [](const HatNumbers& h) { return std::make_tuple(h[2], h[1], h[0]); };
+      for (std::size_t k = 0; k < own.size(); ++k)
+      {
+        for (int d = 0; d < 3; ++d)
+          if (own[k][d] >= FunctionsOfLevel(l[d]))
+            throw std::invalid_argument(which + ": hat number " + std::to_string(own[k][d]) +
+              " along " + "xyz"[d] + " is not below " + std::to_string(FunctionsOfLevel(l[d])));
+        if (k > 0 && !(order(own[k - 1]) < order(own[k])))
+          throw std::invalid_argument(which + ": its hats are out of order or repeated");
+      }
+    }
+    layout.AddSubspace(l, count, std::move(own));
+  }
+  if (next != hats.size())
+  {
+    throw std::invalid_argument(std::to_string(hats.size() - next) + " hat numbers are left over");
+  }
+  layout.Index();
+  layout.Closed = layout.FindOrphan() < 0;
+  return layout.RegularIfComplete();
+}
+
+//------------------------------------------------------------------------------
+std::vector<SubspaceRecord> Layout::GetRecords() const
+{
+  std::vector<SubspaceRecord> records;
+  for (const Subspace& s : this->Subspaces)
+  {
+    records.push_back({ s.Level, s.Size });
+  }
+  return records;
+}
+
+//------------------------------------------------------------------------------
+std::vector<HatNumbers> Layout::GetIncompleteHats() const
+{
+  std::vector<HatNumbers> hats;
+  for (const auto& set : this->HatSets)
+  {
+    hats.insert(hats.end(), set->GetHats().begin(), set->GetHats().end());
+  }
+  return hats;
 }
 
 //------------------------------------------------------------------------------
@@ -360,19 +476,7 @@ Layout Layout::FromPoints(
         static_cast<std::uint32_t>(HatOfIndex(p.Level[1], p.Index[1])),
         static_cast<std::uint32_t>(HatOfIndex(p.Level[2], p.Index[2])) });
     }
-    Subspace s;
-    s.Level = level;
-    s.Extent = { FunctionsOfLevel(level[0]), FunctionsOfLevel(level[1]),
-      FunctionsOfLevel(level[2]) };
-    s.Offset = layout.NumberOfPoints;
-    s.Size = static_cast<std::int64_t>(end - begin);
-    if (s.Size != s.Extent[0] * s.Extent[1] * s.Extent[2])
-    {
-      layout.HatSets.push_back(std::make_shared<const HatSet>(std::move(hats)));
-      s.Hats = layout.HatSets.back().get();
-    }
-    layout.NumberOfPoints += s.Size;
-    layout.Subspaces.push_back(s);
+    layout.AddSubspace(level, static_cast<std::int64_t>(end - begin), std::move(hats));
     begin = end;
   }
   layout.Index();

@@ -68,6 +68,10 @@ struct HierarchicalPoint
 /// Empty when `point` is a hat of a grid with (or without) boundary, else why it is not.
 std::string InvalidPointReason(const HierarchicalPoint& point, bool boundary);
 
+/// The hierarchical parents of a hat along every axis: along an axis of level l >= 2 the hat of
+/// level l - 1 whose support holds it; of level 1 the two boundary hats (with boundary only).
+std::vector<HierarchicalPoint> HierarchicalParents(const HierarchicalPoint& point, bool boundary);
+
 /// "(level l1 l2 l3, index i1 i2 i3)", for messages.
 std::string DescribePoint(const HierarchicalPoint& point);
 
@@ -115,6 +119,13 @@ private:
   std::uint64_t Mask = 0;
 };
 
+/// A subspace as files and images record a point set: its levels and how many hats it holds.
+struct SubspaceRecord
+{
+  std::array<int, 3> Level;
+  std::int64_t Count;
+};
+
 /// One subspace W_l with its coefficient block.
 struct Subspace
 {
@@ -140,6 +151,16 @@ public:
   static Layout FromPoints(const std::vector<HierarchicalPoint>& points, bool boundary,
     std::vector<std::int64_t>& position);
 
+  /// The grid that GetRecords() and GetIncompleteHats() describe (as files and images store it).
+  /// @throws std::invalid_argument naming what is inconsistent (order, levels, counts, hats).
+  static Layout FromRecords(
+    const std::vector<SubspaceRecord>& records, const std::vector<HatNumbers>& hats, bool boundary);
+
+  /// Every subspace's levels and hat count, in storage order.
+  std::vector<SubspaceRecord> GetRecords() const;
+  /// The hat numbers of the incomplete subspaces, one after the other in storage order.
+  std::vector<HatNumbers> GetIncompleteHats() const;
+
   /// Coefficient count of a grid, computed without building it.
   /// @throws std::invalid_argument for a level outside [MinLevel, MaxLevel].
   static std::int64_t CountPoints(int level, bool boundary);
@@ -151,7 +172,8 @@ public:
   int GetLevel() const;
   /// Largest level along each dimension.
   const std::array<int, 3>& GetMaxLevels() const { return this->MaxLevels; }
-  /// Largest level of any hat: the finest mesh width is 2^-GetFinestLevel().
+  /// Largest level of any hat (a regular grid's level): the finest mesh width is
+  /// 2^-GetFinestLevel().
   int GetFinestLevel() const
   {
     return std::max({ this->MaxLevels[0], this->MaxLevels[1], this->MaxLevels[2] });
@@ -203,6 +225,9 @@ public:
 
 private:
   Layout() = default;
+  /// Appends a subspace holding `count` hats (`hats` when it is incomplete).
+  void AddSubspace(
+    const std::array<int, 3>& level, std::int64_t count, std::vector<HatNumbers> hats);
   void Index();
   /// The regular layout with these subspaces when every one is complete, else this one.
   Layout RegularIfComplete() const;

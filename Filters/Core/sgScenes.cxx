@@ -1,5 +1,7 @@
 #include "sgScenes.h"
 
+#include "sgRefine.h"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -85,7 +87,7 @@ void Require(bool condition, const std::string& message)
 const std::vector<std::string>& SceneNames()
 {
   static const std::vector<std::string> names = { "marschner-lobb", "galaxy", "orbital",
-    "step-sphere", "hdr" };
+    "step-sphere", "hdr", "point-source" };
   return names;
 }
 
@@ -189,6 +191,19 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& p)
           out[k] = std::pow(10.0, decades * (2 * shape - 1));
         }
       };
+    case Scene::PointSource:
+      Require(std::isfinite(p.Width) && p.Width > 0, "point-source needs a width > 0");
+      return [width = p.Width](const double* xyz, std::int64_t n, double* out)
+      {
+        const double centre[3] = { 0.5, -0.5, 0.0 };
+        for (std::int64_t k = 0; k < n; ++k)
+        {
+          double r2 = 0.0;
+          for (int d = 0; d < 3; ++d)
+            r2 += (xyz[3 * k + d] - centre[d]) * (xyz[3 * k + d] - centre[d]);
+          out[k] = std::exp(-0.5 * r2 / (width * width));
+        }
+      };
   }
   throw std::invalid_argument("unknown scene");
 }
@@ -199,6 +214,21 @@ SparseGrid MakeScene(
 {
   return SparseGrid::FromFunction(
     level, SceneFunction(scene, parameters), SceneBounds, boundary, SceneName(scene), threads);
+}
+
+//------------------------------------------------------------------------------
+SparseGrid MakeAdaptiveScene(Scene scene, int level, double threshold, std::int64_t maxPoints,
+  const SceneParameters& parameters, bool boundary, int threads)
+{
+  const FieldFunction f = SceneFunction(scene, parameters);
+  SparseGrid grid =
+    SparseGrid::FromFunction(level, f, SceneBounds, boundary, SceneName(scene), threads);
+  for (std::int64_t before = -1; grid.GetNumberOfPoints() != before;)
+  {
+    before = grid.GetNumberOfPoints();
+    grid = Refine(grid, f, threshold, maxPoints, threads);
+  }
+  return grid;
 }
 
 } // namespace sparsegrid

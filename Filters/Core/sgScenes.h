@@ -13,6 +13,10 @@
  * - hdr: 10^(Decades (2 c - 1)), c = cos(pi x / 2) cos(pi y / 2) cos(pi z / 2), spanning
  *   10^-Decades (corners) .. 10^Decades (centre)
  *   (Decades 6), a high-dynamic-range field.
+ * - point-source: exp(-|x - c|^2 / (2 w^2)) with c = (0.5, -0.5, 0) and w = Width (0.001): a
+ *   feature that only a grid of 1D level 11 and more in all three axes at once resolves, so no
+ *   regular grid (level <= 30) holds it. c is a node of level 3, so that refinement from a coarse
+ *   grid finds it; MakeAdaptiveScene refines towards it.
  */
 #ifndef sgScenes_h
 #define sgScenes_h
@@ -31,7 +35,8 @@ enum class Scene
   Galaxy,
   Orbital,
   StepSphere,
-  HighDynamicRange
+  HighDynamicRange,
+  PointSource
 };
 
 struct SceneParameters
@@ -43,12 +48,13 @@ struct SceneParameters
   double Scale = 20.0;    ///< orbital: half the box width in Bohr radii
   double Radius = 0.6;    ///< step-sphere
   double Decades = 6.0;   ///< hdr: values span 10^-Decades .. 10^Decades
+  double Width = 0.001;   ///< point-source: the Gaussian's standard deviation
 };
 
 /// World bounds of every scene: [-1, 1]^3.
 constexpr Bounds SceneBounds = { -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 };
 
-/// The command-line names: marschner-lobb, galaxy, orbital, step-sphere, hdr.
+/// The command-line names: marschner-lobb, galaxy, orbital, step-sphere, hdr, point-source.
 const std::vector<std::string>& SceneNames();
 /// @throws std::invalid_argument listing the valid names.
 Scene SceneFromName(const std::string& name);
@@ -62,6 +68,11 @@ FieldFunction SceneFunction(Scene scene, const SceneParameters& parameters);
 /// the box).
 SparseGrid MakeScene(Scene scene, int level, const SceneParameters& parameters = {},
   bool boundary = true, int threads = 0);
+
+/// The level-n interpolant of a scene refined (sgRefine.h) round after round until no surplus
+/// exceeds `threshold` or the next round would pass `maxPoints` points.
+SparseGrid MakeAdaptiveScene(Scene scene, int level, double threshold, std::int64_t maxPoints,
+  const SceneParameters& parameters = {}, bool boundary = true, int threads = 0);
 
 } // namespace sparsegrid
 

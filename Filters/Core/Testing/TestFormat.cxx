@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -196,4 +197,130 @@ TEST(Format, FailedWriteLeavesTargetAndNoTemporaryFile)
   }
   EXPECT_EQ(ReadBytes(path), before);
   EXPECT_EQ(Listing(dir), std::vector<std::string>{ "grid.sgrid" });
+}
+
+namespace
+{
+/// An adaptive grid: the coarse subspaces of a level-5 grid whole, every other finer hat.
+SparseGrid AdaptiveSample(bool boundary)
+{
+  const SparseGrid regular = Sample(boundary);
+  std::vector<HierarchicalPoint> points;
+  std::vector<double> surpluses;
+  ForEachPoint(regular.GetLayout(),
+    [&](std::int64_t k, const HierarchicalPoint& p)
+    {
+      const int sum = std::max(p.Level[0], 1) + std::max(p.Level[1], 1) + std::max(p.Level[2], 1);
+      if (sum <= 5 || k % 2 == 0)
+      {
+        points.push_back(p);
+        surpluses.push_back(regular.GetCoefficients()[k]);
+      }
+    });
+  return SparseGrid::FromPoints(
+    points, surpluses, regular.GetBounds(), boundary, regular.GetValueName());
+}
+} // namespace
+
+TEST(Format, AdaptiveGridsRoundTripAsVersionTwo)
+{
+  const std::string dir = TempDir();
+  for (const bool boundary : { false, true })
+  {
+    const SparseGrid grid = AdaptiveSample(boundary);
+    ASSERT_FALSE(grid.IsRegular());
+    const std::string path = dir + "/adaptive.sgrid";
+    WriteGrid(grid, path);
+    const std::vector<char> bytes = ReadBytes(path);
+    std::uint32_t version, finest;
+    std::memcpy(&version, &bytes[8], 4);
+    std::memcpy(&finest, &bytes[16], 4);
+    EXPECT_EQ(version, 2u);
+    EXPECT_EQ(finest, 5u);
+    const auto records = grid.GetLayout().GetRecords();
+    const auto hats = grid.GetLayout().GetIncompleteHats();
+    EXPECT_GT(hats.size(), 0u);
+    EXPECT_EQ(bytes.size(),
+      88 + 16 + 8 + 24 * records.size() + (12 * hats.size() + 7) / 8 * 8 +
+        8 * grid.GetNumberOfPoints());
+    const GridHeader header = ReadGridHeader(path);
+    EXPECT_FALSE(header.Regular);
+    EXPECT_EQ(header.Level, 5);
+    const SparseGrid back = ReadGrid(path);
+    ASSERT_FALSE(back.IsRegular());
+    EXPECT_EQ(back.HasBoundary(), boundary);
+    EXPECT_EQ(back.GetValueName(), grid.GetValueName());
+    ASSERT_EQ(back.GetNumberOfPoints(), grid.GetNumberOfPoints());
+    EXPECT_EQ(back.GetLayout().GetIncompleteHats(), hats);
+    for (std::int64_t k = 0; k < grid.GetNumberOfPoints(); ++k)
+    {
+      ASSERT_EQ(back.GetLayout().Point(k).Index, grid.GetLayout().Point(k).Index);
+      ASSERT_EQ(back.GetCoefficients()[k], grid.GetCoefficients()[k]);
+    }
+  }
+}
+
+TEST(Format, AdaptiveCorruptionsAreNamed)
+{
+  const std::string dir = TempDir();
+  const std::string good = dir + "/good.sgrid";
+  const std::string bad = dir + "/bad.sgrid";
+  const SparseGrid grid = AdaptiveSample(false);
+  WriteGrid(grid, good);
+  const std::vector<char> bytes = ReadBytes(good);
+  const std::size_t records = 80 + 16 + 8; // header, 16-byte name, subspace count
+  const std::size_t hats = records + 24 * grid.GetLayout().GetSubspaces().size();
+  auto put32 = [](std::vector<char>& b, std::size_t at, std::uint32_t v)
+  { std::memcpy(&b[at], &v, 4); };
+  auto put64 = [](std::vector<char>& b, std::size_t at, std::uint64_t v)
+  { std::memcpy(&b[at], &v, 8); };
+  struct Case
+  {
+    const char* Expect;
+    std::function<void(std::vector<char>&)> Corrupt;
+  };
+  const std::vector<Case> cases = {
+    { "subspace count 0 is outside", [&](std::vector<char>& b) { put64(b, records - 8, 0); } },
+    { "subspace count 99999999 is outside",
+      [&](std::vector<char>& b) { put64(b, records - 8, 99999999); } },
+    { "subspace 1 has a level above 30",
+      [&](std::vector<char>& b) { put32(b, records + 24, 31); } },
+    { "subspace 0 holds 0 hats", [&](std::vector<char>& b) { put64(b, records + 16, 0); } },
+    { "subspace 0 holds 2 hats, outside [1, 1]",
+      [&](std::vector<char>& b) { put64(b, records + 16, 2); } },
+    { "hats but the header says", [&](std::vector<char>& b) { b[72] ^= 1; } },
+    { "finest level 4 is not its subspaces' 5", [&](std::vector<char>& b) { put32(b, 16, 4); } },
+    { "finest level 31 is out of range", [&](std::vector<char>& b) { put32(b, 16, 31); } },
+    { "subspace 2 (level 1 1 2) is out of storage order or repeated",
+      [&](std::vector<char>& b)
+      {
+        put32(b, records + 48, 1); // subspace 2 becomes a copy of subspace 1
+        put32(b, records + 52, 1);
+        put32(b, records + 56, 2);
+        Reseal(b);
+      } },
+    { "its hats are out of order or repeated",
+      [&](std::vector<char>& b)
+      {
+        std::swap_ranges(b.begin() + hats, b.begin() + hats + 12, b.begin() + hats + 12);
+        Reseal(b);
+      } },
+    { "is not below",
+      [&](std::vector<char>& b)
+      {
+        put32(b, hats, 1u << 30);
+        Reseal(b);
+      } },
+    { "checksum mismatch", [&](std::vector<char>& b) { b[hats + 5] ^= 0x10; } },
+    { "truncated: expected", [](std::vector<char>& b) { b.resize(b.size() - 16); } },
+  };
+  for (const Case& c : cases)
+  {
+    std::vector<char> copy = bytes;
+    c.Corrupt(copy);
+    WriteBytes(bad, copy);
+    const std::string message = ErrorOf(bad);
+    EXPECT_NE(message.find(c.Expect), std::string::npos)
+      << "expected '" << c.Expect << "', got '" << message << "'";
+  }
 }

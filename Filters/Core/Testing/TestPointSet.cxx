@@ -237,6 +237,46 @@ TEST(PointSet, EvaluationAndGradientEqualTheEmbedding)
   }
 }
 
+TEST(PointSet, ClosedSetsDescendToTheValuesAndGradientsOfTheEmbedding)
+{
+  // Closed sets are evaluated by descending through the hats present at a point; the embedding
+  // sums its dense subspaces. Also with truncation: the descent passes dropped subspaces.
+  for (const bool boundary : { false, true })
+  {
+    std::set<std::array<std::int64_t, 6>> set;
+    const double a[3] = { 0.3, 0.72, 0.45 }, b[3] = { 0.81, 0.2, 0.6 };
+    AddClosedPointSource(a, 10, boundary, set);
+    AddClosedPointSource(b, 6, boundary, set);
+    const std::vector<HierarchicalPoint> points = ToPoints(set);
+    const SparseGrid grid =
+      SparseGrid::FromPoints(points, RandomSurpluses(points.size(), 12), UnitBounds, boundary);
+    ASSERT_TRUE(grid.GetLayout().IsClosed());
+    const SparseGrid regular = EmbedGrid(grid, "");
+    const std::vector<double> xyz = SamplePoints({ a[0], a[1], a[2], b[0], b[1], b[2] }, 10, 13);
+    const std::int64_t count = static_cast<std::int64_t>(xyz.size() / 3);
+    for (const double eps : { 0.0, 0.5 })
+    {
+      const Evaluator ours(grid, eps), theirs(regular, 0.0);
+      std::vector<double> v(count), w(count), g(3 * count), h(3 * count);
+      ours.Evaluate(xyz.data(), count, v.data());
+      theirs.Evaluate(xyz.data(), count, w.data());
+      ours.Gradient(xyz.data(), count, g.data());
+      theirs.Gradient(xyz.data(), count, h.data());
+      EXPECT_LE(ours.GetDroppedBound(), eps);
+      if (eps > 0.0)
+        EXPECT_GT(ours.GetDroppedBound(), 0.0) << "nothing dropped: the bound is not tested";
+      for (std::int64_t k = 0; k < count; ++k)
+      {
+        ExpectRelative(
+          v[k], w[k], 1.0, eps > 0.0 ? ours.GetDroppedBound() + 1e-13 : 1e-13, "value");
+        if (eps == 0.0)
+          for (int d = 0; d < 3; ++d)
+            ExpectRelative(g[3 * k + d], h[3 * k + d], 1.0, 1e-10, "gradient");
+      }
+    }
+  }
+}
+
 TEST(PointSet, DeepPointSourceEvaluatesAsTheDefinition)
 {
   // Refined 24 levels deep around two spots: the embedding (level 24) would not fit in memory.

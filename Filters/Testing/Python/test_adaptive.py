@@ -5,10 +5,13 @@ embedding, and bad input."""
 # ctest labels: core
 import numpy as np
 import pytest
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkFiltersSources import vtkLineSource
 
 import sparsegrid
-from sgtesting.interop import BOXES, assert_relative, from_unit, render, sample_points, to_unit, vanishing_front
-from sgtesting.sgpp_grids import interpolate, refined, sgpp_evaluate
+import sparsegrid.interop
+from sgtesting.interop import BOXES, assert_relative, from_unit, sample_points, to_unit, vanishing_front
+from sgtesting.sgpp_grids import interpolate, pysgpp, refined, sgpp_evaluate
 from sgtesting.tasmanian_grids import refined as tasmanian_refined
 
 
@@ -180,13 +183,116 @@ def test_bad_points_are_named(levels, indices, surpluses, message):
         sparsegrid.SparseGrid.from_points(np.array(levels), np.array(indices), np.array(surpluses, float))
 
 
-def test_parts_that_need_regular_grids_say_so(tmp_path):
-    adaptive = sparsegrid.SparseGrid.from_points([[2, 1, 1], [1, 1, 1]], [[1, 1, 1], [1, 1, 1]], [1.0, 2.0])
-    needs = "needs a regular sparse grid, and this one is adaptive \\(2 points\\); embed it"
-    with pytest.raises(ValueError, match="the .sgrid format " + needs):
-        adaptive.save(str(tmp_path / "a.sgrid"))
-    with pytest.raises(ValueError, match="the sparse grid image " + needs):
-        sparsegrid.to_image(adaptive)
-    with pytest.raises(ValueError, match="the ray caster " + needs):
-        render(adaptive)
-    assert adaptive.to_regular().level == 2 and adaptive.to_regular().num_points == 7
+def test_files_images_readers_and_probes_keep_the_points(rng, tmp_path):
+    grid, alpha = refined(True, steps=8)
+    ours = sparsegrid.from_sgpp(grid, alpha)
+    ours.save(str(tmp_path / "adaptive.sgrid"))
+    assert (tmp_path / "adaptive.sgrid").read_bytes()[8] == 2  # format version 2
+    back = sparsegrid.SparseGrid.load(str(tmp_path / "adaptive.sgrid"))
+    assert not back.is_regular and np.array_equal(back.levels, ours.levels)
+    assert np.array_equal(back.indices, ours.indices) and np.array_equal(back.surpluses, ours.surpluses)
+
+    image = sparsegrid.to_image(ours)
+    assert sparsegrid.vtkSparseGridImage.IsAdaptive(image)
+    assert sparsegrid.vtkSparseGridImage.GetLevel(image) == ours.max_level
+    again = sparsegrid.from_image(image)
+    assert np.array_equal(again.indices, ours.indices) and np.shares_memory(again.surpluses, ours.surpluses)
+
+    points = sample_points(BOXES[0], ours.max_level, rng, count=2000)
+    theirs = sgpp_evaluate(grid, alpha, points)
+    sgpp_files = (tmp_path / "grid.sgpp", tmp_path / "grid.alpha")
+    sgpp_files[0].write_text(grid.serialize())
+    alpha.toFile(str(sgpp_files[1]))
+    for path in (tmp_path / "adaptive.sgrid", sgpp_files[0]):
+        reader = sparsegrid.interop.reader_for(path)
+        reader.Update()
+        read = sparsegrid.from_image(reader.GetOutput())
+        assert not read.is_regular and read.num_points == grid.getSize()  # no embedding
+        assert_relative(read.evaluate(points), theirs, 1e-12)
+    # The writer and the probe on the reader's image.
+    writer = sparsegrid.vtkSparseGridWriter()
+    writer.SetInputConnection(reader.GetOutputPort())
+    writer.SetFileName(str(tmp_path / "written.sgrid"))
+    assert writer.Write() == 1
+    written = sparsegrid.SparseGrid.load(str(tmp_path / "written.sgrid"))
+    assert np.array_equal(written.surpluses, ours.surpluses)
+    line = vtkLineSource()
+    line.SetPoint1(0.0, 0.2, 0.3)
+    line.SetPoint2(1.0, 0.7, 0.6)  # across the refined front at x = 0.37
+    line.SetResolution(1999)
+    probe = sparsegrid.vtkSparseGridProbe()
+    probe.SetInputConnection(line.GetOutputPort())
+    probe.SetSourceConnection(reader.GetOutputPort())
+    probe.Update()
+    out = probe.GetOutput()
+    probed = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("value"))
+    at = numpy_support.vtk_to_numpy(out.GetPoints().GetData()).astype(float)
+    assert np.array_equal(probed, ours.evaluate(at))
+    assert_relative(probed, sgpp_evaluate(grid, alpha, at), 1e-12)
+
+
+def sgpp_keys(grid, alpha):
+    """{(levels, indices): surplus} of an SG++ grid."""
+    levels, indices = sgpp_points(grid)
+    return {tuple(lv) + tuple(ix): a for lv, ix, a in zip(levels, indices, np.array(alpha.array()))}
+
+
+def our_keys(grid):
+    return {tuple(lv) + tuple(ix): a for lv, ix, a in zip(grid.levels, grid.indices, grid.surpluses)}
+
+
+@pytest.mark.parametrize("boundary", [False, True], ids=["linear", "linearBoundary"])
+def test_refinement_adds_what_sgpp_adds_and_calls_f_on_new_nodes_only(boundary):
+    grid = pysgpp.Grid.createLinearBoundaryGrid(3) if boundary else pysgpp.Grid.createLinearGrid(3)
+    grid.getGenerator().regular(2)
+    alpha = interpolate(grid, BOXES[0], vanishing_front)
+    ours = sparsegrid.from_sgpp(grid, alpha)
+    threshold = 1e-3
+    for _ in range(5):
+        above = int((np.abs(ours.surpluses) > threshold).sum())
+        # SG++ refines its `above` largest refinable points: all those above the threshold.
+        grid.getGenerator().refine(pysgpp.SurplusRefinementFunctor(alpha, above, threshold))
+        alpha = interpolate(grid, BOXES[0], vanishing_front)
+        seen = []
+
+        def f(points):
+            seen.append(points.copy())
+            return vanishing_front(points)
+
+        before = {tuple(p) for p in ours.points()}
+        ours = ours.refine(f, threshold, max_points=10**7)
+        assert len(seen) == 1 and not before & {tuple(p) for p in seen[0]}  # new nodes only
+        assert len(seen[0]) + len(before) == ours.num_points
+        theirs = sgpp_keys(grid, alpha)
+        mine = our_keys(ours)
+        assert mine.keys() == theirs.keys()
+        assert_relative([mine[k] for k in theirs], list(theirs.values()), 1e-12)
+    assert ours.is_closed and ours.max_level >= 7
+
+
+def test_refinement_stays_within_max_points_and_the_threshold():
+    start = sparsegrid.SparseGrid.from_function(3, vanishing_front, boundary=True)
+    ceiling = start.num_points + 40
+    capped = start.refine(vanishing_front, 1e-3, max_points=ceiling)
+    assert start.num_points < capped.num_points <= ceiling and capped.is_closed
+    untouched = start.refine(vanishing_front, 1e9, max_points=10**6)
+    assert untouched.num_points == start.num_points and np.shares_memory(untouched.surpluses, start.surpluses)
+    with pytest.raises(ValueError, match="threshold must be >= 0"):
+        start.refine(vanishing_front, -1.0, max_points=10**6)
+    with pytest.raises(ValueError, match="sparse grid values must be finite"):
+        start.refine(lambda p: np.full(len(p), np.nan), 1e-3, max_points=10**6)
+
+
+def test_the_point_source_scene_needs_an_adaptive_grid(rng):
+    grid = sparsegrid.adaptive_scene("point-source", 3, threshold=1e-2, max_points=200000)
+    assert not grid.is_regular and grid.is_closed and grid.num_points < 100000  # stopped by the threshold
+    embedding_level = int(np.maximum(grid.levels, 1).sum(axis=1).max()) - 2
+    # The smallest regular grid that holds it has 10^4 times its points, or more.
+    assert sparsegrid.point_count(min(embedding_level, sparsegrid.MAX_LEVEL), True) > 10**4 * grid.num_points
+    centre = np.array([0.5, -0.5, 0.0])
+    near_centre = centre + 0.003 * rng.uniform(-1, 1, (3000, 3))
+    exact = np.exp(-0.5 * ((near_centre - centre) ** 2).sum(axis=1) / 0.001**2)
+    regular = sparsegrid.scene("point-source", 10)  # more points, and blind to the source
+    assert np.abs(grid.evaluate(near_centre) - exact).max() < 0.05
+    assert np.abs(regular.evaluate(near_centre) - exact).max() > 0.5
+    assert regular.num_points > grid.num_points

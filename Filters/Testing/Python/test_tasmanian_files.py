@@ -187,7 +187,7 @@ def test_missing_file_is_named(tmp_path):
         sparsegrid.read_tasmanian(tmp_path / "none.tsg")
 
 
-def test_an_embedding_that_does_not_fit_is_refused_before_allocating(tmp_path, monkeypatch):
+def test_an_embedding_that_does_not_fit_is_refused_but_the_points_load(tmp_path, monkeypatch):
     grid = refined("localp-zero", rounds=11)
     path = write(grid, tmp_path / "deep.tsg", binary=True)
     ours = sparsegrid.read_tasmanian(path)  # the points themselves: no embedding
@@ -198,6 +198,11 @@ def test_an_embedding_that_does_not_fit_is_refused_before_allocating(tmp_path, m
         rf"the regular grid that holds its {grid.getNumPoints()} points \(level {level}, {count} "
         rf"coefficients\) needs [\d.]+ MB \({8 * count} bytes\) but only"
     )
-    with pytest.raises(MemoryError, match=message) as raised:
+    with pytest.raises(MemoryError, match=message):
         ours.to_regular()
-    assert_vtk_reader_fails_as(sparsegrid.vtkTasmanianReader, path, raised.value.args[0])
+    # The VTK reader needs no embedding: the points themselves fit.
+    reader = sparsegrid.vtkTasmanianReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    assert sparsegrid.vtkSparseGridImage.IsAdaptive(reader.GetOutput())
+    assert sparsegrid.vtkSparseGridImage.GetNumberOfCoefficients(reader.GetOutput()) == ours.num_points
