@@ -32,6 +32,10 @@ void vtkSparseGridSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OrbitalScale: " << this->OrbitalScale << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "Decades: " << this->Decades << "\n";
+  os << indent << "Width: " << this->Width << "\n";
+  os << indent << "Adaptive: " << this->Adaptive << "\n";
+  os << indent << "RefinementThreshold: " << this->RefinementThreshold << "\n";
+  os << indent << "MaximumNumberOfPoints: " << this->MaximumNumberOfPoints << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }
 
@@ -57,17 +61,56 @@ const char* vtkSparseGridSource::GetSceneName()
 }
 
 //------------------------------------------------------------------------------
+sparsegrid::SparseGrid vtkSparseGridSource::Build() const
+{
+  sparsegrid::SceneParameters parameters;
+  parameters.Frequency = this->Frequency;
+  parameters.Alpha = this->Alpha;
+  parameters.Seed = static_cast<unsigned>(this->Seed);
+  parameters.Blobs = this->NumberOfBlobs;
+  parameters.Scale = this->OrbitalScale;
+  parameters.Radius = this->Radius;
+  parameters.Decades = this->Decades;
+  parameters.Width = this->Width;
+  const auto scene = static_cast<sparsegrid::Scene>(this->Scene);
+  if (this->Adaptive)
+  {
+    return sparsegrid::MakeAdaptiveScene(scene, this->Level, this->RefinementThreshold,
+      this->MaximumNumberOfPoints, parameters, this->Boundary, this->NumberOfThreads);
+  }
+  sparsegrid::SparseGrid grid = vtkSparseGridImage::NewGrid(
+    this->Level, sparsegrid::SceneBounds, this->Boundary, sparsegrid::SceneName(scene));
+  grid.Interpolate(sparsegrid::SceneFunction(scene, parameters), this->NumberOfThreads);
+  return grid;
+}
+
+//------------------------------------------------------------------------------
 int vtkSparseGridSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
+  this->GridOfInformation.reset();
   if (this->Level < sparsegrid::MinLevel || this->Level > sparsegrid::MaxLevel)
   {
     vtkErrorMacro("Level " << this->Level << " is outside [" << sparsegrid::MinLevel << ", "
                            << sparsegrid::MaxLevel << "].");
     return 0;
   }
+  int level = this->Level;
+  if (this->Adaptive)
+  {
+    try
+    {
+      this->GridOfInformation = std::make_shared<sparsegrid::SparseGrid>(this->Build());
+      level = this->GridOfInformation->GetLayout().GetFinestLevel();
+    }
+    catch (const std::exception& error)
+    {
+      vtkErrorMacro("Cannot build the sparse grid: " << error.what());
+      return 0;
+    }
+  }
   vtkInformation* info = outputVector->GetInformationObject(0);
-  vtkSparseGridImage::StoreInformation(this->Level, sparsegrid::SceneBounds, info);
+  vtkSparseGridImage::StoreInformation(level, sparsegrid::SceneBounds, info);
   info->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
   return 1;
 }
@@ -79,18 +122,8 @@ int vtkSparseGridSource::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   try
   {
-    sparsegrid::SceneParameters parameters;
-    parameters.Frequency = this->Frequency;
-    parameters.Alpha = this->Alpha;
-    parameters.Seed = static_cast<unsigned>(this->Seed);
-    parameters.Blobs = this->NumberOfBlobs;
-    parameters.Scale = this->OrbitalScale;
-    parameters.Radius = this->Radius;
-    parameters.Decades = this->Decades;
-    const auto scene = static_cast<sparsegrid::Scene>(this->Scene);
-    vtkSparseGridImage::Interpolate(output, this->Level, sparsegrid::SceneBounds, this->Boundary,
-      sparsegrid::SceneName(scene), sparsegrid::SceneFunction(scene, parameters),
-      this->NumberOfThreads);
+    std::shared_ptr<sparsegrid::SparseGrid> grid = std::move(this->GridOfInformation);
+    vtkSparseGridImage::Store(grid ? *grid : this->Build(), output);
     vtkSparseGridImage::KeepExtentOnFirstPiece(outputVector->GetInformationObject(0), output);
   }
   catch (const std::exception& error)

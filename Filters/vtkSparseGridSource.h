@@ -16,6 +16,11 @@
 #include "SparseGridFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#ifndef __VTK_WRAP__
+#include "sgSparseGrid.h" // For sparsegrid::SparseGrid
+#include <memory>         // For the grid built with the information
+#endif
+
 class SPARSEGRIDFILTERS_EXPORT vtkSparseGridSource : public vtkImageAlgorithm
 {
 public:
@@ -29,17 +34,19 @@ public:
     GALAXY,
     ORBITAL,
     STEP_SPHERE,
-    HDR
+    HDR,
+    POINT_SOURCE
   };
 
   ///@{
   /// Which scene. Default: MARSCHNER_LOBB.
-  vtkSetClampMacro(Scene, int, MARSCHNER_LOBB, HDR);
+  vtkSetClampMacro(Scene, int, MARSCHNER_LOBB, POINT_SOURCE);
   vtkGetMacro(Scene, int);
   ///@}
 
   ///@{
-  /// The scene by its command-line name (marschner-lobb, galaxy, orbital, step-sphere, hdr).
+  /// The scene by its command-line name (marschner-lobb, galaxy, orbital, step-sphere, hdr,
+  /// point-source).
   /// SetSceneName returns false, and reports an error, for an unknown name.
   bool SetSceneName(const char* name);
   const char* GetSceneName();
@@ -94,6 +101,25 @@ public:
   ///@}
 
   ///@{
+  /// point-source: the Gaussian's standard deviation (default 0.001).
+  vtkSetMacro(Width, double);
+  vtkGetMacro(Width, double);
+  ///@}
+
+  ///@{
+  /// Adaptive: refine the level-n grid (surplus refinement, sgRefine.h) round after round until no
+  /// surplus exceeds RefinementThreshold (default 1e-3) or the next round would pass
+  /// MaximumNumberOfPoints (default 200000). The output is then an adaptive grid. Default: off.
+  vtkSetMacro(Adaptive, bool);
+  vtkGetMacro(Adaptive, bool);
+  vtkBooleanMacro(Adaptive, bool);
+  vtkSetMacro(RefinementThreshold, double);
+  vtkGetMacro(RefinementThreshold, double);
+  vtkSetMacro(MaximumNumberOfPoints, vtkIdType);
+  vtkGetMacro(MaximumNumberOfPoints, vtkIdType);
+  ///@}
+
+  ///@{
   /// Threads for hierarchization (0: all cores). Default: 0.
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -116,7 +142,18 @@ protected:
   double OrbitalScale = 20.0;
   double Radius = 0.6;
   double Decades = 6.0;
+  double Width = 0.001;
+  bool Adaptive = false;
+  double RefinementThreshold = 1e-3;
+  vtkIdType MaximumNumberOfPoints = 200000;
   int NumberOfThreads = 0;
+
+#ifndef __VTK_WRAP__
+  /// The grid the properties ask for. An adaptive one is built for RequestInformation (its extent
+  /// follows its finest level) and handed to RequestData.
+  sparsegrid::SparseGrid Build() const;
+  std::shared_ptr<sparsegrid::SparseGrid> GridOfInformation;
+#endif
 
 private:
   vtkSparseGridSource(const vtkSparseGridSource&) = delete;

@@ -2,9 +2,10 @@
   <ProxyGroup name="sources">
     <SourceProxy name="SparseGridSource" class="vtkSparseGridSource" label="Sparse Grid Source">
       <Documentation short_help="A built-in scene as a level-n sparse grid."
-        long_help="A built-in analytic scene on [-1, 1]^3 as a regular sparse grid of level n (finest mesh 2^-n; SG++ regular(n), Tasmanian depth n-1). The output is a sparse grid image: an image whose extent is the equivalent full grid and which carries the sparse grid in field data. It is never expanded.">
+        long_help="A built-in analytic scene on [-1, 1]^3 as a regular sparse grid of level n (finest mesh 2^-n; SG++ regular(n), Tasmanian depth n-1), or, with Adaptive, that grid refined where its surpluses are large. The output is a sparse grid image: an image whose extent is the equivalent full grid and which carries the sparse grid in field data. It is never expanded.">
         Scenes: marschner-lobb (fM, alpha), galaxy (seed, blobs), orbital (scale), step-sphere
-        (radius), hdr (decades). The whole grid is produced on every rank.
+        (radius), hdr (decades), point-source (width; a Gaussian only an adaptive grid resolves).
+        The whole grid is produced on every rank.
       </Documentation>
       <IntVectorProperty name="Scene" command="SetScene" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -13,6 +14,7 @@
           <Entry value="2" text="orbital"/>
           <Entry value="3" text="step-sphere"/>
           <Entry value="4" text="hdr"/>
+          <Entry value="5" text="point-source"/>
         </EnumerationDomain>
         <Documentation>Which built-in scene.</Documentation>
       </IntVectorProperty>
@@ -50,6 +52,28 @@
         <DoubleRangeDomain name="range" min="0" max="300"/>
         <Documentation>hdr: values span 10^-Decades .. 10^Decades.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="Width" command="SetWidth" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>point-source: the Gaussian's standard deviation.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Adaptive" command="SetAdaptive" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Refine the level-n grid round after round (surplus refinement, as SG++ does) until no surplus exceeds the Refinement Threshold or the next round would pass the Maximum Number Of Points: an adaptive grid.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RefinementThreshold" command="SetRefinementThreshold" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Adaptive: hats whose surplus exceeds this (in the scene's units) get children.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Adaptive" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="MaximumNumberOfPoints" command="SetMaximumNumberOfPoints" number_of_elements="1" default_values="200000">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Adaptive: the most points the refined grid may have.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Adaptive" value="1"/>
+        </Hints>
+      </IdTypeVectorProperty>
       <Hints>
         <!-- Shown as a volume straight from the coefficients, never as the 2^n-cell image. -->
         <Representation view="RenderView" type="SparseGridImageRepresentation"/>
@@ -75,7 +99,7 @@
 
     <SourceProxy name="SGppReader" class="vtkSGppReader" label="SGpp Grid Reader">
       <Documentation short_help="Reads an SG++ grid and its surpluses."
-        long_help="Reads what SG++ writes with Grid.serialize() (linear or linearBoundary, 3D, with a bounding box, regular or adaptive) and its surplus vector (DataVector.toFile, or one number per line) into a sparse grid image. An adaptive grid becomes the smallest regular grid that holds all its points. Other grid types and malformed files fail with an error naming the problem.">
+        long_help="Reads what SG++ writes with Grid.serialize() (linear or linearBoundary, 3D, with a bounding box, regular or adaptive) and its surplus vector (DataVector.toFile, or one number per line) into a sparse grid image. An adaptive grid loads as exactly its points. Other grid types and malformed files fail with an error naming the problem.">
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
         panel_visibility="never">
@@ -96,7 +120,7 @@
 
     <SourceProxy name="TasmanianReader" class="vtkTasmanianReader" label="Tasmanian Grid Reader">
       <Documentation short_help="Reads a Tasmanian local polynomial grid."
-        long_help="Reads what TasmanianSparseGrid::write writes (ASCII or binary): a 3D local polynomial grid of order 1 with one output, rule localp, localp-zero or localp-boundary, with or without a domain transform, regular or adaptive. An adaptive grid becomes the smallest regular grid that holds all its points. Anything else fails with an error naming what is unsupported.">
+        long_help="Reads what TasmanianSparseGrid::write writes (ASCII or binary): a 3D local polynomial grid of order 1 with one output, rule localp, localp-zero or localp-boundary, with or without a domain transform, regular or adaptive. An adaptive grid loads as exactly its points. Anything else fails with an error naming what is unsupported.">
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0"
         panel_visibility="never">

@@ -418,6 +418,11 @@ PYBIND11_MODULE(_core, m)
       "max_level", [](const SparseGrid& g) { return g.GetLayout().GetFinestLevel(); },
       "The largest 1D level of any hat.")
     .def_property_readonly(
+      "memory_bytes",
+      [](const SparseGrid& g)
+      { return 8.0 * static_cast<double>(g.GetNumberOfPoints()) + g.GetLayout().GetIndexBytes(); },
+      "Bytes held by the surpluses and, for an adaptive grid, the index of its hats.")
+    .def_property_readonly(
       "max_levels", [](const SparseGrid& g) { return g.GetLayout().GetMaxLevels(); },
       "The largest level along x, y and z.")
     .def_property_readonly(

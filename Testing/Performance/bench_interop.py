@@ -7,11 +7,12 @@
    read_sgpp / read_tasmanian and, for reference, by the library itself. Every write and read runs in a
    child process of its own, so a read's peak RSS is its own.
 2. Evaluation. Each library refines a grid around a sharp front (as the tests do); our reader loads its
-   file as the embedding, and the same random points are evaluated by us (1 thread and all) and by the
-   library in child processes: Tasmanian with OMP_NUM_THREADS at each of our thread counts (OpenMP reads
-   it when the library loads), SG++ (single-threaded OperationMultipleEval) with OMP_NUM_THREADS=1.
-3. Rendering. An emission-absorption frame of the embedding, against the time the library would need
-   to evaluate as many samples at its measured rate.
+   file as an adaptive grid of exactly its points, and the same random points are evaluated by us (1
+   thread and all; and, for comparison, by the grid's regular embedding) and by the library in child
+   processes: Tasmanian with OMP_NUM_THREADS at each of our thread counts (OpenMP reads it when the
+   library loads), SG++ (single-threaded OperationMultipleEval) with OMP_NUM_THREADS=1.
+3. Rendering. An emission-absorption frame of the adaptive grid (direct evaluation), against the time
+   the library would need to evaluate as many samples at its measured rate.
 Writes results/interop.json and results/interop.png (medians of `repeat` runs; ratios within this run).
 Usage: bench_interop.py [--full | --tiny] [--out DIR]
 """
@@ -179,9 +180,10 @@ def our_read(library, paths):
 
 
 def what_was_read(library, reader, grid):
-    """Our embedding's level and points, or the points (and SG++'s surpluses) the library read."""
+    """The points we read and whether they make a regular grid, or the points (and SG++'s surpluses)
+    the library read."""
     if reader == "ours":
-        return {"embedding_level": grid.level, "embedding_points": grid.num_points}
+        return {"points": grid.num_points, "regular": grid.is_regular}
     if library == "sgpp":
         return {"points": grid[0].getSize(), "surpluses": grid[1].getSize()}
     return {"points": grid.getNumPoints()}
@@ -280,8 +282,8 @@ def reading(library, folder, config):
                 "read_s": ours["seconds"],
                 "read_times_s": ours["times_s"],
                 "peak_rss_delta_bytes": ours["peak_rss_delta_bytes"],
-                "embedding_level": ours["embedding_level"],
-                "embedding_points": ours["embedding_points"],
+                "points_read": ours["points"],
+                "read_as_regular": ours["regular"],
                 "library_read": theirs,
                 "library_read_over_ours": theirs["seconds"] / ours["seconds"],
             }
@@ -320,6 +322,11 @@ def evaluation(library, folder, config, threads):
         )["points_per_s"]
         for t in library_threads
     }
+    embedding = grid.to_regular()
+    embedded = {
+        str(t): len(x) / bu.median_seconds(lambda: embedding.evaluate(x, threads=t), config["repeat"])[0]
+        for t in threads
+    }
     values, reference = grid.evaluate(x), np.load(values_path)
     difference = float(np.abs(values - reference).max())
     entry = {
@@ -327,11 +334,14 @@ def evaluation(library, folder, config, threads):
         "rounds": config["refine_rounds"],
         "points_in_file": made["points"],
         "refine_s": made["refine_s"],
-        "embedding_level": grid.level,
-        "embedding_points": grid.num_points,
+        "points_read": grid.num_points,
+        "max_level": grid.max_level,
+        "embedding_level": embedding.level,
+        "embedding_points": embedding.num_points,
         "bounds": grid.bounds,
         "points": len(x),
         "points_per_s": ours,
+        "embedding_points_per_s": embedded,
         "library_method": "OperationMultipleEval" if library == "sgpp" else "evaluateBatch",
         "library_points_per_s": theirs,
         "speedup": {t: ours[t] / rate for t, rate in theirs.items()},
@@ -339,7 +349,7 @@ def evaluation(library, folder, config, threads):
         "max_relative_difference": difference / max(float(np.abs(reference).max()), 1e-300),
     }
     print(
-        f"bench_interop: evaluate {library} adaptive ({made['points']} points, embedding level {grid.level}): "
+        f"bench_interop: evaluate {library} adaptive ({made['points']} points, embedding level {embedding.level}): "
         f"ours {ours}, library {theirs} points/s",
         file=sys.stderr,
         flush=True,
@@ -348,7 +358,7 @@ def evaluation(library, folder, config, threads):
 
 
 def render_entry(grid, entry, config, threads):
-    """Frame time of our render of the embedding; the library's time for as many samples at its rate."""
+    """Frame time of our render of the adaptive grid; the library's time for as many samples at its rate."""
     import sparsegrid
     from sgtesting.interop import camera_matrix
 
@@ -414,7 +424,7 @@ def grouped_bars(ax, groups, bars, log=True):
 def plot_reading(time_ax, memory_ax, cases):
     names = [
         f"{label(c['library'])} {c['format']}, level {c['level']}\n{millions(c['points_in_file'])} points "
-        f"in the file,\nembedding {millions(c['embedding_points'])}"
+        f"in the file,\nread as {'a regular grid' if c['read_as_regular'] else 'an adaptive grid'}"
         for c in cases
     ]
     grouped_bars(
@@ -447,6 +457,7 @@ def plot_reading(time_ax, memory_ax, cases):
 def plot_evaluation(ax, report):
     grids, threads = report["evaluation"]["grids"], [str(t) for t in report["threads"]]
     bars = [(f"SparseGridVis, {threads_text(t)}", lambda g, t=t: g["points_per_s"][t]) for t in threads]
+    bars += [(f"its embedding, {threads_text(t)}", lambda g, t=t: g["embedding_points_per_s"][t]) for t in threads]
     bars += [
         (f"the library, {threads_text(t)}", lambda g, t=t: g["library_points_per_s"].get(t, np.nan)) for t in threads
     ]

@@ -27,6 +27,7 @@ SECTIONS = [
     "7. SG++ and Tasmanian grids",
     "8. Across hosts",
     "9. Interaction",
+    "10. Adaptive grids",
 ]
 
 
@@ -696,8 +697,8 @@ def section_interop(r, data):
         "Each library wrote regular grids of rising level (SG++ linearBoundary, Tasmanian localp-boundary) "
         f"until the next would take more than {sec(c['write_budget_s'])} to build and write; the largest "
         "files are read by us and by the library, each read in a process of its own (peak RSS above the "
-        f"RSS before the read; times median of {c['repeat']}). Every grid loads as its embedding, the "
-        "smallest regular grid that holds all its points.",
+        f"RSS before the read; times median of {c['repeat']}). Every grid loads as exactly its points: "
+        "a regular grid when they make one, else an adaptive grid.",
         "",
     )
     rows = [
@@ -707,7 +708,7 @@ def section_interop(r, data):
             e["points_in_file"],
             size(e["file_bytes"]),
             f"{sec(e['library_write_s'])} (build {sec(e['library_build_s'])})",
-            f"{e['embedding_level']} ({e['embedding_points']})",
+            f"{'regular' if e['read_as_regular'] else 'adaptive'} ({e['points_read']})",
             sec(e["read_s"]),
             size(e["peak_rss_delta_bytes"]),
             sec(e["library_read"]["seconds"]),
@@ -723,7 +724,7 @@ def section_interop(r, data):
                 "points in the file",
                 "file size",
                 "library's write (build)",
-                "embedding level (points)",
+                "read as (points)",
                 "our read",
                 "our peak RSS",
                 "library's read",
@@ -736,7 +737,7 @@ def section_interop(r, data):
         f"Adaptive grids each library refined {c['refine_rounds']} rounds around a sharp front, evaluated at "
         f"{data['evaluation']['points']} random points (Tasmanian with OMP_NUM_THREADS at each of our thread "
         "counts, SG++'s single-threaded OperationMultipleEval against our one thread); a "
-        f"{c['image'][0]}x{c['image'][1]} emission-absorption frame of the embedding against the library "
+        f"{c['image'][0]}x{c['image'][1]} emission-absorption frame of the adaptive grid against the library "
         "evaluating as many samples at its rate.",
         "",
     )
@@ -752,7 +753,7 @@ def section_interop(r, data):
                     g["points_in_file"],
                     f"{g['embedding_level']} ({g['embedding_points']})",
                     t,
-                    f"{g['points_per_s'][t]:.3g}",
+                    f"{g['points_per_s'][t]:.3g} (embedding {g['embedding_points_per_s'][t]:.3g})",
                     f"{theirs:.3g} ({g['speedup'][t]:.1f}x)" if theirs else "",
                     f"{g['max_relative_difference']:.2g}",
                     sec(f["frame_s"][t]),
@@ -766,7 +767,7 @@ def section_interop(r, data):
                 "points",
                 "embedding level (points)",
                 "threads",
-                "our points/s",
+                "our points/s (its embedding's)",
                 "library points/s (ours / library)",
                 "max relative difference",
                 "our frame",
@@ -805,6 +806,79 @@ def phase_row(t):
         "",
         sec(p["client_wall"]),
     ]
+
+
+def section_adaptive(r, data):
+    r.add(f"## {SECTIONS[9]}", "")
+    if data is None:
+        r.add(NOT_MEASURED + " (`results/adaptive.json`, from `bench_adaptive.py`)", "")
+        return
+    r.add(
+        source_line(data, "adaptive.json"),
+        "",
+        "Closed point sets refined `depth` levels deep in all three axes around one point (every 1D "
+        "ancestor of the point, tensor products within the level sum depth + 2), interpolating a "
+        "Gaussian there; evaluated on one thread each (Tasmanian with OMP_NUM_THREADS=1) at uniform "
+        "points and at points clustered at every scale around the refined spot.",
+        "",
+    )
+    rows = []
+    for e in data["depths"]:
+        row = [e["depth"], e["points"], f"{e['bytes_per_point']:.1f}"]
+        for where in ("near", "uniform"):
+            x = e[where]
+            row += [
+                f"{x['ours_points_per_s']:.3g}",
+                f"{x['sgpp_points_per_s']:.3g}",
+                f"{x['tasmanian_points_per_s']:.3g}",
+            ]
+        row.append(f"{max(max(e[w]['max_relative_difference'].values()) for w in ('near', 'uniform')):.2g}")
+        rows.append(row)
+    r.add(
+        *table(
+            [
+                "depth",
+                "points",
+                "bytes/point",
+                "ours near",
+                "SG++ near",
+                "Tasmanian near",
+                "ours uniform",
+                "SG++ uniform",
+                "Tasmanian uniform",
+                "max relative difference",
+            ],
+            rows,
+        )
+    )
+    s = data["scene"]
+    frames = ", ".join(f"{sec(v)} on {t} thread{'s' * (t != '1')}" for t, v in s["frame_s"].items())
+    previews = "; ".join(
+        f"after {k} of the rays PSNR {p['errors']['psnr_db']:.1f} dB" for k, p in s["previews"].items()
+    )
+    r.add(
+        f"The point-source scene refined from level 3 (threshold {s['threshold']:g}, at most {s['max_points']} "
+        f"points): {s['points']} points, {size(s['memory_bytes'])}, levels up to {s['max_levels']}. The smallest "
+        f"regular grid holding it is of level {s['embedding_level']}: {size(s['embedding_bytes'])} of "
+        f"coefficients, {s['embedding_over_machine_memory']:.3g} times this machine's memory. Its error "
+        f"against the analytic Gaussian: {s['max_error_near_source']:.2g} near the source, "
+        f"{s['max_error_elsewhere']:.2g} elsewhere. A {s['image'][0]}x{s['image'][1]} frame around the source "
+        f"({s['evaluation']} evaluation, {s['samples']} samples): {frames}; against half the step it differs "
+        f"by at most {s['half_step_errors']['max_abs']:.0f}/255; previews: {previews}.",
+        "",
+    )
+    g = data["regular_path"]
+    r.add(
+        f"The regular path before (commit {g['base']}) and after adaptive grids, the same benchmark compiled "
+        f"against both cores and run alternately ({g['repeat']} runs, medians): level-{g['level']} evaluation "
+        f"{g['before']['evaluate_ns_per_point']:.0f} -> {g['after']['evaluate_ns_per_point']:.0f} ns/point "
+        f"(after / before {g['evaluate_after_over_before']:.3f}), rays of a {g['image'][0]}x{g['image'][1]} "
+        f"frame {g['before']['render_us_per_ray']:.1f} -> {g['after']['render_us_per_ray']:.1f} us/ray "
+        f"({g['render_after_over_before']:.3f}); the same values: {g['same_values']}, the same pixels: "
+        f"{g['same_pixels']}.",
+        "",
+    )
+    r.image("adaptive.png", "Adaptive grids")
 
 
 def section_multihost(r, data):
@@ -1118,6 +1192,7 @@ def main(argv=None):
     section_interop(r, load(args.results, "interop.json"))
     section_multihost(r, load(args.results, "multihost.json"))
     section_interaction(r, interaction)
+    section_adaptive(r, load(args.results, "adaptive.json"))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")

@@ -103,17 +103,19 @@ def test_interop_benchmark_writes_its_results(tmp_path):
     for c in cases:
         top = ladders[c["library"]][-1]
         assert c["level"] == top["level"] and c["points_in_file"] == top["points"] > 0
-        # The library reads back as many points as it wrote; our embedding holds them all.
-        assert c["library_read"]["points"] == c["points_in_file"]
+        # The library and we read back as many points as it wrote (SG++'s regular grids are ours).
+        assert c["library_read"]["points"] == c["points_in_file"] == c["points_read"]
         assert c["library_read"].get("surpluses", c["points_in_file"]) == c["points_in_file"]
-        assert c["embedding_level"] >= c["level"] and c["embedding_points"] >= c["points_in_file"]
+        assert c["read_as_regular"] == (c["library"] == "sgpp")
         assert c["file_bytes"] > 0 and c["library_write_s"] > 0 and c["read_s"] > 0
         assert c["library_read"]["seconds"] > 0 and len(c["read_times_s"]) == report["config"]["repeat"]
     grids = report["evaluation"]["grids"]
     assert [g["library"] for g in grids] == ["sgpp", "tasmanian"]
     for g in grids:
-        assert 0 < g["points_in_file"] <= g["embedding_points"] and g["points"] == report["evaluation"]["points"]
+        assert 0 < g["points_in_file"] == g["points_read"] <= g["embedding_points"]
+        assert g["points"] == report["evaluation"]["points"]
         assert sorted(g["points_per_s"]) == sorted(threads) and all(v > 0 for v in g["points_per_s"].values())
+        assert sorted(g["embedding_points_per_s"]) == sorted(threads)
         expected = ["1"] if g["library"] == "sgpp" else threads  # SG++ single-threaded, Tasmanian thread for thread
         assert sorted(g["library_points_per_s"]) == sorted(expected) == sorted(g["speedup"])
         assert all(v > 0 for v in g["library_points_per_s"].values())
@@ -330,6 +332,33 @@ SECTION_HEADINGS = [
     "## 5. Preview quality",
     "## 6. Sparse grid evaluation",
 ]
+
+
+def test_adaptive_benchmark_writes_its_results(tmp_path):
+    run("bench_adaptive.py", tmp_path, "--tiny")
+    report = json.loads((tmp_path / "adaptive.json").read_text())
+    check_header(report, "adaptive grids")
+    assert finite_numbers(report)
+    depths = report["depths"]
+    assert [d["depth"] for d in depths] == report["config"]["depths"]
+    assert all(a["points"] < b["points"] for a, b in zip(depths, depths[1:]))
+    for d in depths:
+        assert d["closed"] and 8 < d["bytes_per_point"] < 64
+        for where in ("near", "uniform"):
+            assert all(v <= 1e-12 for v in d[where]["max_relative_difference"].values())
+            assert d[where]["ours_points_per_s"] > 0 and d[where]["tasmanian_points_per_s"] > 0
+    scene = report["scene"]
+    assert scene["closed"] and scene["points"] <= scene["max_points"] and scene["evaluation"] == "direct"
+    assert scene["embedding_bytes"] > 8 * scene["points"] and sorted(scene["frame_s"]) == sorted(
+        map(str, report["threads"])
+    )
+    assert set(scene["previews"]) == {"1/64", "1/16"}
+    regular = report["regular_path"]
+    assert regular["same_values"] and regular["same_pixels"] and regular["before"]["incremental"]
+    assert regular["evaluate_after_over_before"] > 0 and regular["render_after_over_before"] > 0
+    assert (tmp_path / "adaptive.png").stat().st_size > 1000
+    text = report_text(tmp_path, tmp_path / "report.md")
+    assert "## 10. Adaptive grids" in text and "The regular path before (commit 355e38d)" in text
 
 
 def test_report_has_every_section_with_or_without_results(tmp_path):

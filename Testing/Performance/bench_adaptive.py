@@ -1,0 +1,355 @@
+#!/usr/bin/env python3
+"""Adaptive grids: memory and evaluation against SG++ and Tasmanian, a scene no regular grid holds, and
+the regular path before and after adaptive grids.
+
+1. Depth. Closed point sets refined `depth` levels deep in all three axes around a point (every 1D
+   ancestor of the point, tensor products within the level sum depth + 2) interpolate a Gaussian there.
+   Per depth: points, memory per point (surpluses and the index of the hats), and evaluation at uniform
+   random points and at points clustered around the refined spot by us, by SG++ (OperationMultipleEval)
+   and by Tasmanian (evaluateBatch), all on one thread (OMP_NUM_THREADS=1 before Tasmanian loads).
+2. Scene. The point-source scene refined from level 3 (sparsegrid.adaptive_scene): its points, memory
+   and the smallest regular grid that would hold it, against the machine's memory; the interpolant's
+   error against the analytic field; an emission-absorption frame (1 thread and all), its difference
+   to the frame at half the step, and previews after the first 1/64 and 1/16 of the rays.
+3. Regular path. BenchRegularPath.cxx compiled with the same flags against the cores of the commit
+   before adaptive grids (BASE) and of this tree; level-12 evaluation and per-ray times, alternating,
+   medians of `repeat` runs, as ratios after / before.
+Writes results/adaptive.json and results/adaptive.png.
+Usage: bench_adaptive.py [--full | --tiny] [--out DIR]
+"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+os.environ["OMP_NUM_THREADS"] = "1"  # Tasmanian's OpenMP reads it when the library loads
+
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "Python"))
+import bench_util as bu  # noqa: E402
+
+BASE = "355e38d"  # the last commit before adaptive grids (issue #15)
+CENTRE = (0.3141, 0.5926, 0.5358)  # unit cube, on no dyadic plane
+MODES = {
+    "full": {
+        "depths": [12, 16, 20, 24],
+        "points": 20000,
+        "scene": (1e-3, 400000),
+        "image": [256, 192],
+        "regular": {"level": 12, "points": 200000, "image": [128, 96], "repeat": 5},
+        "repeat": 3,
+    },
+    "standard": {
+        "depths": [12, 16, 20, 24],
+        "points": 10000,
+        "scene": (1e-3, 200000),
+        "image": [96, 72],
+        "regular": {"level": 12, "points": 100000, "image": [96, 72], "repeat": 5},
+        "repeat": 3,
+    },
+    "tiny": {
+        "depths": [6, 8],
+        "points": 500,
+        "scene": (1e-2, 8000),
+        "image": [24, 18],
+        "regular": {"level": 5, "points": 2000, "image": [16, 12], "repeat": 1},
+        "repeat": 1,
+    },
+}
+
+
+def gaussian(unit, centre=CENTRE, width=0.02):
+    return np.exp(-0.5 * ((unit - np.asarray(centre)) ** 2).sum(axis=1) / width**2)
+
+
+def point_source(depth):
+    """Levels and indices of the closed set refined `depth` levels deep around CENTRE (no boundary)."""
+    chains = [[(level, min(int(x * 2**level) | 1, 2**level - 1)) for level in range(1, depth + 1)] for x in CENTRE]
+    rows = [(a, b, c) for a in chains[0] for b in chains[1] for c in chains[2] if a[0] + b[0] + c[0] <= depth + 2]
+    return np.array([[p[0] for p in r] for r in rows]), np.array([[p[1] for p in r] for r in rows])
+
+
+def rate(work, count, repeat):
+    return count / bu.median_seconds(work, repeat)[0]
+
+
+def depth_entry(depth, config, rng):
+    import pysgpp
+    import sparsegrid
+
+    levels, indices = point_source(depth)
+    start = time.perf_counter()
+    nodes = np.ldexp(indices.astype(float), -levels)
+    grid = sparsegrid.SparseGrid.from_points(levels, indices, gaussian(nodes))
+    grid.hierarchize(threads=1)
+    build_s = time.perf_counter() - start
+    uniform = rng.random((config["points"], 3))
+    near = np.clip(
+        np.asarray(CENTRE)
+        + 2.0 ** -rng.integers(0, depth, (config["points"], 1)) * rng.uniform(-1, 1, (config["points"], 3)),
+        0,
+        1,
+    )
+    entry = {
+        "depth": depth,
+        "points": grid.num_points,
+        "closed": grid.is_closed,
+        "build_s": build_s,
+        "memory_bytes": grid.memory_bytes,
+        "bytes_per_point": grid.memory_bytes / grid.num_points,
+    }
+    sgpp_grid, alpha = sparsegrid.to_sgpp(grid)
+    tasmanian = sparsegrid.to_tasmanian(grid)
+    for name, x in (("uniform", uniform), ("near", near)):
+        ours = grid.evaluate(x, threads=1)
+        matrix = pysgpp.DataMatrix(x)  # the operation keeps a reference: keep it alive
+        operation = pysgpp.createOperationMultipleEval(sgpp_grid, matrix)
+        result = pysgpp.DataVector(len(x))
+        operation.eval(alpha, result)
+        theirs = {"sgpp": np.array(result.array()), "tasmanian": tasmanian.evaluateBatch(x)[:, 0]}
+        scale = max(float(np.abs(ours).max()), 1e-300)
+        entry[name] = {
+            "ours_points_per_s": rate(lambda: grid.evaluate(x, threads=1), len(x), config["repeat"]),
+            "sgpp_points_per_s": rate(lambda: operation.eval(alpha, result), len(x), config["repeat"]),
+            "tasmanian_points_per_s": rate(lambda: tasmanian.evaluateBatch(x), len(x), config["repeat"]),
+            "max_relative_difference": {k: float(np.abs(v - ours).max()) / scale for k, v in theirs.items()},
+        }
+    print(
+        f"bench_adaptive: depth {depth}, {grid.num_points} points, {entry['bytes_per_point']:.1f} B/point, "
+        f"near: ours {entry['near']['ours_points_per_s']:.3g}, SG++ {entry['near']['sgpp_points_per_s']:.3g}, "
+        f"Tasmanian {entry['near']['tasmanian_points_per_s']:.3g} points/s",
+        file=sys.stderr,
+        flush=True,
+    )
+    return entry
+
+
+def regular_bytes(levels):
+    """Coefficient bytes of the smallest regular grid with boundary holding these levels; beyond the
+    largest level the closed form of the count without boundary, a lower bound."""
+    import sparsegrid
+
+    n = int(np.maximum(levels, 1).sum(axis=1).max()) - 2
+    if n <= sparsegrid.MAX_LEVEL:
+        return n, 8.0 * sparsegrid.point_count(n, True)
+    return n, 8.0 * (2.0 ** (n - 1) * (n * n - n + 2) - 1)
+
+
+def scene_entry(config, threads, rng):
+    import sparsegrid
+    from sgtesting.interop import camera_matrix
+
+    threshold, max_points = config["scene"]
+    start = time.perf_counter()
+    grid = sparsegrid.adaptive_scene("point-source", 3, threshold=threshold, max_points=max_points)
+    build_s = time.perf_counter() - start
+    level, embedding_bytes = regular_bytes(grid.levels)
+    centre, width = np.array([0.5, -0.5, 0.0]), 0.001
+    probe = np.concatenate([centre + 4 * width * rng.uniform(-1, 1, (2000, 3)), rng.uniform(-1, 1, (2000, 3))])
+    exact = np.exp(-0.5 * ((probe - centre) ** 2).sum(axis=1) / width**2)
+    error = np.abs(grid.evaluate(probe) - exact)
+    w, h = config["image"]
+    # Zoomed on the source: a box of 40 widths around it, seen obliquely.
+    box = [[c - 20 * width, c + 20 * width] for c in centre]
+    view = camera_matrix(box, w, h)
+    options = dict(
+        tf_range=(0.0, 1.0),
+        tf_table=np.array([[0.1, 0.2, 0.9, 0.0], [0.9, 0.8, 0.2, 0.6], [1.0, 0.3, 0.1, 0.9]]),
+        unit_distance=4 * width,
+        step=width / 2,
+    )
+    frames, stats = {}, {}
+    for t in threads:
+        frames[str(t)] = bu.median_seconds(
+            lambda: stats.update(sparsegrid.render(grid, view, w, h, threads=t, **options)[2]), config["repeat"]
+        )[0]
+    image = sparsegrid.render(grid, view, w, h, **options)[0]
+    finer = sparsegrid.render(grid, view, w, h, **dict(options, step=width / 4))[0]
+
+    def to255(rgba):
+        return np.clip(np.rint(255 * rgba[..., :3]), 0, 255)
+
+    previews = {}
+    for fraction in (64, 16):
+        rendered = w * h // fraction
+        shown = sparsegrid.preview(image, rendered)
+        previews[f"1/{fraction}"] = {"rays": rendered, "errors": bu.image_errors(to255(shown), to255(image))}
+    entry = {
+        "threshold": threshold,
+        "max_points": max_points,
+        "points": grid.num_points,
+        "closed": grid.is_closed,
+        "max_levels": grid.max_levels,
+        "build_s": build_s,
+        "memory_bytes": grid.memory_bytes,
+        "embedding_level": level,
+        "embedding_bytes": embedding_bytes,
+        "machine_memory_bytes": bu.meminfo_bytes("MemTotal"),
+        "embedding_over_machine_memory": embedding_bytes / bu.meminfo_bytes("MemTotal"),
+        "max_error_near_source": float(error[:2000].max()),
+        "max_error_elsewhere": float(error[2000:].max()),
+        "image": [w, h],
+        "evaluation": stats["evaluation"],
+        "rays": stats["rays"],
+        "samples": stats["samples"],
+        "frame_s": frames,
+        "half_step_errors": bu.image_errors(to255(image), to255(finer)),
+        "previews": previews,
+    }
+    print(
+        f"bench_adaptive: point-source scene {grid.num_points} points (embedding level {level}, "
+        f"{entry['embedding_over_machine_memory']:.3g}x the machine's memory), frame {frames}",
+        file=sys.stderr,
+        flush=True,
+    )
+    return entry, image
+
+
+def compile_bench(sources, out):
+    """BenchRegularPath against the cores in `sources` (a tree with Filters/Core and Rendering/Core)."""
+    core = [
+        os.path.join(sources, "Filters", "Core", f)
+        for f in sorted(os.listdir(os.path.join(sources, "Filters", "Core")))
+        if f.endswith(".cxx")
+    ]
+    render = [
+        os.path.join(sources, "Rendering", "Core", f)
+        for f in sorted(os.listdir(os.path.join(sources, "Rendering", "Core")))
+        if f.endswith(".cxx")
+    ]
+    includes = ["-I" + os.path.join(sources, p) for p in ("Filters/Core", "Filters/Core/Testing", "Rendering/Core")]
+    flags = ["-O3", "-DNDEBUG", "-std=c++17", "-fopenmp-simd", "-march=native", "-pthread"]
+    objects, jobs = [], []
+    for source in core + render:
+        obj = os.path.join(out, os.path.relpath(source, sources).replace("/", "_") + ".o")
+        jobs.append(subprocess.Popen(["g++", *flags, *includes, "-c", source, "-o", obj]))
+        objects.append(obj)
+        if len(jobs) >= max(1, len(os.sched_getaffinity(0))):
+            if jobs.pop(0).wait() != 0:
+                raise RuntimeError(f"compiling {sources} failed")
+    if any(job.wait() != 0 for job in jobs):
+        raise RuntimeError(f"compiling {sources} failed")
+    binary = os.path.join(out, "BenchRegularPath")
+    subprocess.run(
+        ["g++", *flags, *includes, os.path.join(HERE, "BenchRegularPath.cxx"), *objects, "-o", binary], check=True
+    )
+    return binary
+
+
+def regular_entry(config, folder):
+    before_src, after_src = os.path.join(folder, "before"), ROOT
+    os.makedirs(before_src)
+    archive = subprocess.run(
+        ["git", "-C", ROOT, "archive", BASE, "Filters/Core", "Rendering/Core"], check=True, capture_output=True
+    ).stdout
+    subprocess.run(["tar", "-x", "-C", before_src], input=archive, check=True)
+    binaries = {}
+    for name, src in (("before", before_src), ("after", after_src)):
+        out = os.path.join(folder, "build_" + name)
+        os.makedirs(out)
+        binaries[name] = compile_bench(src, out)
+    r = config["regular"]
+    args = [str(r["level"]), str(r["points"]), str(r["image"][0]), str(r["image"][1]), "1"]
+    runs = {"before": [], "after": []}
+    for _ in range(r["repeat"]):  # alternating, so both see the same machine
+        for name in ("before", "after"):
+            out = subprocess.run([binaries[name], *args], check=True, capture_output=True, text=True).stdout
+            runs[name].append(json.loads(out))
+    summary = {}
+    for name, results in runs.items():
+        summary[name] = {
+            "evaluate_ns_per_point": 1e9 * float(np.median([x["evaluate_s"][0] for x in results])) / r["points"],
+            "render_us_per_ray": 1e6 * float(np.median([x["render_s"][0] for x in results])) / results[0]["rays"],
+            "incremental": results[0]["incremental"],
+            "value_sum": results[0]["value_sum"],
+            "pixel_sum": results[0]["pixel_sum"],
+        }
+    summary.update(
+        base=BASE,
+        level=r["level"],
+        points=r["points"],
+        image=r["image"],
+        repeat=r["repeat"],
+        evaluate_after_over_before=summary["after"]["evaluate_ns_per_point"]
+        / summary["before"]["evaluate_ns_per_point"],
+        render_after_over_before=summary["after"]["render_us_per_ray"] / summary["before"]["render_us_per_ray"],
+        same_values=summary["after"]["value_sum"] == summary["before"]["value_sum"],
+        same_pixels=summary["after"]["pixel_sum"] == summary["before"]["pixel_sum"],
+    )
+    print(
+        f"bench_adaptive: regular level {r['level']}: evaluation after/before "
+        f"{summary['evaluate_after_over_before']:.3f}, "
+        f"rays {summary['render_after_over_before']:.3f}",
+        file=sys.stderr,
+        flush=True,
+    )
+    return summary
+
+
+def plot(report, image, path):
+    plt = bu.pyplot()
+    fig, (depth_ax, memory_ax, frame_ax) = plt.subplots(1, 3, figsize=(15, 4.6))
+    rows = report["depths"]
+    points = [r["points"] for r in rows]
+    for key, name in (
+        ("ours", "SparseGridVis"),
+        ("sgpp", "SG++ OperationMultipleEval"),
+        ("tasmanian", "Tasmanian evaluateBatch"),
+    ):
+        for where, style in (("near", "o-"), ("uniform", "s--")):
+            depth_ax.loglog(points, [r[where][f"{key}_points_per_s"] for r in rows], style, label=f"{name}, {where}")
+    for r in rows:
+        depth_ax.annotate(f"depth {r['depth']}", (r["points"], r["near"]["ours_points_per_s"]), fontsize=7)
+    depth_ax.set_xlabel("points in the grid")
+    depth_ax.set_ylabel("points / s, 1 thread")
+    depth_ax.set_title("Evaluation of point sets refined around a point", fontsize=10)
+    depth_ax.legend(fontsize=7)
+    memory_ax.semilogx(points, [r["bytes_per_point"] for r in rows], "o-")
+    memory_ax.set_xlabel("points in the grid")
+    memory_ax.set_ylabel("bytes per point (surpluses and index)")
+    memory_ax.set_title("Memory", fontsize=10)
+    memory_ax.set_ylim(0, max(r["bytes_per_point"] for r in rows) * 1.3)
+    frame_ax.imshow(np.clip(image[::-1, :, :3] + (1 - image[::-1, :, 3:]) * 0.15, 0, 1))
+    s = report["scene"]
+    frame_ax.set_title(
+        f"point-source: {s['points']} points, embedding level {s['embedding_level']}\n"
+        f"({s['embedding_over_machine_memory']:.2g}x this machine's memory)",
+        fontsize=9,
+    )
+    frame_ax.axis("off")
+    m = report["machine"]
+    fig.suptitle(f"Adaptive grids ({report['mode']} mode) on {m['cpu']}, {m['usable_cores']} cores", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None):
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "a denser scene, larger images and grids", argv)
+    config = MODES[mode]
+    threads = sorted({1, len(os.sched_getaffinity(0))})
+    os.makedirs(args.out, exist_ok=True)
+    report = bu.header("adaptive grids", mode)
+    report.update(config=config, threads=threads)
+    start, cpu_start = time.perf_counter(), bu.cpu_snapshot()
+    rng = np.random.default_rng(5)
+    report["depths"] = [depth_entry(depth, config, rng) for depth in config["depths"]]
+    report["scene"], image = scene_entry(config, threads, rng)
+    with tempfile.TemporaryDirectory(prefix="bench_adaptive_") as folder:
+        report["regular_path"] = regular_entry(config, folder)
+    report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
+    report["seconds"] = time.perf_counter() - start
+    bu.write_results(report, args.out, "adaptive.json")
+    plot(report, image, os.path.join(args.out, "adaptive.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
