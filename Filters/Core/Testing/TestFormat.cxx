@@ -73,6 +73,28 @@ std::string ErrorOf(const std::string& path)
   return "no error";
 }
 
+/// A corruption of a good file's bytes and the message reading it must give.
+struct Case
+{
+  const char* Expect;
+  std::function<void(std::vector<char>&)> Corrupt;
+};
+
+/// Each case's corruption of `bytes`, written to `bad`, reads with its message.
+void ExpectEachMessage(
+  const std::vector<char>& bytes, const std::string& bad, const std::vector<Case>& cases)
+{
+  for (const Case& c : cases)
+  {
+    std::vector<char> copy = bytes;
+    c.Corrupt(copy);
+    WriteBytes(bad, copy);
+    const std::string message = ErrorOf(bad);
+    EXPECT_NE(message.find(c.Expect), std::string::npos)
+      << "expected '" << c.Expect << "', got '" << message << "'";
+  }
+}
+
 std::vector<std::string> Listing(const std::string& dir)
 {
   std::vector<std::string> names;
@@ -122,11 +144,6 @@ TEST(Format, EveryCorruptionHasItsOwnMessage)
   const std::vector<char> bytes = ReadBytes(good);
   const std::size_t coefficients = 80 + 16; // header + the 16-byte name
 
-  struct Case
-  {
-    const char* Expect;
-    std::function<void(std::vector<char>&)> Corrupt;
-  };
   auto putU32 = [](std::vector<char>& b, std::size_t at, std::uint32_t v)
   { std::memcpy(&b[at], &v, 4); };
   auto putF64 = [](std::vector<char>& b, std::size_t at, double v) { std::memcpy(&b[at], &v, 8); };
@@ -166,15 +183,7 @@ TEST(Format, EveryCorruptionHasItsOwnMessage)
         Reseal(b);
       } },
   };
-  for (const Case& c : cases)
-  {
-    std::vector<char> copy = bytes;
-    c.Corrupt(copy);
-    WriteBytes(bad, copy);
-    const std::string message = ErrorOf(bad);
-    EXPECT_NE(message.find(c.Expect), std::string::npos)
-      << "expected '" << c.Expect << "', got '" << message << "'";
-  }
+  ExpectEachMessage(bytes, bad, cases);
   EXPECT_EQ(ErrorOf(dir), "'" + dir + "' is not a regular file");
   EXPECT_THROW(ReadGrid(dir + "/missing.sgrid"), std::runtime_error);
 }
@@ -274,11 +283,6 @@ TEST(Format, AdaptiveCorruptionsAreNamed)
   { std::memcpy(&b[at], &v, 4); };
   auto put64 = [](std::vector<char>& b, std::size_t at, std::uint64_t v)
   { std::memcpy(&b[at], &v, 8); };
-  struct Case
-  {
-    const char* Expect;
-    std::function<void(std::vector<char>&)> Corrupt;
-  };
   const std::vector<Case> cases = {
     { "subspace count 0 is outside", [&](std::vector<char>& b) { put64(b, records - 8, 0); } },
     { "subspace count 99999999 is outside",
@@ -314,13 +318,5 @@ TEST(Format, AdaptiveCorruptionsAreNamed)
     { "checksum mismatch", [&](std::vector<char>& b) { b[hats + 5] ^= 0x10; } },
     { "truncated: expected", [](std::vector<char>& b) { b.resize(b.size() - 16); } },
   };
-  for (const Case& c : cases)
-  {
-    std::vector<char> copy = bytes;
-    c.Corrupt(copy);
-    WriteBytes(bad, copy);
-    const std::string message = ErrorOf(bad);
-    EXPECT_NE(message.find(c.Expect), std::string::npos)
-      << "expected '" << c.Expect << "', got '" << message << "'";
-  }
+  ExpectEachMessage(bytes, bad, cases);
 }

@@ -1,12 +1,19 @@
 """Adaptive grids render natively (direct evaluation of the point set) as their regular embedding
-renders, in every mode, and split over ranks' pixel lists as in one piece."""
+renders, in every mode, and split over ranks' pixel lists as in one piece; sgrender renders an
+adaptive .sgrid file on 1 and 2 ranks as it renders the embedding's file."""
 
-# ctest labels: rendering
+# ctest labels: rendering mpi
+import subprocess
+import sys
+
 import numpy as np
 import pytest
 
 import sparsegrid
+from sgtesting.images import read_png
 from sgtesting.interop import camera_matrix
+from sgtesting.paths import SGRENDER
+from sgtesting.processes import MPI_ENV
 from sgtesting.sgpp_grids import refined
 
 WIDTH, HEIGHT = 80, 60
@@ -77,3 +84,26 @@ def test_pixels_split_over_ranks_give_the_same_image(adaptive):
 def test_incremental_evaluation_of_an_adaptive_grid_is_refused(adaptive):
     with pytest.raises(ValueError, match=r"incremental evaluation \(the ray walker\) needs a regular sparse grid"):
         render(adaptive, "dvr", "incremental")
+
+
+def sgrender(ranks, path, out, mode, *extra):
+    command = [sys.executable, str(SGRENDER), "--file", str(path), "--size", "48", "36", "--mode", mode]
+    command += ["--out", str(out), *extra]
+    if ranks > 1:
+        command = ["mpiexec", "-n", str(ranks), *command]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=MPI_ENV)
+    assert result.returncode == 0, result.stdout + result.stderr[-3000:]
+    return read_png(f"{out}_final.png").reshape(36, 48, -1)
+
+
+@pytest.mark.parametrize("mode", ["dvr", "xray", "mip", "iso", "slice"])
+def test_sgrender_renders_an_adaptive_file_on_one_and_two_ranks_as_its_embedding(adaptive, mode, tmp_path):
+    adaptive.save(str(tmp_path / "adaptive.sgrid"))
+    adaptive.to_regular().save(str(tmp_path / "embedding.sgrid"))
+    one = sgrender(1, tmp_path / "adaptive.sgrid", tmp_path / "one", mode)
+    two = sgrender(2, tmp_path / "adaptive.sgrid", tmp_path / "two", mode)
+    assert np.array_equal(one, two)
+    embedding = sgrender(1, tmp_path / "embedding.sgrid", tmp_path / "embedding", mode, "--evaluation", "direct")
+    differ = np.abs(one.astype(int) - embedding.astype(int)).max(axis=-1)
+    assert differ.max() <= 1 and (differ > 0).mean() < 0.002, f"{int((differ > 0).sum())} pixels differ"
+    assert one[..., :3].std() > 5  # a picture, not a blank
