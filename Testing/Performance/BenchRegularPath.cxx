@@ -4,8 +4,8 @@
 //
 // Builds the level-LEVEL interpolant of the tests' smooth bump (unit cube, no boundary), evaluates
 // it at POINTS uniformly random points and ray-casts a WIDTH x HEIGHT emission-absorption image of
-// it (automatic evaluation: the incremental walker) on one thread, REPEAT times each, and prints
-// one JSON line with every time and checksums of the values and pixels. It uses only what every
+// it with direct and with incremental evaluation, on one thread, REPEAT times each, and prints one
+// JSON line with every time and checksums of the values and pixels. It uses only what every
 // version of the cores has had since before adaptive grids, so bench_adaptive.py compiles it
 // against an older commit's sources and this one's and compares them in one run.
 #include "ReferenceEvaluator.h"
@@ -84,7 +84,10 @@ int main(int argc, char** argv)
   settings.Transfer.Table = { { 0.1f, 0.2f, 0.9f, 0.0f }, { 0.9f, 0.8f, 0.2f, 0.6f },
     { 1.0f, 0.3f, 0.1f, 0.9f } };
   settings.StepSize = 1.0 / 300.0;
-  const RayCaster caster(grid, settings);
+  settings.Evaluation = EvaluationMethod::Direct;
+  const RayCaster direct(grid, settings);
+  settings.Evaluation = EvaluationMethod::Incremental;
+  const RayCaster incremental(grid, settings);
   RayCamera camera;
   camera.ViewProjection = ObliqueView();
   camera.Width = width;
@@ -93,31 +96,41 @@ int main(int argc, char** argv)
   for (std::size_t k = 0; k < pixels.size(); ++k)
     pixels[k] = static_cast<std::int64_t>(k);
   std::vector<float> rgba(4 * pixels.size()), depth(pixels.size());
-
-  std::vector<double> evaluate, render;
-  for (int r = 0; r < repeat; ++r)
+  double pixelSum[2] = { 0.0, 0.0 };
+  auto render = [&](const RayCaster& caster, double& sum)
   {
-    auto start = std::chrono::steady_clock::now();
-    evaluator.Evaluate(xyz.data(), count, values.data());
-    evaluate.push_back(Seconds(start));
     RayStatistics stats;
-    start = std::chrono::steady_clock::now();
+    const auto start = std::chrono::steady_clock::now();
     caster.Render(camera, pixels.data(), static_cast<std::int64_t>(pixels.size()), rgba.data(),
       depth.data(), nullptr, 1, stats);
-    render.push_back(Seconds(start));
+    const double seconds = Seconds(start);
+    sum = 0.0;
+    for (float c : rgba)
+      sum += c;
+    return seconds;
+  };
+
+  std::vector<double> evaluate, renderDirect, renderIncremental;
+  for (int r = 0; r < repeat; ++r)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    evaluator.Evaluate(xyz.data(), count, values.data());
+    evaluate.push_back(Seconds(start));
+    renderDirect.push_back(render(direct, pixelSum[0]));
+    renderIncremental.push_back(render(incremental, pixelSum[1]));
   }
-  double valueSum = 0.0, pixelSum = 0.0;
+  double valueSum = 0.0;
   for (double v : values)
     valueSum += v;
-  for (float c : rgba)
-    pixelSum += c;
-  std::printf("{\"level\": %d, \"coefficients\": %lld, \"points\": %lld, \"rays\": %zu, "
-              "\"incremental\": %s, ",
-    level, static_cast<long long>(grid.GetNumberOfPoints()), static_cast<long long>(count),
-    pixels.size(), caster.IsIncremental() ? "true" : "false");
+  std::printf("{\"level\": %d, \"coefficients\": %lld, \"points\": %lld, \"rays\": %zu, ", level,
+    static_cast<long long>(grid.GetNumberOfPoints()), static_cast<long long>(count), pixels.size());
   PrintList("evaluate_s", evaluate);
   std::printf(", ");
-  PrintList("render_s", render);
-  std::printf(", \"value_sum\": %.17g, \"pixel_sum\": %.17g}\n", valueSum, pixelSum);
+  PrintList("render_direct_s", renderDirect);
+  std::printf(", ");
+  PrintList("render_incremental_s", renderIncremental);
+  std::printf(", \"value_sum\": %.17g, \"direct_pixel_sum\": %.17g, "
+              "\"incremental_pixel_sum\": %.17g}\n",
+    valueSum, pixelSum[0], pixelSum[1]);
   return 0;
 }

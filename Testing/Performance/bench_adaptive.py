@@ -2,11 +2,12 @@
 """Adaptive grids: memory and evaluation against SG++ and Tasmanian, a scene no regular grid holds, and
 the regular path before and after adaptive grids.
 
-1. Depth. Closed point sets refined `depth` levels deep in all three axes around a point (every 1D
-   ancestor of the point, tensor products within the level sum depth + 2) interpolate a Gaussian there.
-   Per depth: points, memory per point (surpluses and the index of the hats), and evaluation at uniform
-   random points and at points clustered around the refined spot by us, by SG++ (OperationMultipleEval)
-   and by Tasmanian (evaluateBatch), all on one thread (OMP_NUM_THREADS=1 before Tasmanian loads).
+1. Depth. Closed point sets refined `depth` levels deep around each of `sources` random points (per
+   point every 1D ancestor, tensor products within the level sum depth + 2; the union of them all)
+   interpolate a sum of Gaussians there. Per depth: points, memory per point (surpluses and the index
+   of the hats), and evaluation at uniform random points and at points clustered at every scale around
+   the sources by us, by SG++ (OperationMultipleEval) and by Tasmanian (evaluateBatch), all on one
+   thread (OMP_NUM_THREADS=1 before Tasmanian loads).
 2. Scene. The point-source scene refined from level 3 (sparsegrid.adaptive_scene): its points, memory
    and the smallest regular grid that would hold it, against the machine's memory; the interpolant's
    error against the analytic field; an emission-absorption frame (1 thread and all), its difference
@@ -36,10 +37,10 @@ sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
 
 BASE = "355e38d"  # the last commit before adaptive grids (issue #15)
-CENTRE = (0.3141, 0.5926, 0.5358)  # unit cube, on no dyadic plane
 MODES = {
     "full": {
         "depths": [12, 16, 20, 24],
+        "sources": 400,
         "points": 20000,
         "scene": (1e-3, 400000),
         "image": [256, 192],
@@ -48,14 +49,16 @@ MODES = {
     },
     "standard": {
         "depths": [12, 16, 20, 24],
+        "sources": 200,
         "points": 10000,
         "scene": (1e-3, 200000),
-        "image": [96, 72],
+        "image": [64, 48],
         "regular": {"level": 12, "points": 100000, "image": [96, 72], "repeat": 5},
         "repeat": 3,
     },
     "tiny": {
         "depths": [6, 8],
+        "sources": 4,
         "points": 500,
         "scene": (1e-2, 8000),
         "image": [24, 18],
@@ -65,15 +68,30 @@ MODES = {
 }
 
 
-def gaussian(unit, centre=CENTRE, width=0.02):
-    return np.exp(-0.5 * ((unit - np.asarray(centre)) ** 2).sum(axis=1) / width**2)
+def source_centres(count):
+    """The same random points in every run, inside the unit cube."""
+    return np.random.default_rng(3).uniform(0.05, 0.95, (count, 3))
 
 
-def point_source(depth):
-    """Levels and indices of the closed set refined `depth` levels deep around CENTRE (no boundary)."""
-    chains = [[(level, min(int(x * 2**level) | 1, 2**level - 1)) for level in range(1, depth + 1)] for x in CENTRE]
-    rows = [(a, b, c) for a in chains[0] for b in chains[1] for c in chains[2] if a[0] + b[0] + c[0] <= depth + 2]
-    return np.array([[p[0] for p in r] for r in rows]), np.array([[p[1] for p in r] for r in rows])
+def gaussians(unit, centres, width=0.02):
+    """A sum of Gaussians of `width` at the centres, at the points `unit`."""
+    values = np.zeros(len(unit))
+    for c in centres:
+        values += np.exp(-0.5 * ((unit - c) ** 2).sum(axis=1) / width**2)
+    return values
+
+
+def point_sources(centres, depth):
+    """Levels and indices of the union of the closed sets refined `depth` levels deep around each
+    centre (no boundary): every 1D ancestor per axis, tensor products within the level sum depth + 2."""
+    levels = np.arange(1, depth + 1)
+    triples = np.array([(a, b, c) for a in levels for b in levels for c in levels if a + b + c <= depth + 2])
+    rows = []
+    for centre in centres:
+        index = np.minimum((centre[None, :] * 2.0**triples).astype(np.int64) | 1, 2**triples - 1)
+        rows.append(np.concatenate([triples, index], axis=1))
+    unique = np.unique(np.concatenate(rows), axis=0)
+    return unique[:, :3], unique[:, 3:]
 
 
 def rate(work, count, repeat):
@@ -84,21 +102,20 @@ def depth_entry(depth, config, rng):
     import pysgpp
     import sparsegrid
 
-    levels, indices = point_source(depth)
+    centres = source_centres(config["sources"])
+    levels, indices = point_sources(centres, depth)
     start = time.perf_counter()
     nodes = np.ldexp(indices.astype(float), -levels)
-    grid = sparsegrid.SparseGrid.from_points(levels, indices, gaussian(nodes))
+    grid = sparsegrid.SparseGrid.from_points(levels, indices, gaussians(nodes, centres[:8]))
     grid.hierarchize(threads=1)
     build_s = time.perf_counter() - start
-    uniform = rng.random((config["points"], 3))
-    near = np.clip(
-        np.asarray(CENTRE)
-        + 2.0 ** -rng.integers(0, depth, (config["points"], 1)) * rng.uniform(-1, 1, (config["points"], 3)),
-        0,
-        1,
-    )
+    count = config["points"]
+    uniform = rng.random((count, 3))
+    spread = 2.0 ** -rng.integers(0, depth, (count, 1))
+    near = np.clip(centres[rng.integers(0, len(centres), count)] + spread * rng.uniform(-1, 1, (count, 3)), 0, 1)
     entry = {
         "depth": depth,
+        "sources": len(centres),
         "points": grid.num_points,
         "closed": grid.is_closed,
         "build_s": build_s,
@@ -165,10 +182,10 @@ def scene_entry(config, threads, rng):
         unit_distance=4 * width,
         step=width / 2,
     )
-    frames, stats = {}, {}
+    frames, stats = {}, {}  # one frame each: a frame is a long measurement
     for t in threads:
         frames[str(t)] = bu.median_seconds(
-            lambda: stats.update(sparsegrid.render(grid, view, w, h, threads=t, **options)[2]), config["repeat"]
+            lambda: stats.update(sparsegrid.render(grid, view, w, h, threads=t, **options)[2]), 1
         )[0]
     image = sparsegrid.render(grid, view, w, h, **options)[0]
     finer = sparsegrid.render(grid, view, w, h, **dict(options, step=width / 4))[0]
@@ -262,31 +279,33 @@ def regular_entry(config, folder):
         for name in ("before", "after"):
             out = subprocess.run([binaries[name], *args], check=True, capture_output=True, text=True).stdout
             runs[name].append(json.loads(out))
+
+    def median(results, key, per):
+        return float(np.median([x[key][0] for x in results])) / per
+
     summary = {}
     for name, results in runs.items():
+        rays = results[0]["rays"]
         summary[name] = {
-            "evaluate_ns_per_point": 1e9 * float(np.median([x["evaluate_s"][0] for x in results])) / r["points"],
-            "render_us_per_ray": 1e6 * float(np.median([x["render_s"][0] for x in results])) / results[0]["rays"],
-            "incremental": results[0]["incremental"],
-            "value_sum": results[0]["value_sum"],
-            "pixel_sum": results[0]["pixel_sum"],
+            "evaluate_ns_per_point": 1e9 * median(results, "evaluate_s", r["points"]),
+            "direct_us_per_ray": 1e6 * median(results, "render_direct_s", rays),
+            "incremental_us_per_ray": 1e6 * median(results, "render_incremental_s", rays),
+            "sums": [results[0][k] for k in ("value_sum", "direct_pixel_sum", "incremental_pixel_sum")],
         }
+    before, after = summary["before"], summary["after"]
     summary.update(
         base=BASE,
         level=r["level"],
         points=r["points"],
         image=r["image"],
         repeat=r["repeat"],
-        evaluate_after_over_before=summary["after"]["evaluate_ns_per_point"]
-        / summary["before"]["evaluate_ns_per_point"],
-        render_after_over_before=summary["after"]["render_us_per_ray"] / summary["before"]["render_us_per_ray"],
-        same_values=summary["after"]["value_sum"] == summary["before"]["value_sum"],
-        same_pixels=summary["after"]["pixel_sum"] == summary["before"]["pixel_sum"],
+        after_over_before={
+            k: after[k] / before[k] for k in ("evaluate_ns_per_point", "direct_us_per_ray", "incremental_us_per_ray")
+        },
+        same_results=after["sums"] == before["sums"],
     )
     print(
-        f"bench_adaptive: regular level {r['level']}: evaluation after/before "
-        f"{summary['evaluate_after_over_before']:.3f}, "
-        f"rays {summary['render_after_over_before']:.3f}",
+        f"bench_adaptive: regular level {r['level']}, after / before: {summary['after_over_before']}",
         file=sys.stderr,
         flush=True,
     )

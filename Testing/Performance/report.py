@@ -816,10 +816,10 @@ def section_adaptive(r, data):
     r.add(
         source_line(data, "adaptive.json"),
         "",
-        "Closed point sets refined `depth` levels deep in all three axes around one point (every 1D "
-        "ancestor of the point, tensor products within the level sum depth + 2), interpolating a "
-        "Gaussian there; evaluated on one thread each (Tasmanian with OMP_NUM_THREADS=1) at uniform "
-        "points and at points clustered at every scale around the refined spot.",
+        f"Closed point sets refined `depth` levels deep around each of {data['config']['sources']} random "
+        "points (per point every 1D ancestor, tensor products within the level sum depth + 2; their "
+        "union), interpolating a sum of Gaussians; evaluated on one thread each (Tasmanian with "
+        "OMP_NUM_THREADS=1) at uniform points and at points clustered at every scale around the sources.",
         "",
     )
     rows = []
@@ -868,14 +868,15 @@ def section_adaptive(r, data):
         "",
     )
     g = data["regular_path"]
+    b, a, q = g["before"], g["after"], g["after_over_before"]
     r.add(
         f"The regular path before (commit {g['base']}) and after adaptive grids, the same benchmark compiled "
-        f"against both cores and run alternately ({g['repeat']} runs, medians): level-{g['level']} evaluation "
-        f"{g['before']['evaluate_ns_per_point']:.0f} -> {g['after']['evaluate_ns_per_point']:.0f} ns/point "
-        f"(after / before {g['evaluate_after_over_before']:.3f}), rays of a {g['image'][0]}x{g['image'][1]} "
-        f"frame {g['before']['render_us_per_ray']:.1f} -> {g['after']['render_us_per_ray']:.1f} us/ray "
-        f"({g['render_after_over_before']:.3f}); the same values: {g['same_values']}, the same pixels: "
-        f"{g['same_pixels']}.",
+        f"against both cores and run alternately ({g['repeat']} runs, medians, 1 thread): level-{g['level']} "
+        f"evaluation {b['evaluate_ns_per_point']:.0f} -> {a['evaluate_ns_per_point']:.0f} ns/point (after / before "
+        f"{q['evaluate_ns_per_point']:.3f}); rays of a {g['image'][0]}x{g['image'][1]} frame, direct "
+        f"{b['direct_us_per_ray']:.1f} -> {a['direct_us_per_ray']:.1f} us ({q['direct_us_per_ray']:.3f}), "
+        f"incremental {b['incremental_us_per_ray']:.1f} -> {a['incremental_us_per_ray']:.1f} us "
+        f"({q['incremental_us_per_ray']:.3f}); the same values and pixels: {g['same_results']}.",
         "",
     )
     r.image("adaptive.png", "Adaptive grids")

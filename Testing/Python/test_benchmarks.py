@@ -354,8 +354,12 @@ def test_adaptive_benchmark_writes_its_results(tmp_path):
     )
     assert set(scene["previews"]) == {"1/64", "1/16"}
     regular = report["regular_path"]
-    assert regular["same_values"] and regular["same_pixels"] and regular["before"]["incremental"]
-    assert regular["evaluate_after_over_before"] > 0 and regular["render_after_over_before"] > 0
+    assert regular["same_results"] and sorted(regular["after_over_before"]) == [
+        "direct_us_per_ray",
+        "evaluate_ns_per_point",
+        "incremental_us_per_ray",
+    ]
+    assert all(v > 0 for v in regular["after_over_before"].values())
     assert (tmp_path / "adaptive.png").stat().st_size > 1000
     text = report_text(tmp_path, tmp_path / "report.md")
     assert "## 10. Adaptive grids" in text and "The regular path before (commit 355e38d)" in text
