@@ -157,15 +157,15 @@ AdaptiveIndex ReadRecords(InputFile& file, const std::string& where, std::uint64
     }
     SubspaceRecord record{ { int(levels[0]), int(levels[1]), int(levels[2]) },
       static_cast<std::int64_t>(count) };
-    const std::uint64_t full = static_cast<std::uint64_t>(FunctionsOfLevel(record.Level[0]) *
-      FunctionsOfLevel(record.Level[1]) * FunctionsOfLevel(record.Level[2]));
-    if (count < 1 || count > full)
+    const std::int64_t full = SubspaceSize(record.Level); // -1: beyond any count
+    if (count < 1 || (full > 0 && count > static_cast<std::uint64_t>(full)) ||
+      count > static_cast<std::uint64_t>(header.NumberOfPoints))
     {
       throw FormatError(where + "subspace " + std::to_string(r) + " holds " +
         std::to_string(count) + " hats, outside [1, " + std::to_string(full) + "]");
     }
     total += count;
-    index.Hats += count < full ? count : 0;
+    index.Hats += count != static_cast<std::uint64_t>(full) ? count : 0;
     finest = std::max({ finest, record.Level[0], record.Level[1], record.Level[2] });
     index.Records.push_back(record);
   }

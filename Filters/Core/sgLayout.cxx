@@ -320,7 +320,7 @@ void Layout::AddSubspace(
   s.Extent = { FunctionsOfLevel(level[0]), FunctionsOfLevel(level[1]), FunctionsOfLevel(level[2]) };
   s.Offset = this->NumberOfPoints;
   s.Size = count;
-  if (s.Size != s.Extent[0] * s.Extent[1] * s.Extent[2])
+  if (s.Size != SubspaceSize(level))
   {
     this->HatSets.push_back(std::make_shared<const HatSet>(std::move(hats)));
     s.Hats = this->HatSets.back().get();
@@ -360,16 +360,15 @@ Layout Layout::FromRecords(
     {
       throw std::invalid_argument(which + " is out of storage order or repeated");
     }
-    const std::int64_t full =
-      FunctionsOfLevel(l[0]) * FunctionsOfLevel(l[1]) * FunctionsOfLevel(l[2]);
+    const std::int64_t full = SubspaceSize(l); // -1: beyond any count
     const std::int64_t count = records[r].Count;
-    if (count < 1 || count > full)
+    if (count < 1 || (full > 0 && count > full))
     {
       throw std::invalid_argument(which + " holds " + std::to_string(count) +
         " hats, outside [1, " + std::to_string(full) + "]");
     }
     std::vector<HatNumbers> own;
-    if (count < full)
+    if (count != full)
     {
       if (hats.size() - next < static_cast<std::size_t>(count))
       {

@@ -51,6 +51,16 @@ inline std::int64_t NodeIndex(int l, std::int64_t j)
   return l == 0 ? j : 2 * j + 1;
 }
 
+/// Hats in the whole subspace of these levels, or -1 when that is 2^62 or more (levels up to 30
+/// per axis give up to 2^87: no grid holds such a subspace whole, and the product would overflow).
+inline std::int64_t SubspaceSize(const std::array<int, 3>& levels)
+{
+  int exponent = 0;
+  for (int l : levels)
+    exponent += l == 0 ? 1 : l - 1;
+  return exponent >= 62 ? -1 : std::int64_t(1) << exponent;
+}
+
 /// Position of a hat inside its level: j with NodeIndex(l, j) == i.
 inline std::int64_t HatOfIndex(int l, std::int64_t i)
 {
