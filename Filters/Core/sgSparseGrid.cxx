@@ -31,17 +31,6 @@ void CheckBounds(const Bounds& bounds)
 }
 
 //------------------------------------------------------------------------------
-void RequireRegular(const SparseGrid& grid, const std::string& what)
-{
-  if (!grid.IsRegular())
-  {
-    throw std::invalid_argument(what + " needs a regular sparse grid, and this one is adaptive (" +
-      std::to_string(grid.GetNumberOfPoints()) +
-      " points); embed it in a regular grid first (EmbedGrid, in Python to_regular())");
-  }
-}
-
-//------------------------------------------------------------------------------
 double SparseGrid::CoefficientBytes(int level, bool boundary)
 {
   return 8.0 * static_cast<double>(Layout::CountPoints(level, boundary));

@@ -36,12 +36,6 @@ constexpr Bounds UnitBounds = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
 /// @throws std::invalid_argument unless every bound is finite and each max exceeds its min.
 void CheckBounds(const Bounds& bounds);
 
-class SparseGrid;
-
-/// For the parts that handle regular grids only (so far: the ray caster, the sparse grid image,
-/// the .sgrid format): @throws std::invalid_argument naming `what` for an adaptive grid.
-void RequireRegular(const SparseGrid& grid, const std::string& what);
-
 /// f(xyz, count, values): fills values[0..count) at the world points xyz[3*k..3*k+2].
 using FieldFunction = std::function<void(const double* xyz, std::int64_t count, double* values)>;
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -91,17 +92,258 @@ void SubspaceRanges(
   }
 }
 
+/// Blocks [first, last] of 2^B per axis whose interior the support of hat j of 1D level l meets.
+std::pair<std::int64_t, std::int64_t> BlocksOfHat(int l, std::int64_t j, int B)
+{
+  if (l == 0)
+    return { 0, (std::int64_t(1) << B) - 1 };
+  return { (2 * j << B) >> l, (((2 * j + 2) << B) - 1) >> l };
+}
+
+/// One thread's scratch space for ForEachBlockRange.
+struct RangeScratch
+{
+  BlockRanges Ranges, Reduced;
+  std::vector<double> Lo, Hi; ///< per block; +inf and -inf where no hat met it yet
+  std::vector<std::size_t> Touched;
+};
+
+/// Calls visit(b, lo, hi) with the smallest and largest coefficient of a subspace over its hats
+/// that meet block b (of 2^B per axis, x fastest): every block for a complete subspace; for an
+/// incomplete one only the blocks its held hats meet, as it is 0 on the others.
+template <class Visit>
+void ForEachBlockRange(
+  const double* alpha, const Subspace& sub, int B, RangeScratch& scratch, Visit&& visit)
+{
+  if (sub.IsComplete())
+  {
+    SubspaceRanges(alpha, sub, B, scratch.Ranges, scratch.Reduced);
+    for (std::size_t b = 0; b < scratch.Ranges.Lo.size(); ++b)
+      visit(b, scratch.Ranges.Lo[b], scratch.Ranges.Hi[b]);
+    return;
+  }
+  const std::int64_t m = std::int64_t(1) << B;
+  const double none = std::numeric_limits<double>::infinity();
+  if (scratch.Lo.size() != static_cast<std::size_t>(m * m * m))
+  {
+    scratch.Lo.assign(static_cast<std::size_t>(m * m * m), none);
+    scratch.Hi.assign(scratch.Lo.size(), -none);
+  }
+  const std::vector<HatNumbers>& hats = sub.Hats->GetHats();
+  for (std::size_t k = 0; k < hats.size(); ++k)
+  {
+    const double a = alpha[sub.Offset + static_cast<std::int64_t>(k)];
+    std::array<std::pair<std::int64_t, std::int64_t>, 3> range;
+    for (int d = 0; d < 3; ++d)
+      range[d] = BlocksOfHat(sub.Level[d], hats[k][d], B);
+    for (std::int64_t z = range[2].first; z <= range[2].second; ++z)
+      for (std::int64_t y = range[1].first; y <= range[1].second; ++y)
+        for (std::int64_t x = range[0].first; x <= range[0].second; ++x)
+        {
+          const std::size_t b = static_cast<std::size_t>((z * m + y) * m + x);
+          if (scratch.Lo[b] == none)
+            scratch.Touched.push_back(b);
+          scratch.Lo[b] = std::min(scratch.Lo[b], a);
+          scratch.Hi[b] = std::max(scratch.Hi[b], a);
+        }
+  }
+  for (std::size_t b : scratch.Touched)
+  {
+    visit(b, scratch.Lo[b], scratch.Hi[b]);
+    scratch.Lo[b] = none;
+    scratch.Hi[b] = -none;
+  }
+  scratch.Touched.clear();
+}
+
+/// The subspaces kept on each detail block (2^D per axis, x fastest) and the bound of those
+/// dropped there: a subspace is kept where it holds a hat meeting the block and the truncation
+/// keeps it. One entry serves the whole grid when the choice is global and every subspace is
+/// complete.
+struct DetailChoice
+{
+  std::vector<std::vector<bool>> Kept;
+  std::vector<double> Dropped;
+};
+
+DetailChoice ChooseSubspaces(
+  const SparseGrid& grid, double eps, Truncation truncation, int D, int threads)
+{
+  const auto& subspaces = grid.GetLayout().GetSubspaces();
+  const std::size_t S = subspaces.size();
+  const double* alpha = grid.GetCoefficients();
+  std::vector<bool> global(S, true);
+  double globalDropped = 0.0;
+  if (truncation == Truncation::Global && eps > 0.0)
+    global = TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, globalDropped);
+  const bool complete = std::all_of(
+    subspaces.begin(), subspaces.end(), [](const Subspace& sub) { return sub.IsComplete(); });
+  if (complete && truncation == Truncation::Global)
+    return { { global }, { globalDropped } };
+
+  const std::int64_t perAxis = std::int64_t(1) << D;
+  const std::size_t blocks = static_cast<std::size_t>(perAxis * perAxis * perAxis);
+  const bool blockwise = truncation == Truncation::Blockwise && eps > 0.0;
+  std::vector<double> maxAbs(blockwise ? blocks * S : 0, 0.0); // [block][subspace]
+  std::vector<std::uint8_t> present(blocks * S, 0);            // [block][subspace]
+  ParallelFor(static_cast<std::int64_t>(S), threads, 1,
+    [&](std::int64_t first, std::int64_t last)
+    {
+      RangeScratch scratch;
+      for (std::int64_t s = first; s < last; ++s)
+        ForEachBlockRange(alpha, subspaces[static_cast<std::size_t>(s)], D, scratch,
+          [&](std::size_t b, double lo, double hi)
+          {
+            const std::size_t at = b * S + static_cast<std::size_t>(s);
+            present[at] = 1;
+            if (blockwise)
+              maxAbs[at] = std::max(std::abs(lo), std::abs(hi));
+          });
+    });
+  DetailChoice choice{ std::vector<std::vector<bool>>(blocks),
+    std::vector<double>(blocks, globalDropped) };
+  ParallelFor(static_cast<std::int64_t>(blocks), threads, 16,
+    [&](std::int64_t first, std::int64_t last)
+    {
+      for (std::int64_t b = first; b < last; ++b)
+      {
+        const std::size_t row = static_cast<std::size_t>(b) * S;
+        std::vector<bool>& kept = choice.Kept[static_cast<std::size_t>(b)];
+        kept = blockwise
+          ? TruncateSubspaces(std::vector<double>(maxAbs.begin() + static_cast<std::ptrdiff_t>(row),
+                                maxAbs.begin() + static_cast<std::ptrdiff_t>(row + S)),
+              eps, choice.Dropped[static_cast<std::size_t>(b)])
+          : global;
+        for (std::size_t s = 0; s < S; ++s)
+          kept[s] = kept[s] && present[row + s];
+      }
+    });
+  return choice;
+}
+
 std::array<std::int64_t, 3> BlockCoordinates(std::int64_t b, std::int64_t perAxis)
 {
   return { b % perAxis, (b / perAxis) % perAxis, b / (perAxis * perAxis) };
 }
+
+/// The part of a point set whose hats have levels <= B in every axis (null when it has none):
+/// the others vanish at the corners of blocks of level B, and it is cheaper to evaluate.
+std::unique_ptr<SparseGrid> CoarsePart(const SparseGrid& grid, int B)
+{
+  std::vector<HierarchicalPoint> points;
+  std::vector<double> surpluses;
+  ForEachPoint(grid.GetLayout(),
+    [&](std::int64_t k, const HierarchicalPoint& point)
+    {
+      if (std::max({ point.Level[0], point.Level[1], point.Level[2] }) <= B)
+      {
+        points.push_back(point);
+        surpluses.push_back(grid.GetCoefficients()[k]);
+      }
+    });
+  if (points.empty())
+    return nullptr;
+  return std::make_unique<SparseGrid>(
+    SparseGrid::FromPoints(points, surpluses, grid.GetBounds(), grid.GetLayout().HasBoundary()));
+}
+
+/// The grid's values at the corners of the blocks of 2^B per axis, x fastest.
+std::vector<double> CornerValues(const SparseGrid& grid, int B, int threads)
+{
+  const std::int64_t perAxis = std::int64_t(1) << B;
+  const std::int64_t corners = perAxis + 1;
+  const Bounds& wb = grid.GetBounds();
+  std::vector<double> xyz(static_cast<std::size_t>(3 * corners * corners * corners));
+  for (std::int64_t z = 0, k = 0; z < corners; ++z)
+    for (std::int64_t y = 0; y < corners; ++y)
+      for (std::int64_t x = 0; x < corners; ++x, ++k)
+      {
+        const std::int64_t c[3] = { x, y, z };
+        for (int d = 0; d < 3; ++d)
+          xyz[static_cast<std::size_t>(3 * k + d)] = c[d] == perAxis
+            ? wb[2 * d + 1]
+            : wb[2 * d] + (wb[2 * d + 1] - wb[2 * d]) * std::ldexp(static_cast<double>(c[d]), -B);
+      }
+  std::vector<double> values(static_cast<std::size_t>(corners * corners * corners), 0.0);
+  const std::unique_ptr<SparseGrid> coarse = grid.IsRegular() ? nullptr : CoarsePart(grid, B);
+  if (grid.IsRegular() || coarse)
+    Evaluator(coarse ? *coarse : grid, 0.0, threads)
+      .Evaluate(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
+  return values;
+}
+
+/// What the subspaces outside the corner values add to each block of 2^B per axis (kept fine
+/// subspaces add their range, dropped coarse ones are taken out again), and the finest levels of
+/// the kept incomplete subspaces that hold hats meeting the block.
+struct BlockSums
+{
+  std::vector<double> Low, High;
+  std::vector<std::array<int, 3>> Finest;
+};
+
+BlockSums SumBlockRanges(const SparseGrid& grid, const std::vector<std::vector<bool>>& detailKept,
+  const std::vector<std::uint32_t>& parentOf, int B, int threads)
+{
+  const auto& subspaces = grid.GetLayout().GetSubspaces();
+  const double* alpha = grid.GetCoefficients();
+  const std::size_t blocks = parentOf.size();
+  BlockSums sums{ std::vector<double>(blocks, 0.0), std::vector<double>(blocks, 0.0),
+    std::vector<std::array<int, 3>>(blocks, { 0, 0, 0 }) };
+  std::mutex merge;
+  // Summed per thread over its subspaces, then merged.
+  ParallelFor(static_cast<std::int64_t>(subspaces.size()), threads, 1,
+    [&](std::int64_t first, std::int64_t last)
+    {
+      BlockSums mine{ std::vector<double>(blocks, 0.0), std::vector<double>(blocks, 0.0),
+        std::vector<std::array<int, 3>>(blocks, { 0, 0, 0 }) };
+      RangeScratch scratch;
+      for (std::int64_t s = first; s < last; ++s)
+      {
+        const std::size_t si = static_cast<std::size_t>(s);
+        const Subspace& sub = subspaces[si];
+        const bool coarse = std::max({ sub.Level[0], sub.Level[1], sub.Level[2] }) <= B;
+        bool matters = !sub.IsComplete();
+        for (const std::vector<bool>& kept : detailKept)
+          matters = matters || kept[si] != coarse;
+        if (!matters)
+          continue;
+        ForEachBlockRange(alpha, sub, B, scratch,
+          [&](std::size_t b, double lo, double hi)
+          {
+            const bool kept = detailKept[parentOf[b]][si];
+            if (kept && !coarse)
+            {
+              mine.Low[b] += std::min(0.0, lo);
+              mine.High[b] += std::max(0.0, hi);
+            }
+            else if (!kept && coarse)
+            {
+              mine.Low[b] -= std::max(0.0, hi);
+              mine.High[b] -= std::min(0.0, lo);
+            }
+            if (kept && !sub.IsComplete())
+              for (int d = 0; d < 3; ++d)
+                mine.Finest[b][d] = std::max(mine.Finest[b][d], sub.Level[d]);
+          });
+      }
+      const std::lock_guard<std::mutex> lock(merge);
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        sums.Low[b] += mine.Low[b];
+        sums.High[b] += mine.High[b];
+        for (int d = 0; d < 3; ++d)
+          sums.Finest[b][d] = std::max(sums.Finest[b][d], mine.Finest[b][d]);
+      }
+    });
+  return sums;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
-int BlockTable::DefaultBlockLevel(int gridLevel)
+int BlockTable::DefaultBlockLevel(int finestLevel)
 {
   // Finer blocks skip more empty space; building them costs (subspaces x blocks).
-  return std::min(6, std::max(0, gridLevel - 4));
+  return std::min(6, std::max(0, finestLevel - 4));
 }
 
 //------------------------------------------------------------------------------
@@ -118,148 +360,54 @@ BlockTable::BlockTable(
       std::to_string(MaxBlockLevel) + ", got " + std::to_string(blockLevel));
   const auto& subspaces = grid.GetLayout().GetSubspaces();
   const std::size_t S = subspaces.size();
-  const double* alpha = grid.GetCoefficients();
 
   // The choice of subspaces, on blocks of at most 16^3 (each a cube of 2^(B - D) blocks).
   const int D = std::min(blockLevel, MaxDetailLevel);
-  const std::int64_t detailPerAxis = std::int64_t(1) << D;
-  const std::size_t detailBlocks =
-    static_cast<std::size_t>(detailPerAxis * detailPerAxis * detailPerAxis);
-  std::vector<std::vector<bool>> detailKept(truncation == Truncation::Blockwise ? detailBlocks : 1);
-  std::vector<double> detailDropped(detailKept.size(), 0.0);
-  if (truncation == Truncation::Global)
-    detailKept[0] = eps > 0.0
-      ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, detailDropped[0])
-      : std::vector<bool>(S, true);
-  else
-  {
-    std::vector<double> maxAbs(detailBlocks * S); // [block][subspace]
-    ParallelFor(static_cast<std::int64_t>(S), threads, 1,
-      [&](std::int64_t first, std::int64_t last)
-      {
-        BlockRanges ranges, scratch;
-        for (std::int64_t s = first; s < last; ++s)
-        {
-          SubspaceRanges(alpha, subspaces[static_cast<std::size_t>(s)], D, ranges, scratch);
-          for (std::size_t b = 0; b < detailBlocks; ++b)
-            maxAbs[b * S + static_cast<std::size_t>(s)] =
-              std::max(std::abs(ranges.Lo[b]), std::abs(ranges.Hi[b]));
-        }
-      });
-    ParallelFor(static_cast<std::int64_t>(detailBlocks), threads, 16,
-      [&](std::int64_t first, std::int64_t last)
-      {
-        for (std::int64_t b = first; b < last; ++b)
-        {
-          const std::vector<double> block(maxAbs.begin() + b * static_cast<std::int64_t>(S),
-            maxAbs.begin() + (b + 1) * static_cast<std::int64_t>(S));
-          detailKept[static_cast<std::size_t>(b)] = eps > 0.0
-            ? TruncateSubspaces(block, eps, detailDropped[static_cast<std::size_t>(b)])
-            : std::vector<bool>(S, true);
-        }
-      });
-  }
+  const DetailChoice choice = ChooseSubspaces(grid, eps, truncation, D, threads);
   // Kept lists; detail blocks with the same subspaces share one range, so the walker goes on
-  // across them.
+  // across them. The finest levels of complete kept subspaces hold on the whole detail block.
   std::map<std::vector<bool>, std::int32_t> sets;
-  std::vector<std::int32_t> detailSet(detailKept.size());
-  std::vector<std::array<int, 3>> detailFinest(detailKept.size(), { 0, 0, 0 });
-  for (std::size_t b = 0; b < detailKept.size(); ++b)
+  std::vector<std::int32_t> detailSet(choice.Kept.size());
+  std::vector<std::array<int, 3>> detailFinest(choice.Kept.size(), { 0, 0, 0 });
+  for (std::size_t b = 0; b < choice.Kept.size(); ++b)
   {
-    auto found = sets.find(detailKept[b]);
+    const std::vector<bool>& kept = choice.Kept[b];
+    auto found = sets.find(kept);
     if (found == sets.end())
     {
       const std::int64_t begin = static_cast<std::int64_t>(this->Kept.size());
       for (std::size_t s = 0; s < S; ++s)
-        if (detailKept[b][s])
+        if (kept[s])
           this->Kept.push_back(static_cast<int>(s));
       this->KeptSets.emplace_back(begin, static_cast<std::int64_t>(this->Kept.size()));
-      found =
-        sets.emplace(detailKept[b], static_cast<std::int32_t>(this->KeptSets.size() - 1)).first;
+      found = sets.emplace(kept, static_cast<std::int32_t>(this->KeptSets.size() - 1)).first;
     }
     detailSet[b] = found->second;
     for (std::size_t s = 0; s < S; ++s)
-      if (detailKept[b][s])
+      if (kept[s] && subspaces[s].IsComplete())
         for (int d = 0; d < 3; ++d)
           detailFinest[b][d] = std::max(detailFinest[b][d], subspaces[s].Level[d]);
   }
 
-  // Value bounds on the (finer) walker blocks. The grid at the block corners equals its part of
-  // levels <= B in every axis, trilinear inside a block.
   const int B = blockLevel;
   const std::int64_t perAxis = std::int64_t(1) << B;
   const std::size_t blocks = static_cast<std::size_t>(perAxis * perAxis * perAxis);
-  const std::int64_t corners = perAxis + 1;
-  const Bounds& wb = grid.GetBounds();
-  std::vector<double> cornerXYZ(static_cast<std::size_t>(3 * corners * corners * corners));
-  for (std::int64_t z = 0, k = 0; z < corners; ++z)
-    for (std::int64_t y = 0; y < corners; ++y)
-      for (std::int64_t x = 0; x < corners; ++x, ++k)
-      {
-        const std::int64_t c[3] = { x, y, z };
-        for (int d = 0; d < 3; ++d)
-          cornerXYZ[static_cast<std::size_t>(3 * k + d)] = c[d] == perAxis
-            ? wb[2 * d + 1]
-            : wb[2 * d] + (wb[2 * d + 1] - wb[2 * d]) * std::ldexp(static_cast<double>(c[d]), -B);
-      }
-  std::vector<double> cornerValue(static_cast<std::size_t>(corners * corners * corners));
-  Evaluator(grid, 0.0, threads)
-    .Evaluate(cornerXYZ.data(), static_cast<std::int64_t>(cornerValue.size()), cornerValue.data());
-  std::vector<bool> coarse(S);
-  for (std::size_t s = 0; s < S; ++s)
-    coarse[s] =
-      std::max({ subspaces[s].Level[0], subspaces[s].Level[1], subspaces[s].Level[2] }) <= B;
-
   std::vector<std::uint32_t> parentOf(blocks, 0); // the detail block holding each block
-  if (truncation == Truncation::Blockwise)
+  if (choice.Kept.size() > 1)
     for (std::size_t b = 0; b < blocks; ++b)
     {
       const auto block = BlockCoordinates(static_cast<std::int64_t>(b), perAxis);
       parentOf[b] = static_cast<std::uint32_t>(
-        ((block[2] >> (B - D)) * detailPerAxis + (block[1] >> (B - D))) * detailPerAxis +
+        ((block[2] >> (B - D)) * (perAxis >> (B - D)) + (block[1] >> (B - D))) *
+          (perAxis >> (B - D)) +
         (block[0] >> (B - D)));
     }
-  // Kept fine subspaces add their range; dropped coarse ones (inside the corner values) are taken
-  // out again. Summed per thread over its subspaces, then merged.
-  std::vector<double> low(blocks, 0.0), high(blocks, 0.0);
-  std::mutex merge;
-  ParallelFor(static_cast<std::int64_t>(S), threads, 1,
-    [&](std::int64_t first, std::int64_t last)
-    {
-      std::vector<double> myLow(blocks, 0.0), myHigh(blocks, 0.0);
-      BlockRanges ranges, scratch;
-      for (std::int64_t s = first; s < last; ++s)
-      {
-        const std::size_t si = static_cast<std::size_t>(s);
-        bool matters = false;
-        for (const std::vector<bool>& kept : detailKept)
-          matters = matters || kept[si] != coarse[si];
-        if (!matters)
-          continue;
-        SubspaceRanges(alpha, subspaces[si], B, ranges, scratch);
-        for (std::size_t b = 0; b < blocks; ++b)
-        {
-          const bool kept = detailKept[parentOf[b]][si];
-          if (kept && !coarse[si])
-          {
-            myLow[b] += std::min(0.0, ranges.Lo[b]);
-            myHigh[b] += std::max(0.0, ranges.Hi[b]);
-          }
-          else if (!kept && coarse[si])
-          {
-            myLow[b] -= std::max(0.0, ranges.Hi[b]);
-            myHigh[b] -= std::min(0.0, ranges.Lo[b]);
-          }
-        }
-      }
-      const std::lock_guard<std::mutex> lock(merge);
-      for (std::size_t b = 0; b < blocks; ++b)
-      {
-        low[b] += myLow[b];
-        high[b] += myHigh[b];
-      }
-    });
+  const BlockSums sums = SumBlockRanges(grid, choice.Kept, parentOf, B, threads);
 
+  // Value bounds on the (finer) walker blocks. The grid at the block corners equals its part of
+  // levels <= B in every axis, trilinear inside a block.
+  const std::vector<double> cornerValue = CornerValues(grid, B, threads);
+  const std::int64_t corners = perAxis + 1;
   this->Blocks.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
@@ -267,8 +415,9 @@ BlockTable::BlockTable(
     const std::size_t parent = parentOf[b];
     Block& info = this->Blocks[b];
     info.KeptSet = detailSet[parent];
-    info.FinestLevel = detailFinest[parent];
-    info.DroppedBound = detailDropped[parent];
+    for (int d = 0; d < 3; ++d)
+      info.FinestLevel[d] = std::max(detailFinest[parent][d], sums.Finest[b][d]);
+    info.DroppedBound = choice.Dropped[parent];
     info.Min = std::numeric_limits<double>::infinity();
     info.Max = -info.Min;
     for (int c = 0; c < 8; ++c)
@@ -279,8 +428,8 @@ BlockTable::BlockTable(
       info.Min = std::min(info.Min, cornerValue[static_cast<std::size_t>(at)]);
       info.Max = std::max(info.Max, cornerValue[static_cast<std::size_t>(at)]);
     }
-    info.Min += low[b];
-    info.Max += high[b];
+    info.Min += sums.Low[b];
+    info.Max += sums.High[b];
     // Rounding of the corner values and of the walker's sums.
     const double margin = 1e-12 * (std::abs(info.Min) + std::abs(info.Max)) + 1e-300;
     info.Min -= margin;

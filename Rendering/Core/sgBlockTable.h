@@ -4,8 +4,10 @@
  *
  * The unit cube is cut into 2^B blocks per axis (B = the block level). For each block the table
  * holds
- * - the subspaces kept there: with eps > 0 the subspaces whose largest |alpha| over the hats whose
- *   support meets the block is smallest are dropped while their sum stays <= eps, either with one
+ * - the subspaces kept there: those holding a hat whose support meets the block (all of them on a
+ *   regular grid; on a point set only the subspaces present there); with eps > 0 the subspaces
+ *   whose largest |alpha| over the hats whose support meets the block is smallest are dropped while
+ *   their sum stays <= eps, either with one
  *   choice for the whole grid (Truncation::Global, the Evaluator's rule) or block by block
  *   (Truncation::Blockwise: a block keeps only what its own coefficients need; the choice is made
  *   on blocks of at most 16^3, shared by the finer blocks inside, so the walker re-seeds less
@@ -43,19 +45,21 @@ class BlockTable
 public:
   struct Block
   {
-    double Min, Max;                ///< bounds of f_eps over the block
-    double DroppedBound;            ///< sum of max |alpha| of the subspaces dropped here (<= eps)
-    std::int32_t KeptSet;           ///< its kept subspaces: GetKeptSets()[KeptSet] of GetKept()
-    std::array<int, 3> FinestLevel; ///< finest kept 1D level per axis (0: boundary hats only)
+    double Min, Max;      ///< bounds of f_eps over the block
+    double DroppedBound;  ///< sum of max |alpha| of the subspaces dropped here (<= eps)
+    std::int32_t KeptSet; ///< its kept subspaces: GetKeptSets()[KeptSet] of GetKept()
+    /// Finest 1D level per axis of the kept subspaces with hats here (0: boundary hats only); a
+    /// point set's kept set may hold finer subspaces, which are 0 in this block.
+    std::array<int, 3> FinestLevel;
   };
 
-  /// @param blockLevel blocks per axis 2^blockLevel, 0 <= blockLevel <= min(grid level, 6).
+  /// @param blockLevel blocks per axis 2^blockLevel, 0 <= blockLevel <= 6.
   /// @throws std::invalid_argument for a negative or NaN eps or a bad block level.
   BlockTable(
     const SparseGrid& grid, double eps, Truncation truncation, int blockLevel, int threads = 0);
 
-  /// The block level used when none is asked for: 64^3 blocks from grid level 10, fewer below.
-  static int DefaultBlockLevel(int gridLevel);
+  /// The block level used when none is asked for: 64^3 blocks from finest level 10, fewer below.
+  static int DefaultBlockLevel(int finestLevel);
 
   int GetBlockLevel() const { return this->Level; }
   std::int64_t GetBlocksPerAxis() const { return std::int64_t(1) << this->Level; }

@@ -170,19 +170,18 @@ RayCaster::RayCaster(
   this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
 
   const double finestCell = std::ldexp(smallest, -grid.GetLayout().GetFinestLevel());
-  if (settings.Evaluation == EvaluationMethod::Incremental)
-    RequireRegular(grid, "incremental evaluation (the ray walker)");
-  // Adaptive grids are sampled by direct evaluation: the walker and its block table need the
-  // subspaces of a regular grid.
-  const bool incremental = grid.IsRegular() && settings.Mode != RenderMode::Slice &&
+  // On a point set the walker crosses only the kinks of its hats, far fewer than its finest
+  // cells, while each direct sample walks the hats at its point: the walker wins at any step.
+  const bool incremental = settings.Mode != RenderMode::Slice &&
     (settings.Evaluation == EvaluationMethod::Incremental ||
       (settings.Evaluation == EvaluationMethod::Automatic &&
-        (settings.Mode != RenderMode::EmissionAbsorption ||
+        (settings.Mode != RenderMode::EmissionAbsorption || !grid.IsRegular() ||
           this->Step <= IncrementalStepLimit * finestCell)));
   if (incremental)
   {
-    const int blockLevel = settings.BlockLevel < 0 ? BlockTable::DefaultBlockLevel(grid.GetLevel())
-                                                   : settings.BlockLevel;
+    const int blockLevel = settings.BlockLevel < 0
+      ? BlockTable::DefaultBlockLevel(grid.GetLayout().GetFinestLevel())
+      : settings.BlockLevel;
     const BlockTable* table = walk ? &walk->GetTable() : nullptr;
     if (table && table->GetEpsilon() == settings.Epsilon &&
       table->GetTruncation() == settings.LevelOfDetail && table->GetBlockLevel() == blockLevel)

@@ -47,8 +47,8 @@ RenderMode RenderModeFromName(const std::string& name);
 /// How values along a ray are found.
 enum class EvaluationMethod
 {
-  Automatic,  ///< incremental, except dvr with a step above RayCaster::IncrementalStepLimit cells
-              ///< and adaptive grids (direct)
+  Automatic,  ///< incremental, except dvr on a regular grid with a step above
+              ///< RayCaster::IncrementalStepLimit finest cells (direct)
   Direct,     ///< every sample evaluates every kept subspace (sgEvaluator)
   Incremental ///< exact cubic pieces between plane crossings (sgRayWalker)
 };

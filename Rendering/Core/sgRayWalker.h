@@ -6,11 +6,13 @@
  * dyadic planes x_d = m 2^-L (L: the finest kept level of axis d in the current block). The walker
  * visits those crossings in order; at a crossing of a plane of level L in axis d only the hats of
  * levels >= L of that axis change (a hat's peak at level L, hat indices above), so it updates the
- * cubic by the difference of the changed terms only. The cubic is kept in coordinates local to the
- * current piece (a Taylor shift per crossing keeps the numbers small) and recomputed from scratch
- * on entering a block with other terms than the last and after every `ReseedInterval` crossings, so
- * rounding cannot accumulate beyond that many updates: the result equals direct evaluation to
- * rounding at any ray length.
+ * cubic by the difference of the changed terms only. On a point set it visits only the planes
+ * where some hat of the grid has a kink: across the others every hat the grid holds stays one
+ * linear piece, so the cubic goes on and the skipped hats (absent ones) are caught up lazily. The
+ * cubic is kept in coordinates local to the current piece (a Taylor shift per crossing keeps the
+ * numbers small) and recomputed from scratch on entering a block with other terms than the last and
+ * after every `ReseedInterval` crossings, so rounding cannot accumulate beyond that many updates:
+ * the result equals direct evaluation to rounding at any ray length.
  *
  * Blocks of the BlockTable set which subspaces are summed (level of detail) and may be skipped
  * whole (empty space). Values are those of the BlockTable's f_eps.
@@ -36,7 +38,8 @@ namespace sparsegrid
 /// axis (a boundary level gives two: slots 0 and 1 are the hats 1-u and u of level 0, slot l + 1 is
 /// level l >= 1), as arrays seen from each axis d (the others are d + 1 and d + 2 mod 3) so the
 /// update loop vectorizes; and for every kept set of the table its terms per axis, finest level of
-/// that axis first, so a walker switches sets in O(1).
+/// that axis first, so a walker switches sets in O(1). Terms of a point set's incomplete
+/// subspaces are kept apart: their coefficients are looked up (0 where a hat is absent).
 class WalkTerms
 {
 public:
@@ -47,11 +50,22 @@ public:
     std::vector<std::int64_t> Offset;                    ///< first coefficient of its subspace
     std::vector<std::int64_t> StrideD, Stride1, Stride2; ///< coefficient strides of the hat indices
     std::vector<std::int32_t> SlotD, Slot1, Slot2;
+    std::vector<const HatSet*> Hats; ///< the hats an incomplete subspace holds, else null
+    /// Smallest and largest hat number of an incomplete subspace along axes d, d + 1, d + 2 (as
+    /// pairs): a term outside them is absent without a lookup.
+    std::vector<std::array<std::uint32_t, 6>> Range;
+  };
+  /// Terms per axis, finest level of that axis first, with Changed[d][L] the number of terms of
+  /// axis level >= L.
+  struct TermList
+  {
+    std::array<std::vector<std::int32_t>, 3> Terms;
+    std::array<std::array<int, MaxSlots + 1>, 3> Changed;
   };
   struct Set
   {
-    std::array<std::vector<std::int32_t>, 3> Terms;       ///< per axis, finest level first
-    std::array<std::array<int, MaxSlots + 1>, 3> Changed; ///< [d][L]: terms of axis level >= L
+    TermList Complete, Incomplete;
+    std::array<int, 3> Finest; ///< finest level of its terms per axis
   };
 
   WalkTerms(const SparseGrid& grid, std::shared_ptr<const BlockTable> table);
@@ -61,10 +75,23 @@ public:
   const Arrays& GetArrays(int axis) const { return this->ByAxis[axis]; }
   const Set& GetSet(std::int32_t set) const { return this->Sets[static_cast<std::size_t>(set)]; }
 
+  /// True when every plane x_axis = m 2^-level is a kink of some hat (always on a regular grid).
+  bool EveryPlaneKinks(int axis, int level) const { return this->Kinks[axis][level].empty(); }
+  /// Otherwise the planes m, ascending, where a hat of axis level <= `level` has a kink (the ends
+  /// and the peak of its support). The interpolant is smooth across the other planes, so the walker
+  /// skips them.
+  const std::vector<std::int64_t>& GetKinks(int axis, int level) const
+  {
+    return this->Kinks[axis][level];
+  }
+
 private:
+  void FindKinks(const SparseGrid& grid);
+
   std::shared_ptr<const BlockTable> Table;
   std::array<Arrays, 3> ByAxis;
   std::vector<Set> Sets;
+  std::array<std::array<std::vector<std::int64_t>, MaxLevel + 1>, 3> Kinks;
 };
 
 class RayWalker
@@ -88,9 +115,13 @@ private:
   static constexpr int MaxSlots = WalkTerms::MaxSlots;
 
   void SetCells(const std::array<std::int64_t, 3>& cells);
+  void SetCell(int axis, std::int64_t cell);
+  void SlotValues(int axis, double u, double* v, double* g) const;
   Cubic Seed(const double u[3]) const;
-  void Cross(int axis, double s, Cubic& cubic);
-  double NextCrossing(int axis) const;
+  /// Crosses plane m of the axis's finest level at s, from the cell before it to the one after.
+  void Cross(int axis, std::int64_t plane, double s, Cubic& cubic);
+  /// The next plane with a kink inside the block (sets NextPlane), or infinity.
+  double NextCrossing(int axis);
 
   const double* Alpha;
   const WalkTerms& Terms;
@@ -102,7 +133,7 @@ private:
   const WalkTerms::Set* Current = nullptr;
   std::int32_t CurrentSet = -1;
   std::array<int, 3> Finest;
-  std::array<std::int64_t, 3> Cell, CellMin, CellMax;
+  std::array<std::int64_t, 3> Cell, CellMin, CellMax, NextPlane;
   // The active linear piece of every slot: value K0 + K1 u at unit coordinate u, hat index J.
   std::array<std::array<double, MaxSlots>, 3> K0, K1;
   std::array<std::array<std::int64_t, MaxSlots>, 3> J;
@@ -183,7 +214,7 @@ std::int64_t RayWalker::Walk(const double origin[3], const double direction[3], 
       {
         for (int d = 0; d < 3; ++d)
           if (cells[d] != this->Cell[d])
-            this->Cross(d, s, cubic);
+            this->Cross(d, this->B[d] > 0.0 ? cells[d] : cells[d] + 1, s, cubic);
       }
       else
       {
@@ -217,7 +248,7 @@ std::int64_t RayWalker::Walk(const double origin[3], const double direction[3], 
         for (int d = 0; d < 3; ++d)
           if (fine[d] <= t)
           {
-            this->Cross(d, t, cubic);
+            this->Cross(d, this->NextPlane[d], t, cubic);
             fine[d] = this->NextCrossing(d);
           }
         if (++sinceSeed == ReseedInterval)

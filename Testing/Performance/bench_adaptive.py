@@ -10,8 +10,9 @@ the regular path before and after adaptive grids.
    thread (OMP_NUM_THREADS=1 before Tasmanian loads).
 2. Scene. The point-source scene refined from level 3 (sparsegrid.adaptive_scene): its points, memory
    and the smallest regular grid that would hold it, against the machine's memory; the interpolant's
-   error against the analytic field; an emission-absorption frame (1 thread and all), its difference
-   to the frame at half the step, and previews after the first 1/64 and 1/16 of the rays.
+   error against the analytic field; an emission-absorption frame by direct evaluation and by the
+   incremental walker (1 thread and all), each one's difference to the walker's frame at half the
+   step, and previews after the first 1/64 and 1/16 of the rays.
 3. Regular path. BenchRegularPath.cxx compiled with the same flags against the cores of the commit
    before adaptive grids (BASE) and of this tree; level-12 evaluation and per-ray times, alternating,
    medians of `repeat` runs, as ratios after / before.
@@ -37,6 +38,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
 
 BASE = "355e38d"  # the last commit before adaptive grids (issue #15)
+EVALUATIONS = ("direct", "incremental")
 MODES = {
     "full": {
         "depths": [12, 16, 20, 24],
@@ -173,8 +175,8 @@ def scene_entry(config, threads, rng):
     exact = np.exp(-0.5 * ((probe - centre) ** 2).sum(axis=1) / width**2)
     error = np.abs(grid.evaluate(probe) - exact)
     w, h = config["image"]
-    # Zoomed on the source: a box of 40 widths around it, seen obliquely.
-    box = [[c - 20 * width, c + 20 * width] for c in centre]
+    # Zoomed on the source: a box of 8 widths around it, seen obliquely.
+    box = [[c - 4 * width, c + 4 * width] for c in centre]
     view = camera_matrix(box, w, h)
     options = dict(
         tf_range=(0.0, 1.0),
@@ -182,13 +184,19 @@ def scene_entry(config, threads, rng):
         unit_distance=4 * width,
         step=width / 2,
     )
-    frames, stats = {}, {}  # one frame each: a frame is a long measurement
-    for t in threads:
-        frames[str(t)] = bu.median_seconds(
-            lambda: stats.update(sparsegrid.render(grid, view, w, h, threads=t, **options)[2]), 1
-        )[0]
-    image = sparsegrid.render(grid, view, w, h, **options)[0]
-    finer = sparsegrid.render(grid, view, w, h, **dict(options, step=width / 4))[0]
+    frames, stats, images = {}, {}, {}  # one frame each: a frame is a long measurement
+    for evaluation in EVALUATIONS:
+        frames[evaluation], stats[evaluation] = {}, {}
+        for t in threads:
+
+            def frame():
+                image, _, statistics = sparsegrid.render(grid, view, w, h, threads=t, evaluation=evaluation, **options)
+                images[evaluation] = image
+                stats[evaluation] = statistics
+
+            frames[evaluation][str(t)] = bu.median_seconds(frame, 1)[0]
+    image = images["incremental"]
+    finer = sparsegrid.render(grid, view, w, h, evaluation="incremental", **dict(options, step=width / 4))[0]
 
     def to255(rgba):
         return np.clip(np.rint(255 * rgba[..., :3]), 0, 255)
@@ -213,11 +221,15 @@ def scene_entry(config, threads, rng):
         "max_error_near_source": float(error[:2000].max()),
         "max_error_elsewhere": float(error[2000:].max()),
         "image": [w, h],
-        "evaluation": stats["evaluation"],
-        "rays": stats["rays"],
-        "samples": stats["samples"],
+        "rays": stats["direct"]["rays"],
+        "samples": stats["direct"]["samples"],
+        "block_level": stats["incremental"]["block_level"],
+        "mean_kept_subspaces": stats["incremental"]["mean_kept_subspaces"],
+        "prepare_s": stats["incremental"]["prepare_seconds"],
         "frame_s": frames,
-        "half_step_errors": bu.image_errors(to255(image), to255(finer)),
+        "incremental_over_direct": {t: frames["incremental"][t] / frames["direct"][t] for t in frames["direct"]},
+        "half_step_errors": {e: bu.image_errors(to255(images[e]), to255(finer)) for e in EVALUATIONS},
+        "incremental_vs_direct": bu.image_errors(to255(images["incremental"]), to255(images["direct"])),
         "previews": previews,
     }
     print(

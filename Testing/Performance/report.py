@@ -852,7 +852,12 @@ def section_adaptive(r, data):
         )
     )
     s = data["scene"]
-    frames = ", ".join(f"{sec(v)} on {t} thread{'s' * (t != '1')}" for t, v in s["frame_s"].items())
+    frames = {
+        e: ", ".join(f"{sec(v)} on {t} thread{'s' * (t != '1')}" for t, v in times.items())
+        for e, times in s["frame_s"].items()
+    }
+    ratios = ", ".join(f"{v:.2g} on {t} thread{'s' * (t != '1')}" for t, v in s["incremental_over_direct"].items())
+    half = s["half_step_errors"]
     previews = "; ".join(
         f"after {k} of the rays PSNR {p['errors']['psnr_db']:.1f} dB" for k, p in s["previews"].items()
     )
@@ -862,9 +867,14 @@ def section_adaptive(r, data):
         f"regular grid holding it is of level {s['embedding_level']}: {size(s['embedding_bytes'])} of "
         f"coefficients, {s['embedding_over_machine_memory']:.3g} times this machine's memory. Its error "
         f"against the analytic Gaussian: {s['max_error_near_source']:.2g} near the source, "
-        f"{s['max_error_elsewhere']:.2g} elsewhere. A {s['image'][0]}x{s['image'][1]} frame around the source "
-        f"({s['evaluation']} evaluation, {s['samples']} samples): {frames}; against half the step it differs "
-        f"by at most {s['half_step_errors']['max_abs']:.0f}/255; previews: {previews}.",
+        f"{s['max_error_elsewhere']:.2g} elsewhere. A {s['image'][0]}x{s['image'][1]} emission-absorption "
+        f"frame around the source ({s['samples']} samples): by direct evaluation {frames['direct']}; by the "
+        f"incremental walker {frames['incremental']} (incremental / direct: {ratios}; its block table of "
+        f"level {s['block_level']}, {s['mean_kept_subspaces']:.0f} subspaces a block on average, is "
+        f"included and took {sec(s['prepare_s'])}). Against the walker's frame at half the step: "
+        f"direct {half['direct']['max_abs']:.0f}/255, incremental {half['incremental']['max_abs']:.0f}/255 at "
+        f"most; the two frames differ by {s['incremental_vs_direct']['max_abs']:.0f}/255 at most. "
+        f"Previews: {previews}.",
         "",
     )
     g = data["regular_path"]

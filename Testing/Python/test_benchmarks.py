@@ -348,10 +348,11 @@ def test_adaptive_benchmark_writes_its_results(tmp_path):
             assert all(v <= 1e-12 for v in d[where]["max_relative_difference"].values())
             assert d[where]["ours_points_per_s"] > 0 and d[where]["tasmanian_points_per_s"] > 0
     scene = report["scene"]
-    assert scene["closed"] and scene["points"] <= scene["max_points"] and scene["evaluation"] == "direct"
-    assert scene["embedding_bytes"] > 8 * scene["points"] and sorted(scene["frame_s"]) == sorted(
-        map(str, report["threads"])
-    )
+    assert scene["closed"] and scene["points"] <= scene["max_points"] and scene["embedding_bytes"] > 8 * scene["points"]
+    for evaluation in ("direct", "incremental"):
+        assert sorted(scene["frame_s"][evaluation]) == sorted(map(str, report["threads"]))
+        assert scene["half_step_errors"][evaluation]["max_abs"] <= 255
+    assert scene["incremental_vs_direct"]["max_abs"] <= 1  # both exact at the same samples
     assert set(scene["previews"]) == {"1/64", "1/16"}
     regular = report["regular_path"]
     assert regular["same_results"] and sorted(regular["after_over_before"]) == [

@@ -1,5 +1,6 @@
 // Adaptive grids (point sets): layout, evaluation, gradients and hierarchization against the
 // regular embedding and the plain reference evaluator.
+#include "PointSetBuilders.h"
 #include "ReferenceEvaluator.h"
 #include "sgEmbedding.h"
 #include "sgEvaluator.h"
@@ -14,6 +15,7 @@
 #include <stdexcept>
 
 using namespace sparsegrid;
+using namespace sparsegrid::pointsets;
 
 namespace
 {
@@ -40,42 +42,6 @@ std::vector<double> RandomSurpluses(std::size_t count, unsigned seed)
   for (double& a : alpha)
     a = uniform(engine);
   return alpha;
-}
-
-/// Adds to `set` the hats of a 1D chain: every ancestor of the hat of level `top` whose support
-/// holds x, down to level 1 (and the boundary hats), along each dimension; their tensor products
-/// are a hierarchically closed set refined `top` levels deep around x.
-void AddClosedPointSource(
-  const double x[3], int top, bool boundary, std::set<std::array<std::int64_t, 6>>& set)
-{
-  std::vector<std::pair<int, std::int64_t>> chains[3];
-  for (int d = 0; d < 3; ++d)
-  {
-    if (boundary)
-    {
-      chains[d].push_back({ 0, 0 });
-      chains[d].push_back({ 0, 1 });
-    }
-    for (int l = 1; l <= top; ++l)
-    {
-      const std::int64_t last = (std::int64_t(1) << l) - 1;
-      chains[d].push_back(
-        { l, std::min(static_cast<std::int64_t>(std::ldexp(x[d], l)) | 1, last) });
-    }
-  }
-  for (const auto& a : chains[0])
-    for (const auto& b : chains[1])
-      for (const auto& c : chains[2])
-        if (std::max(a.first, 1) + std::max(b.first, 1) + std::max(c.first, 1) <= top + 2)
-          set.insert({ a.first, b.first, c.first, a.second, b.second, c.second });
-}
-
-std::vector<HierarchicalPoint> ToPoints(const std::set<std::array<std::int64_t, 6>>& set)
-{
-  std::vector<HierarchicalPoint> points;
-  for (const auto& e : set)
-    points.push_back(Point({ int(e[0]), int(e[1]), int(e[2]) }, { e[3], e[4], e[5] }));
-  return points;
 }
 
 /// Unit points near the refined spots and at random, with some on the finest nodes' planes.
@@ -243,7 +209,7 @@ TEST(PointSet, ClosedSetsDescendToTheValuesAndGradientsOfTheEmbedding)
   // sums its dense subspaces. Also with truncation: the descent passes dropped subspaces.
   for (const bool boundary : { false, true })
   {
-    std::set<std::array<std::int64_t, 6>> set;
+    std::set<PointKey> set;
     const double a[3] = { 0.3, 0.72, 0.45 }, b[3] = { 0.81, 0.2, 0.6 };
     AddClosedPointSource(a, 10, boundary, set);
     AddClosedPointSource(b, 6, boundary, set);
@@ -283,7 +249,7 @@ TEST(PointSet, DeepPointSourceEvaluatesAsTheDefinition)
   for (const bool boundary : { false, true })
   {
     const std::vector<double> spots = { 0.3141, 0.5926, 0.5358, 0.9, 0.1, 0.77 };
-    std::set<std::array<std::int64_t, 6>> set;
+    std::set<PointKey> set;
     AddClosedPointSource(&spots[0], 24, boundary, set);
     AddClosedPointSource(&spots[3], 12, boundary, set);
     const std::vector<HierarchicalPoint> points = ToPoints(set);
@@ -304,7 +270,7 @@ TEST(PointSet, HierarchizationInterpolatesClosedAndOpenSets)
 {
   for (const bool boundary : { false, true })
   {
-    std::set<std::array<std::int64_t, 6>> set;
+    std::set<PointKey> set;
     const double a[3] = { 0.71, 0.23, 0.4 }, b[3] = { 0.05, 0.5, 0.93 };
     AddClosedPointSource(a, 14, boundary, set);
     AddClosedPointSource(b, 9, boundary, set);
@@ -340,7 +306,7 @@ TEST(PointSet, ClosedSetsDehierarchizeAsTheirEmbedding)
 {
   // The unidirectional principle on the point set against the regular grid's poles: the
   // embedding (zero surpluses at the extra hats) has the same nodal values at the set's nodes.
-  std::set<std::array<std::int64_t, 6>> set;
+  std::set<PointKey> set;
   const double a[3] = { 0.61, 0.37, 0.12 };
   AddClosedPointSource(a, 7, true, set);
   const std::vector<HierarchicalPoint> points = ToPoints(set);
@@ -359,21 +325,4 @@ TEST(PointSet, ClosedSetsDehierarchizeAsTheirEmbedding)
   grid.Hierarchize();
   for (std::int64_t k = 0; k < grid.GetNumberOfPoints(); ++k)
     ExpectRelative(grid.GetCoefficients()[k], surpluses[k], 1.0, 1e-13, "round trip");
-}
-
-TEST(PointSet, UnportedConsumersRefuseAdaptiveGrids)
-{
-  const SparseGrid grid = SparseGrid::FromPoints({ Point({ 2, 1, 1 }, { 1, 1, 1 }) }, { 1.0 });
-  EXPECT_FALSE(grid.IsRegular());
-  try
-  {
-    RequireRegular(grid, "the thing");
-    FAIL() << "no error";
-  }
-  catch (const std::invalid_argument& e)
-  {
-    EXPECT_EQ(std::string(e.what()),
-      "the thing needs a regular sparse grid, and this one is adaptive (1 points); embed it in a "
-      "regular grid first (EmbedGrid, in Python to_regular())");
-  }
 }

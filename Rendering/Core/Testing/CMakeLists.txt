@@ -8,3 +8,5 @@ foreach(test_name TestCompositing TestLook TestPixelOrder TestRayDistribution Te
   gtest_discover_tests(${test_name} TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600 LABELS rendering)
 endforeach()
+# Point sets for the walker's tests on adaptive grids.
+target_include_directories(TestRayWalker PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core/Testing")

@@ -1,6 +1,7 @@
-"""Adaptive grids render natively (direct evaluation of the point set) as their regular embedding
-renders, in every mode, and split over ranks' pixel lists as in one piece; sgrender renders an
-adaptive .sgrid file on 1 and 2 ranks as it renders the embedding's file."""
+"""Adaptive grids render natively (direct evaluation of the point set, and the incremental walker
+on it) as their regular embedding renders, in every mode, and split over ranks' pixel lists as in
+one piece; empty-space skipping and level of detail keep their guarantees on them; sgrender renders
+an adaptive .sgrid file on 1 and 2 ranks as it renders the embedding's file."""
 
 # ctest labels: rendering mpi
 import subprocess
@@ -17,6 +18,7 @@ from sgtesting.processes import MPI_ENV
 from sgtesting.sgpp_grids import refined
 
 WIDTH, HEIGHT = 80, 60
+XRAY_SCALE = 1.0
 TABLE = np.array([[0.1, 0.2, 0.9, 0.0], [0.9, 0.8, 0.2, 0.6], [1.0, 0.3, 0.1, 0.9]])
 
 
@@ -28,7 +30,7 @@ def adaptive():
     return ours
 
 
-def render(grid, mode, evaluation, pixels=None):
+def render(grid, mode, evaluation, pixels=None, **options):
     values = grid.nodal_values()
     lo, hi = float(values.min()), float(values.max())
     box = min(b - a for a, b in grid.bounds)
@@ -47,6 +49,8 @@ def render(grid, mode, evaluation, pixels=None):
         evaluation=evaluation,
         pixels=pixels,
         slice=((0.4, 0.5, 0.5), (1.0, 0.5, 0.2)),
+        xray_scale=XRAY_SCALE,
+        **options,
     )
 
 
@@ -62,14 +66,17 @@ def assert_same_picture(ours, theirs, what):
 @pytest.mark.parametrize("mode", ["dvr", "xray", "mip", "iso", "slice"])
 def test_adaptive_grids_render_as_their_embedding(adaptive, mode):
     embedding = adaptive.to_regular()
-    ours, _, stats = render(adaptive, mode, "auto")
-    assert stats["evaluation"] == "direct"
     reference, _, _ = render(embedding, mode, "direct")
-    assert_same_picture(ours, reference, f"{mode}, direct embedding")
-    if mode in ("dvr", "xray"):  # exact on both paths: the embedding's walker, a second reference
-        walked, _, walked_stats = render(embedding, mode, "incremental")
+    ours, _, stats = render(adaptive, mode, "direct")
+    assert stats["evaluation"] == "direct"
+    assert_same_picture(ours, reference, f"{mode}, direct")
+    if mode != "slice":  # the walker on the point set against the walker on the embedding
+        walked, _, walked_stats = render(adaptive, mode, "incremental")
         assert walked_stats["evaluation"] == "incremental"
-        assert_same_picture(ours, walked, f"{mode}, incremental embedding")
+        theirs, _, _ = render(embedding, mode, "incremental")
+        assert_same_picture(walked, theirs, f"{mode}, incremental")
+        if mode in ("dvr", "xray"):  # exact on both paths: direct evaluation, a second reference
+            assert_same_picture(walked, reference, f"{mode}, incremental against direct")
 
 
 def test_pixels_split_over_ranks_give_the_same_image(adaptive):
@@ -81,9 +88,24 @@ def test_pixels_split_over_ranks_give_the_same_image(adaptive):
     assert np.array_equal(np.minimum(parts[0][1], parts[1][1]), depth)
 
 
-def test_incremental_evaluation_of_an_adaptive_grid_is_refused(adaptive):
-    with pytest.raises(ValueError, match=r"incremental evaluation \(the ray walker\) needs a regular sparse grid"):
-        render(adaptive, "dvr", "incremental")
+@pytest.mark.parametrize("mode", ["dvr", "iso", "mip"])
+def test_skipping_empty_space_of_an_adaptive_grid_does_not_change_the_image(adaptive, mode):
+    skipped, _, _ = render(adaptive, mode, "incremental", skip_empty=True)
+    full, _, _ = render(adaptive, mode, "incremental", skip_empty=False)
+    assert float(np.abs(skipped - full).max() * 255) <= 1.0
+
+
+@pytest.mark.parametrize("lod", ["global", "blockwise"])
+def test_level_of_detail_on_an_adaptive_grid_stays_within_its_bound(adaptive, lod):
+    # X-ray integrates f_eps: the intensities differ by at most scale * eps * the longest ray.
+    exact, _, _ = render(adaptive, "xray", "incremental")
+    largest = np.asarray(adaptive.subspace_max_abs())
+    eps = 1.5 * float(largest[largest > 0].min())  # room to drop at least one subspace
+    coarse, _, stats = render(adaptive, "xray", "incremental", eps=eps, lod=lod)
+    assert 0 < stats["dropped_bound"] <= eps
+    assert stats["mean_kept_subspaces"] < len(adaptive.subspace_levels())
+    longest = np.linalg.norm([b - a for a, b in adaptive.bounds])
+    assert float(np.abs(exact - coarse).max()) <= XRAY_SCALE * eps * longest * (1 + 1e-9)
 
 
 def sgrender(ranks, path, out, mode, *extra):
@@ -103,7 +125,7 @@ def test_sgrender_renders_an_adaptive_file_on_one_and_two_ranks_as_its_embedding
     one = sgrender(1, tmp_path / "adaptive.sgrid", tmp_path / "one", mode)
     two = sgrender(2, tmp_path / "adaptive.sgrid", tmp_path / "two", mode)
     assert np.array_equal(one, two)
-    embedding = sgrender(1, tmp_path / "embedding.sgrid", tmp_path / "embedding", mode, "--evaluation", "direct")
+    embedding = sgrender(1, tmp_path / "embedding.sgrid", tmp_path / "embedding", mode)
     differ = np.abs(one.astype(int) - embedding.astype(int)).max(axis=-1)
     assert differ.max() <= 1 and (differ > 0).mean() < 0.002, f"{int((differ > 0).sum())} pixels differ"
     assert one[..., :3].std() > 5  # a picture, not a blank
