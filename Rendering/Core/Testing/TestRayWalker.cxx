@@ -73,6 +73,16 @@ RayCheck CheckRay(const SparseGrid& grid, const WalkTerms& terms, const Evaluato
   return check;
 }
 
+/// The walk of the ray covers [s0, s1] with pieces that equal direct evaluation (see RayCheck).
+void ExpectWalkEqualsDirect(const SparseGrid& grid, const WalkTerms& terms, const Evaluator& direct,
+  const double o[3], const double d[3], double s0, double s1, const std::string& name)
+{
+  const RayCheck check = CheckRay(grid, terms, direct, o, d, s0, s1);
+  EXPECT_LE(check.MaxError, 1.0) << name;
+  EXPECT_NEAR(check.Covered, s1 - s0, 1e-12 + 1e-15 * static_cast<double>(check.Pieces)) << name;
+  EXPECT_GT(check.Pieces, 0) << name;
+}
+
 /// A grid with random surpluses on [-1, 1]^3 (every subspace matters; values of order 1).
 SparseGrid RandomGrid(int level, bool boundary, unsigned seed)
 {
@@ -183,11 +193,7 @@ TEST_P(WalkerRays, HardRaysEqualDirectEvaluation)
       continue;
     if (std::string(c.Name) == "starting inside")
       s0 = 0.0;
-    const RayCheck check = CheckRay(grid, terms, direct, c.O, c.D, s0, s1);
-    EXPECT_LE(check.MaxError, 1.0) << c.Name;
-    EXPECT_NEAR(check.Covered, s1 - s0, 1e-12 + 1e-15 * static_cast<double>(check.Pieces))
-      << c.Name;
-    EXPECT_GT(check.Pieces, 0) << c.Name;
+    ExpectWalkEqualsDirect(grid, terms, direct, c.O, c.D, s0, s1, c.Name);
   }
 }
 
@@ -259,11 +265,7 @@ TEST_P(AdaptiveWalkerRays, HardRaysThroughRefinedRegionsEqualDirectEvaluation)
       ASSERT_EQ(c.Name, "random") << "misses the grid";
       continue;
     }
-    const RayCheck check = CheckRay(grid, terms, direct, c.O, c.D, s0, s1);
-    EXPECT_LE(check.MaxError, 1.0) << c.Name;
-    EXPECT_NEAR(check.Covered, s1 - s0, 1e-12 + 1e-15 * static_cast<double>(check.Pieces))
-      << c.Name;
-    EXPECT_GT(check.Pieces, 0) << c.Name;
+    ExpectWalkEqualsDirect(grid, terms, direct, c.O, c.D, s0, s1, c.Name);
   }
 }
 
