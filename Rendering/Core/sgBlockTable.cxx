@@ -158,8 +158,8 @@ void ForEachBlockRange(
 
 /// The subspaces kept on each detail block (2^D per axis, x fastest) and the bound of those
 /// dropped there: a subspace is kept where it holds a hat meeting the block and the truncation
-/// keeps it. One entry serves the whole grid when the choice is global and every subspace is
-/// complete.
+/// keeps it. One entry serves the whole grid when every subspace is complete and no block
+/// truncates on its own (global truncation, or eps = 0).
 struct DetailChoice
 {
   std::vector<std::vector<bool>> Kept;
@@ -176,14 +176,15 @@ DetailChoice ChooseSubspaces(
   double globalDropped = 0.0;
   if (truncation == Truncation::Global && eps > 0.0)
     global = TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, globalDropped);
+  const bool blockwise = truncation == Truncation::Blockwise && eps > 0.0;
+  // Complete subspaces meet every block: without a per-block truncation the choice is global.
   const bool complete = std::all_of(
     subspaces.begin(), subspaces.end(), [](const Subspace& sub) { return sub.IsComplete(); });
-  if (complete && truncation == Truncation::Global)
+  if (complete && !blockwise)
     return { { global }, { globalDropped } };
 
   const std::int64_t perAxis = std::int64_t(1) << D;
   const std::size_t blocks = static_cast<std::size_t>(perAxis * perAxis * perAxis);
-  const bool blockwise = truncation == Truncation::Blockwise && eps > 0.0;
   std::vector<double> maxAbs(blockwise ? blocks * S : 0, 0.0); // [block][subspace]
   std::vector<std::uint8_t> present(blocks * S, 0);            // [block][subspace]
   ParallelFor(static_cast<std::int64_t>(S), threads, 1,
