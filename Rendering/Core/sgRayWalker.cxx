@@ -89,8 +89,10 @@ inline void AddSlopeChange(
   c3 += a1 * (g1 * g2);
 }
 
-/// Sorts each axis's terms finest level of that axis first and counts them by level.
-void OrderTerms(WalkTerms::TermList& list, const std::vector<std::array<int, 3>>& termLevel)
+/// Sorts each axis's terms finest level of that axis first and counts them, and the slots of the
+/// other axes they use, by level.
+void OrderTerms(WalkTerms::TermList& list, const std::vector<std::array<int, 3>>& termLevel,
+  const std::array<WalkTerms::Arrays, 3>& byAxis)
 {
   for (int d = 0; d < 3; ++d)
   {
@@ -98,9 +100,17 @@ void OrderTerms(WalkTerms::TermList& list, const std::vector<std::array<int, 3>>
     std::stable_sort(terms.begin(), terms.end(),
       [&](std::int32_t a, std::int32_t b) { return termLevel[a][d] > termLevel[b][d]; });
     list.Changed[d].fill(0);
+    list.Slots[d].fill({ 0, 0 });
     for (std::int32_t t : terms)
+    {
+      const WalkTerms::Term& term = byAxis[d].Terms[static_cast<std::size_t>(t)];
       for (int L = 0; L <= termLevel[t][d]; ++L)
+      {
         ++list.Changed[d][static_cast<std::size_t>(L)];
+        std::array<int, 2>& slots = list.Slots[d][static_cast<std::size_t>(L)];
+        slots = { std::max(slots[0], term.Slot1 + 1), std::max(slots[1], term.Slot2 + 1) };
+      }
+    }
   }
 }
 } // namespace
@@ -134,13 +144,8 @@ WalkTerms::WalkTerms(const SparseGrid& grid, std::shared_ptr<const BlockTable> t
           {
             const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
             Arrays& a = this->ByAxis[d];
-            a.Offset.push_back(sub.Offset);
-            a.StrideD.push_back(stride[d]);
-            a.Stride1.push_back(stride[e1]);
-            a.Stride2.push_back(stride[e2]);
-            a.SlotD.push_back(slot[d]);
-            a.Slot1.push_back(slot[e1]);
-            a.Slot2.push_back(slot[e2]);
+            a.Terms.push_back(
+              { sub.Offset, stride[d], stride[e1], stride[e2], slot[d], slot[e1], slot[e2] });
             a.Hats.push_back(sub.Hats);
             a.Range.push_back({ range[2 * d], range[2 * d + 1], range[2 * e1], range[2 * e1 + 1],
               range[2 * e2], range[2 * e2 + 1] });
@@ -166,8 +171,8 @@ WalkTerms::WalkTerms(const SparseGrid& grid, std::shared_ptr<const BlockTable> t
           list.Terms[d].push_back(t);
       }
     }
-    OrderTerms(set.Complete, termLevel);
-    OrderTerms(set.Incomplete, termLevel);
+    OrderTerms(set.Complete, termLevel, this->ByAxis);
+    OrderTerms(set.Incomplete, termLevel, this->ByAxis);
     this->Sets.push_back(std::move(set));
   }
   this->FindKinks(grid);
@@ -262,9 +267,9 @@ void RayWalker::SetCells(const std::array<std::int64_t, 3>& cells)
 }
 
 //------------------------------------------------------------------------------
-void RayWalker::SlotValues(int d, double u, double* v, double* g) const
+void RayWalker::SlotValues(int d, int count, double u, double* v, double* g) const
 {
-  for (int k = 0; k < this->Current->Finest[d] + 2; ++k)
+  for (int k = 0; k < count; ++k)
   {
     v[k] = this->K0[d][k] + this->K1[d][k] * u;
     g[k] = this->K1[d][k] * this->B[d];
@@ -277,11 +282,9 @@ Cubic RayWalker::Seed(const double u[3]) const
   // Value at u and slope of every slot of every axis.
   double v[3][MaxSlots], g[3][MaxSlots];
   for (int d = 0; d < 3; ++d)
-    this->SlotValues(d, u[d], v[d], g[d]);
+    this->SlotValues(d, this->Current->Finest[d] + 2, u[d], v[d], g[d]);
   const WalkTerms::Arrays& a = this->Terms.GetArrays(0);
-  const std::int64_t *offset = a.Offset.data(), *sx = a.StrideD.data(), *sy = a.Stride1.data(),
-                     *sz = a.Stride2.data();
-  const std::int32_t *slotX = a.SlotD.data(), *slotY = a.Slot1.data(), *slotZ = a.Slot2.data();
+  const WalkTerms::Term* term = a.Terms.data();
   const std::int64_t *jx = this->J[0].data(), *jy = this->J[1].data(), *jz = this->J[2].data();
   const double* alpha = this->Alpha;
   // Terms of x level above the block's are 0 here (they come first).
@@ -293,9 +296,9 @@ Cubic RayWalker::Seed(const double u[3]) const
 #pragma omp simd reduction(+ : c0, c1, c2, c3)
   for (int k = complete.Changed[0][above]; k < n; ++k)
   {
-    const std::int32_t t = index[k];
-    const int x = slotX[t], y = slotY[t], z = slotZ[t];
-    const double c = alpha[offset[t] + sx[t] * jx[x] + sy[t] * jy[y] + sz[t] * jz[z]];
+    const WalkTerms::Term& r = term[index[k]];
+    const int x = r.SlotD, y = r.Slot1, z = r.Slot2;
+    const double c = alpha[r.Offset + r.StrideD * jx[x] + r.Stride1 * jy[y] + r.Stride2 * jz[z]];
     AddProduct(c, v[0][x], g[0][x], v[1][y], g[1][y], v[2][z], g[2][z], c0, c1, c2, c3);
   }
   const WalkTerms::TermList& incomplete = this->Current->Incomplete;
@@ -303,12 +306,13 @@ Cubic RayWalker::Seed(const double u[3]) const
   for (std::size_t k = static_cast<std::size_t>(incomplete.Changed[0][above]); k < held; ++k)
   {
     const std::int32_t t = incomplete.Terms[0][k];
-    const int x = slotX[t], y = slotY[t], z = slotZ[t];
+    const WalkTerms::Term& r = term[t];
+    const int x = r.SlotD, y = r.Slot1, z = r.Slot2;
     const std::int64_t j[3] = { jx[x], jy[y], jz[z] };
     const auto& range = a.Range[t];
     if (!InRange(range, 0, j[0]) || !InRange(range, 2, j[1]) || !InRange(range, 4, j[2]))
       continue;
-    const double c = HeldCoefficient(alpha, offset[t], *a.Hats[t], j);
+    const double c = HeldCoefficient(alpha, r.Offset, *a.Hats[t], j);
     AddProduct(c, v[0][x], g[0][x], v[1][y], g[1][y], v[2][z], g[2][z], c0, c1, c2, c3);
   }
   return { c0, c1, c2, c3 };
@@ -363,25 +367,24 @@ void RayWalker::Cross(int d, std::int64_t plane, double s, Cubic& c)
   for (int l = planeLevel; l <= L; ++l)
     PieceOfCell(l, to >> (L - l), afterK0[l + 1], afterK1[l + 1], afterJ[l + 1]);
   const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-  // Value at s and slope of every slot of the two other axes.
-  double v1[MaxSlots], g1[MaxSlots], v2[MaxSlots], g2[MaxSlots];
-  this->SlotValues(e1, this->A[e1] + s * this->B[e1], v1, g1);
-  this->SlotValues(e2, this->A[e2] + s * this->B[e2], v2, g2);
-  const double b = this->B[d];
-  const WalkTerms::Arrays& terms = this->Terms.GetArrays(d);
-  const std::int64_t* offset = terms.Offset.data();
-  const std::int64_t *strideD = terms.StrideD.data(), *stride1 = terms.Stride1.data(),
-                     *stride2 = terms.Stride2.data();
-  const std::int32_t *slotD = terms.SlotD.data(), *slot1 = terms.Slot1.data(),
-                     *slot2 = terms.Slot2.data();
-  const std::int64_t *jBefore = this->J[d].data(), *j1 = this->J[e1].data(),
-                     *j2 = this->J[e2].data();
-  const double* kBefore = this->K1[d].data();
-  const double* alpha = this->Alpha;
   // The changed terms: axis level >= the plane's, but not above the block's (0 here).
   const std::size_t above = static_cast<std::size_t>(L) + 1;
   const std::size_t changedLevel = static_cast<std::size_t>(planeLevel);
   const WalkTerms::TermList& complete = this->Current->Complete;
+  const WalkTerms::TermList& incomplete = this->Current->Incomplete;
+  // Value at s and slope of the slots of the two other axes that the changed terms use.
+  const std::array<int, 2>& used = complete.Slots[d][changedLevel];
+  const std::array<int, 2>& usedHeld = incomplete.Slots[d][changedLevel];
+  double v1[MaxSlots], g1[MaxSlots], v2[MaxSlots], g2[MaxSlots];
+  this->SlotValues(e1, std::max(used[0], usedHeld[0]), this->A[e1] + s * this->B[e1], v1, g1);
+  this->SlotValues(e2, std::max(used[1], usedHeld[1]), this->A[e2] + s * this->B[e2], v2, g2);
+  const double b = this->B[d];
+  const WalkTerms::Arrays& terms = this->Terms.GetArrays(d);
+  const WalkTerms::Term* term = terms.Terms.data();
+  const std::int64_t *jBefore = this->J[d].data(), *j1 = this->J[e1].data(),
+                     *j2 = this->J[e2].data();
+  const double* kBefore = this->K1[d].data();
+  const double* alpha = this->Alpha;
   const std::int32_t* index = complete.Terms[d].data();
   const int changed = complete.Changed[d][changedLevel];
   double c1 = 0.0, c2 = 0.0, c3 = 0.0;
@@ -390,20 +393,20 @@ void RayWalker::Cross(int d, std::int64_t plane, double s, Cubic& c)
 #pragma omp simd reduction(+ : c1, c2, c3)
   for (int k = complete.Changed[d][above]; k < changed; ++k)
   {
-    const std::int32_t t = index[k];
-    const int sd = slotD[t], s1 = slot1[t], s2 = slot2[t];
-    const std::int64_t base = offset[t] + stride1[t] * j1[s1] + stride2[t] * j2[s2];
-    const double alphaBefore = alpha[base + strideD[t] * jBefore[sd]];
-    const double alphaNow = alpha[base + strideD[t] * afterJ[sd]];
+    const WalkTerms::Term& r = term[index[k]];
+    const int sd = r.SlotD, s1 = r.Slot1, s2 = r.Slot2;
+    const std::int64_t base = r.Offset + r.Stride1 * j1[s1] + r.Stride2 * j2[s2];
+    const double alphaBefore = alpha[base + r.StrideD * jBefore[sd]];
+    const double alphaNow = alpha[base + r.StrideD * afterJ[sd]];
     const double a1 = (alphaNow * afterK1[sd] - alphaBefore * kBefore[sd]) * b;
     AddSlopeChange(a1, v1[s1], g1[s1], v2[s2], g2[s2], c1, c2, c3);
   }
-  const WalkTerms::TermList& incomplete = this->Current->Incomplete;
   const std::size_t last = static_cast<std::size_t>(incomplete.Changed[d][changedLevel]);
   for (std::size_t k = static_cast<std::size_t>(incomplete.Changed[d][above]); k < last; ++k)
   {
     const std::int32_t t = incomplete.Terms[d][k];
-    const int sd = slotD[t], s1 = slot1[t], s2 = slot2[t];
+    const WalkTerms::Term& r = term[t];
+    const int sd = r.SlotD, s1 = r.Slot1, s2 = r.Slot2;
     const auto& range = terms.Range[t];
     if (!InRange(range, 2, j1[s1]) || !InRange(range, 4, j2[s2]) ||
       (!InRange(range, 0, jBefore[sd]) && !InRange(range, 0, afterJ[sd])))
@@ -414,8 +417,8 @@ void RayWalker::Cross(int d, std::int64_t plane, double s, Cubic& c)
     before[d] = jBefore[sd];
     now[d] = afterJ[sd];
     const HatSet& hats = *terms.Hats[t];
-    const double a1 = (HeldCoefficient(alpha, offset[t], hats, now) * afterK1[sd] -
-                        HeldCoefficient(alpha, offset[t], hats, before) * kBefore[sd]) *
+    const double a1 = (HeldCoefficient(alpha, r.Offset, hats, now) * afterK1[sd] -
+                        HeldCoefficient(alpha, r.Offset, hats, before) * kBefore[sd]) *
       b;
     AddSlopeChange(a1, v1[s1], g1[s1], v2[s2], g2[s2], c1, c2, c3);
   }

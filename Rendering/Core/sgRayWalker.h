@@ -36,31 +36,40 @@ namespace sparsegrid
 
 /// What the walkers of one block table share: every subspace split into terms with one hat per
 /// axis (a boundary level gives two: slots 0 and 1 are the hats 1-u and u of level 0, slot l + 1 is
-/// level l >= 1), as arrays seen from each axis d (the others are d + 1 and d + 2 mod 3) so the
-/// update loop vectorizes; and for every kept set of the table its terms per axis, finest level of
-/// that axis first, so a walker switches sets in O(1). Terms of a point set's incomplete
-/// subspaces are kept apart: their coefficients are looked up (0 where a hat is absent).
+/// level l >= 1), seen from each axis d (the others are d + 1 and d + 2 mod 3), each term one
+/// record so that an update reads one cache line per term; and for every kept set of the table its
+/// terms per axis, finest level of that axis first, so a walker switches sets in O(1). Terms of a
+/// point set's incomplete subspaces are kept apart: their coefficients are looked up (0 where a
+/// hat is absent).
 class WalkTerms
 {
 public:
   static constexpr int MaxSlots = MaxLevel + 2;
 
+  /// One term seen from axis d: its coefficient is Alpha[Offset + StrideD j_d + Stride1 j_d+1 +
+  /// Stride2 j_d+2] with j the hat indices of its slots.
+  struct Term
+  {
+    std::int64_t Offset;                    ///< first coefficient of its subspace
+    std::int64_t StrideD, Stride1, Stride2; ///< coefficient strides of the hat indices
+    std::int32_t SlotD, Slot1, Slot2;
+  };
   struct Arrays
   {
-    std::vector<std::int64_t> Offset;                    ///< first coefficient of its subspace
-    std::vector<std::int64_t> StrideD, Stride1, Stride2; ///< coefficient strides of the hat indices
-    std::vector<std::int32_t> SlotD, Slot1, Slot2;
+    std::vector<Term> Terms;
     std::vector<const HatSet*> Hats; ///< the hats an incomplete subspace holds, else null
     /// Smallest and largest hat number of an incomplete subspace along axes d, d + 1, d + 2 (as
     /// pairs): a term outside them is absent without a lookup.
     std::vector<std::array<std::uint32_t, 6>> Range;
   };
   /// Terms per axis, finest level of that axis first, with Changed[d][L] the number of terms of
-  /// axis level >= L.
+  /// axis level >= L and Slots[d][L] the slots of axes d + 1 and d + 2 those terms use (one past
+  /// the largest), so a crossing computes only the slot values it needs.
   struct TermList
   {
     std::array<std::vector<std::int32_t>, 3> Terms;
     std::array<std::array<int, MaxSlots + 1>, 3> Changed;
+    std::array<std::array<std::array<int, 2>, MaxSlots + 1>, 3> Slots;
   };
   struct Set
   {
@@ -116,7 +125,8 @@ private:
 
   void SetCells(const std::array<std::int64_t, 3>& cells);
   void SetCell(int axis, std::int64_t cell);
-  void SlotValues(int axis, double u, double* v, double* g) const;
+  /// Value at u and slope of the axis's first `count` slots.
+  void SlotValues(int axis, int count, double u, double* v, double* g) const;
   Cubic Seed(const double u[3]) const;
   /// Crosses plane m of the axis's finest level at s, from the cell before it to the one after.
   void Cross(int axis, std::int64_t plane, double s, Cubic& cubic);
