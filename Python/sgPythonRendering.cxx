@@ -151,7 +151,9 @@ void BindRendering(py::module_& m)
     py::arg("slice") = py::none(),
     "Ray-cast `grid` for a camera given by its row-major world->clip matrix. Returns (rgba, depth, "
     "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom. "
-    "mode: dvr, xray, mip, iso or slice; slice: the plane of mode slice as (origin, normal) "
+    "mode: dvr, xray, mip, iso or slice; step: the sample distance in world units (0: the "
+    "smallest box side / 256; sgrender.py's --step counts finest mesh widths instead); "
+    "slice: the plane of mode slice as (origin, normal) "
     "(default: through the box's centre, normal to z). "
     "evaluation: auto, direct or incremental; lod: how eps drops subspaces on the incremental path "
     "(blockwise or global); skip_empty: jump over blocks that cannot contribute.");

@@ -1,8 +1,10 @@
-"""SparseGridVis: regular 3D sparse grids, rendered directly.
+"""SparseGridVis: 3D sparse grids, regular and spatially adaptive, rendered directly.
 
 Level convention: a level-n grid holds the subspaces with l1 + l2 + l3 <= n + 2, so its finest mesh
 width is 2**-n (SG++ ``regular(n)``, Tasmanian depth ``n - 1``). ``boundary=True`` adds the boundary
-hats (level 0, counted as level 1), as SG++'s linear boundary grids.
+hats (level 0, counted as level 1), as SG++'s linear boundary grids. An adaptive grid is any set of
+hierarchical hats (``SparseGrid.from_points``, ``refine``, ``adaptive_scene``, SG++'s and
+Tasmanian's refined grids).
 
 The numeric core is ``sparsegrid.SparseGrid``; the VTK classes (``vtkSparseGridSource`` ...) come
 from the SparseGrid::Filters module, built against ParaView's VTK; ``to_image``/``from_image``
@@ -72,6 +74,7 @@ __all__ = [
     "vtkSparseGridImage",
     "vtkSparseGridProbe",
     "vtkSparseGridReader",
+    "vtkSparseGridSlice",
     "vtkSparseGridSource",
     "vtkSparseGridWriter",
     "vtkSparseGridRayCastMapper",

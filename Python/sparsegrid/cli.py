@@ -1,5 +1,6 @@
 """The command line of the rendering scripts, sgrender.py and pvsgrender.py: one set of options and
-checks, the pass planner and the summary report, so that both entry points behave alike.
+checks, the pass time (the mapper sizes its passes in time, PassTime) and the summary report, so that
+both entry points behave alike.
 
 parse() exits with status 2 and a message naming the option for bad arguments (argparse's way).
 """
