@@ -46,7 +46,7 @@ if(SPARSEGRID_BUILD_PARAVIEW_PLUGIN)
   # files, libxml2, HDF5, NetCDF, Boost), which ParaView's config does not request itself.
   list(APPEND sparsegrid_vtk_components GUISupportQt libxml2 hdf5 netcdf xdmf3)
 endif()
-# The VTK modules' own regression tests (Filters/Testing, Rendering/Testing: their TEST_DEPENDS).
+# The VTK modules' own regression tests (<Module>/Testing: their TEST_DEPENDS).
 if(BUILD_TESTING)
   set(sparsegrid_vtk_tests ON)
   list(APPEND sparsegrid_vtk_components FiltersModeling IOImage RenderingOpenGL2 TestingCore
@@ -58,10 +58,11 @@ find_package(VTK 9.2 REQUIRED
   COMPONENTS ${sparsegrid_vtk_components}
   HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
 vtk_module_find_modules(sparsegrid_module_files
-  "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/IO"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
 vtk_module_scan(
   MODULE_FILES ${sparsegrid_module_files}
-  REQUEST_MODULES SparseGrid::Filters SparseGrid::Rendering
+  REQUEST_MODULES SparseGrid::Filters SparseGrid::IO SparseGrid::Rendering
   PROVIDES_MODULES sparsegrid_modules
   ENABLE_TESTS ${sparsegrid_vtk_tests})
 vtk_module_build(

@@ -1,5 +1,5 @@
-# The ParaView plugin: glue only. SparseGrid::Filters and SparseGrid::Rendering are built by the
-# top-level build; the ParaView-only representation module is built here.
+# The ParaView plugin: glue only. SparseGrid::Filters, SparseGrid::IO and SparseGrid::Rendering are
+# built by the top-level build; the ParaView-only representation module is built here.
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
   REQUEST_MODULES SparseGrid::Representation
@@ -25,7 +25,7 @@ paraview_add_plugin(SparseGridVis
   REQUIRED_ON_CLIENT
   VERSION "${PROJECT_VERSION}"
   XML_DOCUMENTATION OFF
-  MODULES SparseGrid::Filters SparseGrid::Rendering SparseGrid::Representation
+  MODULES SparseGrid::Filters SparseGrid::IO SparseGrid::Rendering SparseGrid::Representation
   SERVER_MANAGER_XML SparseGridVis.xml SparseGridVolume.xml SparseGridSettings.xml
   UI_INTERFACES ${refinement_interfaces}
   SOURCES GUI/pqSparseGridRefinement.cxx GUI/pqSparseGridRefinement.h

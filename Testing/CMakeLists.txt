@@ -2,7 +2,7 @@
 # own (with_xvfb.sh). Test files sit beside the modules they test (<Module>/Testing/Python), the
 # cross-cutting ones (install, setup, benchmarks, hosts) here in Python/; their helpers are the
 # package Python/sgtesting. A file names the parts it tests in a "# ctest labels: ..." line (core,
-# filters, rendering, paraview, mpi, large, benchmarks, setup, install, multihost), and runs pick
+# filters, io, rendering, paraview, mpi, large, benchmarks, setup, install, multihost), and runs pick
 # tests by label (./sgvis test --sanitize).
 set(SPARSEGRID_TEST_PYTHON "${Python3_EXECUTABLE}" CACHE FILEPATH
   "Interpreter for the pytest suite (the venv that ./sgvis makes, with Tasmanian)")
@@ -37,6 +37,7 @@ endfunction()
 
 sparsegrid_add_pytests(
   "${PROJECT_SOURCE_DIR}/Filters/Testing/Python"
+  "${PROJECT_SOURCE_DIR}/IO/Testing/Python"
   "${PROJECT_SOURCE_DIR}/Rendering/Testing/Python"
   "${PROJECT_SOURCE_DIR}/ParaViewPlugin/Testing/Python"
   "${CMAKE_CURRENT_SOURCE_DIR}/Python")

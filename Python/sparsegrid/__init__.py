@@ -6,9 +6,10 @@ hats (level 0, counted as level 1), as SG++'s linear boundary grids. An adaptive
 hierarchical hats (``SparseGrid.from_points``, ``refine``, ``adaptive_scene``, SG++'s and
 Tasmanian's refined grids).
 
-The numeric core is ``sparsegrid.SparseGrid``; the VTK classes (``vtkSparseGridSource`` ...) come
-from the SparseGrid::Filters module, built against ParaView's VTK; ``to_image``/``from_image``
-convert between the two without copying coefficients. ``read_sgpp``/``read_tasmanian`` (and
+The numeric core is ``sparsegrid.SparseGrid``; the VTK classes come from the SparseGrid::Filters
+(``vtkSparseGridSource`` ...), SparseGrid::IO (``vtkSparseGridReader`` ...) and
+SparseGrid::Rendering modules, built against ParaView's VTK; ``to_image``/``from_image`` convert
+between the two without copying coefficients. ``read_sgpp``/``read_tasmanian`` (and
 ``write_*``, ``from_*``, ``to_*``) bring grids of SG++ and Tasmanian in and out
 (``sparsegrid.interop``).
 """
@@ -35,13 +36,15 @@ from ._core import (  # noqa: F401
 )
 from .SparseGridFilters import (  # noqa: F401
     vtkImageDataToSparseGrid,
-    vtkSGppReader,
-    vtkSGppWriter,
     vtkSparseGridImage,
     vtkSparseGridProbe,
-    vtkSparseGridReader,
     vtkSparseGridSlice,
     vtkSparseGridSource,
+)
+from .SparseGridIO import (  # noqa: F401
+    vtkSGppReader,
+    vtkSGppWriter,
+    vtkSparseGridReader,
     vtkSparseGridWriter,
     vtkTasmanianReader,
     vtkTasmanianWriter,

@@ -18,7 +18,7 @@ import tempfile
 import numpy as np
 
 from . import _core
-from .SparseGridFilters import vtkSGppReader, vtkSparseGridReader, vtkTasmanianReader
+from .SparseGridIO import vtkSGppReader, vtkSparseGridReader, vtkTasmanianReader
 
 
 def read_sgpp(grid_path, surplus_path=None, name="value"):

@@ -1,7 +1,5 @@
 vtk_add_test_cxx(SparseGridFiltersCxxTests tests
   NO_DATA NO_VALID
   TestImageDataToSparseGrid.cxx
-  TestSparseGridBadInput.cxx
-  TestSparseGridReaderWriter.cxx
   TestSparseGridSource.cxx)
 vtk_test_cxx_executable(SparseGridFiltersCxxTests tests)

@@ -1,7 +1,7 @@
 """Tasmanian grids in and out: files TasmanianSparseGrid.write writes (ASCII and binary) and live
 objects, regular and adaptive, compared with Tasmanian's own evaluation."""
 
-# ctest labels: core
+# ctest labels: core io
 import numpy as np
 import pytest
 

@@ -15,12 +15,12 @@
 #ifndef vtkSGppReader_h
 #define vtkSGppReader_h
 
-#include "SparseGridFiltersModule.h" // For export macro
+#include "SparseGridIOModule.h" // For export macro
 #include "vtkSparseGridReader.h"
 
 #include <string> // For the surplus file name
 
-class SPARSEGRIDFILTERS_EXPORT vtkSGppReader : public vtkSparseGridReader
+class SPARSEGRIDIO_EXPORT vtkSGppReader : public vtkSparseGridReader
 {
 public:
   static vtkSGppReader* New();

@@ -15,14 +15,14 @@
 #ifndef vtkSparseGridWriter_h
 #define vtkSparseGridWriter_h
 
-#include "SparseGridFiltersModule.h" // For export macro
+#include "SparseGridIOModule.h" // For export macro
 #include "vtkWriter.h"
 
 #ifndef __VTK_WRAP__
 #include "sgSparseGrid.h" // For sparsegrid::SparseGrid
 #endif
 
-class SPARSEGRIDFILTERS_EXPORT vtkSparseGridWriter : public vtkWriter
+class SPARSEGRIDIO_EXPORT vtkSparseGridWriter : public vtkWriter
 {
 public:
   static vtkSparseGridWriter* New();

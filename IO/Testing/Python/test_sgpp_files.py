@@ -1,7 +1,7 @@
 """SG++ grids in and out: files SG++ writes (Grid.serialize, DataVector.toFile) and live objects,
 regular and adaptive, compared with SG++'s own evaluation."""
 
-# ctest labels: core
+# ctest labels: core io
 import numpy as np
 import pytest
 

@@ -13,10 +13,10 @@
 #ifndef vtkSGppWriter_h
 #define vtkSGppWriter_h
 
-#include "SparseGridFiltersModule.h" // For export macro
+#include "SparseGridIOModule.h" // For export macro
 #include "vtkSparseGridWriter.h"
 
-class SPARSEGRIDFILTERS_EXPORT vtkSGppWriter : public vtkSparseGridWriter
+class SPARSEGRIDIO_EXPORT vtkSGppWriter : public vtkSparseGridWriter
 {
 public:
   static vtkSGppWriter* New();

@@ -14,7 +14,7 @@
 #ifndef vtkSparseGridReader_h
 #define vtkSparseGridReader_h
 
-#include "SparseGridFiltersModule.h" // For export macro
+#include "SparseGridIOModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #ifndef __VTK_WRAP__
@@ -22,7 +22,7 @@
 #include <memory>     // For the grid read with the information
 #endif
 
-class SPARSEGRIDFILTERS_EXPORT vtkSparseGridReader : public vtkImageAlgorithm
+class SPARSEGRIDIO_EXPORT vtkSparseGridReader : public vtkImageAlgorithm
 {
 public:
   static vtkSparseGridReader* New();

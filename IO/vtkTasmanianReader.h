@@ -14,10 +14,10 @@
 #ifndef vtkTasmanianReader_h
 #define vtkTasmanianReader_h
 
-#include "SparseGridFiltersModule.h" // For export macro
+#include "SparseGridIOModule.h" // For export macro
 #include "vtkSparseGridReader.h"
 
-class SPARSEGRIDFILTERS_EXPORT vtkTasmanianReader : public vtkSparseGridReader
+class SPARSEGRIDIO_EXPORT vtkTasmanianReader : public vtkSparseGridReader
 {
 public:
   static vtkTasmanianReader* New();

@@ -13,10 +13,10 @@
 #ifndef vtkTasmanianWriter_h
 #define vtkTasmanianWriter_h
 
-#include "SparseGridFiltersModule.h" // For export macro
+#include "SparseGridIOModule.h" // For export macro
 #include "vtkSparseGridWriter.h"
 
-class SPARSEGRIDFILTERS_EXPORT vtkTasmanianWriter : public vtkSparseGridWriter
+class SPARSEGRIDIO_EXPORT vtkTasmanianWriter : public vtkSparseGridWriter
 {
 public:
   static vtkTasmanianWriter* New();
