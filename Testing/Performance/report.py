@@ -28,6 +28,7 @@ SECTIONS = [
     "8. Across hosts",
     "9. Interaction",
     "10. Adaptive grids",
+    "11. Walker before and after",
 ]
 
 
@@ -892,6 +893,79 @@ def section_adaptive(r, data):
     r.image("adaptive.png", "Adaptive grids")
 
 
+def section_walker(r, data):
+    r.add(f"## {SECTIONS[10]}", "")
+    if data is None:
+        r.add(NOT_MEASURED + " (`results/walker.json`, from `bench_walker.py`)", "")
+        return
+    u, w = data["user"], data["walker"]
+    r.add(source_line(data, "walker.json"), "")
+    rows = []
+    for name, label in (
+        ("default", "default (transparent up to the median)"),
+        ("old", "old (up to 15 % of the range)"),
+    ):
+        e = u["looks"][name]
+        rows.append(
+            [
+                label,
+                sec(e["direct"]["ray_seconds"]),
+                sec(e["incremental"]["ray_seconds"]),
+                e["incremental"]["samples"],
+                f"{e['direct_over_incremental']:.1f}x",
+            ]
+        )
+    r.add(
+        f"`{u['command']}` on {u['ranks']} rank x {u['threads']} threads, ray seconds, median of {u['repeat']}:",
+        "",
+        *table(["look", "direct", "incremental", "incremental pieces", "direct / incremental"], rows),
+    )
+    rows = []
+    for f in w["frames"]:
+        for tf, e in f["transfers"].items():
+            b, a, q = e["before"], e["after"], e["after_over_before"]
+            rows.append(
+                [
+                    f["level"],
+                    f"{f['image'][0]}x{f['image'][1]}",
+                    "bench_speed.py's" if tf == "speed" else "default look",
+                    f"{b['direct_us_per_ray']:.0f} -> {a['direct_us_per_ray']:.0f} ({q['direct_us_per_ray']:.3f})",
+                    f"{b['incremental_us_per_ray']:.0f} -> {a['incremental_us_per_ray']:.0f} "
+                    f"({q['incremental_us_per_ray']:.3f})",
+                    f"{b['incremental_samples']} -> {a['incremental_samples']}",
+                    "yes" if all(e["same_pixels"].values()) else "**no**",
+                ]
+            )
+    goal = u["goal"]
+    dirty = w.get("after_uncommitted_core_files")
+    after = w["after"] + (f" (uncommitted changes to {', '.join(dirty)})" if dirty else "")
+    r.add(
+        f"The walker itself (`BenchWalker.cxx` compiled against the cores of {w['base']} and of {after}, run "
+        f"alternately, 1 thread, step {w['frames'][0]['step_cells']:g} cells, median of {w['repeat']}): us per ray "
+        "before -> after (after / before).",
+        "",
+        *table(
+            ["n", "image", "table", "direct", "incremental", "incremental pieces", "same pixels"],
+            rows,
+        ),
+        f"With the default look incremental is {goal['ratio']:.1f}x faster than direct (goal >= "
+        f"{goal['direct_over_incremental_at_least']:g}x: {'met' if goal['met'] else '**not met**'}), with the old "
+        f"look {u['looks']['old']['direct_over_incremental']:.1f}x; the walker against {w['base']} is "
+        f"{'no slower' if w['no_slower'] else '**slower**'} on bench_speed.py's table (after / before at most "
+        f"{1 + w['no_slower_tolerance']:g}) and renders {'the same' if w['same_pixels'] else '**other**'} pixels."
+        + (
+            " So what sets the ratio is the look: transparent only below the median, it leaves empty-space "
+            "skipping almost no block to skip (the incremental pieces above)."
+            if w["no_slower"]
+            and not goal["met"]
+            and u["looks"]["old"]["direct_over_incremental"] >= goal["direct_over_incremental_at_least"]
+            else ""
+        ),
+        "",
+    )
+    r.image("walker.png", "walker regression: direct / incremental by look, and after / before")
+
+
 def section_multihost(r, data):
     r.add(f"## {SECTIONS[7]}", "")
     if data is None:
@@ -1204,6 +1278,7 @@ def main(argv=None):
     section_multihost(r, load(args.results, "multihost.json"))
     section_interaction(r, interaction)
     section_adaptive(r, load(args.results, "adaptive.json"))
+    section_walker(r, load(args.results, "walker.json"))
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")

@@ -331,6 +331,7 @@ SECTION_HEADINGS = [
     "## 4. Parallel rendering",
     "## 5. Preview quality",
     "## 6. Sparse grid evaluation",
+    "## 11. Walker before and after",
 ]
 
 
@@ -397,3 +398,64 @@ def test_speed_benchmark_writes_its_results(tmp_path):
     assert {r["lod"] for r in report["lod"]["galaxy"]["rows"]} == {"global", "blockwise"}
     assert report["footprint"]["rows"]
     assert (tmp_path / "speed.png").stat().st_size > 1000
+
+
+def test_walker_benchmark_writes_its_results(tmp_path):
+    run("bench_walker.py", tmp_path, "--tiny")
+    report = json.loads((tmp_path / "walker.json").read_text())
+    check_header(report, "walker regression")
+    assert finite_numbers(report)
+    config = report["config"]
+    user = report["user"]
+    assert user["ranks"] == 1 and user["repeat"] == config["user"]["repeat"] == 1
+    size = config["user"]["size"]
+    for name in ("default", "old"):
+        look = user["looks"][name]
+        for evaluation in ("direct", "incremental"):
+            e = look[evaluation]
+            assert e["rays"] == size[0] * size[1] and e["samples"] > 0
+            assert len(e["ray_seconds_runs"]) == user["repeat"] and e["ray_seconds"] > 0
+            assert e["ray_seconds"] == statistics.median(e["ray_seconds_runs"])
+        assert look["direct_over_incremental"] == look["direct"]["ray_seconds"] / look["incremental"]["ray_seconds"]
+    levels = user["value_levels"]
+    assert levels["lo"] <= levels["start"] < levels["hi"]
+    old = user["opacity_points"]["old"]
+    assert [p[1] for p in old] == [0.0, 0.0, 0.35, 0.9] and old[0][0] == levels["lo"] and old[-1][0] == levels["hi"]
+    goal = user["goal"]
+    assert goal["ratio"] == user["looks"]["default"]["direct_over_incremental"]
+    assert goal["met"] == (goal["ratio"] >= goal["direct_over_incremental_at_least"] == 6.0)
+    walker = report["walker"]
+    assert walker["base"] == "d4df335" and walker["threads"] == 1 and walker["repeat"] == config["walker"]["repeat"]
+    assert [[f["level"], f["image"]] for f in walker["frames"]] == config["walker"]["frames"]
+    for frame in walker["frames"]:
+        assert frame["rays"] == frame["image"][0] * frame["image"][1] and frame["coefficients"] > 0
+        assert sorted(frame["transfers"]) == ["look", "speed"]
+        for entry in frame["transfers"].values():
+            for build in ("before", "after"):
+                b = entry[build]
+                for evaluation in ("direct", "incremental"):
+                    runs = b[f"{evaluation}_us_per_ray_runs"]
+                    assert len(runs) == walker["repeat"] and min(runs) > 0
+                    assert b[f"{evaluation}_us_per_ray"] == statistics.median(runs)
+                    assert b[f"{evaluation}_samples"] > 0 and b[f"{evaluation}_repeatable"]
+                    assert len(b[f"{evaluation}_pixel_hash"]) == 16
+                assert b["direct_over_incremental"] == b["direct_us_per_ray"] / b["incremental_us_per_ray"]
+                assert b["prepare_seconds"] > 0
+            for key, ratio in entry["after_over_before"].items():
+                assert ratio == entry["after"][key] / entry["before"][key]
+            # The same commit-independent settings: both builds render the same pixels bit for bit.
+            for evaluation in ("direct", "incremental"):
+                same = entry["after"][f"{evaluation}_pixel_hash"] == entry["before"][f"{evaluation}_pixel_hash"]
+                assert entry["same_pixels"][evaluation] == same
+                assert same, (frame["level"], evaluation)
+                assert entry["after"][f"{evaluation}_pixel_sum"] == entry["before"][f"{evaluation}_pixel_sum"]
+            assert entry["no_slower"] == all(
+                entry["after_over_before"][f"{e}_us_per_ray"] <= 1 + walker["no_slower_tolerance"]
+                for e in ("direct", "incremental")
+            )
+    assert walker["no_slower"] == all(f["transfers"]["speed"]["no_slower"] for f in walker["frames"])
+    assert walker["same_pixels"]
+    assert (tmp_path / "walker.png").stat().st_size > 1000
+    text = report_text(tmp_path, tmp_path / "report.md")
+    assert "## 11. Walker before and after" in text and "| default (transparent up to the median) |" in text
+    assert "compiled against the cores of d4df335" in text

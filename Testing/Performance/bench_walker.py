@@ -1,0 +1,387 @@
+#!/usr/bin/env python3
+"""Walker regression: the level-12 galaxy by incremental against direct evaluation as a user runs
+it, with the default look and with the old one, and the walker's own speed before and after.
+
+1. User command (issue #30). `sgrender.py --scene galaxy --level 12 --size 96 96 --mode dvr --step
+   0.5 --evaluation incremental` against `--evaluation direct`, on 1 rank x all cores: sgrender.py
+   itself in a child process, as a user runs it, with --stats; its ray seconds are the stats'
+   "ranks"[0]["seconds"]. Once with the default look (sparsegrid.look: transparent up to the
+   median of the nodal values), once with the old look of d4df335's rendering.py (opacity 0 below
+   15 % of the range: (lo, 0), (lo + 0.15 (hi - lo), 0), (lo + 0.6 (hi - lo), 0.35), (hi, 0.9);
+   the default look's colours), which a child process puts in place of
+   sparsegrid.look.opacity_points before it runs sgrender.py unchanged. Runs alternate, medians of
+   `repeat`. The goal: incremental at least 6 times faster than direct with the default look.
+2. Walker. BenchWalker.cxx compiled with the same flags against the cores of d4df335 (BASE, by
+   git archive) and of this tree, the two builds run alternately: the galaxy at level 12 and at
+   level 14 (a smaller image, as bench_speed.py's per_ray), emission-absorption at 0.5 finest
+   cells, direct and incremental, one thread, with bench_speed.py's TABLE over (0, 1) (unit distance
+   0.05; the report's per-ray tables) and with the default look's table of that level's grid (256
+   entries over the value range as the mapper samples it, unit distance box / 40), both computed
+   here and passed to both builds on the command line. Medians of `repeat` runs: per-ray
+   microseconds before and after, after / before, and whether the two builds' pixels agree bit for
+   bit (a 64-bit hash of the RGBA floats).
+Needs X for part 1 (run under Testing/with_xvfb.sh). Writes results/walker.json and walker.png.
+Usage: bench_walker.py [--full | --tiny] [--out DIR] [--after COMMIT]
+"""
+
+import json
+import os
+import runpy
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "Python"))
+import bench_util as bu  # noqa: E402
+
+SCRIPT = os.path.abspath(__file__)
+SGRENDER = os.path.join(ROOT, "Python", "scripts", "sgrender.py")
+BASE = "d4df335"  # the last commit where the issue's command was more than 6x faster incremental
+GOAL_RATIO = 6.0  # issue #30: direct / incremental ray seconds of the user command, default look
+NO_SLOWER_TOLERANCE = 0.05  # after / before up to 1.05 counts as no slower (run-to-run noise)
+EVALUATIONS = ("direct", "incremental")
+LOOKS = ("default", "old")
+TABLE_SIZE = 256  # as vtkSparseGridRayCastMapper samples a volume property
+MODES = {
+    "full": {
+        "user": {"level": 12, "size": [96, 96], "step_cells": 0.5, "repeat": 5},
+        "walker": {"frames": [[12, [64, 48]], [14, [32, 24]]], "step_cells": 0.5, "repeat": 5},
+    },
+    "standard": {
+        "user": {"level": 12, "size": [96, 96], "step_cells": 0.5, "repeat": 3},
+        "walker": {"frames": [[12, [24, 18]], [14, [12, 9]]], "step_cells": 0.5, "repeat": 3},
+    },
+    "tiny": {
+        "user": {"level": 6, "size": [16, 16], "step_cells": 0.5, "repeat": 1},
+        "walker": {"frames": [[6, [8, 6]], [7, [4, 3]]], "step_cells": 0.5, "repeat": 1},
+    },
+}
+
+
+def old_opacity_points(lo, hi, start):
+    """d4df335's opacity: zero up to 15 % of the range, 0.35 at 60 %, 0.9 at the maximum."""
+    return [(lo, 0.0), (lo + 0.15 * (hi - lo), 0.0), (lo + 0.6 * (hi - lo), 0.35), (hi, 0.9)]
+
+
+def run_child(case):
+    """sgrender.py with the old look's opacity in place of the default one's, otherwise unchanged."""
+    import sparsegrid.look
+
+    assert case["look"] == "old"
+    sparsegrid.look.opacity_points = old_opacity_points
+    sys.argv = [SGRENDER, *case["argv"]]
+    try:
+        runpy.run_path(SGRENDER, run_name="__main__")
+    except SystemExit as end:
+        if end.code not in (0, None):
+            raise
+
+
+def sgrender(look, evaluation, config, folder):
+    """Ray seconds and stats of one run of the user command."""
+    stats = os.path.join(folder, f"{look}_{evaluation}.json")
+    argv = [
+        "--scene",
+        "galaxy",
+        "--level",
+        str(config["level"]),
+        "--size",
+        *map(str, config["size"]),
+        "--mode",
+        "dvr",
+        "--step",
+        str(config["step_cells"]),
+        "--evaluation",
+        evaluation,
+        "--out",
+        os.path.join(folder, f"{look}_{evaluation}"),
+        "--stats",
+        stats,
+    ]
+    if look == "default":
+        command = [sys.executable, SGRENDER, *argv]
+    else:
+        command = [sys.executable, SCRIPT, "--case", json.dumps({"look": look, "argv": argv})]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=1800)
+    if result.returncode != 0:
+        raise RuntimeError(f"sgrender ({look} look, {evaluation}) failed:\n{result.stdout}\n{result.stderr}")
+    with open(stats) as f:
+        data = json.load(f)
+    os.remove(stats)
+    return data
+
+
+def user_entry(config, folder):
+    import sparsegrid
+    from sparsegrid import look
+
+    lo, hi, start = look.grid_levels(sparsegrid.scene("galaxy", config["level"]))
+    runs = {k: {e: [] for e in EVALUATIONS} for k in LOOKS}
+    for _ in range(config["repeat"]):  # alternating, so every case sees the same machine
+        for name in LOOKS:
+            for evaluation in EVALUATIONS:
+                runs[name][evaluation].append(sgrender(name, evaluation, config, folder))
+    entry = {
+        "command": (
+            f"sgrender.py --scene galaxy --level {config['level']} --size {config['size'][0]} "
+            f"{config['size'][1]} --mode dvr --step {config['step_cells']:g} --evaluation incremental|direct"
+        ),
+        "ranks": 1,
+        "threads": os.cpu_count() or 1,  # sgrender.py's default: all cores over the ranks
+        "repeat": config["repeat"],
+        "value_levels": {"lo": lo, "hi": hi, "start": start},
+        "opacity_points": {"default": look.opacity_points(lo, hi, start), "old": old_opacity_points(lo, hi, start)},
+        "looks": {},
+    }
+    for name in LOOKS:
+        result = {}
+        for evaluation in EVALUATIONS:
+            seconds = [run["ranks"][0]["seconds"] for run in runs[name][evaluation]]
+            result[evaluation] = {
+                "ray_seconds": float(np.median(seconds)),
+                "ray_seconds_runs": seconds,
+                "rays": runs[name][evaluation][0]["ranks"][0]["rays"],
+                "samples": runs[name][evaluation][0]["ranks"][0]["samples"],
+            }
+        result["direct_over_incremental"] = result["direct"]["ray_seconds"] / result["incremental"]["ray_seconds"]
+        entry["looks"][name] = result
+    ratio = entry["looks"]["default"]["direct_over_incremental"]
+    entry["goal"] = {"direct_over_incremental_at_least": GOAL_RATIO, "ratio": ratio, "met": ratio >= GOAL_RATIO}
+    print(
+        "bench_walker: user command direct / incremental: "
+        + ", ".join(f"{k} look {v['direct_over_incremental']:.2f}x" for k, v in entry["looks"].items())
+        + f" (goal >= {GOAL_RATIO:g}x: {'met' if entry['goal']['met'] else 'not met'})",
+        file=sys.stderr,
+        flush=True,
+    )
+    return entry
+
+
+def speed_table():
+    from bench_speed import TABLE
+
+    return {"min": 0.0, "max": 1.0, "unit_distance": 0.05, "table": np.asarray(TABLE, dtype=float).tolist()}
+
+
+def look_table(level):
+    """The default look of the level's galaxy as the mapper samples it: TABLE_SIZE entries over
+    [lo, hi], colours and opacity of sparsegrid.look, unit distance box / 40."""
+    import sparsegrid
+    from sparsegrid import look
+
+    lo, hi, start = look.grid_levels(sparsegrid.scene("galaxy", level))
+    colors = look.color_points(start, hi, "cool-to-warm")
+    opacity = np.array(look.opacity_points(lo, hi, start))
+    values = lo + (hi - lo) * np.arange(TABLE_SIZE) / (TABLE_SIZE - 1)
+    alpha = np.interp(values, opacity[:, 0], opacity[:, 1])
+    table = [[*look.color_at(v, colors), a] for v, a in zip(values, alpha)]
+    return {"min": lo, "max": hi, "unit_distance": 2.0 / 40.0, "table": table, "start": start}
+
+
+def walker_arguments(level, image, step_cells, tables):
+    from sgtesting.rendering import camera_matrix
+
+    args = [str(level), repr(float(step_cells)), str(image[0]), str(image[1])]
+    args += [repr(float(x)) for x in camera_matrix(*image).ravel()]
+    for name, t in tables.items():
+        args += [name, repr(float(t["min"])), repr(float(t["max"])), repr(float(t["unit_distance"]))]
+        args += [str(len(t["table"]))] + [repr(float(x)) for row in t["table"] for x in row]
+    return args
+
+
+def compile_bench(sources, out):
+    """BenchWalker against the cores in `sources` (a tree with Filters/Core and Rendering/Core)."""
+    files = [
+        os.path.join(sources, folder, f)
+        for folder in ("Filters/Core", "Rendering/Core")
+        for f in sorted(os.listdir(os.path.join(sources, folder)))
+        if f.endswith(".cxx")
+    ]
+    includes = ["-I" + os.path.join(sources, p) for p in ("Filters/Core", "Rendering/Core")]
+    flags = ["-O3", "-DNDEBUG", "-std=c++17", "-fopenmp-simd", "-march=native", "-pthread"]
+    objects, jobs = [], []
+    for source in files:
+        obj = os.path.join(out, os.path.relpath(source, sources).replace("/", "_") + ".o")
+        jobs.append(subprocess.Popen(["g++", *flags, *includes, "-c", source, "-o", obj]))
+        objects.append(obj)
+        if len(jobs) >= max(1, len(os.sched_getaffinity(0))):
+            if jobs.pop(0).wait() != 0:
+                raise RuntimeError(f"compiling {sources} failed")
+    if any(job.wait() != 0 for job in jobs):
+        raise RuntimeError(f"compiling {sources} failed")
+    binary = os.path.join(out, "BenchWalker")
+    subprocess.run(
+        ["g++", *flags, *includes, os.path.join(HERE, "BenchWalker.cxx"), *objects, "-o", binary], check=True
+    )
+    return binary
+
+
+def uncommitted_cores():
+    """This tree's uncommitted changes to the cores (what "after" measures beyond its commit)."""
+    result = subprocess.run(
+        ["git", "-C", ROOT, "status", "--porcelain", "--", "Filters/Core", "Rendering/Core"],
+        capture_output=True,
+        text=True,
+    )
+    paths = [line[3:].split(" -> ")[-1] for line in result.stdout.splitlines()]
+    return [p for p in paths if os.path.dirname(p) in ("Filters/Core", "Rendering/Core")]  # the compiled ones
+
+
+def cores_of(commit, folder):
+    """Filters/Core and Rendering/Core of `commit`, extracted into `folder`."""
+    os.makedirs(folder)
+    archive = subprocess.run(
+        ["git", "-C", ROOT, "archive", commit, "Filters/Core", "Rendering/Core"], check=True, capture_output=True
+    ).stdout
+    subprocess.run(["tar", "-x", "-C", folder], input=archive, check=True)
+    return folder
+
+
+def build_summary(results, tf):
+    """One build's medians for one transfer function over its runs."""
+    rays = results[0]["rays"]
+    e = {}
+    for evaluation in EVALUATIONS:
+        cases = [r["transfers"][tf][evaluation] for r in results]
+        e[f"{evaluation}_us_per_ray"] = 1e6 * float(np.median([c["seconds"] for c in cases])) / rays
+        e[f"{evaluation}_us_per_ray_runs"] = [1e6 * c["seconds"] / rays for c in cases]
+        e[f"{evaluation}_samples"] = cases[0]["samples"]
+        e[f"{evaluation}_pixel_sum"] = cases[0]["pixel_sum"]
+        e[f"{evaluation}_pixel_hash"] = cases[0]["pixel_hash"]
+        e[f"{evaluation}_repeatable"] = len({c["pixel_hash"] for c in cases}) == 1  # the same pixels every run
+    e["prepare_seconds"] = float(np.median([r["transfers"][tf]["incremental"]["prepare_seconds"] for r in results]))
+    e["direct_over_incremental"] = e["direct_us_per_ray"] / e["incremental_us_per_ray"]
+    return e
+
+
+def walker_entry(config, folder, after=None):
+    """`after`: a commit whose cores are "after" (default: this working tree's)."""
+    sources = {
+        "before": cores_of(BASE, os.path.join(folder, "before")),
+        "after": ROOT if after is None else cores_of(after, os.path.join(folder, "after")),
+    }
+    binaries = {}
+    for name, src in sources.items():
+        out = os.path.join(folder, "build_" + name)
+        os.makedirs(out)
+        binaries[name] = compile_bench(src, out)
+    step_cells = config["step_cells"]
+    frames = []
+    for level, image in config["frames"]:
+        tables = {"speed": speed_table(), "look": look_table(level)}
+        args = walker_arguments(level, image, step_cells, tables)
+        runs = {"before": [], "after": []}
+        for _ in range(config["repeat"]):  # alternating, so both see the same machine
+            for name in runs:
+                out = subprocess.run([binaries[name], *args], check=True, capture_output=True, text=True).stdout
+                runs[name].append(json.loads(out))
+        frame = {
+            "level": level,
+            "image": image,
+            "step_cells": step_cells,
+            "rays": runs["after"][0]["rays"],
+            "coefficients": runs["after"][0]["coefficients"],
+            "look_start": tables["look"]["start"],
+            "transfers": {},
+        }
+        for tf in tables:
+            entry = {name: build_summary(results, tf) for name, results in runs.items()}
+            before, after_ = entry["before"], entry["after"]
+            entry["after_over_before"] = {
+                k: after_[k] / before[k] for k in ("direct_us_per_ray", "incremental_us_per_ray", "prepare_seconds")
+            }
+            entry["same_pixels"] = {e: after_[f"{e}_pixel_hash"] == before[f"{e}_pixel_hash"] for e in EVALUATIONS}
+            entry["same_samples"] = {e: after_[f"{e}_samples"] == before[f"{e}_samples"] for e in EVALUATIONS}
+            entry["no_slower"] = all(
+                entry["after_over_before"][f"{e}_us_per_ray"] <= 1 + NO_SLOWER_TOLERANCE for e in EVALUATIONS
+            )
+            frame["transfers"][tf] = entry
+            print(
+                f"bench_walker: level {level} {image[0]}x{image[1]}, {tf} table: after / before direct "
+                f"{entry['after_over_before']['direct_us_per_ray']:.3f}, incremental "
+                f"{entry['after_over_before']['incremental_us_per_ray']:.3f}; same pixels {entry['same_pixels']}",
+                file=sys.stderr,
+                flush=True,
+            )
+        frames.append(frame)
+    return {
+        "base": BASE,
+        "after": "working tree" if after is None else after,
+        "after_uncommitted_core_files": uncommitted_cores() if after is None else [],
+        "repeat": config["repeat"],
+        "threads": 1,
+        "no_slower_tolerance": NO_SLOWER_TOLERANCE,
+        "frames": frames,
+        # The goal: the report's per-ray tables (bench_speed.py's table) no slower at either level.
+        "no_slower": all(f["transfers"]["speed"]["no_slower"] for f in frames),
+        "same_pixels": all(all(t["same_pixels"].values()) for f in frames for t in f["transfers"].values()),
+    }
+
+
+def plot(report, path):
+    plt = bu.pyplot()
+    fig, (user_ax, walker_ax) = plt.subplots(1, 2, figsize=(11, 4), gridspec_kw={"width_ratios": [1, 2]})
+    user = report["user"]
+    ratios = [user["looks"][k]["direct_over_incremental"] for k in LOOKS]
+    user_ax.bar(["default look", "old look\n(d4df335)"], ratios, color=["tab:red", "tab:blue"])
+    user_ax.axhline(GOAL_RATIO, color="k", ls="--", lw=0.8, label=f"goal {GOAL_RATIO:g}x")
+    user_ax.set_ylabel("direct / incremental ray seconds")
+    user_ax.set_title(
+        f"sgrender.py, galaxy level {report['config']['user']['level']}, 1 x {user['threads']}", fontsize=10
+    )
+    user_ax.legend(fontsize=8)
+    labels, values, colors = [], [], []
+    for frame in report["walker"]["frames"]:
+        for tf, entry in frame["transfers"].items():
+            for evaluation, color in (("direct", "tab:gray"), ("incremental", "tab:green")):
+                labels.append(f"n={frame['level']}\n{tf}\n{evaluation}")
+                values.append(entry["after_over_before"][f"{evaluation}_us_per_ray"])
+                colors.append(color)
+    walker_ax.bar(range(len(values)), values, color=colors)
+    walker_ax.set_xticks(range(len(values)), labels, fontsize=7)
+    walker_ax.axhline(1.0, color="k", lw=0.8)
+    walker_ax.set_ylabel("per-ray time after / before")
+    walker_ax.set_title(f"walker of this tree against {report['walker']['base']} (1 thread)", fontsize=10)
+    m = report["machine"]
+    fig.suptitle(f"Walker regression ({report['mode']} mode) on {m['cpu']}, {m['usable_cores']} cores", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main(argv=None):
+    args, mode = bu.parse_mode(
+        __doc__.splitlines()[0],
+        "larger walker images, 5 runs each",
+        argv,
+        child_cases=True,
+        options=lambda parser: parser.add_argument(
+            "--after", help="a commit whose cores the walker part measures as after (default: this working tree)"
+        ),
+    )
+    if args.case:
+        run_child(json.loads(args.case))
+        return 0
+    config = MODES[mode]
+    os.makedirs(args.out, exist_ok=True)
+    report = bu.header("walker regression", mode)
+    report["config"] = config
+    start, cpu_start = time.perf_counter(), bu.cpu_snapshot()
+    with tempfile.TemporaryDirectory(prefix="bench_walker_") as folder:
+        report["user"] = user_entry(config["user"], folder)
+        report["walker"] = walker_entry(config["walker"], folder, args.after)
+    report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
+    report["seconds"] = time.perf_counter() - start
+    bu.write_results(report, args.out, "walker.json")
+    plot(report, os.path.join(args.out, "walker.png"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
