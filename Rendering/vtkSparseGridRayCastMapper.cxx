@@ -624,10 +624,10 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
   // The level-of-detail table depends on the data only: camera changes keep it.
   std::ostringstream data;
   data << grid.GetCoefficients() << ' ' << pass.Input->GetMTime();
-  std::shared_ptr<const sparsegrid::WalkTerms> walk;
+  sparsegrid::RayPreparation prepared;
   if (in.Caster && in.DataKey == data.str())
-    walk = in.Caster->GetSharedWalkTerms();
-  in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, pass.Settings, walk);
+    prepared = in.Caster->GetPreparation();
+  in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, pass.Settings, prepared);
   in.DataKey = data.str();
   // The assignment depends only on size, ranks and selection: camera changes keep it.
   const sparsegrid::Selection selection =

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <utility>
@@ -65,11 +64,33 @@ Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
     throw std::invalid_argument(
       "truncation tolerance eps must be >= 0, got " + std::to_string(eps));
   }
-  const auto& subspaces = grid.GetLayout().GetSubspaces();
   const std::vector<bool> kept = eps > 0.0
     ? TruncateSubspaces(grid.SubspaceMaxAbs(threads), eps, this->DroppedBound)
-    : std::vector<bool>(subspaces.size(), true);
-  if (!grid.IsRegular() && grid.GetLayout().IsClosed())
+    : std::vector<bool>(grid.GetLayout().GetSubspaces().size(), true);
+  this->Keep(grid.GetLayout(), kept);
+}
+
+//------------------------------------------------------------------------------
+Evaluator::Evaluator(
+  const SparseGrid& grid, const std::vector<bool>& kept, double droppedBound, int threads)
+  : Coefficients(grid.GetCoefficientBuffer())
+  , GridLayout(grid.GetLayoutPointer())
+  , WorldBounds(grid.GetBounds())
+  , Levels(grid.GetLayout().GetMaxLevels())
+  , Threads(threads)
+  , Epsilon(droppedBound)
+  , DroppedBound(droppedBound)
+{
+  if (kept.size() != grid.GetLayout().GetSubspaces().size())
+    throw std::invalid_argument("the kept subspaces need one entry per subspace of the grid");
+  this->Keep(grid.GetLayout(), kept);
+}
+
+//------------------------------------------------------------------------------
+void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
+{
+  const auto& subspaces = layout.GetSubspaces();
+  if (!layout.IsRegular() && layout.IsClosed())
   {
     this->Descending = true;
     this->Kept.assign(kept.begin(), kept.end());
@@ -77,49 +98,54 @@ Evaluator::Evaluator(const SparseGrid& grid, double eps, int threads)
     return;
   }
 
-  std::map<std::pair<int, int>, std::vector<Term>> bySlots;
-  std::map<std::pair<int, int>, std::pair<std::int64_t, std::int64_t>> extents;
-  for (std::size_t s = 0; s < subspaces.size(); ++s)
+  // Terms grouped by their (x, y) slots in ascending order, each group's terms in Layout order:
+  // one pass counts them per slot pair, a second places them.
+  constexpr int Pairs = MaxSlots * MaxSlots;
+  std::vector<int> begin(Pairs + 1, 0);
+  std::vector<std::int64_t> extentX(Pairs), extentXY(Pairs);
+  auto forEachTerm = [&](auto&& visit)
   {
-    if (!kept[s])
+    for (std::size_t s = 0; s < subspaces.size(); ++s)
     {
-      continue;
-    }
-    ++this->KeptSubspaces;
-    const Subspace& sub = subspaces[s];
-    const auto sx = SlotsOfLevel(sub.Level[0]);
-    const auto sy = SlotsOfLevel(sub.Level[1]);
-    const auto sz = SlotsOfLevel(sub.Level[2]);
-    for (int x = sx.first; x < sx.second; ++x)
-    {
-      for (int y = sy.first; y < sy.second; ++y)
-      {
-        if (!sub.IsComplete())
-        {
+      if (!kept[s])
+        continue;
+      const Subspace& sub = subspaces[s];
+      const auto sx = SlotsOfLevel(sub.Level[0]);
+      const auto sy = SlotsOfLevel(sub.Level[1]);
+      const auto sz = SlotsOfLevel(sub.Level[2]);
+      for (int x = sx.first; x < sx.second; ++x)
+        for (int y = sy.first; y < sy.second; ++y)
           for (int z = sz.first; z < sz.second; ++z)
-            this->SparseTerms.push_back({ x, y, z, sub.Hats, sub.Offset });
-          continue;
-        }
-        extents[{ x, y }] = { sub.Extent[0], sub.Extent[0] * sub.Extent[1] };
-        for (int z = sz.first; z < sz.second; ++z)
-        {
-          bySlots[{ x, y }].push_back({ z, sub.Offset });
-        }
-      }
+            visit(sub, x, y, z);
     }
-  }
-  for (const auto& entry : bySlots)
-  {
-    Group group;
-    group.SlotX = entry.first.first;
-    group.SlotY = entry.first.second;
-    group.ExtentX = extents[entry.first].first;
-    group.ExtentXY = extents[entry.first].second;
-    group.TermBegin = static_cast<int>(this->Terms.size());
-    this->Terms.insert(this->Terms.end(), entry.second.begin(), entry.second.end());
-    group.TermEnd = static_cast<int>(this->Terms.size());
-    this->Groups.push_back(group);
-  }
+  };
+  forEachTerm(
+    [&](const Subspace& sub, int x, int y, int z)
+    {
+      if (!sub.IsComplete())
+        this->SparseTerms.push_back({ x, y, z, sub.Hats, sub.Offset });
+      else
+        ++begin[x * MaxSlots + y + 1];
+    });
+  for (int k = 0; k < Pairs; ++k)
+    begin[k + 1] += begin[k];
+  this->Terms.resize(static_cast<std::size_t>(begin[Pairs]));
+  std::vector<int> next(begin.begin(), begin.end() - 1);
+  forEachTerm(
+    [&](const Subspace& sub, int x, int y, int z)
+    {
+      if (!sub.IsComplete())
+        return;
+      const int pair = x * MaxSlots + y;
+      extentX[pair] = sub.Extent[0];
+      extentXY[pair] = sub.Extent[0] * sub.Extent[1];
+      this->Terms[static_cast<std::size_t>(next[pair]++)] = { z, sub.Offset };
+    });
+  for (int pair = 0; pair < Pairs; ++pair)
+    if (begin[pair + 1] > begin[pair])
+      this->Groups.push_back({ pair / MaxSlots, pair % MaxSlots, extentX[pair], extentXY[pair],
+        begin[pair], begin[pair + 1] });
+  this->KeptSubspaces = static_cast<int>(std::count(kept.begin(), kept.end(), true));
 }
 
 //------------------------------------------------------------------------------

@@ -41,6 +41,12 @@ public:
   /// @throws std::invalid_argument for a negative or NaN eps.
   explicit Evaluator(const SparseGrid& grid, double eps = 0.0, int threads = 0);
 
+  /// Evaluates only the subspaces with kept[s] (Layout order), e.g. those a block of a level-of-
+  /// detail table keeps; `droppedBound` is what GetDroppedBound reports.
+  /// @throws std::invalid_argument when `kept` does not have one entry per subspace.
+  Evaluator(
+    const SparseGrid& grid, const std::vector<bool>& kept, double droppedBound, int threads = 0);
+
   /// values[k] = f_eps(xyz[3k..3k+2]) for k < count.
   void Evaluate(const double* xyz, std::int64_t count, double* values) const;
 
@@ -61,6 +67,7 @@ public:
   static constexpr int Batch = 8;
 
 private:
+  void Keep(const Layout& layout, const std::vector<bool>& kept);
   template <bool WithGradient>
   void EvaluateBatch(const double* xyz, int count, double* out) const;
 

@@ -1,6 +1,7 @@
 # VTK-free rendering core: the progressive pixel order, its distribution over ranks and threads,
 # preview reconstruction and the ray caster. Namespace sparsegrid, static library sgrender.
 add_library(sgrender STATIC
+  sgBlockEvaluator.cxx
   sgBlockTable.cxx
   sgCompositing.cxx
   sgCubic.cxx
@@ -21,7 +22,7 @@ target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgBlockTable.h sgCompositing.h sgCubic.h sgLook.h sgMatrix.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
+install(FILES sgBlockEvaluator.h sgBlockTable.h sgCompositing.h sgCubic.h sgLook.h sgMatrix.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
   sgTransferFunction.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 

@@ -132,8 +132,7 @@ RenderMode RenderModeFromName(const std::string& name)
 }
 
 //------------------------------------------------------------------------------
-RayCaster::RayCaster(
-  const SparseGrid& grid, const RenderSettings& settings, std::shared_ptr<const WalkTerms> walk)
+RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings, RayPreparation reuse)
   : Grid(grid)
   , Settings(settings)
   , Eval(grid, settings.Epsilon, 1)
@@ -177,25 +176,111 @@ RayCaster::RayCaster(
       (settings.Evaluation == EvaluationMethod::Automatic &&
         (settings.Mode != RenderMode::EmissionAbsorption || !grid.IsRegular() ||
           this->Step <= IncrementalStepLimit * finestCell)));
-  if (incremental)
+  this->Prepare(grid, incremental, reuse);
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::Prepare(const SparseGrid& grid, bool incremental, const RayPreparation& reuse)
+{
+  const RenderSettings& s = this->Settings;
+  const int blockLevel = s.BlockLevel < 0
+    ? BlockTable::DefaultBlockLevel(grid.GetLayout().GetFinestLevel())
+    : s.BlockLevel;
+  auto matches = [&](const BlockTable& table)
   {
-    const int blockLevel = settings.BlockLevel < 0
-      ? BlockTable::DefaultBlockLevel(grid.GetLayout().GetFinestLevel())
-      : settings.BlockLevel;
-    const BlockTable* table = walk ? &walk->GetTable() : nullptr;
-    if (table && table->GetEpsilon() == settings.Epsilon &&
-      table->GetTruncation() == settings.LevelOfDetail && table->GetBlockLevel() == blockLevel)
-      this->Walk = std::move(walk);
+    return table.GetEpsilon() == s.Epsilon && table.GetTruncation() == s.LevelOfDetail &&
+      table.GetBlockLevel() == blockLevel;
+  };
+  // What the last caster prepared for these settings, sharing one table.
+  RayPreparation& kept = this->Prepared;
+  if (reuse.Walk && matches(reuse.Walk->GetTable()))
+    kept.Walk = reuse.Walk;
+  if (reuse.Blocks && matches(reuse.Blocks->GetTable()))
+    kept.Blocks = reuse.Blocks;
+  std::shared_ptr<const BlockTable> table = kept.Walk ? kept.Walk->GetSharedTable()
+    : kept.Blocks                                     ? kept.Blocks->GetSharedTable()
+                                                      : nullptr;
+  // The direct path needs blocks to skip (dvr, mip) or to truncate block by block.
+  const bool skips = s.SkipEmptySpace &&
+    (s.Mode == RenderMode::EmissionAbsorption || s.Mode == RenderMode::MaximumIntensity);
+  const bool blocks = !incremental && s.Mode != RenderMode::Slice &&
+    (skips || (s.Epsilon > 0.0 && s.LevelOfDetail == Truncation::Blockwise));
+  if ((incremental && !kept.Walk) || (blocks && !kept.Blocks))
+  {
+    const auto start = std::chrono::steady_clock::now();
+    if (!table)
+      table = std::make_shared<const BlockTable>(grid, s.Epsilon, s.LevelOfDetail, blockLevel);
+    if (incremental)
+      kept.Walk = std::make_shared<const WalkTerms>(grid, table);
     else
-    {
-      const auto start = std::chrono::steady_clock::now();
-      this->Walk = std::make_shared<const WalkTerms>(grid,
-        std::make_shared<const BlockTable>(
-          grid, settings.Epsilon, settings.LevelOfDetail, blockLevel));
-      this->PreparationSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
+      kept.Blocks = std::make_shared<const BlockEvaluator>(grid, table);
+    this->PreparationSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+  if (incremental)
+    this->Walk = kept.Walk;
+  else if (blocks)
+    this->Blocks = kept.Blocks;
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::EvaluatePoints(const double* xyz, std::int64_t count, double* values) const
+{
+  if (this->Blocks)
+    this->Blocks->Evaluate(xyz, count, values);
+  else
+    this->Eval.Evaluate(xyz, count, values);
+}
+
+//------------------------------------------------------------------------------
+int RayCaster::EvaluateChunk(
+  const double* xyz, int count, double maxValue, double* values, char* live) const
+{
+  std::fill_n(live, count, 1);
+  const RenderSettings& s = this->Settings;
+  const bool dvr = s.Mode == RenderMode::EmissionAbsorption;
+  if (!this->Blocks || !s.SkipEmptySpace || !(dvr || s.Mode == RenderMode::MaximumIntensity))
+  {
+    this->EvaluatePoints(xyz, count, values);
+    return count;
+  }
+  // Samples in blocks that cannot contribute: transparent ones; for mip those below the maximum.
+  std::vector<int> kept;
+  const BlockTable::Block* last = nullptr;
+  bool skip = false;
+  for (int k = 0; k < count; ++k)
+  {
+    const BlockTable::Block& block = this->Blocks->BlockAt(xyz + 3 * k);
+    if (&block != last)
+    {
+      skip = dvr ? ZeroOpacity(s.Transfer, block.Min, block.Max) : block.Max <= maxValue;
+      last = &block;
+    }
+    live[k] = !skip;
+    if (!skip)
+      kept.push_back(k);
+  }
+  if (static_cast<int>(kept.size()) == count)
+  {
+    this->EvaluatePoints(xyz, count, values);
+    return count;
+  }
+  std::vector<double> points(3 * kept.size()), found(kept.size());
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    std::copy_n(xyz + 3 * kept[j], 3, &points[3 * j]);
+  this->EvaluatePoints(points.data(), static_cast<std::int64_t>(kept.size()), found.data());
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    values[kept[j]] = found[j];
+  return static_cast<int>(kept.size());
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::GradientPoints(const double* xyz, std::int64_t count, double* gradients) const
+{
+  if (this->Blocks)
+    this->Blocks->Gradient(xyz, count, gradients);
+  else
+    this->Eval.Gradient(xyz, count, gradients);
 }
 
 //------------------------------------------------------------------------------
@@ -426,7 +511,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
         }
       }
       values.resize(xyz.size() / 3);
-      this->Eval.Evaluate(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
+      this->EvaluatePoints(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
       samples += static_cast<std::int64_t>(values.size());
       for (std::size_t j = k; j < end; ++j)
       {
@@ -445,10 +530,11 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
   double previousValue = 0.0, previousT = t0;
   bool havePrevious = false;
   std::vector<double> xyz(3 * Chunk), values(Chunk), gradient(3);
+  std::vector<char> live(Chunk);
   auto gradientAt = [&](double t)
   {
     const Vec3 p = at(t);
-    this->Eval.Gradient(p.data(), 1, gradient.data());
+    this->GradientPoints(p.data(), 1, gradient.data());
     ++samples;
     return Vec3{ gradient[0], gradient[1], gradient[2] };
   };
@@ -456,7 +542,7 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
   {
     const Vec3 p = at(t);
     double v;
-    this->Eval.Evaluate(p.data(), 1, &v);
+    this->EvaluatePoints(p.data(), 1, &v);
     ++samples;
     return v;
   };
@@ -470,11 +556,12 @@ void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_
       const Vec3 p = at(std::min(t1, t0 + (static_cast<double>(first + k) + 0.5) * dt));
       std::copy(p.begin(), p.end(), &xyz[3 * k]);
     }
-    this->Eval.Evaluate(xyz.data(), n, values.data());
-    samples += n;
+    samples += this->EvaluateChunk(xyz.data(), n, maxValue, values.data(), live.data());
     for (int k = 0; k < n && result.GetAlpha() < s.TerminationOpacity; ++k)
     {
       const double t = std::min(t1, t0 + (static_cast<double>(first + k) + 0.5) * dt);
+      if (!live[k])
+        continue; // in a block that cannot contribute
       const double v = values[k];
       switch (s.Mode)
       {

@@ -18,6 +18,7 @@
 #ifndef sgRayCaster_h
 #define sgRayCaster_h
 
+#include "sgBlockEvaluator.h"
 #include "sgBlockTable.h"
 #include "sgEvaluator.h"
 #include "sgMatrix.h"
@@ -49,7 +50,7 @@ enum class EvaluationMethod
 {
   Automatic,  ///< incremental, except dvr on a regular grid with a step above
               ///< RayCaster::IncrementalStepLimit finest cells (direct)
-  Direct,     ///< every sample evaluates every kept subspace (sgEvaluator)
+  Direct,     ///< every sample evaluates the subspaces its block keeps (sgBlockEvaluator)
   Incremental ///< exact cubic pieces between plane crossings (sgRayWalker)
 };
 
@@ -83,11 +84,12 @@ struct RenderSettings
   double Ambient = 0.2, Diffuse = 0.7, Specular = 0.3, SpecularPower = 20.0;
   double TerminationOpacity = 0.99; ///< early ray termination
   EvaluationMethod Evaluation = EvaluationMethod::Automatic;
-  /// Incremental path: which subspaces Epsilon drops, per block or for the whole grid (the direct
-  /// path always drops them for the whole grid).
+  /// Which subspaces Epsilon drops, per block or for the whole grid (both paths).
   Truncation LevelOfDetail = Truncation::Blockwise;
-  bool SkipEmptySpace = true; ///< incremental path: jump over blocks that cannot contribute
-  int BlockLevel = -1;        ///< 2^BlockLevel blocks per axis; -1: BlockTable::DefaultBlockLevel
+  /// dvr and mip: jump over blocks that cannot contribute (iso and xray too on the incremental
+  /// path)
+  bool SkipEmptySpace = true;
+  int BlockLevel = -1; ///< 2^BlockLevel blocks per axis; -1: BlockTable::DefaultBlockLevel
 };
 
 /// The camera: view-projection matrix and image size.
@@ -105,15 +107,23 @@ struct RayStatistics
   double Seconds = 0.0;
 };
 
+/// What a caster prepares from the data alone: its level-of-detail table with the walker's terms
+/// (incremental path) or the blocks' evaluators (direct path). Handed to the caster of the next
+/// frame, so that camera changes rebuild nothing; a caster keeps what it does not use, so switching
+/// paths back and forth builds each once.
+struct RayPreparation
+{
+  std::shared_ptr<const WalkTerms> Walk;
+  std::shared_ptr<const BlockEvaluator> Blocks;
+};
+
 class RayCaster
 {
 public:
   /// @throws std::invalid_argument for bad settings (non-positive step, empty transfer table...).
-  /// `walk`: the level-of-detail table and walker terms of this grid from an earlier caster
-  /// (GetSharedWalkTerms), used when its tolerance, truncation and block level are the ones asked
-  /// for, so camera changes do not rebuild them.
-  RayCaster(const SparseGrid& grid, const RenderSettings& settings,
-    std::shared_ptr<const WalkTerms> walk = nullptr);
+  /// `reuse`: what an earlier caster of this grid prepared (GetPreparation), used where its
+  /// tolerance, truncation and block level are the ones asked for.
+  RayCaster(const SparseGrid& grid, const RenderSettings& settings, RayPreparation reuse = {});
 
   /// Renders `count` pixels (flat indices y * width + x), writing rgba[4k..4k+3] and depth[k];
   /// `depthLimit` (window depth per flat pixel of the image, or null) ends rays at opaque geometry.
@@ -123,11 +133,17 @@ public:
 
   double GetStepSize() const { return this->Step; }
   bool IsIncremental() const { return this->Walk != nullptr; }
-  /// The incremental path's level-of-detail table (null on the direct path).
-  const BlockTable* GetBlockTable() const { return this->Walk ? &this->Walk->GetTable() : nullptr; }
-  const std::shared_ptr<const WalkTerms>& GetSharedWalkTerms() const { return this->Walk; }
-  /// Seconds the constructor spent building the level-of-detail table and walker terms (0 when
-  /// reused or on the direct path).
+  /// The level-of-detail table the rays use (null on a direct path that needs none: no skipping
+  /// and no blockwise truncation, or slice mode).
+  const BlockTable* GetBlockTable() const
+  {
+    return this->Walk ? &this->Walk->GetTable()
+      : this->Blocks  ? &this->Blocks->GetTable()
+                      : nullptr;
+  }
+  const RayPreparation& GetPreparation() const { return this->Prepared; }
+  /// Seconds the constructor spent building the level-of-detail table and the walker's terms or
+  /// the blocks' evaluators (0 when reused or not needed).
   double GetPreparationSeconds() const { return this->PreparationSeconds; }
 
   /// Automatic evaluation uses the incremental path for dvr up to this step, in finest cells.
@@ -140,6 +156,14 @@ private:
     const float* depthLimit, RayWalker* walker, float* rgba, float* depth,
     std::int64_t& samples) const;
   void Sample(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
+  void Prepare(const SparseGrid& grid, bool incremental, const RayPreparation& reuse);
+  /// The direct path's values and gradients: under the blocks' choice where there is a table.
+  void EvaluatePoints(const double* xyz, std::int64_t count, double* values) const;
+  void GradientPoints(const double* xyz, std::int64_t count, double* gradients) const;
+  /// A chunk of samples: the values of those that may contribute (live; dvr and mip skip blocks
+  /// that are transparent or, for mip, not above `maxValue`); returns how many it evaluated.
+  int EvaluateChunk(
+    const double* xyz, int count, double maxValue, double* values, char* live) const;
   void WalkRay(
     const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
   void SliceRay(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
@@ -148,8 +172,10 @@ private:
   RenderSettings Settings;
   Evaluator Eval;
   double Step;
-  TransferFunction StepTransfer; ///< dvr: opacities per sample of one step
-  std::shared_ptr<const WalkTerms> Walk;
+  TransferFunction StepTransfer;                ///< dvr: opacities per sample of one step
+  std::shared_ptr<const WalkTerms> Walk;        ///< incremental path
+  std::shared_ptr<const BlockEvaluator> Blocks; ///< direct path with a table
+  RayPreparation Prepared;
   double PreparationSeconds = 0.0;
 };
 

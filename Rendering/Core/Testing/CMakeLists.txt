@@ -1,12 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(test_name TestCompositing TestLook TestPixelOrder TestRayDistribution TestPreview
-    TestRayWalker)
+foreach(test_name TestBlockEvaluator TestCompositing TestLook TestPixelOrder TestRayDistribution
+    TestPreview TestRayWalker)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::RenderCore GTest::gtest_main)
   gtest_discover_tests(${test_name} TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600 LABELS rendering)
 endforeach()
 # Point sets for the walker's tests on adaptive grids.
-target_include_directories(TestRayWalker PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core/Testing")
+foreach(test_name TestBlockEvaluator TestRayWalker)
+  target_include_directories(${test_name} PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core/Testing")
+endforeach()

@@ -1,0 +1,82 @@
+#include "sgBlockEvaluator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sparsegrid
+{
+
+//------------------------------------------------------------------------------
+BlockEvaluator::BlockEvaluator(const SparseGrid& grid, std::shared_ptr<const BlockTable> table)
+  : Table(std::move(table))
+  , WorldBounds(grid.GetBounds())
+{
+  const std::size_t subspaces = grid.GetLayout().GetSubspaces().size();
+  const std::vector<int>& kept = this->Table->GetKept();
+  for (const auto& [begin, end] : this->Table->GetKeptSets())
+  {
+    std::vector<bool> mask(subspaces, false);
+    for (std::int64_t k = begin; k < end; ++k)
+      mask[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])] = true;
+    this->Sets.emplace_back(grid, mask, this->Table->GetDroppedBound(), 1);
+  }
+}
+
+//------------------------------------------------------------------------------
+const BlockTable::Block& BlockEvaluator::BlockAt(const double xyz[3]) const
+{
+  const std::int64_t perAxis = this->Table->GetBlocksPerAxis();
+  std::int64_t cell[3] = { 0, 0, 0 };
+  for (int d = 0; d < 3; ++d)
+  {
+    const double lo = this->WorldBounds[2 * d], hi = this->WorldBounds[2 * d + 1];
+    const double u = (xyz[d] - lo) / (hi - lo) * static_cast<double>(perAxis);
+    if (u >= 0.0) // NaN and points below the box stay in block 0
+      cell[d] = u >= static_cast<double>(perAxis) ? perAxis - 1 : static_cast<std::int64_t>(u);
+  }
+  return this->Table->GetBlock(cell[0], cell[1], cell[2]);
+}
+
+//------------------------------------------------------------------------------
+template <class Work>
+void BlockEvaluator::ForEachRun(const double* xyz, std::int64_t count, Work&& work) const
+{
+  std::int64_t first = 0;
+  while (first < count)
+  {
+    const std::int32_t set = this->BlockAt(xyz + 3 * first).KeptSet;
+    std::int64_t last = first + 1;
+    while (last < count && this->BlockAt(xyz + 3 * last).KeptSet == set)
+      ++last;
+    work(this->Sets[static_cast<std::size_t>(set)], first, last - first);
+    first = last;
+  }
+}
+
+//------------------------------------------------------------------------------
+void BlockEvaluator::Evaluate(const double* xyz, std::int64_t count, double* values) const
+{
+  if (this->Sets.size() == 1)
+  {
+    this->Sets[0].Evaluate(xyz, count, values);
+    return;
+  }
+  this->ForEachRun(xyz, count,
+    [&](const Evaluator& eval, std::int64_t first, std::int64_t n)
+    { eval.Evaluate(xyz + 3 * first, n, values + first); });
+}
+
+//------------------------------------------------------------------------------
+void BlockEvaluator::Gradient(const double* xyz, std::int64_t count, double* gradients) const
+{
+  if (this->Sets.size() == 1)
+  {
+    this->Sets[0].Gradient(xyz, count, gradients);
+    return;
+  }
+  this->ForEachRun(xyz, count,
+    [&](const Evaluator& eval, std::int64_t first, std::int64_t n)
+    { eval.Gradient(xyz + 3 * first, n, gradients + 3 * first); });
+}
+
+} // namespace sparsegrid
