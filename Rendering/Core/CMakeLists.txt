@@ -11,6 +11,7 @@ add_library(sgrender STATIC
   sgPreview.cxx
   sgRayCaster.cxx
   sgRayDistribution.cxx
+  sgRayModes.cxx
   sgRayWalker.cxx
   sgTransferFunction.cxx)
 add_library(SparseGrid::RenderCore ALIAS sgrender)

@@ -2,6 +2,7 @@
 
 #include "sgParallel.h"
 #include "sgRayDistribution.h"
+#include "sgRayModes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -82,23 +83,6 @@ bool MeetPlane(const Plane& plane, const PixelRay& r, double t0, double t1, doub
   return t >= t0 && t <= t1;
 }
 
-/// Ambient + diffuse colour plus specular highlight with a headlight (light along the view).
-std::array<double, 3> Shade(const RenderSettings& s, const std::array<double, 3>& color,
-  const Vec3& gradient, const Vec3& view)
-{
-  const double g = std::sqrt(Dot(gradient, gradient));
-  if (!(g > 0.0))
-  {
-    return { color[0] * (s.Ambient + s.Diffuse), color[1] * (s.Ambient + s.Diffuse),
-      color[2] * (s.Ambient + s.Diffuse) };
-  }
-  // Two-sided: the normal faces the viewer.
-  const double cosine = std::abs(Dot(gradient, view)) / g;
-  const double diffuse = s.Ambient + s.Diffuse * cosine;
-  const double specular = s.Specular * std::pow(cosine, s.SpecularPower);
-  return { color[0] * diffuse + specular, color[1] * diffuse + specular,
-    color[2] * diffuse + specular };
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -233,48 +217,6 @@ void RayCaster::EvaluatePoints(const double* xyz, std::int64_t count, double* va
 }
 
 //------------------------------------------------------------------------------
-int RayCaster::EvaluateChunk(
-  const double* xyz, int count, double maxValue, double* values, char* live) const
-{
-  std::fill_n(live, count, 1);
-  const RenderSettings& s = this->Settings;
-  const bool dvr = s.Mode == RenderMode::EmissionAbsorption;
-  if (!this->Blocks || !s.SkipEmptySpace || !(dvr || s.Mode == RenderMode::MaximumIntensity))
-  {
-    this->EvaluatePoints(xyz, count, values);
-    return count;
-  }
-  // Samples in blocks that cannot contribute: transparent ones; for mip those below the maximum.
-  std::vector<int> kept;
-  const BlockTable::Block* last = nullptr;
-  bool skip = false;
-  for (int k = 0; k < count; ++k)
-  {
-    const BlockTable::Block& block = this->Blocks->BlockAt(xyz + 3 * k);
-    if (&block != last)
-    {
-      skip = dvr ? ZeroOpacity(s.Transfer, block.Min, block.Max) : block.Max <= maxValue;
-      last = &block;
-    }
-    live[k] = !skip;
-    if (!skip)
-      kept.push_back(k);
-  }
-  if (static_cast<int>(kept.size()) == count)
-  {
-    this->EvaluatePoints(xyz, count, values);
-    return count;
-  }
-  std::vector<double> points(3 * kept.size()), found(kept.size());
-  for (std::size_t j = 0; j < kept.size(); ++j)
-    std::copy_n(xyz + 3 * kept[j], 3, &points[3 * j]);
-  this->EvaluatePoints(points.data(), static_cast<std::int64_t>(kept.size()), found.data());
-  for (std::size_t j = 0; j < kept.size(); ++j)
-    values[kept[j]] = found[j];
-  return static_cast<int>(kept.size());
-}
-
-//------------------------------------------------------------------------------
 void RayCaster::GradientPoints(const double* xyz, std::int64_t count, double* gradients) const
 {
   if (this->Blocks)
@@ -326,87 +268,6 @@ void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std:
 }
 
 //------------------------------------------------------------------------------
-struct RayCaster::Ray
-{
-  const RayCamera& Camera;
-  Vec3 Near, D;  ///< p(t) = Near + t D, t in [0, 1] from the near to the far plane
-  double Length; ///< |D|
-  double T0, T1; ///< the part inside the box and before opaque geometry
-  Vec3 View;     ///< unit vector towards the viewer
-
-  Vec3 At(double t) const { return { Near[0] + t * D[0], Near[1] + t * D[1], Near[2] + t * D[2] }; }
-  float WindowDepth(double t) const
-  {
-    const Vec3 p = this->At(t);
-    const Vec3 clip = Transform(this->Camera.ViewProjection, p[0], p[1], p[2]);
-    return static_cast<float>(std::min(1.0, std::max(0.0, 0.5 * (clip[2] + 1.0))));
-  }
-};
-
-/// What a ray accumulates front to back (premultiplied colour, opacity, the window depth of the
-/// first contribution), and the finishes of the modes that do not composite: one for the direct
-/// and the incremental path. Positions are ray parameters t.
-class RayCaster::Accumulator
-{
-public:
-  Accumulator(const Ray& ray, float* rgba, float* depth)
-    : R(ray)
-    , Rgba(rgba)
-    , Depth(depth)
-  {
-  }
-
-  /// Adds colour `c` with opacity `a` at `t`, behind what is there.
-  void Composite(const std::array<double, 3>& c, double a, double t)
-  {
-    const double weight = (1.0 - this->Alpha) * a;
-    for (int k = 0; k < 3; ++k)
-      this->Color[k] += weight * c[k];
-    this->Alpha += weight;
-    if (!this->DepthSet && a > 0.0)
-    {
-      *this->Depth = this->R.WindowDepth(t);
-      this->DepthSet = true;
-    }
-  }
-  double GetAlpha() const { return this->Alpha; }
-  /// Stores the composited colour.
-  void Finish() const { StoreColor(this->Color, this->Alpha, this->Rgba); }
-  /// Maximum intensity: the transfer function's colour of the maximum `value`, found at `t`.
-  void FinishMaximum(const TransferFunction& tf, double value, double t) const
-  {
-    const auto c = Lookup(tf, value);
-    const double a = std::min(1.0, c[3]);
-    const double premultiplied[3] = { a * c[0], a * c[1], a * c[2] };
-    *this->Depth = this->R.WindowDepth(t);
-    StoreColor(premultiplied, a, this->Rgba);
-  }
-  /// X-ray: grey 1 - exp(-scale * integral), at the depth where the ray enters the volume (`t`).
-  void FinishXRay(double scale, double integral, double t) const
-  {
-    const float intensity = static_cast<float>(1.0 - std::exp(-scale * std::max(0.0, integral)));
-    std::fill_n(this->Rgba, 4, intensity);
-    *this->Depth = this->R.WindowDepth(t);
-  }
-
-private:
-  /// Clamped float RGBA of a premultiplied colour.
-  static void StoreColor(const double color[3], double alpha, float* rgba)
-  {
-    for (int k = 0; k < 3; ++k)
-      rgba[k] = static_cast<float>(std::min(1.0, std::max(0.0, color[k])));
-    rgba[3] = static_cast<float>(std::min(1.0, std::max(0.0, alpha)));
-  }
-
-  const Ray& R;
-  float* Rgba;
-  float* Depth;
-  double Color[3] = { 0, 0, 0 };
-  double Alpha = 0.0;
-  bool DepthSet = false;
-};
-
-//------------------------------------------------------------------------------
 void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& inverse,
   std::int64_t pixel, const float* depthLimit, RayWalker* walker, float* rgba, float* depthOut,
   std::int64_t& samples) const
@@ -423,7 +284,7 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
   const Vec3& d = r.D;
   const double length = r.Length;
   const Vec3 view = { -d[0] / length, -d[1] / length, -d[2] / length };
-  const Ray ray{ camera, nearPoint, d, length, t0, t1, view };
+  const RaySegment ray{ camera, nearPoint, d, length, t0, t1, view };
   if (this->Settings.Mode == RenderMode::Slice)
     this->SliceRay(ray, rgba, depthOut, samples);
   else if (walker)
@@ -433,7 +294,8 @@ void RayCaster::CastRay(const RayCamera& camera, const std::array<double, 16>& i
 }
 
 //------------------------------------------------------------------------------
-void RayCaster::SliceRay(const Ray& ray, float* rgba, float* depthOut, std::int64_t& samples) const
+void RayCaster::SliceRay(
+  const RaySegment& ray, float* rgba, float* depthOut, std::int64_t& samples) const
 {
   double t;
   if (!MeetPlane(
@@ -446,336 +308,303 @@ void RayCaster::SliceRay(const Ray& ray, float* rgba, float* depthOut, std::int6
   const double value = this->Eval.Evaluate(p[0], p[1], p[2]);
   ++samples;
   const auto c = Lookup(this->Settings.Transfer, value);
-  Accumulator result(ray, rgba, depthOut);
+  RayAccumulator result(ray, rgba, depthOut);
   result.Composite({ c[0], c[1], c[2] }, 1.0, t);
   result.Finish();
 }
 
 //------------------------------------------------------------------------------
-void RayCaster::Sample(const Ray& ray, float* rgba, float* depthOut, std::int64_t& samples) const
+/// The direct path's positions are ray parameters t; its samples are clamped to the box (on the
+/// faces they must not round to outside, where the grid is 0).
+class RayCaster::DirectProbe
 {
-  const Vec3& nearPoint = ray.Near;
-  const Vec3& d = ray.D;
-  const Vec3& view = ray.View;
-  const double length = ray.Length, t0 = ray.T0, t1 = ray.T1;
-  const Bounds& b = this->Grid.GetBounds();
-  const RenderSettings& s = this->Settings;
-  const TransferFunction& tf = s.Transfer;
-  // Samples on the box faces must not round to outside (where the grid is 0).
-  auto at = [&](double t)
+public:
+  DirectProbe(const RayCaster& caster, const RaySegment& ray, std::int64_t& samples)
+    : Ray(ray)
+    , Start(ray.T0)
+    , Caster(caster)
+    , Samples(samples)
   {
-    Vec3 p = ray.At(t);
+  }
+  double RayParameter(double t) const { return t; }
+  Vec3 At(double t) const
+  {
+    const Bounds& b = this->Caster.Grid.GetBounds();
+    Vec3 p = this->Ray.At(t);
     for (int a = 0; a < 3; ++a)
       p[a] = std::min(b[2 * a + 1], std::max(b[2 * a], p[a]));
     return p;
-  };
-  Accumulator result(ray, rgba, depthOut);
-  if (s.Mode == RenderMode::XRay)
-  {
-    // Exact for the piecewise cubic along the ray: 2-point Gauss-Legendre between the crossings of
-    // the planes x_k = m 2^-L, L the finest level the step resolves (the grid's level by default).
-    const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
-    const int level = std::min(this->Grid.GetLayout().GetFinestLevel(),
-      std::max(1, static_cast<int>(std::ceil(std::log2(smallest / this->Step)))));
-    const double cells = std::ldexp(1.0, level);
-    std::vector<double> cuts = { t0, t1 };
-    for (int a = 0; a < 3; ++a)
-    {
-      if (d[a] == 0.0)
-        continue;
-      const double extent = b[2 * a + 1] - b[2 * a];
-      const double u0 = (at(t0)[a] - b[2 * a]) / extent * cells;
-      const double u1 = (at(t1)[a] - b[2 * a]) / extent * cells;
-      for (double m = std::ceil(std::min(u0, u1)); m <= std::floor(std::max(u0, u1)); m += 1.0)
-      {
-        const double t = (b[2 * a] + m / cells * extent - nearPoint[a]) / d[a];
-        if (t > t0 && t < t1)
-          cuts.push_back(t);
-      }
-    }
-    std::sort(cuts.begin(), cuts.end());
-    const double r = 0.5 / std::sqrt(3.0);
-    double integral = 0.0;
-    std::vector<double> xyz, values;
-    for (std::size_t k = 0; k + 1 < cuts.size(); k += Chunk / 2)
-    {
-      const std::size_t end = std::min(cuts.size() - 1, k + Chunk / 2);
-      xyz.clear();
-      for (std::size_t j = k; j < end; ++j)
-      {
-        const double mid = 0.5 * (cuts[j] + cuts[j + 1]), half = cuts[j + 1] - cuts[j];
-        for (double t : { mid - r * half, mid + r * half })
-        {
-          const Vec3 p = at(t);
-          xyz.insert(xyz.end(), p.begin(), p.end());
-        }
-      }
-      values.resize(xyz.size() / 3);
-      this->EvaluatePoints(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
-      samples += static_cast<std::int64_t>(values.size());
-      for (std::size_t j = k; j < end; ++j)
-      {
-        const std::size_t i = 2 * (j - k);
-        integral += 0.5 * (cuts[j + 1] - cuts[j]) * (values[i] + values[i + 1]);
-      }
-    }
-    result.FinishXRay(s.XRayScale, integral * length, t0);
-    return;
   }
-
-  const double dt = this->Step / length;
-  const std::int64_t count = static_cast<std::int64_t>(std::ceil((t1 - t0) / dt));
-  const TransferFunction& stepTransfer = this->StepTransfer;
-  double maxValue = -INFINITY, maxT = t0;
-  double previousValue = 0.0, previousT = t0;
-  bool havePrevious = false;
-  std::vector<double> xyz(3 * Chunk), values(Chunk), gradient(3);
-  std::vector<char> live(Chunk);
-  auto gradientAt = [&](double t)
+  Vec3 GradientAt(double t) const
   {
-    const Vec3 p = at(t);
-    this->GradientPoints(p.data(), 1, gradient.data());
-    ++samples;
-    return Vec3{ gradient[0], gradient[1], gradient[2] };
-  };
-  auto valueAt = [&](double t)
+    const Vec3 p = this->At(t);
+    Vec3 g;
+    this->Caster.GradientPoints(p.data(), 1, g.data());
+    ++this->Samples;
+    return g;
+  }
+  double ValueAt(double t) const
   {
-    const Vec3 p = at(t);
+    const Vec3 p = this->At(t);
     double v;
-    this->EvaluatePoints(p.data(), 1, &v);
-    ++samples;
+    this->Caster.EvaluatePoints(p.data(), 1, &v);
+    ++this->Samples;
     return v;
-  };
-
-  for (std::int64_t first = 0; first < count && result.GetAlpha() < s.TerminationOpacity;
-       first += Chunk)
-  {
-    const int n = static_cast<int>(std::min<std::int64_t>(Chunk, count - first));
-    for (int k = 0; k < n; ++k)
-    {
-      const Vec3 p = at(std::min(t1, t0 + (static_cast<double>(first + k) + 0.5) * dt));
-      std::copy(p.begin(), p.end(), &xyz[3 * k]);
-    }
-    samples += this->EvaluateChunk(xyz.data(), n, maxValue, values.data(), live.data());
-    for (int k = 0; k < n && result.GetAlpha() < s.TerminationOpacity; ++k)
-    {
-      const double t = std::min(t1, t0 + (static_cast<double>(first + k) + 0.5) * dt);
-      if (!live[k])
-        continue; // in a block that cannot contribute
-      const double v = values[k];
-      switch (s.Mode)
-      {
-        case RenderMode::EmissionAbsorption:
-        {
-          const auto c = Lookup(stepTransfer, v);
-          if (c[3] <= 0.0)
-            break;
-          const double a = c[3];
-          std::array<double, 3> rgb = { c[0], c[1], c[2] };
-          if (s.Shade)
-            rgb = Shade(s, rgb, gradientAt(t), view);
-          result.Composite(rgb, a, t);
-          break;
-        }
-        case RenderMode::MaximumIntensity:
-          if (v > maxValue)
-          {
-            maxValue = v;
-            maxT = t;
-          }
-          break;
-        case RenderMode::IsoSurfaces:
-        {
-          if (havePrevious)
-          {
-            // Every crossing in (previousT, t], nearest first, refined by bisection.
-            std::vector<std::pair<double, const IsoSurface*>> hits;
-            for (const IsoSurface& iso : s.Surfaces)
-            {
-              const double a0 = previousValue - iso.Value, a1 = v - iso.Value;
-              if ((a0 < 0.0) == (a1 < 0.0))
-                continue;
-              double lo = previousT, hi = t, flo = a0;
-              for (int iteration = 0; iteration < 24; ++iteration)
-              {
-                const double mid = 0.5 * (lo + hi);
-                const double fm = valueAt(mid) - iso.Value;
-                if ((fm < 0.0) == (flo < 0.0))
-                {
-                  lo = mid;
-                  flo = fm;
-                }
-                else
-                  hi = mid;
-              }
-              hits.emplace_back(0.5 * (lo + hi), &iso);
-            }
-            std::sort(hits.begin(), hits.end(),
-              [](const auto& x, const auto& y) { return x.first < y.first; });
-            for (const auto& hit : hits)
-            {
-              if (result.GetAlpha() >= s.TerminationOpacity)
-                break;
-              const auto rgb = Shade(s, hit.second->Color, gradientAt(hit.first), view);
-              result.Composite(rgb, hit.second->Opacity, hit.first);
-            }
-          }
-          previousValue = v;
-          previousT = t;
-          havePrevious = true;
-          break;
-        }
-        case RenderMode::XRay:
-        case RenderMode::Slice: // neither samples here
-          break;
-      }
-    }
   }
-  if (s.Mode != RenderMode::MaximumIntensity)
-    result.Finish();
-  else if (maxValue != -INFINITY)
-    result.FinishMaximum(tf, maxValue, maxT);
+
+  const RaySegment& Ray;
+  const double Start;
+
+private:
+  const RayCaster& Caster;
+  std::int64_t& Samples;
+};
+
+/// The walker's positions are world distances w along the unit direction (t = w / |D|).
+class RayCaster::WalkProbe
+{
+public:
+  WalkProbe(const RayCaster& caster, const RaySegment& ray)
+    : Ray(ray)
+    , Origin{ ray.Near[0], ray.Near[1], ray.Near[2] }
+    , Direction{ ray.D[0] / ray.Length, ray.D[1] / ray.Length, ray.D[2] / ray.Length }
+    , Start(ray.T0 * ray.Length)
+    , End(ray.T1 * ray.Length)
+    , Caster(caster)
+  {
+  }
+  double RayParameter(double w) const { return w / this->Ray.Length; }
+  Vec3 GradientAt(double w) const
+  {
+    const double p[3] = { this->Origin[0] + w * this->Direction[0],
+      this->Origin[1] + w * this->Direction[1], this->Origin[2] + w * this->Direction[2] };
+    Vec3 g;
+    this->Caster.Eval.Gradient(p, 1, g.data());
+    return g;
+  }
+
+  const RaySegment& Ray;
+  const double Origin[3], Direction[3];
+  const double Start, End;
+
+private:
+  const RayCaster& Caster;
+};
+
+//------------------------------------------------------------------------------
+template <class Mode>
+int RayCaster::EvaluateChunk(
+  const double* xyz, int count, const Mode& mode, double* values, char* live) const
+{
+  std::fill_n(live, count, 1);
+  if (!this->Blocks || !Mode::SkipsSamples)
+  {
+    this->EvaluatePoints(xyz, count, values);
+    return count;
+  }
+  // Only the samples in blocks that can contribute.
+  std::vector<int> kept;
+  const BlockTable::Block* last = nullptr;
+  bool skip = false;
+  for (int k = 0; k < count; ++k)
+  {
+    const BlockTable::Block& block = this->Blocks->BlockAt(xyz + 3 * k);
+    if (&block != last)
+    {
+      skip = mode.Skips(block);
+      last = &block;
+    }
+    live[k] = !skip;
+    if (!skip)
+      kept.push_back(k);
+  }
+  if (static_cast<int>(kept.size()) == count)
+  {
+    this->EvaluatePoints(xyz, count, values);
+    return count;
+  }
+  std::vector<double> points(3 * kept.size()), found(kept.size());
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    std::copy_n(xyz + 3 * kept[j], 3, &points[3 * j]);
+  this->EvaluatePoints(points.data(), static_cast<std::int64_t>(kept.size()), found.data());
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    values[kept[j]] = found[j];
+  return static_cast<int>(kept.size());
 }
 
 //------------------------------------------------------------------------------
-void RayCaster::WalkRay(
-  const Ray& ray, RayWalker& walker, float* rgba, float* depthOut, std::int64_t& samples) const
+template <class Mode>
+void RayCaster::SampleSteps(
+  const DirectProbe& probe, const Steps& steps, Mode& mode, std::int64_t& samples) const
+{
+  std::vector<double> xyz(3 * Chunk), values(Chunk);
+  std::vector<char> live(Chunk);
+  for (std::int64_t first = 0; first < steps.Count; first += Chunk)
+  {
+    const int n = static_cast<int>(std::min<std::int64_t>(Chunk, steps.Count - first));
+    for (int k = 0; k < n; ++k)
+    {
+      const Vec3 p = probe.At(steps.At(first + k));
+      std::copy(p.begin(), p.end(), &xyz[3 * k]);
+    }
+    samples += this->EvaluateChunk(xyz.data(), n, mode, values.data(), live.data());
+    for (int k = 0; k < n; ++k)
+      if (live[k] && !mode.Sample(steps.At(first + k), values[k]))
+        return;
+  }
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::IntegrateCells(
+  const DirectProbe& probe, XRayMode<DirectProbe>& mode, std::int64_t& samples) const
+{
+  // Exact for the piecewise cubic along the ray: 2-point Gauss-Legendre between the crossings of
+  // the planes x_k = m 2^-L, L the finest level the step resolves (the grid's level by default).
+  const RaySegment& ray = probe.Ray;
+  const Bounds& b = this->Grid.GetBounds();
+  const double t0 = ray.T0, t1 = ray.T1;
+  const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  const int level = std::min(this->Grid.GetLayout().GetFinestLevel(),
+    std::max(1, static_cast<int>(std::ceil(std::log2(smallest / this->Step)))));
+  const double cells = std::ldexp(1.0, level);
+  std::vector<double> cuts = { t0, t1 };
+  for (int a = 0; a < 3; ++a)
+  {
+    if (ray.D[a] == 0.0)
+      continue;
+    const double extent = b[2 * a + 1] - b[2 * a];
+    const double u0 = (probe.At(t0)[a] - b[2 * a]) / extent * cells;
+    const double u1 = (probe.At(t1)[a] - b[2 * a]) / extent * cells;
+    for (double m = std::ceil(std::min(u0, u1)); m <= std::floor(std::max(u0, u1)); m += 1.0)
+    {
+      const double t = (b[2 * a] + m / cells * extent - ray.Near[a]) / ray.D[a];
+      if (t > t0 && t < t1)
+        cuts.push_back(t);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  const double r = 0.5 / std::sqrt(3.0);
+  std::vector<double> xyz, values;
+  for (std::size_t k = 0; k + 1 < cuts.size(); k += Chunk / 2)
+  {
+    const std::size_t end = std::min(cuts.size() - 1, k + Chunk / 2);
+    xyz.clear();
+    for (std::size_t j = k; j < end; ++j)
+    {
+      const double mid = 0.5 * (cuts[j] + cuts[j + 1]), half = cuts[j + 1] - cuts[j];
+      for (double t : { mid - r * half, mid + r * half })
+      {
+        const Vec3 p = probe.At(t);
+        xyz.insert(xyz.end(), p.begin(), p.end());
+      }
+    }
+    values.resize(xyz.size() / 3);
+    this->EvaluatePoints(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
+    samples += static_cast<std::int64_t>(values.size());
+    for (std::size_t j = k; j < end; ++j)
+    {
+      const std::size_t i = 2 * (j - k);
+      mode.Interval(cuts[j + 1] - cuts[j], values[i], values[i + 1]);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::Sample(
+  const RaySegment& ray, float* rgba, float* depthOut, std::int64_t& samples) const
 {
   const RenderSettings& s = this->Settings;
-  const TransferFunction& tf = s.Transfer;
-  // World distance w along the unit direction; ray parameter t = w / Length.
-  const double origin[3] = { ray.Near[0], ray.Near[1], ray.Near[2] };
-  const double direction[3] = { ray.D[0] / ray.Length, ray.D[1] / ray.Length,
-    ray.D[2] / ray.Length };
-  const double w0 = ray.T0 * ray.Length, w1 = ray.T1 * ray.Length;
-  auto gradientAt = [&](double w)
-  {
-    const double p[3] = { origin[0] + w * direction[0], origin[1] + w * direction[1],
-      origin[2] + w * direction[2] };
-    Vec3 g;
-    this->Eval.Gradient(p, 1, g.data());
-    return g;
-  };
-  const bool skipping = s.SkipEmptySpace;
-  auto never = [](const BlockTable::Block&) { return false; };
-  Accumulator result(ray, rgba, depthOut);
-
+  const DirectProbe probe(*this, ray, samples);
+  RayAccumulator result(ray, rgba, depthOut);
+  const Steps steps(ray.T0, ray.T1, this->Step / ray.Length);
   switch (s.Mode)
   {
-    case RenderMode::XRay:
+    case RenderMode::EmissionAbsorption:
     {
-      double integral = 0.0;
-      samples += walker.Walk(origin, direction, w0, w1, never,
-        [&](double, double h, const Cubic& c)
-        {
-          integral += IntegrateCubic(c, h);
-          return true;
-        });
-      result.FinishXRay(s.XRayScale, integral, w0 / ray.Length);
-      return;
+      EmissionAbsorptionMode<DirectProbe> mode(s, this->StepTransfer, steps, probe, result);
+      this->SampleSteps(probe, steps, mode, samples);
+      mode.Finish();
+      break;
     }
     case RenderMode::MaximumIntensity:
     {
-      double best = -INFINITY, bestW = w0;
-      auto below = [&](const BlockTable::Block& block) { return skipping && block.Max <= best; };
-      samples += walker.Walk(origin, direction, w0, w1, below,
-        [&](double w, double h, const Cubic& c)
-        {
-          double where;
-          const double m = CubicMaximum(c, h, where);
-          if (m > best)
-          {
-            best = m;
-            bestW = w + where;
-          }
-          return true;
-        });
-      if (best != -INFINITY)
-        result.FinishMaximum(tf, best, bestW / ray.Length);
-      return;
+      MaximumIntensityMode<DirectProbe> mode(s, probe, result);
+      this->SampleSteps(probe, steps, mode, samples);
+      mode.Finish();
+      break;
     }
     case RenderMode::IsoSurfaces:
     {
-      auto missed = [&](const BlockTable::Block& block)
-      {
-        if (!skipping)
-          return false;
-        for (const IsoSurface& iso : s.Surfaces)
-          if (!(iso.Value < block.Min || iso.Value > block.Max))
-            return false;
-        return true;
-      };
-      double end = -INFINITY, endValue = 0.0;
-      std::vector<std::pair<double, const IsoSurface*>> hits;
-      samples += walker.Walk(origin, direction, w0, w1, missed,
-        [&](double w, double h, const Cubic& c)
-        {
-          // A piece after a gap (or the first) starts on the side it is on.
-          const double before = w == end ? endValue : c[0];
-          hits.clear();
-          for (const IsoSurface& iso : s.Surfaces)
-          {
-            double roots[4];
-            const int n = CubicRoots(c, iso.Value, h, before - iso.Value, roots);
-            for (int k = 0; k < n; ++k)
-              hits.emplace_back(w + roots[k], &iso);
-          }
-          std::sort(hits.begin(), hits.end(),
-            [](const auto& x, const auto& y) { return x.first < y.first; });
-          for (const auto& hit : hits)
-          {
-            result.Composite(Shade(s, hit.second->Color, gradientAt(hit.first), ray.View),
-              hit.second->Opacity, hit.first / ray.Length);
-            if (result.GetAlpha() >= s.TerminationOpacity)
-              return false;
-          }
-          end = w + h;
-          endValue = EvaluateCubic(c, h);
-          return true;
-        });
+      IsoSurfacesMode<DirectProbe> mode(s, probe, result);
+      this->SampleSteps(probe, steps, mode, samples);
+      mode.Finish();
       break;
     }
+    case RenderMode::XRay:
+    {
+      XRayMode<DirectProbe> mode(s, probe, result);
+      this->IntegrateCells(probe, mode, samples);
+      mode.Finish(ray.Length);
+      break;
+    }
+    case RenderMode::Slice: // SliceRay
+      break;
+  }
+}
+
+//------------------------------------------------------------------------------
+template <class Mode>
+void RayCaster::WalkWith(
+  const WalkProbe& probe, RayWalker& walker, Mode& mode, std::int64_t& samples) const
+{
+  samples += walker.Walk(
+    probe.Origin, probe.Direction, probe.Start, probe.End,
+    [&](const BlockTable::Block& block) { return mode.Skips(block); },
+    [&](double w, double h, const Cubic& c) { return mode.Piece(w, h, c); });
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::WalkRay(const RaySegment& ray, RayWalker& walker, float* rgba, float* depthOut,
+  std::int64_t& samples) const
+{
+  const RenderSettings& s = this->Settings;
+  const WalkProbe probe(*this, ray);
+  RayAccumulator result(ray, rgba, depthOut);
+  switch (s.Mode)
+  {
     case RenderMode::EmissionAbsorption:
     {
-      // The same sample positions as the direct path: w0 + (k + 1/2) step, the last clamped to w1.
-      const double step = this->Step;
-      const std::int64_t count = static_cast<std::int64_t>(std::ceil((w1 - w0) / step));
-      const TransferFunction& stepTransfer = this->StepTransfer;
-      auto position = [&](std::int64_t k)
-      { return std::min(w1, w0 + (static_cast<double>(k) + 0.5) * step); };
-      std::int64_t k = 0;
-      auto transparent = [&](const BlockTable::Block& block)
-      { return skipping && ZeroOpacity(tf, block.Min, block.Max); };
-      samples += walker.Walk(origin, direction, w0, w1, transparent,
-        [&](double w, double h, const Cubic& c)
-        {
-          // Samples in skipped blocks before this piece contribute nothing.
-          k = std::max(k, static_cast<std::int64_t>(std::floor((w - w0) / step - 0.5)) - 1);
-          while (k < count && position(k) < w)
-            ++k;
-          const double end = w + h;
-          const bool last = end >= w1;
-          for (; k < count && (position(k) < end || last); ++k)
-          {
-            const double at = position(k);
-            const auto rgbaAt = Lookup(stepTransfer, EvaluateCubic(c, at - w));
-            if (rgbaAt[3] <= 0.0)
-              continue;
-            std::array<double, 3> rgb = { rgbaAt[0], rgbaAt[1], rgbaAt[2] };
-            if (s.Shade)
-              rgb = Shade(s, rgb, gradientAt(at), ray.View);
-            result.Composite(rgb, rgbaAt[3], at / ray.Length);
-            if (result.GetAlpha() >= s.TerminationOpacity)
-              return false;
-          }
-          return true;
-        });
+      // The same sample positions as the direct path, in world distances.
+      const Steps steps(probe.Start, probe.End, this->Step);
+      EmissionAbsorptionMode<WalkProbe> mode(s, this->StepTransfer, steps, probe, result);
+      this->WalkWith(probe, walker, mode, samples);
+      mode.Finish();
+      break;
+    }
+    case RenderMode::MaximumIntensity:
+    {
+      MaximumIntensityMode<WalkProbe> mode(s, probe, result);
+      this->WalkWith(probe, walker, mode, samples);
+      mode.Finish();
+      break;
+    }
+    case RenderMode::IsoSurfaces:
+    {
+      IsoSurfacesMode<WalkProbe> mode(s, probe, result);
+      this->WalkWith(probe, walker, mode, samples);
+      mode.Finish();
+      break;
+    }
+    case RenderMode::XRay:
+    {
+      XRayMode<WalkProbe> mode(s, probe, result);
+      this->WalkWith(probe, walker, mode, samples);
+      mode.Finish(1.0);
       break;
     }
     case RenderMode::Slice: // never walks (SliceRay)
       break;
   }
-  result.Finish();
 }
 
 //------------------------------------------------------------------------------

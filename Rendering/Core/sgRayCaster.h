@@ -117,6 +117,11 @@ struct RayPreparation
   std::shared_ptr<const BlockEvaluator> Blocks;
 };
 
+struct RaySegment;
+struct Steps;
+template <class Probe>
+class XRayMode;
+
 class RayCaster
 {
 public:
@@ -150,23 +155,33 @@ public:
   static constexpr double IncrementalStepLimit = 2.0;
 
 private:
-  struct Ray;
-  class Accumulator;
+  class DirectProbe;
+  class WalkProbe;
   void CastRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
     const float* depthLimit, RayWalker* walker, float* rgba, float* depth,
     std::int64_t& samples) const;
-  void Sample(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
+  /// The direct path: samples at the steps (X-ray: Gauss-Legendre points between the planes).
+  void Sample(const RaySegment& ray, float* rgba, float* depth, std::int64_t& samples) const;
+  template <class Mode>
+  void SampleSteps(
+    const DirectProbe& probe, const Steps& steps, Mode& mode, std::int64_t& samples) const;
+  void IntegrateCells(
+    const DirectProbe& probe, XRayMode<DirectProbe>& mode, std::int64_t& samples) const;
+  /// A chunk of samples: the values of those that may contribute (live: not in a block that the
+  /// mode skips); returns how many it evaluated.
+  template <class Mode>
+  int EvaluateChunk(
+    const double* xyz, int count, const Mode& mode, double* values, char* live) const;
+  /// The incremental path: the mode integrates the walker's exact cubic pieces.
+  void WalkRay(const RaySegment& ray, RayWalker& walker, float* rgba, float* depth,
+    std::int64_t& samples) const;
+  template <class Mode>
+  void WalkWith(const WalkProbe& probe, RayWalker& walker, Mode& mode, std::int64_t& samples) const;
+  void SliceRay(const RaySegment& ray, float* rgba, float* depth, std::int64_t& samples) const;
   void Prepare(const SparseGrid& grid, bool incremental, const RayPreparation& reuse);
   /// The direct path's values and gradients: under the blocks' choice where there is a table.
   void EvaluatePoints(const double* xyz, std::int64_t count, double* values) const;
   void GradientPoints(const double* xyz, std::int64_t count, double* gradients) const;
-  /// A chunk of samples: the values of those that may contribute (live; dvr and mip skip blocks
-  /// that are transparent or, for mip, not above `maxValue`); returns how many it evaluated.
-  int EvaluateChunk(
-    const double* xyz, int count, double maxValue, double* values, char* live) const;
-  void WalkRay(
-    const Ray& ray, RayWalker& walker, float* rgba, float* depth, std::int64_t& samples) const;
-  void SliceRay(const Ray& ray, float* rgba, float* depth, std::int64_t& samples) const;
 
   SparseGrid Grid;
   RenderSettings Settings;
