@@ -41,11 +41,11 @@ struct BlockRanges
   std::vector<double> Lo, Hi;
 };
 
-/// Replaces the hats of one axis by the 2^B blocks: each block takes the range of the hats whose
-/// support meets it.
-void ReduceAxis(const BlockRanges& in, int axis, int level, int B, BlockRanges& out)
+/// Replaces the hats of one axis by its `m` block entries: each takes the range of the hats whose
+/// support meets its block (m = 2^B for a level above B; 1 for the boundary level, whose two hats
+/// meet every block).
+void ReduceAxis(const BlockRanges& in, int axis, int level, int B, std::int64_t m, BlockRanges& out)
 {
-  const std::int64_t m = std::int64_t(1) << B;
   out.Dims = in.Dims;
   out.Dims[axis] = m;
   const std::size_t total = static_cast<std::size_t>(out.Dims[0] * out.Dims[1] * out.Dims[2]);
@@ -75,8 +75,10 @@ void ReduceAxis(const BlockRanges& in, int axis, int level, int B, BlockRanges& 
     }
 }
 
-/// The ranges of a subspace on all blocks of level B (x fastest): finest axis first, so the work
-/// is about the subspace's size plus the number of blocks.
+/// The ranges of a subspace per block of level B, finest axis first, so the work is about the
+/// subspace's size: axes of levels above B become 2^B blocks, the boundary level one entry for
+/// all, and axes of levels 1..B keep their hats, each the only one meeting its blocks
+/// (RangeIndex).
 void SubspaceRanges(
   const double* alpha, const Subspace& sub, int B, BlockRanges& result, BlockRanges& scratch)
 {
@@ -87,9 +89,18 @@ void SubspaceRanges(
   std::sort(axes.begin(), axes.end(), [&](int a, int b) { return sub.Level[a] > sub.Level[b]; });
   for (int axis : axes)
   {
-    ReduceAxis(result, axis, sub.Level[axis], B, scratch);
+    const int l = sub.Level[axis];
+    if (l >= 1 && l <= B)
+      continue;
+    ReduceAxis(result, axis, l, B, l == 0 ? 1 : std::int64_t(1) << B, scratch);
     std::swap(result, scratch);
   }
+}
+
+/// Where block k (of 2^B) of an axis of level l finds its range in SubspaceRanges' result.
+std::int64_t RangeIndex(int l, std::int64_t k, int B)
+{
+  return l == 0 ? 0 : l <= B ? (k >> (B - l)) >> 1 : k;
 }
 
 /// Blocks [first, last] of 2^B per axis whose interior the support of hat j of 1D level l meets.
@@ -115,14 +126,30 @@ template <class Visit>
 void ForEachBlockRange(
   const double* alpha, const Subspace& sub, int B, RangeScratch& scratch, Visit&& visit)
 {
+  const std::int64_t m = std::int64_t(1) << B;
   if (sub.IsComplete())
   {
+    const BlockRanges& r = scratch.Ranges;
     SubspaceRanges(alpha, sub, B, scratch.Ranges, scratch.Reduced);
-    for (std::size_t b = 0; b < scratch.Ranges.Lo.size(); ++b)
-      visit(b, scratch.Ranges.Lo[b], scratch.Ranges.Hi[b]);
+    std::array<std::vector<std::int64_t>, 3> index; // per axis: block -> entry of r, strided
+    const std::int64_t stride[3] = { 1, r.Dims[0], r.Dims[0] * r.Dims[1] };
+    for (int d = 0; d < 3; ++d)
+      for (std::int64_t k = 0; k < m; ++k)
+        index[d].push_back(RangeIndex(sub.Level[d], k, B) * stride[d]);
+    for (std::int64_t z = 0, b = 0; z < m; ++z)
+      for (std::int64_t y = 0; y < m; ++y)
+      {
+        const std::int64_t yz =
+          index[1][static_cast<std::size_t>(y)] + index[2][static_cast<std::size_t>(z)];
+        for (std::int64_t x = 0; x < m; ++x, ++b)
+        {
+          const std::size_t k =
+            static_cast<std::size_t>(yz + index[0][static_cast<std::size_t>(x)]);
+          visit(static_cast<std::size_t>(b), r.Lo[k], r.Hi[k]);
+        }
+      }
     return;
   }
-  const std::int64_t m = std::int64_t(1) << B;
   const double none = std::numeric_limits<double>::infinity();
   if (scratch.Lo.size() != static_cast<std::size_t>(m * m * m))
   {
@@ -266,10 +293,19 @@ std::vector<double> CornerValues(const SparseGrid& grid, int B, int threads)
             : wb[2 * d] + (wb[2 * d + 1] - wb[2 * d]) * std::ldexp(static_cast<double>(c[d]), -B);
       }
   std::vector<double> values(static_cast<std::size_t>(corners * corners * corners), 0.0);
-  const std::unique_ptr<SparseGrid> coarse = grid.IsRegular() ? nullptr : CoarsePart(grid, B);
-  if (grid.IsRegular() || coarse)
-    Evaluator(coarse ? *coarse : grid, 0.0, threads)
-      .Evaluate(xyz.data(), static_cast<std::int64_t>(values.size()), values.data());
+  const std::int64_t count = static_cast<std::int64_t>(values.size());
+  if (grid.IsRegular())
+  {
+    // Only the subspaces of levels <= B in every axis: the others vanish at the corners.
+    const auto& subspaces = grid.GetLayout().GetSubspaces();
+    std::vector<bool> coarse(subspaces.size());
+    for (std::size_t s = 0; s < subspaces.size(); ++s)
+      coarse[s] =
+        std::max({ subspaces[s].Level[0], subspaces[s].Level[1], subspaces[s].Level[2] }) <= B;
+    Evaluator(grid, coarse, 0.0, threads).Evaluate(xyz.data(), count, values.data());
+  }
+  else if (const std::unique_ptr<SparseGrid> coarse = CoarsePart(grid, B))
+    Evaluator(*coarse, 0.0, threads).Evaluate(xyz.data(), count, values.data());
   return values;
 }
 
