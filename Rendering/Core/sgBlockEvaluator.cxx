@@ -13,12 +13,13 @@ BlockEvaluator::BlockEvaluator(const SparseGrid& grid, std::shared_ptr<const Blo
 {
   const std::size_t subspaces = grid.GetLayout().GetSubspaces().size();
   const std::vector<int>& kept = this->Table->GetKept();
+  const double dropped = this->Table->GetDroppedBound(); // a scan of every block
   for (const auto& [begin, end] : this->Table->GetKeptSets())
   {
     std::vector<bool> mask(subspaces, false);
     for (std::int64_t k = begin; k < end; ++k)
       mask[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])] = true;
-    this->Sets.emplace_back(grid, mask, this->Table->GetDroppedBound(), 1);
+    this->Sets.emplace_back(grid, mask, dropped, 1);
   }
 }
 

@@ -334,20 +334,24 @@ BlockSums SumBlockRanges(const SparseGrid& grid, const std::vector<std::vector<b
       BlockSums mine{ std::vector<double>(blocks, 0.0), std::vector<double>(blocks, 0.0),
         std::vector<std::array<int, 3>>(blocks, { 0, 0, 0 }) };
       RangeScratch scratch;
+      std::vector<char> keptIn(detailKept.size()); // per detail block, for this subspace
       for (std::int64_t s = first; s < last; ++s)
       {
         const std::size_t si = static_cast<std::size_t>(s);
         const Subspace& sub = subspaces[si];
         const bool coarse = std::max({ sub.Level[0], sub.Level[1], sub.Level[2] }) <= B;
         bool matters = !sub.IsComplete();
-        for (const std::vector<bool>& kept : detailKept)
-          matters = matters || kept[si] != coarse;
+        for (std::size_t d = 0; d < detailKept.size(); ++d)
+        {
+          keptIn[d] = detailKept[d][si];
+          matters = matters || detailKept[d][si] != coarse;
+        }
         if (!matters)
           continue;
         ForEachBlockRange(alpha, sub, B, scratch,
           [&](std::size_t b, double lo, double hi)
           {
-            const bool kept = detailKept[parentOf[b]][si];
+            const bool kept = keptIn[parentOf[b]];
             if (kept && !coarse)
             {
               mine.Low[b] += std::min(0.0, lo);
