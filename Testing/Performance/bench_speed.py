@@ -7,7 +7,7 @@ Writes results/speed.json and results/speed_*.png:
   equal_error  for xray, dvr and iso on the galaxy scene: the frame time each path needs to come
                within 1/255 of the exact image (direct: the coarsest step that reaches it);
   lod          frame time and image error over an eps sweep, global vs blockwise truncation;
-  level16      (--full) a level-16 scene at 512x512: time to the 6.25 % preview and the final frame.
+The level-16 scene is measured by bench_deep.py.
 All times on one thread unless said; medians of --repeat runs.
 Usage: bench_speed.py [--full | --tiny] [--repeat N] [--out DIR]
 """
@@ -255,34 +255,6 @@ def footprint(level, size, repeat):
     return result
 
 
-def level16(size):
-    """Emission-absorption of the level-16 galaxy on both cores: the largest eps whose image stays
-    within 2/255 of eps = 0 (checked on 1024 of the preview's rays), then the time to the 6.25 %
-    preview and to the final frame at that eps, with the level-of-detail table built first."""
-    start = time.perf_counter()
-    grid = sparsegrid.scene("galaxy", 16)
-    entry = {"size": list(size), "level": 16, "build_seconds": time.perf_counter() - start, "step_cells": 16.0}
-    matrix = camera_matrix(*size)
-    common = dict(options("dvr"), evaluation="incremental", step=16.0 * cell(grid), threads=0)
-    order = sparsegrid.pixel_order(*size)
-    preview = order[: len(order) // 16]
-    check = preview[:1024]
-    exact = frame(grid, matrix, size, 1, pixels=check, **common)[1]
-    for eps in (1e-1, 3e-2, 1e-2, 3e-3, 1e-3):
-        if difference_255(frame(grid, matrix, size, 1, pixels=check, eps=eps, **common)[1], exact) <= 2.0:
-            break
-    entry["eps"] = eps
-    start = time.perf_counter()
-    entry["preview_seconds"] = frame(grid, matrix, size, 1, pixels=preview, eps=eps, **common)[0]
-    entry["preview_with_table_seconds"] = time.perf_counter() - start
-    entry["final_seconds"] = frame(grid, matrix, size, 1, eps=eps, **common)[0]
-    print(
-        f"level 16: eps {eps:g}, preview {entry['preview_seconds']:.1f} s, final {entry['final_seconds']:.1f} s",
-        flush=True,
-    )
-    return entry
-
-
 def plot(report, out):
     import matplotlib
 
@@ -334,7 +306,7 @@ def plot(report, out):
 def main(argv=None):
     args, mode = bu.parse_mode(
         __doc__.splitlines()[0],
-        "larger images and the level-16 scene",
+        "larger images",
         argv,
         options=lambda parser: parser.add_argument("--repeat", type=int, default=3),
     )
@@ -356,8 +328,6 @@ def main(argv=None):
             "footprint": footprint(level, image, repeat),
         }
     )
-    if mode == "full":
-        report["level16"] = level16((512, 512))
     report["other_processes_cpu_share"] = bu.other_cpu_share(start)
     bu.write_results(report, args.out, "speed.json")
     plot(report, args.out)

@@ -29,6 +29,7 @@ SECTIONS = [
     "9. Interaction",
     "10. Adaptive grids",
     "11. Walker before and after",
+    "12. Deep grids",
 ]
 
 
@@ -119,7 +120,7 @@ class Report:
 
 
 # ---------------------------------------------------------------------------------------------
-def headline(uniform, levels, speed=None, core=None):
+def headline(uniform, levels, speed=None, core=None, deep=None):
     """The few numbers the README quotes."""
     lines = []
     if speed:
@@ -142,13 +143,8 @@ def headline(uniform, levels, speed=None, core=None):
                 f"- **At equal error** (within 1/255 of the exact image, level-12 galaxy) the incremental and "
                 f"level-of-detail paths are faster than the best direct render by: {', '.join(gains)}."
             )
-        if speed.get("level16"):
-            l16 = speed["level16"]
-            lines.append(
-                f"- **Level 16** (full grid 65535^3) at {l16['size'][0]}x{l16['size'][1]} on this machine's "
-                f"cores: 6.25 % preview in {sec(l16['preview_seconds'])}, final frame in "
-                f"{sec(l16['final_seconds'])} (eps {num(l16['eps'])}, within 2/255 of eps = 0)."
-            )
+    if deep:
+        lines += deep_headline(deep)
     if core:
         lines += core_headline(core)
     if uniform:
@@ -476,16 +472,6 @@ def section_speed(r, data):
             for e in fp["rows"]
         ]
         r.add(*table(["scene", "kept up to level", "frame", "speed-up", "max difference (1/255)"], rows))
-    l16 = data.get("level16")
-    if l16:
-        r.add(
-            "### A level-16 scene",
-            "",
-            f"Galaxy at level 16 (full grid 65535^3), {l16['size'][0]}x{l16['size'][1]}, eps {num(l16['eps'])} "
-            f"(within 2/255 of eps = 0 on the preview rays): 6.25 % preview in {sec(l16['preview_seconds'])}, "
-            f"final frame in {sec(l16['final_seconds'])}.",
-            "",
-        )
     r.image("speed.png", "speed against error")
 
 
@@ -966,6 +952,157 @@ def section_walker(r, data):
     r.image("walker.png", "walker regression: direct / incremental by look, and after / before")
 
 
+DEEP_CASES = (
+    ("preview", "(a) first 6.25 % of the rays, table included"),
+    ("whole", "(b) whole image"),
+    ("exact", "(c) exact (eps 0) whole image"),
+)
+
+
+def met_text(goal):
+    return f"<= {goal['at_most_units']:g} units: {'met' if goal['met'] else '**not met**'}"
+
+
+def deep_headline(data):
+    """Level 16's goals in units of VTK's still render, from bench_deep.py."""
+    l16, unit = data["level16"], data["unit"]
+    auto, goals = l16["paths"]["auto"], l16["goals"]
+    w, h = l16["image"]
+    exact = auto["exact"]
+    return [
+        f"- **Level {l16['level']}** (galaxy, {auto['points']} coefficients, {w}x{h}, eps {num(data['eps'])}, "
+        f"auto took the {l16['auto_took']} path): the first 6.25 % of the rays with the table in "
+        f"{sec(auto['preview']['seconds'])} ({auto['preview']['units']:.1f} units, goal {met_text(goals['preview'])}), "
+        f"the whole image in {sec(auto['whole']['seconds'])} ({auto['whole']['units']:.0f} units, goal "
+        f"{met_text(goals['whole'])}), the exact frame in {sec(exact['seconds'])}"
+        + (" (estimated)" if exact["estimated"] else "")
+        + f"; a unit is VTK's fixed-point still render of a {unit['n']}^3 resample, {sec(unit['render_s'])}."
+    ]
+
+
+def deep_cell(e):
+    """Seconds and units of one render entry, the table's part, and whether it was estimated."""
+    text = f"{sec(e['seconds'])} = {e['units']:.1f} units (table {sec(e['table_seconds'])})"
+    if e["estimated"]:
+        text += f", estimated from {e['pilot_rays']} rays"
+    return text
+
+
+def deep_row(level, entry, frames):
+    """A row of the deeper levels' table: what the child measured, or why there is nothing."""
+    for reason in ("skipped", "refused"):
+        if reason in entry:
+            return [level, size(entry["expected_coefficient_bytes"]), f"{reason}: {entry[reason]}", "", "", ""]
+    if "failed" in entry:
+        last = entry["failed"].strip().splitlines()[-1:] or ["?"]
+        return [level, size(entry["expected_coefficient_bytes"]), f"**failed**: {last[0][:200]}", "", "", ""]
+    first, second = frames["first"], frames["second"]
+    return [
+        level,
+        f"{size(entry['coefficient_bytes'])} ({entry['points']} points)",
+        sec(entry["build_seconds"]),
+        size(entry["peak_rss_bytes"]),
+        f"{sec(first['seconds'])} = {first['units']:.1f} units (table {sec(first['table_seconds'])}, "
+        f"{first['evaluation']})",
+        f"{sec(second['ray_seconds'])} = {second['ray_units']:.1f} units",
+    ]
+
+
+def section_deep(r, data):
+    r.add(f"## {SECTIONS[11]}", "")
+    if data is None:
+        r.add(NOT_MEASURED + " (`results/deep.json`, from `bench_deep.py`)", "")
+        return
+    unit, l16 = data["unit"], data["level16"]
+    paths, goals = l16["paths"], l16["goals"]
+    auto = paths["auto"]
+    w, h = l16["image"]
+    r.add(source_line(data, "deep.json"), "")
+    transfer = data["transfer"]
+    same = ""
+    if "error_vs_auto_whole" in unit:
+        same = (
+            f" Its image and the sparse grid's whole image (b, auto) differ by RMS "
+            f"{unit['error_vs_auto_whole']['rms']:.1f} (0..255): the same view, less the detail the resample loses."
+        )
+    r.add(
+        f"**The unit**: VTK's `vtkFixedPointVolumeRayCastMapper` still render of the level-{unit['level']} "
+        f"galaxy resampled to {unit['n']}^3 {unit['dtype']} ({size(unit['array_bytes'])}), "
+        f"{unit['image'][0]}x{unit['image'][1]}, sample distance {num(unit['sample_distance'])} (the project's "
+        f"default step), median of {unit['repeat']} renders after the first: **{sec(unit['render_s'])}** (first "
+        f"render {sec(unit['first_render_s'])}). Every render here: emission-absorption with bench_speed.py's "
+        f"table over ({num(transfer['range'][0])}, {num(transfer['range'][1])}), unit distance "
+        f"{num(transfer['unit_distance'])}, the tests' camera, {data['ranks']} rank x all cores.{same}",
+        "",
+    )
+    r.add(f"### Level {l16['level']}, {w}x{h}, eps {num(data['eps'])}", "")
+    r.add(
+        f"Galaxy with boundary hats: {auto['points']} coefficients ({size(auto['coefficient_bytes'])}), built in "
+        f"{sec(auto['build_seconds'])}; default step {num(auto['whole']['step'])}. Wall time of a fresh "
+        "`sparsegrid.render` call, which builds the level-of-detail table (its part in brackets), and in units. "
+        f"`auto` took the **{l16['auto_took']}** path. An exact frame marked estimated took longer than "
+        f"{sec(data['exact_budget_s']) if data.get('exact_budget_s') else 'the budget'} by the estimate of its "
+        "pilot (the first rays of the progressive order, table included), which it reports.",
+        "",
+    )
+    rows = []
+    for name, label in DEEP_CASES:
+        goal = met_text(goals[name]) if name in goals else "reported"
+        rows.append([label] + [deep_cell(paths[p][name]) for p in ("auto", "incremental", "direct")] + [goal])
+    rows.append(["peak RSS"] + [size(paths[p]["peak_rss_bytes"]) for p in ("auto", "incremental", "direct")] + [""])
+    r.add(*table(["case", f"auto ({l16['auto_took']})", "incremental", "direct", "goal (auto)"], rows))
+    iw, ih = data["deep_image"]
+    r.add(
+        f"### Deeper: {iw}x{ih}, eps {num(data['eps'])}, auto",
+        "",
+        f"Each level in a child process of its own (peak RSS is its own; level {l16['level']}'s is the auto "
+        "child above, which also rendered these frames). First frame: a fresh call, table included; second "
+        "frame: its rays only, since a renderer keeps the table across frames.",
+        "",
+    )
+    rows = [deep_row(l16["level"], auto, auto["deep_frames"])]
+    rows += [deep_row(e["level"], e, e) for e in data["deep"]]
+    r.add(*table(["level", "coefficients", "build", "peak RSS", "first frame", "second frame"], rows))
+    if data["mode"] == "standard":
+        r.add("Level 20 is measured by `bench_deep.py --full` only (its build alone takes many minutes).", "")
+    r.add(deep_meaning(data), "")
+    r.image("deep.png", "level 16 in units against the goals, and deeper levels")
+
+
+def deep_meaning(data):
+    """A sentence of what the numbers say: the goals, where the preview's time goes, and the cost per level."""
+    l16 = data["level16"]
+    auto, goals = l16["paths"]["auto"], l16["goals"]
+    preview = auto["preview"]
+    names = {"preview": "the 6.25 % preview (table included)", "whole": "the whole image"}
+    verdict = " and ".join(
+        f"{names[name]} in {g['units']:.1f} units (goal at most {g['at_most_units']:g}: "
+        f"{'met' if g['met'] else 'not met'})"
+        for name, g in goals.items()
+    )
+    text = (
+        f"What it means: at level {l16['level']}, with auto on the {l16['auto_took']} path, the sparse grid "
+        f"renders {verdict}, a unit being VTK's still render of a resample; the level-of-detail table is "
+        f"{100 * preview['table_seconds'] / preview['seconds']:.0f} % of the "
+        f"preview's time and {100 * auto['whole']['table_seconds'] / auto['whole']['seconds']:.0f} % of the "
+        "whole image's"
+    )
+    measured = [e for e in data["deep"] if "first" in e]
+    if measured:
+        top = measured[-1]
+        levels = top["level"] - l16["level"]
+        base = auto["deep_frames"]
+        text += (
+            f"; from level {l16['level']} to {top['level']} the coefficients grow "
+            f"{top['coefficient_bytes'] / auto['coefficient_bytes']:.1f}x, the build "
+            f"{top['build_seconds'] / auto['build_seconds']:.1f}x, the first frame "
+            f"{top['first']['seconds'] / base['first']['seconds']:.1f}x and the second frame's rays "
+            f"{top['second']['ray_seconds'] / base['second']['ray_seconds']:.1f}x over {levels} "
+            + ("level" if levels == 1 else "levels")
+        )
+    return text + "."
+
+
 def section_multihost(r, data):
     r.add(f"## {SECTIONS[7]}", "")
     if data is None:
@@ -1264,8 +1401,8 @@ def main(argv=None):
         "",
     )
     speed, core = load(args.results, "speed.json"), load(args.results, "core.json")
-    interaction = load(args.results, "interaction.json")
-    top = headline(uniform, levels, speed, core) + interaction_headline(interaction)
+    interaction, deep = load(args.results, "interaction.json"), load(args.results, "deep.json")
+    top = headline(uniform, levels, speed, core, deep) + interaction_headline(interaction)
     if top:
         r.add("## Headline", "", *top, "")
     section_uniform(r, uniform)
@@ -1279,6 +1416,7 @@ def main(argv=None):
     section_interaction(r, interaction)
     section_adaptive(r, load(args.results, "adaptive.json"))
     section_walker(r, load(args.results, "walker.json"))
+    section_deep(r, deep)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")

@@ -332,6 +332,7 @@ SECTION_HEADINGS = [
     "## 5. Preview quality",
     "## 6. Sparse grid evaluation",
     "## 11. Walker before and after",
+    "## 12. Deep grids",
 ]
 
 
@@ -459,3 +460,66 @@ def test_walker_benchmark_writes_its_results(tmp_path):
     text = report_text(tmp_path, tmp_path / "report.md")
     assert "## 11. Walker before and after" in text and "| default (transparent up to the median) |" in text
     assert "compiled against the cores of d4df335" in text
+
+
+def test_deep_benchmark_writes_its_results(tmp_path):
+    import sparsegrid
+
+    run("bench_deep.py", tmp_path, "--tiny")
+    report = json.loads((tmp_path / "deep.json").read_text())
+    check_header(report, "deep grids")
+    assert finite_numbers(report)
+    assert report["ranks"] == 1 and report["threads"] == 0 and report["eps"] == 0.03
+    assert report["transfer"]["unit_distance"] == 0.05 and report["transfer"]["range"] == [0.0, 1.0]
+    unit = report["unit"]
+    assert unit["repeat"] == 3 and len(unit["render_times_s"]) == 3 and unit["first_render_s"] > 0
+    assert unit["render_s"] == statistics.median(unit["render_times_s"]) > 0
+    assert unit["dtype"] == "float" and unit["array_bytes"] == unit["n"] ** 3 * 4
+    assert unit["sample_distance"] == unit["step"] > 0 and unit["peak_rss_bytes"] > 0
+    assert 0 < unit["error_vs_auto_whole"]["rms"] < 255  # the same view: both images show the scene
+    l16 = report["level16"]
+    paths, (w, h) = l16["paths"], l16["image"]
+    assert sorted(paths) == ["auto", "direct", "incremental"] and l16["auto_took"] in ("incremental", "direct")
+    rays = {"preview": w * h // 16, "whole": w * h, "exact": w * h}
+    for evaluation, entry in paths.items():
+        assert entry["coefficient_bytes"] == entry["points"] * 8 and entry["build_seconds"] > 0
+        assert entry["peak_rss_bytes"] >= entry["peak_rss_after_build_bytes"] > 0
+        for name, count in rays.items():
+            e = entry[name]
+            # auto takes one path for every case (it depends on the step, not on eps or the rays).
+            assert e["evaluation"] == (l16["auto_took"] if evaluation == "auto" else evaluation), (evaluation, name)
+            assert e["rays"] == count and e["samples"] > 0 and e["ray_seconds"] > 0 and e["table_seconds"] >= 0
+            assert e["units"] == e["seconds"] / unit["render_s"]
+            assert e["ray_units"] == e["ray_seconds"] / unit["render_s"]
+            if e["estimated"]:
+                assert name == "exact" and evaluation != "auto" and e["pilot_rays"] == max(1, w * h // 256)
+                assert e["seconds"] >= e["pilot_seconds"] > 0
+            else:
+                assert e["seconds"] >= e["ray_seconds"] + e["table_seconds"]
+        # The tiny budget is 0: the explicit paths' exact frames are the pilots' estimates.
+        assert entry["exact"]["estimated"] == (evaluation != "auto")
+    goals = l16["goals"]
+    assert {name: g["at_most_units"] for name, g in goals.items()} == {"preview": 4.0, "whole": 45.0}
+    for name, g in goals.items():
+        assert g["units"] == paths["auto"][name]["units"] and g["met"] == (g["units"] <= g["at_most_units"])
+    frames = [paths["auto"]["deep_frames"]] + [e for e in report["deep"] if "first" in e]
+    assert [e["level"] for e in report["deep"]] == [8, sparsegrid.MAX_LEVEL]
+    measured, skipped = report["deep"]
+    assert measured["coefficient_bytes"] == measured["points"] * 8 == measured["expected_coefficient_bytes"]
+    assert measured["peak_rss_bytes"] >= measured["peak_rss_after_build_bytes"] > 0 and measured["build_seconds"] > 0
+    for f in frames:
+        assert f["image"] == report["deep_image"] and f["eps"] == report["eps"]
+        for name in ("first", "second"):
+            e = f[name]
+            assert e["rays"] == f["image"][0] * f["image"][1] and not e["estimated"]
+            assert e["evaluation"] in ("incremental", "direct") and e["seconds"] >= e["ray_seconds"] > 0
+            assert e["units"] == e["seconds"] / unit["render_s"]
+    # The memory check comes before building: the deepest level's coefficients never fit.
+    assert "first" not in skipped and skipped["expected_coefficient_bytes"] > skipped["mem_total_bytes"]
+    assert skipped["skipped"].startswith("its coefficients need")
+    assert (tmp_path / "deep.png").stat().st_size > 1000
+    text = report_text(tmp_path, tmp_path / "report.md")
+    assert "## 12. Deep grids" in text and "| (a) first 6.25 % of the rays, table included |" in text
+    assert f"`auto` took the **{l16['auto_took']}** path" in text
+    assert f"| {sparsegrid.MAX_LEVEL} | " in text and "| skipped: its coefficients need" in text
+    assert f"- **Level {l16['level']}** (galaxy, {paths['auto']['points']} coefficients" in text
