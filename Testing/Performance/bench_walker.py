@@ -347,7 +347,9 @@ def plot(report, path):
     walker_ax.set_xticks(range(len(values)), labels, fontsize=7)
     walker_ax.axhline(1.0, color="k", lw=0.8)
     walker_ax.set_ylabel("per-ray time after / before")
-    walker_ax.set_title(f"walker of this tree against {report['walker']['base']} (1 thread)", fontsize=10)
+    w = report["walker"]
+    after = "this tree" if w["after"] == "working tree" else w["after"]
+    walker_ax.set_title(f"cores of {after} against {w['base']} (1 thread)", fontsize=10)
     m = report["machine"]
     fig.suptitle(f"Walker regression ({report['mode']} mode) on {m['cpu']}, {m['usable_cores']} cores", fontsize=11)
     fig.tight_layout()
