@@ -45,6 +45,17 @@ std::vector<float> DepthLimits(const py::object& depthLimit, int width, int heig
 
 void BindRendering(py::module_& m)
 {
+  // The docstring names the modes from sgRayCaster.h's table.
+  const std::string modes = "mode: " + RenderModeChoices() + " (RENDER_MODES); ";
+  static const std::string renderDoc =
+    "Ray-cast `grid` for a camera given by its row-major world->clip matrix. Returns (rgba, depth, "
+    "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom. " +
+    modes +
+    "step: the sample distance in world units (0: the smallest box side / 256; sgrender.py's "
+    "--step counts finest mesh widths instead); slice: the plane of mode slice as (origin, "
+    "normal) (default: through the box's centre, normal to z). evaluation: auto, direct or "
+    "incremental; lod: how eps drops subspaces on the incremental path (blockwise or global); "
+    "skip_empty: jump over blocks that cannot contribute.";
   m.def(
     "render",
     [](const SparseGrid& grid,
@@ -148,15 +159,7 @@ void BindRendering(py::module_& m)
     py::arg("shade") = false, py::arg("threads") = 0, py::arg("pixels") = py::none(),
     py::arg("depth_limit") = py::none(), py::arg("evaluation") = "auto",
     py::arg("lod") = "blockwise", py::arg("skip_empty") = true, py::arg("block_level") = -1,
-    py::arg("slice") = py::none(),
-    "Ray-cast `grid` for a camera given by its row-major world->clip matrix. Returns (rgba, depth, "
-    "stats): premultiplied RGBA (H, W, 4) and window depth (H, W), row 0 at the bottom. "
-    "mode: dvr, xray, mip, iso or slice; step: the sample distance in world units (0: the "
-    "smallest box side / 256; sgrender.py's --step counts finest mesh widths instead); "
-    "slice: the plane of mode slice as (origin, normal) "
-    "(default: through the box's centre, normal to z). "
-    "evaluation: auto, direct or incremental; lod: how eps drops subspaces on the incremental path "
-    "(blockwise or global); skip_empty: jump over blocks that cannot contribute.");
+    py::arg("slice") = py::none(), renderDoc.c_str());
 
   m.def(
     "pixel_order",
@@ -333,4 +336,14 @@ void BindRendering(py::module_& m)
         "random" };
     });
   m.attr("DEFAULT_SELECTION") = SelectionName(DefaultSelection);
+  // sgRayCaster.h's table of render modes, entry i the mapper's SetRenderMode(i): the names
+  // (render's mode, SetRenderModeByName, --mode) and the labels of ParaView's Render Mode menu.
+  py::tuple names(RenderModeTable.size()), labels(RenderModeTable.size());
+  for (std::size_t i = 0; i < RenderModeTable.size(); ++i)
+  {
+    names[i] = RenderModeTable[i].Name;
+    labels[i] = RenderModeTable[i].Label;
+  }
+  m.attr("RENDER_MODES") = names;
+  m.attr("RENDER_MODE_LABELS") = labels;
 }

@@ -41,6 +41,20 @@
 vtkStandardNewMacro(vtkSparseGridRayCastMapper);
 vtkCxxSetObjectMacro(vtkSparseGridRayCastMapper, Controller, vtkMultiProcessController);
 
+// The VTK-style constants are the core's modes, in the order of sparsegrid::RenderModeTable (their
+// names and the ParaView plugin's menu come from there).
+static_assert(vtkSparseGridRayCastMapper::EMISSION_ABSORPTION ==
+  static_cast<int>(sparsegrid::RenderMode::EmissionAbsorption));
+static_assert(vtkSparseGridRayCastMapper::XRAY == static_cast<int>(sparsegrid::RenderMode::XRay));
+static_assert(vtkSparseGridRayCastMapper::MAXIMUM_INTENSITY ==
+  static_cast<int>(sparsegrid::RenderMode::MaximumIntensity));
+static_assert(vtkSparseGridRayCastMapper::ISO_SURFACES ==
+  static_cast<int>(sparsegrid::RenderMode::IsoSurfaces));
+static_assert(vtkSparseGridRayCastMapper::SLICE == static_cast<int>(sparsegrid::RenderMode::Slice));
+static_assert(static_cast<std::size_t>(vtkSparseGridRayCastMapper::SLICE) + 1 ==
+    sparsegrid::RenderModeTable.size(),
+  "a constant for every mode of sparsegrid::RenderModeTable");
+
 namespace
 {
 double SecondsSince(std::chrono::steady_clock::time_point start)
@@ -187,8 +201,8 @@ double* vtkSparseGridRayCastMapper::GetBounds()
 void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  const char* modes[] = { "dvr", "xray", "mip", "iso", "slice" };
-  os << indent << "RenderMode: " << modes[this->RenderMode] << "\n";
+  os << indent << "RenderMode: "
+     << sparsegrid::RenderModeName(static_cast<sparsegrid::RenderMode>(this->RenderMode)) << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance << "\n";
   os << indent << "Epsilon: " << this->Epsilon << "\n";
   os << indent << "Evaluation: " << this->Evaluation << "\n";

@@ -74,7 +74,8 @@ public:
   /// SetRenderMode sets the matching BlendMode and SetBlendMode the matching RenderMode.
   void SetRenderMode(int mode);
   vtkGetMacro(RenderMode, int);
-  /// By name: dvr, xray, mip, iso, slice. Returns false (with an error) for another name.
+  /// By name, as sparsegrid::RenderModeTable (sgRayCaster.h) lists them: dvr, xray, mip, iso,
+  /// slice. Returns false (with an error listing them) for another name.
   bool SetRenderModeByName(const char* name);
   ///@}
 

@@ -14,6 +14,7 @@ import os
 import sys
 import time
 
+from sparsegrid import RENDER_MODE_LABELS, RENDER_MODES
 from sparsegrid.cli import EVALUATIONS, LEVELS_OF_DETAIL, parse, report, world_step
 
 # paraview.simple's name of the reader proxy for each reader class (from the proxies' labels).
@@ -22,13 +23,8 @@ READERS = {
     "vtkSGppReader": "SGppGridReader",
     "vtkTasmanianReader": "TasmanianGridReader",
 }
-MODES = {
-    "dvr": "Emission-Absorption",
-    "xray": "X-Ray",
-    "mip": "Maximum Intensity",
-    "iso": "Iso-Surfaces",
-    "slice": "Slice",
-}
+# The Render Mode menu's label of each --mode (the core's table, as the plugin's XML).
+MODE_LABELS = dict(zip(RENDER_MODES, RENDER_MODE_LABELS))
 
 
 def main(argv=None):
@@ -81,7 +77,7 @@ def main(argv=None):
     volume.LookupTable = lut
     volume.ScalarOpacityFunction = opacity
     volume.ScalarOpacityUnitDistance = box / 40.0
-    volume.SparseGridRenderMode = MODES[args.mode]
+    volume.SparseGridRenderMode = MODE_LABELS[args.mode]
     volume.SparseGridSampleDistance = world_step(args.step, image)
     volume.SparseGridEpsilon = args.epsilon
     volume.SparseGridEvaluation = EVALUATIONS.index(args.evaluation)

@@ -10,13 +10,12 @@ import json
 import math
 import os
 
-from . import MAX_LEVEL, MIN_LEVEL, look, scene_names, selection_names, vtkSparseGridImage
+from . import MAX_LEVEL, MIN_LEVEL, RENDER_MODES, look, scene_names, selection_names, vtkSparseGridImage
 from ._outputs import write_text
 
 # The description both scripts' --help shows.
 DESCRIPTION = "Render a sparse grid with the parallel progressive ray caster, on any number of MPI ranks."
 
-RENDER_MODES = ("dvr", "xray", "mip", "iso", "slice")
 MAX_SIZE = 16384  # pixels per side
 MAX_THREADS = 1024  # the mapper's own bound (it would clamp silently)
 MAX_PREVIEWS = 100  # each preview is one pass and one image

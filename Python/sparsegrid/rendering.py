@@ -16,12 +16,10 @@ from vtkmodules.vtkRenderingCore import (
 )
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from . import look
+from . import RENDER_MODES, look
 from .SparseGridRendering import vtkSparseGridRayCastMapper
 from ._outputs import atomic_output
 from ._vtk import from_image
-
-MODES = ("dvr", "xray", "mip", "iso", "slice")
 
 
 def default_property(lo, hi, box_size, start=None, colormap="cool-to-warm"):
@@ -79,8 +77,8 @@ class Scene:
         the plane (origin, normal) of mode "slice" (default: through the box's centre, normal to z),
         coloured over the whole value range; `view`: the camera's (azimuth, elevation) in degrees
         from the default view down the z axis."""
-        if mode not in MODES:
-            raise ValueError(f"unknown mode '{mode}'; choose one of {', '.join(MODES)}")
+        if mode not in RENDER_MODES:
+            raise ValueError(f"unknown mode '{mode}'; choose one of {', '.join(RENDER_MODES)}")
         self.mapper = vtkSparseGridRayCastMapper()
         if controller is not None:
             self.mapper.SetController(controller)

@@ -99,20 +99,33 @@ EvaluationMethod EvaluationMethodFromName(const std::string& name)
 }
 
 //------------------------------------------------------------------------------
+std::string RenderModeChoices()
+{
+  std::string names;
+  for (std::size_t i = 0; i < RenderModeTable.size(); ++i)
+  {
+    names += i == 0 ? "" : i + 1 == RenderModeTable.size() ? " or " : ", ";
+    names += RenderModeTable[i].Name;
+  }
+  return names;
+}
+
+//------------------------------------------------------------------------------
 RenderMode RenderModeFromName(const std::string& name)
 {
-  if (name == "dvr")
-    return RenderMode::EmissionAbsorption;
-  if (name == "xray")
-    return RenderMode::XRay;
-  if (name == "mip")
-    return RenderMode::MaximumIntensity;
-  if (name == "iso")
-    return RenderMode::IsoSurfaces;
-  if (name == "slice")
-    return RenderMode::Slice;
-  throw std::invalid_argument(
-    "unknown render mode '" + name + "'; choose dvr, xray, mip, iso or slice");
+  for (const RenderModeEntry& entry : RenderModeTable)
+    if (name == entry.Name)
+      return entry.Mode;
+  throw std::invalid_argument("unknown render mode '" + name + "'; choose " + RenderModeChoices());
+}
+
+//------------------------------------------------------------------------------
+const char* RenderModeName(RenderMode mode)
+{
+  const auto index = static_cast<std::size_t>(mode);
+  if (index >= RenderModeTable.size())
+    throw std::invalid_argument("no render mode " + std::to_string(index));
+  return RenderModeTable[index].Name;
 }
 
 //------------------------------------------------------------------------------

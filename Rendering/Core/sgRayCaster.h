@@ -28,6 +28,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace sparsegrid
@@ -42,8 +43,49 @@ enum class RenderMode
   Slice ///< the plane RenderSettings::Slice, opaque, coloured by the transfer function's colours
 };
 
-/// @throws std::invalid_argument listing the valid names: dvr, xray, mip, iso, slice.
+/// One render mode as the interfaces name it.
+struct RenderModeEntry
+{
+  RenderMode Mode;
+  const char* Name;  ///< for SetRenderModeByName, sparsegrid.render and --mode
+  const char* Label; ///< the short description ParaView's Render Mode menu shows
+};
+
+/// The one table of render modes, in the order of the enum (entry i is RenderMode i). Every other
+/// list derives from it: the mapper's names and constants, sparsegrid.RENDER_MODES and
+/// RENDER_MODE_LABELS; the ParaView plugin's enumeration is checked against it (test_plugin_xml).
+inline constexpr std::array<RenderModeEntry, 5> RenderModeTable = { {
+  { RenderMode::EmissionAbsorption, "dvr", "Emission-Absorption" },
+  { RenderMode::XRay, "xray", "X-Ray" },
+  { RenderMode::MaximumIntensity, "mip", "Maximum Intensity" },
+  { RenderMode::IsoSurfaces, "iso", "Iso-Surfaces" },
+  { RenderMode::Slice, "slice", "Slice" },
+} };
+
+namespace detail
+{
+constexpr bool InEnumOrder(const std::array<RenderModeEntry, 5>& table)
+{
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (static_cast<std::size_t>(table[i].Mode) != i)
+      return false;
+  return true;
+}
+} // namespace detail
+static_assert(detail::InEnumOrder(RenderModeTable) &&
+    static_cast<std::size_t>(RenderMode::Slice) + 1 == RenderModeTable.size(),
+  "RenderModeTable lists every RenderMode once, in the enum's order");
+
+/// The table's names as a sentence lists them: "dvr, xray, mip, iso or slice".
+std::string RenderModeChoices();
+
+/// The mode of a name of RenderModeTable.
+/// @throws std::invalid_argument listing the table's names.
 RenderMode RenderModeFromName(const std::string& name);
+
+/// The name of a mode ("dvr", ...).
+/// @throws std::invalid_argument for a value outside the enum.
+const char* RenderModeName(RenderMode mode);
 
 /// How values along a ray are found.
 enum class EvaluationMethod

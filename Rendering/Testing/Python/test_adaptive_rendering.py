@@ -63,7 +63,7 @@ def assert_same_picture(ours, theirs, what):
     )
 
 
-@pytest.mark.parametrize("mode", ["dvr", "xray", "mip", "iso", "slice"])
+@pytest.mark.parametrize("mode", sparsegrid.RENDER_MODES)
 def test_adaptive_grids_render_as_their_embedding(adaptive, mode):
     embedding = adaptive.to_regular()
     reference, _, _ = render(embedding, mode, "direct")
@@ -118,7 +118,7 @@ def sgrender(ranks, path, out, mode, *extra):
     return read_png(f"{out}_final.png").reshape(36, 48, -1)
 
 
-@pytest.mark.parametrize("mode", ["dvr", "xray", "mip", "iso", "slice"])
+@pytest.mark.parametrize("mode", sparsegrid.RENDER_MODES)
 def test_sgrender_renders_an_adaptive_file_on_one_and_two_ranks_as_its_embedding(adaptive, mode, tmp_path):
     adaptive.save(str(tmp_path / "adaptive.sgrid"))
     adaptive.to_regular().save(str(tmp_path / "embedding.sgrid"))
