@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 foreach(test_name TestBlockEvaluator TestCompositing TestLook TestPixelOrder TestRayDistribution
-    TestPreview TestRayWalker)
+    TestPreview TestRayWalker TestRenderModes)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::RenderCore GTest::gtest_main)
   gtest_discover_tests(${test_name} TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
