@@ -36,6 +36,8 @@
       <DoubleVectorProperty name="Specular" command="SetSpecular" number_of_elements="1" default_values="0.3"/>
       <DoubleVectorProperty name="SpecularPower" command="SetSpecularPower" number_of_elements="1" default_values="20"/>
       <IntVectorProperty name="SparseGridRenderMode" command="SetRenderMode" number_of_elements="1" default_values="0">
+        <!-- sparsegrid::RenderModeTable (Rendering/Core/sgRayCaster.h), entry for entry: value = index, text = label
+             (ParaViewPlugin/Testing/Python/test_plugin_xml.py checks it; state files keep the values). -->
         <EnumerationDomain name="enum">
           <Entry value="0" text="Emission-Absorption"/>
           <Entry value="1" text="X-Ray"/>
