@@ -1040,9 +1040,10 @@ def section_deep(r, data):
         f"Galaxy with boundary hats: {auto['points']} coefficients ({size(auto['coefficient_bytes'])}), built in "
         f"{sec(auto['build_seconds'])}; default step {num(auto['whole']['step'])}. Wall time of a fresh "
         "`sparsegrid.render` call, which builds the level-of-detail table (its part in brackets), and in units. "
-        f"`auto` took the **{l16['auto_took']}** path. An exact frame marked estimated took longer than "
-        f"{sec(data['exact_budget_s']) if data.get('exact_budget_s') else 'the budget'} by the estimate of its "
-        "pilot (the first rays of the progressive order, table included), which it reports.",
+        f"`auto` took the **{l16['auto_took']}** path, which is measured whole. An explicit path's exact frame "
+        "marked estimated is its pilot's estimate (the first rays of the progressive order, table included, "
+        "the rays' time scaled to the whole image), reported where the pilot predicted more than "
+        f"{sec(data['exact_budget_s']) if data.get('exact_budget_s') else 'the budget'}.",
         "",
     )
     rows = []
