@@ -6,6 +6,8 @@ import os
 import subprocess
 import sys
 
+SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scripts")
+
 
 def test_installed_tree_works_from_another_prefix(tmp_path):
     build = os.environ["SPARSEGRID_BUILD_DIR"]
@@ -19,20 +21,12 @@ def test_installed_tree_works_from_another_prefix(tmp_path):
     assert (plugin / "SparseGridVis.so").exists()
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PV_PLUGIN_PATH")}
     env.update(PYTHONPATH=site, PV_PLUGIN_PATH=str(plugin))
-    check = (
-        "import sparsegrid; assert sparsegrid.__file__.startswith(%r); "
-        "s = sparsegrid.vtkSparseGridSource(); s.SetLevel(5); s.Update(); "
-        "print(sparsegrid.vtkSparseGridImage.GetNumberOfCoefficients(s.GetOutput()))" % site
-    )
-    python = subprocess.run([sys.executable, "-c", check], capture_output=True, text=True, env=env, timeout=120)
+    check = os.path.join(SCRIPTS, "installed_package.py")
+    python = subprocess.run([sys.executable, check, site], capture_output=True, text=True, env=env, timeout=120)
     assert python.returncode == 0, python.stderr
     assert int(python.stdout.split()[-1]) == 1505
     pv = subprocess.run(
-        [
-            "pvpython",
-            "-c",
-            "from paraview.simple import *; SparseGridSource(Level=4).UpdatePipeline(); print('PLUGIN-OK')",
-        ],
+        ["pvpython", os.path.join(SCRIPTS, "installed_plugin.py")],
         capture_output=True,
         text=True,
         env=env,

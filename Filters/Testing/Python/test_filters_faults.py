@@ -4,6 +4,7 @@ reason (the scripts' limits: Rendering/Testing/Python/test_render_faults.py)."""
 
 # ctest labels: core filters large
 import os
+import pathlib
 import signal
 import subprocess
 
@@ -15,27 +16,7 @@ from sgtesting.paths import PYTHON
 from sgtesting.processes import MPI_ENV, wait_until
 from sgtesting.vtk_errors import VTKErrors
 
-
-BIG_WRITER = """
-import sys
-import numpy as np
-import sparsegrid
-path, way = sys.argv[1], sys.argv[2]
-level = 16  # 7 929 855 coefficients: a 63 MB file
-surpluses = np.random.default_rng(5).standard_normal(sparsegrid.point_count(level))
-grid = sparsegrid.SparseGrid.from_surpluses(level, surpluses)
-if way == "vtk":
-    writer = sparsegrid.vtkSparseGridWriter()
-    writer.SetInputData(sparsegrid.to_image(grid))
-    writer.SetFileName(path)
-    write = writer.Write
-else:
-    write = lambda: grid.save(path)
-print("READY", flush=True)
-sys.stdin.readline()
-write()
-print("SAVED", flush=True)
-"""
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 
 @pytest.mark.parametrize("way", ["python", "vtk"])
@@ -45,7 +26,7 @@ def test_writer_killed_mid_write_leaves_the_previous_file_intact(tmp_path, way):
     old_grid.save(str(target))
     old_bytes = target.read_bytes()
     writer = subprocess.Popen(
-        [PYTHON, "-c", BIG_WRITER, str(target), way],
+        [PYTHON, str(SCRIPTS / "big_writer.py"), str(target), way],
         stdin=subprocess.PIPE,
         stdout=subprocess.PIPE,
         text=True,

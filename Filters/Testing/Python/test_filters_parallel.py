@@ -9,12 +9,19 @@ import sys
 import sparsegrid
 from sgtesting.processes import MPI_ENV
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "scripts")
 
 
 def test_both_ranks_hold_the_complete_identical_grid(tmp_path):
     result = subprocess.run(
-        ["mpiexec", "-n", "2", sys.executable, os.path.join(HERE, "mpi_replicated.py"), str(tmp_path / "galaxy.sgrid")],
+        [
+            "mpiexec",
+            "-n",
+            "2",
+            sys.executable,
+            os.path.join(SCRIPTS, "mpi_replicated.py"),
+            str(tmp_path / "galaxy.sgrid"),
+        ],
         capture_output=True,
         text=True,
         timeout=300,
@@ -33,7 +40,7 @@ def test_both_ranks_hold_the_complete_identical_grid(tmp_path):
 
 def test_level_16_source_stays_within_its_memory_bound():
     result = subprocess.run(
-        [sys.executable, os.path.join(HERE, "memory_level16.py")], capture_output=True, text=True, timeout=600
+        [sys.executable, os.path.join(SCRIPTS, "memory_level16.py")], capture_output=True, text=True, timeout=600
     )
     assert result.returncode == 0, result.stderr
     count, coefficient_bytes, peak = map(int, result.stdout.split())

@@ -2,6 +2,7 @@
 
 # ctest labels: filters
 import itertools
+import pathlib
 import subprocess
 import sys
 
@@ -254,49 +255,11 @@ def test_pieces_other_than_the_first_are_empty():
     assert "normal must be finite" in errors.text()
 
 
-LEVEL_20 = """
-import resource, sys
-import numpy as np
-import sparsegrid
-
-level = 20
-count = sparsegrid.point_count(level, False)
-surpluses = np.zeros(count)  # calloc: pages untouched stay unallocated
-# Random surpluses on the subspaces of level sum <= 8 (storage order keeps their offsets).
-offset, rng = 0, np.random.default_rng(7)
-grid = sparsegrid.SparseGrid.from_surpluses(level, surpluses, ((-1, 1),) * 3, False, "f")
-for l in grid.subspace_levels():
-    size = 2 ** int(l.sum() - 3)
-    if l.sum() <= 8:
-        surpluses[offset : offset + size] = rng.standard_normal(size)
-    offset += size
-assert offset == count
-image = sparsegrid.to_image(grid)
-before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-s = sparsegrid.vtkSparseGridSlice()
-s.SetInputData(image)
-s.SetOrigin(0.1, -0.2, 0.05)
-s.SetNormal(0.2, 0.4, 1.0)
-s.SetResolution(64)
-s.Update()
-after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-out = s.GetOutput()
-from vtkmodules.util import numpy_support
-points = numpy_support.vtk_to_numpy(out.GetPoints().GetData())
-values = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("f"))
-print("FULL", image.GetNumberOfPoints(), (2**level + 1) ** 3)
-print("POINTS", len(points))
-print("ERROR", np.abs(values - grid.evaluate(points)).max(), np.abs(values).max())
-print("GROWTH", after - before, 8 * count)
-"""
-
-
 def test_a_level_20_grid_slices_without_expanding_it(tmp_path):
     """The full grid of level 20 would hold (2^20 + 1)^3 = 1.2e18 points. The slice evaluates its
     few thousand points only: the process grows by far less than the coefficients (1.6 GB, mostly
     never touched) would take, let alone the full grid."""
-    script = tmp_path / "level20.py"
-    script.write_text(LEVEL_20)
+    script = pathlib.Path(__file__).parent / "scripts" / "slice_level20.py"
     result = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stdout + result.stderr
     lines = {line.split()[0]: [float(v) for v in line.split()[1:]] for line in result.stdout.splitlines()}

@@ -11,6 +11,7 @@ then show the same previews on 1, 2 and 3 ranks (sgrender's equal the checked on
 
 # ctest labels: rendering paraview mpi
 import math
+import pathlib
 import subprocess
 
 import numpy as np
@@ -140,47 +141,8 @@ def test_pvbatch_previews_do_not_depend_on_the_rank_count(tmp_path):
     assert_rank_independent(render, tmp_path)
 
 
-CLIENT = """
-import math, sys
-from paraview.simple import *
-Connect("localhost", int(sys.argv[1]))
-out, width, height = sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
-percents = [float(p) for p in sys.argv[5].split(",")]
-ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-src = SparseGridSource(Scene="marschner-lobb", Level=6)
-view = CreateView("RenderView")
-view.ViewSize = [width, height]
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = [0.08, 0.08, 0.1]
-outline = Show(src, view)
-outline.SetRepresentationType("Outline")
-outline.AmbientColor = outline.DiffuseColor = [0.9, 0.9, 0.9]
-rep = Show(PassArrays(Input=src), view)
-rep.SetRepresentationType("Sparse Grid Volume")
-rep.LookupTable = GetColorTransferFunction("sparsegrid")
-rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
-rep.ScalarOpacityUnitDistance = 0.05
-view.ResetCamera()
-view.GetActiveCamera().Azimuth(30)
-view.GetActiveCamera().Elevation(20)
-view.ResetCamera()
-done = 0
-for percent in percents + [100.0]:
-    slots = math.ceil(percent / 100 * width * height / ranks)
-    rep.SparseGridRaysLimit = slots
-    rep.SparseGridRaysPerPass = slots - done
-    done = slots
-    Render(view)
-    name = f"{out}_final.png" if percent == 100.0 else f"{out}_preview_{percent:g}.png"
-    SaveScreenshot(name, view, ImageResolution=[width, height])
-print("RANKS", ranks)
-"""
-
-
 def test_client_server_previews_do_not_depend_on_the_rank_count(tmp_path):
-    client = tmp_path / "client.py"
-    client.write_text(CLIENT)
+    client = pathlib.Path(__file__).parent / "scripts" / "previews_client.py"
 
     def render(ranks, prefix):
         with pvserver(ranks, MPI_ENV) as (port, server):

@@ -10,6 +10,7 @@ them)."""
 # ctest labels: rendering mpi large
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import time
@@ -31,6 +32,8 @@ from sgtesting.paths import PYTHON, SGRENDER
 from sgtesting.processes import MPI_ENV, alive, mpi_ranks, wait_until
 from sgtesting.rendering import scene_source
 from sparsegrid.rendering import Scene, write_png
+
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -66,35 +69,16 @@ def test_write_png_is_atomic_and_leaves_nothing_on_failure(tmp_path):
     assert sorted(os.listdir(tmp_path)) == ["img.png"]
 
 
-SLOW_WRITER = """
-import sys, time
-from sparsegrid._outputs import atomic_output, run_main
-
-def main():
-    with atomic_output(sys.argv[1]) as temp:
-        with open(temp, "wb") as f:
-            f.write(b"new" * 1000)
-            f.flush()
-            print("WRITING", flush=True)
-            # A writer much slower than any real one, so that the signal lands inside the write.
-            deadline = time.monotonic() + 60
-            while time.monotonic() < deadline:
-                f.write(b"x" * 4096)
-                f.flush()
-                time.sleep(0.01)
-    print("FINISHED", flush=True)
-    return 0
-
-sys.exit(run_main("slow-writer", main))
-"""
-
-
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 def test_signal_during_an_atomic_write_keeps_the_previous_file(tmp_path, signum):
     target = tmp_path / "out.txt"
     target.write_bytes(b"previous complete file")
     writer = subprocess.Popen(
-        [PYTHON, "-c", SLOW_WRITER, str(target)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=MPI_ENV
+        [PYTHON, str(SCRIPTS / "slow_writer.py"), str(target)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=MPI_ENV,
     )
     try:
         assert writer.stdout.readline() == "WRITING\n"
@@ -263,20 +247,23 @@ def test_bad_parameters_end_sgrender_under_mpiexec_with_a_message(tmp_path):
     assert os.listdir(tmp_path) == []
 
 
-MAX_RSS = """
-import resource, subprocess, sys
-status = subprocess.run(sys.argv[1:]).returncode
-print("MAXRSS_KB", resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, file=sys.stderr)
-sys.exit(status)
-"""
-
-
 def test_absurd_level_is_refused_before_allocating(tmp_path):
     """Level 30 is a valid level whose grid needs terabytes: refused with the bytes it needs,
     without the memory (the child's peak RSS stays small)."""
     start = time.monotonic()
     result = subprocess.run(
-        [PYTHON, "-c", MAX_RSS, PYTHON, SGRENDER, "--scene", "galaxy", "--level", "30", "--out", str(tmp_path / "x")],
+        [
+            PYTHON,
+            str(SCRIPTS / "max_rss.py"),
+            PYTHON,
+            SGRENDER,
+            "--scene",
+            "galaxy",
+            "--level",
+            "30",
+            "--out",
+            str(tmp_path / "x"),
+        ],
         capture_output=True,
         text=True,
         timeout=120,
@@ -307,39 +294,9 @@ def test_pixel_order_limits():
 # ---------------------------------------------------------------------------------------------
 # Limits in the mapper: a failure on one rank stops every rank (no hang in a collective)
 
-MAPPER_ON_RANKS = r"""
-from mpi4py import MPI
-from vtkmodules.vtkParallelMPI import vtkMPIController
-import sparsegrid
-from sparsegrid import cli
-from sparsegrid.rendering import Scene
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-controller = vtkMPIController()
-controller.Initialize()
-source = sparsegrid.vtkSparseGridSource()
-source.SetSceneName("marschner-lobb")
-source.SetLevel(5)
-source.Update()
-scene = Scene(source.GetOutputPort(), source.GetOutput(), (200, 150), "dvr", controller=controller)
-messages = []
-@calldata_type(VTK_STRING)
-def collect(_obj, _event, message):
-    messages.append(message)
-scene.mapper.AddObserver("ErrorEvent", collect)
-scene.window.Render()
-scene.window.Render()
-text = " | ".join(m.replace("\n", " ") for m in messages)
-# One print on rank 0: two ranks printing at once can interleave within a line on mpiexec's stdout.
-lines = MPI.COMM_WORLD.gather(f"RANK {controller.GetLocalProcessId()} ERRORS {len(messages)}: {text}")
-if lines:
-    print("\n".join(lines), flush=True)
-"""
-
 
 def test_a_rank_refusing_the_image_buffers_stops_every_rank_without_a_hang(tmp_path):
-    script = tmp_path / "mapper_on_ranks.py"
-    script.write_text(MAPPER_ON_RANKS)
+    script = SCRIPTS / "mapper_on_ranks.py"
     # Rank 1 alone may allocate only 1 MB: its source fits, the 200x150 image buffers do not.
     command = [
         "mpiexec",

@@ -3,6 +3,7 @@ iso values are honoured, and a transform no ray can be cast through is an error 
 after which the mapper renders again."""
 
 # ctest labels: rendering mpi
+import pathlib
 import subprocess
 import sys
 
@@ -114,45 +115,8 @@ def test_a_transform_without_rays_is_an_error_and_the_mapper_recovers():
     assert len(errors.messages) == 1
 
 
-ONE_RANK_SINGULAR = """
-import sys
-from mpi4py import MPI  # initializes MPI before VTK's controller; gathers the result lines
-from vtkmodules.vtkParallelMPI import vtkMPIController
-import sparsegrid
-from sparsegrid.rendering import Scene
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-controller = vtkMPIController()
-controller.Initialize()
-rank = controller.GetLocalProcessId()
-source = sparsegrid.vtkSparseGridSource()
-source.SetSceneName("galaxy")
-source.SetLevel(5)
-source.Update()
-scene = Scene(source.GetOutputPort(), source.GetOutput(), (64, 48), "dvr", outline=False,
-              controller=controller)
-messages = []
-@calldata_type(VTK_STRING)
-def collect(_obj, _event, message):
-    messages.append(message.strip().splitlines()[-1])
-scene.mapper.AddObserver("ErrorEvent", collect)
-if rank == 1:
-    scene.volume.SetScale(0.0)
-scene.window.Render()
-failed = len(messages)
-scene.volume.SetScale(1.0)
-scene.window.Render()
-# One print on rank 0: two ranks printing at once can interleave within a line on mpiexec's stdout.
-lines = MPI.COMM_WORLD.gather(f"RANK {rank} FAILED {failed} ERRORS {len(messages)} "
-                              f"DONE {scene.mapper.GetFractionDone()}: " + " | ".join(messages))
-if lines:
-    print("\\n".join(lines), flush=True)
-"""
-
-
 def test_a_singular_transform_on_one_rank_stops_every_rank_without_a_hang(tmp_path):
-    script = tmp_path / "one_rank_singular.py"
-    script.write_text(ONE_RANK_SINGULAR)
+    script = pathlib.Path(__file__).parent / "scripts" / "one_rank_singular.py"
     result = subprocess.run(
         ["mpiexec", "-n", "2", sys.executable, str(script)], capture_output=True, text=True, timeout=120, env=MPI_ENV
     )

@@ -1,5 +1,5 @@
 """Builds a level-16 sparse grid image with vtkSparseGridSource and prints the coefficient bytes and
-the process's peak resident memory (bytes), for test_filters_parallel.py."""
+the process's peak resident memory (bytes) (test_filters_parallel.py)."""
 
 import resource
 
