@@ -4,6 +4,7 @@
 # ctest labels: mpi paraview multihost
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import time
@@ -13,13 +14,17 @@ import pytest
 
 from sgtesting.images import read_png
 from sgtesting.long_render import ENDS_WITHIN, LONG_RENDER, PREVIEW
-from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
-from sgtesting.paths import PYTHON, SGRENDER
+from sgtesting.paths import PARAVIEW_SCRIPTS, PYTHON, SGRENDER
 from sgtesting.processes import MPI_ENV, pvserver, wait_until
 from sgtesting.testhosts import TestHosts, available
 
 if available() is not None:
     pytest.skip(f"no test hosts: {available()}", allow_module_level=True)
+
+# The client scripts: the four passes and the ranks' colours of test_paraview.py, and one that loses
+# its servers.
+PASSES_AND_RANKS = os.path.join(PARAVIEW_SCRIPTS, "passes_and_ranks.py")
+LOSING_CLIENT = pathlib.Path(__file__).parent / "scripts" / "losing_client.py"
 
 
 def run(command, env, timeout=180):
@@ -82,8 +87,7 @@ def test_sgrender_across_hosts_equals_one_rank(tmp_path):
 def test_pvserver_across_hosts_with_a_client_on_a_third(tmp_path):
     """pvserver ranks on h1 and h2, rank 0 listening on h1's test address, the pvpython client on
     its own host: forward and reverse connections both give pvbatch's image bit for bit."""
-    (tmp_path / "client.py").write_text(PASSES_AND_RANKS_CLIENT)
-    run(["pvbatch", str(tmp_path / "client.py"), "builtin", str(tmp_path / "batch")], MPI_ENV)
+    run(["pvbatch", PASSES_AND_RANKS, "builtin", str(tmp_path / "batch")], MPI_ENV)
     reference = read_png(tmp_path / "batch_pass3.png")
     with TestHosts(["h1", "h2", "client"]) as hosts:
         env = hosts.mpi_env(MPI_ENV)
@@ -92,7 +96,7 @@ def test_pvserver_across_hosts_with_a_client_on_a_third(tmp_path):
         with pvserver(2, env, launch) as (port, log):
             client = hosts.command(
                 "client",
-                ["pvpython", str(tmp_path / "client.py"), f"{hosts.addresses['h1']}:{port}", str(tmp_path / "forward")],
+                ["pvpython", PASSES_AND_RANKS, f"{hosts.addresses['h1']}:{port}", str(tmp_path / "forward")],
             )
             result = run(client, env, timeout=240)
         assert "CLIENT-RAYS 0 RANKS 2" in result.stdout
@@ -100,9 +104,7 @@ def test_pvserver_across_hosts_with_a_client_on_a_third(tmp_path):
         log = tmp_path / "reverse.log"
         with open(log, "w") as sink:
             client = subprocess.Popen(
-                hosts.command(
-                    "client", ["pvpython", str(tmp_path / "client.py"), f"rc:{port}", str(tmp_path / "reverse")]
-                ),
+                hosts.command("client", ["pvpython", PASSES_AND_RANKS, f"rc:{port}", str(tmp_path / "reverse")]),
                 stdout=sink,
                 stderr=subprocess.STDOUT,
                 env=env,
@@ -176,42 +178,11 @@ def test_faults_across_hosts_end_every_process(fault, tmp_path):
         print(f"\n{fault}: mpiexec exited {status} after {elapsed:.1f} s")
 
 
-LOSING_CLIENT = """
-import os, sys
-from paraview.simple import *
-host, port = sys.argv[1].rsplit(":", 1)
-go = sys.argv[2]
-Connect(host, int(port))
-src = SparseGridSource(Scene="galaxy", Level=8)
-view = CreateView("RenderView")
-view.ViewSize = [160, 120]
-rep = Show(src, view)
-rep.SetRepresentationType("Sparse Grid Volume")
-rep.SparseGridRaysPerPass = 50  # a progressive sequence, three passes of it shown
-for k in range(3):
-    Render(view)
-print("PAUSED", flush=True)
-while not os.path.exists(go):  # the servers are lost meanwhile
-    time.sleep(0.1)
-src.Level = 7
-src.UpdatePipeline()  # reports that the server is gone
-Disconnect()
-Connect()  # usable: a session of its own renders
-view = CreateView("RenderView")
-view.ViewSize = [64, 48]
-Show(Sphere(), view)
-Render(view)
-SaveScreenshot(sys.argv[3], view)
-print("USABLE", flush=True)
-""".replace("import os, sys", "import os, sys, time")
-
-
 def test_client_reports_lost_servers_and_stays_usable(tmp_path):
     """The link to h2 goes down between two passes of the client's progressive render: both
     server ranks end, the client's next request reports the failure and it goes on with a builtin
     session. (A server lost during a Render() call aborts ParaView 5.11's client in
     vtkSynchronizedRenderers, which no plugin can intercept: see the README.)"""
-    (tmp_path / "client.py").write_text(LOSING_CLIENT)
     go, log = tmp_path / "go", tmp_path / "client.log"
     with TestHosts(["h1", "h2", "client"]) as hosts:
         env = hosts.mpi_env(MPI_ENV)
@@ -224,7 +195,7 @@ def test_client_reports_lost_servers_and_stays_usable(tmp_path):
                         "client",
                         [
                             "pvpython",
-                            str(tmp_path / "client.py"),
+                            str(LOSING_CLIENT),
                             f"{hosts.addresses['h1']}:{port}",
                             str(go),
                             str(tmp_path / "usable.png"),

@@ -2,8 +2,10 @@
 
 # ctest labels: paraview mpi
 import ast
+import functools
 import json
 import os
+import pathlib
 import subprocess
 
 import numpy as np
@@ -12,22 +14,18 @@ import pytest
 import sparsegrid
 import sparsegrid.interop
 from sgtesting.images import read_png
-from sgtesting.paraview_gui import gui_env, gui_script, run_gui_script
-from sgtesting.paraview_scripts import PASSES_AND_RANKS_CLIENT
+from sgtesting.paraview_gui import gui_env, run_gui_script
 from sgtesting.paths import PVSGRENDER, shared_data
-from sgtesting.processes import MPI_ENV, pvserver
+from sgtesting.processes import MPI_ENV, pvserver, run_scripts
 
-# `source build/env.sh` (and ctest) put the plugin on PV_PLUGIN_PATH, which ParaView loads at start-up
-# in every process: pvpython, pvbatch ranks, pvserver ranks and the GUI.
-PREAMBLE = """
-from paraview.simple import *
-"""
+# The child scripts (each runnable alone: see its docstring). `source build/env.sh` (and ctest) put
+# the plugin on PV_PLUGIN_PATH, which ParaView loads at start-up in every process: pvpython, pvbatch
+# ranks, pvserver ranks and the GUI.
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 
-def run_paraview(tmp_path, body, program="pvpython", ranks=None):
-    script = tmp_path / "script.py"
-    script.write_text(PREAMBLE + body)
-    command = [program, str(script)]
+def run_paraview(script, *args, program="pvpython", ranks=None):
+    command = [program, str(SCRIPTS / script), *map(str, args)]
     if ranks:
         command = ["mpiexec", "-n", str(ranks)] + command
     result = subprocess.run(command, capture_output=True, text=True, timeout=120, env=MPI_ENV)
@@ -35,30 +33,134 @@ def run_paraview(tmp_path, body, program="pvpython", ranks=None):
     return result
 
 
-def test_source_reader_writer_and_filters(tmp_path):
-    out = tmp_path / "galaxy.sgrid"
-    result = run_paraview(
-        tmp_path,
-        f"""
-src = SparseGridSource(Scene="galaxy", Level=6)
-src.UpdatePipeline()
-print("SOURCE", src.GetDataInformation().GetBounds(), src.GetDataInformation().GetNumberOfPoints())
-print("REPRESENTATION", Show(src).Representation)
-SaveData(r"{out}", proxy=src)
-reader = OpenDataFile(r"{out}")
-reader.UpdatePipeline()
-print("READER", reader.GetXMLName(), reader.GetDataInformation().GetBounds())
-probe = SparseGridProbe(Input=Line(Point1=[-1, -1, -1], Point2=[1, 1, 1], Resolution=20), Source=reader)
-probe.UpdatePipeline()
-fetched = servermanager.Fetch(probe)
-values = fetched.GetPointData().GetArray("galaxy")
-print("PROBE", " ".join(repr(values.GetValue(k)) for k in range(values.GetNumberOfTuples())))
-head = XMLImageDataReader(FileName=[r"{shared_data("ct_head_64x64x93.vti")}"])
-grid = VolumeToSparseGrid(Input=head, Level=6, Scalars=['POINTS', 'scalars'])
-grid.UpdatePipeline()
-print("VOLUME", grid.GetDataInformation().GetBounds())
-""",
-    )
+# The checks below need a pvpython (or pvbatch) process but nothing of each other: they share the
+# processes of PROCESSES (run_scripts: a start-up costs seconds, a check a fraction of one), each
+# in a ParaView session and a folder of its own; each test asserts on its check's output.
+# prepare_<check>(folder) writes a check's input files and returns its script and arguments.
+
+
+def prepare_state_saved(folder):
+    return ["state_saved.py", folder]
+
+
+def prepare_source_reader_writer(folder):
+    return ["source_reader_writer.py", folder / "galaxy.sgrid", shared_data("ct_head_64x64x93.vti")]
+
+
+def prepare_every_producer(folder):
+    grid = sparsegrid.scene("orbital", 5)
+    grid.save(str(folder / "g.sgrid"))
+    sparsegrid.interop.write_sgpp(grid, folder / "g.sgpp")
+    sparsegrid.interop.write_tasmanian(grid, folder / "g.tsg")
+    return ["every_producer.py", folder, shared_data("ct_head_64x64x93.vti")]
+
+
+def prepare_bad_sgrid(folder):
+    (folder / "bad.sgrid").write_bytes(b"SGVISGRD" + bytes(100))
+    return ["read_bad_sgrid.py", folder / "bad.sgrid"]
+
+
+@functools.cache
+def sgpp_and_tasmanian_ranges(folder):
+    """Grids written by Tasmanian (t.grid) and SG++ (s.grid, s.alpha) themselves and, read by the
+    package, as .sgrid files (t.sgrid, s.sgrid); returns {name: the nodal value range}."""
+    from sgtesting.fields import wavy
+    from sgtesting.interop import BOXES, to_unit
+    from sgtesting.sgpp_grids import pysgpp
+    from sgtesting.tasmanian_grids import Tasmanian
+
+    tasmanian = Tasmanian.makeLocalPolynomialGrid(3, 1, 5, 1, "localp")
+    tasmanian.setDomainTransform(np.array(BOXES[1]))
+    tasmanian.loadNeededPoints(wavy(to_unit(tasmanian.getNeededPoints(), BOXES[1])).reshape(-1, 1))
+    tasmanian.write(str(folder / "t.grid"), bUseBinaryFormat=False)
+    sgpp = pysgpp.Grid.createLinearGrid(3)
+    sgpp.getGenerator().regular(6)
+    storage = sgpp.getStorage()
+    unit = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)] for i in range(sgpp.getSize())])
+    alpha = pysgpp.DataVector(wavy(unit))
+    pysgpp.createOperationHierarchisation(sgpp).doHierarchisation(alpha)
+    (folder / "s.grid").write_text(sgpp.serialize())
+    alpha.toFile(str(folder / "s.alpha"))
+    ranges = {}
+    for name, grid in (
+        ("t", sparsegrid.read_tasmanian(folder / "t.grid")),
+        ("s", sparsegrid.read_sgpp(folder / "s.grid")),
+    ):
+        grid.save(str(folder / f"{name}.sgrid"))
+        values = grid.nodal_values()
+        ranges[name] = (float(values.min()), float(values.max()))
+    return ranges
+
+
+def shots_arguments(how, folder):
+    ranges = sgpp_and_tasmanian_ranges(folder)  # once for both checks, which share the folder
+    return ["shots.py", how, folder] + [part for name in "ts" for part in (name, *ranges[name])]
+
+
+def prepare_shots_in_pvpython(folder):
+    return shots_arguments("open", folder)
+
+
+def prepare_shots_in_pvbatch(folder):
+    return shots_arguments("sgrid", folder)
+
+
+def prepare_bad_sgpp_and_tasmanian(folder):
+    (folder / "bad.tsg").write_text("TASMANIAN SG 8.3\nWARNING: do not edit this manually\nglobal\n")
+    (folder / "bad.sgpp").write_text("linear\n9 3 1\n0\n0 1 0 0 0 1 0 0 0 1 0 0\n3\n1 1 1 1 1 1\n0\n")
+    return ["open_bad.py", folder / "bad.tsg", folder / "bad.sgpp"]
+
+
+def prepare_opened_by_content(folder):
+    grid = sparsegrid.scene("orbital", 6)
+    sparsegrid.write_sgpp(grid, folder / "g.grid")
+    sparsegrid.write_tasmanian(grid, folder / "g.tsg")
+    return ["open_bounds.py", folder / "g.grid", folder / "g.tsg"]
+
+
+# The processes and their checks, in order. A check that renders must come first in its process:
+# ParaView keeps state across ResetSession, and after an earlier render in the process
+# view.ResetCamera() before a view's first Render() frames the box otherwise (the shots of the
+# Tasmanian grid then differ from a fresh process's). state_saved also because its state holds
+# what the session holds, and a session made before it could number its proxies on.
+PROCESSES = {
+    "pvpython": ("pvpython", ["state_saved", "source_reader_writer", "bad_sgrid", "bad_sgpp_and_tasmanian"]),
+    "pvpython_producers": ("pvpython", ["every_producer"]),
+    "pvpython_shots": ("pvpython", ["shots_in_pvpython"]),
+    "pvbatch": ("pvbatch", ["shots_in_pvbatch", "opened_by_content"]),
+}
+FOLDERS = {"shots_in_pvpython": "shots", "shots_in_pvbatch": "shots"}  # the same files in both programs
+
+
+@pytest.fixture(scope="module")
+def checks(tmp_path_factory):
+    """check(name): (the check's folder, its CompletedProcess); the checks of a process run once, when
+    the first of them is asked for."""
+    done, folders = {}, {}
+
+    def check(name):
+        process = next(process for process, (_, names) in PROCESSES.items() if name in names)
+        if process not in done:
+            program, names = PROCESSES[process]
+            scripts = {}
+            for each in names:
+                folder = FOLDERS.get(each, each)
+                if folder not in folders:
+                    folders[folder] = tmp_path_factory.mktemp(folder)
+                script, *args = globals()[f"prepare_{each}"](folders[folder])
+                scripts[each] = [SCRIPTS / script, *args]
+            results = run_scripts([program], scripts, tmp_path_factory.mktemp(process), 120 * len(scripts))
+            done[process] = {each: (folders[FOLDERS.get(each, each)], results[each]) for each in scripts}
+        folder, result = done[process][name]
+        assert result.returncode == 0, result.stdout + result.stderr
+        return folder, result
+
+    return check
+
+
+def test_source_reader_writer_and_filters(checks):
+    folder, result = checks("source_reader_writer")
+    out = folder / "galaxy.sgrid"
     lines = {
         line.split()[0]: line.split(maxsplit=1)[1]
         for line in result.stdout.splitlines()
@@ -77,36 +179,10 @@ print("VOLUME", grid.GetDataInformation().GetBounds())
     assert sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == sparsegrid.scene("galaxy", 6).surpluses.tobytes()
 
 
-def test_every_sparse_grid_producer_shows_as_a_sparse_grid_volume(tmp_path):
+def test_every_sparse_grid_producer_shows_as_a_sparse_grid_volume(checks):
     """Show() (and the GUI's first Apply) picks the Sparse Grid Volume for the source, the three
     readers and Volume To Sparse Grid, and that default draws the volume."""
-    grid = sparsegrid.scene("orbital", 5)
-    grid.save(str(tmp_path / "g.sgrid"))
-    sparsegrid.interop.write_sgpp(grid, tmp_path / "g.sgpp")
-    sparsegrid.interop.write_tasmanian(grid, tmp_path / "g.tsg")
-    result = run_paraview(
-        tmp_path,
-        f"""
-head = XMLImageDataReader(FileName=[r"{shared_data("ct_head_64x64x93.vti")}"])
-producers = {{
-    "source": SparseGridSource(Scene="orbital", Level=5),
-    "sgrid": OpenDataFile(r"{tmp_path / "g.sgrid"}"),
-    "sgpp": OpenDataFile(r"{tmp_path / "g.sgpp"}"),
-    "tasmanian": OpenDataFile(r"{tmp_path / "g.tsg"}"),
-    "volume": VolumeToSparseGrid(Input=head, Level=5, Scalars=['POINTS', 'scalars']),
-}}
-for name, producer in producers.items():
-    view = CreateView("RenderView")
-    view.ViewSize = [64, 48]
-    view.OrientationAxesVisibility = 0
-    print("SHOWN", name, Show(producer, view).Representation)
-    view.ResetCamera()
-    Render(view)
-    SaveScreenshot(r"{tmp_path}/" + name + ".png", view)
-    Hide(producer, view)
-    SaveScreenshot(r"{tmp_path}/" + name + "_hidden.png", view)
-""",
-    )
+    tmp_path, result = checks("every_producer")
     shown = [line.split()[1:] for line in result.stdout.splitlines() if line.startswith("SHOWN")]
     assert shown == [
         [name, "'Sparse", "Grid", "Volume'"] for name in ("source", "sgrid", "sgpp", "tasmanian", "volume")
@@ -118,56 +194,15 @@ for name, producer in producers.items():
         assert drawn > 0.01, f"{name}: the default Show drew {drawn:.1%} of the view"
 
 
-STATE_SAVED = """
-from paraview import smstate
-src = SparseGridSource(Scene="marschner-lobb", Level=6)
-view = CreateView("RenderView")
-view.ViewSize = [120, 90]
-view.OrientationAxesVisibility = 0
-rep = Show(src, view)
-lut = GetColorTransferFunction("marschner-lobb")
-lut.ApplyPreset("Inferno (matplotlib)", True)
-opacity = GetOpacityTransferFunction("marschner-lobb")
-opacity.Points = [0.0, 0.0, 0.5, 0.0, 0.6, 0.0, 0.5, 0.0, 1.0, 0.8, 0.5, 0.0]
-rep.LookupTable = lut
-rep.ScalarOpacityFunction = opacity
-rep.SparseGridRenderMode = "Maximum Intensity"
-rep.SparseGridEpsilon = 0.01
-rep.SparseGridLevelOfDetail = "Global"
-view.CameraPosition = [3.0, 2.0, 4.0]
-view.CameraFocalPoint = [0.0, 0.0, 0.0]
-view.CameraViewUp = [0.0, 1.0, 0.0]
-Render(view)
-SaveScreenshot(r"{out}/saved.png", view)
-SaveState(r"{out}/state.pvsm")
-open(r"{out}/state.py", "w").write(smstate.get_state())
-"""
-
-STATE_LOADED = """
-import sys
-path = sys.argv[1]
-if path.endswith(".pvsm"):
-    LoadState(path)
-else:
-    exec(open(path).read())
-view = GetActiveViewOrCreate("RenderView")
-rep = GetDisplayProperties(FindSource("SparseGridSource1"), view)
-print("LOADED", rep.Representation, rep.SparseGridRenderMode, rep.SparseGridEpsilon, rep.SparseGridLevelOfDetail)
-Render(view)
-SaveScreenshot(sys.argv[2], view)
-"""
-
-
-def test_state_files_restore_the_sparse_grid_volume(tmp_path):
+def test_state_files_restore_the_sparse_grid_volume(checks):
     """Save State (.pvsm) and the Python state (smstate) restore the Sparse Grid Volume with its
-    colour preset, opacity, mode and level-of-detail settings: the same image, bit for bit."""
-    run_paraview(tmp_path, STATE_SAVED.replace("{out}", str(tmp_path)))
-    loader = tmp_path / "load.py"
-    loader.write_text(PREAMBLE + STATE_LOADED)
+    colour preset, opacity, mode and level-of-detail settings: the same image, bit for bit (each
+    state loaded in a pvpython of its own)."""
+    tmp_path, _ = checks("state_saved")
     saved = read_png(tmp_path / "saved.png")
     for state in ("state.pvsm", "state.py"):
         result = subprocess.run(
-            ["pvpython", str(loader), str(tmp_path / state), str(tmp_path / f"{state}.png")],
+            ["pvpython", str(SCRIPTS / "state_loaded.py"), str(tmp_path / state), str(tmp_path / f"{state}.png")],
             capture_output=True,
             text=True,
             timeout=120,
@@ -183,36 +218,19 @@ def test_state_files_restore_the_sparse_grid_volume(tmp_path):
     assert saved.std() > 5
 
 
-def test_bad_files_give_errors_not_crashes(tmp_path):
-    bad = tmp_path / "bad.sgrid"
-    bad.write_bytes(b"SGVISGRD" + bytes(100))
-    result = run_paraview(
-        tmp_path,
-        f"""
-reader = SparseGridReader(FileName=r"{bad}")
-reader.UpdatePipeline()
-print("POINTS", reader.GetDataInformation().GetNumberOfPoints())
-""",
-    )
+def test_bad_files_give_errors_not_crashes(checks):
+    _, result = checks("bad_sgrid")
     assert "unsupported format version 0" in result.stderr
     assert "POINTS 0" in result.stdout
 
 
 def test_pvbatch_on_two_ranks_writes_one_file(tmp_path):
     out = tmp_path / "orbital.sgrid"
-    run_paraview(
-        tmp_path,
-        f"""
-src = SparseGridSource(Scene="orbital", Level=5)
-SaveData(r"{out}", proxy=src)
-""",
-        program="pvbatch",
-        ranks=2,
-    )
+    run_paraview("save_orbital.py", out, program="pvbatch", ranks=2)
     assert (
         sparsegrid.SparseGrid.load(str(out)).surpluses.tobytes() == sparsegrid.scene("orbital", 5).surpluses.tobytes()
     )
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["orbital.sgrid", "script.py"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["orbital.sgrid"]
 
 
 def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
@@ -290,18 +308,6 @@ def test_pvbatch_images_do_not_depend_on_the_rank_count(mode, tmp_path, baseline
     baselines.assert_png_matches(tmp_path / "r1_final.png", f"galaxy_{mode}")
 
 
-DEFAULT_LOOK = """
-src = SparseGridSource(Scene="galaxy", Level=6)
-view = CreateView("RenderView")
-view.ViewSize = [120, 90]
-view.OrientationAxesVisibility = 0
-rep = Show(src, view)
-info = src.GetDataInformation()
-print("LOOK", rep.ScalarOpacityUnitDistance, info.GetNumberOfPoints(), info.GetNumberOfCells())
-SaveScreenshot(r"{out}", view, ImageResolution=[120, 90])
-"""
-
-
 def test_the_default_look_does_not_depend_on_the_rank_count(tmp_path):
     """Show() with every default: ParaView derives the opacity unit distance from the data
     information, which sums over ranks; every rank's output holds the grid, but only piece 0 its
@@ -309,7 +315,7 @@ def test_the_default_look_does_not_depend_on_the_rank_count(tmp_path):
     looks, images = {}, {}
     for ranks in (1, 2, 3):
         out = tmp_path / f"look{ranks}.png"
-        result = run_paraview(tmp_path, DEFAULT_LOOK.replace("{out}", str(out)), "pvbatch", ranks)
+        result = run_paraview("default_look.py", out, program="pvbatch", ranks=ranks)
         looks[ranks] = next(line for line in result.stdout.splitlines() if line.startswith("LOOK"))
         images[ranks] = read_png(out)
     assert looks[2] == looks[1] and looks[3] == looks[1], looks
@@ -318,11 +324,11 @@ def test_the_default_look_does_not_depend_on_the_rank_count(tmp_path):
 
 
 def test_client_server_renders_on_both_server_ranks(tmp_path):
+    script = SCRIPTS / "passes_and_ranks.py"
     with pvserver(2, MPI_ENV) as (port, server):
-        (tmp_path / "client.py").write_text(PASSES_AND_RANKS_CLIENT)
         out = tmp_path / "cs"
         result = subprocess.run(
-            ["pvpython", str(tmp_path / "client.py"), str(port), str(out)],
+            ["pvpython", str(script), str(port), str(out)],
             capture_output=True,
             text=True,
             timeout=240,
@@ -340,7 +346,6 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     errors = [np.abs(p - passes[-1]).mean() for p in passes]
     assert errors[0] > errors[1] > errors[2] > 0, errors
     # The same script in pvbatch (one process, no compositing) gives the same image bit for bit.
-    script = tmp_path / "client.py"
     batch = subprocess.run(
         ["pvbatch", str(script), "builtin", str(tmp_path / "batch")],
         capture_output=True,
@@ -355,36 +360,9 @@ def test_client_server_renders_on_both_server_ranks(tmp_path):
     assert reference.std() > 5
 
 
-GUI_SCRIPT = """
-import os, traceback
-out = os.environ["SPARSEGRID_GUI_OUT"]
-try:
-    from paraview.simple import *
-    src = SparseGridSource(Scene="galaxy", Level=6)
-    view = GetActiveViewOrCreate("RenderView")
-    rep = Show(src, view)
-    rep.SetRepresentationType("Sparse Grid Volume")  # no colour map given: the representation's default
-    rep.ScalarOpacityUnitDistance = 0.05
-    view.ViewSize = [160, 120]
-    view.OrientationAxesVisibility = 0
-    ResetCamera(view)
-    Render(view)
-    SaveScreenshot(os.path.join(out, "gui.png"), view, ImageResolution=[160, 120])
-    with open(os.path.join(out, "done.txt"), "w") as f:
-        f.write(rep.GetProperty("Representation").GetElement(0))
-    code = 0
-except Exception:
-    traceback.print_exc()
-    code = 1
-os._exit(code)  # the GUI would otherwise wait for its user
-"""
-
-
 def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
-    script = tmp_path / "gui.py"
-    script.write_text(GUI_SCRIPT)
     result = subprocess.run(
-        ["paraview", f"--script={script}"],
+        ["paraview", f"--script={SCRIPTS / 'gui_headless.py'}"],
         capture_output=True,
         text=True,
         timeout=120,
@@ -400,118 +378,10 @@ def test_gui_starts_headless_with_the_plugin_and_runs_a_script(tmp_path):
     assert np.abs(image[:5, :5] - background).max() == 0
 
 
-# Continuous refinement: after the script's one Render() the GUI's event loop renders pass after pass
-# (pqSparseGridRefinement) until the image is complete, then stops (a phase ends after a second without
-# a render); a simulated mouse drag pauses it and restarts the sequence, which completes again. Built-in: the
-# passes are read from the mapper, and a one-pass render of the first camera equals the refined image.
-# Client-server: the mapper is on the server, so only the renders are counted.
-GUI_REFINEMENT_SCRIPT = gui_script(
-    "refinement.json",
-    """
-import hashlib, time
-
-try:
-    from paraview.simple import *
-    from vtkmodules.util.misc import calldata_type
-    from vtkmodules.util.vtkConstants import VTK_INT
-    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
-    import sparsegrid.SparseGridRepresentation  # typed access to the mapper
-    src = SparseGridSource(Scene="galaxy", Level=6)
-    view = GetActiveViewOrCreate("RenderView")
-    rep = Show(src, view)
-    rep.SetRepresentationType("Sparse Grid Volume")
-    rep.ScalarOpacityUnitDistance = 0.05
-    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-    rays_per_pass = 160 * 120 // (6 * ranks)  # six passes
-    rep.SparseGridRaysPerPass = rays_per_pass
-    view.ViewSize = [160, 120]
-    view.OrientationAxesVisibility = 0
-    ResetCamera(view)
-    camera = view.GetActiveCamera()
-    camera.Azimuth(20)  # restarts whatever the GUI rendered on Show
-    interactor = view.GetInteractor()
-    state = {"phase": 1, "log": [], "images": {}, "camera": None, "quiet": None, "dragging": False,
-             "release": None, "drag_renders": None}
-
-    def sparse_grid_mapper():  # the active representation exists once a render updated it
-        return rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
-
-    def image():
-        size, rgba = [0, 0], vtkUnsignedCharArray()
-        sparse_grid_mapper().GetLastImage(size, rgba)
-        return size, hashlib.sha256(bytes(memoryview(rgba))).hexdigest()
-
-    def rendered(caller, event):
-        try:
-            mapper = sparse_grid_mapper()
-            passes = mapper.GetNumberOfPassesDone() if builtin else None
-            fraction = mapper.GetFractionDone() if builtin else None
-            state["log"].append([state["phase"], passes, fraction, time.time()])
-            if state["quiet"] is not None:
-                interactor.DestroyTimer(state["quiet"])
-                state["quiet"] = None
-            if not state["dragging"]:
-                state["quiet"] = interactor.CreateOneShotTimer(1000)
-        except Exception:
-            fail(4)
-
-    def phase_done():
-        phase = state["phase"]
-        if builtin:
-            state["images"][phase] = image()
-        if phase == 1:
-            # A mouse drag as ParaView's interactor helper sees it: an interactive render, the
-            # button held for 1.5 s (nothing may render meanwhile), then released, which makes the
-            # helper render once more (still).
-            state["camera"] = [camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()]
-            state["phase"] = 2
-            state["dragging"] = True
-            interactor.InvokeEvent("StartInteractionEvent")
-            camera.Azimuth(40)
-            interactor.InvokeEvent("InteractionEvent")
-            interactor.Render()
-            state["release"] = interactor.CreateOneShotTimer(1500)
-        elif phase == 2 and builtin:
-            state["phase"] = 3
-            rep.SparseGridRaysPerPass = 0
-            position, focal, up = state["camera"]
-            camera.SetPosition(position)
-            camera.SetFocalPoint(focal)
-            camera.SetViewUp(up)
-            Render(view)
-        else:
-            finish(0, log=state["log"], images=state["images"], passes=6, ranks=ranks,
-                   drag_renders=state["drag_renders"])
-
-    @calldata_type(VTK_INT)
-    def timer(caller, event, timer_id):
-        try:
-            if timer_id == state["watchdog"]:
-                finish(3, log=state["log"][-20:], phase=state["phase"])
-            if timer_id == state["quiet"]:
-                state["quiet"] = None
-                phase_done()
-            if timer_id == state["release"]:
-                state["dragging"] = False
-                state["drag_renders"] = len([e for e in state["log"] if e[0] == 2])
-                interactor.InvokeEvent("EndInteractionEvent")
-        except Exception:
-            fail(5)
-
-    # Never leave a GUI behind (an event-loop timer: Python threads do not run while the GUI idles);
-    # what happened so far goes to the test.
-    state["watchdog"] = interactor.CreateOneShotTimer(60000)
-    view.GetRenderWindow().AddObserver("EndEvent", rendered)
-    interactor.AddObserver("TimerEvent", timer)
-    Render(view)  # the first pass; the GUI renders the others
-except Exception:
-    fail(1)
-""",
-)
-
-
+# Continuous refinement (scripts/gui_refinement.py): the GUI renders pass after pass by itself until the
+# image is complete, and a mouse drag pauses and restarts it.
 def run_gui_refinement(tmp_path, env, server=None):
-    return run_gui_script(tmp_path, GUI_REFINEMENT_SCRIPT, "refinement.json", gui_env(tmp_path, env), server)[1]
+    return run_gui_script(tmp_path, SCRIPTS / "gui_refinement.py", "refinement.json", gui_env(tmp_path, env), server)[1]
 
 
 def renders_of(outcome, phase):
@@ -552,103 +422,26 @@ def test_gui_refines_continuously_in_client_server_mode(tmp_path):
         assert outcome["passes"] <= len(renders_of(outcome, phase)) <= outcome["passes"] + 2, outcome["log"]
 
 
-SHOT = """
-def shot(source, path, value_range):
-    view = CreateView("RenderView")
-    view.ViewSize = [160, 120]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.1, 0.1, 0.12]
-    rep = Show(source, view)
-    rep.SetRepresentationType("Sparse Grid Volume")
-    rep.LookupTable = GetColorTransferFunction("sparsegrid")
-    rep.LookupTable.RescaleTransferFunction(*value_range)
-    rep.ScalarOpacityFunction = GetOpacityTransferFunction("sparsegrid")
-    rep.ScalarOpacityFunction.RescaleTransferFunction(*value_range)
-    rep.ScalarOpacityUnitDistance = 0.5
-    rep.SparseGridRaysPerPass = rep.SparseGridRaysLimit = 160 * 120  # the whole image in one pass
-    view.ResetCamera()
-    Render(view)
-    SaveScreenshot(path, view, ImageResolution=[160, 120])
-"""
-
-
-def test_sgpp_and_tasmanian_files_open_in_pvpython_and_render_as_in_pvbatch(tmp_path):
+def test_sgpp_and_tasmanian_files_open_in_pvpython_and_render_as_in_pvbatch(checks):
     """Files written by SG++ and Tasmanian themselves open with OpenDataFile (the readers are
     chosen by content) and render as the same grids read from .sgrid files in pvbatch."""
-    from sgtesting.fields import wavy
-    from sgtesting.interop import BOXES, to_unit
-    from sgtesting.sgpp_grids import pysgpp
-    from sgtesting.tasmanian_grids import Tasmanian
-
-    tasmanian = Tasmanian.makeLocalPolynomialGrid(3, 1, 5, 1, "localp")
-    tasmanian.setDomainTransform(np.array(BOXES[1]))
-    tasmanian.loadNeededPoints(wavy(to_unit(tasmanian.getNeededPoints(), BOXES[1])).reshape(-1, 1))
-    tasmanian.write(str(tmp_path / "t.grid"), bUseBinaryFormat=False)
-    sgpp = pysgpp.Grid.createLinearGrid(3)
-    sgpp.getGenerator().regular(6)
-    storage = sgpp.getStorage()
-    unit = np.array([[storage.getPoint(i).getStandardCoordinate(d) for d in range(3)] for i in range(sgpp.getSize())])
-    alpha = pysgpp.DataVector(wavy(unit))
-    pysgpp.createOperationHierarchisation(sgpp).doHierarchisation(alpha)
-    (tmp_path / "s.grid").write_text(sgpp.serialize())
-    alpha.toFile(str(tmp_path / "s.alpha"))
-    ranges = {}
-    for name, grid in (
-        ("t", sparsegrid.read_tasmanian(tmp_path / "t.grid")),
-        ("s", sparsegrid.read_sgpp(tmp_path / "s.grid")),
-    ):
-        grid.save(str(tmp_path / f"{name}.sgrid"))
-        values = grid.nodal_values()
-        ranges[name] = (float(values.min()), float(values.max()))
-    result = run_paraview(
-        tmp_path,
-        SHOT
-        + "".join(
-            f"""
-reader = OpenDataFile(r"{tmp_path / name}.grid")
-print("READER", reader.GetXMLName())
-shot(reader, r"{tmp_path / name}_pvpython.png", {ranges[name]})
-"""
-            for name in "ts"
-        ),
-    )
+    tmp_path, result = checks("shots_in_pvpython")
     assert result.stdout.split("READER")[1:] == [" TasmanianReader\n", " SGppReader\n"]
-    run_paraview(
-        tmp_path,
-        SHOT
-        + "".join(
-            f"""
-shot(SparseGridReader(FileName=r"{tmp_path / name}.sgrid"), r"{tmp_path / name}_pvbatch.png", {ranges[name]})
-"""
-            for name in "ts"
-        ),
-        program="pvbatch",
-    )
+    checks("shots_in_pvbatch")
     for name in "ts":
         ours, reference = read_png(tmp_path / f"{name}_pvpython.png"), read_png(tmp_path / f"{name}_pvbatch.png")
         assert reference.std() > 5
         assert np.array_equal(ours, reference), f"{name}: {int((ours != reference).any(axis=-1).sum())} pixels differ"
 
 
-def test_bad_sgpp_and_tasmanian_files_give_errors_not_crashes(tmp_path):
-    (tmp_path / "bad.tsg").write_text("TASMANIAN SG 8.3\nWARNING: do not edit this manually\nglobal\n")
-    (tmp_path / "bad.sgpp").write_text("linear\n9 3 1\n0\n0 1 0 0 0 1 0 0 0 1 0 0\n3\n1 1 1 1 1 1\n0\n")
-    result = run_paraview(
-        tmp_path,
-        f"""
-for path in (r"{tmp_path / "bad.tsg"}", r"{tmp_path / "bad.sgpp"}"):
-    reader = OpenDataFile(path)
-    reader.UpdatePipeline()
-    print("POINTS", reader.GetXMLName(), reader.GetDataInformation().GetNumberOfPoints())
-""",
-    )
+def test_bad_sgpp_and_tasmanian_files_give_errors_not_crashes(checks):
+    tmp_path, result = checks("bad_sgpp_and_tasmanian")
     assert "a Tasmanian 'global' grid: only local polynomial grids can be read" in result.stderr
     assert f"cannot open '{tmp_path / 'bad.alpha'}'" in result.stderr
     assert "POINTS TasmanianReader 0" in result.stdout and "POINTS SGppReader 0" in result.stdout
 
 
-def test_pvsgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
+def test_pvsgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path, checks):
     grid = sparsegrid.scene("orbital", 6)
     grid.save(str(tmp_path / "g.sgrid"))
     sparsegrid.write_sgpp(grid, tmp_path / "g.grid")
@@ -671,16 +464,8 @@ def test_pvsgrender_renders_sgpp_and_tasmanian_files_as_the_same_grid(tmp_path):
         images[name] = read_png(tmp_path / f"{name}_final.png")
     assert images["g.sgrid"].std() > 5
     assert np.array_equal(images["g.grid"], images["g.sgrid"]) and np.array_equal(images["g.tsg"], images["g.sgrid"])
-    # pvbatch's OpenDataFile chooses the reader by the file's content, whatever the extension.
-    result = run_paraview(
-        tmp_path,
-        f"""
-for path in (r"{tmp_path / "g.grid"}", r"{tmp_path / "g.tsg"}"):
-    reader = OpenDataFile(path)
-    reader.UpdatePipeline()
-    print("READER", reader.GetXMLName(), reader.GetDataInformation().GetBounds())
-""",
-        program="pvbatch",
-    )
+    # pvbatch's OpenDataFile chooses the reader by the file's content, whatever the extension (the
+    # same files, written for this check).
+    _, result = checks("opened_by_content")
     assert result.stdout.count("(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0)") == 2
     assert "READER SGppReader" in result.stdout and "READER TasmanianReader" in result.stdout

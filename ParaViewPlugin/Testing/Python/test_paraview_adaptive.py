@@ -5,6 +5,7 @@ ranks and from two pvserver ranks."""
 
 # ctest labels: paraview mpi
 import json
+import pathlib
 import subprocess
 
 import numpy as np
@@ -14,59 +15,9 @@ from sgtesting.images import read_png
 from sgtesting.processes import MPI_ENV, pvserver
 from sgtesting.sgpp_grids import refined
 
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 W, H = 160, 120
 Z = 0.43  # the plane z = Z, seen from above with a parallel camera
-
-# argv: target (builtin or PORT), the grid file, output folder, lo, hi. Prints "RESULT {json}".
-SCRIPT = """
-import json, os, sys
-from paraview.simple import *
-target, path, out = sys.argv[1:4]
-lo, hi = float(sys.argv[4]), float(sys.argv[5])
-if target != "builtin":
-    Connect("localhost", int(target))
-view = CreateView("RenderView")
-view.ViewSize = [160, 120]
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = [0.1, 0.1, 0.12]
-reader = OpenDataFile(path)
-rep = Show(reader, view)
-rep.SparseGridRenderMode = "Slice"
-rep.SparseGridSliceFunction.Origin = [0.5, 0.5, 0.43]
-rep.SparseGridSliceFunction.Normal = [0.0, 0.0, 1.0]
-lut = GetColorTransferFunction("value")
-lut.ColorSpace = "RGB"
-lut.AutomaticRescaleRangeMode = "Never"
-lut.RGBPoints = [lo, 0.0, 0.0, 0.0, hi, 1.0, 1.0, 1.0]
-result = {"representation": rep.GetProperty("Representation").GetData()}
-Render(view)
-view.CameraParallelProjection = 1
-view.CameraPosition = [0.5, 0.5, 5.0]
-view.CameraFocalPoint = [0.5, 0.5, 0.43]
-view.CameraViewUp = [0.0, 1.0, 0.0]
-view.CameraParallelScale = 0.55
-Render(view)
-SaveScreenshot(os.path.join(out, "slice.png"), view, ImageResolution=[160, 120])
-Hide(reader, view)
-source = SparseGridSource(Scene="point-source", Level=3, Adaptive=1, RefinementThreshold=0.01,
-                          MaximumNumberOfPoints=30000)
-shown = Show(source, view)
-shown.SparseGridRenderMode = "Slice"
-shown.SparseGridSliceFunction.Origin = [0.5, -0.5, 0.0]
-shown.SparseGridSliceFunction.Normal = [0.0, 0.0, 1.0]
-ramp = GetColorTransferFunction("point-source")
-ramp.ColorSpace = "RGB"
-ramp.AutomaticRescaleRangeMode = "Never"
-ramp.RGBPoints = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
-view.CameraPosition = [0.5, -0.5, 5.0]
-view.CameraFocalPoint = [0.5, -0.5, 0.0]
-view.CameraParallelScale = 0.004
-Render(view)
-SaveScreenshot(os.path.join(out, "source.png"), view, ImageResolution=[160, 120])
-result["source_representation"] = shown.GetProperty("Representation").GetData()
-print("RESULT", json.dumps(result))
-"""
 
 
 def grid():
@@ -80,10 +31,9 @@ def run(folder, command, target, ours):
     out.mkdir(parents=True)
     path = folder / "adaptive.sgrid"
     ours.save(str(path))
-    (folder / "adaptive.py").write_text(SCRIPT)
     values = ours.nodal_values()
     lo, hi = float(values.min()), float(values.max())
-    args = [*command, str(folder / "adaptive.py"), target, str(path), str(out), str(lo), str(hi)]
+    args = [*command, str(SCRIPTS / "adaptive.py"), target, str(path), str(out), str(lo), str(hi)]
     result = subprocess.run(args, capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr[-4000:]
     line = next(line for line in result.stdout.splitlines() if line.startswith("RESULT "))

@@ -3,6 +3,7 @@ range and an opacity fitted to a sample of the values (pvbatch and two pvserver 
 
 # ctest labels: paraview mpi
 import json
+import pathlib
 import subprocess
 
 import numpy as np
@@ -12,53 +13,7 @@ from sgtesting.images import read_png
 from sgtesting.paths import shared_data
 from sgtesting.processes import MPI_ENV, pvserver
 
-# argv: target (builtin or PORT), output folder, the CT head. Prints "RESULT {...}".
-LOOK_SCRIPT = """
-import json, os, sys
-from paraview.simple import *
-target, out, head_file = sys.argv[1:4]
-if target != "builtin":
-    Connect("localhost", int(target))
-result = {"ranks": servermanager.ActiveConnection.GetNumberOfDataPartitions()}
-
-
-def first_show(name, source):
-    view = CreateView("RenderView")
-    view.ViewSize = [160, 120]
-    view.OrientationAxesVisibility = 0
-    source.UpdatePipeline()
-    SaveData(os.path.join(out, name + ".sgrid"), proxy=source)
-    rep = Show(source, view)
-    rep.SparseGridRaysPerPass = rep.SparseGridRaysLimit = 160 * 120  # one pass
-    view.ResetCamera()
-    Render(view)
-    SaveScreenshot(os.path.join(out, name + ".png"), view, ImageResolution=[160, 120])
-    value = rep.ColorArrayName[1]
-    quantiles = source.GetDataInformation().DataInformation.GetArrayInformation("SparseGridValueQuantiles", 2)
-    result[name] = {
-        "representation": rep.GetProperty("Representation").GetElement(0),
-        "color_by": [rep.ColorArrayName[0], value],
-        "rgb": list(GetColorTransferFunction(value).RGBPoints),
-        "opacity": list(GetOpacityTransferFunction(value).Points),
-        "unit_distance": rep.ScalarOpacityUnitDistance,
-        "bounds": list(source.GetDataInformation().GetBounds()),
-        "quantiles": [quantiles.GetComponentRange(k)[0] for k in range(quantiles.GetNumberOfComponents())],
-    }
-    return rep
-
-
-first_show("galaxy", SparseGridSource(Scene="galaxy", Level=6))
-head = XMLImageDataReader(FileName=[head_file])
-head.UpdatePipeline()
-first_show("head", VolumeToSparseGrid(Input=head, Level=6))
-
-# A map the user set is kept: a second galaxy reuses the value's functions as they are.
-mine = [0.0, 0.0, 0.5, 0.0, 0.5, 0.3, 0.5, 0.0, 0.9, 0.6, 0.5, 0.0]
-GetOpacityTransferFunction("galaxy").Points = mine
-first_show("galaxy_again", SparseGridSource(Scene="galaxy", Level=5, Seed=2))
-result["mine"] = mine
-print("RESULT", json.dumps(result))
-"""
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 PLASTIC = 1.324717957244746025960908854
 
@@ -128,9 +83,7 @@ def check_look(look, grid, value):
 def run_look(tmp_path, target, program):
     out = tmp_path / program
     out.mkdir()
-    script = tmp_path / "look.py"
-    script.write_text(LOOK_SCRIPT)
-    command = [program, str(script), target, str(out), str(shared_data("ct_head_64x64x93.vti"))]
+    command = [program, str(SCRIPTS / "first_show.py"), target, str(out), str(shared_data("ct_head_64x64x93.vti"))]
     result = subprocess.run(command, capture_output=True, text=True, timeout=600, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr[-4000:]
     line = next(line for line in result.stdout.splitlines() if line.startswith("RESULT "))

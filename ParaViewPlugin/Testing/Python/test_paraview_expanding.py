@@ -1,6 +1,7 @@
 """The stock representations that would expand a sparse grid image are refused with a message."""
 
 # ctest labels: paraview large
+import pathlib
 import re
 import subprocess
 
@@ -9,6 +10,8 @@ import numpy as np
 import sparsegrid
 from sgtesting.images import read_png
 from sgtesting.processes import MPI_ENV
+
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 EXPANDING = [
     "Surface",
@@ -22,40 +25,14 @@ EXPANDING = [
     "Point Gaussian",
 ]
 
-SCRIPT = """
-import resource
-import sys
-from paraview.simple import *
-
-out = sys.argv[1]
-src = SparseGridSource(Scene="marschner-lobb", Level=20, Boundary=0)
-view = CreateView("RenderView")
-view.ViewSize = [120, 90]
-view.OrientationAxesVisibility = 0
-rep = Show(src, view)
-print("SHOWN", rep.GetXMLName(), rep.Representation, "|".join(rep.Representation.Available), flush=True)
-rep.Representation = "Outline"  # a level-20 Sparse Grid Volume takes long to render
-view.ResetCamera()
-Render(view)
-SaveScreenshot(out + "/Outline.png", view)
-for name in sys.argv[2:]:
-    print("SET", name, flush=True)
-    rep.Representation = name
-    Render(view)
-    SaveScreenshot(out + "/" + name.replace(" ", "_") + ".png", view)
-print("RSS", resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024, flush=True)
-"""
-
 
 def test_expanding_representations_are_refused_on_a_level_20_grid(tmp_path):
     """A level-20 grid's full grid would hold (2^20 + 1)^3 = 1.2e18 points. Choosing any stock type
     that reads the image's points reports why in the output messages, shows the Outline instead
     and allocates nothing: the process stays within twice the coefficients (1.6 GB) it must hold
     (the source's hierarchization needs a second copy)."""
-    script = tmp_path / "expanding.py"
-    script.write_text(SCRIPT)
     result = subprocess.run(
-        ["pvpython", str(script), str(tmp_path)] + EXPANDING,
+        ["pvpython", str(SCRIPTS / "expanding.py"), str(tmp_path)] + EXPANDING,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
         text=True,

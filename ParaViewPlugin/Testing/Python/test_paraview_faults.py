@@ -8,6 +8,7 @@ them)."""
 
 # ctest labels: paraview mpi large
 import os
+import pathlib
 import signal
 import subprocess
 import time
@@ -16,9 +17,10 @@ import pytest
 
 from sgtesting.images import read_png
 from sgtesting.long_render import ENDS_WITHIN, assert_a_signal_mid_render_leaves_no_partial_output, signal_cases
-from sgtesting.paraview_scripts import show_galaxy_script
 from sgtesting.paths import PVSGRENDER
 from sgtesting.processes import MPI_ENV, alive, free_port, mpi_ranks, proc_stat, processes_with, wait_until
+
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 
 @pytest.mark.parametrize(
@@ -61,39 +63,6 @@ def test_bad_parameters_end_pvbatch_with_a_message(arguments, message, tmp_path)
 # ---------------------------------------------------------------------------------------------
 # Fault: the client disconnects (SIGKILL) during a progressive render
 
-PROGRESSIVE_CLIENT = (
-    """
-import sys
-from paraview.simple import *
-Connect("localhost", int(sys.argv[1]))
-"""
-    + show_galaxy_script(11, (640, 480))
-    + """
-rep.SparseGridSampleDistance = 0.004
-rep.SparseGridRaysPerPass = 20000  # a pass of a few seconds on the server
-for k in range(100):
-    Render(view)
-    print("PASS", k, flush=True)
-"""
-)
-
-SECOND_CLIENT = (
-    """
-import sys
-from paraview.simple import *
-Connect("localhost", int(sys.argv[1]))
-"""
-    + show_galaxy_script(6, (120, 90))
-    + """
-rep.SparseGridColorByRank = 1
-rep.SparseGridRaysPerPass = 2000
-for _ in range(3):
-    Render(view)
-SaveScreenshot(sys.argv[2], view, ImageResolution=[120, 90])
-print("SAVED", flush=True)
-"""
-)
-
 
 def start_server(jobs, directory, port, name):
     server = jobs.start(["mpiexec", "-n", "2", "pvserver", f"--server-port={port}"], directory / f"{name}.log")
@@ -105,8 +74,7 @@ def start_server(jobs, directory, port, name):
 def test_client_killed_mid_render_leaves_a_clean_server(tmp_path, jobs):
     port = free_port()
     server = start_server(jobs, tmp_path, port, "server")
-    (tmp_path / "client.py").write_text(PROGRESSIVE_CLIENT)
-    client = jobs.start(["pvpython", str(tmp_path / "client.py"), str(port)], tmp_path / "client.log")
+    client = jobs.start(["pvpython", str(SCRIPTS / "progressive_client.py"), str(port)], tmp_path / "client.log")
     wait_until(lambda: "PASS 0" in client.output() or client.done(), 180, "the client's first pass")
     if client.done():
         raise AssertionError(client.output()[-4000:] + "\nserver:\n" + server.output()[-4000:])
@@ -136,9 +104,8 @@ def test_client_killed_mid_render_leaves_a_clean_server(tmp_path, jobs):
 
     # Nothing of it is left: a new server listens on the same port at once and renders right.
     again = start_server(jobs, tmp_path, port, "server-again")
-    (tmp_path / "second.py").write_text(SECOND_CLIENT)
     shot = tmp_path / "second.png"
-    second = jobs.start(["pvpython", str(tmp_path / "second.py"), str(port), str(shot)], tmp_path / "second.log")
+    second = jobs.start(["pvpython", str(SCRIPTS / "second_client.py"), str(port), str(shot)], tmp_path / "second.log")
     second_status = second.wait(240, "the second client")
     assert second_status == 0, second.output()[-4000:] + "\nserver:\n" + again.output()[-4000:]
     assert again.wait(ENDS_WITHIN, "pvserver after a clean disconnect") == 0

@@ -3,40 +3,25 @@ composite on several ranks but not the volume on one, so images would depend on 
 and only the last Sparse Grid Volume hidden in a view turns it back on."""
 
 # ctest labels: paraview
-import subprocess
+import pathlib
 
 import pytest
 
-from sgtesting.processes import MPI_ENV
+from sgtesting.processes import run_scripts
 
-TWO_VOLUMES = """
-from paraview.simple import *
-view = CreateView("RenderView")
-view.ViewSize = [80, 60]
-view.UseFXAA = 1
-volumes = {}
-for name, scene in (("a", "galaxy"), ("b", "marschner-lobb")):
-    volumes[name] = SparseGridSource(Scene=scene, Level=5)
-    Show(volumes[name], view).SetRepresentationType("Sparse Grid Volume")
-fxaa = lambda: int(view.GetClientSideObject().GetUseFXAA())
-Render(view)
-print("BOTH", fxaa())
-for name in "{order}":
-    Hide(volumes[name], view)
-    hidden = fxaa()
-    Render(view)
-    print("HID", name, hidden, fxaa())
-Show(volumes["a"], view)
-Render(view)
-print("SHOWN-AGAIN", fxaa())
-"""
+SCRIPT = pathlib.Path(__file__).parent / "scripts" / "fxaa.py"
+ORDERS = ["ab", "ba"]
 
 
-@pytest.mark.parametrize("order", ["ab", "ba"])
-def test_fxaa_stays_off_until_the_last_sparse_grid_volume_is_hidden(order, tmp_path):
-    script = tmp_path / "two_volumes.py"
-    script.write_text(TWO_VOLUMES.replace("{order}", order))
-    result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120, env=MPI_ENV)
+@pytest.fixture(scope="module")
+def hidden_in_order(tmp_path_factory):
+    """{order: the CompletedProcess of scripts/fxaa.py}, every order in one pvbatch (a session each)."""
+    return run_scripts(["pvbatch"], {order: [SCRIPT, order] for order in ORDERS}, tmp_path_factory.mktemp("fxaa"), 240)
+
+
+@pytest.mark.parametrize("order", ORDERS)
+def test_fxaa_stays_off_until_the_last_sparse_grid_volume_is_hidden(order, hidden_in_order):
+    result = hidden_in_order[order]
     assert result.returncode == 0, result.stdout + result.stderr
     lines = [line for line in result.stdout.splitlines() if line.split()[0] in ("BOTH", "HID", "SHOWN-AGAIN")]
     # After each Hide and after the render that follows it.

@@ -8,6 +8,7 @@ replayed in pvpython."""
 
 # ctest labels: paraview mpi
 import json
+import pathlib
 import subprocess
 
 import numpy as np
@@ -17,6 +18,8 @@ import sparsegrid
 from sgtesting.images import read_png
 from sgtesting.paraview_gui import GUI_DATA, play_and_record, plugin_errors
 from sgtesting.processes import MPI_ENV, pvserver
+
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 WINDOW = (1260, 1000)  # room for the 300 x 300 test view beside the docks the scripts open
 SIZE = [300, 300]
@@ -185,20 +188,6 @@ def test_load_state_in_a_fresh_gui(kind, mode, sessions, tmp_path):
     assert differ == 0, f"{differ} pixels differ from the saved GUI's"
 
 
-# argv: target (builtin or PORT), the trace, record.py. The replayed view goes through the GUI's own
-# sg_record (into $SPARSEGRID_GUI_OUT).
-REPLAY = """
-import sys
-from paraview.simple import *
-target, trace, record = sys.argv[1:4]
-if target != "builtin":
-    Connect("localhost", int(target))
-exec(open(trace).read())
-exec(open(record).read())
-sg_record("replayed")
-"""
-
-
 @pytest.mark.parametrize("mode", ["builtin", "cs"])
 def test_python_trace_of_the_gui_replays_in_pvpython(mode, sessions, tmp_path):
     """The trace (Tools > Start Trace ... Stop Trace, saved from the trace editor) holds what the widgets
@@ -220,12 +209,16 @@ def test_python_trace_of_the_gui_replays_in_pvpython(mode, sessions, tmp_path):
         "galaxysgridDisplay.SparseGridEpsilon = 0.01",
     ]:
         assert line in trace, f"not traced: {line}\n{trace}"
-    script = tmp_path / "replay.py"
-    script.write_text(REPLAY)
 
     def replay(url):
         target = "builtin" if url is None else url.rsplit(":", 1)[1]
-        command = ["pvpython", str(script), target, str(folder / "trace.py"), str(GUI_DATA / "record.py")]
+        command = [
+            "pvpython",
+            str(SCRIPTS / "replay_trace.py"),
+            target,
+            str(folder / "trace.py"),
+            str(GUI_DATA / "record.py"),
+        ]
         env = dict(MPI_ENV, SPARSEGRID_GUI_OUT=str(tmp_path))
         result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=env)
         assert result.returncode == 0, result.stdout + result.stderr[-4000:]

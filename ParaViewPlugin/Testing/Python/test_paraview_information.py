@@ -3,28 +3,15 @@ summary (level, boundary, points, memory, equivalent full grid) and its value ra
 in and against two pvserver ranks (playback of the real GUI)."""
 
 # ctest labels: paraview mpi
+import functools
+import pathlib
 import re
 import subprocess
 
 import sparsegrid
 from sgtesting.processes import MPI_ENV, pvserver
 
-SHOW = """
-from paraview.simple import *
-src = SparseGridSource(Scene="galaxy", Level=6)
-Show(src, GetActiveViewOrCreate("RenderView"))
-Render()
-"""
-
-# What the data information says the panel must show, from pvbatch.
-ROWS = """
-from paraview.simple import *
-src = SparseGridSource(Scene="galaxy", Level=6)
-src.UpdatePipeline()
-fields = src.GetDataInformation().DataInformation.GetFieldDataInformation()
-for name in ("galaxy", "SparseGridSummary"):
-    print("ROW", name, "=", fields.GetArrayInformation(name).GetRangesAsString())
-"""
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
 TABLE = (
     "pqClientMainWindow/informationDock/informationWidgetFrame/informationScrollArea/"
@@ -40,9 +27,10 @@ def playback(rows):
     return '<?xml version="1.0" ?>\n<pqevents>\n' + "\n".join(events) + "\n</pqevents>\n"
 
 
-def expected_rows(tmp_path):
-    script = tmp_path / "rows.py"
-    script.write_text(ROWS)
+@functools.cache  # one pvbatch for both tests
+def expected_rows():
+    """What the data information says the panel must show, from pvbatch."""
+    script = SCRIPTS / "information_rows.py"
     result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr[-3000:]
     return dict(line[4:].split(" = ", 1) for line in result.stdout.splitlines() if line.startswith("ROW "))
@@ -52,11 +40,10 @@ def run_gui(tmp_path, rows, server=None):
     config = tmp_path / "config" / "ParaView"
     config.mkdir(parents=True, exist_ok=True)
     (config / "ParaView5.11.0.ini").write_text("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
-    (tmp_path / "show.py").write_text(SHOW)
     (tmp_path / "information.xml").write_text(playback(rows))
     command = [
         "paraview",
-        f"--script={tmp_path / 'show.py'}",
+        f"--script={SCRIPTS / 'information_show.py'}",
         f"--test-script={tmp_path / 'information.xml'}",
         "--exit",
     ]
@@ -66,8 +53,8 @@ def run_gui(tmp_path, rows, server=None):
     return subprocess.run(command, capture_output=True, text=True, timeout=180, env=env)
 
 
-def check_rows(tmp_path):
-    rows = expected_rows(tmp_path)
+def check_rows():
+    rows = expected_rows()
     grid = sparsegrid.scene("galaxy", 6)
     nodal = grid.nodal_values()
     # The value row is the nodal range; the summary names the grid itself (checked here against
@@ -86,12 +73,12 @@ def check_rows(tmp_path):
 
 
 def test_the_information_panel_shows_the_grid(tmp_path):
-    result = run_gui(tmp_path, check_rows(tmp_path))
+    result = run_gui(tmp_path, check_rows())
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
 
 
 def test_the_information_panel_shows_the_grid_once_on_two_server_ranks(tmp_path):
-    rows = check_rows(tmp_path)
+    rows = check_rows()
     with pvserver(2, MPI_ENV) as (port, server):
         result = run_gui(tmp_path, rows, f"cs://localhost:{port}")
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:] + server.text[-3000:]

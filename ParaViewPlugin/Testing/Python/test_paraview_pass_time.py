@@ -7,6 +7,7 @@ pvbatch ranks (IceT), so the ranks agreed on every pass's rays."""
 
 # ctest labels: paraview mpi
 import json
+import pathlib
 import subprocess
 
 import numpy as np
@@ -15,54 +16,33 @@ import pytest
 from sgtesting.images import read_png
 from sgtesting.processes import MPI_ENV
 
-SCRIPT = """
-import json, sys
-from paraview.simple import *
-import sparsegrid.SparseGridRepresentation  # typed access to the mapper
-pass_time, out = float(sys.argv[1]), sys.argv[2]
-src = SparseGridSource(Scene="galaxy", Level=7)
-view = CreateView("RenderView")
-view.ViewSize = [160, 120]
-view.OrientationAxesVisibility = 0
-rep = Show(src, view)
-rep.SparseGridPassTime = pass_time
-ResetCamera(view)
-view.GetActiveCamera().Azimuth(30)
-Render(view)
-mapper = rep.GetClientSideObject().GetActiveRepresentation().GetMapper()
-facts = {"first": [mapper.GetLastPassBudget(), mapper.GetFractionDone()], "renders": 1}
-while mapper.IsRefining():
-    Render(view)
-    facts["renders"] += 1
-SaveScreenshot(out, view, ImageResolution=[160, 120])
-view.GetActiveCamera().Azimuth(20)
-view.SMProxy.InteractiveRender()
-facts["interactive"] = [mapper.GetLastPassBudget(), mapper.GetFractionDone(), mapper.GetNumberOfPassesDone()]
-Render(view)
-facts["still"] = [mapper.GetLastPassBudget(), mapper.GetFractionDone(), mapper.GetNumberOfPassesDone()]
-reduction = lambda: view.GetClientSideObject().GetInteractiveRenderImageReductionFactor()
-facts["reduction"] = [reduction()]
-Hide(src, view)
-Render(view)
-facts["reduction"].append(reduction())
-print("FACTS", json.dumps(facts))
-"""
+SCRIPT = pathlib.Path(__file__).parent / "scripts" / "pass_time.py"
+PASS_TIMES = ["0", "0.01"]  # the automatic pass time, and passes of 10 ms
 
 
-def run(tmp_path, ranks, pass_time):
-    script = tmp_path / "pass_time.py"
-    script.write_text(SCRIPT)
-    out = tmp_path / f"r{ranks}_{pass_time}.png"
-    command = ["mpiexec", "-n", str(ranks), "pvbatch", str(script), str(pass_time), str(out)]
-    result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=MPI_ENV)
-    assert result.returncode == 0, result.stdout + result.stderr
-    line = next(line for line in result.stdout.splitlines() if line.startswith("FACTS "))
-    return json.loads(line[len("FACTS ") :]), read_png(out)
+@pytest.fixture(scope="module")
+def renders(tmp_path_factory):
+    """renders(ranks): {pass time: (facts, final image)}, both pass times rendered by one job on `ranks`
+    pvbatch ranks (each in a session of its own) the first time it is asked for."""
+    done = {}
+
+    def render(ranks):
+        if ranks not in done:
+            prefix = tmp_path_factory.mktemp(f"r{ranks}") / "pass_time"
+            command = ["mpiexec", "-n", str(ranks), "pvbatch", str(SCRIPT), str(prefix), *PASS_TIMES]
+            result = subprocess.run(command, capture_output=True, text=True, timeout=300 * len(PASS_TIMES), env=MPI_ENV)
+            assert result.returncode == 0, result.stdout + result.stderr
+            facts = dict(line.split(maxsplit=2)[1:] for line in result.stdout.splitlines() if line.startswith("FACTS "))
+            assert sorted(facts) == sorted(PASS_TIMES), result.stdout
+            done[ranks] = {t: (json.loads(facts[t]), read_png(f"{prefix}_{t}.png")) for t in PASS_TIMES}
+        return done[ranks]
+
+    return render
 
 
 @pytest.mark.parametrize("ranks", [1, 2])
-def test_interactive_renders_are_previews_and_still_renders_continue(tmp_path, ranks):
-    facts, automatic = run(tmp_path, ranks, 0)
+def test_interactive_renders_are_previews_and_still_renders_continue(renders, ranks):
+    facts, automatic = renders(ranks)["0"]
     # Still: the time ParaView allots a still render (minutes), the whole image at once.
     assert facts["first"][0] > 10 and facts["first"][1] == 1.0 and facts["renders"] == 1
     # Interactive: a fraction of a second, a preview; the still render then continues it.
@@ -74,13 +54,13 @@ def test_interactive_renders_are_previews_and_still_renders_continue(tmp_path, r
     # interactive renders changed the projection, so every still render started over.
     assert facts["reduction"] == [1, 2]
 
-    facts, timed = run(tmp_path, ranks, 0.01)
+    facts, timed = renders(ranks)["0.01"]
     assert facts["first"][0] == 0.01 and facts["first"][1] < 1 and facts["renders"] > 2
     assert facts["interactive"][0] == 0.01 and facts["still"][0] == 0.01
     assert np.array_equal(automatic, timed)
 
 
-def test_pass_time_does_not_depend_on_the_rank_count(tmp_path):
-    images = [run(tmp_path, ranks, 0.01)[1] for ranks in (1, 2)]
+def test_pass_time_does_not_depend_on_the_rank_count(renders):
+    images = [renders(ranks)["0.01"][1] for ranks in (1, 2)]
     assert np.array_equal(images[0], images[1])
     assert images[0].max() > 50

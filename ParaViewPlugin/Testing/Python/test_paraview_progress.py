@@ -3,173 +3,19 @@
 # ctest labels: paraview mpi
 import json
 import os
+import pathlib
 import subprocess
 
 import numpy as np
 
 from sgtesting.images import read_png
-from sgtesting.paraview_gui import gui_env, gui_script, run_gui_script
+from sgtesting.paraview_gui import gui_env, run_gui_script
 from sgtesting.processes import MPI_ENV, pvserver
 
-# One GUI session in three phases, each ending after a quiet second (the delay and a second in phase 3):
-# 1. a still render with the default pass time: built in, the whole image in one pass, whose progress
-#    events reach ParaView's progress handler, which feeds the status bar; client-server (server ranks
-#    send none), passes of at most a second that the GUI renders, showing the fraction between them;
-# 2. six passes of RaysPerPass rays, the GUI rendering the five after the first and showing the
-#    fraction done between them (pqSparseGridRefinement's view-proxy progress events);
-# 3. a drag that ends, a second drag soon after its still render (well within the refinement delay),
-#    which cancels the passes, and its end, after which the passes resume no earlier than the delay.
-# Built in, the mapper's fraction is read at every event; client-server, it lives on the server.
-GUI_PROGRESS_SCRIPT = gui_script(
-    "progress.json",
-    """
-import time
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 
-try:
-    from paraview.simple import *
-    from vtkmodules.util.misc import calldata_type
-    from vtkmodules.util.vtkConstants import VTK_DOUBLE, VTK_INT
-    import sparsegrid.SparseGridRepresentation  # typed access to the representation
-    settings = GetSettingsProxy("SparseGridSettings")
-    delay_property = settings.GetProperty("RefinementDelay")
-    state = {"phase": 0, "log": [], "quiet": None, "timers": {}}
-    state["settings"] = {"default": delay_property.GetDefaultValue(0),
-                         "value": settings.RefinementDelay}
-    src = SparseGridSource(Scene="galaxy", Level=7)
-    view = GetActiveViewOrCreate("RenderView")
-    rep = Show(src, view)
-    rep.SetRepresentationType("Sparse Grid Volume")
-    rep.ScalarOpacityUnitDistance = 0.05
-    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-    width, height = 320, 240
-    view.ViewSize = [width, height]
-    view.OrientationAxesVisibility = 0
-    ResetCamera(view)
-    camera = view.GetActiveCamera()
-    interactor = view.GetInteractor()
-
-    def volume():  # the active representation exists once a render updated it
-        return rep.GetClientSideObject().GetActiveRepresentation()
-
-    def fraction_done():
-        return volume().GetFractionDone() if builtin else None
-
-    def log(kind, *values):
-        state["log"].append([state["phase"], kind, *values, time.time()])
-
-    handler = servermanager.ActiveConnection.Session.GetProgressHandler()
-
-    def handler_event(caller, event):
-        try:
-            if event == "ProgressEvent":
-                log("handler", caller.GetLastProgressText(), caller.GetLastProgress())
-            else:
-                log(event)
-        except Exception:
-            fail(4)
-
-    for event in ("StartEvent", "ProgressEvent", "EndEvent"):
-        handler.AddObserver(event, handler_event)
-
-    @calldata_type(VTK_DOUBLE)
-    def bar_event(caller, event, fraction):
-        try:
-            log("bar", fraction, fraction_done())
-        except Exception:
-            fail(4)
-
-    view.SMProxy.AddObserver("ProgressEvent", bar_event)
-
-    @calldata_type(VTK_DOUBLE)
-    def representation_event(caller, event, fraction):
-        log("representation", fraction, fraction_done())
-
-    def rendered(caller, event):
-        try:
-            log("render", fraction_done())
-            quiet_later()
-            if state.pop("drag_again", False):  # the still render after the first drag
-                after(100, drag_and_release)
-        except Exception:
-            fail(4)
-
-    def quiet_later():
-        if state["quiet"] is not None:
-            interactor.DestroyTimer(state["quiet"])
-        # In phase 3 the passes wait for the delay: quiet means a second more than that.
-        wait = 1000 + (settings.RefinementDelay if state["phase"] == 3 else 0)
-        state["quiet"] = interactor.CreateOneShotTimer(wait)
-
-    def after(milliseconds, action):
-        state["timers"][interactor.CreateOneShotTimer(milliseconds)] = action
-
-    def drag():  # as ParaView's interactor helper sees a mouse drag: start, a move, a render
-        log("start")
-        interactor.InvokeEvent("StartInteractionEvent")
-        camera.Azimuth(30)
-        interactor.InvokeEvent("InteractionEvent")
-        interactor.Render()
-
-    def release():  # the helper renders once more (still), then the refinement delay runs
-        log("end")
-        interactor.InvokeEvent("EndInteractionEvent")
-
-    def drag_and_release():
-        drag()
-        after(200, release)
-
-    def release_and_drag_again():  # the second drag starts soon after the first one's still render
-        state["drag_again"] = True
-        release()
-
-    def phase_done():
-        state["quiet"] = None
-        state["phase"] += 1
-        if state["phase"] == 1:
-            if builtin:
-                volume().AddObserver("ProgressEvent", representation_event)
-            if not builtin:
-                # Client-server the still render comes in passes of a second: make the image take
-                # several, so that ParaView's own renders after the camera change cannot finish it.
-                rep.SparseGridEvaluation = "Direct"  # slower than the incremental walk
-                rep.SparseGridSampleDistance = 0.002
-            camera.Azimuth(10)  # restarts the complete image the GUI rendered on Show
-            Render(view)  # the whole image in one still render (built in)
-        elif state["phase"] == 2:
-            rep.SparseGridEvaluation = "Automatic"  # fast again for the drags of phase 3
-            rep.SparseGridSampleDistance = 0.0
-            rep.SparseGridRaysPerPass = width * height // (6 * ranks)  # six passes
-            camera.Azimuth(20)
-            Render(view)  # the first pass; the GUI renders the others
-        elif state["phase"] == 3:
-            drag()
-            after(200, release_and_drag_again)
-        else:
-            finish(0, log=state["log"], ranks=ranks, settings=state["settings"])
-
-    @calldata_type(VTK_INT)
-    def timer(caller, event, timer_id):
-        try:
-            if timer_id == state["watchdog"]:
-                finish(3, log=state["log"][-40:], phase=state["phase"])
-            elif timer_id == state["quiet"]:
-                phase_done()
-            elif timer_id in state["timers"]:
-                state["timers"].pop(timer_id)()
-        except Exception:
-            fail(5)
-
-    # Never leave a GUI behind (an event-loop timer: Python threads do not run while the GUI idles).
-    state["watchdog"] = interactor.CreateOneShotTimer(90000)
-    view.GetRenderWindow().AddObserver("EndEvent", rendered)
-    interactor.AddObserver("TimerEvent", timer)
-    # Phase 1 starts after a quiet second: a server rank forwards at most one progress event a second.
-    quiet_later()
-except Exception:
-    fail(1)
-""",
-)
-
+# One GUI session (scripts/gui_progress.py) in three phases: a still render, six passes the GUI
+# renders, and two drags within the refinement delay.
 DELAY_MS = 1500
 TEXT = "Refining Sparse Grid Volume"
 
@@ -184,7 +30,7 @@ def settings_env(tmp_path, env):
 
 def run_gui(tmp_path, env, server=None):
     result, outcome = run_gui_script(
-        tmp_path, GUI_PROGRESS_SCRIPT, "progress.json", settings_env(tmp_path, env), server, timeout=180
+        tmp_path, SCRIPTS / "gui_progress.py", "progress.json", settings_env(tmp_path, env), server, timeout=180
     )
     # A status bar repainted in the middle of a render breaks the view's OpenGL state, which VTK reports.
     assert "Error in cache state" not in result.stdout + result.stderr
@@ -323,57 +169,17 @@ def test_the_refinement_delay_is_set_in_the_settings_dialog_and_saved(tmp_path):
 
 
 # Client-server, a still render is one pass of about a second; a screenshot still takes the whole
-# image. The script grabs the client's window after a still render (the image so far), saves a
-# screenshot at once, and another once the GUI has had time to refine.
-SCREENSHOT_SCRIPT = gui_script(
-    "screenshot.json",
-    """
-try:
-    from paraview.simple import *
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-    src = SparseGridSource(Scene="galaxy", Level=7)
-    view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [320, 240]
-    view.OrientationAxesVisibility = 0
-    rep = Show(src, view)
-    rep.SparseGridEvaluation = "Direct"  # a few seconds for the whole image
-    rep.SparseGridSampleDistance = 0.002
-    ResetCamera(view)
-    Render(view)
-    view.GetActiveCamera().Azimuth(15)
-    Render(view)  # one pass after the restart: the image so far
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(view.GetRenderWindow())
-    grab.ShouldRerenderOff()
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    writer = vtkPNGWriter()
-    writer.SetInputData(grab.GetOutput())
-    writer.SetFileName(os.path.join(out, "pass.png"))
-    writer.Write()
-    SaveScreenshot(os.path.join(out, "first.png"), view, ImageResolution=[320, 240])
-    interactor = view.GetInteractor()
-
-    def later(caller, event):
-        try:
-            SaveScreenshot(os.path.join(out, "later.png"), view, ImageResolution=[320, 240])
-            finish(0)
-        except Exception:
-            fail(4)
-
-    interactor.AddObserver("TimerEvent", later)
-    interactor.CreateOneShotTimer(3000)
-except Exception:
-    fail(1)
-""",
-)
+# image (scripts/gui_screenshot.py).
 
 
 def test_a_screenshot_in_client_server_mode_takes_the_whole_image(tmp_path):
     with pvserver(2, MPI_ENV) as (port, _):
         run_gui_script(
-            tmp_path, SCREENSHOT_SCRIPT, "screenshot.json", gui_env(tmp_path, MPI_ENV), f"cs://localhost:{port}"
+            tmp_path,
+            SCRIPTS / "gui_screenshot.py",
+            "screenshot.json",
+            gui_env(tmp_path, MPI_ENV),
+            f"cs://localhost:{port}",
         )
     first, later, partial = (read_png(tmp_path / f"{name}.png") for name in ("first", "later", "pass"))
     assert not np.array_equal(partial, first)  # the still render left the image incomplete

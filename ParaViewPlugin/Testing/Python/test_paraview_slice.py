@@ -3,6 +3,7 @@ the same picture and data information on 1 and 2 pvbatch ranks."""
 
 # ctest labels: paraview mpi
 import ast
+import pathlib
 import subprocess
 
 import numpy as np
@@ -11,6 +12,7 @@ import sparsegrid
 from sgtesting.images import read_png
 from sgtesting.processes import MPI_ENV
 
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 BOUNDS = ((0.0, 2.0), (0.0, 1.0), (0.0, 1.0))
 KEYS = ("DEFAULTS", "INFO", "OBLIQUE", "SOURCE")
 
@@ -19,68 +21,19 @@ def wave(p):
     return np.sin(4 * p[:, 0]) * np.cos(5 * p[:, 1]) + p[:, 2]
 
 
-SCRIPT = """
-import sys
-from paraview.simple import *
-from paraview import servermanager
-
-reader = OpenDataFile(sys.argv[1])
-reader.UpdatePipeline()  # as after Apply in the GUI: the bounds are known
-sl = SparseGridSlice(Input=reader)
-print("DEFAULTS", list(sl.Origin), list(sl.Normal), sl.Resolution)
-hints = sl.SMProxy.GetHints()
-print("CATEGORY", hints.FindNestedElementByName("ShowInMenu").GetAttribute("category"))
-sl.Origin = [1.0, 0.5, 0.4]
-sl.Normal = [0.2, -0.3, 1.0]
-sl.Resolution = 200
-view = CreateView("RenderView")
-view.ViewSize = [240, 160]
-view.OrientationAxesVisibility = 0
-outline = Show(reader, view)
-outline.SetRepresentationType("Outline")
-ColorBy(outline, None)  # a plain box (Show() coloured the grid by its value)
-rep = Show(sl, view)
-ColorBy(rep, ("POINTS", "wave"))
-rep.RescaleTransferFunctionToDataRange(False, True)  # the slice's range, not the grid's
-view.CameraPosition = [3.2, -2.4, 2.6]
-view.CameraFocalPoint = [1.0, 0.5, 0.5]
-view.CameraViewUp = [0.0, 0.0, 1.0]
-view.CameraParallelScale = 1.0
-view.CameraParallelProjection = 1
-Render(view)
-SaveScreenshot(sys.argv[2], view, ImageResolution=[240, 160])
-info = sl.GetDataInformation()
-array = info.GetPointDataInformation().GetArrayInformation("wave")
-print("INFO", info.GetNumberOfPoints(), info.GetNumberOfCells(), list(array.GetComponentRange(0)))
-print("REPRESENTATION", rep.Representation, rep.ColorArrayName[1])
-# The slice as the server made it, against the file's grid evaluated by the Python API.
-import numpy as np
-import sparsegrid
-from vtkmodules.util import numpy_support
-oblique = servermanager.Fetch(sl)
-xyz = numpy_support.vtk_to_numpy(oblique.GetPoints().GetData()).astype(np.float64)
-got = numpy_support.vtk_to_numpy(oblique.GetPointData().GetArray("wave"))
-expected = sparsegrid.SparseGrid.load(sys.argv[1]).evaluate(xyz)
-print("OBLIQUE", len(xyz), np.abs(got - expected).max(), got.min(), got.max())
-
-source = SparseGridSource(Scene="marschner-lobb", Level=6)
-axis = SparseGridSlice(Input=source, Origin=[0.0, 0.1, 0.0], Normal=[0.0, 1.0, 0.0], Resolution=33)
-fetched = servermanager.Fetch(axis)
-points = fetched.GetPoints()
-values = fetched.GetPointData().GetArray("marschner-lobb")
-print("SOURCE", fetched.GetNumberOfPoints(), fetched.GetNumberOfCells())
-for k in range(fetched.GetNumberOfPoints()):
-    print("AT", *points.GetPoint(k), repr(values.GetValue(k)))
-"""
-
-
 def run(tmp_path, ranks):
     grid = sparsegrid.SparseGrid.from_function(7, wave, bounds=BOUNDS, boundary=True, name="wave")
     grid.save(str(tmp_path / "wave.sgrid"))
-    script = tmp_path / "slice.py"
-    script.write_text(SCRIPT)
     png = tmp_path / f"slice_{ranks}.png"
-    command = ["mpiexec", "-n", str(ranks), "pvbatch", str(script), str(tmp_path / "wave.sgrid"), str(png)]
+    command = [
+        "mpiexec",
+        "-n",
+        str(ranks),
+        "pvbatch",
+        str(SCRIPTS / "slice.py"),
+        str(tmp_path / "wave.sgrid"),
+        str(png),
+    ]
     result = subprocess.run(command, capture_output=True, text=True, timeout=180, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr
     lines = {}
@@ -126,42 +79,16 @@ def test_sparse_grid_slice_in_pvbatch_on_one_and_two_ranks(tmp_path, baselines):
     baselines.assert_png_matches(tmp_path / "slice_1.png", "wave")
 
 
-GUI_SCRIPT = """
-import os
-from paraview.simple import *
-out = os.environ["SPARSEGRID_GUI_OUT"]
-src = SparseGridSource(Scene="marschner-lobb", Level=7)
-sl = SparseGridSlice(Input=src, Resolution=128)
-SetActiveSource(sl)  # the properties panel shows the slice, with its plane widget
-rep = Show(sl)
-ColorBy(rep, ("POINTS", "marschner-lobb"))
-view = GetActiveView()
-view.ViewSize = [320, 240]
-view.OrientationAxesVisibility = 0
-view.CameraPosition = [3, -4, 3]
-view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = [0, 0, 1]
-Render()
-SaveScreenshot(os.path.join(out, "widget.png"), view, ImageResolution=[320, 240])
-Hide3DWidgets(proxy=sl)
-Render()
-SaveScreenshot(os.path.join(out, "nowidget.png"), view, ImageResolution=[320, 240])
-with open(os.path.join(out, "done.txt"), "w") as f:
-    f.write("done")
-os._exit(0)
-"""
-
-
 def test_the_gui_shows_the_plane_widget_of_the_slice(tmp_path):
     """In the GUI the slice's properties carry ParaView's interactive plane widget: it is drawn
     (red handles) while the slice is the active source and goes away with Hide3DWidgets."""
     config = tmp_path / "config" / "ParaView"
     config.mkdir(parents=True)
     (config / "ParaView5.11.0.ini").write_text("[General]\nGeneralSettings.ShowWelcomeDialog=false\n")
-    script = tmp_path / "gui.py"
-    script.write_text(GUI_SCRIPT)
     env = dict(MPI_ENV, XDG_CONFIG_HOME=str(tmp_path / "config"), SPARSEGRID_GUI_OUT=str(tmp_path))
-    result = subprocess.run(["paraview", f"--script={script}"], capture_output=True, text=True, timeout=120, env=env)
+    result = subprocess.run(
+        ["paraview", f"--script={SCRIPTS / 'slice_gui.py'}"], capture_output=True, text=True, timeout=120, env=env
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     assert (tmp_path / "done.txt").read_text() == "done"
     shown = read_png(tmp_path / "widget.png").astype(int)

@@ -4,6 +4,7 @@ fixed one); the same picture in pvbatch and from two pvserver ranks; the plane w
 
 # ctest labels: paraview mpi
 import json
+import pathlib
 import subprocess
 
 import pytest
@@ -15,6 +16,7 @@ from sgtesting.images import read_png
 from sgtesting.paraview_gui import play_and_record, plugin_errors
 from sgtesting.processes import MPI_ENV, pvserver
 
+SCRIPTS = pathlib.Path(__file__).parent / "scripts"
 BOUNDS = ((0.0, 2.0), (0.0, 1.0), (0.0, 1.0))
 W, H = 160, 120
 Z = 0.37  # the plane z = Z, seen from above with a parallel camera
@@ -23,50 +25,6 @@ VIEWS = {"whole": ((1.0, 0.5), 0.6), "zoomed": ((1.31, 0.62), 0.6 / 16)}  # cent
 
 def wave(p):
     return np.sin(7 * p[:, 0]) * np.cos(9 * p[:, 1]) + 2 * p[:, 2] * p[:, 0]
-
-
-# argv: target (builtin or PORT), the grid file, output folder. Prints "RESULT {json}".
-SCRIPT = """
-import json, os, sys
-from paraview.simple import *
-target, path, out = sys.argv[1:4]
-if target != "builtin":
-    Connect("localhost", int(target))
-views = json.loads(sys.argv[4])
-W, H, Z, lo, hi = (float(v) for v in sys.argv[5:10])
-reader = OpenDataFile(path)
-view = CreateView("RenderView")
-view.ViewSize = [int(W), int(H)]
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = [0.1, 0.1, 0.12]
-rep = Show(reader, view)
-rep.SparseGridRenderMode = "Slice"
-rep.SparseGridSliceFunction.Origin = [0.5, 0.5, Z]
-rep.SparseGridSliceFunction.Normal = [0.0, 0.0, 1.0]
-# A grey ramp in RGB over [lo, hi]: the expected colour of a value is known in closed form.
-lut = GetColorTransferFunction("wave")
-lut.ColorSpace = "RGB"
-lut.AutomaticRescaleRangeMode = "Never"
-lut.RGBPoints = [lo, 0.0, 0.0, 0.0, hi, 1.0, 1.0, 1.0]
-result = {"mode": rep.GetProperty("SparseGridRenderMode").GetData(), "plane": rep.SparseGridSliceFunction.GetXMLName(),
-          "colored": list(rep.ColorArrayName)}
-Render(view)  # the first Render resets the camera: before the views are set
-view.CameraParallelProjection = 1
-for name, ((cx, cy), scale) in views.items():
-    view.CameraPosition = [cx, cy, 5.0]
-    view.CameraFocalPoint = [cx, cy, Z]
-    view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraParallelScale = scale
-    Render(view)
-    SaveScreenshot(os.path.join(out, name + ".png"), view, ImageResolution=[int(W), int(H)])
-SaveState(os.path.join(out, "state.pvsm"))
-print("RESULT", json.dumps(result))
-# The saved state, loaded into an emptied session, shows the last view again.
-ResetSession()
-LoadState(os.path.join(out, "state.pvsm"))
-SaveScreenshot(os.path.join(out, "loaded.png"), GetRenderViews()[0], ImageResolution=[int(W), int(H)])
-"""
 
 
 def expected_grey(grid, centre, scale, lo, hi):
@@ -89,10 +47,9 @@ def run(tmp_path, target, program, grid):
     out.mkdir()
     path = tmp_path / "wave.sgrid"
     grid.save(str(path))
-    (tmp_path / "slice_mode.py").write_text(SCRIPT)
     values = grid.nodal_values()
     lo, hi = float(values.min()), float(values.max())
-    command = [program, str(tmp_path / "slice_mode.py"), target, str(path), str(out), json.dumps(VIEWS)]
+    command = [program, str(SCRIPTS / "slice_mode.py"), target, str(path), str(out), json.dumps(VIEWS)]
     command += [str(v) for v in (W, H, Z, lo, hi)]
     result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert result.returncode == 0, result.stdout + result.stderr[-4000:]
@@ -126,7 +83,7 @@ def test_slice_mode_in_pvbatch_on_one_and_two_ranks(tmp_path):
     PVBATCH_IMAGES.update(images)
     two = tmp_path / "two"
     two.mkdir()
-    command = ["mpiexec", "-n", "2", "pvbatch", str(tmp_path / "slice_mode.py"), "builtin"]
+    command = ["mpiexec", "-n", "2", "pvbatch", str(SCRIPTS / "slice_mode.py"), "builtin"]
     command += [str(tmp_path / "wave.sgrid"), str(two), json.dumps(VIEWS)] + [str(v) for v in (W, H, Z, lo, hi)]
     ranks = subprocess.run(command, capture_output=True, text=True, timeout=300, env=MPI_ENV)
     assert ranks.returncode == 0, ranks.stdout + ranks.stderr[-4000:]

@@ -2,22 +2,12 @@
 
 # ctest labels: paraview
 import os
+import pathlib
 import subprocess
 
-SCRIPT = """
-import sparsegrid
-source = sparsegrid.vtkSparseGridSource()
-source.SetSceneName("orbital")
-source.SetLevel(6)
-source.Update()
-grid = sparsegrid.from_image(source.GetOutput())
-print("coefficients", grid.num_points, "value", grid.evaluate([[0.0, 0.0, 0.3]])[0])
-"""
 
-
-def test_pvbatch_imports_and_runs_the_filters(tmp_path):
-    script = tmp_path / "pv.py"
-    script.write_text(SCRIPT)
+def test_pvbatch_imports_and_runs_the_filters():
+    script = pathlib.Path(__file__).parent / "scripts" / "package_in_pvbatch.py"
     result = subprocess.run(["pvbatch", str(script)], capture_output=True, text=True, timeout=120, env=dict(os.environ))
     assert result.returncode == 0, result.stdout + result.stderr
     import sparsegrid

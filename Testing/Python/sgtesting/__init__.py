@@ -12,10 +12,10 @@ imports them as `from sgtesting.<module> import ...`:
     rendering         a fixed camera, rays through the box, the images of a mapper
     images            reading PNG files and checking that one is whole
     baselines         regression images (the naming rule of the baselines)
-    paths             the project's scripts and shared data
-    processes         MPI's environment, jobs, /proc, bounded waits, pvserver
+    paths             the project's scripts, the ParaView tests' child scripts, shared data
+    processes         MPI's environment, jobs, /proc, bounded waits, pvserver, several child
+                      scripts in one process (run_scripts, which runs one_process.py)
     long_render       a render to inject faults into, and what it must leave behind
-    paraview_scripts  paraview.simple scripts that several tests run
     testhosts         test hosts made of network namespaces
     fixtures          the fixtures rng, jobs and baselines
 """

@@ -12,34 +12,6 @@ from sgtesting.paths import ROOT
 GUI_DATA = pathlib.Path(ROOT) / "ParaViewPlugin" / "Testing" / "Data" / "GUI"
 
 
-def gui_script(result_file, body):
-    """A Python script for `paraview --script=`: `body` runs in the GUI with `out` (the folder of
-    $SPARSEGRID_GUI_OUT), `builtin` (no $SPARSEGRID_GUI_SERVER), `fail(code)` (writes the traceback
-    to error.txt: the GUI shows it in its own window otherwise) and `finish(code, **result)` (writes
-    the result to `result_file` as JSON); both end the GUI, which would otherwise wait for its user."""
-    return (
-        f"""
-import json, os, traceback
-out = os.environ["SPARSEGRID_GUI_OUT"]
-builtin = os.environ.get("SPARSEGRID_GUI_SERVER") is None
-
-
-def fail(code):
-    with open(os.path.join(out, "error.txt"), "w") as f:
-        f.write(traceback.format_exc())
-    os._exit(code)
-
-
-def finish(code, **result):
-    with open(os.path.join(out, "{result_file}"), "w") as f:
-        json.dump(result, f)
-    os._exit(code)
-
-"""
-        + body
-    )
-
-
 def gui_env(tmp_path, env, window_size=None, **extra):
     """The GUI's environment: its own settings (no welcome dialog, which would block a connection to a
     server given on the command line), and nothing from the user's. `window_size` (width, height) sets
@@ -54,12 +26,12 @@ def gui_env(tmp_path, env, window_size=None, **extra):
 
 
 def run_gui_script(tmp_path, script, result_file, env, server=None, timeout=120):
-    """`paraview --script=` of a gui_script() text (against `server`, a cs:// URL, when given) in
-    the environment `env` made by gui_env; returns the GUI's run and its result file's JSON. The
-    failure shows the GUI's output, the traceback it kept and what it wrote so far."""
-    path = pathlib.Path(tmp_path) / "gui.py"
-    path.write_text(script)
-    command = ["paraview", f"--script={path}"]
+    """`paraview --script=SCRIPT` (against `server`, a cs:// URL, when given) in the environment `env`
+    made by gui_env; returns the GUI's run and its result file's JSON. SCRIPT is a child script that
+    writes `result_file` and error.txt into $SPARSEGRID_GUI_OUT (`tmp_path`) as the GUI scripts of
+    ParaViewPlugin/Testing/Python/scripts do (gui_refinement.py). The failure shows the GUI's output,
+    the traceback it kept and what it wrote so far."""
+    command = ["paraview", f"--script={script}"]
     if server:
         command.insert(1, f"--server-url={server}")
         env = dict(env, SPARSEGRID_GUI_SERVER=server)

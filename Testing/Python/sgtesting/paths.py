@@ -7,6 +7,8 @@ SCRIPTS = os.path.join(ROOT, "Python", "scripts")
 SGRENDER = os.path.join(SCRIPTS, "sgrender.py")
 PVSGRENDER = os.path.join(SCRIPTS, "pvsgrender.py")
 PYTHON = "/usr/bin/python3"  # the interpreter the README runs sgrender.py with
+# The child scripts of the ParaView tests, some of which the cross-cutting tests run too.
+PARAVIEW_SCRIPTS = os.path.join(ROOT, "ParaViewPlugin", "Testing", "Python", "scripts")
 
 
 def shared_data(name):

@@ -1,7 +1,8 @@
-"""Processes of the tests: MPI's environment, jobs that cannot block on a pipe, /proc, bounded
-polling, and pvserver for the duration of a block."""
+"""Processes of the tests: MPI's environment, jobs that cannot block on a pipe, several child scripts
+in one process, /proc, bounded polling, and pvserver for the duration of a block."""
 
 import contextlib
+import json
 import os
 import random
 import signal
@@ -73,6 +74,32 @@ class Jobs:
     def stop_all(self):
         for job in self.started:
             job.stop()
+
+
+ONE_PROCESS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "one_process.py")
+
+
+def run_scripts(command, scripts, folder, timeout, env=MPI_ENV):
+    """Runs the child scripts {name: [script, arg, ...]} one after another in one `command` process
+    (["pvpython"], ["pvbatch"]; sgtesting/one_process.py), each as if alone (its own argv, output,
+    exit status, ParaView session) in the folder; returns {name: CompletedProcess} as subprocess.run
+    would for the script alone. Should the process itself fail, every script's result has its
+    status, and its output after the script's own."""
+    spec = os.path.join(folder, "scripts.json")
+    with open(spec, "w") as f:
+        json.dump({name: [str(part) for part in args] for name, args in scripts.items()}, f)
+    process = subprocess.run(
+        [*command, ONE_PROCESS, spec, str(folder)], capture_output=True, text=True, timeout=timeout, env=env
+    )
+    results = {}
+    for name, args in scripts.items():
+        paths = [os.path.join(folder, f"{name}.{kind}") for kind in ("out", "err", "status")]
+        out, err, status = (open(p, errors="replace").read() if os.path.exists(p) else "" for p in paths)
+        status = int(status) if status and process.returncode == 0 else (process.returncode or 1)
+        if process.returncode != 0:
+            out, err = out + process.stdout, err + process.stderr
+        results[name] = subprocess.CompletedProcess([*command, *map(str, args)], status, out, err)
+    return results
 
 
 def wait_until(condition, timeout, what, interval=0.02):
