@@ -23,13 +23,16 @@ function(sparsegrid_add_pytests)
       endif()
       string(REGEX REPLACE "^# ctest labels: *" "" labels "${label_line}")
       string(REGEX REPLACE " +" ";" labels "${labels}")
+      # A file whose tests all skipped ends with status 77 (conftest.py), which ctest reports as
+      # "Skipped", not as passed.
       add_test(NAME "python.${test_name}"
         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh"
-          "${SPARSEGRID_TEST_PYTHON}" -m pytest -q -p no:cacheprovider "${test_file}")
+          "${SPARSEGRID_TEST_PYTHON}" -m pytest -q -p no:cacheprovider --all-skipped-status=77 "${test_file}")
       # PYTHONPATH: the built package and the tests' helpers (sgtesting).
       set_tests_properties("python.${test_name}" PROPERTIES
         LABELS "python;${labels}"
         ENVIRONMENT "PYTHONPATH=${SPARSEGRID_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/Python;PV_PLUGIN_PATH=${SPARSEGRID_PLUGIN_DIR};SPARSEGRID_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;LIBC_FATAL_STDERR_=1"
+        SKIP_RETURN_CODE 77
         TIMEOUT 1800)
     endforeach()
   endforeach()
