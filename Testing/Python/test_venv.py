@@ -1,6 +1,7 @@
 """The test venv is made the way `./sgvis setup` makes it (Testing/make_test_venv.py), in fresh
 directories: Tasmanian and SG++ evaluate whether or not pip sees the `wheel` package, and a venv
-that lost Tasmanian's library links is repaired by the next run."""
+that lost Tasmanian's library links is repaired by the next run. Every venv takes the Tasmanian wheel
+kept in build/wheels (./sgvis setup's, or built by the first venv here), relocated to itself."""
 
 # ctest labels: setup
 import glob
@@ -14,21 +15,15 @@ import pytest
 HERE = os.path.dirname(os.path.abspath(__file__))
 MAKE_VENV = os.path.join(HERE, "..", "make_test_venv.py")
 
-EVALUATES = """
-import numpy as np, Tasmanian, pysgpp
-grid = Tasmanian.makeLocalPolynomialGrid(3, 1, 4, 1, "localp")
-x = grid.getNeededPoints()
-grid.loadNeededPoints((x[:, :1] ** 2 + x[:, 1:2]).copy())
-value = grid.evaluate(np.array([0.5, 0.25, 0.0]))[0]
-assert abs(value - 0.5) < 1e-12, value  # additive, and each 1D interpolant is exact here
-sg = pysgpp.Grid.createLinearGrid(3)
-sg.getGenerator().regular(3)
-assert sg.getSize() == 31, sg.getSize()
-"""
+EVALUATES = os.path.join(HERE, "scripts", "venv_evaluates.py")
+# The wheel folder of build/venv: Tasmanian is built from source at most once, not once per venv.
+WHEELS = os.path.join(os.environ.get("SPARSEGRID_BUILD_DIR", os.path.join(HERE, "..", "..", "build")), "wheels")
 
 
 def make(root):
-    result = subprocess.run([sys.executable, MAKE_VENV, root], capture_output=True, text=True, timeout=1500)
+    result = subprocess.run(
+        [sys.executable, MAKE_VENV, root, "--wheels", WHEELS], capture_output=True, text=True, timeout=1500
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     return result.stderr
 
@@ -38,7 +33,14 @@ def python_of(root):
 
 
 def evaluates(root):
-    return subprocess.run([python_of(root), "-c", EVALUATES], capture_output=True, text=True)
+    return subprocess.run([python_of(root), EVALUATES], capture_output=True, text=True)
+
+
+def loads_its_own_libraries(root):
+    """Tasmanian loads the libraries of this venv, not of the one its wheel was built in."""
+    config = "import TasmanianConfig as c; print(c.__path_libsparsegrid__, c.__path_libdream__, c.__path_libcaddons__)"
+    paths = subprocess.run([python_of(root), "-c", config], capture_output=True, text=True).stdout.split()
+    return len(paths) == 3 and all(path.startswith(os.path.join(root, "lib", "")) for path in paths)
 
 
 def sees_wheel(root):
@@ -64,6 +66,8 @@ def test_setup_venv_evaluates(setup_venv):
     assert sees_wheel(setup_venv) == system_has_wheel()
     result = evaluates(setup_venv)
     assert result.returncode == 0, result.stderr
+    assert loads_its_own_libraries(setup_venv)
+    assert glob.glob(os.path.join(WHEELS, "tasmanian-8.3-*.whl"))  # kept for the next venv
 
 
 def test_venv_without_wheel_evaluates(tmp_path):
@@ -71,9 +75,11 @@ def test_venv_without_wheel_evaluates(tmp_path):
     root = str(tmp_path / "venv")
     venv.EnvBuilder(system_site_packages=False, with_pip=True).create(root)
     assert not sees_wheel(root)
-    make(root)
+    log = make(root)
+    assert "installing Tasmanian from" in log  # the kept wheel, not a build
     result = evaluates(root)
     assert result.returncode == 0, result.stderr
+    assert loads_its_own_libraries(root)
 
 
 def test_lost_library_links_are_repaired(setup_venv):
