@@ -7,6 +7,11 @@
 set(SPARSEGRID_TEST_PYTHON "${Python3_EXECUTABLE}" CACHE FILEPATH
   "Interpreter for the pytest suite (the venv that ./sgvis makes, with Tasmanian)")
 
+# Until ctest has timed the tests on a machine (build/Testing/Temporary/CTestCostData.txt) it
+# starts them in the order of their COST: the files of these labels first (rough seconds on two
+# cores), so that a long file started last does not leave the other core idle at the end.
+set(SPARSEGRID_LABEL_COSTS benchmarks=300 multihost=200 paraview=100 large=100 setup=60 mpi=50)
+
 # Registers every test_*.py in the given folders as the ctest python.<file name>; names must be
 # unique over all folders.
 function(sparsegrid_add_pytests)
@@ -23,6 +28,15 @@ function(sparsegrid_add_pytests)
       endif()
       string(REGEX REPLACE "^# ctest labels: *" "" labels "${label_line}")
       string(REGEX REPLACE " +" ";" labels "${labels}")
+      set(cost 10)
+      foreach(label_cost ${SPARSEGRID_LABEL_COSTS})
+        string(REPLACE "=" ";" label_cost "${label_cost}")
+        list(GET label_cost 0 label)
+        list(GET label_cost 1 label_seconds)
+        if(label IN_LIST labels AND label_seconds GREATER cost)
+          set(cost ${label_seconds})
+        endif()
+      endforeach()
       # A file whose tests all skipped ends with status 77 (conftest.py), which ctest reports as
       # "Skipped", not as passed.
       add_test(NAME "python.${test_name}"
@@ -33,6 +47,7 @@ function(sparsegrid_add_pytests)
         LABELS "python;${labels}"
         ENVIRONMENT "PYTHONPATH=${SPARSEGRID_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/Python;PV_PLUGIN_PATH=${SPARSEGRID_PLUGIN_DIR};SPARSEGRID_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;LIBC_FATAL_STDERR_=1"
         SKIP_RETURN_CODE 77
+        COST ${cost}
         TIMEOUT 1800)
     endforeach()
   endforeach()
