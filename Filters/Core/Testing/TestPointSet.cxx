@@ -230,7 +230,9 @@ TEST(PointSet, ClosedSetsDescendToTheValuesAndGradientsOfTheEmbedding)
       theirs.Gradient(xyz.data(), count, h.data());
       EXPECT_LE(ours.GetDroppedBound(), eps);
       if (eps > 0.0)
+      {
         EXPECT_GT(ours.GetDroppedBound(), 0.0) << "nothing dropped: the bound is not tested";
+      }
       for (std::int64_t k = 0; k < count; ++k)
       {
         ExpectRelative(

@@ -66,7 +66,9 @@ TEST(Preview, SourcesAreRenderedAndRenderedPixelsShowThemselves)
       const std::int64_t source = sources[static_cast<std::size_t>(p)];
       ASSERT_LT(order.GetPositions()[static_cast<std::size_t>(source)], k);
       if (order.GetPositions()[static_cast<std::size_t>(p)] < k)
+      {
         ASSERT_EQ(source, p);
+      }
     }
   }
   EXPECT_THROW(PreviewSources(order, -1), std::invalid_argument);
@@ -231,7 +233,9 @@ TEST(Preview, ReconstructionDoesNotDependOnTheThreadCount)
   {
     ASSERT_EQ(two[p], classes[p] < 2 ? valid[p] : 0) << p;
     if (classes[p] < 2)
+    {
       ASSERT_EQ(std::memcmp(&one[4 * p], &many[4 * p], 16), 0) << p;
+    }
   }
   EXPECT_THROW(Reconstruct(0, h, 4, values.data(), rendered.data(), nullptr, one.data()),
     std::invalid_argument);
