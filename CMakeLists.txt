@@ -15,6 +15,18 @@ if(SPARSEGRID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Compiler warnings of the project's own code: every target built from our sources adds
+# SPARSEGRID_WARNING_FLAGS (the code that VTK and ParaView generate for Python, client-server
+# wrapping and the plugin does not). SPARSEGRID_WERROR makes them errors: ./sgvis test and CI turn
+# it on, a user's build leaves it off, so that a newer compiler's new warning stops no one's build.
+option(SPARSEGRID_WERROR "Make compiler warnings in the project's code errors (./sgvis test turns it on)" OFF)
+set(SPARSEGRID_WARNING_FLAGS)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(SPARSEGRID_WARNING_FLAGS -Wall -Wextra)
+  if(SPARSEGRID_WERROR)
+    list(APPEND SPARSEGRID_WARNING_FLAGS -Werror)
+  endif()
+endif()
 # Flags of the numeric kernels (sgcore, sgrender): SIMD pragmas and the instruction set that
 # SPARSEGRID_ARCH picks.
 include(cmake/sgArch.cmake)

@@ -10,3 +10,4 @@ set(classes
 
 vtk_module_add_module(SparseGrid::IO CLASSES ${classes})
 vtk_module_link(SparseGrid::IO PUBLIC SparseGrid::Core)
+vtk_module_compile_options(SparseGrid::IO PRIVATE ${SPARSEGRID_WARNING_FLAGS})

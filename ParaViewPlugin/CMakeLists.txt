@@ -31,6 +31,9 @@ paraview_add_plugin(SparseGridVis
   SOURCES GUI/pqSparseGridRefinement.cxx GUI/pqSparseGridRefinement.h
     GUI/pqSparseGridProgressBar.cxx GUI/pqSparseGridProgressBar.h ${refinement_sources})
 target_include_directories(SparseGridVis PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/GUI")
+# Warnings on the plugin's own sources, not on those that paraview_add_plugin and moc generate.
+set_source_files_properties(GUI/pqSparseGridRefinement.cxx GUI/pqSparseGridProgressBar.cxx
+  PROPERTIES COMPILE_OPTIONS "${SPARSEGRID_WARNING_FLAGS}")
 
 # Python sees the representation's own methods (statistics) as sparsegrid.SparseGridRepresentation.
 vtk_module_wrap_python(

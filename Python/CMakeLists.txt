@@ -1,6 +1,12 @@
 # pybind11 module over the numeric core, installed as sparsegrid._core.
 pybind11_add_module(_core MODULE sgPythonModule.cxx sgPythonInterop.cxx sgPythonLook.cxx sgPythonRendering.cxx)
 target_link_libraries(_core PRIVATE SparseGrid::Core SparseGrid::RenderCore)
+target_compile_options(_core PRIVATE ${SPARSEGRID_WARNING_FLAGS})
+# pybind11 links with plain -flto, for which GCC warns "lto-wrapper: warning: using serial
+# compilation of N LTRANS jobs" (no -W option names it). One partition is one job, no warning.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(_core PRIVATE -flto-partition=one)
+endif()
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${SPARSEGRID_PYTHON_DIR}/sparsegrid")
 

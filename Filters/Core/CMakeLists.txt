@@ -21,7 +21,7 @@ target_compile_features(sgcore PUBLIC cxx_std_17)
 find_package(Threads REQUIRED)
 target_link_libraries(sgcore PUBLIC Threads::Threads)
 set_target_properties(sgcore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
+target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS} ${SPARSEGRID_WARNING_FLAGS})
 install(TARGETS sgcore EXPORT SparseGridVTK
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -21,7 +21,7 @@ target_include_directories(sgrender PUBLIC
 target_compile_features(sgrender PUBLIC cxx_std_17)
 target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS})
+target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS} ${SPARSEGRID_WARNING_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES sgBlockEvaluator.h sgBlockTable.h sgCompositing.h sgCubic.h sgLook.h sgMatrix.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
   sgTransferFunction.h

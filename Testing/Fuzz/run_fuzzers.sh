@@ -11,7 +11,8 @@ OUT="${1:?build directory}/fuzz"
 SECONDS_PER_TARGET="${FUZZ_SECONDS:-60}"
 JOBS="${FUZZ_JOBS:-$(nproc)}"
 TARGETS=(read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid read_sgpp:FuzzReadSGpp read_tasmanian:FuzzReadTasmanian)
-CXXFLAGS=(-std=c++17 -O1 -g -fno-sanitize-recover=undefined -I"$ROOT/Filters/Core")
+# The CMake build's warnings (SPARSEGRID_WARNING_FLAGS), as errors: ./sgvis test runs this.
+CXXFLAGS=(-std=c++17 -O1 -g -Wall -Wextra -Werror -fno-sanitize-recover=undefined -I"$ROOT/Filters/Core")
 mkdir -p "$OUT/objects"
 
 # At most JOBS commands in the background at once; `status` turns 1 when one of them fails.

@@ -15,6 +15,7 @@ foreach(variant ${variants})
   add_executable(BenchEvaluate-${variant} BenchEvaluate.cxx ${core_sources})
   target_include_directories(BenchEvaluate-${variant} PRIVATE "${core_dir}" "${core_dir}/Testing")
   target_compile_definitions(BenchEvaluate-${variant} PRIVATE SPARSEGRID_BENCH_VARIANT="${variant}")
-  target_compile_options(BenchEvaluate-${variant} PRIVATE ${SPARSEGRID_SIMD_FLAGS} -march=${variant})
+  target_compile_options(BenchEvaluate-${variant} PRIVATE ${SPARSEGRID_SIMD_FLAGS} -march=${variant}
+    ${SPARSEGRID_WARNING_FLAGS})
   target_link_libraries(BenchEvaluate-${variant} PRIVATE Threads::Threads)
 endforeach()

@@ -5,6 +5,7 @@ foreach(test_name TestLayout TestHierarchize TestEvaluator TestHardCases TestFor
     TestPointSet TestSlice TestStatistics)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::Core GTest::gtest_main)
+  target_compile_options(${test_name} PRIVATE ${SPARSEGRID_WARNING_FLAGS})
   gtest_discover_tests(${test_name} TEST_PREFIX "core." DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600 LABELS core)
 endforeach()
@@ -18,6 +19,7 @@ foreach(target read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid read_sgpp:Fu
   list(GET parts 1 source)
   add_executable(Replay${source} "${fuzz_dir}/${source}.cxx" "${fuzz_dir}/FuzzReplay.cxx")
   target_link_libraries(Replay${source} PRIVATE SparseGrid::Core)
+  target_compile_options(Replay${source} PRIVATE ${SPARSEGRID_WARNING_FLAGS})
   add_test(NAME core.fuzz_replay.${name}
     COMMAND Replay${source} "${fuzz_dir}/corpus/${name}" "${fuzz_dir}/regressions/${name}")
   set_tests_properties(core.fuzz_replay.${name} PROPERTIES LABELS core)

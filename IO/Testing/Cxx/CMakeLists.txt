@@ -3,3 +3,4 @@ vtk_add_test_cxx(SparseGridIOCxxTests tests
   TestSparseGridBadInput.cxx
   TestSparseGridReaderWriter.cxx)
 vtk_test_cxx_executable(SparseGridIOCxxTests tests)
+target_compile_options(SparseGridIOCxxTests PRIVATE ${SPARSEGRID_WARNING_FLAGS})

@@ -5,6 +5,7 @@ foreach(test_name TestBlockEvaluator TestCompositing TestLook TestPixelOrder Tes
     TestPreview TestRayWalker TestRenderModes)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::RenderCore GTest::gtest_main)
+  target_compile_options(${test_name} PRIVATE ${SPARSEGRID_WARNING_FLAGS})
   gtest_discover_tests(${test_name} TEST_PREFIX "render." DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600 LABELS rendering)
 endforeach()

@@ -12,3 +12,4 @@ vtk_add_test_cxx(SparseGridRenderingCxxTests tests
   TestSparseGridRayCastMapper.cxx
   TestSparseGridRayCastMapperModes.cxx)
 vtk_test_cxx_executable(SparseGridRenderingCxxTests tests RENDERING_FACTORY)
+target_compile_options(SparseGridRenderingCxxTests PRIVATE ${SPARSEGRID_WARNING_FLAGS})
