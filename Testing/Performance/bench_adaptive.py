@@ -27,7 +27,8 @@ import sys
 import tempfile
 import time
 
-os.environ["OMP_NUM_THREADS"] = "1"  # Tasmanian's OpenMP reads it when the library loads
+if __name__ == "__main__":  # not when report.py or the tests import it for its report section or check
+    os.environ["OMP_NUM_THREADS"] = "1"  # Tasmanian's OpenMP reads it when the library loads
 
 import numpy as np  # noqa: E402
 
@@ -36,6 +37,10 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "adaptive grids"  # its results' "benchmark"
+RESULTS_FILE = "adaptive.json"
 
 BASE = "355e38d"  # the last commit before adaptive grids (issue #15)
 EVALUATIONS = ("direct", "incremental")
@@ -362,12 +367,146 @@ def plot(report, image, path):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its section of docs/PERFORMANCE.md, and the check of its results
+def section(r, data):
+    """Point sets by depth against the libraries, the point-source scene, the regular path."""
+    r.heading("Adaptive grids")
+    if data is None:
+        r.add(ru.NOT_MEASURED + " (`results/adaptive.json`, from `bench_adaptive.py`)", "")
+        return
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        f"Closed point sets refined `depth` levels deep around each of {data['config']['sources']} random "
+        "points (per point every 1D ancestor, tensor products within the level sum depth + 2; their "
+        "union), interpolating a sum of Gaussians; evaluated on one thread each (Tasmanian with "
+        "OMP_NUM_THREADS=1) at uniform points and at points clustered at every scale around the sources.",
+        "",
+    )
+    depths_table(r, data["depths"])
+    scene_text(r, data["scene"])
+    regular_path_text(r, data["regular_path"])
+    r.image("adaptive.png", "Adaptive grids")
+
+
+def depths_table(r, depths):
+    rows = []
+    for e in depths:
+        row = [e["depth"], e["points"], f"{e['bytes_per_point']:.1f}"]
+        for where in ("near", "uniform"):
+            x = e[where]
+            row += [
+                f"{x['ours_points_per_s']:.3g}",
+                f"{x['sgpp_points_per_s']:.3g}",
+                f"{x['tasmanian_points_per_s']:.3g}",
+            ]
+        row.append(f"{max(max(e[w]['max_relative_difference'].values()) for w in ('near', 'uniform')):.2g}")
+        rows.append(row)
+    r.add(
+        *ru.table(
+            [
+                "depth",
+                "points",
+                "bytes/point",
+                "ours near",
+                "SG++ near",
+                "Tasmanian near",
+                "ours uniform",
+                "SG++ uniform",
+                "Tasmanian uniform",
+                "max relative difference",
+            ],
+            rows,
+        )
+    )
+
+
+def scene_text(r, s):
+    """The point-source scene: its size against the smallest regular grid, its errors, frames and previews."""
+    frames = {
+        e: ", ".join(f"{ru.sec(v)} on {t} thread{'s' * (t != '1')}" for t, v in times.items())
+        for e, times in s["frame_s"].items()
+    }
+    ratios = ", ".join(f"{v:.2g} on {t} thread{'s' * (t != '1')}" for t, v in s["incremental_over_direct"].items())
+    half = s["half_step_errors"]
+    previews = "; ".join(
+        f"after {k} of the rays PSNR {p['errors']['psnr_db']:.1f} dB" for k, p in s["previews"].items()
+    )
+    r.add(
+        f"The point-source scene refined from level 3 (threshold {s['threshold']:g}, at most {s['max_points']} "
+        f"points): {s['points']} points, {ru.size(s['memory_bytes'])}, levels up to {s['max_levels']}. The smallest "
+        f"regular grid holding it is of level {s['embedding_level']}: {ru.size(s['embedding_bytes'])} of "
+        f"coefficients, {s['embedding_over_machine_memory']:.3g} times this machine's memory. Its error "
+        f"against the analytic Gaussian: {s['max_error_near_source']:.2g} near the source, "
+        f"{s['max_error_elsewhere']:.2g} elsewhere. A {s['image'][0]}x{s['image'][1]} emission-absorption "
+        f"frame around the source ({s['samples']} samples): by direct evaluation {frames['direct']}; by the "
+        f"incremental walker {frames['incremental']} (incremental / direct: {ratios}; its block table of "
+        f"level {s['block_level']}, {s['mean_kept_subspaces']:.0f} subspaces a block on average, is "
+        f"included and took {ru.sec(s['prepare_s'])}). Against the walker's frame at half the step: "
+        f"direct {half['direct']['max_abs']:.0f}/255, incremental {half['incremental']['max_abs']:.0f}/255 at "
+        f"most; the two frames differ by {s['incremental_vs_direct']['max_abs']:.0f}/255 at most. "
+        f"Previews: {previews}.",
+        "",
+    )
+
+
+def regular_path_text(r, g):
+    """The regular path before and after adaptive grids, as ratios after / before."""
+    b, a, q = g["before"], g["after"], g["after_over_before"]
+    r.add(
+        f"The regular path before (commit {g['base']}) and after adaptive grids, the same benchmark compiled "
+        f"against both cores and run alternately ({g['repeat']} runs, medians, 1 thread): level-{g['level']} "
+        f"evaluation {b['evaluate_ns_per_point']:.0f} -> {a['evaluate_ns_per_point']:.0f} ns/point (after / before "
+        f"{q['evaluate_ns_per_point']:.3f}); rays of a {g['image'][0]}x{g['image'][1]} frame, direct "
+        f"{b['direct_us_per_ray']:.1f} -> {a['direct_us_per_ray']:.1f} us ({q['direct_us_per_ray']:.3f}), "
+        f"incremental {b['incremental_us_per_ray']:.1f} -> {a['incremental_us_per_ray']:.1f} us "
+        f"({q['incremental_us_per_ray']:.3f}); the same values and pixels: {g['same_results']}.",
+        "",
+    )
+
+
+def check_results(data):
+    """What adaptive.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert bu.finite(data), "a number is not finite"
+    depths = data["depths"]
+    assert [d["depth"] for d in depths] == data["config"]["depths"], "depths"
+    assert all(a["points"] < b["points"] for a, b in zip(depths, depths[1:])), "depths: points"
+    for d in depths:
+        assert d["closed"] and 8 < d["bytes_per_point"] < 64, (d["depth"], "closed, bytes_per_point")
+        for where in ("near", "uniform"):
+            x = d[where]
+            assert all(v <= 1e-12 for v in x["max_relative_difference"].values()), (d["depth"], where, "difference")
+            assert x["ours_points_per_s"] > 0 and x["tasmanian_points_per_s"] > 0, (d["depth"], where, "points_per_s")
+    check_scene(data["scene"], data["threads"])
+    regular = data["regular_path"]
+    assert regular["same_results"], "regular_path.same_results"
+    assert sorted(regular["after_over_before"]) == [
+        "direct_us_per_ray",
+        "evaluate_ns_per_point",
+        "incremental_us_per_ray",
+    ], "regular_path.after_over_before"
+    assert all(v > 0 for v in regular["after_over_before"].values()), "regular_path.after_over_before"
+
+
+def check_scene(scene, threads):
+    assert scene["closed"] and scene["points"] <= scene["max_points"], "scene: closed, points"
+    assert scene["embedding_bytes"] > 8 * scene["points"], "scene.embedding_bytes"
+    for evaluation in EVALUATIONS:
+        assert sorted(scene["frame_s"][evaluation]) == sorted(map(str, threads)), ("scene.frame_s", evaluation)
+        assert scene["half_step_errors"][evaluation]["max_abs"] <= 255, ("scene.half_step_errors", evaluation)
+    # Both exact at the same samples.
+    assert scene["incremental_vs_direct"]["max_abs"] <= 1, "scene.incremental_vs_direct"
+    assert set(scene["previews"]) == {"1/64", "1/16"}, "scene.previews"
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(__doc__.splitlines()[0], "a denser scene, larger images and grids", argv)
     config = MODES[mode]
     threads = sorted({1, len(os.sched_getaffinity(0))})
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("adaptive grids", mode)
+    report = bu.header(BENCHMARK, mode)
     report.update(config=config, threads=threads)
     start, cpu_start = time.perf_counter(), bu.cpu_snapshot()
     rng = np.random.default_rng(5)
@@ -377,7 +516,7 @@ def main(argv=None):
         report["regular_path"] = regular_entry(config, folder)
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "adaptive.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, image, os.path.join(args.out, "adaptive.png"))
     return 0
 

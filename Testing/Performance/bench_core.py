@@ -24,13 +24,17 @@ import sys
 
 import numpy as np
 
-import sparsegrid
+# sparsegrid is imported where it measures: report.py and the tests import this module without it.
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
 from sgtesting.fields import smooth_bump as field  # noqa: E402  (the tests' function)
+
+BENCHMARK = "core evaluation"  # its results' "benchmark"
+RESULTS_FILE = "core.json"
 
 VARIANTS = ("x86-64-v3", "native")
 
@@ -201,7 +205,166 @@ def add_options(parser):
     parser.add_argument("--repeat", type=int, default=3)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its lines of the headline, its section of docs/PERFORMANCE.md, and the check of its results
+def headline(data):
+    """The deepest level's evaluation rate against the libraries', and x86-64-v3 against native."""
+    if not data:
+        return []
+    top = data["results"][-1]
+    ours, tas, sgpp = top["points_per_s"], top.get("tasmanian"), top.get("sgpp")
+    more = "".join(f", {ours[t]:.2g} on {t}" for t in ours if t != "1")
+    line = f"- **Evaluation** at level {top['level']}: {ours['1']:.2g} points/s on one thread{more}"
+    if tas:
+        line += (
+            f"; thread for thread {' / '.join(f'{x:.0f}x' for x in top['speedup_vs_tasmanian'].values())} "
+            f"Tasmanian {tas['version']} on {' / '.join(top['speedup_vs_tasmanian'])} threads"
+        )
+    if sgpp:
+        line += f", {top['speedup_1thread_vs_sgpp']:.0f}x SG++ {sgpp['version']} (single-threaded) on one thread"
+    lines = [
+        line
+        + f"; measured on {ru.machine_text(data['machine'])}, "
+        + f"kernels {' '.join(data['build']['arch_flags']) or 'without -march'}."
+    ]
+    compared = [e for e in data["instruction_sets"]["results"] if "native_over_x86_64_v3" in e]
+    if compared:
+        e = compared[-1]
+        v = e["variants"]
+        lines.append(
+            f"- **Instruction set** (level {e['level']}, one thread, the same evaluator built twice): "
+            f"x86-64-v3 {v['x86-64-v3']['points_per_s']:.3g} points/s, native "
+            f"{v['native']['points_per_s']:.3g} points/s: native/x86-64-v3 = "
+            f"{e['native_over_x86_64_v3']:.2f} (rounds {ratio_range(e)}, fastest runs "
+            f"{e['native_over_x86_64_v3_best']:.2f})."
+        )
+    return lines
+
+
+def ratio_range(entry):
+    rounds = entry["native_over_x86_64_v3_per_round"]
+    return f"{min(rounds):.2f}..{max(rounds):.2f}"
+
+
+def section(r, data):
+    """Evaluation rates by thread count against Tasmanian and SG++, and by instruction set."""
+    r.heading("Sparse grid evaluation against Tasmanian")
+    if data is None:
+        r.add(ru.NOT_MEASURED, "")
+        return
+    threads = [str(t) for t in data["threads"]]
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        f"Evaluation of the same interpolant (level n without boundary; Tasmanian depth n-1, SG++ "
+        f"regular(n)) at {data['evaluation_points']} random points (the libraries on a subset), median of "
+        f"{data['repeat']}. Thread for thread: Tasmanian's OpenMP runs in a child process with "
+        "OMP_NUM_THREADS at each of our thread counts, and a speed-up divides our rate by Tasmanian's "
+        "on as many threads. SG++'s evaluation is single-threaded; it is compared with our one thread.",
+        "",
+    )
+    rows = []
+    for e in data["results"]:
+        t, g = e.get("tasmanian"), e.get("sgpp")
+        row = [e["level"], e["grid_points"]] + [f"{e['points_per_s'][n]:.3g}" for n in threads]
+        for n in threads:
+            row += (
+                [f"{t['points_per_s'][n]:.3g}", f"{e['speedup_vs_tasmanian'][n]:.1f}x"] if t else ["not installed", ""]
+            )
+        row += [f"{g['points_per_s']['1']:.3g}", f"{e['speedup_1thread_vs_sgpp']:.1f}x"] if g else ["not installed", ""]
+        rows.append(row + [ru.sec(e["hierarchize_s"]), f"{e['max_error']:.2g}"])
+    header = ["n", "grid points"] + [f"points/s, {n} thread{'s' * (n != '1')}" for n in threads]
+    for n in threads:
+        header += [f"Tasmanian points/s, {n} thread{'s' * (n != '1')}", "speed-up"]
+    r.add(*ru.table(header + ["SG++ points/s, 1 thread", "speed-up", "hierarchize", "max error"], rows))
+    r.image("core_throughput.png", "core throughput")
+    instruction_sets_section(r, data)
+
+
+def instruction_sets_section(r, data):
+    sets = data["instruction_sets"]
+    native = data["build"].get("native_march")
+    r.add(
+        "### Instruction set: x86-64-v3 against native",
+        "",
+        "`BenchEvaluate` (Testing/Performance) built twice from the same sources, the core compiled "
+        f"with `-march=x86-64-v3` (AVX2, FMA, BMI2) and with `-march=native`{f' ({native} here)' if native else ''}, "
+        f"evaluates {sets['points']} random points on one thread: {sets['rounds']} rounds that run both "
+        f"variants back to back, {sets['repeat_per_round']} evaluations each. Points/s from the median "
+        "time, the range from the slowest and fastest; the ratio's range over the rounds shows the noise, "
+        "and the ratio of the fastest runs is the one least slowed by other processes.",
+        "",
+    )
+    if sets["not_built"]:
+        r.add(f"Not built here: {', '.join(sets['not_built'])} (the compiler or this CPU lacks it).", "")
+    rows = []
+    for e in sets["results"]:
+        row = [e["level"], e.get("grid_points", "")]
+        for variant in ("x86-64-v3", "native"):
+            v = e["variants"].get(variant)
+            if v is None:
+                row.append("not built")
+            elif "error" in v:
+                row.append("failed: " + " ".join(v["error"].split()).replace("|", "/"))
+            else:
+                low, high = v["points_per_s_range"]
+                row.append(f"{v['points_per_s']:.3g} ({low:.3g}..{high:.3g})")
+        ratio = e.get("native_over_x86_64_v3")
+        row.append(
+            f"**{ratio:.2f}** (rounds {ratio_range(e)}, fastest {e['native_over_x86_64_v3_best']:.2f})" if ratio else ""
+        )
+        rows.append(row)
+    r.add(*ru.table(["n", "grid points", "x86-64-v3 points/s", "native points/s", "native / x86-64-v3"], rows))
+
+
+def check_results(data):
+    """What core.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    threads = [str(t) for t in data["threads"]]
+    assert threads[:2] == ["1", "2"], "threads"
+    for entry in data["results"]:
+        check_level(entry, threads, data["repeat"])
+    check_instruction_sets(data["instruction_sets"], data["machine"])
+    assert bu.finite(data), "a number is not finite"
+
+
+def check_level(entry, threads, repeat):
+    level = entry["level"]
+    assert all(entry["points_per_s"][t] > 0 for t in threads), (level, "points_per_s")
+    # Tasmanian thread for thread (one child process per count), SG++ on one thread.
+    tasmanian, sgpp = entry["tasmanian"], entry["sgpp"]
+    assert sorted(tasmanian["points_per_s"]) == sorted(threads), (level, "tasmanian.points_per_s")
+    assert all(tasmanian["points_per_s"][t] > 0 for t in threads), (level, "tasmanian.points_per_s")
+    assert sorted(entry["speedup_vs_tasmanian"]) == sorted(threads), (level, "speedup_vs_tasmanian")
+    assert list(sgpp["points_per_s"]) == ["1"] and sgpp["points_per_s"]["1"] > 0, (level, "sgpp.points_per_s")
+    assert sgpp["max_error"] < 1 and tasmanian["max_error"] < 1, (level, "the libraries' max_error")
+    times = entry.get("hierarchize_times_s")  # results older than 6031973 lack it
+    if times is not None:  # the reported time is the median of the timed runs
+        assert len(times) == repeat and min(times) > 0, (level, "hierarchize_times_s")
+        assert entry["hierarchize_s"] == statistics.median(times), (level, "hierarchize_s")
+
+
+def check_instruction_sets(sets, machine):
+    built = [v for v in VARIANTS if v not in sets["not_built"]]
+    for entry in sets["results"]:
+        level = entry["level"]
+        assert sorted(entry["variants"]) == sorted(built), (level, "variants")
+        for name, variant in entry["variants"].items():
+            assert variant["points_per_s"] > 0, (level, name, "points_per_s")
+            low, high = variant["points_per_s_range"]
+            assert low <= variant["points_per_s"] <= high, (level, name, "points_per_s_range")
+        if len(built) == 2:
+            assert entry["native_over_x86_64_v3"] > 0 and entry["native_over_x86_64_v3_best"] > 0, (level, "ratios")
+            assert len(entry["native_over_x86_64_v3_per_round"]) == sets["rounds"], (level, "ratio per round")
+            assert entry["checksums_agree"], (level, "checksums_agree")
+        if {"avx2", "fma", "bmi2"} <= set(machine["vector_flags"]):  # GCC 12 builds it here
+            assert "x86-64-v3" in built, "x86-64-v3 not built on a CPU that has it"
+            assert {"avx2", "fma"} <= set(entry["variants"]["x86-64-v3"]["extensions"]), (level, "extensions")
+
+
 def main(argv=None):
+    import sparsegrid
+
     args, mode = bu.parse_mode(
         __doc__.splitlines()[0],
         "the standard sizes: this benchmark has no larger ones",
@@ -245,7 +408,7 @@ def main(argv=None):
             entry["speedup_1thread_vs_sgpp"] = rates["1"] / entry["sgpp"]["points_per_s"]["1"]
         results.append(entry)
         print(json.dumps(entry))
-    report = bu.header("core evaluation", mode)
+    report = bu.header(BENCHMARK, mode)
     report.update(
         {
             "evaluation_points": args.points,
@@ -256,7 +419,7 @@ def main(argv=None):
             "other_processes_cpu_share": bu.other_cpu_share(start),
         }
     )
-    bu.write_results(report, args.out, "core.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(results, os.path.join(args.out, "core_throughput.png"))
     return 0
 

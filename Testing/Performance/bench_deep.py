@@ -39,6 +39,7 @@ Usage: bench_deep.py [--full | --tiny] [--out DIR]
 
 import json
 import os
+import statistics
 import sys
 import tempfile
 import time
@@ -51,7 +52,10 @@ sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_speed  # noqa: E402  (TABLE and the emission-absorption options)
 import bench_uniform  # noqa: E402  (expand, render_vtk, default_step)
 import bench_util as bu  # noqa: E402
-from sgtesting.rendering import camera_matrix  # noqa: E402  (the tests' camera)
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "deep grids"  # its results' "benchmark"
+RESULTS_FILE = "deep.json"
 
 SCRIPT = os.path.abspath(__file__)
 SCENE = "galaxy"
@@ -159,6 +163,7 @@ def composited(rgba, background):
 # Child side: one case per process
 def run_unit(case):
     """VTK's fixed-point still render of the grid resampled to n^3 floats."""
+    from sgtesting.rendering import camera_matrix  # the tests' camera
     from vtkmodules.vtkImagingCore import vtkImageCast
 
     source, scene, build_s = bench_uniform.analytic_scene(dict(case, scene=SCENE))
@@ -202,6 +207,7 @@ def timed_render(grid, size, pixels=None, **options):
     """One fresh sparsegrid.render call (it builds its level-of-detail table): its wall seconds,
     the caster's ray seconds and the table's, the path it took; and the image."""
     import sparsegrid
+    from sgtesting.rendering import camera_matrix
 
     matrix = camera_matrix(*size)
     start = time.perf_counter()
@@ -429,6 +435,249 @@ def plot(report, path):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its lines of the headline, its section of docs/PERFORMANCE.md, and the check of its results
+DEEP_CASES = (
+    ("preview", "(a) first 6.25 % of the rays, table included"),
+    ("whole", "(b) whole image"),
+    ("exact", "(c) exact (eps 0) whole image"),
+)
+
+
+def met_text(goal):
+    return f"<= {goal['at_most_units']:g} units: {'met' if goal['met'] else '**not met**'}"
+
+
+def headline(data):
+    """Level 16's goals in units of VTK's still render."""
+    if not data:
+        return []
+    l16, unit = data["level16"], data["unit"]
+    auto, goals = l16["paths"]["auto"], l16["goals"]
+    w, h = l16["image"]
+    exact = auto["exact"]
+    return [
+        f"- **Level {l16['level']}** (galaxy, {auto['points']} coefficients, {w}x{h}, eps {ru.num(data['eps'])}, "
+        f"auto took the {l16['auto_took']} path): the first 6.25 % of the rays with the table in "
+        f"{ru.sec(auto['preview']['seconds'])} ({auto['preview']['units']:.1f} units, "
+        f"goal {met_text(goals['preview'])}), "
+        f"the whole image in {ru.sec(auto['whole']['seconds'])} ({auto['whole']['units']:.0f} units, goal "
+        f"{met_text(goals['whole'])}), the exact frame in {ru.sec(exact['seconds'])}"
+        + (" (estimated)" if exact["estimated"] else "")
+        + f"; a unit is VTK's fixed-point still render of a {unit['n']}^3 resample, {ru.sec(unit['render_s'])}."
+    ]
+
+
+def section(r, data):
+    """The unit, level 16 by path against the goals, the deeper levels, and what it means."""
+    r.heading("Deep grids")
+    if data is None:
+        r.add(ru.NOT_MEASURED + " (`results/deep.json`, from `bench_deep.py`)", "")
+        return
+    r.add(ru.source_line(data, RESULTS_FILE), "")
+    unit_text(r, data)
+    level16_table(r, data)
+    deeper_table(r, data)
+    r.image("deep.png", "level 16 in units against the goals, and deeper levels")
+
+
+def unit_text(r, data):
+    """What a unit is: VTK's still render of a resample, and the settings every render shares."""
+    unit = data["unit"]
+    transfer = data["transfer"]
+    same = ""
+    if "error_vs_auto_whole" in unit:
+        same = (
+            f" Its image and the sparse grid's whole image (b, auto) differ by RMS "
+            f"{unit['error_vs_auto_whole']['rms']:.1f} (0..255): the same view, less the detail the resample loses."
+        )
+    r.add(
+        f"**The unit**: VTK's `vtkFixedPointVolumeRayCastMapper` still render of the level-{unit['level']} "
+        f"galaxy resampled to {unit['n']}^3 {unit['dtype']} ({ru.size(unit['array_bytes'])}), "
+        f"{unit['image'][0]}x{unit['image'][1]}, sample distance {ru.num(unit['sample_distance'])} (the project's "
+        f"default step), median of {unit['repeat']} renders after the first: **{ru.sec(unit['render_s'])}** (first "
+        f"render {ru.sec(unit['first_render_s'])}). Every render here: emission-absorption with bench_speed.py's "
+        f"table over ({ru.num(transfer['range'][0])}, {ru.num(transfer['range'][1])}), unit distance "
+        f"{ru.num(transfer['unit_distance'])}, the tests' camera, {data['ranks']} rank x all cores.{same}",
+        "",
+    )
+
+
+def level16_table(r, data):
+    l16 = data["level16"]
+    paths, goals = l16["paths"], l16["goals"]
+    auto = paths["auto"]
+    w, h = l16["image"]
+    r.add(f"### Level {l16['level']}, {w}x{h}, eps {ru.num(data['eps'])}", "")
+    r.add(
+        f"Galaxy with boundary hats: {auto['points']} coefficients ({ru.size(auto['coefficient_bytes'])}), built in "
+        f"{ru.sec(auto['build_seconds'])}; default step {ru.num(auto['whole']['step'])}. Wall time of a fresh "
+        "`sparsegrid.render` call, which builds the level-of-detail table (its part in brackets), and in units. "
+        f"`auto` took the **{l16['auto_took']}** path, which is measured whole. An explicit path's exact frame "
+        "marked estimated is its pilot's estimate (the first rays of the progressive order, table included, "
+        "the rays' time scaled to the whole image), reported where the pilot predicted more than "
+        f"{ru.sec(data['exact_budget_s']) if data.get('exact_budget_s') else 'the budget'}.",
+        "",
+    )
+    rows = []
+    for name, label in DEEP_CASES:
+        goal = met_text(goals[name]) if name in goals else "reported"
+        rows.append([label] + [deep_cell(paths[p][name]) for p in PATHS] + [goal])
+    rows.append(["peak RSS"] + [ru.size(paths[p]["peak_rss_bytes"]) for p in PATHS] + [""])
+    r.add(*ru.table(["case", f"auto ({l16['auto_took']})", "incremental", "direct", "goal (auto)"], rows))
+
+
+def deeper_table(r, data):
+    l16 = data["level16"]
+    auto = l16["paths"]["auto"]
+    iw, ih = data["deep_image"]
+    r.add(
+        f"### Deeper: {iw}x{ih}, eps {ru.num(data['eps'])}, auto",
+        "",
+        f"Each level in a child process of its own (peak RSS is its own; level {l16['level']}'s is the auto "
+        "child above, which also rendered these frames). First frame: a fresh call, table included; second "
+        "frame: its rays only, since a renderer keeps the table across frames.",
+        "",
+    )
+    rows = [deep_row(l16["level"], auto, auto["deep_frames"])]
+    rows += [deep_row(e["level"], e, e) for e in data["deep"]]
+    r.add(*ru.table(["level", "coefficients", "build", "peak RSS", "first frame", "second frame"], rows))
+    if data["mode"] == "standard":
+        r.add("Level 20 is measured by `bench_deep.py --full` only (its build alone takes many minutes).", "")
+    r.add(deep_meaning(data), "")
+
+
+def deep_cell(e):
+    """Seconds and units of one render entry, the table's part, and whether it was estimated."""
+    text = f"{ru.sec(e['seconds'])} = {e['units']:.1f} units (table {ru.sec(e['table_seconds'])})"
+    if e["estimated"]:
+        text += f", estimated from {e['pilot_rays']} rays"
+    return text
+
+
+def deep_row(level, entry, frames):
+    """A row of the deeper levels' table: what the child measured, or why there is nothing."""
+    for reason in ("skipped", "refused"):
+        if reason in entry:
+            return [level, ru.size(entry["expected_coefficient_bytes"]), f"{reason}: {entry[reason]}", "", "", ""]
+    if "failed" in entry:
+        last = entry["failed"].strip().splitlines()[-1:] or ["?"]
+        return [level, ru.size(entry["expected_coefficient_bytes"]), f"**failed**: {last[0][:200]}", "", "", ""]
+    first, second = frames["first"], frames["second"]
+    return [
+        level,
+        f"{ru.size(entry['coefficient_bytes'])} ({entry['points']} points)",
+        ru.sec(entry["build_seconds"]),
+        ru.size(entry["peak_rss_bytes"]),
+        f"{ru.sec(first['seconds'])} = {first['units']:.1f} units (table {ru.sec(first['table_seconds'])}, "
+        f"{first['evaluation']})",
+        f"{ru.sec(second['ray_seconds'])} = {second['ray_units']:.1f} units",
+    ]
+
+
+def deep_meaning(data):
+    """A sentence of what the numbers say: the goals, where the preview's time goes, and the cost per level."""
+    l16 = data["level16"]
+    auto, goals = l16["paths"]["auto"], l16["goals"]
+    preview = auto["preview"]
+    names = {"preview": "the 6.25 % preview (table included)", "whole": "the whole image"}
+    verdict = " and ".join(
+        f"{names[name]} in {g['units']:.1f} units (goal at most {g['at_most_units']:g}: "
+        f"{'met' if g['met'] else 'not met'})"
+        for name, g in goals.items()
+    )
+    text = (
+        f"What it means: at level {l16['level']}, with auto on the {l16['auto_took']} path, the sparse grid "
+        f"renders {verdict}, a unit being VTK's still render of a resample; the level-of-detail table is "
+        f"{100 * preview['table_seconds'] / preview['seconds']:.0f} % of the "
+        f"preview's time and {100 * auto['whole']['table_seconds'] / auto['whole']['seconds']:.0f} % of the "
+        "whole image's"
+    )
+    measured = [e for e in data["deep"] if "first" in e]
+    if measured:
+        top = measured[-1]
+        levels = top["level"] - l16["level"]
+        base = auto["deep_frames"]
+        text += (
+            f"; from level {l16['level']} to {top['level']} the coefficients grow "
+            f"{top['coefficient_bytes'] / auto['coefficient_bytes']:.1f}x, the build "
+            f"{top['build_seconds'] / auto['build_seconds']:.1f}x, the first frame "
+            f"{top['first']['seconds'] / base['first']['seconds']:.1f}x and the second frame's rays "
+            f"{top['second']['ray_seconds'] / base['second']['ray_seconds']:.1f}x over {levels} "
+            + ("level" if levels == 1 else "levels")
+        )
+    return text + "."
+
+
+def check_results(data):
+    """What deep.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert bu.finite(data), "a number is not finite"
+    assert data["ranks"] == 1 and data["threads"] == 0 and data["eps"] == 0.03, "ranks, threads, eps"
+    assert data["transfer"]["unit_distance"] == 0.05 and data["transfer"]["range"] == [0.0, 1.0], "transfer"
+    unit = data["unit"]
+    check_unit(unit)
+    l16 = data["level16"]
+    paths = l16["paths"]
+    assert sorted(paths) == sorted(PATHS) and l16["auto_took"] in ("incremental", "direct"), "level16.paths"
+    for evaluation, entry in paths.items():
+        check_path(evaluation, entry, l16, unit)
+    goals = l16["goals"]
+    assert {name: g["at_most_units"] for name, g in goals.items()} == {"preview": 4.0, "whole": 45.0}, "goals"
+    for name, g in goals.items():
+        assert g["units"] == paths["auto"][name]["units"], ("goals", name, "units")
+        assert g["met"] == (g["units"] <= g["at_most_units"]), ("goals", name, "met")
+    measured = [e for e in data["deep"] if "first" in e]
+    for e in measured:
+        where = ("deep", e["level"])
+        assert e["coefficient_bytes"] == e["points"] * 8 == e["expected_coefficient_bytes"], (where, "coefficients")
+        assert e["peak_rss_bytes"] >= e["peak_rss_after_build_bytes"] > 0, (where, "peak RSS")
+        assert e["build_seconds"] > 0, (where, "build_seconds")
+    check_frames(paths["auto"]["deep_frames"], l16["level"], data, unit)
+    for e in measured:
+        check_frames(e, e["level"], data, unit)
+
+
+def check_unit(unit):
+    assert unit["repeat"] == 3 and len(unit["render_times_s"]) == 3 and unit["first_render_s"] > 0, "unit: renders"
+    assert unit["render_s"] == statistics.median(unit["render_times_s"]) > 0, "unit.render_s"
+    assert unit["dtype"] == "float" and unit["array_bytes"] == unit["n"] ** 3 * 4, "unit: dtype, array_bytes"
+    assert unit["sample_distance"] == unit["step"] > 0 and unit["peak_rss_bytes"] > 0, "unit: step, peak RSS"
+    # The same view: both images show the scene.
+    assert 0 < unit["error_vs_auto_whole"]["rms"] < 255, "unit.error_vs_auto_whole"
+
+
+def check_path(evaluation, entry, l16, unit):
+    """One path's level-16 renders: (a) the preview, (b) the whole image, (c) the exact frame."""
+    w, h = l16["image"]
+    assert entry["coefficient_bytes"] == entry["points"] * 8 and entry["build_seconds"] > 0, (evaluation, "build")
+    assert entry["peak_rss_bytes"] >= entry["peak_rss_after_build_bytes"] > 0, (evaluation, "peak RSS")
+    for name, count in {"preview": w * h // PREVIEW_FRACTION, "whole": w * h, "exact": w * h}.items():
+        e, where = entry[name], (evaluation, name)
+        # auto takes one path for every case (it depends on the step, not on eps or the rays).
+        assert e["evaluation"] == (l16["auto_took"] if evaluation == "auto" else evaluation), where
+        assert e["rays"] == count and e["samples"] > 0 and e["ray_seconds"] > 0 and e["table_seconds"] >= 0, where
+        assert e["units"] == e["seconds"] / unit["render_s"], (where, "units")
+        assert e["ray_units"] == e["ray_seconds"] / unit["render_s"], (where, "ray_units")
+        if e["estimated"]:
+            assert name == "exact" and evaluation != "auto", (where, "estimated")
+            assert e["pilot_rays"] == max(1, w * h // 256), (where, "pilot_rays")
+            assert e["seconds"] >= e["pilot_seconds"] > 0, (where, "pilot_seconds")
+        else:
+            assert e["seconds"] >= e["ray_seconds"] + e["table_seconds"], (where, "seconds")
+
+
+def check_frames(f, level, data, unit):
+    """A level's first and second frame at the deeper levels' size (level 16's: the auto path's deep_frames)."""
+    assert f["image"] == data["deep_image"] and f["eps"] == data["eps"], (level, "image, eps")
+    for name in ("first", "second"):
+        e, where = f[name], (level, name)
+        assert e["rays"] == f["image"][0] * f["image"][1] and not e["estimated"], (where, "rays, estimated")
+        assert e["evaluation"] in ("incremental", "direct"), (where, "evaluation")
+        assert e["seconds"] >= e["ray_seconds"] > 0, (where, "seconds")
+        assert e["units"] == e["seconds"] / unit["render_s"], (where, "units")
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(
         __doc__.splitlines()[0], "level 20 as well (its build takes long)", argv, child_cases=True
@@ -447,7 +696,7 @@ def main(argv=None):
         print(f"bench_deep: {message}", file=sys.stderr, flush=True)
 
     start, cpu_start = time.perf_counter(), bu.cpu_snapshot()
-    report = bu.header("deep grids", mode)
+    report = bu.header(BENCHMARK, mode)
     report.update(
         {
             "scene": SCENE,
@@ -489,7 +738,7 @@ def main(argv=None):
     report["deep"] = [deep_entry(level, config, unit["render_s"], log) for level in deep_levels]
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "deep.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, os.path.join(args.out, "deep.png"))
     log(f"done in {report['seconds']:.0f} s; other processes used {100 * report['other_processes_cpu_share']:.0f} %")
     return 0

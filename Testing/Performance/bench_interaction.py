@@ -20,6 +20,7 @@ Usage: bench_interaction.py [--full | --tiny] [--out DIR] [--references DIR]
 """
 
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -32,6 +33,10 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_uniform  # noqa: E402
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "interaction: camera orbit at a time budget"  # its results' "benchmark"
+RESULTS_FILE = "interaction.json"
 
 SCRIPT = os.path.abspath(__file__)
 AZIMUTH_STEP = 10.0  # degrees per orbit step
@@ -408,6 +413,223 @@ def kept_references(folder, config):
     return kept["references"]
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its lines of the headline, its section of docs/PERFORMANCE.md, and the check of its results
+def headline(data):
+    """The orbit on the most ranks at the middle budget, and VTK's fixed-point mapper beside it."""
+    if not data:
+        return []
+    c = data["config"]
+    budget = c["budgets"][len(c["budgets"]) // 2]
+    orbit = data["orbits"][-1]
+    run = next(x for x in orbit["runs"] if x["budget_s"] == budget)
+    fp = data["fixed_point"]
+    fp_run = next(x for x in fp["runs"] if x["budget_s"] == budget)
+    final = "bit-identical to the one-pass image" if run["final_identical_to_reference"] else "**not** identical"
+    return [
+        f"- **Interaction** ({c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, {c['steps']}-step "
+        f"orbit, {ru.sec(budget)} budget, {orbit['ranks']} ranks): frames take {ru.sec(run['frame_s']['median'])} "
+        f"median ({ru.sec(run['frame_s']['max'])} max) with {100 * run['fraction']['median']:.2g} % of the rays, "
+        f"PSNR {psnr_text(run['psnr_db'])}; once the camera stops the final image ({final}) follows in "
+        f"{ru.sec(run['time_to_final_s'])}. VTK's fixed-point mapper on the {fp['n']}^3 expansion: "
+        f"{ru.sec(fp_run['frame_s']['median'])} frames at PSNR {psnr_text(fp_run['psnr_db'])}."
+    ]
+
+
+def psnr_text(stats_or_error):
+    """PSNR of an image_errors dict, or the median (min) of bench_interaction's per-frame stats."""
+
+    def one(db):
+        return "identical" if db >= 999.0 else f"{db:.1f} dB"
+
+    if "median" in stats_or_error:
+        return f"{one(stats_or_error['median'])} ({one(stats_or_error['min'])})"
+    return "identical" if stats_or_error.get("identical") else one(stats_or_error["psnr_db"])
+
+
+def section(r, data):
+    """The orbit at each budget and rank count, and VTK's fixed-point mapper on the same orbit."""
+    r.heading("Interaction")
+    if data is None:
+        r.add(ru.NOT_MEASURED + " (`results/interaction.json`, from `bench_interaction.py`)", "")
+        return
+    c, refs = data["config"], data["references"]
+    w, h = c["image"]
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        f"A {c['steps']}-step camera orbit ({ru.num(c['azimuth_step_deg'])} degrees of azimuth a step) of the "
+        f"{c['scene']} scene at level {c['level']}, {w}x{h}; every step renders once and that render is the "
+        "displayed frame. The project's mapper sizes each pass in time (`SetPassTime`, the budget). Frame: "
+        "the wall time of the window's Render() on rank 0 (casting, gathering the pixels, drawing the frame and "
+        "the outline). Rays: the fraction of the image's rays done. PSNR: the displayed frame (previews, "
+        "background and outline included) against the full image of the project's mapper at that camera, "
+        f"rendered in one pass ({ru.sec(refs['render_s']['median'])} median on 1 rank x {refs['threads']} "
+        "threads); median (min) over the orbit. Once the camera stops, budgeted passes go on until the image "
+        "is complete: the time to the final image counts from the last step's Render() (that frame included). "
+        f"Each configuration first renders one pass at the starting camera; ranks run under `{c['mpiexec']}` "
+        f"and share the machine's {data['machine']['cores']} cores.",
+        "",
+    )
+    orbits_table(r, data["orbits"])
+    fixed_point_section(r, data["fixed_point"])
+    r.image("interaction.png", "camera orbit: frame time, PSNR and rays per step")
+
+
+def orbits_table(r, orbits):
+    rows = []
+    for orbit in orbits:
+        for run in orbit["runs"]:
+            fraction = run["fraction"]
+            rows.append(
+                [
+                    f"{orbit['ranks']} x {orbit['threads']}",
+                    ru.sec(run["budget_s"]),
+                    ru.sec(run["frame_s"]["median"]),
+                    ru.sec(run["frame_s"]["max"]),
+                    f"{run['frames_over_budget']} of {len(run['frames'])}",
+                    f"{100 * fraction['median']:.3g} % ({100 * fraction['min']:.3g}..{100 * fraction['max']:.3g})",
+                    psnr_text(run["psnr_db"]),
+                    f"{ru.sec(run['time_to_final_s'])} ({run['passes_to_final']})",
+                    "yes" if run["final_identical_to_reference"] else "**no**",
+                ]
+            )
+    r.add(
+        *ru.table(
+            [
+                "ranks x threads",
+                "budget",
+                "frame (median)",
+                "frame (max)",
+                "frames over budget",
+                "rays (median, min..max)",
+                "PSNR median (min)",
+                "to the final image (passes)",
+                "final = reference",
+            ],
+            rows,
+        )
+    )
+
+
+def fixed_point_section(r, fp):
+    share = statistics.median(run["allocated_share_of_budget"] for run in fp["runs"])
+    checked = all(run["allocated_as_expected"] for run in fp["runs"])
+    culler = "as the frustum coverage culler's multipliers say" if checked else "**not** as the culler's say"
+    r.add(
+        f"VTK's `vtkFixedPointVolumeRayCastMapper` ({fp['threads']} threads) on the grid expanded to {fp['n']}^3 "
+        f"({fp['dtype']}, {ru.size(fp['array_bytes'])}, {ru.sec(fp['expand_s'])} to expand), "
+        "`AutoAdjustSampleDistances` "
+        "on, driven by the render window's DesiredUpdateRate = 1 / budget over the same orbit. The renderer "
+        f"shares that time among the props by screen coverage: the volume gets {100 * share:.0f} % of it, the "
+        f"outline's box the rest ({culler}). Interactive frames step {ru.num(fp['interactive_sample_distance'])} "
+        f"along the rays (twice the still step {ru.num(fp['sample_distance'])}, the project's default, as VTK "
+        "doubles it when it locks the step to the spacing) and cast one ray per ImageSampleDistance^2 pixels; "
+        f"once the camera stops it renders still (DesiredUpdateRate {ru.num(fp['still_update_rate'])}). Its errors "
+        "are against the same references of the project's mapper, so they include the "
+        f"{fp['n']}^3 discretisation of the grid: its full-quality still render ({ru.sec(fp['still_render_s'])}; "
+        f"the first, with its tables, {ru.sec(fp['setup_render_s'])}) is at "
+        f"{psnr_text(fp['still_error_vs_reference'])}.",
+        "",
+    )
+    rows = [
+        [
+            ru.sec(run["budget_s"]),
+            ru.sec(run["allocated_render_time_s"]["median"]),
+            ru.sec(run["frame_s"]["median"]),
+            ru.sec(run["frame_s"]["max"]),
+            f"{run['image_sample_distance']['median']:.2f} ({run['image_sample_distance']['min']:.2f}.."
+            f"{run['image_sample_distance']['max']:.2f})",
+            psnr_text(run["psnr_db"]),
+            ru.sec(run["still_after_stop_s"]),
+            psnr_text(run["still_error"]),
+        ]
+        for run in fp["runs"]
+    ]
+    r.add(
+        *ru.table(
+            [
+                "budget",
+                "allotted to the volume",
+                "frame (median)",
+                "frame (max)",
+                "image sample distance (median, min..max)",
+                "PSNR median (min)",
+                "still render once stopped",
+                "its PSNR",
+            ],
+            rows,
+        )
+    )
+
+
+def check_results(data):
+    """What interaction.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    c = data["config"]
+    steps, budgets = c["steps"], c["budgets"]
+    assert len(budgets) == 3 and [ranks for ranks, _ in c["rank_cases"]] == list(RANKS), "config"
+    times = data["references"]["render_times_s"]
+    assert len(times) == steps and min(times) > 0, "references.render_times_s"
+    assert [[o["ranks"], o["threads"]] for o in data["orbits"]] == c["rank_cases"], "orbits"
+    for orbit in data["orbits"]:
+        assert [entry["budget_s"] for entry in orbit["runs"]] == budgets, (orbit["ranks"], "runs")
+        for entry in orbit["runs"]:
+            check_orbit_run(entry, steps, (orbit["ranks"], entry["budget_s"]))
+    check_fixed_point(data["fixed_point"], steps, budgets)
+    assert bu.finite(data), "a number is not finite"
+
+
+def check_orbit_run(entry, steps, where):
+    frames = entry["frames"]
+    assert [f["step"] for f in frames] == list(range(1, steps + 1)), (where, "frames")
+    for f in frames:
+        at = (where, f["step"])
+        # Every camera step restarts: the frame is one pass of that budget, partial or complete.
+        assert 0 < f["fraction"] <= 1 and f["frame_s"] > 0 and f["pass_rays_per_rank"] >= 1, at
+        assert f["pass_budget_s"] == entry["budget_s"] and f["refining"] == (f["fraction"] < 1), at
+        e = f["error"]
+        assert e["identical"] == (e["rms"] == 0), (at, "error")
+        if f["fraction"] == 1:  # a complete image is the one-pass reference bit for bit
+            assert e["identical"], (at, "a complete image unlike the reference")
+        if not e["identical"]:
+            assert 0 < e["psnr_db"] < 999 and e["max_abs"] > 0, (at, "error")
+    times = [f["frame_s"] for f in frames]
+    assert entry["frame_s"]["median"] == statistics.median(times), (where, "frame_s.median")
+    assert entry["frame_s"]["max"] == max(times), (where, "frame_s.max")
+    assert entry["fraction"]["min"] == min(f["fraction"] for f in frames), (where, "fraction.min")
+    # Once the camera stops, passes go on to the complete image, identical to the reference.
+    assert entry["final_identical_to_reference"] and entry["final_error"]["identical"], (where, "final image")
+    assert entry["final_fraction"] == 1, (where, "final_fraction")
+    assert entry["passes_to_final"] == 1 + len(entry["still_passes_s"]), (where, "passes_to_final")
+    assert math.isclose(entry["time_to_final_s"], frames[-1]["frame_s"] + sum(entry["still_passes_s"])), (
+        where,
+        "time_to_final_s",
+    )
+    assert (entry["passes_to_final"] == 1) == (frames[-1]["fraction"] == 1), (where, "passes_to_final")
+
+
+def check_fixed_point(fp, steps, budgets):
+    assert fp["array_bytes"] == fp["n"] ** 3 * 8, "fixed_point.array_bytes"
+    assert fp["expand_s"] > 0 and fp["still_render_s"] > 0, "fixed_point.expand_s, still_render_s"
+    assert fp["interactive_sample_distance"] == 2 * fp["sample_distance"], "fixed_point.interactive_sample_distance"
+    assert [entry["budget_s"] for entry in fp["runs"]] == budgets, "fixed_point.runs"
+    lowest, highest = fp["image_sample_distance_range"]
+    for entry in fp["runs"]:
+        where = ("fixed_point", entry["budget_s"])
+        # The volume gets its share of the window's budget; the outline takes the rest.
+        assert entry["allocated_as_expected"] and 0 < entry["allocated_share_of_budget"] < 1, (where, "allocated")
+        assert [f["step"] for f in entry["frames"]] == list(range(1, steps + 1)), (where, "frames")
+        for f in entry["frames"]:
+            at = (where, f["step"])
+            assert 0 < f["allocated_render_time_s"] < entry["budget_s"] and f["frame_s"] > 0, at
+            assert lowest <= f["image_sample_distance"] <= highest and 0 < f["error"]["psnr_db"], at
+        # Still once the camera stops: every pixel's ray, as the full-quality still render.
+        assert entry["still_image_sample_distance"] == lowest, (where, "still_image_sample_distance")
+        assert entry["still_allocated_render_time_s"] > 1, (where, "still_allocated_render_time_s")
+        assert entry["still_error"] == fp["still_error_vs_reference"], (where, "still_error")
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(
         __doc__.splitlines()[0],
@@ -428,7 +650,7 @@ def main(argv=None):
         print(f"bench_interaction: {message}", file=sys.stderr, flush=True)
 
     cores = len(os.sched_getaffinity(0))
-    report = bu.header("interaction: camera orbit at a time budget", mode)
+    report = bu.header(BENCHMARK, mode)
     report["config"] = dict(
         config,
         azimuth_step_deg=AZIMUTH_STEP,
@@ -473,7 +695,7 @@ def main(argv=None):
         report["fixed_point"] = fp
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "interaction.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, os.path.join(args.out, "interaction.png"))
     log(f"done in {report['seconds']:.0f} s")
     return 0

@@ -30,6 +30,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "SG++ and Tasmanian grids"  # its results' "benchmark"
+RESULTS_FILE = "interop.json"
 
 SCRIPT = os.path.abspath(__file__)
 LIBRARIES = {"sgpp": "SG++ 3.3.1", "tasmanian": "Tasmanian 8.3"}
@@ -510,6 +514,152 @@ def plot(report, path):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its section of docs/PERFORMANCE.md, and the check of its results
+def section(r, data):
+    """Reading the libraries' files, evaluating and rendering their adaptive grids."""
+    r.heading("SG++ and Tasmanian grids")
+    if data is None:
+        r.add(ru.NOT_MEASURED + " (`results/interop.json`, from `bench_interop.py`)", "")
+        return
+    c, threads = data["config"], [str(t) for t in data["threads"]]
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        "Each library wrote regular grids of rising level (SG++ linearBoundary, Tasmanian localp-boundary) "
+        f"until the next would take more than {ru.sec(c['write_budget_s'])} to build and write; the largest "
+        "files are read by us and by the library, each read in a process of its own (peak RSS above the "
+        f"RSS before the read; times median of {c['repeat']}). Every grid loads as exactly its points: "
+        "a regular grid when they make one, else an adaptive grid.",
+        "",
+    )
+    rows = [
+        [
+            f"{e['library']} {e['format']}",
+            e["level"],
+            e["points_in_file"],
+            ru.size(e["file_bytes"]),
+            f"{ru.sec(e['library_write_s'])} (build {ru.sec(e['library_build_s'])})",
+            f"{'regular' if e['read_as_regular'] else 'adaptive'} ({e['points_read']})",
+            ru.sec(e["read_s"]),
+            ru.size(e["peak_rss_delta_bytes"]),
+            ru.sec(e["library_read"]["seconds"]),
+            ru.size(e["library_read"]["peak_rss_delta_bytes"]),
+        ]
+        for e in data["reading"]["cases"]
+    ]
+    r.add(
+        *ru.table(
+            [
+                "file",
+                "level",
+                "points in the file",
+                "file size",
+                "library's write (build)",
+                "read as (points)",
+                "our read",
+                "our peak RSS",
+                "library's read",
+                "library's peak RSS",
+            ],
+            rows,
+        )
+    )
+    r.add(
+        f"Adaptive grids each library refined {c['refine_rounds']} rounds around a sharp front, evaluated at "
+        f"{data['evaluation']['points']} random points (Tasmanian with OMP_NUM_THREADS at each of our thread "
+        "counts, SG++'s single-threaded OperationMultipleEval against our one thread); a "
+        f"{c['image'][0]}x{c['image'][1]} emission-absorption frame of the adaptive grid against the library "
+        "evaluating as many samples at its rate.",
+        "",
+    )
+    renders = {e["library"]: e for e in data["rendering"]}
+    rows = []
+    for g in data["evaluation"]["grids"]:
+        f = renders[g["library"]]
+        for t in threads:
+            theirs = g["library_points_per_s"].get(t)
+            rows.append(
+                [
+                    g["library"],
+                    g["points_in_file"],
+                    f"{g['embedding_level']} ({g['embedding_points']})",
+                    t,
+                    f"{g['points_per_s'][t]:.3g} (embedding {g['embedding_points_per_s'][t]:.3g})",
+                    f"{theirs:.3g} ({g['speedup'][t]:.1f}x)" if theirs else "",
+                    f"{g['max_relative_difference']:.2g}",
+                    ru.sec(f["frame_s"][t]),
+                    f"{ru.sec(f['library_samples_s'][t])} ({f['library_over_frame'][t]:.1f}x)" if theirs else "",
+                ]
+            )
+    r.add(
+        *ru.table(
+            [
+                "grid",
+                "points",
+                "embedding level (points)",
+                "threads",
+                "our points/s (its embedding's)",
+                "library points/s (ours / library)",
+                "max relative difference",
+                "our frame",
+                "library for as many samples (library / ours)",
+            ],
+            rows,
+        )
+    )
+    r.image("interop.png", "SG++ and Tasmanian grids")
+
+
+def check_results(data):
+    """What interop.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert bu.finite(data), "a number is not finite"
+    threads = [str(t) for t in data["threads"]]
+    check_reading(data["reading"], data["config"]["repeat"])
+    grids = data["evaluation"]["grids"]
+    assert [g["library"] for g in grids] == ["sgpp", "tasmanian"], "evaluation.grids"
+    for g in grids:
+        library = g["library"]
+        assert 0 < g["points_in_file"] == g["points_read"] <= g["embedding_points"], (library, "points")
+        assert g["points"] == data["evaluation"]["points"], (library, "points")
+        assert sorted(g["points_per_s"]) == sorted(threads), (library, "points_per_s")
+        assert all(v > 0 for v in g["points_per_s"].values()), (library, "points_per_s")
+        assert sorted(g["embedding_points_per_s"]) == sorted(threads), (library, "embedding_points_per_s")
+        expected = ["1"] if library == "sgpp" else threads  # SG++ single-threaded, Tasmanian thread for thread
+        assert sorted(g["library_points_per_s"]) == sorted(expected) == sorted(g["speedup"]), (library, "speedup")
+        assert all(v > 0 for v in g["library_points_per_s"].values()), (library, "library_points_per_s")
+        assert g["max_relative_difference"] <= 1e-12, (library, "max_relative_difference")
+    for f, g in zip(data["rendering"], grids):
+        assert f["library"] == g["library"] and 0 < f["rays"] <= f["samples"], (g["library"], "rendering")
+        assert sorted(f["frame_s"]) == sorted(threads), (g["library"], "rendering.frame_s")
+        assert all(v > 0 for v in f["frame_s"].values()), (g["library"], "rendering.frame_s")
+        assert sorted(f["library_samples_s"]) == sorted(g["library_points_per_s"]), (g["library"], "library_samples_s")
+
+
+def check_reading(reading, repeat):
+    ladders, cases = reading["ladders"], reading["cases"]
+    assert [(c["library"], c["format"]) for c in cases] == [
+        ("sgpp", "ascii"),
+        ("tasmanian", "ascii"),
+        ("tasmanian", "binary"),
+    ], "reading.cases"
+    for library, ladder in ladders.items():
+        levels = [e["level"] for e in ladder]
+        assert levels == list(range(4, levels[-1] + 1)), (library, "ladder levels")
+        assert all(a["points"] < b["points"] for a, b in zip(ladder, ladder[1:])), (library, "ladder points")
+    for c in cases:
+        case = (c["library"], c["format"])
+        top = ladders[c["library"]][-1]
+        assert c["level"] == top["level"] and c["points_in_file"] == top["points"] > 0, (case, "the largest file")
+        # The library and we read back as many points as it wrote (SG++'s regular grids are ours).
+        assert c["library_read"]["points"] == c["points_in_file"] == c["points_read"], (case, "points read")
+        assert c["library_read"].get("surpluses", c["points_in_file"]) == c["points_in_file"], (case, "surpluses")
+        assert c["read_as_regular"] == (c["library"] == "sgpp"), (case, "read_as_regular")
+        assert c["file_bytes"] > 0 and c["library_write_s"] > 0 and c["read_s"] > 0, (case, "bytes, times")
+        assert c["library_read"]["seconds"] > 0 and len(c["read_times_s"]) == repeat, (case, "read times")
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(__doc__.splitlines()[0], "a write budget of 60 s per grid", argv, child_cases=True)
     if args.case:
@@ -519,7 +669,7 @@ def main(argv=None):
     config = MODES[mode]
     threads = thread_counts()
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("SG++ and Tasmanian grids", mode)
+    report = bu.header(BENCHMARK, mode)
     report.update(config=config, threads=threads, libraries=LIBRARIES)
     start, cpu_start = time.perf_counter(), bu.cpu_snapshot()
     with tempfile.TemporaryDirectory(prefix="bench_interop_") as folder:
@@ -537,7 +687,7 @@ def main(argv=None):
         report["rendering"] = renders
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "interop.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, os.path.join(args.out, "interop.png"))
     return 0
 

@@ -15,6 +15,10 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "level scaling"  # its results' "benchmark"
+RESULTS_FILE = "levels.json"
 
 SCRIPT = os.path.abspath(__file__)
 UNIFORM_BYTES_PER_VALUE = 4  # float32, the smallest type a user would render a smooth field in
@@ -98,6 +102,72 @@ def plot(report, path):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its lines of the headline, its section of docs/PERFORMANCE.md, and the check of its results
+def headline(data):
+    """The deepest level measured against the uniform grid of its resolution."""
+    if not data or not data["levels"]:
+        return []
+    top = data["levels"][-1]
+    return [
+        f"- **Level {top['level']}** ({top['points']} points): {ru.size(top['coefficient_bytes'])} of coefficients, "
+        f"built in {ru.sec(top['build_s'])}, a {data['config']['image'][0]}x{data['config']['image'][1]} "
+        f"frame in {ru.sec(top['frame_s'])}; the uniform grid of the same resolution would need "
+        f"{ru.size(top['uniform_bytes'])}. On this machine a uniform float32 grid stops fitting in memory at "
+        f"level {data['uniform_stops_fitting_at_level']}."
+    ]
+
+
+def section(r, data):
+    """Memory, build and frame time by level, against the uniform grid of each level."""
+    r.heading("Level scaling")
+    if data is None:
+        r.add(ru.NOT_MEASURED, "")
+        return
+    c = data["config"]
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        f"Scene {c['scene']}; build is `vtkSparseGridSource` (sampling and hierarchization); frame is a "
+        f"{c['image'][0]}x{c['image'][1]} render by the project's mapper, median of {c['repeat']} after the first. "
+        "The built-in scenes carry boundary hats, hence more points than the README's count without. "
+        f"The uniform column is (2^n+1)^3 values of {data['uniform_bytes_per_value']} bytes, computed, not built, "
+        f"against MemTotal = {ru.size(data['mem_total_bytes'])}: it stops fitting at level "
+        f"{data['uniform_stops_fitting_at_level']}.",
+        "",
+    )
+    rows = [
+        [
+            row["level"],
+            row["points"],
+            ru.size(row["coefficient_bytes"]),
+            ru.size(row["peak_rss_bytes"]),
+            ru.sec(row["build_s"]),
+            ru.sec(row["frame_s"]),
+            ru.size(row["uniform_bytes"]),
+            "yes" if row["uniform_fits_in_memory"] else "**no**",
+        ]
+        for row in data["levels"]
+    ]
+    header = ["n", "points", "coefficients", "peak RSS", "build", "frame", "uniform grid", "uniform fits"]
+    r.add(*ru.table(header, rows))
+    r.image("levels.png", "level scaling")
+
+
+def check_results(data):
+    """What levels.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    for row in data["levels"]:
+        level = row["level"]
+        assert row["coefficient_bytes"] == row["points"] * 8, (level, "coefficient_bytes")
+        assert row["build_s"] > 0 and row["frame_s"] > 0 and row["peak_rss_bytes"] > 0, (level, "times, peak RSS")
+        assert row["uniform_bytes"] == (2**level + 1) ** 3 * 4, (level, "uniform_bytes")
+        assert row["uniform_fits_in_memory"] == (row["uniform_bytes"] <= data["mem_total_bytes"]), (level, "fits")
+    level = data["uniform_stops_fitting_at_level"]
+    assert (2**level + 1) ** 3 * 4 > data["mem_total_bytes"] >= (2 ** (level - 1) + 1) ** 3 * 4, "stops fitting"
+    assert bu.finite(data), "a number is not finite"
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(__doc__.splitlines()[0], "n = 6..18, 128x96", argv, child_cases=True)
     if args.case:
@@ -105,7 +175,7 @@ def main(argv=None):
         return 0
     config = MODES[mode]
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("level scaling", mode)
+    report = bu.header(BENCHMARK, mode)
     report["config"] = config
     mem_total = bu.meminfo_bytes("MemTotal")
     report["mem_total_bytes"] = mem_total
@@ -133,7 +203,7 @@ def main(argv=None):
     report["uniform_stops_fitting_at_level"] = too_big[0] if too_big else None
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "levels.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, os.path.join(args.out, "levels.png"))
     return 0
 

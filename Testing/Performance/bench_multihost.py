@@ -36,7 +36,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
 from sgtesting.testhosts import TestHosts, available  # noqa: E402
+
+BENCHMARK = "rendering across hosts"  # its results' "benchmark"
+RESULTS_FILE = "multihost.json"
 
 SGRENDER = os.path.join(bu.ROOT, "Python", "scripts", "sgrender.py")
 PYTHON = "/usr/bin/python3"  # the interpreter the build's modules are made for, on every host
@@ -706,16 +710,208 @@ def measure(config, workdir):
     }
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its section of docs/PERFORMANCE.md, and the check of its results
+def section(r, data):
+    """Where a pass goes on one and two hosts, the bytes a frame sends, the model to many ranks."""
+    r.heading("Across hosts")
+    if data is None:
+        r.add(ru.NOT_MEASURED + " (`results/multihost.json`, from `bench_multihost.py`; needs root)", "")
+        return
+    r.add(ru.source_line(data, RESULTS_FILE), "")
+    if "skipped" in data:
+        r.add(f"Skipped, no test hosts (network namespaces) here: {data['skipped']}.", "")
+        return
+    c = data["config"]
+    r.add(
+        f"Test hosts on one machine: {data['network_here']}. Galaxy level {c['level']}, one thread per rank; "
+        f"the machine has {data['machine']['cores']} cores, which {c['ranks']} ranks (and the client) share, so "
+        "waits at the collectives are long. A link here is a memory copy between namespaces, not a wire: "
+        "1 against 2 hosts shows the cost of the path through the TCP stack and the bridge, not of a "
+        "network; the model below puts the bytes on real ones.",
+        "",
+    )
+    phases_section(r, data)
+    bytes_section(r, data)
+    model_section(r, data["model"])
+    r.image("multihost.png", "rendering across hosts")
+
+
+def phases_section(r, data):
+    c = data["config"]
+    r.add(
+        "### Where a pass goes",
+        "",
+        f"sgrender: the run of median total time of {c['repeat']}, its `--stats` divided by its passes: "
+        "casting is the slowest rank's, gather is rank 0's gather seconds less its wait for the slowest rank "
+        "(that wait is casting), display is rank 0 drawing the frame, other is the rest of the total "
+        "(the render window, Python between passes). pvserver: the median of the client's timed Render() "
+        f"calls, {c['passes']} passes a frame (the first of each frame, a restart, apart); the client cannot "
+        "see the servers' casting, so it is estimated from the sgrender run's casting seconds per ray of "
+        "its slowest rank times the rays per rank per pass, and the rest of the wall time is IceT "
+        "compositing, the transfer to the client and display.",
+        "",
+    )
+    r.add(
+        *ru.table(
+            ["program", "ranks", "passes", "casting", "gather / compositing", "display", "other", "per pass"],
+            [phase_row(t) for t in data["timing"]],
+        )
+    )
+    restarts = [
+        f"{slots_text(t['slots'])} {ru.sec(t['restart_pass_s'])}" for t in data["timing"] if t["program"] == "pvserver"
+    ]
+    if restarts:
+        r.add(f"pvserver's restart passes (the geometry AllReduce, a new ray caster): {', '.join(restarts)}.", "")
+
+
+def slots_text(slots):
+    return " + ".join(f"{n} on {host}" for host, n in slots.items())
+
+
+def phase_row(t):
+    p = t["per_pass_s"]
+    if t["program"] == "sgrender":
+        return [
+            "sgrender",
+            slots_text(t["slots"]),
+            t["passes"],
+            ru.sec(p["cast"]),
+            ru.sec(p["gather"]),
+            ru.sec(p["display"]),
+            ru.sec(p["other"]),
+            ru.sec(t["total_s"] / t["passes"]),
+        ]
+    return [
+        "pvserver (client wall)",
+        slots_text(t["slots"]),
+        f"{t['frames']} x {t['passes_per_frame']}",
+        ru.sec(p["cast_estimate"]) + " (estimate)",
+        ru.sec(p["composite_transfer_display"]) + " (with display)",
+        "",
+        "",
+        ru.sec(p["client_wall"]),
+    ]
+
+
+def bytes_section(r, data):
+    r.add(
+        "### Bytes per frame",
+        "",
+        "sgrender on 2 hosts, the bytes on the links (each host's veth) and on each host's loopback "
+        f"(ranks on one host), less those of the same command at {'x'.join(map(str, data['baseline_size']))} "
+        "beyond its own payload (start-up, MPI initialisation). The payload is the gather's: every rank but "
+        "rank 0 sends 8 bytes per pixel it rendered (between hosts: the pixels of h2's ranks).",
+        "",
+    )
+    rows = [
+        [
+            f"{e['image'][0]}x{e['image'][1]}",
+            slots_text(e["slots"]),
+            ru.size(e["per_frame"]["inter_host"]),
+            f"{e['per_pixel']['inter_host']:.2f} ({e['expected_per_pixel']['inter_host']:.2f})",
+            ru.size(e["per_frame"]["intra_host"]),
+            f"{e['per_pixel']['intra_host']:.2f} ({e['expected_per_pixel']['intra_host']:.2f})",
+        ]
+        for e in data["bytes"]
+    ]
+    r.add(
+        *ru.table(
+            [
+                "image",
+                "ranks",
+                "between hosts per frame",
+                "bytes per pixel (payload)",
+                "within hosts per frame",
+                "bytes per pixel (payload)",
+            ],
+            rows,
+        )
+    )
+    for t in data["timing"]:
+        if t["program"] == "pvserver":
+            b = t["per_pass_bytes_per_pixel"]
+            r.add(
+                f"- pvserver {slots_text(t['slots'])}, per pass and image pixel: {b['inter_host']:.2f} bytes between "
+                f"the server hosts, {b['intra_host']:.2f} within them, {b['to_client']:.2f} to the client; "
+                f"{(b['inter_host'] + b['intra_host']) * t['passes_per_frame']:.1f} between ranks per frame of "
+                f"{t['passes_per_frame']} passes (IceT composites the whole image every pass)."
+            )
+    r.add("")
+
+
+def model_section(r, m):
+    w, h = m["image"]
+    cal = m["networks"]["calibrated here"]
+    networks = ", ".join(
+        f"{name}: {n['bytes_per_s'] / 1e9:.3g} GB/s, {n['latency_s'] * 1e6:.3g} us latency"
+        for name, n in m["networks"].items()
+        if name != "calibrated here"
+    )
+    b = m["bytes_per_pixel"]
+    r.add(
+        f"### Compositing modelled to {', '.join(map(str, m['ranks']))} ranks at {w}x{h}",
+        "",
+        f"Networks: {networks}; calibrated here: {cal['bytes_per_s'] / 1e6:.3g} MB/s, rank 0's gather seconds "
+        f"per frame over the bytes it received per frame ({cal['from']}); it includes {cal['includes']}. "
+        f"Gather: rank 0 "
+        f"receives {b['gather']} bytes per pixel from every other rank's share, p - 1 messages in a row. "
+        f"Binary swap: log2 p rounds exchanging RGBA8 + depth ({b['composite']} bytes per pixel, "
+        f"8 N (1 - 1/p) bytes a rank), then the {b['display']}-byte colour collected on one rank. Geometry "
+        f"AllReduce (MIN, {b['geometry']} bytes per pixel) at each restart: reduce-scatter + allgather.",
+        "",
+    )
+    rows = [
+        [scheme, network] + [ru.sec(s[str(p)]) for p in m["ranks"]]
+        for scheme, by_network in m["seconds"].items()
+        for network, s in by_network.items()
+    ]
+    r.add(*ru.table(["scheme", "network"] + [f"{p} ranks" for p in m["ranks"]], rows))
+    check = m.get("check_against_pvserver")
+    if check:
+        r.add(
+            f"Check: the calibrated binary swap at {check['setting']} predicts "
+            f"{ru.sec(check['binary_swap_calibrated_s'])}; pvserver's measured compositing + transfer + display was "
+            f"{ru.sec(check['measured_composite_transfer_display_s'])}.",
+            "",
+        )
+    r.add("The model leaves out: " + "; ".join(m["leaves_out"]) + ".", "")
+
+
+def check_results(data):
+    """What multihost.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert bu.finite(data), "a number is not finite"
+    if "skipped" in data:  # no test hosts (not root)
+        return
+    for t in data["timing"]:
+        if t["program"] == "sgrender":
+            phases = t["per_pass_s"]  # intervals on rank 0's clock: together its total
+            assert t["passes"] >= 1, (slots_text(t["slots"]), "passes")
+            assert math.isclose(sum(phases.values()), t["total_s"] / t["passes"], rel_tol=1e-9), phases
+    for e in data["bytes"]:
+        where = (e["image"], slots_text(e["slots"]))
+        # The counters include start-up and headers: at least the gather's payload crossed each way.
+        assert e["slots"]["h2"] >= 1, (where, "slots")
+        assert e["measured"]["inter_host"] >= e["expected_payload"]["inter_host"] > 0, (where, "inter_host")
+        assert e["measured"]["intra_host"] >= e["expected_payload"]["intra_host"] >= 0, (where, "intra_host")
+        assert e["expected_per_pixel"]["inter_host"] == 8 * e["slots"]["h2"] / e["ranks"], (where, "per pixel")
+    for scheme in data["model"]["seconds"].values():
+        for seconds in scheme.values():
+            modelled = [seconds[str(p)] for p in data["model"]["ranks"]]
+            assert all(0 < a < b for a, b in zip(modelled, modelled[1:])), modelled
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(__doc__.splitlines()[0], "5 repeats, bytes also at 1024x1024", argv)
     config = MODES[mode]
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("rendering across hosts", mode)
+    report = bu.header(BENCHMARK, mode)
     report["config"] = config
     reason = available()
     if reason is not None:
         report["skipped"] = reason
-        bu.write_results(report, args.out, "multihost.json")
+        bu.write_results(report, args.out, RESULTS_FILE)
         print(f"bench_multihost: skipped: {reason}", file=sys.stderr)
         return 0
     report["network_here"] = (
@@ -727,7 +923,7 @@ def main(argv=None):
         report.update(measure(config, workdir))
     report["other_processes_cpu_share"] = other_cpu_share(cpu_start, report["test_hosts_cpu_s"])
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "multihost.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, os.path.join(args.out, "multihost.png"))
     return 0
 

@@ -17,7 +17,12 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bench_pixel_order  # noqa: E402  (the load balance it simulates, in this benchmark's section)
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "parallel rendering: ranks and threads"  # its results' "benchmark"
+RESULTS_FILE = "parallel.json"
 
 SGRENDER = os.path.join(bu.ROOT, "Python", "scripts", "sgrender.py")
 CONFIGURATIONS = [(1, 1), (2, 1), (1, 2)]  # (ranks, threads per rank)
@@ -92,11 +97,76 @@ def plot(report, path):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its section of docs/PERFORMANCE.md, and the check of its results
+def section(r, data):
+    """The ranks and threads measured here, then under the same heading the load balance that
+    bench_pixel_order.py simulates to many ranks: its results, its load_balance_section. One section
+    of both because both answer how rendering scales with ranks."""
+    r.heading("Parallel rendering")
+    if data is None:
+        r.add("### Measured", "", ru.NOT_MEASURED, "")
+    else:
+        measured(r, data)
+    bench_pixel_order.load_balance_section(r, r.load(bench_pixel_order.RESULTS_FILE))
+
+
+def measured(r, data):
+    c = data["config"]
+    r.add(
+        "### Measured",
+        "",
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        f"`sgrender.py --stats` on {c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, "
+        f"median of {c['repeat']} runs (render time only; start-up and scene construction excluded). "
+        "The machine has "
+        f"{data['machine']['cores']} cores, so 2 ranks or 2 threads is its whole width.",
+        "",
+    )
+    rows = [
+        [
+            run["ranks"],
+            run["threads"],
+            ru.sec(run["total_s"]),
+            f"{run['speedup_vs_serial']:.2f}",
+            f"{run['parallel_efficiency']:.2f}",
+            f"{run['load_balance']:.3f}",
+        ]
+        for run in data["runs"]
+    ]
+    r.add(
+        *ru.table(
+            [
+                "ranks",
+                "threads per rank",
+                "render time",
+                "speed-up",
+                "efficiency",
+                "load balance (fastest/slowest)",
+            ],
+            rows,
+        )
+    )
+    r.image("parallel.png", "ranks and threads")
+
+
+def check_results(data):
+    """What parallel.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert [(run["ranks"], run["threads"]) for run in data["runs"]] == CONFIGURATIONS, "runs"
+    for run in data["runs"]:
+        where = (run["ranks"], run["threads"])
+        assert run["total_s"] > 0 and 0 < run["load_balance"] <= 1, (where, "total_s, load_balance")
+        assert len(run["rank_seconds"]) == run["ranks"], (where, "rank_seconds")
+    assert bu.finite(data), "a number is not finite"
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(__doc__.splitlines()[0], "level 12, 400x300", argv, child_cases=False)
     config = MODES[mode]
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("parallel rendering: ranks and threads", mode)
+    report = bu.header(BENCHMARK, mode)
     report["config"] = config
     start = time.perf_counter()
     cpu_start = bu.cpu_snapshot()
@@ -126,7 +196,7 @@ def main(argv=None):
     report["runs"] = runs
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "parallel.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, os.path.join(args.out, "parallel.png"))
     return 0
 

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Pixel-order benchmark: figures of the order, spatial spread, load balance and preview quality.
 
-Writes results/pixel_order.json, results/pixel_*.png and docs/PIXEL_ORDER.md. --tiny uses smaller
-images and fewer rank counts (for the test that keeps this script working) and writes no docs.
-Usage: bench_pixel_order.py [--full | --tiny] [--out DIR] [--docs FILE]
+Writes results/pixel_order.json and results/pixel_*.png; report.py writes docs/PIXEL_ORDER.md from
+them (document below) beside docs/PERFORMANCE.md. --tiny uses smaller images and fewer rank counts
+(for the test that keeps this script working).
+Usage: bench_pixel_order.py [--full | --tiny] [--out DIR]
 """
 
 import math
@@ -13,12 +14,15 @@ import time
 
 import numpy as np
 
-import sparsegrid
+# sparsegrid is imported where it measures: report.py and the tests import this module without it.
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_util as bu  # noqa: E402
-from image_quality import psnr, ssim  # noqa: E402
+import report_util as ru  # noqa: E402
 from proxy_render import render  # noqa: E402
+
+BENCHMARK = "pixel order"  # its results' "benchmark"
+RESULTS_FILE = "pixel_order.json"
 
 SLOT_SELECTIONS = ["constant", "linear", "tiles", "golden", "random"]
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -27,6 +31,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # ---------------------------------------------------------------------------------------------
 # Figures of the order: the first rays, the rays of one rank
 def figure_first_rays(out):
+    import sparsegrid
+
     p = bu.pyplot()
     fig, axes = p.subplots(1, 3, figsize=(9, 3.2))
     order = sparsegrid.pixel_order(64, 64)
@@ -42,6 +48,8 @@ def figure_first_rays(out):
 
 
 def figure_distributions(out):
+    import sparsegrid
+
     p = bu.pyplot()
     panels = [(64, 64, n, s) for n in (4, 5) for s in ("constant", "linear", "tiles")]
     panels.append((55, 55, 5, "tiles"))
@@ -77,6 +85,8 @@ def tile_count_spread(width, height, n, owners):
 
 
 def spread_table(sizes, rank_counts):
+    import sparsegrid
+
     rows = []
     for w, h in sizes:
         for n in rank_counts:
@@ -109,6 +119,8 @@ def block_owners(width, height, n, kind):
 
 
 def load_balance(cost, rank_counts):
+    import sparsegrid
+
     height, width = cost.shape
     flat = cost.ravel()
     schemes = ["row strips", "square tiles", "scanline round-robin", "random pixels"] + [
@@ -168,11 +180,15 @@ RECONSTRUCTIONS = ("interpolated", "nearest fill")
 
 def interpolated(image, done):
     """The previews' pull-push reconstruction (sparsegrid.reconstruct) on any set of pixels."""
+    import sparsegrid
+
     filled, _ = sparsegrid.reconstruct(image, done)
     return filled
 
 
 def quality(fraction, image, final):
+    from image_quality import psnr, ssim  # SciPy
+
     return {"fraction": fraction, "psnr": psnr(image, final), "ssim": ssim(image, final)}
 
 
@@ -180,6 +196,8 @@ def preview_quality(final, fractions):
     """PSNR and SSIM after each fraction of the rays: every order under both reconstructions, and
     our order with the block fill the renderer used before; `goal` says for each reconstruction
     whether our order is at least as good as every other at every fraction (PSNR and SSIM)."""
+    import sparsegrid
+
     height, width = final.shape[:2]
     total = width * height
     orders = {
@@ -213,6 +231,8 @@ def preview_quality(final, fractions):
 # ---------------------------------------------------------------------------------------------
 def scenes(size, tiny):
     """(name, final image, cost map) of the proxy renderer on two scenes."""
+    import sparsegrid
+
     level = 6 if tiny else 8
     galaxy = sparsegrid.scene("galaxy", level)
     image, cost = render(galaxy, size, size, samples=48 if tiny else 128, lo=0.05, hi=0.8)
@@ -255,6 +275,7 @@ def distribution_cost(width, height, ranks, level):
     """Time for one rank to find its rays (every rank does the same work, no messages), for the
     first 6.25 % preview and for the whole image, against the time that rank needs to render its
     rays of that preview (level-n Marschner-Lobb, default step, emission-absorption)."""
+    import sparsegrid
     from vtkmodules.vtkRenderingCore import vtkCamera
 
     preview_slots = math.ceil(0.0625 * width * height / ranks)
@@ -289,29 +310,94 @@ def distribution_cost(width, height, ranks, level):
     return result
 
 
-def write_report(report, path, figures):
-    """docs/PIXEL_ORDER.md: every number comes from `report`."""
-    lines = [
+# ---------------------------------------------------------------------------------------------
+# The reports: its section of docs/PERFORMANCE.md and the load balance in bench_parallel.py's, the
+# whole of docs/PIXEL_ORDER.md, and the check of its results
+def section(r, data):
+    """The previews' quality by order and reconstruction."""
+    r.heading("Preview quality")
+    if data is None:
+        r.add(ru.NOT_MEASURED, "")
+        return
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        "PSNR (dB) / SSIM of the preview after a fraction of the rays against the final image: four "
+        "orders, each *interpolated* (the renderer's pull-push previews, `sparsegrid.reconstruct`, applied "
+        "to every order alike) and with *nearest fill*, and the sparse grid order with the block fill "
+        "previews used before. Goal: the sparse grid order at least as good as every other order at "
+        "every fraction under each reconstruction.",
+        "",
+    )
+    for name, scene in data["preview"].items():
+        orders = scene["series"]
+        fractions = [e["fraction"] for e in next(iter(orders.values()))]
+        rows = [[order] + [f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in entries] for order, entries in orders.items()]
+        met = ", ".join(f"{how}: {'met' if ok else 'NOT met'}" for how, ok in scene["goal"].items())
+        r.add(f"**{name}** (goal {met})", "")
+        r.add(*ru.table(["order, reconstruction"] + [f"{100 * f:g} %" for f in fractions], rows))
+        r.image(f"pixel_preview_{name}.png", f"preview {name}")
+
+
+def load_balance_section(r, data):
+    """The second half of bench_parallel.py's section, after its measured runs: fastest / slowest rank
+    load of every scheme at the fewest, a middle and the most ranks simulated."""
+    r.add("### Load balance simulated to many ranks", "")
+    if data is None:
+        r.add(ru.NOT_MEASURED, "")
+        return
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        "Per-pixel costs are the samples per ray of a proxy render; each scheme assigns the pixels to "
+        "ranks and the table gives fastest / slowest rank load (1 is perfect).",
+        "",
+    )
+    for name, scene in data["load_balance"].items():
+        schemes = scene["schemes"]
+        counts = [row["ranks"] for row in next(iter(schemes.values()))]
+        shown = sorted({counts[0], counts[len(counts) // 2], counts[-1]})
+        rows = []
+        for scheme, entries in schemes.items():
+            by_count = {e["ranks"]: e for e in entries}
+            rows.append([scheme] + [f"{by_count[n]['fastest_over_slowest']:.3f}" for n in shown])
+        r.add(f"**{name}** ({scene['image'][0]}x{scene['image'][1]})", "")
+        r.add(*ru.table(["scheme"] + [f"{n} ranks" for n in shown], rows))
+        r.image(f"pixel_balance_{name}.png", f"load balance {name}")
+
+
+def document(r, data):
+    """docs/PIXEL_ORDER.md, every number from `data`; r.link_base leads to the figures."""
+    m = data["machine"]
+    r.add(
         "# The progressive pixel order: measurements",
         "",
-        f"Generated by `./sgvis bench` (Testing/Performance/bench_pixel_order.py) on {report['date']}, "
-        f"commit {report['commit']}, {report['machine']['cpu']} ({report['machine']['cores']} cores). "
-        "Do not edit by hand.",
+        f"Generated by `./sgvis bench` (Testing/Performance/bench_pixel_order.py) on {data['date']}, "
+        f"commit {data['commit']}, {m['cpu']} ({m['cores']} cores). Do not edit by hand.",
         "",
         "## The order and the slots",
         "",
         "How the order, the slots and the selection functions work: [METHOD.md](METHOD.md).",
         "",
-        f"![first rays]({figures}/pixel_first_rays.png)",
+        f"![first rays]({r.link_base}/pixel_first_rays.png)",
         "",
         "The first 64, 128 and 256 rays of a 64x64 image: after 4^k rays the coarse 2^k grid is complete.",
         "",
-        f"![distributions]({figures}/pixel_distributions.png)",
+        f"![distributions]({r.link_base}/pixel_distributions.png)",
         "",
         "Rays of rank 0 for 4 and 5 ranks on 64x64 with pi = const, pi = t and the tile-counting "
         "heuristic, and the heuristic on 5 ranks at 55x55. pi = const and pi = t put a rank's rays on "
         "lines or clusters when n divides the order's structure; the heuristic spreads them.",
         "",
+    )
+    document_spread(r, data["spread"])
+    document_cost(r, data["distribution_seconds"])
+    document_load_balance(r, data["load_balance"])
+    document_preview(r, data["preview"])
+
+
+def document_spread(r, spread):
+    r.add(
         "## Spatial spread",
         "",
         "Metric: the coefficient of variation of the number of rays each rank has in each square tile of "
@@ -319,15 +405,17 @@ def write_report(report, path, figures):
         "0 is a perfect spread; an independent uniformly random assignment gives about 0.5. It measures "
         "property (a) directly: a rank that misses a region cannot share that region's cost.",
         "",
-        "| image | ranks | " + " | ".join(SLOT_SELECTIONS) + " |",
-        "|---|---|" + "---|" * len(SLOT_SELECTIONS),
+    )
+    rows = [
+        [f"{row['width']}x{row['height']}", row["ranks"]]
+        + [("-" if row[s] is None else f"{row[s]:.3f}") for s in SLOT_SELECTIONS]
+        for row in spread
     ]
-    for row in report["spread"]:
-        cells = [("-" if row[s] is None else f"{row[s]:.3f}") for s in SLOT_SELECTIONS]
-        lines.append(f"| {row['width']}x{row['height']} | {row['ranks']} | " + " | ".join(cells) + " |")
-    d = report["distribution_seconds"]
-    lines += [
-        "",
+    r.add(*ru.table(["image", "ranks"] + SLOT_SELECTIONS, rows))
+
+
+def document_cost(r, d):
+    r.add(
         f"### Cost of the assignment ({d['width']}x{d['height']}, {d['ranks']} ranks)",
         "",
         "Every rank computes its own rays, slot by slot, on demand (no messages). Time for one rank to "
@@ -335,17 +423,27 @@ def write_report(report, path, figures):
         f"against the {d['render_first_preview_s'] * 1000:.0f} ms that rank needs to render its rays of "
         f"that preview (level-{d['render_level']} Marschner-Lobb, one thread):",
         "",
-        "| selection | first preview, new size (ms) | whole image, new size (ms) "
-        "| first preview after a camera change (ms) |",
-        "|---|---|---|---|",
-    ]
-    lines += [
-        f"| {s} | {t['first_preview'] * 1000:.2f} | {t['whole_image'] * 1000:.1f} | "
-        f"{t['first_preview_after_restart'] * 1000:.3f} |"
+    )
+    rows = [
+        [
+            s,
+            f"{t['first_preview'] * 1000:.2f}",
+            f"{t['whole_image'] * 1000:.1f}",
+            f"{t['first_preview_after_restart'] * 1000:.3f}",
+        ]
         for s, t in d["seconds"].items()
     ]
-    lines.append("")
-    lines += [
+    header = [
+        "selection",
+        "first preview, new size (ms)",
+        "whole image, new size (ms)",
+        "first preview after a camera change (ms)",
+    ]
+    r.add(*ru.table(header, rows))
+
+
+def document_load_balance(r, load_balance):
+    r.add(
         "## Load balance",
         "",
         "Per-pixel ray costs come from a proxy ray caster (Testing/Performance/proxy_render.py: 1 per "
@@ -353,28 +451,27 @@ def write_report(report, path, figures):
         "the pixels to P ranks; a rank's load is the sum of its rays' costs. Reported: slowest/mean "
         "(max/mean) and fastest/slowest, the measure Hopf and Ertl report (docs/METHOD.md).",
         "",
-    ]
-    for scene, data in report["load_balance"].items():
+    )
+    for scene, data in load_balance.items():
         schemes = data["schemes"]
         counts = [e["ranks"] for e in next(iter(schemes.values()))]
-        lines += [
+        r.add(
             f"### {scene} ({data['image'][0]}x{data['image'][1]})",
             "",
-            f"![balance]({figures}/pixel_balance_{scene}.png) ![cost]({figures}/pixel_cost_{scene}.png)",
+            f"![balance]({r.link_base}/pixel_balance_{scene}.png) ![cost]({r.link_base}/pixel_cost_{scene}.png)",
             "",
             "max/mean (fastest/slowest):",
             "",
-            "| scheme | " + " | ".join(f"P={n}" for n in counts) + " |",
-            "|---|" + "---|" * len(counts),
+        )
+        rows = [
+            [scheme] + [f"{e['max_over_mean']:.3f} ({e['fastest_over_slowest']:.2f})" for e in entries]
+            for scheme, entries in schemes.items()
         ]
-        for scheme, rows in schemes.items():
-            lines.append(
-                f"| {scheme} | "
-                + " | ".join(f"{e['max_over_mean']:.3f} ({e['fastest_over_slowest']:.2f})" for e in rows)
-                + " |"
-            )
-        lines.append("")
-    lines += [
+        r.add(*ru.table(["scheme"] + [f"P={n}" for n in counts], rows))
+
+
+def document_preview(r, preview):
+    r.add(
         "## Preview quality",
         "",
         "PSNR (dB) / SSIM of the preview against the final proxy render after a fraction of the rays, for "
@@ -384,43 +481,41 @@ def write_report(report, path, figures):
         "(each rendered pixel fills the block to its lower right). Goal: the sparse grid order at least as "
         "good as every other order at every fraction, under each reconstruction.",
         "",
-    ]
-    for scene, data in report["preview"].items():
+    )
+    for scene, data in preview.items():
         series = data["series"]
         fractions = [e["fraction"] for e in next(iter(series.values()))]
-        met = ", ".join(f"{r}: {'met' if ok else 'NOT met'}" for r, ok in data["goal"].items())
-        lines += [
-            f"### {scene}",
-            "",
-            f"Goal ({met}).",
-            "",
-            f"![preview]({figures}/pixel_preview_{scene}.png)",
-            "",
-            "| order, reconstruction | " + " | ".join(f"{100 * f:g} %" for f in fractions) + " |",
-            "|---|" + "---|" * len(fractions),
-        ]
-        for order, rows in series.items():
-            lines.append(f"| {order} | " + " | ".join(f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in rows) + " |")
-        lines.append("")
-    with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        met = ", ".join(f"{how}: {'met' if ok else 'NOT met'}" for how, ok in data["goal"].items())
+        r.add(f"### {scene}", "", f"Goal ({met}).", "", f"![preview]({r.link_base}/pixel_preview_{scene}.png)", "")
+        rows = [[order] + [f"{e['psnr']:.1f} / {e['ssim']:.3f}" for e in entries] for order, entries in series.items()]
+        r.add(*ru.table(["order, reconstruction"] + [f"{100 * f:g} %" for f in fractions], rows))
 
 
-def add_options(parser):
-    parser.add_argument(
-        "--docs", default=None, help="write the markdown report here (default: docs/PIXEL_ORDER.md unless --tiny)"
-    )
+def check_results(data):
+    """What pixel_order.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert set(data["load_balance"]) == {"galaxy", "orbital", "ct-head"}, "load_balance"
+    for name, scene in data["load_balance"].items():
+        for scheme, rows in scene["schemes"].items():
+            # 0 where a rank gets no pixel (row strips on more ranks than rows).
+            assert all(1.0 <= r["max_over_mean"] and 0 <= r["fastest_over_slowest"] <= 1 for r in rows), (name, scheme)
+    for name, scene in data["preview"].items():
+        assert len(scene["series"]) == 9 and all(len(rows) == 6 for rows in scene["series"].values()), (name, "series")
+        assert set(scene["goal"]) == set(RECONSTRUCTIONS), (name, "goal")
+        # Interpolated, our order beats its own old block fill at every fraction.
+        ours, block = scene["series"][f"{OURS}, interpolated"], scene["series"][f"{OURS}, block fill"]
+        assert all(a["psnr"] > b["psnr"] for a, b in zip(ours, block)), (name, "interpolated against block fill")
+    assert data["spread"], "spread"
+    assert set(data["distribution_seconds"]["seconds"]) >= {"tiles", "golden"}, "distribution_seconds.seconds"
+    assert data["distribution_seconds"]["render_first_preview_s"] > 0, "distribution_seconds.render_first_preview_s"
+    assert bu.finite({k: v for k, v in data.items() if k != "spread"}), "a number is not finite"
 
 
 def main(argv=None):
-    args, mode = bu.parse_mode(
-        __doc__.splitlines()[0], "the standard sizes: this benchmark has no larger ones", argv, options=add_options
-    )
+    args, mode = bu.parse_mode(__doc__.splitlines()[0], "the standard sizes: this benchmark has no larger ones", argv)
     tiny = mode == "tiny"
-    if args.docs is None and not tiny:
-        args.docs = os.path.join(HERE, "..", "..", "docs", "PIXEL_ORDER.md")
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("pixel order", mode)
+    report = bu.header(BENCHMARK, mode)
 
     figure_first_rays(args.out)
     figure_distributions(args.out)
@@ -481,9 +576,7 @@ def main(argv=None):
         p.close(fig)
         print(f"{name}: {time.perf_counter() - start:.1f} s", file=sys.stderr)
 
-    bu.write_results(report, args.out, "pixel_order.json")
-    if args.docs:
-        write_report(report, args.docs, os.path.relpath(args.out, os.path.dirname(args.docs)))
+    bu.write_results(report, args.out, RESULTS_FILE)
     return 0
 
 

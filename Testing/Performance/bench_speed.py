@@ -19,13 +19,16 @@ import time
 
 import numpy as np
 
-import sparsegrid
+# sparsegrid is imported where it measures: report.py and the tests import this module without it.
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
-from sgtesting.rendering import camera_matrix  # noqa: E402  (the tests' camera: one view for both)
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "speed against error"  # its results' "benchmark"
+RESULTS_FILE = "speed.json"
 
 TABLE = np.array([[0, 0, 0, 0], [0.9, 0.5, 0.2, 0.0], [1.0, 0.8, 0.4, 0.6], [1, 1, 1, 1.0]])
 CELL_STEPS = [0.125, 0.25, 0.5, 1.0, 2.0, 4.0]
@@ -60,6 +63,9 @@ def cell(grid):
 
 
 def per_ray(levels, size, repeat):
+    import sparsegrid
+    from sgtesting.rendering import camera_matrix  # the tests' camera: one view for both
+
     rows = []
     for level in levels:
         # Level 14's direct path is slow: a quarter of the rays, measured once.
@@ -111,6 +117,8 @@ def per_ray(levels, size, repeat):
 
 def frame(grid, matrix, size, repeat, **extra):
     """Render time (the caster's own clock: rays only, not the level-of-detail table), image, stats."""
+    import sparsegrid
+
     extra.setdefault("threads", 1)
     seconds, (rgba, _, stats) = timed(lambda: sparsegrid.render(grid, matrix, *size, **extra), repeat)
     return stats["seconds"], rgba, stats
@@ -118,6 +126,9 @@ def frame(grid, matrix, size, repeat, **extra):
 
 def equal_error(level, size, repeat):
     """Frame time to reach 1/255 of the exact image, per mode and path."""
+    import sparsegrid
+    from sgtesting.rendering import camera_matrix
+
     grid = sparsegrid.scene("galaxy", level)
     matrix = camera_matrix(*size)
     result = {}
@@ -184,6 +195,9 @@ def best_step(entries):
 
 
 def lod_sweep(level, size, repeat):
+    import sparsegrid
+    from sgtesting.rendering import camera_matrix
+
     result = {}
     for scene in ("orbital", "galaxy"):
         grid = sparsegrid.scene(scene, level)
@@ -227,6 +241,9 @@ def footprint(level, size, repeat):
     """Does dropping subspaces finer than a pixel change the image? The level-k interpolant of a
     scene is the level-n one without the subspaces above level k (surpluses are hierarchical), so
     rendering the level-k scene measures exactly that truncation."""
+    import sparsegrid
+    from sgtesting.rendering import camera_matrix
+
     matrix = camera_matrix(*size)
     across = pixels_across_box(matrix, size)
     result = {"pixels_across_box": across, "pixel_level": float(np.log2(across)), "rows": []}
@@ -303,6 +320,181 @@ def plot(report, out):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its lines of the headline, its section of docs/PERFORMANCE.md, and the check of its results
+def headline(data):
+    """Incremental against direct per ray at level 12, and the speed-ups at equal error."""
+    if not data:
+        return []
+    lines = []
+    at = [e for e in data["per_ray"] if e["level"] == 12 and e["step_cells"] == 0.5]
+    if at:
+        e = at[0]
+        lines.append(
+            f"- **Incremental evaluation** (level-12 galaxy, emission-absorption at half-cell steps): "
+            f"{e['incremental_us_per_ray']:.0f} us per ray against {e['direct_us_per_ray']:.0f} us for direct "
+            f"evaluation ({e['speedup']:.1f}x; {e['speedup_noskip']:.1f}x without empty-space skipping), "
+            f"images within {e['max_difference_255']:.2g}/255."
+        )
+    gains = [
+        f"{mode} {entry['best']['speedup_at_equal_error']:.1f}x"
+        for mode, entry in data["equal_error"].items()
+        if entry["best"].get("speedup_at_equal_error")
+    ]
+    if gains:
+        lines.append(
+            f"- **At equal error** (within 1/255 of the exact image, level-12 galaxy) the incremental and "
+            f"level-of-detail paths are faster than the best direct render by: {', '.join(gains)}."
+        )
+    return lines
+
+
+def section(r, data):
+    """Per-ray cost, frame time at equal error, level of detail and the pixel footprint."""
+    r.heading("Speed against error")
+    if data is None:
+        r.add(ru.NOT_MEASURED + " (`results/speed.json`, from `bench_speed.py`)", "")
+        return
+    w, h = data["image"]
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        f"Galaxy scene unless said, {w}x{h} pixels, one thread, median of {data['repeat']}. Steps are in "
+        "finest mesh widths 2^-n of the box. _Direct_ evaluates every kept subspace at every sample; "
+        "_incremental_ walks the exact cubic pieces between the grid's planes (`--evaluation`), with "
+        "empty-space skipping; _LOD_ adds the blockwise `--epsilon` truncation.",
+        "",
+    )
+    per_ray_table(r, data)
+    equal_error_table(r, data["equal_error"])
+    lod_tables(r, data["lod"])
+    if data.get("footprint"):
+        footprint_table(r, data["footprint"])
+    r.image("speed.png", "speed against error")
+
+
+def per_ray_table(r, data):
+    r.add("### Per-ray cost (emission-absorption)", "")
+    images = sorted({tuple(e.get("image", data["image"])) for e in data["per_ray"]}, reverse=True)
+    r.add(
+        "Ray time only; the level-of-detail table (built once per data set and kept across camera "
+        "changes) is the last column. Images: "
+        + ", ".join(f"{a}x{b}" for a, b in images)
+        + " (the finest level on the smallest).",
+        "",
+    )
+    rows = [
+        [
+            e["level"],
+            ru.num(e["step_cells"]),
+            f"{e['direct_us_per_ray']:.0f}",
+            f"{e['incremental_us_per_ray']:.0f}",
+            f"{e['speedup']:.1f}x",
+            f"{e['incremental_noskip_us_per_ray']:.0f}",
+            f"{e['speedup_noskip']:.1f}x",
+            f"{e['max_difference_255']:.2g}",
+            ru.sec(e["prepare_seconds"]),
+        ]
+        for e in data["per_ray"]
+    ]
+    r.add(
+        *ru.table(
+            [
+                "n",
+                "step",
+                "direct (us/ray)",
+                "incremental (us/ray)",
+                "speed-up",
+                "without skipping (us/ray)",
+                "speed-up",
+                "max difference (1/255)",
+                "table",
+            ],
+            rows,
+        )
+    )
+
+
+def equal_error_table(r, equal_error):
+    r.add("### Frame time at equal error (within 1/255 of the exact image)", "")
+    rows = []
+    for mode, entry in equal_error.items():
+        best = entry["best"]
+        speedup = best.get("speedup_at_equal_error")
+        rows.append(
+            [
+                mode,
+                equal_error_cell(best.get("direct")),
+                equal_error_cell(best.get("incremental")),
+                equal_error_cell(best.get("incremental_lod")),
+                f"**{speedup:.1f}x**" if speedup else "-",
+            ]
+        )
+    r.add(*ru.table(["mode", "direct", "incremental", "incremental + LOD", "speed-up"], rows))
+
+
+def equal_error_cell(e):
+    """A path's fastest frame within 1/255: its time, step or eps, error and table time."""
+    if not e:
+        return "not reached"
+    what = f"step {ru.num(e['step_cells'])}" if e.get("step_cells") else "exact pieces"
+    if "eps" in e:
+        what += f", eps {ru.num(e['eps'])}"
+    table_time = f", table {ru.sec(e['prepare_seconds'])}" if e.get("prepare_seconds") else ""
+    return f"{ru.sec(e['seconds'])} ({what}, {e['max_difference_255']:.2f}/255{table_time})"
+
+
+def lod_tables(r, lod):
+    r.add("### Level of detail (X-ray): global against blockwise truncation", "")
+    for scene, entry in lod.items():
+        r.add(f"{scene}: exact frame {ru.sec(entry['exact_seconds'])}.", "")
+        rows = [
+            [
+                ru.num(e["eps"]),
+                e["lod"],
+                ru.sec(e["seconds"]),
+                f"{e['speedup']:.1f}x",
+                f"{e['max_difference_255']:.2f}",
+                f"{e['mean_kept_subspaces']:.0f}",
+            ]
+            for e in entry["rows"]
+        ]
+        r.add(
+            *ru.table(
+                ["eps", "truncation", "frame", "speed-up", "max difference (1/255)", "kept subspaces per block"], rows
+            )
+        )
+
+
+def footprint_table(r, fp):
+    r.add(
+        "### Dropping subspaces finer than a pixel",
+        "",
+        f"The box spans {fp['pixels_across_box']:.0f} pixels (pixel level {fp['pixel_level']:.1f}). Rendering the "
+        "level-k scene equals dropping every subspace above level k. Measured, not kept: the errors below "
+        "are far above 1/255.",
+        "",
+    )
+    rows = [
+        [e["scene"], e["level"], ru.sec(e["seconds"]), f"{e['speedup']:.1f}x", f"{e['max_difference_255']:.1f}"]
+        for e in fp["rows"]
+    ]
+    r.add(*ru.table(["scene", "kept up to level", "frame", "speed-up", "max difference (1/255)"], rows))
+
+
+def check_results(data):
+    """What speed.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert bu.finite(data), "a number is not finite"
+    # Direct and incremental sample the same points: the images agree.
+    assert all(r["max_difference_255"] <= 1.0 for r in data["per_ray"]), "per_ray.max_difference_255"
+    assert set(data["equal_error"]) == {"xray", "dvr", "iso"}, "equal_error"
+    for mode, entry in data["equal_error"].items():
+        assert entry["best"]["incremental"] is not None, (mode, "the exact path always reaches 1/255")
+    assert {r["lod"] for r in data["lod"]["galaxy"]["rows"]} == {"global", "blockwise"}, "lod.galaxy.rows"
+    assert data["footprint"]["rows"], "footprint.rows"
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(
         __doc__.splitlines()[0],
@@ -317,7 +509,7 @@ def main(argv=None):
         "full": ([8, 10, 12, 14], (64, 48), 12, args.repeat),
     }[mode]
     start = bu.cpu_snapshot()
-    report = bu.header("speed against error", mode)
+    report = bu.header(BENCHMARK, mode)
     report.update(
         {
             "image": list(image),
@@ -329,7 +521,7 @@ def main(argv=None):
         }
     )
     report["other_processes_cpu_share"] = bu.other_cpu_share(start)
-    bu.write_results(report, args.out, "speed.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, args.out)
 
 

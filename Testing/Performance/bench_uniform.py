@@ -24,6 +24,10 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "sparse grid against uniform grids in VTK"  # its results' "benchmark"
+RESULTS_FILE = "uniform.json"
 
 SCRIPT = os.path.abspath(__file__)
 # The project's mapper samples every 1/256 of the smallest box side when SampleDistance is 0
@@ -396,6 +400,231 @@ def plot_speed_error(path, entries):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its lines of the headline, its section of docs/PERFORMANCE.md, and the check of its results
+def headline(data):
+    """Per scene: the sparse grid's render against VTK's on the largest uniform grid measured."""
+    if not data:
+        return []
+    lines = []
+    for entry in data["scenes"]:
+        sparse = entry["sparse"]
+        done = [u for u in entry["uniform"] if "skipped" not in u]
+        if not done:
+            continue
+        largest = done[-1]
+        fp = largest["fixed_point"]
+        lines.append(
+            f"- **{entry['scene']}, level {entry['level']}, {data['config']['image'][0]}x"
+            f"{data['config']['image'][1]}**: the sparse grid ({ru.size(sparse['coefficient_bytes'])} of "
+            f"coefficients) renders in {ru.sec(sparse['render']['render_s'])} with RMS error "
+            f"{sparse['error']['rms']:.2f} (0..255) against the fine-step reference; expanded to "
+            f"{largest['n']}^3 ({ru.size(largest['array_bytes'])}, {ru.sec(largest['expand_s'])} to expand) VTK's "
+            f"fixed-point mapper takes {ru.sec(fp['render_s'])} with RMS error {fp['error']['rms']:.2f}, "
+            f"the smart mapper ({largest['smart']['render_mode']}) {ru.sec(largest['smart']['render_s'])} with "
+            f"{largest['smart']['error']['rms']:.2f}."
+        )
+    return lines
+
+
+def section(r, data):
+    """Each scene's sparse grid against its uniform grids in VTK's mappers, then the CT head's voxels."""
+    r.heading("Against uniform grids rendered by VTK")
+    if data is None:
+        r.add(ru.NOT_MEASURED, "")
+        return
+    c = data["config"]
+    r.add(
+        ru.source_line(data, RESULTS_FILE),
+        "",
+        f"Each built-in scene is built as a level-{c['level']} sparse grid, expanded with `vtkSparseGridProbe` "
+        f"to uniform N^3 float64 grids and rendered by `vtkFixedPointVolumeRayCastMapper` and "
+        f"`vtkSmartVolumeMapper` at {c['image'][0]}x{c['image'][1]}, with the transfer function, camera and "
+        f"sample distance of the project's mapper ({ru.num(c['default_step_fraction_of_box'])} of the smallest box "
+        f"side, its default; otherwise the project's mapper keeps its defaults, exact: no level of detail). "
+        f"Errors (max abs / RMS in 0..255 / PSNR) are against the project's render at {c['reference_step']}; "
+        f"the same render at {c['reference_check_step']} shows how converged that reference is. Times are medians of "
+        f"{c['repeat']} renders after the first; the first render (uploads, tables) is listed apart. "
+        "Peak RSS is per phase (expanding, rendering with one mapper), in a process of its own that holds "
+        f"about {ru.size(data['scenes'][0]['sparse']['rss_after_import_bytes'])} after importing VTK and the "
+        "project, before any data.",
+        "",
+    )
+    for entry in data["scenes"]:
+        scene_table(r, c, entry)
+    r.image("uniform_speed_error.png", "render time against error")
+    ct_head_table(r, data["ct_head"])
+
+
+def scene_table(r, c, entry):
+    """A scene's sparse render, its reference check and its uniform grids by both VTK mappers."""
+    s = entry["sparse"]
+    r.add(f"### {entry['scene']}, level {entry['level']}", "")
+    rows = [
+        [
+            "sparse grid, project mapper",
+            ru.size(s["coefficient_bytes"]),
+            ru.sec(s["build_s"]) + " (build)",
+            ru.size(s["render"]["peak_rss_bytes"]),
+            ru.sec(s["render"]["first_render_s"]),
+            ru.sec(s["render"]["render_s"]),
+            ru.err(s["error"]),
+        ],
+        [
+            f"reference check ({c['reference_check_step']})",
+            "",
+            "",
+            "",
+            ru.sec(entry["reference_check"]["render"]["first_render_s"]),
+            "",
+            ru.err(entry["reference_check"]["error"]),
+        ],
+    ]
+    for u in entry["uniform"]:
+        if "skipped" in u:
+            rows.append([f"uniform {u['n']}^3", "skipped: " + u["skipped"], "", "", "", "", ""])
+            continue
+        for name, label in (("fixed_point", "fixed point"), ("smart", "smart")):
+            m = u[name]
+            mode = f" ({m['render_mode']})" if name == "smart" else ""
+            rows.append(
+                [
+                    f"uniform {u['n']}^3, VTK {label}{mode}",
+                    ru.size(u["array_bytes"]),
+                    ru.sec(u["expand_s"]) + " (expand)",
+                    ru.size(m["peak_rss_bytes"]),
+                    ru.sec(m["first_render_s"]),
+                    ru.sec(m["render_s"]),
+                    ru.err(m["error"]),
+                ]
+            )
+    r.add(
+        *ru.table(
+            [
+                "render",
+                "data memory",
+                "preparation",
+                "peak RSS while rendering",
+                "first render",
+                "render (median)",
+                "error max / RMS / PSNR",
+            ],
+            rows,
+        )
+    )
+    r.add(
+        "Peak RSS while expanding: "
+        + ", ".join(f"{u['n']}^3 {ru.size(u['peak_rss_expand_bytes'])}" for u in entry["uniform"] if "skipped" not in u)
+        + ".",
+        "",
+    )
+    r.image(f"uniform_images_{entry['scene']}.png", f"{entry['scene']} renders")
+
+
+def ct_head_table(r, ct):
+    """The CT head's voxels by VTK against its sparse grids by the project."""
+    v = ct["voxels"]
+    r.add(
+        f"### CT head ({ct['volume']}, {'x'.join(map(str, v['dimensions']))} {v['dtype']} voxels)",
+        "",
+        "Here the original voxels rendered by VTK's fixed-point mapper are the reference; the sparse "
+        "grids are built from the voxels (`vtkImageDataToSparseGrid`, trilinear samples, boundary "
+        "hats) and rendered by the project. Error columns: against the VTK fixed-point render, and "
+        "against the VTK smart-mapper render.",
+        "",
+    )
+    rows = [
+        [
+            "voxels, VTK fixed point",
+            ru.size(v["array_bytes"]),
+            "",
+            ru.size(v["fixed_point"]["peak_rss_bytes"]),
+            ru.sec(v["fixed_point"]["render_s"]),
+            "reference",
+            "",
+        ],
+        [
+            f"voxels, VTK smart ({v['smart']['render_mode']})",
+            ru.size(v["array_bytes"]),
+            "",
+            ru.size(v["smart"]["peak_rss_bytes"]),
+            ru.sec(v["smart"]["render_s"]),
+            ru.err(v["smart"]["error_vs_fixed_point"]),
+            "reference",
+        ],
+    ]
+    for e in ct["sparse"]:
+        rows.append(
+            [
+                f"sparse grid level {e['level']}, project mapper",
+                ru.size(e["coefficient_bytes"]),
+                ru.sec(e["convert_s"]) + " (convert)",
+                ru.size(e["render"]["peak_rss_bytes"]),
+                ru.sec(e["render"]["render_s"]),
+                ru.err(e["error_vs_fixed_point"]),
+                ru.err(e["error_vs_smart"]),
+            ]
+        )
+    r.add(
+        *ru.table(
+            [
+                "render",
+                "data memory",
+                "preparation",
+                "peak RSS while rendering",
+                "render (median)",
+                "error vs VTK fixed point",
+                "error vs VTK smart",
+            ],
+            rows,
+        )
+    )
+    r.image("uniform_images_ct_head.png", "CT head renders")
+
+
+def check_results(data):
+    """What uniform.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert data["machine"]["mem_total_bytes"] > 0, "machine.mem_total_bytes"
+    for entry in data["scenes"]:
+        scene = entry["scene"]
+        for name in ("reference", "reference_check", "sparse"):
+            assert entry[name]["render"]["render_s"] > 0 and entry[name]["coefficient_bytes"] > 0, (scene, name)
+        # The reference has converged: its check (twice its step) is closer to it than the sparse render.
+        assert entry["reference_check"]["error"]["rms"] < entry["sparse"]["error"]["rms"], (scene, "reference_check")
+        measured = [u for u in entry["uniform"] if "skipped" not in u]
+        assert measured, (scene, "uniform: every size skipped")
+        for u in measured:
+            assert u["expand_s"] > 0 and u["array_bytes"] == u["n"] ** 3 * 8, (scene, u["n"], "expand_s, array_bytes")
+            assert u["peak_rss_expand_bytes"] > 0, (scene, u["n"], "peak_rss_expand_bytes")
+            for mapper in ("fixed_point", "smart"):
+                m = u[mapper]
+                assert m["render_s"] > 0 and m["first_render_s"] > 0 and m["peak_rss_bytes"] > 0, (scene, mapper)
+                assert set(m["error"]) >= {"max_abs", "rms", "psnr_db"}, (scene, mapper, "error")
+            assert u["smart"]["render_mode"], (scene, u["n"], "smart.render_mode")
+    check_ct_head(data["ct_head"])
+    assert bu.finite(data), "a number is not finite"
+
+
+def check_ct_head(ct):
+    assert ct["voxels"]["array_bytes"] > 0 and ct["voxels"]["fixed_point"]["render_s"] > 0, "ct_head.voxels"
+    # The three CT errors are distances between the same three images: the triangle inequality holds.
+    vtk_mappers = ct["voxels"]["smart"]["error_vs_fixed_point"]
+    for e in ct["sparse"]:
+        for measure in ("rms", "max_abs"):
+            to_fixed_point, to_smart = e["error_vs_fixed_point"][measure], e["error_vs_smart"][measure]
+            assert abs(to_fixed_point - to_smart) - 1e-9 <= vtk_mappers[measure] <= to_fixed_point + to_smart + 1e-9, (
+                "ct_head.sparse",
+                e["level"],
+                measure,
+            )
+    for e in ct["sparse"]:
+        assert e["render"]["render_s"] > 0 and e["error_vs_fixed_point"]["rms"] > 0 and e["error_vs_smart"], (
+            "ct_head.sparse",
+            e["level"],
+        )
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(__doc__.splitlines()[0], "level 12, 400x300", argv, child_cases=True)
     if args.case:
@@ -407,7 +636,7 @@ def main(argv=None):
     def log(message):
         print(f"bench_uniform: {message}", file=sys.stderr, flush=True)
 
-    report = bu.header("sparse grid against uniform grids in VTK", mode)
+    report = bu.header(BENCHMARK, mode)
     report["config"] = {k: v for k, v in config.items()}
     report["config"].update(
         {
@@ -447,7 +676,7 @@ def main(argv=None):
     plot_speed_error(os.path.join(args.out, "uniform_speed_error.png"), report["scenes"])
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "uniform.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     log(f"done in {report['seconds']:.0f} s")
     return 0
 

@@ -130,6 +130,25 @@ def header(benchmark, mode):
     }
 
 
+def check_header(data, benchmark):
+    """A results file's header (header() of `benchmark`) says what ran where: the CPU, its vector
+    extensions and the build. The start of every benchmark's check_results."""
+    assert data["benchmark"] == benchmark, f"benchmark {data['benchmark']!r}, not {benchmark!r}"
+    assert data["mode"] in ("standard", "full", "tiny") and data["commit"], "mode, commit"
+    m = data["machine"]
+    assert m["cpu"] and "model name" not in m["cpu"], "machine.cpu"
+    assert m["cores"] >= m["usable_cores"] >= 1, "machine.cores, usable_cores"
+    for field in ("family", "model", "stepping"):
+        assert isinstance(m[field], int) and m[field] >= 0, f"machine.{field}"
+    assert m["vendor"] and isinstance(m["vector_flags"], list), "machine.vendor, vector_flags"
+    assert set(m["vector_flags"]) <= set(VECTOR_FLAGS), "machine.vector_flags"
+    b = data["build"]
+    assert b["compiler"]["id"] and b["compiler"]["version"][0].isdigit() and b["build_type"], "build.compiler"
+    assert b["arch"] in ("auto", "x86-64-v3", "native", "none"), "build.arch"
+    assert set(b["arch_flags"]) <= set(b["kernel_flags"]) and isinstance(b["sanitize"], bool), "build.arch_flags"
+    assert len(b["arch_flags"]) <= 1 and all(f.startswith("-march=") for f in b["arch_flags"]), "build.arch_flags"
+
+
 def cpu_snapshot():
     """(wall, machine-wide busy CPU seconds, CPU seconds of this process and its reaped children)."""
     with open("/proc/stat") as f:

@@ -27,6 +27,7 @@ Usage: bench_walker.py [--full | --tiny] [--out DIR] [--after COMMIT]
 import json
 import os
 import runpy
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -39,6 +40,10 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "Python"))
 import bench_util as bu  # noqa: E402
+import report_util as ru  # noqa: E402
+
+BENCHMARK = "walker regression"  # its results' "benchmark"
+RESULTS_FILE = "walker.json"
 
 SCRIPT = os.path.abspath(__file__)
 SGRENDER = os.path.join(ROOT, "Python", "scripts", "sgrender.py")
@@ -357,6 +362,164 @@ def plot(report, path):
     plt.close(fig)
 
 
+# ---------------------------------------------------------------------------------------------
+# The report: its section of docs/PERFORMANCE.md, and the check of its results
+def section(r, data):
+    """The user's command by look, then the walker itself before and after."""
+    r.heading("Walker before and after")
+    if data is None:
+        r.add(ru.NOT_MEASURED + " (`results/walker.json`, from `bench_walker.py`)", "")
+        return
+    u, w = data["user"], data["walker"]
+    r.add(ru.source_line(data, RESULTS_FILE), "")
+    looks_table(r, u)
+    walker_table(r, u, w)
+    r.image("walker.png", "walker regression: direct / incremental by look, and after / before")
+
+
+def looks_table(r, u):
+    rows = []
+    for name, label in (
+        ("default", "default (transparent up to the median)"),
+        ("old", "old (up to 15 % of the range)"),
+    ):
+        e = u["looks"][name]
+        rows.append(
+            [
+                label,
+                ru.sec(e["direct"]["ray_seconds"]),
+                ru.sec(e["incremental"]["ray_seconds"]),
+                e["incremental"]["samples"],
+                f"{e['direct_over_incremental']:.1f}x",
+            ]
+        )
+    r.add(
+        f"`{u['command']}` on {u['ranks']} rank x {u['threads']} threads, ray seconds, median of {u['repeat']}:",
+        "",
+        *ru.table(["look", "direct", "incremental", "incremental pieces", "direct / incremental"], rows),
+    )
+
+
+def walker_table(r, u, w):
+    """The walker's rays before -> after, and what the goals say."""
+    rows = walker_rows(w)
+    goal = u["goal"]
+    dirty = w.get("after_uncommitted_core_files")
+    after = w["after"] + (f" (uncommitted changes to {', '.join(dirty)})" if dirty else "")
+    r.add(
+        f"The walker itself (`BenchWalker.cxx` compiled against the cores of {w['base']} and of {after}, run "
+        f"alternately, 1 thread, step {w['frames'][0]['step_cells']:g} cells, median of {w['repeat']}): us per ray "
+        "before -> after (after / before).",
+        "",
+        *ru.table(
+            ["n", "image", "table", "direct", "incremental", "incremental pieces", "same pixels"],
+            rows,
+        ),
+        f"With the default look incremental is {goal['ratio']:.1f}x faster than direct (goal >= "
+        f"{goal['direct_over_incremental_at_least']:g}x: {'met' if goal['met'] else '**not met**'}), with the old "
+        f"look {u['looks']['old']['direct_over_incremental']:.1f}x; the walker against {w['base']} is "
+        f"{'no slower' if w['no_slower'] else '**slower**'} on bench_speed.py's table (after / before at most "
+        f"{1 + w['no_slower_tolerance']:g}) and renders {'the same' if w['same_pixels'] else '**other**'} pixels."
+        + (
+            " So what sets the ratio is the look: transparent only below the median, it leaves empty-space "
+            "skipping almost no block to skip (the incremental pieces above)."
+            if w["no_slower"]
+            and not goal["met"]
+            and u["looks"]["old"]["direct_over_incremental"] >= goal["direct_over_incremental_at_least"]
+            else ""
+        ),
+        "",
+    )
+
+
+def walker_rows(w):
+    rows = []
+    for f in w["frames"]:
+        for tf, e in f["transfers"].items():
+            b, a, q = e["before"], e["after"], e["after_over_before"]
+            rows.append(
+                [
+                    f["level"],
+                    f"{f['image'][0]}x{f['image'][1]}",
+                    "bench_speed.py's" if tf == "speed" else "default look",
+                    f"{b['direct_us_per_ray']:.0f} -> {a['direct_us_per_ray']:.0f} ({q['direct_us_per_ray']:.3f})",
+                    f"{b['incremental_us_per_ray']:.0f} -> {a['incremental_us_per_ray']:.0f} "
+                    f"({q['incremental_us_per_ray']:.3f})",
+                    f"{b['incremental_samples']} -> {a['incremental_samples']}",
+                    "yes" if all(e["same_pixels"].values()) else "**no**",
+                ]
+            )
+    return rows
+
+
+def check_results(data):
+    """What walker.json holds in every mode: a KeyError or an AssertionError names what is wrong."""
+    bu.check_header(data, BENCHMARK)
+    assert bu.finite(data), "a number is not finite"
+    config = data["config"]
+    check_user(data["user"], config["user"])
+    walker = data["walker"]
+    assert walker["base"] == BASE and walker["threads"] == 1, "walker.base, threads"
+    assert walker["repeat"] == config["walker"]["repeat"], "walker.repeat"
+    assert [[f["level"], f["image"]] for f in walker["frames"]] == config["walker"]["frames"], "walker.frames"
+    for frame in walker["frames"]:
+        check_frame(frame, walker)
+    assert walker["no_slower"] == all(f["transfers"]["speed"]["no_slower"] for f in walker["frames"]), "no_slower"
+    assert walker["same_pixels"], "walker.same_pixels"
+
+
+def check_user(user, config):
+    assert user["ranks"] == 1 and user["repeat"] == config["repeat"], "user.ranks, repeat"
+    size = config["size"]
+    for name in LOOKS:
+        look = user["looks"][name]
+        for evaluation in EVALUATIONS:
+            e, where = look[evaluation], ("user.looks", name, evaluation)
+            assert e["rays"] == size[0] * size[1] and e["samples"] > 0, (where, "rays, samples")
+            assert len(e["ray_seconds_runs"]) == user["repeat"] and e["ray_seconds"] > 0, (where, "ray_seconds")
+            assert e["ray_seconds"] == statistics.median(e["ray_seconds_runs"]), (where, "ray_seconds")
+        ratio = look["direct"]["ray_seconds"] / look["incremental"]["ray_seconds"]
+        assert look["direct_over_incremental"] == ratio, ("user.looks", name, "direct_over_incremental")
+    levels = user["value_levels"]
+    assert levels["lo"] <= levels["start"] < levels["hi"], "user.value_levels"
+    old = user["opacity_points"]["old"]
+    assert [p[1] for p in old] == [0.0, 0.0, 0.35, 0.9], "user.opacity_points.old"
+    assert old[0][0] == levels["lo"] and old[-1][0] == levels["hi"], "user.opacity_points.old"
+    goal = user["goal"]
+    assert goal["ratio"] == user["looks"]["default"]["direct_over_incremental"], "user.goal.ratio"
+    assert goal["met"] == (goal["ratio"] >= goal["direct_over_incremental_at_least"] == 6.0), "user.goal.met"
+
+
+def check_frame(frame, walker):
+    level = frame["level"]
+    assert frame["rays"] == frame["image"][0] * frame["image"][1] and frame["coefficients"] > 0, (level, "rays")
+    assert sorted(frame["transfers"]) == ["look", "speed"], (level, "transfers")
+    for tf, entry in frame["transfers"].items():
+        for build in ("before", "after"):
+            b, where = entry[build], (level, tf, build)
+            for evaluation in EVALUATIONS:
+                runs = b[f"{evaluation}_us_per_ray_runs"]
+                assert len(runs) == walker["repeat"] and min(runs) > 0, (where, evaluation, "runs")
+                assert b[f"{evaluation}_us_per_ray"] == statistics.median(runs), (where, evaluation, "median")
+                assert b[f"{evaluation}_samples"] > 0 and b[f"{evaluation}_repeatable"], (where, evaluation)
+                assert len(b[f"{evaluation}_pixel_hash"]) == 16, (where, evaluation, "pixel_hash")
+            ratio = b["direct_us_per_ray"] / b["incremental_us_per_ray"]
+            assert b["direct_over_incremental"] == ratio, (where, "direct_over_incremental")
+            assert b["prepare_seconds"] > 0, (where, "prepare_seconds")
+        for key, ratio in entry["after_over_before"].items():
+            assert ratio == entry["after"][key] / entry["before"][key], (level, tf, key)
+        # The same commit-independent settings: both builds render the same pixels bit for bit.
+        for evaluation in EVALUATIONS:
+            same = entry["after"][f"{evaluation}_pixel_hash"] == entry["before"][f"{evaluation}_pixel_hash"]
+            assert entry["same_pixels"][evaluation] == same, (level, tf, evaluation, "same_pixels")
+            assert same, (level, evaluation)
+            sums = entry["after"][f"{evaluation}_pixel_sum"], entry["before"][f"{evaluation}_pixel_sum"]
+            assert sums[0] == sums[1], (level, tf, evaluation, "pixel_sum")
+        assert entry["no_slower"] == all(
+            entry["after_over_before"][f"{e}_us_per_ray"] <= 1 + walker["no_slower_tolerance"] for e in EVALUATIONS
+        ), (level, tf, "no_slower")
+
+
 def main(argv=None):
     args, mode = bu.parse_mode(
         __doc__.splitlines()[0],
@@ -372,7 +535,7 @@ def main(argv=None):
         return 0
     config = MODES[mode]
     os.makedirs(args.out, exist_ok=True)
-    report = bu.header("walker regression", mode)
+    report = bu.header(BENCHMARK, mode)
     report["config"] = config
     start, cpu_start = time.perf_counter(), bu.cpu_snapshot()
     with tempfile.TemporaryDirectory(prefix="bench_walker_") as folder:
@@ -380,7 +543,7 @@ def main(argv=None):
         report["walker"] = walker_entry(config["walker"], folder, args.after)
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
     report["seconds"] = time.perf_counter() - start
-    bu.write_results(report, args.out, "walker.json")
+    bu.write_results(report, args.out, RESULTS_FILE)
     plot(report, os.path.join(args.out, "walker.png"))
     return 0
 
