@@ -4,6 +4,7 @@ add_library(sgcore STATIC
   sgEvaluator.cxx
   sgFiles.cxx
   sgFormat.cxx
+  sgHatTree.cxx
   sgLayout.cxx
   sgScenes.cxx
   sgMemory.cxx
@@ -25,7 +26,7 @@ target_compile_options(sgcore PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS} ${SPARSEGRID_
 install(TARGETS sgcore EXPORT SparseGridVTK
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgEmbedding.h sgEvaluator.h sgFiles.h sgFormat.h sgHash.h sgLayout.h sgMemory.h sgParallel.h sgRefine.h sgScenes.h sgSGpp.h sgSlice.h sgSparseGrid.h sgStatistics.h sgTasmanian.h sgVolume.h
+install(FILES sgEmbedding.h sgEvaluator.h sgFiles.h sgFormat.h sgHash.h sgHatTree.h sgLayout.h sgMemory.h sgParallel.h sgRefine.h sgScenes.h sgSGpp.h sgSlice.h sgSparseGrid.h sgStatistics.h sgTasmanian.h sgVolume.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 
 if(BUILD_TESTING)

@@ -1,5 +1,6 @@
 #include "sgEvaluator.h"
 
+#include "sgHatTree.h"
 #include "sgParallel.h"
 
 #include <algorithm>
@@ -87,14 +88,40 @@ Evaluator::Evaluator(
 }
 
 //------------------------------------------------------------------------------
+Evaluator::Evaluator(const Evaluator& other, const std::vector<bool>& kept, double droppedBound)
+  : Coefficients(other.Coefficients)
+  , GridLayout(other.GridLayout)
+  , WorldBounds(other.WorldBounds)
+  , Levels(other.Levels)
+  , Threads(other.Threads)
+  , Epsilon(droppedBound)
+  , DroppedBound(droppedBound)
+  , TreeCoefficients(other.TreeCoefficients)
+{
+  if (kept.size() != this->GridLayout->GetSubspaces().size())
+    throw std::invalid_argument("the kept subspaces need one entry per subspace of the grid");
+  this->Keep(*this->GridLayout, kept);
+}
+
+//------------------------------------------------------------------------------
 void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
 {
   const auto& subspaces = layout.GetSubspaces();
-  if (!layout.IsRegular() && layout.IsClosed())
+  this->KeptSubspaces = static_cast<int>(std::count(kept.begin(), kept.end(), true));
+  if (!layout.IsRegular())
   {
     this->Descending = true;
-    this->Kept.assign(kept.begin(), kept.end());
-    this->KeptSubspaces = static_cast<int>(std::count(kept.begin(), kept.end(), true));
+    if (!this->TreeCoefficients)
+    {
+      // Gathered once, so that a descent reads its coefficients in the order it visits nodes.
+      const std::vector<std::int64_t>& index = layout.GetHatTree().GetCoefficientIndices();
+      auto values = std::make_shared<std::vector<double>>(index.size());
+      for (std::size_t n = 0; n < index.size(); ++n)
+        (*values)[n] = index[n] < 0 ? 0.0 : this->Coefficients.get()[index[n]];
+      this->TreeCoefficients = std::move(values);
+    }
+    if (this->KeptSubspaces < static_cast<int>(subspaces.size()))
+      this->Kept.assign(kept.begin(), kept.end());
     return;
   }
 
@@ -119,14 +146,7 @@ void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
             visit(sub, x, y, z);
     }
   };
-  forEachTerm(
-    [&](const Subspace& sub, int x, int y, int z)
-    {
-      if (!sub.IsComplete())
-        this->SparseTerms.push_back({ x, y, z, sub.Hats, sub.Offset });
-      else
-        ++begin[x * MaxSlots + y + 1];
-    });
+  forEachTerm([&](const Subspace&, int x, int y, int) { ++begin[x * MaxSlots + y + 1]; });
   for (int k = 0; k < Pairs; ++k)
     begin[k + 1] += begin[k];
   this->Terms.resize(static_cast<std::size_t>(begin[Pairs]));
@@ -134,8 +154,6 @@ void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
   forEachTerm(
     [&](const Subspace& sub, int x, int y, int z)
     {
-      if (!sub.IsComplete())
-        return;
       const int pair = x * MaxSlots + y;
       extentX[pair] = sub.Extent[0];
       extentXY[pair] = sub.Extent[0] * sub.Extent[1];
@@ -145,7 +163,6 @@ void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
     if (begin[pair + 1] > begin[pair])
       this->Groups.push_back({ pair / MaxSlots, pair % MaxSlots, extentX[pair], extentXY[pair],
         begin[pair], begin[pair + 1] });
-  this->KeptSubspaces = static_cast<int>(std::count(kept.begin(), kept.end(), true));
 }
 
 //------------------------------------------------------------------------------
@@ -282,31 +299,6 @@ void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
     }
   }
 
-  for (const SparseTerm& term : this->SparseTerms)
-  {
-    for (int p = 0; p < count; ++p)
-    {
-      const std::int64_t k = kind[p] != Inside
-        ? -1
-        : term.Hats->Find(static_cast<std::uint32_t>(J[0][term.SlotX][p]),
-            static_cast<std::uint32_t>(J[1][term.SlotY][p]),
-            static_cast<std::uint32_t>(J[2][term.SlotZ][p]));
-      if (k < 0)
-      {
-        continue;
-      }
-      const double c = alpha[term.Offset + k];
-      const double px = P[0][term.SlotX][p], py = P[1][term.SlotY][p], pz = P[2][term.SlotZ][p];
-      value[p] += c * (px * py * pz);
-      if (WithGradient)
-      {
-        gx[p] += c * (D[0][term.SlotX][p] * py * pz);
-        gy[p] += c * (px * D[1][term.SlotY][p] * pz);
-        gz[p] += c * (px * py * D[2][term.SlotZ][p]);
-      }
-    }
-  }
-
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int p = 0; p < count; ++p)
   {
@@ -329,57 +321,63 @@ template <bool WithGradient>
 void Evaluator::Descend(
   const std::int64_t* j[3], const double* p[3], const double* dp[3], double sum[4]) const
 {
-  // Slots per axis: 0 and 1 are the boundary hats (grids with boundary only), slot l + 1 is level
-  // l. A hat's path from the coarsest hats raises the axes in order x, y, z; along an axis the
-  // chain goes on from the boundary hat x (slot 1, parent of level 1) or a level >= 1 only.
+  // Slots as in EvaluateBatch; a node's slot along d rises by one per step down along d.
   const Layout& layout = *this->GridLayout;
-  const double* alpha = this->Coefficients.get();
-  const int first = layout.HasBoundary() ? 0 : 2;
-  auto next = [&](int d, int at) { return at == 0 || at > this->Levels[d] ? -1 : at + 1; };
+  const HatTree& tree = layout.GetHatTree();
+  const HatTree::Node* nodes = tree.GetNodes().data();
+  const double* alpha = this->TreeCoefficients->data();
   auto level = [](int slot) { return slot < 2 ? 0 : slot - 1; };
-  // Adds the hat at these slots when present; false when absent.
-  auto add = [&](const int at[3])
+  int slot[3];
+  // Whether the subspace of the node at `slot` is kept (a path node's may be absent: it adds 0).
+  auto kept = [&]
   {
-    const int s = layout.Find(level(at[0]), level(at[1]), level(at[2]));
-    if (s < 0)
-      return false;
-    const std::int64_t k = layout.Coefficient(s, static_cast<std::uint32_t>(j[0][at[0]]),
-      static_cast<std::uint32_t>(j[1][at[1]]), static_cast<std::uint32_t>(j[2][at[2]]));
-    if (k < 0)
-      return false;
-    if (this->Kept[s])
+    const int s = layout.Find(level(slot[0]), level(slot[1]), level(slot[2]));
+    return s >= 0 && this->Kept[static_cast<std::size_t>(s)];
+  };
+  auto visit = [&](auto&& self, std::int32_t n, int axis) -> void
+  {
+    const HatTree::Node& node = nodes[n];
+    if (this->Kept.empty() || kept())
     {
-      const double c = alpha[k];
-      const double px = p[0][at[0]], py = p[1][at[1]], pz = p[2][at[2]];
+      const double c = alpha[n];
+      const double px = p[0][slot[0]], py = p[1][slot[1]], pz = p[2][slot[2]];
       sum[0] += c * (px * py * pz);
       if (WithGradient)
       {
-        sum[1] += c * (dp[0][at[0]] * py * pz);
-        sum[2] += c * (px * dp[1][at[1]] * pz);
-        sum[3] += c * (px * py * dp[2][at[2]]);
+        sum[1] += c * (dp[0][slot[0]] * py * pz);
+        sum[2] += c * (px * dp[1][slot[1]] * pz);
+        sum[3] += c * (px * py * dp[2][slot[2]]);
       }
     }
-    return true;
-  };
-  // Depth-first over present hats; `axis` is the first axis the path may still raise.
-  int slot[3];
-  auto descend = [&](auto&& self, int axis) -> void
-  {
-    for (int d = axis; d < 3; ++d)
+    // Down along d to the finer hat on the point's side, if the tree has it.
+    auto down = [&](int d)
     {
-      const int was = slot[d];
-      for (slot[d] = next(d, was); slot[d] >= 0 && add(slot); slot[d] = next(d, slot[d]))
-        self(self, d + 1);
-      slot[d] = was;
-    }
+      if (slot[d] > this->Levels[d])
+        return;
+      const int side = slot[d] < 2 ? 0 : static_cast<int>(j[d][slot[d] + 1] & 1);
+      const std::int32_t child =
+        node.Child[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)];
+      if (child < 0)
+        return;
+      ++slot[d];
+      self(self, child, d);
+      --slot[d];
+    };
+    for (int d = axis + 1; d < 3; ++d)
+      down(d);
+    if (axis >= 0)
+      down(axis);
   };
-  // Roots: the two boundary hats of every axis, or level 1 in a grid without boundary.
-  const int last = layout.HasBoundary() ? 2 : 3;
-  for (slot[2] = first; slot[2] < last; ++slot[2])
-    for (slot[1] = first; slot[1] < last; ++slot[1])
-      for (slot[0] = first; slot[0] < last; ++slot[0])
-        if (add(slot))
-          descend(descend, 0);
+  const std::vector<std::int32_t>& roots = tree.GetRoots();
+  const bool boundary = layout.HasBoundary();
+  for (std::size_t r = 0; r < roots.size(); ++r)
+  {
+    // Roots in z, y, x order: the boundary slots 0 and 1 per axis, or level 1 (slot 2).
+    for (int d = 0; d < 3; ++d)
+      slot[d] = boundary ? static_cast<int>((r >> d) & 1) : 2;
+    if (roots[r] >= 0)
+      visit(visit, roots[r], -1);
+  }
 }
 
 //------------------------------------------------------------------------------

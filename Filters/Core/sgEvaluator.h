@@ -15,8 +15,10 @@
  *   levels) is non-zero at any point, |f - f_eps| <= GetDroppedBound() <= eps everywhere.
  * - Results do not depend on the thread count or batch size: each point sums the same terms in the
  *   same order.
- * The Evaluator shares the grid's coefficients (the grid may go away); it sees later changes to
- * them. See docs/METHOD.md (Sparse grids: evaluation, truncation).
+ * An Evaluator of a regular grid shares the grid's coefficients (the grid may go away) and sees
+ * later changes to them; one of a point set reads them into its hat tree's order when it is built
+ * (sgHatTree.h), and sees changes only when built again. See docs/METHOD.md (Sparse grids:
+ * evaluation, truncation).
  */
 #ifndef sgEvaluator_h
 #define sgEvaluator_h
@@ -47,6 +49,11 @@ public:
   Evaluator(
     const SparseGrid& grid, const std::vector<bool>& kept, double droppedBound, int threads = 0);
 
+  /// The same grid as `other`, and the same coefficients (no second copy for a point set), with
+  /// only the subspaces with kept[s].
+  /// @throws std::invalid_argument when `kept` does not have one entry per subspace.
+  Evaluator(const Evaluator& other, const std::vector<bool>& kept, double droppedBound);
+
   /// values[k] = f_eps(xyz[3k..3k+2]) for k < count.
   void Evaluate(const double* xyz, std::int64_t count, double* values) const;
 
@@ -71,15 +78,15 @@ private:
   template <bool WithGradient>
   void EvaluateBatch(const double* xyz, int count, double* out) const;
 
-  /// Sum over the hats of a closed point set that hold one point: `j`, `p`, `dp` are its hat
-  /// numbers, values and slopes per axis and slot (as in EvaluateBatch).
+  /// Sum over the hats of a point set that hold one point, by descending its hat tree: `j`, `p`,
+  /// `dp` are the point's hat numbers, values and slopes per axis and slot (as in EvaluateBatch).
   template <bool WithGradient>
   void Descend(
     const std::int64_t* j[3], const double* p[3], const double* dp[3], double sum[4]) const;
 
-  /// Kept subspaces, grouped by their (x, y) slots so the inner loop runs over z.
-  /// A slot is a 1D level with each boundary hat split off: slot 0 and 1 are the level-0 hats 1-x
-  /// and x, slot l + 1 is level l >= 1.
+  /// Kept subspaces of a regular grid, grouped by their (x, y) slots so the inner loop runs over
+  /// z. A slot is a 1D level with each boundary hat split off: slot 0 and 1 are the level-0 hats
+  /// 1-x and x, slot l + 1 is level l >= 1.
   struct Term
   {
     int SlotZ;
@@ -90,13 +97,6 @@ private:
     int SlotX, SlotY;
     std::int64_t ExtentX, ExtentXY;
     int TermBegin, TermEnd;
-  };
-  /// A slot triple of an incomplete subspace: its hats are looked up in the subspace's hat set.
-  struct SparseTerm
-  {
-    int SlotX, SlotY, SlotZ;
-    const HatSet* Hats;
-    std::int64_t Offset;
   };
 
   std::shared_ptr<const double> Coefficients;
@@ -109,12 +109,12 @@ private:
   int KeptSubspaces = 0;
   std::vector<Group> Groups;
   std::vector<Term> Terms;
-  std::vector<SparseTerm> SparseTerms;
-  /// A hierarchically closed point set is evaluated by descending from the coarsest hats that
-  /// hold a point to their children there, as long as they are present: the hats present at a
-  /// point form a tree of its ancestors. Other grids use the groups and terms above.
+  /// A point set is evaluated by descending its hat tree (sgHatTree.h), regular grids by the
+  /// groups and terms above.
   bool Descending = false;
-  std::vector<char> Kept; ///< per subspace, for the descent
+  /// A point set's coefficients in the order of its tree's nodes (0 for a path node).
+  std::shared_ptr<const std::vector<double>> TreeCoefficients;
+  std::vector<char> Kept; ///< per subspace, for the descent; empty when every one is kept
 };
 
 } // namespace sparsegrid

@@ -1,5 +1,7 @@
 #include "sgLayout.h"
 
+#include "sgHatTree.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -260,9 +262,17 @@ HierarchicalPoint Layout::Point(std::int64_t k) const
 }
 
 //------------------------------------------------------------------------------
+const HatTree& Layout::GetHatTree() const
+{
+  if (!this->Tree)
+    throw std::logic_error("a regular grid has no hat tree");
+  return *this->Tree;
+}
+
+//------------------------------------------------------------------------------
 double Layout::GetIndexBytes() const
 {
-  double bytes = 0.0;
+  double bytes = this->Tree ? this->Tree->GetBytes() : 0.0;
   for (const auto& set : this->HatSets)
   {
     bytes += set->GetBytes();
@@ -309,6 +319,17 @@ Layout Layout::RegularIfComplete() const
   std::size_t regular = 0;
   ForEachSubspace(level, this->Boundary, [&](int, int, int) { ++regular; });
   return regular == this->Subspaces.size() ? Layout(level, this->Boundary) : *this;
+}
+
+//------------------------------------------------------------------------------
+Layout Layout::Finish()
+{
+  this->Index();
+  this->Closed = this->FindOrphan() < 0;
+  Layout layout = this->RegularIfComplete();
+  if (!layout.IsRegular())
+    layout.Tree = std::make_shared<const HatTree>(layout);
+  return layout;
 }
 
 //------------------------------------------------------------------------------
@@ -393,9 +414,7 @@ Layout Layout::FromRecords(
   {
     throw std::invalid_argument(std::to_string(hats.size() - next) + " hat numbers are left over");
   }
-  layout.Index();
-  layout.Closed = layout.FindOrphan() < 0;
-  return layout.RegularIfComplete();
+  return layout.Finish();
 }
 
 //------------------------------------------------------------------------------
@@ -478,9 +497,7 @@ Layout Layout::FromPoints(
     layout.AddSubspace(level, static_cast<std::int64_t>(end - begin), std::move(hats));
     begin = end;
   }
-  layout.Index();
-  layout.Closed = layout.FindOrphan() < 0;
-  return layout.RegularIfComplete();
+  return layout.Finish();
 }
 
 //------------------------------------------------------------------------------

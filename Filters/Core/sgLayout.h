@@ -30,6 +30,8 @@
 namespace sparsegrid
 {
 
+class HatTree;
+
 constexpr int MinLevel = 1;
 constexpr int MaxLevel = 30;
 
@@ -227,7 +229,11 @@ public:
   /// Unit-cube coordinates of the node of coefficient k.
   void UnitPoint(std::int64_t k, double xyz[3]) const;
 
-  /// Bytes held besides the coefficients (the hat sets of incomplete subspaces).
+  /// The evaluation tree of a point set's hats (sgHatTree.h).
+  /// @throws std::logic_error for a regular grid, which needs none.
+  const HatTree& GetHatTree() const;
+
+  /// Bytes held besides the coefficients (the hat sets of incomplete subspaces, the tree).
   double GetIndexBytes() const;
 
   /// The first coefficient whose hat lacks a hierarchical parent (see IsClosed), or -1.
@@ -241,6 +247,9 @@ private:
   void Index();
   /// The regular layout with these subspaces when every one is complete, else this one.
   Layout RegularIfComplete() const;
+  /// The indexed layout of the subspaces added: regular when it can be, else a point set with its
+  /// closedness and tree.
+  Layout Finish();
 
   int Level = 0; ///< 0 for a point set
   bool Boundary = false;
@@ -249,8 +258,9 @@ private:
   std::int64_t NumberOfPoints = 0;
   std::vector<Subspace> Subspaces;
   std::vector<std::shared_ptr<const HatSet>> HatSets;
-  int Side = 0;            ///< levels 0 .. Side-1 along each dimension are looked up
-  std::vector<int> Lookup; ///< Side^3 table of subspace indices
+  std::shared_ptr<const HatTree> Tree; ///< point sets only
+  int Side = 0;                        ///< levels 0 .. Side-1 along each dimension are looked up
+  std::vector<int> Lookup;             ///< Side^3 table of subspace indices
 };
 
 /// Calls visit(k, point) for every coefficient k of `layout`, in storage order.

@@ -360,11 +360,11 @@ void TransformBySums(const SparseGrid& grid, bool inverse, int threads)
     grid.GetLayoutPointer(), UnitBounds, grid.GetValueName(), grid.GetCoefficientBuffer());
   double* alpha = unit.GetCoefficientBuffer().get();
   const std::int64_t count = unit.GetNumberOfPoints();
-  const Evaluator evaluator(unit, 0.0, threads);
   const auto groups = SubspacesByLevelSum(unit.GetLayout());
   const auto& subspaces = unit.GetLayout().GetSubspaces();
   if (inverse)
   {
+    const Evaluator evaluator(unit, 0.0, threads);
     std::vector<double> nodal(static_cast<std::size_t>(count));
     for (int s = 0; s < static_cast<int>(subspaces.size()); ++s)
     {
@@ -378,6 +378,8 @@ void TransformBySums(const SparseGrid& grid, bool inverse, int threads)
   std::fill_n(alpha, count, 0.0);
   for (const auto& group : groups)
   {
+    // A point set's Evaluator reads the coefficients when it is built: the surpluses so far.
+    const Evaluator evaluator(unit, 0.0, threads);
     std::vector<std::vector<double>> coarser;
     for (int s : group)
     {

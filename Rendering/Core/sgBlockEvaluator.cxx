@@ -14,12 +14,14 @@ BlockEvaluator::BlockEvaluator(const SparseGrid& grid, std::shared_ptr<const Blo
   const std::size_t subspaces = grid.GetLayout().GetSubspaces().size();
   const std::vector<int>& kept = this->Table->GetKept();
   const double dropped = this->Table->GetDroppedBound(); // a scan of every block
+  // The sets share one evaluator's coefficients (a point set's are gathered once, for the tree).
+  const Evaluator whole(grid, 0.0, 1);
   for (const auto& [begin, end] : this->Table->GetKeptSets())
   {
     std::vector<bool> mask(subspaces, false);
     for (std::int64_t k = begin; k < end; ++k)
       mask[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])] = true;
-    this->Sets.emplace_back(grid, mask, dropped, 1);
+    this->Sets.emplace_back(whole, mask, dropped);
   }
 }
 

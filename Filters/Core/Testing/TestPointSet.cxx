@@ -4,6 +4,7 @@
 #include "ReferenceEvaluator.h"
 #include "sgEmbedding.h"
 #include "sgEvaluator.h"
+#include "sgHatTree.h"
 #include "sgSparseGrid.h"
 
 #include <gtest/gtest.h>
@@ -113,8 +114,14 @@ TEST(PointSet, HatsAreStoredOnceAndFound)
   }
   for (const HierarchicalPoint& p : absent)
     EXPECT_EQ(layout.Find(p), -1);
-  EXPECT_GT(layout.GetIndexBytes(), 0.0);
-  EXPECT_LE(layout.GetIndexBytes(), 28.0 * points.size());
+  // The hat sets, then the tree: a 24-byte node and an 8-byte index per hat and per hat missing
+  // on a path.
+  const HatTree& tree = layout.GetHatTree();
+  EXPECT_EQ(tree.GetBytes(), 32.0 * static_cast<double>(tree.GetNodes().size()));
+  EXPECT_EQ(static_cast<std::int64_t>(tree.GetNodes().size()),
+    layout.GetNumberOfPoints() + tree.GetNumberOfPathNodes());
+  EXPECT_GT(layout.GetIndexBytes() - tree.GetBytes(), 0.0);
+  EXPECT_LE(layout.GetIndexBytes() - tree.GetBytes(), 28.0 * points.size());
 }
 
 TEST(PointSet, ClosednessNamesTheFirstOrphan)
@@ -194,9 +201,17 @@ TEST(PointSet, EvaluationAndGradientEqualTheEmbedding)
     Evaluator(regular).Evaluate(xyz.data(), count, theirs.data());
     Evaluator(grid).Gradient(xyz.data(), count, gradOurs.data());
     Evaluator(regular).Gradient(xyz.data(), count, gradTheirs.data());
+    // Truncated alike: the embedding's extra subspaces are zero and drop first, for free.
+    const Evaluator truncated(grid, 0.5), truncatedEmbedding(regular, 0.5);
+    ASSERT_GT(truncated.GetDroppedBound(), 0.0) << "nothing dropped: truncation is not tested";
+    EXPECT_EQ(truncated.GetDroppedBound(), truncatedEmbedding.GetDroppedBound());
+    std::vector<double> cut(count), cutEmbedding(count);
+    truncated.Evaluate(xyz.data(), count, cut.data());
+    truncatedEmbedding.Evaluate(xyz.data(), count, cutEmbedding.data());
     for (std::int64_t k = 0; k < count; ++k)
     {
       ExpectRelative(ours[k], theirs[k], 1.0, 1e-13, "value");
+      ExpectRelative(cut[k], cutEmbedding[k], 1.0, 1e-13, "truncated value");
       for (int d = 0; d < 3; ++d)
         ExpectRelative(gradOurs[3 * k + d], gradTheirs[3 * k + d], 1.0, 1e-11, "gradient");
     }
@@ -327,4 +342,92 @@ TEST(PointSet, ClosedSetsDehierarchizeAsTheirEmbedding)
   grid.Hierarchize();
   for (std::int64_t k = 0; k < grid.GetNumberOfPoints(); ++k)
     ExpectRelative(grid.GetCoefficients()[k], surpluses[k], 1.0, 1e-13, "round trip");
+}
+
+namespace
+{
+/// Walks the tree as a descent does, checking that every node comes right after the subtree
+/// visited before it (depth-first order) and that children exist only along the axes a path may
+/// still raise. Returns the next node expected.
+std::int32_t CheckVisitingOrder(const HatTree& tree, std::int32_t node, int axis, std::int32_t next)
+{
+  EXPECT_EQ(node, next) << "node out of visiting order";
+  next = node + 1;
+  const HatTree::Node& n = tree.GetNodes()[static_cast<std::size_t>(node)];
+  for (int d = 0; d < axis; ++d)
+    EXPECT_EQ(n.Child[d][0] & n.Child[d][1], -1) << "a child along an axis its path has passed";
+  std::vector<int> axes;
+  for (int d = axis + 1; d < 3; ++d)
+    axes.push_back(d);
+  if (axis >= 0)
+    axes.push_back(axis);
+  for (const int d : axes)
+    for (const std::int32_t child : n.Child[d])
+      if (child >= 0)
+        next = CheckVisitingOrder(tree, child, d, next);
+  return next;
+}
+} // namespace
+
+TEST(HatTree, ClosedSetsHaveOneNodePerHatInVisitingOrder)
+{
+  for (const bool boundary : { false, true })
+  {
+    std::set<PointKey> set;
+    const double a[3] = { 0.3, 0.72, 0.45 }, b[3] = { 0.81, 0.2, 0.6 };
+    AddClosedPointSource(a, 9, boundary, set);
+    AddClosedPointSource(b, 5, boundary, set);
+    std::vector<std::int64_t> position;
+    const Layout layout = Layout::FromPoints(ToPoints(set), boundary, position);
+    ASSERT_TRUE(layout.IsClosed());
+    const HatTree& tree = layout.GetHatTree();
+    EXPECT_EQ(tree.GetNumberOfPathNodes(), 0);
+    ASSERT_EQ(static_cast<std::int64_t>(tree.GetNodes().size()), layout.GetNumberOfPoints());
+    // Every coefficient once, each node's hat the one its index names.
+    std::vector<int> seen(tree.GetNodes().size(), 0);
+    for (const std::int64_t k : tree.GetCoefficientIndices())
+      ++seen[static_cast<std::size_t>(k)];
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(seen.size()));
+    EXPECT_EQ(tree.GetRoots().size(), boundary ? 8u : 1u);
+    std::int32_t next = 0;
+    for (const std::int32_t root : tree.GetRoots())
+      if (root >= 0)
+        next = CheckVisitingOrder(tree, root, -1, next);
+    EXPECT_EQ(next, static_cast<std::int32_t>(tree.GetNodes().size()));
+  }
+  EXPECT_THROW(Layout(4, false).GetHatTree(), std::logic_error);
+}
+
+TEST(HatTree, ALoneDeepHatHangsFromItsPathAndEvaluatesAsTheDefinition)
+{
+  // One hat of levels (24, 5, 17): its path raises x from level 1 (or the boundary hat x) to 24,
+  // then y to 5, then z to 17, every node but the last one a hat the set lacks.
+  for (const bool boundary : { false, true })
+  {
+    const std::array<int, 3> level = { 24, 5, 17 };
+    const std::array<std::int64_t, 3> index = { (std::int64_t(1) << 24) - 77, 13, 40001 };
+    const SparseGrid grid =
+      SparseGrid::FromPoints({ Point(level, index) }, { 2.5 }, UnitBounds, boundary);
+    const HatTree& tree = grid.GetLayout().GetHatTree();
+    const std::int64_t nodes = boundary ? 1 + 24 + 5 + 17 : 1 + 23 + 4 + 16;
+    EXPECT_EQ(static_cast<std::int64_t>(tree.GetNodes().size()), nodes);
+    EXPECT_EQ(tree.GetNumberOfPathNodes(), nodes - 1);
+    std::vector<double> xyz = reference::RandomPoints(200, 8);
+    std::mt19937_64 engine(8);
+    std::uniform_real_distribution<double> near(-1.0, 1.0);
+    for (int k = 0; k < 300; ++k) // inside the hat's support, at every scale
+      for (int d = 0; d < 3; ++d)
+        xyz.push_back(std::ldexp(static_cast<double>(index[d]) + near(engine), -level[d]));
+    const std::int64_t count = static_cast<std::int64_t>(xyz.size() / 3);
+    std::vector<double> ours(count);
+    Evaluator(grid).Evaluate(xyz.data(), count, ours.data());
+    int inside = 0;
+    for (std::int64_t k = 0; k < count; ++k)
+    {
+      const double exact = reference::Evaluate(grid, &xyz[3 * k]);
+      inside += exact != 0.0;
+      ExpectRelative(ours[k], exact, 2.5, 1e-14, "value");
+    }
+    EXPECT_GT(inside, 250) << "the points miss the hat: nothing is tested";
+  }
 }
