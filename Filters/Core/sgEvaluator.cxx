@@ -317,66 +317,105 @@ void Evaluator::EvaluateBatch(const double* xyz, int count, double* out) const
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// One point's descent of a hat tree. Slots as in EvaluateBatch; a node's slot along d rises by
+/// one per step down along d. The hats along the last axis a path raised form a chain, walked as
+/// a loop, with the subtrees along the later axes hanging from each of its hats.
+template <bool WithGradient>
+struct Descent
+{
+  const HatTree::Node* Nodes;
+  const double* Alpha; ///< in node order
+  const Layout& GridLayout;
+  const std::vector<char>& Kept; ///< empty: every subspace is kept
+  const std::array<int, 3>& Levels;
+  const std::int64_t* const* J;
+  const double* const* P;
+  const double* const* D;
+  double* Sum;
+  int Slot[3];
+
+  void Add(std::int32_t n)
+  {
+    if (!this->Kept.empty())
+    {
+      auto level = [](int slot) { return slot < 2 ? 0 : slot - 1; };
+      const int s =
+        this->GridLayout.Find(level(this->Slot[0]), level(this->Slot[1]), level(this->Slot[2]));
+      if (s < 0 || !this->Kept[static_cast<std::size_t>(s)]) // a path node's subspace may be absent
+        return;
+    }
+    const double c = this->Alpha[n];
+    const double px = this->P[0][this->Slot[0]], py = this->P[1][this->Slot[1]],
+                 pz = this->P[2][this->Slot[2]];
+    this->Sum[0] += c * (px * py * pz);
+    if (WithGradient)
+    {
+      this->Sum[1] += c * (this->D[0][this->Slot[0]] * py * pz);
+      this->Sum[2] += c * (px * this->D[1][this->Slot[1]] * pz);
+      this->Sum[3] += c * (px * py * this->D[2][this->Slot[2]]);
+    }
+  }
+
+  /// The child of node n along d on the point's side, or -1.
+  std::int32_t Down(std::int32_t n, int d) const
+  {
+    const int slot = this->Slot[d];
+    if (slot > this->Levels[d])
+      return -1;
+    const int side = slot < 2 ? 0 : static_cast<int>(this->J[d][slot + 1] & 1);
+    return this->Nodes[n].Child[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)];
+  }
+
+  /// Node n's subtrees along the axes after A, in order.
+  template <int A>
+  void Branches(std::int32_t n)
+  {
+    if constexpr (A < 2)
+    {
+      this->Chain<A + 1>(this->Down(n, A + 1));
+      this->Branches<A + 1>(n);
+    }
+  }
+
+  /// The chain along A from node n (one step down along A from its parent), with its branches.
+  template <int A>
+  void Chain(std::int32_t n)
+  {
+    if (n < 0)
+      return;
+    const int first = this->Slot[A]++;
+    for (; n >= 0; n = this->Down(n, A), ++this->Slot[A])
+    {
+      this->Add(n);
+      this->Branches<A>(n);
+    }
+    this->Slot[A] = first;
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
 template <bool WithGradient>
 void Evaluator::Descend(
   const std::int64_t* j[3], const double* p[3], const double* dp[3], double sum[4]) const
 {
-  // Slots as in EvaluateBatch; a node's slot along d rises by one per step down along d.
   const Layout& layout = *this->GridLayout;
   const HatTree& tree = layout.GetHatTree();
-  const HatTree::Node* nodes = tree.GetNodes().data();
-  const double* alpha = this->TreeCoefficients->data();
-  auto level = [](int slot) { return slot < 2 ? 0 : slot - 1; };
-  int slot[3];
-  // Whether the subspace of the node at `slot` is kept (a path node's may be absent: it adds 0).
-  auto kept = [&]
-  {
-    const int s = layout.Find(level(slot[0]), level(slot[1]), level(slot[2]));
-    return s >= 0 && this->Kept[static_cast<std::size_t>(s)];
-  };
-  auto visit = [&](auto&& self, std::int32_t n, int axis) -> void
-  {
-    const HatTree::Node& node = nodes[n];
-    if (this->Kept.empty() || kept())
-    {
-      const double c = alpha[n];
-      const double px = p[0][slot[0]], py = p[1][slot[1]], pz = p[2][slot[2]];
-      sum[0] += c * (px * py * pz);
-      if (WithGradient)
-      {
-        sum[1] += c * (dp[0][slot[0]] * py * pz);
-        sum[2] += c * (px * dp[1][slot[1]] * pz);
-        sum[3] += c * (px * py * dp[2][slot[2]]);
-      }
-    }
-    // Down along d to the finer hat on the point's side, if the tree has it.
-    auto down = [&](int d)
-    {
-      if (slot[d] > this->Levels[d])
-        return;
-      const int side = slot[d] < 2 ? 0 : static_cast<int>(j[d][slot[d] + 1] & 1);
-      const std::int32_t child =
-        node.Child[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)];
-      if (child < 0)
-        return;
-      ++slot[d];
-      self(self, child, d);
-      --slot[d];
-    };
-    for (int d = axis + 1; d < 3; ++d)
-      down(d);
-    if (axis >= 0)
-      down(axis);
-  };
+  Descent<WithGradient> descent{ tree.GetNodes().data(), this->TreeCoefficients->data(), layout,
+    this->Kept, this->Levels, j, p, dp, sum, { 0, 0, 0 } };
   const std::vector<std::int32_t>& roots = tree.GetRoots();
-  const bool boundary = layout.HasBoundary();
   for (std::size_t r = 0; r < roots.size(); ++r)
   {
+    if (roots[r] < 0)
+      continue;
     // Roots in z, y, x order: the boundary slots 0 and 1 per axis, or level 1 (slot 2).
     for (int d = 0; d < 3; ++d)
-      slot[d] = boundary ? static_cast<int>((r >> d) & 1) : 2;
-    if (roots[r] >= 0)
-      visit(visit, roots[r], -1);
+      descent.Slot[d] = layout.HasBoundary() ? static_cast<int>((r >> d) & 1) : 2;
+    descent.Add(roots[r]);
+    descent.template Chain<0>(descent.Down(roots[r], 0));
+    descent.template Branches<0>(roots[r]);
   }
 }
 
