@@ -1,7 +1,7 @@
 /**
  * @file sgHatTree.h
- * @brief The hats of a point set as a tree in depth-first order, for evaluation that costs what
- * the hats at a point cost.
+ * @brief The hats of a point set as a tree, for evaluation that costs what the hats at a point
+ * cost.
  *
  * The hats whose support holds a point x are, along each axis, a chain of 1D ancestors; in 3D
  * they are reached from the coarsest hats by raising one axis at a time to the finer hat on x's
@@ -13,9 +13,11 @@
  *
  * Every hat of the set is a node; a hat the set lacks on another hat's path is a node without a
  * coefficient: a hierarchically closed set has none, for any other set they keep the interpolant,
- * since they add nothing. Nodes are stored in the order a descent visits them (a node's children
- * along a + 1 .. z, then along a, left before right), so the hats a point meets below a coarse
- * hat lie close together: 24 bytes a node, and 8 for its coefficient's index.
+ * since they add nothing. Nodes are numbered in two parts, each in the order a descent visits
+ * them (a node's children along a + 1 .. z, then along a, left before right): first the coarse
+ * hats that every descent passes (those of the smallest level sums, at most 8192 nodes, so they
+ * stay in cache), then the others, so that the hats a point meets below them lie close together.
+ * 24 bytes a node, and 8 for its coefficient's index.
  * See docs/METHOD.md (Adaptive grids).
  */
 #ifndef sgHatTree_h
@@ -50,6 +52,8 @@ public:
   /// The coarsest nodes, z slowest, x fastest: the hat (1, 1, 1) without boundary; with boundary
   /// the eight products of boundary hats (slot 0 is 1 - x, slot 1 is x), -1 where absent.
   const std::vector<std::int32_t>& GetRoots() const { return this->Roots; }
+  /// Nodes [0, this) are the coarse part (every hat of a level sum up to some bound).
+  std::int32_t GetNumberOfCoarseNodes() const { return this->CoarseNodes; }
   /// Nodes on paths that the set lacks (zero for a hierarchically closed set).
   std::int64_t GetNumberOfPathNodes() const { return this->PathNodes; }
   double GetBytes() const
@@ -62,6 +66,7 @@ private:
   std::vector<std::int64_t> Coefficients;
   std::vector<std::int32_t> Roots;
   std::int64_t PathNodes = 0;
+  std::int32_t CoarseNodes = 0;
 };
 
 } // namespace sparsegrid

@@ -346,13 +346,12 @@ TEST(PointSet, ClosedSetsDehierarchizeAsTheirEmbedding)
 
 namespace
 {
-/// Walks the tree as a descent does, checking that every node comes right after the subtree
-/// visited before it (depth-first order) and that children exist only along the axes a path may
-/// still raise. Returns the next node expected.
-std::int32_t CheckVisitingOrder(const HatTree& tree, std::int32_t node, int axis, std::int32_t next)
+/// Appends the nodes in the order a descent visits them, checking that children exist only along
+/// the axes a path may still raise.
+void VisitingOrder(
+  const HatTree& tree, std::int32_t node, int axis, std::vector<std::int32_t>& order)
 {
-  EXPECT_EQ(node, next) << "node out of visiting order";
-  next = node + 1;
+  order.push_back(node);
   const HatTree::Node& n = tree.GetNodes()[static_cast<std::size_t>(node)];
   for (int d = 0; d < axis; ++d)
     EXPECT_EQ(n.Child[d][0] & n.Child[d][1], -1) << "a child along an axis its path has passed";
@@ -364,36 +363,48 @@ std::int32_t CheckVisitingOrder(const HatTree& tree, std::int32_t node, int axis
   for (const int d : axes)
     for (const std::int32_t child : n.Child[d])
       if (child >= 0)
-        next = CheckVisitingOrder(tree, child, d, next);
-  return next;
+        VisitingOrder(tree, child, d, order);
 }
 } // namespace
 
-TEST(HatTree, ClosedSetsHaveOneNodePerHatInVisitingOrder)
+TEST(HatTree, ClosedSetsHaveOneNodePerHatCoarsePartFirstEachInVisitingOrder)
 {
   for (const bool boundary : { false, true })
   {
     std::set<PointKey> set;
-    const double a[3] = { 0.3, 0.72, 0.45 }, b[3] = { 0.81, 0.2, 0.6 };
-    AddClosedPointSource(a, 9, boundary, set);
-    AddClosedPointSource(b, 5, boundary, set);
+    std::mt19937_64 engine(21);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    for (int k = 0; k < 40; ++k)
+    {
+      const double spot[3] = { uniform(engine), uniform(engine), uniform(engine) };
+      AddClosedPointSource(spot, 13, boundary, set);
+    }
     std::vector<std::int64_t> position;
     const Layout layout = Layout::FromPoints(ToPoints(set), boundary, position);
     ASSERT_TRUE(layout.IsClosed());
     const HatTree& tree = layout.GetHatTree();
+    const auto nodes = static_cast<std::int32_t>(tree.GetNodes().size());
     EXPECT_EQ(tree.GetNumberOfPathNodes(), 0);
-    ASSERT_EQ(static_cast<std::int64_t>(tree.GetNodes().size()), layout.GetNumberOfPoints());
-    // Every coefficient once, each node's hat the one its index names.
+    ASSERT_EQ(nodes, layout.GetNumberOfPoints());
+    // Every coefficient once.
     std::vector<int> seen(tree.GetNodes().size(), 0);
     for (const std::int64_t k : tree.GetCoefficientIndices())
       ++seen[static_cast<std::size_t>(k)];
     EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(seen.size()));
+    // Both parts are there, and in visiting order each part's nodes come in numerical order.
+    const std::int32_t coarse = tree.GetNumberOfCoarseNodes();
+    EXPECT_GT(coarse, 1000);
+    EXPECT_LE(coarse, 8192);
+    EXPECT_LT(coarse, nodes);
     EXPECT_EQ(tree.GetRoots().size(), boundary ? 8u : 1u);
-    std::int32_t next = 0;
+    std::vector<std::int32_t> order;
     for (const std::int32_t root : tree.GetRoots())
       if (root >= 0)
-        next = CheckVisitingOrder(tree, root, -1, next);
-    EXPECT_EQ(next, static_cast<std::int32_t>(tree.GetNodes().size()));
+        VisitingOrder(tree, root, -1, order);
+    ASSERT_EQ(static_cast<std::int32_t>(order.size()), nodes);
+    std::int32_t nextCoarse = 0, nextFine = coarse;
+    for (const std::int32_t n : order)
+      EXPECT_EQ(n, n < coarse ? nextCoarse++ : nextFine++);
   }
   EXPECT_THROW(Layout(4, false).GetHatTree(), std::logic_error);
 }
