@@ -333,8 +333,8 @@ struct Descent
   const std::int64_t* const* J;
   const double* const* P;
   const double* const* D;
-  double* Sum;
-  int Slot[3];
+  double Sum[4] = { 0.0, 0.0, 0.0, 0.0 }; ///< value and gradient, in registers while it runs
+  int Slot[3] = { 0, 0, 0 };
 
   void Add(std::int32_t n)
   {
@@ -404,7 +404,7 @@ void Evaluator::Descend(
   const Layout& layout = *this->GridLayout;
   const HatTree& tree = layout.GetHatTree();
   Descent<WithGradient> descent{ tree.GetNodes().data(), this->TreeCoefficients->data(), layout,
-    this->Kept, this->Levels, j, p, dp, sum, { 0, 0, 0 } };
+    this->Kept, this->Levels, j, p, dp };
   const std::vector<std::int32_t>& roots = tree.GetRoots();
   for (std::size_t r = 0; r < roots.size(); ++r)
   {
@@ -417,6 +417,7 @@ void Evaluator::Descend(
     descent.template Chain<0>(descent.Down(roots[r], 0));
     descent.template Branches<0>(roots[r]);
   }
+  std::copy(descent.Sum, descent.Sum + 4, sum);
 }
 
 //------------------------------------------------------------------------------
