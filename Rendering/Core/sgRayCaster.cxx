@@ -166,12 +166,12 @@ RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings, Ray
   this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
 
   const double finestCell = std::ldexp(smallest, -grid.GetLayout().GetFinestLevel());
-  // On a point set the walker crosses only the kinks of its hats, far fewer than its finest
-  // cells, while each direct sample walks the hats at its point: the walker wins at any step.
+  // Emission-absorption samples at the step: beyond a few finest cells direct evaluation at the
+  // samples costs less than walking every crossing (on point sets too: docs/METHOD.md).
   const bool incremental = settings.Mode != RenderMode::Slice &&
     (settings.Evaluation == EvaluationMethod::Incremental ||
       (settings.Evaluation == EvaluationMethod::Automatic &&
-        (settings.Mode != RenderMode::EmissionAbsorption || !grid.IsRegular() ||
+        (settings.Mode != RenderMode::EmissionAbsorption ||
           this->Step <= IncrementalStepLimit * finestCell)));
   this->Prepare(grid, incremental, reuse);
 }

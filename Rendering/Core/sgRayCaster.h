@@ -90,8 +90,8 @@ const char* RenderModeName(RenderMode mode);
 /// How values along a ray are found.
 enum class EvaluationMethod
 {
-  Automatic,  ///< incremental, except dvr on a regular grid with a step above
-              ///< RayCaster::IncrementalStepLimit finest cells (direct)
+  Automatic,  ///< incremental, except dvr with a step above RayCaster::IncrementalStepLimit
+              ///< finest cells (direct)
   Direct,     ///< every sample evaluates the subspaces its block keeps (sgBlockEvaluator)
   Incremental ///< exact cubic pieces between plane crossings (sgRayWalker)
 };
