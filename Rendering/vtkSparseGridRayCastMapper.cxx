@@ -127,8 +127,12 @@ struct vtkSparseGridRayCastMapper::Internals
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
   double GatherSeconds = 0.0, DisplaySeconds = 0.0;
-  // Budgeted passes: this rank's seconds per slot and gather-and-display seconds, of its last pass.
+  // Budgeted passes: this rank's seconds per slot over every slot it cast since the restart (the
+  // first rays of the order spread over the image, so their mean is typical; one short pass's
+  // mean is not), and gather-and-display seconds of its last pass.
   double OwnSecondsPerSlot = 0.0, OwnOverhead = 0.0;
+  double CastSeconds = 0.0;
+  std::int64_t SlotsCast = 0;
   double LastBudget = 0.0;
   std::int64_t LastPassSlots = 0;
 };
@@ -155,7 +159,6 @@ struct vtkSparseGridRayCastMapper::Pass
   double SecondsPerSlot = 0.0; ///< budgeted: the slowest rank's, agreed
   double Overhead = 0.0;       ///< budgeted: the slowest rank's gather and display, last pass
   std::int64_t Slots = 0;      ///< cast in this pass
-  double CastSeconds = 0.0;    ///< this rank's, in this pass
 };
 
 namespace
@@ -657,6 +660,8 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
   in.RayEnds = sparsegrid::RayEnds(pass.Camera, grid.GetBounds(), pass.DepthLimit.data(),
     this->RenderMode == SLICE ? &pass.Settings.Slice : nullptr);
   in.SlotsDone = 0;
+  in.CastSeconds = 0.0;
+  in.SlotsCast = 0;
   in.Passes = 0;
   in.Interrupted = false;
   in.Width = pass.Width;
@@ -757,11 +762,12 @@ void vtkSparseGridRayCastMapper::CastChunk(Pass& pass, std::int64_t slots)
   pass.Pixels.insert(pass.Pixels.end(), pixels.begin(), pixels.end());
   in.SlotsDone += slots;
   pass.Slots += slots;
-  pass.CastSeconds += SecondsSince(start);
-  // A pass that casts nothing (its rays limit reached) keeps the last speed: an unknown speed
-  // would make the next pass cast the whole rest of the image at once.
-  if (pass.Slots > 0)
-    in.OwnSecondsPerSlot = pass.CastSeconds / static_cast<double>(pass.Slots);
+  in.CastSeconds += SecondsSince(start);
+  in.SlotsCast += slots;
+  // A pass that casts nothing (its rays limit reached) keeps the speed: an unknown speed would
+  // make the next pass cast the whole rest of the image at once.
+  if (in.SlotsCast > 0)
+    in.OwnSecondsPerSlot = in.CastSeconds / static_cast<double>(in.SlotsCast);
 }
 
 //------------------------------------------------------------------------------
