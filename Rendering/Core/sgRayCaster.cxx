@@ -472,7 +472,7 @@ void RayCaster::IntegrateCells(
   const DirectProbe& probe, XRayMode<DirectProbe>& mode, std::int64_t& samples) const
 {
   // Exact for the piecewise cubic along the ray: 2-point Gauss-Legendre between the crossings of
-  // the planes x_k = m 2^-L, L the finest level the step resolves (the grid's level by default).
+  // the planes x_k = m 2^-L, L the finest level the step resolves (at most the grid's finest).
   const RaySegment& ray = probe.Ray;
   const Bounds& b = this->Grid.GetBounds();
   const double t0 = ray.T0, t1 = ray.T1;

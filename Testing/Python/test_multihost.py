@@ -182,7 +182,7 @@ def test_client_reports_lost_servers_and_stays_usable(tmp_path):
     """The link to h2 goes down between two passes of the client's progressive render: both
     server ranks end, the client's next request reports the failure and it goes on with a builtin
     session. (A server lost during a Render() call aborts ParaView 5.11's client in
-    vtkSynchronizedRenderers, which no plugin can intercept: see the README.)"""
+    vtkSynchronizedRenderers, which no plugin can intercept: see docs/PARAVIEW.md, On a cluster.)"""
     go, log = tmp_path / "go", tmp_path / "client.log"
     with TestHosts(["h1", "h2", "client"]) as hosts:
         env = hosts.mpi_env(MPI_ENV)
