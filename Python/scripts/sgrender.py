@@ -47,17 +47,21 @@ def main(argv=None):
     if not sparsegrid.vtkSparseGridImage.IsSparseGridImage(image):
         print(f"sgrender: cannot load the sparse grid ({args.file or args.scene})", file=sys.stderr)
         return 1
-    scene = Scene(
-        source.GetOutputPort(),
-        image,
-        tuple(args.size),
-        args.mode,
-        controller=controller,
-        colormap=args.colormap,
-        iso=args.iso,
-        view=(args.azimuth, args.elevation),
-        slice=args.slice,
-    )
+    try:
+        scene = Scene(
+            source.GetOutputPort(),
+            image,
+            tuple(args.size),
+            args.mode,
+            controller=controller,
+            colormap=args.colormap,
+            iso=args.iso,
+            view=(args.azimuth, args.elevation),
+            slice=args.slice,
+        )
+    except RuntimeError as error:  # no display: every rank ends here alike
+        print(f"sgrender: {error}", file=sys.stderr)
+        return 1
     mapper = scene.mapper
     mapper.SetSampleDistance(world_step(args.step, image))
     mapper.SetEpsilon(args.epsilon)

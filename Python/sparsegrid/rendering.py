@@ -1,6 +1,8 @@
 """A ready VTK rendering pipeline for a sparse grid image: default transfer function and camera
 that show a scene well, used by sgrender.py, the tests and ParaView-free scripts."""
 
+import os
+
 import numpy as np
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkFiltersModeling import vtkOutlineFilter
@@ -110,6 +112,11 @@ class Scene:
             actor.GetProperty().SetColor(0.9, 0.9, 0.9)
             self.renderer.AddActor(actor)
         self.window = vtkRenderWindow()
+        if self.window.GetClassName() == "vtkXOpenGLRenderWindow" and not os.environ.get("DISPLAY"):
+            # VTK would abort the process when it opens the window.
+            raise RuntimeError(
+                "rendering needs an X display and DISPLAY is not set: run under a virtual one, for example xvfb-run -a"
+            )
         # No multisampling: the ray caster stops at the depth buffer, and a multisampled frame's
         # resolved colours and depths disagree at edges (as ParaView, which does not multisample).
         self.window.SetMultiSamples(0)

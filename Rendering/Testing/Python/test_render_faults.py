@@ -247,6 +247,15 @@ def test_bad_parameters_end_sgrender_under_mpiexec_with_a_message(tmp_path):
     assert os.listdir(tmp_path) == []
 
 
+def test_sgrender_without_a_display_says_so(tmp_path):
+    """VTK's X window aborts the process without a display; sgrender.py names the cause instead."""
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    command = [PYTHON, SGRENDER, "--level", "4", "--size", "8", "8", "--out", str(tmp_path / "x")]
+    result = subprocess.run(command, capture_output=True, text=True, timeout=300, env=env)
+    assert result.returncode == 1 and "DISPLAY is not set" in result.stderr, (result.stdout, result.stderr)
+    assert os.listdir(tmp_path) == []
+
+
 def test_absurd_level_is_refused_before_allocating(tmp_path):
     """Level 30 is a valid level whose grid needs terabytes: refused with the bytes it needs,
     without the memory (the child's peak RSS stays small)."""
