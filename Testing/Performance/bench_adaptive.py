@@ -13,7 +13,11 @@ the regular path before and after adaptive grids.
    error against the analytic field; an emission-absorption frame by direct evaluation and by the
    incremental walker (1 thread and all), each one's difference to the walker's frame at half the
    step, and previews after the first 1/64 and 1/16 of the rays.
-3. Regular path. BenchRegularPath.cxx compiled with the same flags against the cores of the commit
+3. Libraries' own grids. Grids Tasmanian refines itself (localp, localp-zero and localp-boundary:
+   surplus refinement around a non-dyadic point, structure at widths 0.1 to 1e-4) and SG++ refines
+   (linear boundary, around a sharp front), read by our readers, evaluated at uniform points and
+   near the refined spot by us and by the library that made them, one thread each.
+4. Regular path. BenchRegularPath.cxx compiled with the same flags against the cores of the commit
    before adaptive grids (BASE) and of this tree; level-12 evaluation and per-ray times, alternating,
    medians of `repeat` runs, as ratios after / before.
 Writes results/adaptive.json and results/adaptive.png.
@@ -52,6 +56,7 @@ MODES = {
         "scene": (1e-3, 400000),
         "image": [256, 192],
         "regular": {"level": 12, "points": 200000, "image": [128, 96], "repeat": 5},
+        "libraries": {"max_points": 60000, "level_limit": 18, "sgpp_steps": 12},
         "repeat": 3,
     },
     "standard": {
@@ -61,6 +66,7 @@ MODES = {
         "scene": (1e-3, 200000),
         "image": [64, 48],
         "regular": {"level": 12, "points": 100000, "image": [96, 72], "repeat": 5},
+        "libraries": {"max_points": 30000, "level_limit": 16, "sgpp_steps": 10},
         "repeat": 3,
     },
     "tiny": {
@@ -70,6 +76,7 @@ MODES = {
         "scene": (1e-2, 8000),
         "image": [24, 18],
         "regular": {"level": 5, "points": 2000, "image": [16, 12], "repeat": 1},
+        "libraries": {"max_points": 1500, "level_limit": 8, "sgpp_steps": 2},
         "repeat": 1,
     },
 }
@@ -153,6 +160,91 @@ def depth_entry(depth, config, rng):
         flush=True,
     )
     return entry
+
+
+SPOT = np.array([0.3141, 0.5926, 0.5358])  # where the libraries refine: no dyadic point
+TASMANIAN_RULES = ("localp", "localp-zero", "localp-boundary")
+
+
+def spot_field(unit):
+    """Gaussians of widths 0.1 to 1e-4 at SPOT: surplus refinement goes deep around it."""
+    r2 = ((unit - SPOT) ** 2).sum(axis=1)
+    return sum(np.exp(-r2 / w**2) for w in (0.1, 1e-2, 1e-3, 1e-4))
+
+
+def tasmanian_refined(rule, config):
+    """Tasmanian's own surplus refinement of spot_field from depth 3, until max_points."""
+    import Tasmanian
+
+    grid = Tasmanian.makeLocalPolynomialGrid(3, 1, 3, 1, rule)
+    grid.loadNeededPoints(spot_field(grid.getNeededPoints()).reshape(-1, 1))
+    limits = [config["level_limit"]] * 3
+    while grid.getNumPoints() < config["max_points"]:
+        grid.setSurplusRefinement(1e-3, 0, "classic", limits)
+        if grid.getNumNeeded() == 0:
+            break
+        grid.loadNeededPoints(spot_field(grid.getNeededPoints()).reshape(-1, 1))
+    grid.clearRefinement()
+    return grid
+
+
+def library_cases(config):
+    """Each library's own refined grids, as (library, rule, our grid, its evaluation of points)."""
+    import pysgpp
+    import sparsegrid
+    from sgtesting.sgpp_grids import refined as sgpp_refined
+
+    cases = []
+    for rule in TASMANIAN_RULES:
+        theirs = tasmanian_refined(rule, config["libraries"])
+        cases.append(
+            ("Tasmanian", rule, sparsegrid.from_tasmanian(theirs), lambda x, g=theirs: g.evaluateBatch(x)[:, 0])
+        )
+    grid, alpha = sgpp_refined(True, steps=config["libraries"]["sgpp_steps"])
+
+    def sgpp_eval(x, grid=grid, alpha=alpha):
+        matrix = pysgpp.DataMatrix(x)  # the operation keeps a reference: keep it alive
+        result = pysgpp.DataVector(len(x))
+        pysgpp.createOperationMultipleEval(grid, matrix).eval(alpha, result)
+        return np.array(result.array())
+
+    cases.append(("SG++", "linear boundary", sparsegrid.from_sgpp(grid, alpha), sgpp_eval))
+    return cases
+
+
+def library_entries(config, rng):
+    """Ours against the library that refined the grid, at uniform points and near where it refined
+    (SPOT for Tasmanian's, the front x = 0.37 for SG++'s)."""
+    count, entries = config["points"], []
+    for library, rule, grid, theirs in library_cases(config):
+        uniform = rng.random((count, 3))
+        spread = 2.0 ** -rng.integers(0, config["libraries"]["level_limit"], (count, 1))
+        centre = SPOT if library == "Tasmanian" else np.array([0.37, 0.5, 0.5])
+        near = np.clip(centre + spread * rng.uniform(-1, 1, (count, 3)), 0, 1)
+        entry = {
+            "library": library,
+            "rule": rule,
+            "points": grid.num_points,
+            "closed": grid.is_closed,
+            "bytes_per_point": grid.memory_bytes / grid.num_points,
+        }
+        for name, x in (("uniform", uniform), ("near", near)):
+            ours = grid.evaluate(x, threads=1)
+            scale = max(float(np.abs(ours).max()), 1e-300)
+            entry[name] = {
+                "ours_points_per_s": rate(lambda: grid.evaluate(x, threads=1), count, config["repeat"]),
+                "theirs_points_per_s": rate(lambda: theirs(x), count, config["repeat"]),
+                "max_relative_difference": float(np.abs(theirs(x) - ours).max()) / scale,
+            }
+        print(
+            f"bench_adaptive: {library} {rule}, {grid.num_points} points, ours / theirs: "
+            f"near {entry['near']['ours_points_per_s'] / entry['near']['theirs_points_per_s']:.2f}, "
+            f"uniform {entry['uniform']['ours_points_per_s'] / entry['uniform']['theirs_points_per_s']:.2f}",
+            file=sys.stderr,
+            flush=True,
+        )
+        entries.append(entry)
+    return entries
 
 
 def regular_bytes(levels):
@@ -385,6 +477,7 @@ def section(r, data):
         "",
     )
     depths_table(r, data["depths"])
+    libraries_table(r, data["libraries"])
     scene_text(r, data["scene"])
     regular_path_text(r, data["regular_path"])
     r.image("adaptive.png", "Adaptive grids")
@@ -419,6 +512,50 @@ def depths_table(r, depths):
             ],
             rows,
         )
+    )
+
+
+def libraries_table(r, cases):
+    """The libraries' own refined grids: ours against the library that made them."""
+    rows = []
+    for c in cases:
+        row = [
+            f"{c['library']} {c['rule']}",
+            c["points"],
+            "yes" if c["closed"] else "no",
+            f"{c['bytes_per_point']:.1f}",
+        ]
+        for where in ("near", "uniform"):
+            x = c[where]
+            row += [
+                f"{x['ours_points_per_s']:.3g}",
+                f"{x['theirs_points_per_s']:.3g}",
+                f"{x['ours_points_per_s'] / x['theirs_points_per_s']:.1f}x",
+            ]
+        row.append(f"{max(c[w]['max_relative_difference'] for w in ('near', 'uniform')):.2g}")
+        rows.append(row)
+    r.add(
+        "Grids the libraries refined themselves (Tasmanian's surplus refinement around a non-dyadic point "
+        "with structure at widths 0.1 to 1e-4, SG++'s around a sharp front), read by our readers and "
+        "evaluated by us and by the library that made them, one thread each, near where they are refined "
+        "and at uniform points:",
+        "",
+        *ru.table(
+            [
+                "grid",
+                "points",
+                "closed",
+                "bytes/point",
+                "ours near",
+                "library near",
+                "ratio",
+                "ours uniform",
+                "library uniform",
+                "ratio",
+                "max relative difference",
+            ],
+            rows,
+        ),
     )
 
 
@@ -474,12 +611,14 @@ def check_results(data):
     assert [d["depth"] for d in depths] == data["config"]["depths"], "depths"
     assert all(a["points"] < b["points"] for a, b in zip(depths, depths[1:])), "depths: points"
     for d in depths:
-        assert d["closed"] and 8 < d["bytes_per_point"] < 64, (d["depth"], "closed, bytes_per_point")
+        # Surplus, hat numbers, hash table and tree: at most 68 bytes a point (docs/METHOD.md).
+        assert d["closed"] and 8 < d["bytes_per_point"] <= 68, (d["depth"], "closed, bytes_per_point")
         for where in ("near", "uniform"):
             x = d[where]
             assert all(v <= 1e-12 for v in x["max_relative_difference"].values()), (d["depth"], where, "difference")
             assert x["ours_points_per_s"] > 0 and x["tasmanian_points_per_s"] > 0, (d["depth"], where, "points_per_s")
     check_scene(data["scene"], data["threads"])
+    check_libraries(data["libraries"])
     regular = data["regular_path"]
     assert regular["same_results"], "regular_path.same_results"
     assert sorted(regular["after_over_before"]) == [
@@ -488,6 +627,18 @@ def check_results(data):
         "incremental_us_per_ray",
     ], "regular_path.after_over_before"
     assert all(v > 0 for v in regular["after_over_before"].values()), "regular_path.after_over_before"
+
+
+def check_libraries(cases):
+    names = [(c["library"], c["rule"]) for c in cases]
+    assert names == [("Tasmanian", rule) for rule in TASMANIAN_RULES] + [("SG++", "linear boundary")], "libraries"
+    for c in cases:
+        assert c["points"] > 0 and c["bytes_per_point"] > 8, (c["rule"], "points, bytes_per_point")
+        for where in ("near", "uniform"):
+            x = c[where]
+            # Deep sums of large surpluses near the spot: the libraries round differently.
+            assert x["max_relative_difference"] <= 1e-11, (c["rule"], where, "difference")
+            assert x["ours_points_per_s"] > 0 and x["theirs_points_per_s"] > 0, (c["rule"], where, "points_per_s")
 
 
 def check_scene(scene, threads):
@@ -512,6 +663,7 @@ def main(argv=None):
     rng = np.random.default_rng(5)
     report["depths"] = [depth_entry(depth, config, rng) for depth in config["depths"]]
     report["scene"], image = scene_entry(config, threads, rng)
+    report["libraries"] = library_entries(config, rng)
     with tempfile.TemporaryDirectory(prefix="bench_adaptive_") as folder:
         report["regular_path"] = regular_entry(config, folder)
     report["other_processes_cpu_share"] = bu.other_cpu_share(cpu_start)
