@@ -104,6 +104,32 @@ Evaluator::Evaluator(const Evaluator& other, const std::vector<bool>& kept, doub
 }
 
 //------------------------------------------------------------------------------
+void Evaluator::KeepSlots(const Layout& layout, const std::vector<bool>& kept)
+{
+  // A path raises one slot at a time (none from slot 0, the boundary hat 1 - x): what a slot
+  // triple reaches is its own subspace and what its successors reach, found from the top down.
+  const int sx = this->Levels[0] + 2, sy = this->Levels[1] + 2, sz = this->Levels[2] + 2;
+  this->KeptSlots.assign(static_cast<std::size_t>(sx) * sy * sz, 0);
+  auto at = [&](int x, int y, int z) -> unsigned char&
+  { return this->KeptSlots[(static_cast<std::size_t>(z) * sy + y) * sx + x]; };
+  auto level = [](int slot) { return slot < 2 ? 0 : slot - 1; };
+  for (int z = sz - 1; z >= 0; --z)
+    for (int y = sy - 1; y >= 0; --y)
+      for (int x = sx - 1; x >= 0; --x)
+      {
+        const int s = layout.Find(level(x), level(y), level(z));
+        unsigned char bits = s >= 0 && kept[static_cast<std::size_t>(s)] ? 3 : 0;
+        if (x > 0 && x + 1 < sx)
+          bits |= at(x + 1, y, z) & 2;
+        if (y > 0 && y + 1 < sy)
+          bits |= at(x, y + 1, z) & 2;
+        if (z > 0 && z + 1 < sz)
+          bits |= at(x, y, z + 1) & 2;
+        at(x, y, z) = bits;
+      }
+}
+
+//------------------------------------------------------------------------------
 void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
 {
   const auto& subspaces = layout.GetSubspaces();
@@ -121,7 +147,7 @@ void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
       this->TreeCoefficients = std::move(values);
     }
     if (this->KeptSubspaces < static_cast<int>(subspaces.size()))
-      this->Kept.assign(kept.begin(), kept.end());
+      this->KeepSlots(layout, kept);
     return;
   }
 
@@ -326,9 +352,8 @@ template <bool WithGradient>
 struct Descent
 {
   const HatTree::Node* Nodes;
-  const double* Alpha; ///< in node order
-  const Layout& GridLayout;
-  const std::vector<char>& Kept; ///< empty: every subspace is kept
+  const double* Alpha;                    ///< in node order
+  const std::vector<unsigned char>& Kept; ///< Evaluator::KeptSlots
   const std::array<int, 3>& Levels;
   const std::int64_t* const* J;
   const double* const* P;
@@ -336,16 +361,23 @@ struct Descent
   double Sum[4] = { 0.0, 0.0, 0.0, 0.0 }; ///< value and gradient, in registers while it runs
   int Slot[3] = { 0, 0, 0 };
 
+  /// Evaluator::KeptSlots' bits for the current slots (3, both, when every subspace is kept).
+  unsigned KeptBits() const
+  {
+    if (this->Kept.empty())
+      return 3;
+    const std::size_t sx = static_cast<std::size_t>(this->Levels[0]) + 2,
+                      sy = static_cast<std::size_t>(this->Levels[1]) + 2;
+    return this->Kept[(static_cast<std::size_t>(this->Slot[2]) * sy +
+                        static_cast<std::size_t>(this->Slot[1])) *
+        sx +
+      static_cast<std::size_t>(this->Slot[0])];
+  }
+
   void Add(std::int32_t n)
   {
-    if (!this->Kept.empty())
-    {
-      auto level = [](int slot) { return slot < 2 ? 0 : slot - 1; };
-      const int s =
-        this->GridLayout.Find(level(this->Slot[0]), level(this->Slot[1]), level(this->Slot[2]));
-      if (s < 0 || !this->Kept[static_cast<std::size_t>(s)]) // a path node's subspace may be absent
-        return;
-    }
+    if (!(this->KeptBits() & 1))
+      return;
     const double c = this->Alpha[n];
     const double px = this->P[0][this->Slot[0]], py = this->P[1][this->Slot[1]],
                  pz = this->P[2][this->Slot[2]];
@@ -386,7 +418,8 @@ struct Descent
     if (n < 0)
       return;
     const int first = this->Slot[A]++;
-    for (; n >= 0; n = this->Down(n, A), ++this->Slot[A])
+    // Slots only rise along a chain: where nothing kept is within reach, nothing further is.
+    for (; n >= 0 && (this->KeptBits() & 2); n = this->Down(n, A), ++this->Slot[A])
     {
       this->Add(n);
       this->Branches<A>(n);
@@ -403,8 +436,8 @@ void Evaluator::Descend(
 {
   const Layout& layout = *this->GridLayout;
   const HatTree& tree = layout.GetHatTree();
-  Descent<WithGradient> descent{ tree.GetNodes().data(), this->TreeCoefficients->data(), layout,
-    this->Kept, this->Levels, j, p, dp };
+  Descent<WithGradient> descent{ tree.GetNodes().data(), this->TreeCoefficients->data(),
+    this->KeptSlots, this->Levels, j, p, dp };
   const std::vector<std::int32_t>& roots = tree.GetRoots();
   for (std::size_t r = 0; r < roots.size(); ++r)
   {
@@ -413,6 +446,8 @@ void Evaluator::Descend(
     // Roots in z, y, x order: the boundary slots 0 and 1 per axis, or level 1 (slot 2).
     for (int d = 0; d < 3; ++d)
       descent.Slot[d] = layout.HasBoundary() ? static_cast<int>((r >> d) & 1) : 2;
+    if (!(descent.KeptBits() & 2))
+      continue;
     descent.Add(roots[r]);
     descent.template Chain<0>(descent.Down(roots[r], 0));
     descent.template Branches<0>(roots[r]);

@@ -75,6 +75,8 @@ public:
 
 private:
   void Keep(const Layout& layout, const std::vector<bool>& kept);
+  /// Fills KeptSlots for a point set that drops some subspaces.
+  void KeepSlots(const Layout& layout, const std::vector<bool>& kept);
   template <bool WithGradient>
   void EvaluateBatch(const double* xyz, int count, double* out) const;
 
@@ -114,7 +116,10 @@ private:
   bool Descending = false;
   /// A point set's coefficients in the order of its tree's nodes (0 for a path node).
   std::shared_ptr<const std::vector<double>> TreeCoefficients;
-  std::vector<char> Kept; ///< per subspace, for the descent; empty when every one is kept
+  /// For the descent, per slot triple (x fastest, Levels[d] + 2 slots along d): bit 0 when its
+  /// subspace is kept, bit 1 when it or a subspace a path may reach from it is; empty when every
+  /// subspace is kept.
+  std::vector<unsigned char> KeptSlots;
 };
 
 } // namespace sparsegrid
