@@ -1,6 +1,7 @@
 #include "sgEvaluator.h"
 
 #include "sgHatTree.h"
+#include "sgMemory.h"
 #include "sgParallel.h"
 
 #include <algorithm>
@@ -144,6 +145,7 @@ void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
       auto values = std::make_shared<std::vector<double>>(index.size());
       for (std::size_t n = 0; n < index.size(); ++n)
         (*values)[n] = index[n] < 0 ? 0.0 : this->Coefficients.get()[index[n]];
+      AdviseHugePages(values->data(), values->size() * sizeof(double));
       this->TreeCoefficients = std::move(values);
     }
     if (this->KeptSubspaces < static_cast<int>(subspaces.size()))

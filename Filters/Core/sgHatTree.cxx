@@ -2,6 +2,7 @@
 
 #include "sgHash.h"
 #include "sgLayout.h"
+#include "sgMemory.h"
 
 #include <algorithm>
 #include <limits>
@@ -222,6 +223,7 @@ HatTree::HatTree(const Layout& layout)
   }
   for (const std::int32_t root : roots)
     this->Roots.push_back(root < 0 ? -1 : node[static_cast<std::size_t>(root)]);
+  AdviseHugePages(this->Nodes.data(), this->Nodes.size() * sizeof(Node));
 }
 
 } // namespace sparsegrid

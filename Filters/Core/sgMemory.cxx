@@ -8,6 +8,9 @@
 #include <sstream>
 
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace sparsegrid
 {
@@ -71,6 +74,31 @@ void RequireMemory(double bytes, const std::string& what)
             << " are available";
     throw OutOfMemory(message.str());
   }
+}
+
+//------------------------------------------------------------------------------
+void AdviseHugePages(const void* data, std::size_t bytes)
+{
+#ifdef __linux__
+  constexpr std::uintptr_t HugePage = std::uintptr_t(2) << 20;
+  if (!data || bytes < 2 * HugePage)
+    return;
+  const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + HugePage - 1) & ~(HugePage - 1);
+  const std::uintptr_t last = (begin + bytes) & ~(HugePage - 1);
+  if (last <= first)
+    return;
+  void* start = reinterpret_cast<void*>(first);
+  // Results are ignored on purpose: a refused hint leaves the memory as it was.
+  madvise(start, last - first, MADV_HUGEPAGE);
+#ifndef MADV_COLLAPSE
+  constexpr int MADV_COLLAPSE = 25; // Linux 6.1's value; glibc 2.36's headers lack the name
+#endif
+  madvise(start, last - first, MADV_COLLAPSE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
 }
 
 } // namespace sparsegrid

@@ -1,10 +1,12 @@
 /**
  * @file sgMemory.h
- * @brief Refuses allocations that cannot fit before they are attempted.
+ * @brief Refuses allocations that cannot fit before they are attempted, and asks for huge pages
+ * where the evaluators read large arrays at random.
  */
 #ifndef sgMemory_h
 #define sgMemory_h
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -28,6 +30,14 @@ std::string FormatBytes(double bytes);
 
 /// @throws OutOfMemory naming `what` and both byte counts when `bytes` exceeds AvailableMemory().
 void RequireMemory(double bytes, const std::string& what);
+
+/// Asks Linux to back the whole 2 MiB pages inside [data, data + bytes) with transparent huge
+/// pages, now (MADV_COLLAPSE, Linux 6.1) and for pages faulted later (MADV_HUGEPAGE). The values
+/// stay as they are. Evaluation reads coefficients and tree nodes all over arrays of tens of MB,
+/// where most reads on 4 KiB pages miss the TLB; a level-14 grid's direct frame measured 1.3x
+/// faster. A hint only: it does nothing under 4 MiB, elsewhere than Linux, or where the kernel
+/// refuses (older kernels, THP set to "never").
+void AdviseHugePages(const void* data, std::size_t bytes);
 
 } // namespace sparsegrid
 

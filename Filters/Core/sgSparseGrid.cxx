@@ -49,6 +49,7 @@ SparseGrid::SparseGrid(int level, const Bounds& bounds, bool boundary, std::stri
   this->GridLayout = std::make_shared<const Layout>(level, boundary);
   this->Coefficients = std::shared_ptr<double>(
     new double[this->GridLayout->GetNumberOfPoints()](), std::default_delete<double[]>());
+  this->AdviseCoefficientPages();
 }
 
 //------------------------------------------------------------------------------
@@ -64,6 +65,7 @@ SparseGrid::SparseGrid(int level, const Bounds& bounds, bool boundary, std::stri
   {
     throw std::invalid_argument("sparse grid coefficient buffer is null");
   }
+  this->AdviseCoefficientPages();
 }
 
 //------------------------------------------------------------------------------
@@ -79,6 +81,14 @@ SparseGrid::SparseGrid(std::shared_ptr<const Layout> layout, const Bounds& bound
   {
     throw std::invalid_argument("sparse grid layout or coefficient buffer is null");
   }
+  this->AdviseCoefficientPages();
+}
+
+//------------------------------------------------------------------------------
+void SparseGrid::AdviseCoefficientPages() const
+{
+  AdviseHugePages(this->Coefficients.get(),
+    static_cast<std::size_t>(this->GridLayout->GetNumberOfPoints()) * sizeof(double));
 }
 
 //------------------------------------------------------------------------------

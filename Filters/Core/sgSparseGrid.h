@@ -113,6 +113,9 @@ public:
   static double CoefficientBytes(int level, bool boundary);
 
 private:
+  /// Huge pages for the coefficients, which evaluation reads at random (AdviseHugePages).
+  void AdviseCoefficientPages() const;
+
   std::shared_ptr<const Layout> GridLayout;
   Bounds WorldBounds;
   std::string ValueName;

@@ -1,11 +1,13 @@
 #include "ReferenceEvaluator.h"
 #include "sgEvaluator.h"
+#include "sgMemory.h"
 #include "sgSparseGrid.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 using namespace sparsegrid;
 
@@ -233,4 +235,17 @@ TEST(HardCases, LevelTwentyBuildsAndEvaluates)
   reference::SmoothBump(xyz.data(), samples, want.data());
   for (std::int64_t k = 0; k < samples; ++k)
     ASSERT_NEAR(got[k], want[k], 1e-13) << k;
+}
+
+TEST(HardCases, HugePageAdviceKeepsEveryValue)
+{
+  // MADV_COLLAPSE copies pages into huge ones: every value must survive, on unaligned ranges too.
+  std::vector<double> values(3 << 20);
+  for (std::size_t k = 0; k < values.size(); ++k)
+    values[k] = static_cast<double>(k) * 0.5 - 7.0;
+  AdviseHugePages(values.data() + 3, (values.size() - 10) * sizeof(double));
+  AdviseHugePages(nullptr, 1 << 30);
+  AdviseHugePages(values.data(), 100);
+  for (std::size_t k = 0; k < values.size(); ++k)
+    ASSERT_EQ(values[k], static_cast<double>(k) * 0.5 - 7.0) << "at " << k;
 }
