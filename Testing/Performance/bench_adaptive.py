@@ -338,49 +338,14 @@ def scene_entry(config, threads, rng):
     return entry, image
 
 
-def compile_bench(sources, out):
-    """BenchRegularPath against the cores in `sources` (a tree with Filters/Core and Rendering/Core)."""
-    core = [
-        os.path.join(sources, "Filters", "Core", f)
-        for f in sorted(os.listdir(os.path.join(sources, "Filters", "Core")))
-        if f.endswith(".cxx")
-    ]
-    render = [
-        os.path.join(sources, "Rendering", "Core", f)
-        for f in sorted(os.listdir(os.path.join(sources, "Rendering", "Core")))
-        if f.endswith(".cxx")
-    ]
-    includes = ["-I" + os.path.join(sources, p) for p in ("Filters/Core", "Filters/Core/Testing", "Rendering/Core")]
-    flags = ["-O3", "-DNDEBUG", "-std=c++17", "-fopenmp-simd", "-march=native", "-pthread"]
-    objects, jobs = [], []
-    for source in core + render:
-        obj = os.path.join(out, os.path.relpath(source, sources).replace("/", "_") + ".o")
-        jobs.append(subprocess.Popen(["g++", *flags, *includes, "-c", source, "-o", obj]))
-        objects.append(obj)
-        if len(jobs) >= max(1, len(os.sched_getaffinity(0))):
-            if jobs.pop(0).wait() != 0:
-                raise RuntimeError(f"compiling {sources} failed")
-    if any(job.wait() != 0 for job in jobs):
-        raise RuntimeError(f"compiling {sources} failed")
-    binary = os.path.join(out, "BenchRegularPath")
-    subprocess.run(
-        ["g++", *flags, *includes, os.path.join(HERE, "BenchRegularPath.cxx"), *objects, "-o", binary], check=True
-    )
-    return binary
-
-
 def regular_entry(config, folder):
-    before_src, after_src = os.path.join(folder, "before"), ROOT
-    os.makedirs(before_src)
-    archive = subprocess.run(
-        ["git", "-C", ROOT, "archive", BASE, "Filters/Core", "Rendering/Core"], check=True, capture_output=True
-    ).stdout
-    subprocess.run(["tar", "-x", "-C", before_src], input=archive, check=True)
+    before_src, after_src = bu.cores_of(BASE, os.path.join(folder, "before")), ROOT
     binaries = {}
+    main = os.path.join(HERE, "BenchRegularPath.cxx")
     for name, src in (("before", before_src), ("after", after_src)):
         out = os.path.join(folder, "build_" + name)
         os.makedirs(out)
-        binaries[name] = compile_bench(src, out)
+        binaries[name] = bu.compile_against_cores(src, main, out, extra_includes=["Filters/Core/Testing"])
     r = config["regular"]
     args = [str(r["level"]), str(r["points"]), str(r["image"][0]), str(r["image"][1]), "1"]
     runs = {"before": [], "after": []}

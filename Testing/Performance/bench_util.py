@@ -4,6 +4,7 @@ Each measured case runs in its own child process (run_case) so that its peak res
 own and not the maximum of everything run before it.
 """
 
+import hashlib
 import json
 import math
 import os
@@ -203,6 +204,66 @@ def image_errors(image, reference):
     # A bit-identical pair has no finite PSNR: JSON gets a large finite stand-in, flagged.
     psnr = 20.0 * math.log10(255.0 / rms) if rms > 0 else 999.0
     return {"max_abs": float(np.abs(diff).max()), "rms": rms, "psnr_db": psnr, "identical": rms == 0}
+
+
+CORE_FOLDERS = ("Filters/Core", "Rendering/Core")
+BENCH_FLAGS = ["-O3", "-DNDEBUG", "-std=c++17", "-fopenmp-simd", "-march=native", "-pthread"]
+
+
+def cores_of(commit, folder):
+    """Filters/Core and Rendering/Core of `commit`, extracted into `folder` (made here)."""
+    os.makedirs(folder)
+    archive = subprocess.run(
+        ["git", "-C", ROOT, "archive", commit, *CORE_FOLDERS], check=True, capture_output=True
+    ).stdout
+    subprocess.run(["tar", "-x", "-C", folder], input=archive, check=True)
+    return folder
+
+
+def compile_against_cores(sources, main, out, extra_includes=()):
+    """The program `main` linked against the cores of the tree `sources` (every .cxx of
+    CORE_FOLDERS), all with BENCH_FLAGS, as out/<main's name>. A core object is kept in
+    SPARSEGRID_BUILD_DIR/bench_objects under a hash of the flags, its source and the cores' headers,
+    so a tree compiled once (this one, or an old commit's) is not compiled again by the next
+    benchmark or run. `extra_includes` (folders of `sources`) are for `main` only."""
+    folders = [os.path.join(sources, f) for f in CORE_FOLDERS]
+    includes = ["-I" + f for f in folders]
+    headers = hashlib.sha256(" ".join(BENCH_FLAGS).encode())
+    for folder in folders:
+        for name in sorted(os.listdir(folder)):
+            if name.endswith(".h"):
+                with open(os.path.join(folder, name), "rb") as f:
+                    headers.update(name.encode() + b"\0" + f.read())
+    cache = os.path.join(os.environ.get("SPARSEGRID_BUILD_DIR") or out, "bench_objects")
+    os.makedirs(cache, exist_ok=True)
+    objects, jobs = [], []
+    for folder in folders:
+        for name in sorted(f for f in os.listdir(folder) if f.endswith(".cxx")):
+            source = os.path.join(folder, name)
+            key = headers.copy()
+            with open(source, "rb") as f:
+                key.update(f.read())
+            obj = os.path.join(cache, f"{name[:-4]}-{key.hexdigest()[:20]}.o")
+            objects.append(obj)
+            if os.path.exists(obj):
+                continue
+            # Written under a name of its own, then renamed: a concurrent run sees all or nothing.
+            part = f"{obj}.{os.getpid()}.part"
+            jobs.append((subprocess.Popen(["g++", *BENCH_FLAGS, *includes, "-c", source, "-o", part]), part, obj))
+            while len(jobs) >= max(1, len(os.sched_getaffinity(0))):
+                finish_compile(*jobs.pop(0), sources)
+    for job in jobs:
+        finish_compile(*job, sources)
+    binary = os.path.join(out, os.path.splitext(os.path.basename(main))[0])
+    more = ["-I" + os.path.join(sources, p) for p in extra_includes]
+    subprocess.run(["g++", *BENCH_FLAGS, *includes, *more, main, *objects, "-o", binary], check=True)
+    return binary
+
+
+def finish_compile(job, part, obj, sources):
+    if job.wait() != 0:
+        raise RuntimeError(f"compiling the cores of {sources} failed")
+    os.replace(part, obj)
 
 
 def run_case(script, case, timeout=1800, env=None):

@@ -200,33 +200,6 @@ def walker_arguments(level, image, step_cells, tables):
     return args
 
 
-def compile_bench(sources, out):
-    """BenchWalker against the cores in `sources` (a tree with Filters/Core and Rendering/Core)."""
-    files = [
-        os.path.join(sources, folder, f)
-        for folder in ("Filters/Core", "Rendering/Core")
-        for f in sorted(os.listdir(os.path.join(sources, folder)))
-        if f.endswith(".cxx")
-    ]
-    includes = ["-I" + os.path.join(sources, p) for p in ("Filters/Core", "Rendering/Core")]
-    flags = ["-O3", "-DNDEBUG", "-std=c++17", "-fopenmp-simd", "-march=native", "-pthread"]
-    objects, jobs = [], []
-    for source in files:
-        obj = os.path.join(out, os.path.relpath(source, sources).replace("/", "_") + ".o")
-        jobs.append(subprocess.Popen(["g++", *flags, *includes, "-c", source, "-o", obj]))
-        objects.append(obj)
-        if len(jobs) >= max(1, len(os.sched_getaffinity(0))):
-            if jobs.pop(0).wait() != 0:
-                raise RuntimeError(f"compiling {sources} failed")
-    if any(job.wait() != 0 for job in jobs):
-        raise RuntimeError(f"compiling {sources} failed")
-    binary = os.path.join(out, "BenchWalker")
-    subprocess.run(
-        ["g++", *flags, *includes, os.path.join(HERE, "BenchWalker.cxx"), *objects, "-o", binary], check=True
-    )
-    return binary
-
-
 def uncommitted_cores():
     """This tree's uncommitted changes to the cores (what "after" measures beyond its commit)."""
     result = subprocess.run(
@@ -236,16 +209,6 @@ def uncommitted_cores():
     )
     paths = [line[3:].split(" -> ")[-1] for line in result.stdout.splitlines()]
     return [p for p in paths if os.path.dirname(p) in ("Filters/Core", "Rendering/Core")]  # the compiled ones
-
-
-def cores_of(commit, folder):
-    """Filters/Core and Rendering/Core of `commit`, extracted into `folder`."""
-    os.makedirs(folder)
-    archive = subprocess.run(
-        ["git", "-C", ROOT, "archive", commit, "Filters/Core", "Rendering/Core"], check=True, capture_output=True
-    ).stdout
-    subprocess.run(["tar", "-x", "-C", folder], input=archive, check=True)
-    return folder
 
 
 def build_summary(results, tf):
@@ -268,14 +231,14 @@ def build_summary(results, tf):
 def walker_entry(config, folder, after=None):
     """`after`: a commit whose cores are "after" (default: this working tree's)."""
     sources = {
-        "before": cores_of(BASE, os.path.join(folder, "before")),
-        "after": ROOT if after is None else cores_of(after, os.path.join(folder, "after")),
+        "before": bu.cores_of(BASE, os.path.join(folder, "before")),
+        "after": ROOT if after is None else bu.cores_of(after, os.path.join(folder, "after")),
     }
     binaries = {}
     for name, src in sources.items():
         out = os.path.join(folder, "build_" + name)
         os.makedirs(out)
-        binaries[name] = compile_bench(src, out)
+        binaries[name] = bu.compile_against_cores(src, os.path.join(HERE, "BenchWalker.cxx"), out)
     step_cells = config["step_cells"]
     frames = []
     for level, image in config["frames"]:
