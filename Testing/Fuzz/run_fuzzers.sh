@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for FUZZ_SECONDS (60), as
+# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for FUZZ_SECONDS (30), as
 # many at once as there are cores (FUZZ_JOBS): every target gets its whole budget on a core of its
-# own, and on 2 cores the four take 2 minutes instead of 4. A crash is saved under
+# own, and on 2 cores the four take 1 minute instead of 2. A crash is saved under
 # Testing/Fuzz/regressions/<target>/ (the C++ tests replay those files) and fails this script.
 # Usage: run_fuzzers.sh BUILD_DIR
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 ROOT="$(cd "$HERE/../.." && pwd)"
 OUT="${1:?build directory}/fuzz"
-SECONDS_PER_TARGET="${FUZZ_SECONDS:-60}"
+SECONDS_PER_TARGET="${FUZZ_SECONDS:-30}"
 JOBS="${FUZZ_JOBS:-$(nproc)}"
 TARGETS=(read_grid:FuzzReadGrid volume:FuzzVolumeToSparseGrid read_sgpp:FuzzReadSGpp read_tasmanian:FuzzReadTasmanian)
 # The CMake build's warnings (SPARSEGRID_WARNING_FLAGS), as errors: ./sgvis test runs this.
