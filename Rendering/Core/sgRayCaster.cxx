@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sparsegrid
 {
@@ -81,6 +83,33 @@ bool MeetPlane(const Plane& plane, const PixelRay& r, double t0, double t1, doub
     plane.Origin[2] - r.Near[2] };
   t = Dot(plane.Normal, toOrigin) / along;
   return t >= t0 && t <= t1;
+}
+
+/// Bits of x spread to the even positions (x < 2^32): half of a Morton code.
+std::uint64_t SpreadBits(std::uint64_t x)
+{
+  x = (x | (x << 16)) & 0x0000ffff0000ffffull;
+  x = (x | (x << 8)) & 0x00ff00ff00ff00ffull;
+  x = (x | (x << 4)) & 0x0f0f0f0f0f0f0f0full;
+  x = (x | (x << 2)) & 0x3333333333333333ull;
+  return (x | (x << 1)) & 0x5555555555555555ull;
+}
+
+/// Positions into `pixels` sorted by the Morton code of their pixel: consecutive rays are then
+/// neighbours, which read the same coefficients while they are still in the cache. Each pixel is
+/// computed on its own, so the order changes no value.
+void InSpatialOrder(std::vector<std::int64_t>& positions, const std::int64_t* pixels, int width)
+{
+  std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(positions.size());
+  for (std::size_t k = 0; k < positions.size(); ++k)
+  {
+    const auto pixel = static_cast<std::uint64_t>(pixels[positions[k]]);
+    const auto w = static_cast<std::uint64_t>(width);
+    keyed[k] = { SpreadBits(pixel % w) | SpreadBits(pixel / w) << 1, positions[k] };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (std::size_t k = 0; k < positions.size(); ++k)
+    positions[k] = keyed[k].second;
 }
 
 } // namespace
@@ -256,7 +285,10 @@ void RayCaster::Render(const RayCamera& camera, const std::int64_t* pixels, std:
       count, [pixels](std::int64_t k) { return pixels[k]; }, camera.Width, camera.Height, used);
     std::vector<std::vector<std::int64_t>> shares(static_cast<std::size_t>(used));
     for (int t = 0; t < used; ++t)
+    {
       shares[static_cast<std::size_t>(t)] = split.PositionsOf(t);
+      InSpatialOrder(shares[static_cast<std::size_t>(t)], pixels, camera.Width);
+    }
     ParallelFor(used, used, 1,
       [&](std::int64_t first, std::int64_t last)
       {

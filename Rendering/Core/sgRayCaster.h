@@ -13,7 +13,8 @@
  *
  * Output per pixel: premultiplied RGBA (float, 0..1) and the window depth of the first contribution
  * (1 where there is none). Every pixel is computed independently, in a fixed order of operations,
- * so images do not depend on how pixels are split over ranks or threads.
+ * so images do not depend on how pixels are split over ranks or threads, nor on the order a
+ * thread casts its rays in (the Morton order of their pixels, for the cache).
  */
 #ifndef sgRayCaster_h
 #define sgRayCaster_h

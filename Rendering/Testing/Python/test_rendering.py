@@ -226,6 +226,23 @@ def test_thread_count_does_not_change_the_image():
     assert np.array_equal(images[0], images[1]) and np.array_equal(images[0], images[2])
 
 
+@pytest.mark.parametrize("evaluation", ["direct", "incremental"])
+def test_the_order_of_the_pixel_list_does_not_change_a_pixel(evaluation):
+    # The caster casts each thread's rays in an order of its own (neighbours after each other).
+    grid = sparsegrid.scene("galaxy", 6)
+    matrix = camera_matrix(64, 48)
+    table = np.array([[0, 0, 0, 0], [1, 0.5, 0.2, 0.5]])
+    listed = sparsegrid.pixel_order(64, 48)[:1500]
+    shuffled = np.random.default_rng(4).permutation(listed)
+    images = [
+        sparsegrid.render(
+            grid, matrix, 64, 48, pixels=p, tf_table=table, unit_distance=0.1, evaluation=evaluation, threads=2
+        )[0]
+        for p in (listed, shuffled)
+    ]
+    assert np.array_equal(images[0], images[1]) and images[0].any()
+
+
 def test_mapper_errors_are_reported_not_crashes():
     from vtkmodules.vtkCommonDataModel import vtkImageData
 
