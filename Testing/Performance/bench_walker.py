@@ -280,7 +280,7 @@ def walker_entry(config, folder, after=None):
         frames.append(frame)
     return {
         "base": BASE,
-        "after": "working tree" if after is None else after,
+        "after": bu.commit() if after is None else after,  # plus after_uncommitted_core_files
         "after_uncommitted_core_files": uncommitted_cores() if after is None else [],
         "repeat": config["repeat"],
         "threads": 1,
@@ -316,8 +316,7 @@ def plot(report, path):
     walker_ax.axhline(1.0, color="k", lw=0.8)
     walker_ax.set_ylabel("per-ray time after / before")
     w = report["walker"]
-    after = "this tree" if w["after"] == "working tree" else w["after"]
-    walker_ax.set_title(f"cores of {after} against {w['base']} (1 thread)", fontsize=10)
+    walker_ax.set_title(f"cores of {w['after']} against {w['base']} (1 thread)", fontsize=10)
     m = report["machine"]
     fig.suptitle(f"Walker regression ({report['mode']} mode) on {m['cpu']}, {m['usable_cores']} cores", fontsize=11)
     fig.tight_layout()
