@@ -83,8 +83,6 @@ Evaluator::Evaluator(
   , Epsilon(droppedBound)
   , DroppedBound(droppedBound)
 {
-  if (kept.size() != grid.GetLayout().GetSubspaces().size())
-    throw std::invalid_argument("the kept subspaces need one entry per subspace of the grid");
   this->Keep(grid.GetLayout(), kept);
 }
 
@@ -99,8 +97,6 @@ Evaluator::Evaluator(const Evaluator& other, const std::vector<bool>& kept, doub
   , DroppedBound(droppedBound)
   , TreeCoefficients(other.TreeCoefficients)
 {
-  if (kept.size() != this->GridLayout->GetSubspaces().size())
-    throw std::invalid_argument("the kept subspaces need one entry per subspace of the grid");
   this->Keep(*this->GridLayout, kept);
 }
 
@@ -134,6 +130,8 @@ void Evaluator::KeepSlots(const Layout& layout, const std::vector<bool>& kept)
 void Evaluator::Keep(const Layout& layout, const std::vector<bool>& kept)
 {
   const auto& subspaces = layout.GetSubspaces();
+  if (kept.size() != subspaces.size())
+    throw std::invalid_argument("the kept subspaces need one entry per subspace of the grid");
   this->KeptSubspaces = static_cast<int>(std::count(kept.begin(), kept.end(), true));
   if (!layout.IsRegular())
   {

@@ -160,3 +160,17 @@ TEST(Evaluator, TruncationBoundHolds)
   EXPECT_THROW(Evaluator(grid, -1.0), std::invalid_argument);
   EXPECT_THROW(Evaluator(grid, std::nan("")), std::invalid_argument);
 }
+
+TEST(Evaluator, AKeptMaskOfTheWrongLengthIsRefused)
+{
+  const SparseGrid grid = SparseGrid::FromFunction(4, Trig, UnitBounds, false);
+  const std::size_t subspaces = grid.GetLayout().GetSubspaces().size();
+  const Evaluator full(grid);
+  for (std::size_t length : { std::size_t(0), subspaces - 1, subspaces + 1 })
+  {
+    const std::vector<bool> mask(length, true);
+    EXPECT_THROW(Evaluator(grid, mask, 0.0), std::invalid_argument) << length;
+    EXPECT_THROW(Evaluator(full, mask, 0.0), std::invalid_argument) << length;
+  }
+  EXPECT_NO_THROW(Evaluator(full, std::vector<bool>(subspaces, true), 0.0));
+}
