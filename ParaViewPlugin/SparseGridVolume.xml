@@ -107,6 +107,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Fill not-yet-rendered pixels from the rays rendered so far.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SparseGridInteractiveProxy" command="SetInteractiveProxy" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Interactive renders (a camera drag) begin with rays through a coarse full grid of the interpolant's values (257^3 at most, built once per data set): a preview close to the final image, which stays exact.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SparseGridColorByRank" command="SetColorByRank" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Debug: colour each pixel by the server rank that rendered it.</Documentation>
@@ -137,6 +141,7 @@
           <Property name="SparseGridPassTime"/>
           <Property name="SparseGridRaysLimit"/>
           <Property name="SparseGridShowPreview"/>
+          <Property name="SparseGridInteractiveProxy"/>
           <Property name="SparseGridColorByRank"/>
         </ExposedProperties>
       </SubProxy>

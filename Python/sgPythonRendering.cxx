@@ -53,8 +53,9 @@ void BindRendering(py::module_& m)
     modes +
     "step: the sample distance in world units (0: the smallest box side / 256; sgrender.py's "
     "--step counts finest mesh widths instead); slice: the plane of mode slice as (origin, "
-    "normal) (default: through the box's centre, normal to z). evaluation: auto, direct or "
-    "incremental; lod: how eps drops subspaces on the incremental path (blockwise or global); "
+    "normal) (default: through the box's centre, normal to z). evaluation: auto, direct, "
+    "incremental or proxy (previews: trilinear on the level-8 full grid of the interpolant's "
+    "values); lod: how eps drops subspaces on the incremental path (blockwise or global); "
     "skip_empty: jump over blocks that cannot contribute.";
   m.def(
     "render",
@@ -139,7 +140,11 @@ void BindRendering(py::module_& m)
       statistics["samples"] = stats.Samples;
       statistics["seconds"] = stats.Seconds;
       statistics["step"] = caster.GetStepSize();
-      statistics["evaluation"] = caster.IsIncremental() ? "incremental" : "direct";
+      statistics["evaluation"] = caster.UsesProxy() ? "proxy"
+        : caster.IsIncremental()                    ? "incremental"
+                                                    : "direct";
+      if (caster.UsesProxy())
+        statistics["prepare_seconds"] = caster.GetPreparationSeconds();
       if (const BlockTable* blocks = caster.GetBlockTable())
       {
         statistics["block_level"] = blocks->GetBlockLevel();

@@ -3,6 +3,7 @@
 #include "sgCompositing.h"
 #include "sgHash.h"
 #include "sgMemory.h"
+#include "sgPassPlanner.h"
 #include "sgPixelOrder.h"
 #include "sgPreview.h"
 #include "sgRayCaster.h"
@@ -101,40 +102,53 @@ std::int64_t SlotsWanted(vtkIdType raysLimit, const sparsegrid::RayDistribution&
   const std::int64_t all = distribution.GetNumberOfSlots();
   return raysLimit > 0 ? std::min<std::int64_t>(raysLimit, all) : all;
 }
+
+/// The pass planner's agreement over the mapper's ranks.
+class ControllerAgreement : public sparsegrid::RankAgreement
+{
+public:
+  explicit ControllerAgreement(vtkMultiProcessController* controller)
+    : Controller(controller)
+  {
+  }
+  void Maximum(double* values, int count) override
+  {
+    if (!this->Controller || this->Controller->GetNumberOfProcesses() < 2)
+      return;
+    std::vector<double> mine(values, values + count);
+    this->Controller->AllReduce(mine.data(), values, count, vtkCommunicator::MAX_OP);
+  }
+
+private:
+  vtkMultiProcessController* Controller;
+};
 } // namespace
 
 struct vtkSparseGridRayCastMapper::Internals
 {
   std::vector<sparsegrid::IsoSurface> Surfaces;
   std::string Key;
-  std::unique_ptr<sparsegrid::RayCaster> Caster;
-  std::string DataKey; ///< the grid the Caster's level-of-detail table was built for
+  std::unique_ptr<sparsegrid::RayCaster> Caster;      ///< the exact rays
+  std::unique_ptr<sparsegrid::RayCaster> ProxyCaster; ///< interactive previews (null: none)
+  std::string DataKey; ///< the grid the casters' table and proxy were built for
   std::shared_ptr<const sparsegrid::PixelOrder> Order;
   std::unique_ptr<sparsegrid::RayDistribution> Distribution;
   sparsegrid::Selection Choice = sparsegrid::DefaultSelection;
-  std::int64_t SlotsDone = 0;
-  int Passes = 0;
-  std::atomic<bool> Interrupted{ false };
+  sparsegrid::PassPlanner Planner;
   int Width = 0, Height = 0;
   sparsegrid::RayCamera Camera;
   std::vector<float> DepthLimit;
   std::vector<unsigned char>
     RayEnds; ///< how each pixel's ray ends (sparsegrid::RayEnd), for previews
   std::vector<unsigned char> Image; // premultiplied RGBA8 of the rendered pixels (rank 0, or own)
-  std::vector<unsigned char> Shown; // rank 0: what was last drawn (straight RGBA8)
-  std::uint64_t LocalFrameHash = 0; // local mode: this rank's geometry last merged
+  std::vector<unsigned char> ProxyImage;  // ... of the proxy's rays
+  std::vector<unsigned char> Shown;       // rank 0: what was last drawn (straight RGBA8)
+  std::uint64_t LocalFrameHash = 0;       // local mode: this rank's geometry last merged
   std::vector<std::uint64_t> MergedFrame; // local mode: every rank's nearest geometry
   sparsegrid::RayStatistics Stats;
   std::vector<double> RankStats; // rank 0: rays, samples, seconds per rank
   double GatherSeconds = 0.0, DisplaySeconds = 0.0;
-  // Budgeted passes: this rank's seconds per slot over every slot it cast since the restart (the
-  // first rays of the order spread over the image, so their mean is typical; one short pass's
-  // mean is not), and gather-and-display seconds of its last pass.
-  double OwnSecondsPerSlot = 0.0, OwnOverhead = 0.0;
-  double CastSeconds = 0.0;
-  std::int64_t SlotsCast = 0;
-  double LastBudget = 0.0;
-  std::int64_t LastPassSlots = 0;
+  double OwnOverhead = 0.0; ///< this rank's gather-and-display seconds of its last pass
 };
 
 /// What one Render() works with: read from the renderer and the volume, merged over the ranks.
@@ -153,25 +167,7 @@ struct vtkSparseGridRayCastMapper::Pass
   sparsegrid::PackedFrame Geometry; ///< local: this rank's geometry as fragments
   std::vector<std::int32_t> Pixels; ///< this rank's new (pixel, RGBA8) pairs
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
-  double Budget = 0.0;         ///< seconds this pass may take (0: no limit)
-  double Elapsed = 0.0;        ///< budgeted: the slowest rank's seconds so far, when agreed
-  bool Timed = false;          ///< budgeted: SecondsPerSlot holds this sequence's speed
-  double SecondsPerSlot = 0.0; ///< budgeted: the slowest rank's, agreed
-  double Overhead = 0.0;       ///< budgeted: the slowest rank's gather and display, last pass
-  std::int64_t Slots = 0;      ///< cast in this pass
 };
-
-namespace
-{
-/// Slots the first pass after a restart casts to time the rays before it fills its budget: the
-/// first slots of the order spread over the whole image, so their cost is representative.
-constexpr std::int64_t ProbeSlots = 32;
-/// A pass allowed more seconds than this, or without a time limit (a still render, RaysPerPass),
-/// reports its progress while it casts; an interactive pass is too short to show any.
-constexpr double ProgressPassSeconds = 1.0;
-/// ... in steps of about this fraction of the image: the progress bar's resolution (1%).
-constexpr std::int64_t ProgressSteps = 100;
-} // namespace
 
 //------------------------------------------------------------------------------
 vtkSparseGridRayCastMapper::vtkSparseGridRayCastMapper()
@@ -217,6 +213,7 @@ void vtkSparseGridRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PassTime: " << this->PassTime << "\n";
   os << indent << "MaximumPassTime: " << this->MaximumPassTime << "\n";
   os << indent << "RaysLimit: " << this->RaysLimit << "\n";
+  os << indent << "InteractiveProxy: " << this->InteractiveProxy << "\n";
   os << indent << "ShowPreview: " << this->ShowPreview << "\n";
   os << indent << "ColorByRank: " << this->ColorByRank << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
@@ -310,40 +307,43 @@ double vtkSparseGridRayCastMapper::GetFractionDone()
   if (!in.Order || !in.Distribution)
     return 0.0;
   const std::int64_t total = in.Order->GetNumberOfPixels();
-  const std::int64_t done = std::min(total, in.SlotsDone * in.Distribution->GetNumberOfParts());
+  const std::int64_t done = std::min(total,
+    in.Planner.GetSlotsDone(sparsegrid::RayLayer::Exact) * in.Distribution->GetNumberOfParts());
   return static_cast<double>(done) / static_cast<double>(total);
 }
 
 //------------------------------------------------------------------------------
 double vtkSparseGridRayCastMapper::GetLastPassBudget()
 {
-  return this->Internal->LastBudget;
+  return this->Internal->Planner.GetLastBudget();
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkSparseGridRayCastMapper::GetLastPassRays()
 {
-  return static_cast<vtkIdType>(this->Internal->LastPassSlots);
+  return static_cast<vtkIdType>(this->Internal->Planner.GetLastPassSlots());
 }
 
 //------------------------------------------------------------------------------
 int vtkSparseGridRayCastMapper::GetNumberOfPassesDone()
 {
-  return this->Internal->Passes;
+  return this->Internal->Planner.GetPasses();
 }
 
 //------------------------------------------------------------------------------
 bool vtkSparseGridRayCastMapper::IsRefining()
 {
-  const Internals& in = *this->Internal;
-  return in.Caster && in.Distribution && !in.Interrupted &&
-    in.SlotsDone < SlotsWanted(this->RaysLimit, *in.Distribution);
+  Internals& in = *this->Internal;
+  if (!in.Caster || !in.Distribution)
+    return false;
+  in.Planner.SetSlotsWanted(SlotsWanted(this->RaysLimit, *in.Distribution));
+  return in.Planner.IsRefining();
 }
 
 //------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::Interrupt()
 {
-  this->Internal->Interrupted = true;
+  this->Internal->Planner.Interrupt();
 }
 
 //------------------------------------------------------------------------------
@@ -521,6 +521,7 @@ bool vtkSparseGridRayCastMapper::OnAllRanks(const std::function<void()>& step)
   // The next Render() starts afresh.
   this->Internal->Key.clear();
   this->Internal->Caster.reset();
+  this->Internal->ProxyCaster.reset();
   return false;
 }
 
@@ -607,9 +608,10 @@ std::string vtkSparseGridRayCastMapper::RestartKey(const Pass& pass)
     key << v << ' ';
   key << pass.Width << ' ' << pass.Height << ' ' << this->RenderMode << ' ' << this->SampleDistance
       << ' ' << this->Epsilon << ' ' << this->Evaluation << ' ' << this->LevelOfDetail << ' '
-      << this->SkipEmptySpace << ' ' << this->XRayScale << ' ' << s.Transfer.Min << ' '
-      << s.Transfer.Max << ' ' << s.Transfer.UnitDistance << ' ' << s.Shade << ' ' << s.Ambient
-      << ' ' << s.Diffuse << ' ' << s.Specular << ' ' << s.SpecularPower << ' ' << pass.Ranks << ' '
+      << this->SkipEmptySpace << ' ' << this->XRayScale << ' ' << this->InteractiveProxy << ' '
+      << this->ShowPreview << ' ' << s.Transfer.Min << ' ' << s.Transfer.Max << ' '
+      << s.Transfer.UnitDistance << ' ' << s.Shade << ' ' << s.Ambient << ' ' << s.Diffuse << ' '
+      << s.Specular << ' ' << s.SpecularPower << ' ' << pass.Ranks << ' '
       << (this->Selection ? this->Selection : "") << ' ' << pass.Grid->GetCoefficients() << ' '
       << pass.Input->GetMTime() << ' ';
   for (const auto& e : s.Transfer.Table)
@@ -643,8 +645,22 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
   data << grid.GetCoefficients() << ' ' << pass.Input->GetMTime();
   sparsegrid::RayPreparation prepared;
   if (in.Caster && in.DataKey == data.str())
+  {
     prepared = in.Caster->GetPreparation();
+    if (in.ProxyCaster)
+      prepared.Proxy = in.ProxyCaster->GetPreparation().Proxy;
+  }
   in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, pass.Settings, prepared);
+  // Interactive passes begin with the proxy's rays, which only previews show.
+  const bool proxy = this->InteractiveProxy && this->ShowPreview && this->RenderMode != SLICE;
+  in.ProxyCaster.reset();
+  if (proxy)
+  {
+    sparsegrid::RenderSettings preview = pass.Settings;
+    preview.Evaluation = sparsegrid::EvaluationMethod::Proxy;
+    in.ProxyCaster =
+      std::make_unique<sparsegrid::RayCaster>(grid, preview, in.Caster->GetPreparation());
+  }
   in.DataKey = data.str();
   // The assignment depends only on size, ranks and selection: camera changes keep it.
   const sparsegrid::Selection selection =
@@ -659,11 +675,7 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
   }
   in.RayEnds = sparsegrid::RayEnds(pass.Camera, grid.GetBounds(), pass.DepthLimit.data(),
     this->RenderMode == SLICE ? &pass.Settings.Slice : nullptr);
-  in.SlotsDone = 0;
-  in.CastSeconds = 0.0;
-  in.SlotsCast = 0;
-  in.Passes = 0;
-  in.Interrupted = false;
+  in.Planner.Restart(in.Distribution->GetNumberOfSlots(), proxy);
   in.Width = pass.Width;
   in.Height = pass.Height;
   in.Camera = pass.Camera;
@@ -671,116 +683,40 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
   in.Stats = sparsegrid::RayStatistics();
   in.GatherSeconds = in.DisplaySeconds = 0.0;
   in.Image.assign(4 * static_cast<std::size_t>(pass.Width) * pass.Height, 0);
+  in.ProxyImage.assign(proxy ? in.Image.size() : 0, 0);
   in.Key = std::move(key);
 }
 
 //------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::AgreeOnBudget(vtkVolume* volume, Pass& pass)
+double vtkSparseGridRayCastMapper::PassBudget(vtkVolume* volume)
 {
-  Internals& in = *this->Internal;
-  const bool more =
-    !in.Interrupted && in.SlotsDone < SlotsWanted(this->RaysLimit, *in.Distribution);
-  pass.Budget = 0.0;
-  if (this->RaysPerPass > 0 || this->PassTime < 0.0 || !more)
-    return;
-  pass.Budget = this->PassTime > 0.0 ? this->PassTime : volume->GetAllocatedRenderTime();
+  // Whether a pass has a limit follows from settings alike on every rank.
+  if (this->RaysPerPass > 0 || this->PassTime < 0.0)
+    return 0.0;
+  double budget = this->PassTime > 0.0 ? this->PassTime : volume->GetAllocatedRenderTime();
   if (this->PassTime == 0.0 && this->MaximumPassTime > 0.0)
-    pass.Budget = std::min(pass.Budget, this->MaximumPassTime);
-  pass.Timed = in.Passes > 0;
-  // The smallest budget, the slowest rank's speed and overhead of the last pass (the speed is
-  // not used in the first pass after a restart: it times its own rays).
-  double mine[3] = { -pass.Budget, in.OwnSecondsPerSlot, in.OwnOverhead }, all[3];
-  std::copy(mine, mine + 3, all);
-  if (pass.Ranks > 1)
-    this->Controller->AllReduce(mine, all, 3, vtkCommunicator::MAX_OP);
-  pass.Budget = -all[0];
-  pass.SecondsPerSlot = all[1];
-  pass.Overhead = all[2];
+    budget = std::min(budget, this->MaximumPassTime);
+  return std::max(budget, 1e-6);
 }
 
 //------------------------------------------------------------------------------
-std::int64_t vtkSparseGridRayCastMapper::SlotsToCast(const Pass& pass)
+void vtkSparseGridRayCastMapper::CastSlots(
+  Pass& pass, sparsegrid::RayLayer layer, std::int64_t first, std::int64_t slots)
 {
+  // This rank's rays in these slots, found in time proportional to their number.
   Internals& in = *this->Internal;
-  const std::int64_t wanted = SlotsWanted(this->RaysLimit, *in.Distribution);
-  const std::int64_t remaining =
-    in.Interrupted ? 0 : std::max<std::int64_t>(0, wanted - in.SlotsDone);
-  if (this->RaysPerPass > 0)
-    return std::min<std::int64_t>(this->RaysPerPass, remaining);
-  if (pass.Budget <= 0.0 || remaining == 0)
-    return remaining;
-  if (!pass.Timed)
-    return std::min(remaining, ProbeSlots);
-  double left = pass.Budget - pass.Elapsed - pass.Overhead;
-  if (pass.Slots == 0)
-  {
-    // A pass after the first casts for at least half its budget: where drawing the frame takes
-    // longer than the budget, passes would otherwise add one slot each and never finish.
-    left = std::max(left, 0.5 * pass.Budget);
-  }
-  if (!(pass.SecondsPerSlot > 0.0) || left >= static_cast<double>(remaining) * pass.SecondsPerSlot)
-    return remaining;
-  // Every pass adds at least one slot; the rest of a timed first pass may add none.
-  const auto fit = static_cast<std::int64_t>(std::max(0.0, left / pass.SecondsPerSlot));
-  return pass.Slots == 0 ? std::max<std::int64_t>(1, fit) : fit;
-}
-
-//------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::CastSlots(Pass& pass, std::int64_t slots)
-{
-  // A long pass casts its slots in steps and reports the fraction done after each (from this,
-  // the calling thread); which rays it casts, and so the image, does not depend on the steps.
-  const bool reports = pass.Budget <= 0.0 || pass.Budget > ProgressPassSeconds;
-  const std::int64_t step = reports
-    ? std::max<std::int64_t>(1, this->Internal->Distribution->GetNumberOfSlots() / ProgressSteps)
-    : std::max<std::int64_t>(1, slots);
-  std::int64_t cast = 0;
-  do
-  {
-    const std::int64_t chunk = std::min(step, slots - cast);
-    this->CastChunk(pass, chunk);
-    cast += chunk;
-    if (cast < slots)
-      this->UpdateProgress(this->GetFractionDone());
-  } while (cast < slots);
-}
-
-//------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::CastChunk(Pass& pass, std::int64_t slots)
-{
-  // This rank's rays in the next slots, found in time proportional to their number.
-  Internals& in = *this->Internal;
-  const auto start = std::chrono::steady_clock::now();
-  const std::vector<std::int64_t> rays =
-    in.Distribution->PixelsOf(pass.Rank, in.SlotsDone, in.SlotsDone + slots);
+  const std::vector<std::int64_t> rays = in.Distribution->PixelsOf(pass.Rank, first, first + slots);
   const std::int64_t count = static_cast<std::int64_t>(rays.size());
   std::vector<float> rgba(4 * static_cast<std::size_t>(count));
   std::vector<float> depth(static_cast<std::size_t>(count));
-  in.Caster->Render(in.Camera, rays.data(), count, rgba.data(), depth.data(), in.DepthLimit.data(),
-    this->NumberOfThreads, in.Stats);
+  // The statistics count the exact rays: the proxy's are previews.
+  sparsegrid::RayStatistics previewStats;
+  const bool exact = layer == sparsegrid::RayLayer::Exact;
+  (exact ? *in.Caster : *in.ProxyCaster)
+    .Render(in.Camera, rays.data(), count, rgba.data(), depth.data(), in.DepthLimit.data(),
+      this->NumberOfThreads, exact ? in.Stats : previewStats);
   const std::vector<std::int32_t> pixels = sparsegrid::PackPixels(rays.data(), count, rgba.data());
   pass.Pixels.insert(pass.Pixels.end(), pixels.begin(), pixels.end());
-  in.SlotsDone += slots;
-  pass.Slots += slots;
-  in.CastSeconds += SecondsSince(start);
-  in.SlotsCast += slots;
-  // A pass that casts nothing (its rays limit reached) keeps the speed: an unknown speed would
-  // make the next pass cast the whole rest of the image at once.
-  if (in.SlotsCast > 0)
-    in.OwnSecondsPerSlot = in.CastSeconds / static_cast<double>(in.SlotsCast);
-}
-
-//------------------------------------------------------------------------------
-void vtkSparseGridRayCastMapper::AgreeOnSpeed(Pass& pass)
-{
-  const Internals& in = *this->Internal;
-  double mine[2] = { in.OwnSecondsPerSlot, SecondsSince(pass.Start) },
-         all[2] = { mine[0], mine[1] };
-  if (pass.Ranks > 1)
-    this->Controller->AllReduce(mine, all, 2, vtkCommunicator::MAX_OP);
-  pass.SecondsPerSlot = all[0];
-  pass.Elapsed = all[1];
-  pass.Timed = true;
 }
 
 //------------------------------------------------------------------------------
@@ -828,7 +764,8 @@ bool vtkSparseGridRayCastMapper::GatherPixels(Pass& pass)
   // Local compositing: every rank interpolates its pixels between all ranks' rays, so until the
   // image is complete every rank receives every new pixel.
   const bool local = this->CompositeMode == LOCAL_PIXELS;
-  const bool complete = in.SlotsDone * pass.Ranks >= in.Order->GetNumberOfPixels();
+  const bool complete = in.Planner.GetSlotsDone(sparsegrid::RayLayer::Exact) * pass.Ranks >=
+    in.Order->GetNumberOfPixels();
   std::vector<std::int32_t> received;
   if (pass.Ranks == 1 || (local && complete))
     received = std::move(pass.Pixels);
@@ -837,13 +774,14 @@ bool vtkSparseGridRayCastMapper::GatherPixels(Pass& pass)
   in.GatherSeconds += SecondsSince(start);
   const bool displays = this->CompositeMode == LOCAL_PIXELS || pass.Rank == 0;
   if (displays)
-    sparsegrid::UnpackPixels(received.data(), received.size() / 2, in.Image);
+    sparsegrid::UnpackPixels(received.data(), received.size() / 2,
+      in.Planner.GetLastPassLayer() == sparsegrid::RayLayer::Proxy ? in.ProxyImage : in.Image);
   return displays;
 }
 
 //------------------------------------------------------------------------------
 std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
-  std::int64_t rendered, std::vector<std::int64_t>& sources)
+  const std::vector<unsigned char>& rays, std::int64_t rendered, std::vector<std::int64_t>& sources)
 {
   // The premultiplied RGBA8 of every pixel after the first `rendered` rays (all of them known
   // on this rank), each pixel its own source, or -1 where no ray has ended as its own yet.
@@ -855,7 +793,7 @@ std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
     known[static_cast<std::size_t>(order[x])] = 1;
   std::vector<float> values(4 * pixels), filled(4 * pixels, 0.0f);
   for (std::size_t k = 0; k < values.size(); ++k)
-    values[k] = in.Image[k] / 255.0f;
+    values[k] = rays[k] / 255.0f;
   // Rays that miss the volume are transparent: nothing to interpolate, the frame shows there.
   const std::vector<unsigned char> valid =
     sparsegrid::Reconstruct(in.Width, in.Height, 4, values.data(), known.data(), in.RayEnds.data(),
@@ -882,13 +820,28 @@ void vtkSparseGridRayCastMapper::Display(Pass& pass)
   Internals& in = *this->Internal;
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t pixels = in.Order->GetNumberOfPixels();
-  const std::int64_t rendered = std::min(pixels, in.SlotsDone * pass.Ranks);
+  const std::int64_t rendered =
+    std::min(pixels, in.Planner.GetSlotsDone(sparsegrid::RayLayer::Exact) * pass.Ranks);
   std::vector<std::int64_t> sources;
   std::vector<unsigned char> interpolated;
-  if (this->ShowPreview && !this->ColorByRank && rendered < pixels)
+  if (this->ShowPreview && !this->ColorByRank && rendered < pixels &&
+    in.Planner.GetPreviewLayer() == sparsegrid::RayLayer::Proxy)
+  {
+    // The proxy's rays interpolated, and the exact rays cast so far in their place.
+    const std::int64_t previewed =
+      std::min(pixels, in.Planner.GetSlotsDone(sparsegrid::RayLayer::Proxy) * pass.Ranks);
+    interpolated = this->InterpolatedPreview(in.ProxyImage, previewed, sources);
+    for (std::int64_t x = 0; x < rendered; ++x)
+    {
+      const auto pixel = static_cast<std::size_t>(in.Order->PixelAt(x));
+      std::copy_n(&in.Image[4 * pixel], 4, &interpolated[4 * pixel]);
+      sources[pixel] = static_cast<std::int64_t>(pixel);
+    }
+  }
+  else if (this->ShowPreview && !this->ColorByRank && rendered < pixels)
   {
     // Every pixel shows itself, interpolated between rendered rays that end as its own does.
-    interpolated = this->InterpolatedPreview(rendered, sources);
+    interpolated = this->InterpolatedPreview(in.Image, rendered, sources);
   }
   else if (this->ShowPreview || rendered == pixels)
   {
@@ -951,20 +904,20 @@ void vtkSparseGridRayCastMapper::Render(vtkRenderer* renderer, vtkVolume* volume
     this->MergeGeometry(pass);
   if (!this->OnAllRanks([&] { this->RestartIfChanged(pass); }))
     return;
-  // A budgeted pass after a restart first times a few rays; the ranks then agree on the rest.
+  // The planner decides the pass's layer and slots, with every rank alike.
   Internals& in = *this->Internal;
-  this->AgreeOnBudget(volume, pass);
-  if (!this->OnAllRanks([&] { this->CastSlots(pass, this->SlotsToCast(pass)); }))
+  sparsegrid::PassRequest request;
+  request.Budget = this->PassBudget(volume);
+  request.SlotsPerPass = this->RaysPerPass;
+  request.Spent = SecondsSince(pass.Start);
+  request.Overhead = in.OwnOverhead;
+  in.Planner.SetSlotsWanted(SlotsWanted(this->RaysLimit, *in.Distribution));
+  ControllerAgreement ranks(this->Controller);
+  auto cast = [&](sparsegrid::RayLayer layer, std::int64_t first, std::int64_t slots)
+  { this->CastSlots(pass, layer, first, slots); };
+  auto progress = [this] { this->UpdateProgress(this->GetFractionDone()); };
+  if (!this->OnAllRanks([&] { in.Planner.Pass(request, ranks, cast, progress); }))
     return;
-  if (pass.Budget > 0.0 && !pass.Timed)
-  {
-    this->AgreeOnSpeed(pass);
-    if (!this->OnAllRanks([&] { this->CastSlots(pass, this->SlotsToCast(pass)); }))
-      return;
-  }
-  ++in.Passes;
-  in.LastBudget = pass.Budget;
-  in.LastPassSlots = pass.Slots;
   const auto shown = std::chrono::steady_clock::now();
   const bool displays = this->GatherPixels(pass);
   this->OnAllRanks(

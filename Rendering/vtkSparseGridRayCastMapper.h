@@ -21,7 +21,10 @@
  * rank 0 gathers the new pixels of every rank (index and RGBA8: 8 bytes a pixel) and draws the
  * image, interpolating not-yet-rendered pixels between the rendered ones (sgPreview.h). Calling
  * Render() again continues; any change of camera, property, input, window size or mapper setting
- * restarts. Images and previews are bit-identical for any number of ranks and threads. All ranks
+ * restarts. Interactive passes begin with cheap rays through a coarse proxy of the grid
+ * (InteractiveProxy) that only previews show; what each pass casts is decided by a VTK-free
+ * planner (sgPassPlanner.h). Images and previews are bit-identical for any number of ranks and
+ * threads. All ranks
  * must call Render() the same number of times (the gather is collective).
  *
  * Progress: a pass without a time limit or allowed more than a second (a still render, which
@@ -49,6 +52,7 @@ namespace sparsegrid
 {
 struct Plane;
 struct RenderSettings;
+enum class RayLayer;
 } // namespace sparsegrid
 class vtkRenderWindow;
 class vtkUnsignedCharArray;
@@ -190,6 +194,17 @@ public:
   ///@}
 
   ///@{
+  /// Interactive passes (a budget of at most a second, such as a camera drag's) begin with rays
+  /// through a coarse full grid of the interpolant's values (257^3 at most, about 68 MB, built
+  /// once per data set: sgProxyGrid.h), about ten times cheaper than exact ones; previews show
+  /// them interpolated, the exact rays cast so far in their place. The final image consists of
+  /// exact rays only. Needs ShowPreview; not in SLICE mode. Default: on.
+  vtkSetMacro(InteractiveProxy, bool);
+  vtkGetMacro(InteractiveProxy, bool);
+  vtkBooleanMacro(InteractiveProxy, bool);
+  ///@}
+
+  ///@{
   /// Fill not-yet-rendered pixels from the rays rendered so far (interpolated; with ColorByRank,
   /// the block of the rank whose ray stands in). Default: on.
   vtkSetMacro(ShowPreview, bool);
@@ -266,8 +281,8 @@ public:
   void Interrupt();
 
   ///@{
-  /// Statistics since the last restart. This rank's own, and (on rank 0, after a pass) every
-  /// rank's; load balance = fastest / slowest rank render time.
+  /// Statistics of the exact rays since the last restart. This rank's own, and (on rank 0, after
+  /// a pass) every rank's; load balance = fastest / slowest rank render time.
   vtkIdType GetRays();
   vtkIdType GetSamples();
   double GetRenderSeconds();
@@ -312,6 +327,7 @@ protected:
   double PassTime = 0.0;
   double MaximumPassTime = 0.0;
   vtkIdType RaysLimit = 0;
+  bool InteractiveProxy = true;
   bool ShowPreview = true;
   bool ColorByRank = false;
   int NumberOfThreads = 0;
@@ -341,25 +357,19 @@ private:
   std::string RestartKey(const Pass& pass);
   /// Restarts the progressive sequence when anything that changes the image changed.
   void RestartIfChanged(Pass& pass);
-  /// The time the next pass may take on every rank (a collective when it has a limit).
-  void AgreeOnBudget(vtkVolume* volume, Pass& pass);
-  /// Slots of the next pass: all, RaysPerPass, or as many as the budget left allows.
-  std::int64_t SlotsToCast(const Pass& pass);
-  /// Casts this rank's rays in the next `slots` slots; a long pass in steps, reporting progress.
-  void CastSlots(Pass& pass, std::int64_t slots);
-  /// Casts this rank's rays in the next `slots` slots and times them.
-  void CastChunk(Pass& pass, std::int64_t slots);
-  /// Budgeted passes: the slowest rank's seconds per slot so far in this pass (collective).
-  void AgreeOnSpeed(Pass& pass);
+  /// The time this rank's next pass may take (0: no limit, from settings alike on every rank).
+  double PassBudget(vtkVolume* volume);
+  /// Casts this rank's rays of a layer in slots [first, first + slots).
+  void CastSlots(Pass& pass, sparsegrid::RayLayer layer, std::int64_t first, std::int64_t slots);
   /// Every rank's new (pixel, RGBA8) pairs on rank 0, or on every rank (collective).
   std::vector<std::int32_t> CollectPixels(const std::vector<std::int32_t>& mine, bool everywhere);
   /// Collects the new pixels where they are drawn (collective); true on the ranks that draw.
   bool GatherPixels(Pass& pass);
   /// Draws the rendered and preview pixels into the window.
   void Display(Pass& pass);
-  /// The interpolated preview after `rendered` rays (premultiplied RGBA8) and, per pixel, itself
-  /// as its source or -1 where nothing can stand in for it yet.
-  std::vector<unsigned char> InterpolatedPreview(
+  /// The preview interpolated between the first `rendered` rays of `rays` (premultiplied RGBA8)
+  /// and, per pixel, itself as its source or -1 where nothing can stand in for it yet.
+  std::vector<unsigned char> InterpolatedPreview(const std::vector<unsigned char>& rays,
     std::int64_t rendered, std::vector<std::int64_t>& sources);
   /// The window's RGBA over the renderer's area (zeros when it cannot be read).
   std::vector<float> ReadFrame(vtkRenderWindow* window, int x0, int y0, int width, int height);

@@ -407,6 +407,11 @@ void vtkSparseGridVolumeRepresentation::SetShowPreview(bool show)
   this->Mapper->SetShowPreview(show);
 }
 
+void vtkSparseGridVolumeRepresentation::SetInteractiveProxy(bool proxy)
+{
+  this->Mapper->SetInteractiveProxy(proxy);
+}
+
 void vtkSparseGridVolumeRepresentation::SetColorByRank(bool color)
 {
   this->Mapper->SetColorByRank(color);

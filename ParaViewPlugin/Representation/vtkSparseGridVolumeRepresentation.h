@@ -80,6 +80,7 @@ public:
   void SetPassTime(double seconds);
   void SetRaysLimit(vtkIdType rays);
   void SetShowPreview(bool show);
+  void SetInteractiveProxy(bool proxy);
   void SetColorByRank(bool color);
   void AddIsoSurface(double value, double r, double g, double b, double opacity);
   void RemoveAllIsoSurfaces();

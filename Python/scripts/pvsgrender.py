@@ -84,6 +84,7 @@ def main(argv=None):
     volume.SparseGridLevelOfDetail = LEVELS_OF_DETAIL.index(args.lod)
     volume.SparseGridSkipEmptySpace = int(not args.no_skip)
     volume.SparseGridColorByRank = int(args.color_by_rank)
+    volume.SparseGridInteractiveProxy = int(not args.no_proxy)
     if args.mode == "iso":
         volume.SparseGridIsoSurfaces = [
             v for surface in look.iso_surfaces(lo, hi, start, args.colormap, args.iso) for v in surface

@@ -70,6 +70,7 @@ def main(argv=None):
     mapper.SetSkipEmptySpace(not args.no_skip)
     mapper.SetSelection(args.selection)
     mapper.SetColorByRank(args.color_by_rank)
+    mapper.SetInteractiveProxy(not args.no_proxy)
     mapper.SetNumberOfThreads(args.threads or max(1, (os.cpu_count() or 1) // ranks))
 
     total = args.size[0] * args.size[1]

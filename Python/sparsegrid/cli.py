@@ -137,6 +137,11 @@ def parse(argv):
     parser.add_argument("--threads", type=int, default=0, help="threads per rank (0: cores / ranks)")
     parser.add_argument("--selection", default="default", choices=selection_names())
     parser.add_argument("--color-by-rank", action="store_true", help="colour pixels by the rank that rendered them")
+    parser.add_argument(
+        "--no-proxy",
+        action="store_true",
+        help="passes of a second or less cast exact rays only (default: the coarse proxy's rays first, for previews)",
+    )
     args = parser.parse_args(argv)
     if args.scene is None and args.file is None:
         args.scene = "marschner-lobb"

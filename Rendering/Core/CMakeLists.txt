@@ -7,8 +7,10 @@ add_library(sgrender STATIC
   sgCubic.cxx
   sgLook.cxx
   sgMatrix.cxx
+  sgPassPlanner.cxx
   sgPixelOrder.cxx
   sgPreview.cxx
+  sgProxyGrid.cxx
   sgRayCaster.cxx
   sgRayDistribution.cxx
   sgRayModes.cxx
@@ -23,7 +25,7 @@ target_link_libraries(sgrender PUBLIC SparseGrid::Core)
 set_target_properties(sgrender PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sgrender PRIVATE ${SPARSEGRID_OPTIMIZE_FLAGS} ${SPARSEGRID_WARNING_FLAGS})
 install(TARGETS sgrender EXPORT SparseGridVTK ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES sgBlockEvaluator.h sgBlockTable.h sgCompositing.h sgCubic.h sgLook.h sgMatrix.h sgPixelOrder.h sgPreview.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
+install(FILES sgBlockEvaluator.h sgBlockTable.h sgCompositing.h sgCubic.h sgLook.h sgMatrix.h sgPassPlanner.h sgPixelOrder.h sgPreview.h sgProxyGrid.h sgRayCaster.h sgRayDistribution.h sgRayWalker.h
   sgTransferFunction.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sparsegrid)
 

@@ -123,8 +123,10 @@ EvaluationMethod EvaluationMethodFromName(const std::string& name)
     return EvaluationMethod::Direct;
   if (name == "incremental")
     return EvaluationMethod::Incremental;
+  if (name == "proxy")
+    return EvaluationMethod::Proxy;
   throw std::invalid_argument(
-    "unknown evaluation '" + name + "'; choose auto, direct or incremental");
+    "unknown evaluation '" + name + "'; choose auto, direct, incremental or proxy");
 }
 
 //------------------------------------------------------------------------------
@@ -198,6 +200,7 @@ RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings, Ray
   // Emission-absorption samples at the step: beyond a few finest cells direct evaluation at the
   // samples costs less than walking every crossing (on point sets too: docs/METHOD.md).
   const bool incremental = settings.Mode != RenderMode::Slice &&
+    settings.Evaluation != EvaluationMethod::Proxy &&
     (settings.Evaluation == EvaluationMethod::Incremental ||
       (settings.Evaluation == EvaluationMethod::Automatic &&
         (settings.Mode != RenderMode::EmissionAbsorption ||
@@ -223,6 +226,20 @@ void RayCaster::Prepare(const SparseGrid& grid, bool incremental, const RayPrepa
     kept.Walk = reuse.Walk;
   if (reuse.Blocks && matches(reuse.Blocks->GetTable()))
     kept.Blocks = reuse.Blocks;
+  kept.Proxy = reuse.Proxy;
+  if (s.Evaluation == EvaluationMethod::Proxy && s.Mode != RenderMode::Slice)
+  {
+    // Previews sample the proxy everywhere: no table, no skipping.
+    if (!kept.Proxy)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      kept.Proxy = std::make_shared<const ProxyGrid>(grid);
+      this->PreparationSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    this->Proxy = kept.Proxy;
+    return;
+  }
   std::shared_ptr<const BlockTable> table = kept.Walk ? kept.Walk->GetSharedTable()
     : kept.Blocks                                     ? kept.Blocks->GetSharedTable()
                                                       : nullptr;
@@ -252,7 +269,9 @@ void RayCaster::Prepare(const SparseGrid& grid, bool incremental, const RayPrepa
 //------------------------------------------------------------------------------
 void RayCaster::EvaluatePoints(const double* xyz, std::int64_t count, double* values) const
 {
-  if (this->Blocks)
+  if (this->Proxy)
+    this->Proxy->Evaluate(xyz, count, values);
+  else if (this->Blocks)
     this->Blocks->Evaluate(xyz, count, values);
   else
     this->Eval.Evaluate(xyz, count, values);
@@ -261,7 +280,9 @@ void RayCaster::EvaluatePoints(const double* xyz, std::int64_t count, double* va
 //------------------------------------------------------------------------------
 void RayCaster::GradientPoints(const double* xyz, std::int64_t count, double* gradients) const
 {
-  if (this->Blocks)
+  if (this->Proxy)
+    this->Proxy->Gradient(xyz, count, gradients);
+  else if (this->Blocks)
     this->Blocks->Gradient(xyz, count, gradients);
   else
     this->Eval.Gradient(xyz, count, gradients);

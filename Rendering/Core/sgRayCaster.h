@@ -23,6 +23,7 @@
 #include "sgBlockTable.h"
 #include "sgEvaluator.h"
 #include "sgMatrix.h"
+#include "sgProxyGrid.h"
 #include "sgRayWalker.h"
 #include "sgTransferFunction.h"
 
@@ -91,13 +92,14 @@ const char* RenderModeName(RenderMode mode);
 /// How values along a ray are found.
 enum class EvaluationMethod
 {
-  Automatic,  ///< incremental, except dvr with a step above RayCaster::IncrementalStepLimit
-              ///< finest cells (direct)
-  Direct,     ///< every sample evaluates the subspaces its block keeps (sgBlockEvaluator)
-  Incremental ///< exact cubic pieces between plane crossings (sgRayWalker)
+  Automatic,   ///< incremental, except dvr with a step above RayCaster::IncrementalStepLimit
+               ///< finest cells (direct)
+  Direct,      ///< every sample evaluates the subspaces its block keeps (sgBlockEvaluator)
+  Incremental, ///< exact cubic pieces between plane crossings (sgRayWalker)
+  Proxy        ///< previews: trilinear values of the coarse full grid of sgProxyGrid.h
 };
 
-/// @throws std::invalid_argument listing the valid names: auto, direct, incremental.
+/// @throws std::invalid_argument listing the valid names: auto, direct, incremental, proxy.
 EvaluationMethod EvaluationMethodFromName(const std::string& name);
 
 struct IsoSurface
@@ -151,13 +153,14 @@ struct RayStatistics
 };
 
 /// What a caster prepares from the data alone: its level-of-detail table with the walker's terms
-/// (incremental path) or the blocks' evaluators (direct path). Handed to the caster of the next
-/// frame, so that camera changes rebuild nothing; a caster keeps what it does not use, so switching
-/// paths back and forth builds each once.
+/// (incremental path), the blocks' evaluators (direct path) or the proxy (previews). Handed to the
+/// caster of the next frame, so that camera changes rebuild nothing; a caster keeps what it does
+/// not use, so switching paths back and forth builds each once.
 struct RayPreparation
 {
   std::shared_ptr<const WalkTerms> Walk;
   std::shared_ptr<const BlockEvaluator> Blocks;
+  std::shared_ptr<const ProxyGrid> Proxy;
 };
 
 struct RaySegment;
@@ -181,6 +184,8 @@ public:
 
   double GetStepSize() const { return this->Step; }
   bool IsIncremental() const { return this->Walk != nullptr; }
+  /// Whether the rays sample the proxy (EvaluationMethod::Proxy) rather than the grid.
+  bool UsesProxy() const { return this->Proxy != nullptr; }
   /// The level-of-detail table the rays use (null on a direct path that needs none: no skipping
   /// and no blockwise truncation, or slice mode).
   const BlockTable* GetBlockTable() const
@@ -190,8 +195,8 @@ public:
                       : nullptr;
   }
   const RayPreparation& GetPreparation() const { return this->Prepared; }
-  /// Seconds the constructor spent building the level-of-detail table and the walker's terms or
-  /// the blocks' evaluators (0 when reused or not needed).
+  /// Seconds the constructor spent building the level-of-detail table and the walker's terms, the
+  /// blocks' evaluators or the proxy (0 when reused or not needed).
   double GetPreparationSeconds() const { return this->PreparationSeconds; }
 
   /// Automatic evaluation uses the incremental path for dvr up to this step, in finest cells.
@@ -233,6 +238,7 @@ private:
   TransferFunction StepTransfer;                ///< dvr: opacities per sample of one step
   std::shared_ptr<const WalkTerms> Walk;        ///< incremental path
   std::shared_ptr<const BlockEvaluator> Blocks; ///< direct path with a table
+  std::shared_ptr<const ProxyGrid> Proxy;       ///< previews
   RayPreparation Prepared;
   double PreparationSeconds = 0.0;
 };

@@ -172,12 +172,11 @@ def run_orbit(case):
         controller.Barrier()
         still = []
         while mapper.IsRefining():
-            before = mapper.GetFractionDone()
             start = time.perf_counter()
             window.Render()
             still.append(time.perf_counter() - start)
-            if not mapper.GetFractionDone() > before:  # identical on every rank: all stop together
-                raise RuntimeError(f"budget {budget}: a still pass added no rays ({before} of them done)")
+            if mapper.GetLastPassRays() == 0:  # identical on every rank: all stop together
+                raise RuntimeError(f"budget {budget}: a still pass added no rays ({mapper.GetFractionDone()} done)")
         run = {
             "budget_s": budget,
             "warmup_s": warmup_s,

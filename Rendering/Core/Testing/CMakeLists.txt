@@ -1,8 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-foreach(test_name TestBlockEvaluator TestCompositing TestLook TestPixelOrder TestRayDistribution
-    TestPreview TestRayWalker TestRenderModes)
+foreach(test_name TestBlockEvaluator TestCompositing TestLook TestPassPlanner TestPixelOrder
+    TestProxyGrid TestRayDistribution TestPreview TestRayWalker TestRenderModes)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE SparseGrid::RenderCore GTest::gtest_main)
   target_compile_options(${test_name} PRIVATE ${SPARSEGRID_WARNING_FLAGS})
@@ -10,6 +10,6 @@ foreach(test_name TestBlockEvaluator TestCompositing TestLook TestPixelOrder Tes
     PROPERTIES TIMEOUT 600 LABELS rendering)
 endforeach()
 # Point sets for the walker's tests on adaptive grids.
-foreach(test_name TestBlockEvaluator TestRayWalker)
+foreach(test_name TestBlockEvaluator TestProxyGrid TestRayWalker)
   target_include_directories(${test_name} PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core/Testing")
 endforeach()

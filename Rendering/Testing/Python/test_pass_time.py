@@ -5,7 +5,12 @@ a few rays first; the ranks agree on every pass's rays. Checked without absolute
 pass of a level-14 render costs a few budgets at most in the renderer's own measured per-ray
 time; the previews and the final image do not depend on the budget, the rank count or on how the
 passes were cut; without a pass time the mapper follows the time the renderer allots the volume
-(interactive: a fraction of a second, VTK's still renders: the whole image)."""
+(interactive: a fraction of a second, VTK's still renders: the whole image).
+
+Interactive passes (a second or less) begin with the proxy's rays (SetInteractiveProxy): their
+previews are far closer to the final image than a few exact rays, get closer with every exact ray,
+have no holes, and depend on the rays cast only; the final image is still the exact one. The
+tests of exact-ray budgets turn the proxy off."""
 
 # ctest labels: rendering mpi
 import math
@@ -24,10 +29,11 @@ from sparsegrid.rendering import Scene
 SIZE = (160, 120)
 
 
-def galaxy_scene(level, size=SIZE):
+def galaxy_scene(level, size=SIZE, proxy=False):
     source = scene_source("galaxy", level)
     scene = Scene(source.GetOutputPort(), source.GetOutput(), size, "dvr")
     scene.mapper.SetNumberOfThreads(1)
+    scene.mapper.SetInteractiveProxy(proxy)
     return scene
 
 
@@ -143,9 +149,10 @@ def test_a_maximum_pass_time_caps_what_the_renderer_allots():
 
 
 def test_ranks_agree_on_budgeted_passes(tmp_path):
-    """sgrender.py on 1 and 2 ranks with tiny passes: every preview and the final image equal."""
+    """sgrender.py on 1, 2 and 3 ranks with interactive passes (the proxy's first): every preview
+    and the final image equal."""
     images = {}
-    for ranks, pass_time in ((1, "10"), (2, "0.005")):
+    for ranks, pass_time in ((1, "0.5"), (2, "0.005"), (3, "0.005")):
         prefix = tmp_path / f"r{ranks}"
         command = ["mpiexec", "-n", str(ranks), sys.executable, SGRENDER, "--scene", "galaxy", "--level", "7"]
         command += ["--size", *map(str, SIZE), "--threads", "1", "--previews", "1.5625,6.25", "--out", str(prefix)]
@@ -154,5 +161,50 @@ def test_ranks_agree_on_budgeted_passes(tmp_path):
         assert result.returncode == 0, result.stdout + result.stderr
         names = [f"{prefix}_preview_1.5625.png", f"{prefix}_preview_6.25.png", f"{prefix}_final.png"]
         images[ranks] = [read_png(name) for name in names]
-    for one, two in zip(images[1], images[2]):
-        assert np.array_equal(one, two)
+    for ranks in (2, 3):
+        for one, other in zip(images[1], images[ranks]):
+            assert np.array_equal(one, other), ranks
+
+
+def rms(a, b):
+    return float(np.sqrt(np.mean((a.astype(float) - b.astype(float)) ** 2)))
+
+
+@pytest.fixture(scope="module")
+def proxied_previews():
+    """Level-10 previews after interactive passes: the proxy's layer and the first k exact slots."""
+    stops = (1, 192, 1920, SIZE[0] * SIZE[1] // 2, SIZE[0] * SIZE[1])
+    scene = galaxy_scene(10, proxy=True)
+    scene.mapper.SetPassTime(0.05)
+    previews = [render_until_done(scene, stop) for stop in stops]
+    exact_only = galaxy_scene(10)
+    exact_only.mapper.SetPassTime(0.05)
+    return previews, render_until_done(exact_only, 1)
+
+
+def test_interactive_passes_show_the_proxy_and_refine_to_the_exact_image(proxied_previews):
+    previews, exact_only = proxied_previews
+    final = previews[-1]
+    assert np.array_equal(final, render_until_done(galaxy_scene(10)))  # exact, as without a proxy
+    errors = [rms(preview, final) for preview in previews]
+    # One exact ray interpolated shows one colour; the proxy's layer shows the picture.
+    assert errors[0] < rms(exact_only, final) / 4, (errors[0], rms(exact_only, final))
+    # Every exact ray replaces a proxy pixel by its final value.
+    assert all(later <= earlier for earlier, later in zip(errors, errors[1:])), errors
+    assert errors[-2] < errors[0] and errors[-1] == 0.0
+
+
+def test_proxy_previews_have_no_holes(proxied_previews):
+    previews, _ = proxied_previews
+    shown, final = previews[0].reshape(-1, 4), previews[-1].reshape(-1, 4)
+    covered = final[:, 3] > 25  # where the final image shows the volume
+    assert covered.sum() > 1000
+    assert (shown[covered, 3] > 0).all()
+
+
+def test_proxy_previews_depend_on_the_rays_only(proxied_previews):
+    previews, _ = proxied_previews
+    scene = galaxy_scene(10, proxy=True)
+    scene.mapper.SetPassTime(0.005)  # other passes, the same rays at the stops
+    assert np.array_equal(render_until_done(scene, 192), previews[1])
+    assert np.array_equal(render_until_done(scene, 1920), previews[2])

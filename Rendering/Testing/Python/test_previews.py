@@ -37,6 +37,7 @@ COMMON = [
     "1",
     "--previews",
     ",".join(map(str, PERCENTS)),
+    "--no-proxy",  # the previews of exact rays, whose rule is checked here
 ]
 
 
