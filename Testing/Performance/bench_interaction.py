@@ -3,8 +3,9 @@
 
 The galaxy scene's camera turns in steps of 10 degrees azimuth; every step renders once with the
 project's mapper sized in time (vtkSparseGridRayCastMapper.SetPassTime): that render is the
-displayed frame (wall time of the window's Render(), fraction of the rays done, PSNR against the
-full image of the project's mapper at the same camera). After the last step the camera stops and
+displayed frame (wall time of the window's Render(), the share of the image's rays it cast, the
+fraction of the exact rays done, PSNR against the full image of the project's mapper at the same
+camera). After the last step the camera stops and
 budgeted passes go on until the image is complete: the time to the final image, which must equal
 the reference bit for bit. 1 rank with all threads and 2 ranks with one thread each (the script
 runs itself under mpiexec with the hidden --case option; rank 0 writes its measurements to a JSON
@@ -135,6 +136,7 @@ def run_orbit(case):
     controller = vtkMPIController()
     controller.Initialize()
     rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+    pixels = case["image"][0] * case["image"][1]
     source, scene, initial, build_s = build_scene(case, controller)
     bounds = source.GetOutput().GetBounds()
     mapper, window = scene.mapper, scene.window
@@ -160,6 +162,8 @@ def run_orbit(case):
                 "step": step,
                 "frame_s": time.perf_counter() - start,
                 "fraction": mapper.GetFractionDone(),
+                # Of the image's rays, this frame cast (the proxy's in interactive passes).
+                "rays_share": min(1.0, mapper.GetLastPassRays() * ranks / pixels),
                 "pass_budget_s": mapper.GetLastPassBudget(),
                 "pass_rays_per_rank": mapper.GetLastPassRays(),
                 "refining": bool(mapper.IsRefining()),
@@ -328,6 +332,7 @@ def summarize_orbit(run):
     run["frames_over_budget"] = sum(t > budget for t in times)
     run["frame_over_budget_max"] = max(times) / budget
     run["fraction"] = stats([f["fraction"] for f in frames])
+    run["rays_share"] = stats([f["rays_share"] for f in frames])
     run["psnr_db"] = stats([f["error"]["psnr_db"] for f in frames])
     run["rms"] = stats([f["error"]["rms"] for f in frames])
     run["identical_frames"] = sum(f["error"]["identical"] for f in frames)
@@ -369,8 +374,8 @@ def plot(report, path):
             top.plot(steps, [1000 * f["frame_s"] for f in run["frames"]], style, markersize=3, label=label)
             psnr = [np.nan if f["error"]["identical"] else f["error"]["psnr_db"] for f in run["frames"]]
             middle.plot(steps, psnr, style, markersize=3, label=label)
-            if "fraction" in run["frames"][0]:
-                rays = [100 * f["fraction"] for f in run["frames"]]
+            if "rays_share" in run["frames"][0]:
+                rays = [100 * f["rays_share"] for f in run["frames"]]
             else:  # the rays VTK casts: one every ImageSampleDistance pixels in x and y
                 rays = [100 / f["image_sample_distance"] ** 2 for f in run["frames"]]
             bottom.plot(steps, rays, style, markersize=3, label=label)
@@ -428,7 +433,7 @@ def headline(data):
     return [
         f"- **Interaction** ({c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, {c['steps']}-step "
         f"orbit, {ru.sec(budget)} budget, {orbit['ranks']} ranks): frames take {ru.sec(run['frame_s']['median'])} "
-        f"median ({ru.sec(run['frame_s']['max'])} max) with {100 * run['fraction']['median']:.2g} % of the rays, "
+        f"median ({ru.sec(run['frame_s']['max'])} max) casting {100 * run['rays_share']['median']:.2g} % of the rays (the proxy's), "
         f"PSNR {psnr_text(run['psnr_db'])}; once the camera stops the final image ({final}) follows in "
         f"{ru.sec(run['time_to_final_s'])}. VTK's fixed-point mapper on the {fp['n']}^3 expansion: "
         f"{ru.sec(fp_run['frame_s']['median'])} frames at PSNR {psnr_text(fp_run['psnr_db'])}."
@@ -461,7 +466,8 @@ def section(r, data):
         f"{c['scene']} scene at level {c['level']}, {w}x{h}; every step renders once and that render is the "
         "displayed frame. The project's mapper sizes each pass in time (`SetPassTime`, the budget). Frame: "
         "the wall time of the window's Render() on rank 0 (casting, gathering the pixels, drawing the frame and "
-        "the outline). Rays: the fraction of the image's rays done. PSNR: the displayed frame (previews, "
+        "the outline). Rays: the share of the image's rays a frame casts (interactive passes cast the proxy's "
+        "first: docs/METHOD.md, Interactive passes). PSNR: the displayed frame (previews, "
         "background and outline included) against the full image of the project's mapper at that camera, "
         f"rendered in one pass ({ru.sec(refs['render_s']['median'])} median on 1 rank x {refs['threads']} "
         "threads); median (min) over the orbit. Once the camera stops, budgeted passes go on until the image "
@@ -479,7 +485,7 @@ def orbits_table(r, orbits):
     rows = []
     for orbit in orbits:
         for run in orbit["runs"]:
-            fraction = run["fraction"]
+            fraction = run["rays_share"]
             rows.append(
                 [
                     f"{orbit['ranks']} x {orbit['threads']}",
@@ -585,7 +591,8 @@ def check_orbit_run(entry, steps, where):
     for f in frames:
         at = (where, f["step"])
         # Every camera step restarts: the frame is one pass of that budget, partial or complete.
-        assert 0 < f["fraction"] <= 1 and f["frame_s"] > 0 and f["pass_rays_per_rank"] >= 1, at
+        assert 0 <= f["fraction"] <= 1 and f["frame_s"] > 0 and f["pass_rays_per_rank"] >= 1, at
+        assert 0 < f["rays_share"] <= 1, at
         assert f["pass_budget_s"] == entry["budget_s"] and f["refining"] == (f["fraction"] < 1), at
         e = f["error"]
         assert e["identical"] == (e["rms"] == 0), (at, "error")

@@ -250,6 +250,7 @@ def test_pvbatch_renders_progressively_with_the_sparse_grid_volume(tmp_path):
             str(out),
             "--previews",
             "0.625,6.25",
+            "--no-proxy",  # previews of exact rays: the proxy of this level-6 grid is exact already
             "--stats",
             str(out) + ".json",
         ]
