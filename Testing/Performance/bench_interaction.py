@@ -433,7 +433,8 @@ def headline(data):
     return [
         f"- **Interaction** ({c['scene']} level {c['level']}, {c['image'][0]}x{c['image'][1]}, {c['steps']}-step "
         f"orbit, {ru.sec(budget)} budget, {orbit['ranks']} ranks): frames take {ru.sec(run['frame_s']['median'])} "
-        f"median ({ru.sec(run['frame_s']['max'])} max) casting {100 * run['rays_share']['median']:.2g} % of the rays (the proxy's), "
+        f"median ({ru.sec(run['frame_s']['max'])} max) casting {100 * run['rays_share']['median']:.2g} % of "
+        "the rays (the proxy's), "
         f"PSNR {psnr_text(run['psnr_db'])}; once the camera stops the final image ({final}) follows in "
         f"{ru.sec(run['time_to_final_s'])}. VTK's fixed-point mapper on the {fp['n']}^3 expansion: "
         f"{ru.sec(fp_run['frame_s']['median'])} frames at PSNR {psnr_text(fp_run['psnr_db'])}."
