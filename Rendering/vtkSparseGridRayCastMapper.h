@@ -194,7 +194,7 @@ public:
   ///@}
 
   ///@{
-  /// Interactive passes (a budget of at most a second, such as a camera drag's) begin with rays
+  /// Interactive passes (a budget under a second, such as a camera drag's) begin with rays
   /// through a coarse full grid of the interpolant's values (257^3 at most, about 68 MB, built
   /// once per data set: sgProxyGrid.h), about ten times cheaper than exact ones; previews show
   /// them interpolated, the exact rays cast so far in their place. The final image consists of

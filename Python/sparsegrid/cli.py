@@ -140,7 +140,7 @@ def parse(argv):
     parser.add_argument(
         "--no-proxy",
         action="store_true",
-        help="passes of a second or less cast exact rays only (default: the coarse proxy's rays first, for previews)",
+        help="passes shorter than a second cast exact rays only (default: the coarse proxy's rays first, for previews)",
     )
     args = parser.parse_args(argv)
     if args.scene is None and args.file is None:

@@ -41,7 +41,7 @@ void PassPlanner::Restart(std::int64_t slots, bool proxy)
 int PassPlanner::ChooseLayer(double budget) const
 {
   // Agreed values only (no timing), so that the previews depend on the rays alone.
-  if (this->UsesProxy && budget <= InteractiveSeconds && this->Done[Proxy] < this->Slots &&
+  if (this->UsesProxy && budget < InteractiveSeconds && this->Done[Proxy] < this->Slots &&
     this->Done[Exact] == 0)
     return Proxy;
   return Exact;

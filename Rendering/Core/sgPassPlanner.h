@@ -4,8 +4,8 @@
  *
  * A progressive sequence (from one restart to the next) casts the slots of the pixel order
  * (sgRayDistribution.h) in two layers:
- * - the proxy's rays (sgProxyGrid.h), cheap and approximate: interactive passes (a budget of at
- *   most InteractiveSeconds) cast its whole layer before any exact ray, so that a moving camera
+ * - the proxy's rays (sgProxyGrid.h), cheap and approximate: interactive passes (a budget under
+ *   InteractiveSeconds) cast its whole layer before any exact ray, so that a moving camera
  *   shows a picture close to the exact one rather than a few exact rays interpolated;
  * - the exact rays of the user's settings, after the proxy's layer or without it. The final image
  *   consists of exact rays only: the image of one pass with the user's settings.
@@ -71,9 +71,10 @@ public:
   /// Seconds from any fixed origin.
   using Clock = std::function<double()>;
 
-  /// Passes with a budget up to this many seconds are interactive: they cast the proxy's layer
-  /// before the exact one and report no progress (the others report it in steps of 1 % of the
-  /// image).
+  /// Passes with a budget under this many seconds are interactive: they cast the proxy's layer
+  /// before the exact one. Passes up to it report no progress; longer ones, and passes without a
+  /// limit, report it in steps of 1 % of the image (the ParaView client's still passes of exactly
+  /// this long are neither: exact rays, no progress, which the client shows between passes).
   static constexpr double InteractiveSeconds = 1.0;
   /// Slots the first pass of a layer casts to time its rays before it fills its budget: the
   /// first slots of the order spread over the whole image, so their cost is representative.

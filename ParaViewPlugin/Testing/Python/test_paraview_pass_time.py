@@ -45,9 +45,10 @@ def test_interactive_renders_are_previews_and_still_renders_continue(renders, ra
     facts, automatic = renders(ranks)["0"]
     # Still: the time ParaView allots a still render (minutes), the whole image at once.
     assert facts["first"][0] > 10 and facts["first"][1] == 1.0 and facts["renders"] == 1
-    # Interactive: a fraction of a second, a preview; the still render then continues it.
+    # Interactive: a fraction of a second, a preview of the proxy's rays; the still render then
+    # continues the sequence with the exact ones.
     budget, fraction, passes = facts["interactive"]
-    assert 0 < budget < 1 and 0 < fraction < 1 and passes == 1
+    assert 0 < budget < 1 and fraction == 0.0 and passes == 1  # the proxy's rays, no exact one yet
     budget, fraction, passes = facts["still"]
     assert budget > 10 and fraction == 1.0 and passes == 2
     # ParaView's own interactive image reduction is held off while the volume is shown: reduced

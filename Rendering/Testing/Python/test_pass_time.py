@@ -7,7 +7,7 @@ time; the previews and the final image do not depend on the budget, the rank cou
 passes were cut; without a pass time the mapper follows the time the renderer allots the volume
 (interactive: a fraction of a second, VTK's still renders: the whole image).
 
-Interactive passes (a second or less) begin with the proxy's rays (SetInteractiveProxy): their
+Interactive passes (under a second) begin with the proxy's rays (SetInteractiveProxy): their
 previews are far closer to the final image than a few exact rays, get closer with every exact ray,
 have no holes, and depend on the rays cast only; the final image is still the exact one. The
 tests of exact-ray budgets turn the proxy off."""
