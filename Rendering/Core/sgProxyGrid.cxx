@@ -28,6 +28,72 @@ ProxyGrid::ProxyGrid(const SparseGrid& grid, int level, int threads)
   this->Scatter(grid);
   for (int axis = 0; axis < 3; ++axis)
     this->DehierarchizeAxis(axis, threads);
+  this->BoundBricks(threads);
+}
+
+//------------------------------------------------------------------------------
+void ProxyGrid::BoundBricks(int threads)
+{
+  const std::int64_t cells = this->Nodes - 1, n = this->Nodes;
+  this->BricksPerAxis = std::max<std::int64_t>(1, cells / BrickCells);
+  const std::int64_t bricks = this->BricksPerAxis, side = cells / bricks;
+  this->Bricks.assign(static_cast<std::size_t>(bricks * bricks * bricks), BlockTable::Block{});
+  ParallelFor(bricks * bricks * bricks, threads, 64,
+    [&](std::int64_t first, std::int64_t last)
+    {
+      for (std::int64_t b = first; b < last; ++b)
+      {
+        const std::int64_t bi = b % bricks, bj = (b / bricks) % bricks, bk = b / (bricks * bricks);
+        float lo = this->Values[static_cast<std::size_t>(side * (bi + n * (bj + n * bk)))], hi = lo;
+        for (std::int64_t k = bk * side; k <= (bk + 1) * side; ++k)
+          for (std::int64_t j = bj * side; j <= (bj + 1) * side; ++j)
+            for (std::int64_t i = bi * side; i <= (bi + 1) * side; ++i)
+            {
+              const float v = this->Values[static_cast<std::size_t>(i + n * (j + n * k))];
+              lo = std::min(lo, v);
+              hi = std::max(hi, v);
+            }
+        this->Bricks[static_cast<std::size_t>(b)].Min = lo;
+        this->Bricks[static_cast<std::size_t>(b)].Max = hi;
+      }
+    });
+}
+
+//------------------------------------------------------------------------------
+std::array<std::int64_t, 3> ProxyGrid::BrickOf(const double xyz[3]) const
+{
+  const double bricks = static_cast<double>(this->BricksPerAxis);
+  std::array<std::int64_t, 3> cell;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double u =
+      (xyz[a] - this->Box[2 * a]) / (this->Box[2 * a + 1] - this->Box[2 * a]) * bricks;
+    cell[a] = u >= bricks ? this->BricksPerAxis - 1 : u > 0.0 ? static_cast<std::int64_t>(u) : 0;
+  }
+  return cell;
+}
+
+//------------------------------------------------------------------------------
+const BlockTable::Block& ProxyGrid::BrickAt(const double xyz[3]) const
+{
+  const std::array<std::int64_t, 3> c = this->BrickOf(xyz);
+  return this->Bricks[static_cast<std::size_t>(
+    c[0] + this->BricksPerAxis * (c[1] + this->BricksPerAxis * c[2]))];
+}
+
+//------------------------------------------------------------------------------
+Bounds ProxyGrid::BrickBox(const double xyz[3]) const
+{
+  const std::array<std::int64_t, 3> c = this->BrickOf(xyz);
+  const double bricks = static_cast<double>(this->BricksPerAxis);
+  Bounds box;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double lo = this->Box[2 * a], extent = this->Box[2 * a + 1] - lo;
+    box[2 * a] = lo + extent * static_cast<double>(c[a]) / bricks;
+    box[2 * a + 1] = lo + extent * static_cast<double>(c[a] + 1) / bricks;
+  }
+  return box;
 }
 
 //------------------------------------------------------------------------------

@@ -13,6 +13,7 @@
 #ifndef sgProxyGrid_h
 #define sgProxyGrid_h
 
+#include "sgBlockTable.h"
 #include "sgSparseGrid.h"
 
 #include <cstdint>
@@ -27,6 +28,8 @@ public:
   /// Level of the proxy unless asked otherwise: 257^3 nodes (68 MB of floats), the detail of
   /// a 256^3 resample.
   static constexpr int DefaultLevel = 8;
+  /// Cells per axis of a brick, whose value bounds let the rays skip empty space.
+  static constexpr int BrickCells = 8;
 
   /// The proxy of level min(level, the grid's finest level).
   /// @throws std::invalid_argument for a level outside [1, 10]; OutOfMemory before allocating.
@@ -36,13 +39,23 @@ public:
   /// Nodes per axis: 2^level + 1.
   std::int64_t GetNodesPerAxis() const { return this->Nodes; }
   const Bounds& GetBounds() const { return this->Box; }
-  double GetMemoryBytes() const { return 4.0 * static_cast<double>(this->Values.size()); }
+  double GetMemoryBytes() const
+  {
+    return 4.0 * static_cast<double>(this->Values.size()) +
+      static_cast<double>(sizeof(BlockTable::Block) * this->Bricks.size());
+  }
 
   /// The interpolant's value at node (i, j, k), 0 <= i, j, k < GetNodesPerAxis().
   float NodeValue(std::int64_t i, std::int64_t j, std::int64_t k) const
   {
     return this->Values[static_cast<std::size_t>(i + this->Nodes * (j + this->Nodes * k))];
   }
+
+  /// The brick of a world point (clamped to the box): Min and Max bound the trilinear values in
+  /// it (the extremes of its nodes); its other fields are unused.
+  const BlockTable::Block& BrickAt(const double xyz[3]) const;
+  /// The world box of that brick.
+  Bounds BrickBox(const double xyz[3]) const;
 
   /// Trilinear values at world points xyz[3k..3k+2] (clamped to the box).
   void Evaluate(const double* xyz, std::int64_t count, double* values) const;
@@ -51,16 +64,21 @@ public:
 
 private:
   double At(double x, double y, double z) const;
+  /// The brick of a world point along each axis (clamped).
+  std::array<std::int64_t, 3> BrickOf(const double xyz[3]) const;
   /// Surpluses of the subspaces with every level <= Level, added at their nodes.
   void Scatter(const SparseGrid& grid);
   /// Hierarchical surpluses -> nodal values along one axis, every line of it.
   void DehierarchizeAxis(int axis, int threads);
+  void BoundBricks(int threads);
 
   int Level;
   std::int64_t Nodes;
   Bounds Box;
   double Scale[3]; ///< cells per world unit along each axis
   std::vector<float> Values;
+  std::int64_t BricksPerAxis;
+  std::vector<BlockTable::Block> Bricks;
 };
 
 } // namespace sparsegrid

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -83,6 +84,17 @@ bool MeetPlane(const Plane& plane, const PixelRay& r, double t0, double t1, doub
     plane.Origin[2] - r.Near[2] };
   t = Dot(plane.Normal, toOrigin) / along;
   return t >= t0 && t <= t1;
+}
+
+/// The ray parameter where the ray leaves the box (which holds the ray's point at some t).
+double ExitOf(const Bounds& box, const RaySegment& ray)
+{
+  double exit = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+    if (ray.D[a] != 0.0)
+      exit =
+        std::min(exit, ((ray.D[a] > 0.0 ? box[2 * a + 1] : box[2 * a]) - ray.Near[a]) / ray.D[a]);
+  return exit;
 }
 
 /// Bits of x spread to the even positions (x < 2^32): half of a Morton code.
@@ -229,7 +241,7 @@ void RayCaster::Prepare(const SparseGrid& grid, bool incremental, const RayPrepa
   kept.Proxy = reuse.Proxy;
   if (s.Evaluation == EvaluationMethod::Proxy && s.Mode != RenderMode::Slice)
   {
-    // Previews sample the proxy everywhere: no table, no skipping.
+    // Previews sample the proxy: no table; its bricks bound the values for skipping.
     if (!kept.Proxy)
     {
       const auto start = std::chrono::steady_clock::now();
@@ -503,19 +515,36 @@ template <class Mode>
 void RayCaster::SampleSteps(
   const DirectProbe& probe, const Steps& steps, Mode& mode, std::int64_t& samples) const
 {
-  std::vector<double> xyz(3 * Chunk), values(Chunk);
-  std::vector<char> live(Chunk);
-  for (std::int64_t first = 0; first < steps.Count; first += Chunk)
+  std::array<double, 3 * Chunk> xyz;
+  std::array<double, Chunk> values, at;
+  std::array<char, Chunk> live;
+  // The proxy's rays jump over the bricks the mode skips. The exact path only leaves out the
+  // evaluations there: rounding may put a sample on a block's face into the next block, whose
+  // own choice of subspaces must then give its value.
+  const bool jumps = this->Proxy && Mode::SkipsSamples;
+  for (std::int64_t next = 0; next < steps.Count;)
   {
-    const int n = static_cast<int>(std::min<std::int64_t>(Chunk, steps.Count - first));
-    for (int k = 0; k < n; ++k)
+    int n = 0;
+    for (; n < Chunk && next < steps.Count; ++next)
     {
-      const Vec3 p = probe.At(steps.At(first + k));
-      std::copy(p.begin(), p.end(), &xyz[3 * k]);
+      const double t = steps.At(next);
+      const Vec3 p = probe.At(t);
+      if (jumps && mode.Skips(this->Proxy->BrickAt(p.data())))
+      {
+        // On to the first step at or after the ray leaves the brick. Rounding can only misplace
+        // a step on the brick's face, whose values the brick bounds too.
+        const double exit = ExitOf(this->Proxy->BrickBox(p.data()), probe.Ray);
+        const auto beyond =
+          static_cast<std::int64_t>(std::ceil((exit - steps.Start) / steps.Step - 0.5));
+        next = std::max(next, beyond - 1);
+        continue;
+      }
+      std::copy(p.begin(), p.end(), &xyz[3 * n]);
+      at[static_cast<std::size_t>(n++)] = t;
     }
     samples += this->EvaluateChunk(xyz.data(), n, mode, values.data(), live.data());
     for (int k = 0; k < n; ++k)
-      if (live[k] && !mode.Sample(steps.At(first + k), values[k]))
+      if (live[k] && !mode.Sample(at[static_cast<std::size_t>(k)], values[k]))
         return;
   }
 }

@@ -127,7 +127,7 @@ TEST(ProxyGrid, MemoryAndLevelsAreChecked)
 {
   const SparseGrid grid = testgrids::RandomGrid(9, true, 1);
   const ProxyGrid proxy(grid, 6);
-  EXPECT_EQ(proxy.GetMemoryBytes(), 4.0 * 65 * 65 * 65);
+  EXPECT_EQ(proxy.GetMemoryBytes(), 4.0 * 65 * 65 * 65 + sizeof(BlockTable::Block) * 8 * 8 * 8);
   EXPECT_THROW(ProxyGrid(grid, 0), std::invalid_argument);
   EXPECT_THROW(ProxyGrid(grid, 11), std::invalid_argument);
 }
@@ -172,5 +172,56 @@ TEST(ProxyGrid, RaysThroughAnExactProxyGiveTheDirectImage)
       lit += images[0][k];
     }
     EXPECT_GT(lit, 10.0) << RenderModeName(mode); // the view shows the volume
+  }
+}
+
+TEST(ProxyGrid, JumpingOverEmptyBricksChangesNoPixel)
+{
+  // A blob in an empty box, its opacity zero below 0.2: most bricks are skipped, in dvr by their
+  // bounds and in mip below the maximum so far; the images are those of every sample evaluated.
+  const SparseGrid grid = SparseGrid::FromFunction(
+    6,
+    [](const double* p, std::int64_t count, double* v)
+    {
+      for (std::int64_t k = 0; k < count; ++k)
+      {
+        const double x = p[3 * k] - 0.2, y = p[3 * k + 1] + 0.1, z = p[3 * k + 2];
+        v[k] = std::exp(-(x * x + y * y + z * z) / 0.08);
+      }
+    },
+    { -1, 1, -1, 1, -1, 1 }, true);
+  RenderSettings settings;
+  settings.Evaluation = EvaluationMethod::Proxy;
+  settings.Transfer.Table = { { 0, 0, 0, 0 }, { 0, 0, 0, 0 }, { 1, 0.6f, 0.2f, 0.5f },
+    { 1, 1, 1, 0.9f } };
+  settings.Transfer.UnitDistance = 0.2;
+  const RayCamera camera{
+    { 0.55, 0.0, 0.1, 0.0, 0.05, 0.5, -0.2, 0.0, -0.1, 0.2, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0 }, 32, 32
+  };
+  std::vector<std::int64_t> pixels(32 * 32);
+  for (std::size_t k = 0; k < pixels.size(); ++k)
+    pixels[k] = static_cast<std::int64_t>(k);
+  for (RenderMode mode : { RenderMode::EmissionAbsorption, RenderMode::MaximumIntensity })
+  {
+    settings.Mode = mode;
+    std::vector<float> images[2], depths[2];
+    std::int64_t evaluated[2];
+    for (bool skip : { false, true })
+    {
+      settings.SkipEmptySpace = skip;
+      const RayCaster caster(grid, settings);
+      RayStatistics stats;
+      images[skip].assign(4 * pixels.size(), 0.0f);
+      depths[skip].assign(pixels.size(), 0.0f);
+      caster.Render(camera, pixels.data(), static_cast<std::int64_t>(pixels.size()),
+        images[skip].data(), depths[skip].data(), nullptr, 2, stats);
+      evaluated[skip] = stats.Samples;
+    }
+    EXPECT_EQ(images[0], images[1]) << RenderModeName(mode);
+    EXPECT_EQ(depths[0], depths[1]) << RenderModeName(mode);
+    // dvr skips most samples; mip those behind the blob's maximum.
+    EXPECT_LT(
+      evaluated[1], mode == RenderMode::EmissionAbsorption ? evaluated[0] / 2 : evaluated[0])
+      << RenderModeName(mode);
   }
 }
