@@ -128,9 +128,14 @@ struct vtkSparseGridRayCastMapper::Internals
 {
   std::vector<sparsegrid::IsoSurface> Surfaces;
   std::string Key;
+  // The casters of this sequence, made when their first ray is cast: while the camera moves
+  // only the proxy's is needed, and a still render needs no proxy.
   std::unique_ptr<sparsegrid::RayCaster> Caster;      ///< the exact rays
-  std::unique_ptr<sparsegrid::RayCaster> ProxyCaster; ///< interactive previews (null: none)
-  std::string DataKey; ///< the grid the casters' table and proxy were built for
+  std::unique_ptr<sparsegrid::RayCaster> ProxyCaster; ///< interactive previews
+  std::optional<sparsegrid::SparseGrid> Grid;
+  sparsegrid::RenderSettings Settings;
+  sparsegrid::RayPreparation Prepared; ///< the table, terms and proxy made for the grid so far
+  std::string DataKey;                 ///< the grid they were made for
   std::shared_ptr<const sparsegrid::PixelOrder> Order;
   std::unique_ptr<sparsegrid::RayDistribution> Distribution;
   sparsegrid::Selection Choice = sparsegrid::DefaultSelection;
@@ -334,7 +339,7 @@ int vtkSparseGridRayCastMapper::GetNumberOfPassesDone()
 bool vtkSparseGridRayCastMapper::IsRefining()
 {
   Internals& in = *this->Internal;
-  if (!in.Caster || !in.Distribution)
+  if (in.Key.empty() || !in.Distribution)
     return false;
   in.Planner.SetSlotsWanted(SlotsWanted(this->RaysLimit, *in.Distribution));
   return in.Planner.IsRefining();
@@ -643,25 +648,17 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
   // The level-of-detail table depends on the data only: camera changes keep it.
   std::ostringstream data;
   data << grid.GetCoefficients() << ' ' << pass.Input->GetMTime();
-  sparsegrid::RayPreparation prepared;
-  if (in.Caster && in.DataKey == data.str())
-  {
-    prepared = in.Caster->GetPreparation();
-    if (in.ProxyCaster)
-      prepared.Proxy = in.ProxyCaster->GetPreparation().Proxy;
-  }
-  in.Caster = std::make_unique<sparsegrid::RayCaster>(grid, pass.Settings, prepared);
+  if (in.DataKey != data.str())
+    in.Prepared = sparsegrid::RayPreparation();
+  in.DataKey = data.str();
+  in.Grid = grid;
+  in.Settings = pass.Settings;
+  // Checked now rather than at the first ray (the casters check them again).
+  sparsegrid::RayCaster::CheckSettings(grid, pass.Settings);
+  in.Caster.reset();
+  in.ProxyCaster.reset();
   // Interactive passes begin with the proxy's rays, which only previews show.
   const bool proxy = this->InteractiveProxy && this->ShowPreview && this->RenderMode != SLICE;
-  in.ProxyCaster.reset();
-  if (proxy)
-  {
-    sparsegrid::RenderSettings preview = pass.Settings;
-    preview.Evaluation = sparsegrid::EvaluationMethod::Proxy;
-    in.ProxyCaster =
-      std::make_unique<sparsegrid::RayCaster>(grid, preview, in.Caster->GetPreparation());
-  }
-  in.DataKey = data.str();
   // The assignment depends only on size, ranks and selection: camera changes keep it.
   const sparsegrid::Selection selection =
     sparsegrid::SelectionFromName(this->Selection ? this->Selection : "default");
@@ -700,6 +697,30 @@ double vtkSparseGridRayCastMapper::PassBudget(vtkVolume* volume)
 }
 
 //------------------------------------------------------------------------------
+sparsegrid::RayCaster& vtkSparseGridRayCastMapper::CasterFor(sparsegrid::RayLayer layer)
+{
+  Internals& in = *this->Internal;
+  const bool exact = layer == sparsegrid::RayLayer::Exact;
+  std::unique_ptr<sparsegrid::RayCaster>& caster = exact ? in.Caster : in.ProxyCaster;
+  if (!caster)
+  {
+    sparsegrid::RenderSettings settings = in.Settings;
+    if (!exact)
+      settings.Evaluation = sparsegrid::EvaluationMethod::Proxy;
+    caster = std::make_unique<sparsegrid::RayCaster>(*in.Grid, settings, in.Prepared);
+    // What it made, for the casters of later sequences.
+    const sparsegrid::RayPreparation& made = caster->GetPreparation();
+    if (made.Walk)
+      in.Prepared.Walk = made.Walk;
+    if (made.Blocks)
+      in.Prepared.Blocks = made.Blocks;
+    if (made.Proxy)
+      in.Prepared.Proxy = made.Proxy;
+  }
+  return *caster;
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::CastSlots(
   Pass& pass, sparsegrid::RayLayer layer, std::int64_t first, std::int64_t slots)
 {
@@ -712,9 +733,8 @@ void vtkSparseGridRayCastMapper::CastSlots(
   // The statistics count the exact rays: the proxy's are previews.
   sparsegrid::RayStatistics previewStats;
   const bool exact = layer == sparsegrid::RayLayer::Exact;
-  (exact ? *in.Caster : *in.ProxyCaster)
-    .Render(in.Camera, rays.data(), count, rgba.data(), depth.data(), in.DepthLimit.data(),
-      this->NumberOfThreads, exact ? in.Stats : previewStats);
+  this->CasterFor(layer).Render(in.Camera, rays.data(), count, rgba.data(), depth.data(),
+    in.DepthLimit.data(), this->NumberOfThreads, exact ? in.Stats : previewStats);
   const std::vector<std::int32_t> pixels = sparsegrid::PackPixels(rays.data(), count, rgba.data());
   pass.Pixels.insert(pass.Pixels.end(), pixels.begin(), pixels.end());
 }

@@ -50,6 +50,7 @@
 class vtkMultiProcessController;
 namespace sparsegrid
 {
+class RayCaster;
 struct Plane;
 struct RenderSettings;
 enum class RayLayer;
@@ -359,6 +360,8 @@ private:
   void RestartIfChanged(Pass& pass);
   /// The time this rank's next pass may take (0: no limit, from settings alike on every rank).
   double PassBudget(vtkVolume* volume);
+  /// The caster of a layer, made at its first ray of the sequence.
+  sparsegrid::RayCaster& CasterFor(sparsegrid::RayLayer layer);
   /// Casts this rank's rays of a layer in slots [first, first + slots).
   void CastSlots(Pass& pass, sparsegrid::RayLayer layer, std::int64_t first, std::int64_t slots);
   /// Every rank's new (pixel, RGBA8) pairs on rank 0, or on every rank (collective).

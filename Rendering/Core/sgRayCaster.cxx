@@ -172,17 +172,21 @@ const char* RenderModeName(RenderMode mode)
 }
 
 //------------------------------------------------------------------------------
-RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings, RayPreparation reuse)
-  : Grid(grid)
-  , Settings(settings)
-  , Eval(grid, settings.Epsilon, 1)
+double RayCaster::StepFor(const SparseGrid& grid, const RenderSettings& settings)
 {
   const Bounds& b = grid.GetBounds();
   const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
-  this->Step = settings.StepSize > 0.0 ? settings.StepSize : smallest / 256.0;
+  return settings.StepSize > 0.0 ? settings.StepSize : smallest / 256.0;
+}
+
+//------------------------------------------------------------------------------
+void RayCaster::CheckSettings(const SparseGrid& grid, const RenderSettings& settings)
+{
+  const Bounds& b = grid.GetBounds();
+  const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
   if (!(settings.StepSize >= 0.0) || !std::isfinite(settings.StepSize))
     throw std::invalid_argument("the step size must be a finite value >= 0 (0: automatic)");
-  if (this->Step < smallest * 1e-6)
+  if (StepFor(grid, settings) < smallest * 1e-6)
     throw std::invalid_argument(
       "the step size is below a millionth of the volume: too many samples");
   const TransferFunction& tf = settings.Transfer;
@@ -205,7 +209,19 @@ RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings, Ray
   if (settings.Mode == RenderMode::Slice &&
     (!(normal > 0.0) || !std::isfinite(normal) || !std::isfinite(Dot(slice.Origin, slice.Origin))))
     throw std::invalid_argument("the slice plane needs a finite origin and a non-zero normal");
+}
 
+//------------------------------------------------------------------------------
+RayCaster::RayCaster(const SparseGrid& grid, const RenderSettings& settings, RayPreparation reuse)
+  : Grid(grid)
+  , Settings(settings)
+  , Eval(grid, settings.Epsilon, 1)
+{
+  CheckSettings(grid, settings);
+  const Bounds& b = grid.GetBounds();
+  const double smallest = std::min({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  this->Step = StepFor(grid, settings);
+  const TransferFunction& tf = settings.Transfer;
   this->StepTransfer = StepCorrected(tf, this->Step / tf.UnitDistance);
 
   const double finestCell = std::ldexp(smallest, -grid.GetLayout().GetFinestLevel());

@@ -176,6 +176,10 @@ public:
   /// tolerance, truncation and block level are the ones asked for.
   RayCaster(const SparseGrid& grid, const RenderSettings& settings, RayPreparation reuse = {});
 
+  /// What the constructor checks, without preparing anything.
+  /// @throws std::invalid_argument as the constructor does.
+  static void CheckSettings(const SparseGrid& grid, const RenderSettings& settings);
+
   /// Renders `count` pixels (flat indices y * width + x), writing rgba[4k..4k+3] and depth[k];
   /// `depthLimit` (window depth per flat pixel of the image, or null) ends rays at opaque geometry.
   /// Threads share the pixels with the same implicit slot scheme as ranks.
@@ -203,6 +207,8 @@ public:
   static constexpr double IncrementalStepLimit = 2.0;
 
 private:
+  /// The settings' step, or the smallest box side / 256.
+  static double StepFor(const SparseGrid& grid, const RenderSettings& settings);
   class DirectProbe;
   class WalkProbe;
   void CastRay(const RayCamera& camera, const std::array<double, 16>& inverse, std::int64_t pixel,
