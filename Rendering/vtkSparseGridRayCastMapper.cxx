@@ -671,7 +671,7 @@ void vtkSparseGridRayCastMapper::RestartIfChanged(Pass& pass)
     in.Choice = selection;
   }
   in.RayEnds = sparsegrid::RayEnds(pass.Camera, grid.GetBounds(), pass.DepthLimit.data(),
-    this->RenderMode == SLICE ? &pass.Settings.Slice : nullptr);
+    this->RenderMode == SLICE ? &pass.Settings.Slice : nullptr, this->NumberOfThreads);
   in.Planner.Restart(in.Distribution->GetNumberOfSlots(), proxy);
   in.Width = pass.Width;
   in.Height = pass.Height;
@@ -815,9 +815,19 @@ std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
   for (std::size_t k = 0; k < values.size(); ++k)
     values[k] = rays[k] / 255.0f;
   // Rays that miss the volume are transparent: nothing to interpolate, the frame shows there.
-  const std::vector<unsigned char> valid =
-    sparsegrid::Reconstruct(in.Width, in.Height, 4, values.data(), known.data(), in.RayEnds.data(),
-      filled.data(), this->NumberOfThreads, sparsegrid::RayMissesVolume);
+  // With every ray known (the proxy's whole layer) that is all the reconstruction would do.
+  std::vector<unsigned char> valid(pixels);
+  if (rendered >= static_cast<std::int64_t>(pixels))
+  {
+    for (std::size_t p = 0; p < pixels; ++p)
+      valid[p] = in.RayEnds[p] != sparsegrid::RayMissesVolume;
+    filled = values;
+  }
+  else
+  {
+    valid = sparsegrid::Reconstruct(in.Width, in.Height, 4, values.data(), known.data(),
+      in.RayEnds.data(), filled.data(), this->NumberOfThreads, sparsegrid::RayMissesVolume);
+  }
   std::vector<unsigned char> image(4 * pixels, 0);
   sources.assign(pixels, -1);
   for (std::size_t p = 0; p < pixels; ++p)

@@ -719,26 +719,31 @@ void RayCaster::WalkRay(const RaySegment& ray, RayWalker& walker, float* rgba, f
 }
 
 //------------------------------------------------------------------------------
-std::vector<unsigned char> RayEnds(
-  const RayCamera& camera, const Bounds& box, const float* depthLimit, const Plane* slice)
+std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box,
+  const float* depthLimit, const Plane* slice, int threads)
 {
   const std::int64_t pixels = static_cast<std::int64_t>(camera.Width) * camera.Height;
   std::vector<unsigned char> ends(static_cast<std::size_t>(pixels), RayMissesVolume);
   const std::array<double, 16> inverse = InvertMatrix(camera.ViewProjection);
-  for (std::int64_t p = 0; p < pixels; ++p)
-  {
-    PixelRay r;
-    double t0 = 0.0, t1 = 1.0;
-    if (!MakePixelRay(camera, inverse, p, depthLimit, r) || !ClipToBox(box, r, t0, t1) ||
-      !(r.End > t0))
-      continue;
-    double t;
-    if (slice)
-      ends[static_cast<std::size_t>(p)] =
-        MeetPlane(*slice, r, t0, std::min(t1, r.End), t) ? RayCrossesVolume : RayMissesVolume;
-    else
-      ends[static_cast<std::size_t>(p)] = r.End < t1 ? RayStoppedInVolume : RayCrossesVolume;
-  }
+  // Every restart of an interactive drag needs them: on all threads (each pixel on its own).
+  ParallelFor(pixels, threads, 4096,
+    [&](std::int64_t first, std::int64_t last)
+    {
+      for (std::int64_t p = first; p < last; ++p)
+      {
+        PixelRay r;
+        double t0 = 0.0, t1 = 1.0;
+        if (!MakePixelRay(camera, inverse, p, depthLimit, r) || !ClipToBox(box, r, t0, t1) ||
+          !(r.End > t0))
+          continue;
+        double t;
+        if (slice)
+          ends[static_cast<std::size_t>(p)] =
+            MeetPlane(*slice, r, t0, std::min(t1, r.End), t) ? RayCrossesVolume : RayMissesVolume;
+        else
+          ends[static_cast<std::size_t>(p)] = r.End < t1 ? RayStoppedInVolume : RayCrossesVolume;
+      }
+    });
   return ends;
 }
 

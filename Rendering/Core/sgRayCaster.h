@@ -262,9 +262,10 @@ enum RayEnd : unsigned char
 /// The RayEnd of every flat pixel of `camera`'s image for a volume filling `box`; `depthLimit`
 /// (window depth per flat pixel, or null) is where opaque geometry stops the rays. With `slice`,
 /// only the plane is shown: a ray crosses it inside the box before the geometry, or misses.
+/// `threads`: 0 for all cores.
 /// @throws std::invalid_argument for a singular view-projection matrix.
 std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box,
-  const float* depthLimit, const Plane* slice = nullptr);
+  const float* depthLimit, const Plane* slice = nullptr, int threads = 1);
 
 } // namespace sparsegrid
 

@@ -185,7 +185,7 @@ TEST(Preview, RayEndsOfABoxSeenFromAbove)
       // right.
       depth[y * 64 + x] = x < 24 ? 0.25f : (x < 40 ? 0.5f : 0.9f);
     }
-  const auto stopped = RayEnds(camera, box, depth.data());
+  const auto stopped = RayEnds(camera, box, depth.data(), nullptr, 3); // threads share the rows
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x)
     {
