@@ -726,7 +726,7 @@ std::vector<unsigned char> RayEnds(const RayCamera& camera, const Bounds& box,
   std::vector<unsigned char> ends(static_cast<std::size_t>(pixels), RayMissesVolume);
   const std::array<double, 16> inverse = InvertMatrix(camera.ViewProjection);
   // Every restart of an interactive drag needs them: on all threads (each pixel on its own).
-  ParallelFor(pixels, threads, 4096,
+  ParallelFor(pixels, threads, 1024,
     [&](std::int64_t first, std::int64_t last)
     {
       for (std::int64_t p = first; p < last; ++p)
