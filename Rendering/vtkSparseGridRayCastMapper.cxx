@@ -410,6 +410,13 @@ double vtkSparseGridRayCastMapper::GetLoadBalance()
 }
 
 //------------------------------------------------------------------------------
+double vtkSparseGridRayCastMapper::GetInteractiveProxyBytes()
+{
+  const auto& proxy = this->Internal->Prepared.Proxy;
+  return proxy ? proxy->GetMemoryBytes() : 0.0;
+}
+
+//------------------------------------------------------------------------------
 void vtkSparseGridRayCastMapper::GetLastImage(int size[2], vtkUnsignedCharArray* rgba)
 {
   const std::vector<unsigned char>& shown = this->Internal->Shown;

@@ -301,6 +301,10 @@ public:
   double GetDisplaySeconds();
   ///@}
 
+  /// Bytes this rank's interactive proxy of the current data holds (InteractiveProxy; 0 until an
+  /// interactive pass made it): the memory the mapper keeps for previews, beside the grid's.
+  double GetInteractiveProxyBytes();
+
   /// The straight RGBA8 image last shown on rank 0 (before blending over the background), bottom
   /// row first, into `rgba` (4 components, width * height tuples); `size` receives width, height.
   void GetLastImage(int size[2], vtkUnsignedCharArray* rgba);

@@ -197,7 +197,13 @@ def run_orbit(case):
             run["load_balance"] = mapper.GetLoadBalance()
         runs.append(run)
     if rank == 0:
+        import sparsegrid
+
         result = {"ranks": ranks, "threads": case["threads"], "build_s": build_s, "runs": runs}
+        # What the mapper keeps for previews, against the grid's own coefficients.
+        result["proxy_bytes"] = mapper.GetInteractiveProxyBytes()
+        coefficients = sparsegrid.vtkSparseGridImage.GetNumberOfCoefficients(source.GetOutput())
+        result["coefficient_bytes"] = 8 * coefficients
         with open(case["result"] + ".part", "w") as f:
             json.dump(result, f)
         os.replace(case["result"] + ".part", case["result"])
@@ -478,6 +484,13 @@ def section(r, data):
         "",
     )
     orbits_table(r, data["orbits"])
+    orbit = data["orbits"][0]
+    r.add(
+        f"What the mapper keeps for the interactive passes: the proxy, {ru.size(orbit['proxy_bytes'])} on each "
+        f"rank ({orbit['proxy_bytes'] / orbit['coefficient_bytes']:.3g}x the grid's "
+        f"{ru.size(orbit['coefficient_bytes'])} of coefficients), built once per data set.",
+        "",
+    )
     fixed_point_section(r, data["fixed_point"])
     r.image("interaction.png", "camera orbit: frame time, PSNR and rays per step")
 
@@ -582,6 +595,8 @@ def check_results(data):
         assert [entry["budget_s"] for entry in orbit["runs"]] == budgets, (orbit["ranks"], "runs")
         for entry in orbit["runs"]:
             check_orbit_run(entry, steps, (orbit["ranks"], entry["budget_s"]))
+        # Interactive passes built the proxy: at least its nodes, 4 bytes each.
+        assert orbit["proxy_bytes"] >= 4 * 2**3 and orbit["coefficient_bytes"] > 0, (orbit["ranks"], "memory")
     check_fixed_point(data["fixed_point"], steps, budgets)
     assert bu.finite(data), "a number is not finite"
 
