@@ -28,15 +28,7 @@ BlockEvaluator::BlockEvaluator(const SparseGrid& grid, std::shared_ptr<const Blo
 //------------------------------------------------------------------------------
 const BlockTable::Block& BlockEvaluator::BlockAt(const double xyz[3]) const
 {
-  const std::int64_t perAxis = this->Table->GetBlocksPerAxis();
-  std::int64_t cell[3] = { 0, 0, 0 };
-  for (int d = 0; d < 3; ++d)
-  {
-    const double lo = this->WorldBounds[2 * d], hi = this->WorldBounds[2 * d + 1];
-    const double u = (xyz[d] - lo) / (hi - lo) * static_cast<double>(perAxis);
-    if (u >= 0.0) // NaN and points below the box stay in block 0
-      cell[d] = u >= static_cast<double>(perAxis) ? perAxis - 1 : static_cast<std::int64_t>(u);
-  }
+  const auto cell = BlockOfPoint(this->WorldBounds, this->Table->GetBlocksPerAxis(), xyz);
   return this->Table->GetBlock(cell[0], cell[1], cell[2]);
 }
 

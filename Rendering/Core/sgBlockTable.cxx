@@ -249,11 +249,6 @@ DetailChoice ChooseSubspaces(
   return choice;
 }
 
-std::array<std::int64_t, 3> BlockCoordinates(std::int64_t b, std::int64_t perAxis)
-{
-  return { b % perAxis, (b / perAxis) % perAxis, b / (perAxis * perAxis) };
-}
-
 /// The part of a point set whose hats have levels <= B in every axis (null when it has none):
 /// the others vanish at the corners of blocks of level B, and it is cheaper to evaluate.
 std::unique_ptr<SparseGrid> CoarsePart(const SparseGrid& grid, int B)

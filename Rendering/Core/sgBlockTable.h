@@ -40,6 +40,28 @@ enum class Truncation
   Blockwise ///< each block keeps the subspaces its own coefficients need
 };
 
+/// The coordinates of block b of perAxis^3 blocks (x fastest).
+inline std::array<std::int64_t, 3> BlockCoordinates(std::int64_t b, std::int64_t perAxis)
+{
+  return { b % perAxis, (b / perAxis) % perAxis, b / (perAxis * perAxis) };
+}
+
+/// The coordinates of the block of perAxis^3 over `bounds` that holds a world point: points on a
+/// face belong to the block above, points outside to the nearest block, NaN to block 0.
+inline std::array<std::int64_t, 3> BlockOfPoint(
+  const Bounds& bounds, std::int64_t perAxis, const double xyz[3])
+{
+  std::array<std::int64_t, 3> cell = { 0, 0, 0 };
+  for (int d = 0; d < 3; ++d)
+  {
+    const double lo = bounds[2 * d], hi = bounds[2 * d + 1];
+    const double u = (xyz[d] - lo) / (hi - lo) * static_cast<double>(perAxis);
+    if (u >= 0.0) // NaN and points below the box stay in block 0
+      cell[d] = u >= static_cast<double>(perAxis) ? perAxis - 1 : static_cast<std::int64_t>(u);
+  }
+  return cell;
+}
+
 class BlockTable
 {
 public:

@@ -43,7 +43,7 @@ void ProxyGrid::BoundBricks(int threads)
     {
       for (std::int64_t b = first; b < last; ++b)
       {
-        const std::int64_t bi = b % bricks, bj = (b / bricks) % bricks, bk = b / (bricks * bricks);
+        const auto [bi, bj, bk] = BlockCoordinates(b, bricks);
         float lo = this->Values[static_cast<std::size_t>(side * (bi + n * (bj + n * bk)))], hi = lo;
         for (std::int64_t k = bk * side; k <= (bk + 1) * side; ++k)
           for (std::int64_t j = bj * side; j <= (bj + 1) * side; ++j)
@@ -60,23 +60,9 @@ void ProxyGrid::BoundBricks(int threads)
 }
 
 //------------------------------------------------------------------------------
-std::array<std::int64_t, 3> ProxyGrid::BrickOf(const double xyz[3]) const
-{
-  const double bricks = static_cast<double>(this->BricksPerAxis);
-  std::array<std::int64_t, 3> cell;
-  for (int a = 0; a < 3; ++a)
-  {
-    const double u =
-      (xyz[a] - this->Box[2 * a]) / (this->Box[2 * a + 1] - this->Box[2 * a]) * bricks;
-    cell[a] = u >= bricks ? this->BricksPerAxis - 1 : u > 0.0 ? static_cast<std::int64_t>(u) : 0;
-  }
-  return cell;
-}
-
-//------------------------------------------------------------------------------
 const BlockTable::Block& ProxyGrid::BrickAt(const double xyz[3]) const
 {
-  const std::array<std::int64_t, 3> c = this->BrickOf(xyz);
+  const std::array<std::int64_t, 3> c = BlockOfPoint(this->Box, this->BricksPerAxis, xyz);
   return this->Bricks[static_cast<std::size_t>(
     c[0] + this->BricksPerAxis * (c[1] + this->BricksPerAxis * c[2]))];
 }
@@ -84,7 +70,7 @@ const BlockTable::Block& ProxyGrid::BrickAt(const double xyz[3]) const
 //------------------------------------------------------------------------------
 Bounds ProxyGrid::BrickBox(const double xyz[3]) const
 {
-  const std::array<std::int64_t, 3> c = this->BrickOf(xyz);
+  const std::array<std::int64_t, 3> c = BlockOfPoint(this->Box, this->BricksPerAxis, xyz);
   const double bricks = static_cast<double>(this->BricksPerAxis);
   Bounds box;
   for (int a = 0; a < 3; ++a)

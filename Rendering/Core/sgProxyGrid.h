@@ -64,8 +64,6 @@ public:
 
 private:
   double At(double x, double y, double z) const;
-  /// The brick of a world point along each axis (clamped).
-  std::array<std::int64_t, 3> BrickOf(const double xyz[3]) const;
   /// Surpluses of the subspaces with every level <= Level, added at their nodes.
   void Scatter(const SparseGrid& grid);
   /// Hierarchical surpluses -> nodal values along one axis, every line of it.
