@@ -32,7 +32,6 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -814,11 +813,7 @@ std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
   // on this rank), each pixel its own source, or -1 where no ray has ended as its own yet.
   Internals& in = *this->Internal;
   const std::size_t pixels = in.RayEnds.size();
-  std::vector<unsigned char> known(pixels, 0);
-  const std::vector<std::int64_t>& order = in.Order->GetOrder();
-  for (std::int64_t x = 0; x < rendered; ++x)
-    known[static_cast<std::size_t>(order[x])] = 1;
-  std::vector<float> values(4 * pixels), filled(4 * pixels, 0.0f);
+  std::vector<float> values(4 * pixels), filled;
   for (std::size_t k = 0; k < values.size(); ++k)
     values[k] = rays[k] / 255.0f;
   // Rays that miss the volume are transparent: nothing to interpolate, the frame shows there.
@@ -828,13 +823,18 @@ std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
   {
     for (std::size_t p = 0; p < pixels; ++p)
       valid[p] = in.RayEnds[p] != sparsegrid::RayMissesVolume;
-    filled = values;
   }
   else
   {
+    std::vector<unsigned char> known(pixels, 0);
+    const std::vector<std::int64_t>& order = in.Order->GetOrder();
+    for (std::int64_t x = 0; x < rendered; ++x)
+      known[static_cast<std::size_t>(order[x])] = 1;
+    filled.assign(4 * pixels, 0.0f);
     valid = sparsegrid::Reconstruct(in.Width, in.Height, 4, values.data(), known.data(),
       in.RayEnds.data(), filled.data(), this->NumberOfThreads, sparsegrid::RayMissesVolume);
   }
+  const std::vector<float>& colours = filled.empty() ? values : filled;
   std::vector<unsigned char> image(4 * pixels, 0);
   sources.assign(pixels, -1);
   for (std::size_t p = 0; p < pixels; ++p)
@@ -843,7 +843,7 @@ std::vector<unsigned char> vtkSparseGridRayCastMapper::InterpolatedPreview(
       continue;
     sources[p] = static_cast<std::int64_t>(p);
     for (int c = 0; c < 4; ++c)
-      image[4 * p + c] = sparsegrid::Quantize(filled[4 * p + c]);
+      image[4 * p + c] = sparsegrid::Quantize(colours[4 * p + c]);
   }
   return image;
 }
