@@ -23,7 +23,8 @@ struct Machine
   std::vector<std::int64_t> Next = { 0, 0 };
   std::int64_t Cast[2] = { 0, 0 };
   int Progress = 0;
-  std::int64_t FailAt = -1; ///< the exact slot whose cast throws
+  std::int64_t FailAt = -1;   ///< the exact slot whose cast throws
+  double FirstCastExtra = 0.; ///< seconds the first cast costs on top (start-up, cold caches)
 
   PassPlanner::Clock Clock()
   {
@@ -39,8 +40,9 @@ struct Machine
       if (layer == RayLayer::Exact && this->FailAt >= first && this->FailAt < first + count)
         throw std::runtime_error("cannot cast slot " + std::to_string(this->FailAt));
       this->Next[static_cast<std::size_t>(l)] += count;
+      this->Now += static_cast<double>(count) * this->Cost[l] +
+        (this->Cast[0] + this->Cast[1] == 0 ? this->FirstCastExtra : 0.0);
       this->Cast[l] += count;
-      this->Now += static_cast<double>(count) * this->Cost[l];
     };
   }
   PassPlanner::ProgressFunction Reporter()
@@ -49,16 +51,22 @@ struct Machine
   }
 };
 
-/// A pass of `budget` seconds; returns its simulated seconds.
-double Pass(PassPlanner& planner, Machine& machine, double budget, double overhead = 0.0)
+/// One pass on one rank; returns its simulated seconds.
+double Pass(PassPlanner& planner, Machine& machine, const PassRequest& request)
 {
   SingleRank one;
-  PassRequest request;
-  request.Budget = budget;
-  request.Overhead = overhead;
   const double start = machine.Now;
   planner.Pass(request, one, machine.Caster(), machine.Reporter());
   return machine.Now - start;
+}
+
+/// A pass of `budget` seconds.
+double Pass(PassPlanner& planner, Machine& machine, double budget, double overhead = 0.0)
+{
+  PassRequest request;
+  request.Budget = budget;
+  request.Overhead = overhead;
+  return Pass(planner, machine, request);
 }
 
 /// Ranks in threads: Maximum waits for all of them and gives each the element-wise maximum.
@@ -135,12 +143,11 @@ TEST(PassPlanner, AFixedSlotCountCastsExactlyThat)
   Machine machine;
   PassPlanner planner(machine.Clock());
   planner.Restart(1000, true);
-  SingleRank one;
   PassRequest request;
   request.SlotsPerPass = 300;
   for (std::int64_t want : { 300, 600, 900, 1000, 1000 })
   {
-    planner.Pass(request, one, machine.Caster(), machine.Reporter());
+    Pass(planner, machine, request);
     EXPECT_EQ(planner.GetSlotsDone(RayLayer::Exact), want);
   }
   EXPECT_FALSE(planner.IsRefining());
@@ -202,22 +209,14 @@ TEST(PassPlanner, LongBudgetsCastExactRaysOnly)
 
 TEST(PassPlanner, AFirstPassTimedOnSlowProbesIsToppedUp)
 {
-  // The probe's slots cost ten times the rest (thread start-up, cold caches): the first fill
-  // falls short, and the next round, timed on it, fills the budget.
+  // The first cast, the probe, costs extra (thread start-up, cold caches): its 32 slots take
+  // 0.061 s instead of 0.032 s, so the first fill falls short and the next rounds, timed on what
+  // was cast, fill the budget.
   Machine machine;
+  machine.FirstCastExtra = 0.0288;
   PassPlanner planner(machine.Clock());
   planner.Restart(100000, false);
-  SingleRank one;
-  PassRequest request;
-  request.Budget = 0.1;
-  std::int64_t calls = 0;
-  auto cast = [&](RayLayer layer, std::int64_t first, std::int64_t count)
-  {
-    machine.Caster()(layer, first, count);
-    if (calls++ == 0)
-      machine.Now += 0.0032 * 9; // the 32 probe slots at 1e-2 s each
-  };
-  planner.Pass(request, one, cast, nullptr);
+  Pass(planner, machine, 0.1);
   EXPECT_GT(machine.Now, 0.095);
   EXPECT_LE(machine.Now, 0.1 + 1e-9);
 }
