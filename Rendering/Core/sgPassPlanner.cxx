@@ -54,6 +54,14 @@ std::int64_t PassPlanner::Remaining(int layer) const
 }
 
 //------------------------------------------------------------------------------
+double PassPlanner::OwnSecondsPerSlot(int layer) const
+{
+  const auto index = static_cast<std::size_t>(layer);
+  return this->Done[index] > 0 ? this->Seconds[index] / static_cast<double>(this->Done[index])
+                               : 0.0;
+}
+
+//------------------------------------------------------------------------------
 std::int64_t PassPlanner::SlotsThatFit(int layer, double left, std::int64_t castThisPass) const
 {
   const std::int64_t remaining = this->Remaining(layer);
@@ -140,11 +148,8 @@ void PassPlanner::Pass(const PassRequest& request, RankAgreement& ranks, const C
     return;
   }
   // The smallest budget, and the slowest rank's speeds and overhead.
-  double agreed[5] = { -request.Budget, 0.0, 0.0, request.Overhead, 0.0 };
-  for (int layer : { Proxy, Exact })
-    if (this->Done[static_cast<std::size_t>(layer)] > 0)
-      agreed[1 + layer] = this->Seconds[static_cast<std::size_t>(layer)] /
-        static_cast<double>(this->Done[static_cast<std::size_t>(layer)]);
+  double agreed[5] = { -request.Budget, this->OwnSecondsPerSlot(Proxy),
+    this->OwnSecondsPerSlot(Exact), request.Overhead, 0.0 };
   this->Agree(ranks, agreed, 5);
   const double budget = -agreed[0], overhead = agreed[3];
   this->Speed = { agreed[1], agreed[2] };
@@ -163,14 +168,16 @@ void PassPlanner::Pass(const PassRequest& request, RankAgreement& ranks, const C
     slotsCast = std::min(this->Remaining(layer), ProbeSlots);
     this->CastSteps(layer, slotsCast, reports, cast, progress);
   }
-  for (int round = 0; round<FillRounds&& this->Remaining(layer)> 0; ++round)
+  for (int round = 0; round < FillRounds; ++round)
   {
+    if (this->Remaining(layer) == 0)
+      break;
     if (slotsCast > 0)
     {
       // The ranks agree on the speed so far and the time spent: the fill follows the budget
       // left, and a fill timed on a few probe rays is topped up with the speed it measured.
-      const double done = static_cast<double>(this->Done[index]);
-      double timing[3] = { this->Seconds[index] / done, request.Spent + this->Now() - start, 0.0 };
+      double timing[3] = { this->OwnSecondsPerSlot(layer), request.Spent + this->Now() - start,
+        0.0 };
       this->Agree(ranks, timing, 3);
       this->Speed[index] = timing[0];
       left = budget - timing[1] - overhead;

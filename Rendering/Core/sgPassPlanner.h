@@ -119,6 +119,8 @@ private:
   int ChooseLayer(double budget) const;
   /// Slots of `layer` not cast yet (exact: up to the slots wanted).
   std::int64_t Remaining(int layer) const;
+  /// This rank's mean seconds per slot of `layer` since the restart (0 before its first).
+  double OwnSecondsPerSlot(int layer) const;
   /// Slots of `layer` that the time left allows (at least one in a pass that cast none).
   std::int64_t SlotsThatFit(int layer, double left, std::int64_t castThisPass) const;
   /// Casts slots in steps, reporting progress after each but the last when `reports`; times them.
